@@ -1,0 +1,23 @@
+#include "app/commands.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+
+namespace tramp::app {
+
+void add_case_selection(CLI::App& command, CaseSelection& selection) {
+    selection.cases_dir = TRAMP_DEFAULT_CASES_DIR;
+    command.add_option("--cases", selection.cases_dir, "folder with scenes.csv and cases.csv")->capture_default_str();
+    command.add_option("--case", selection.case_names, "run only this case (repeatable)");
+    command.add_option("--set", selection.overrides, "override a cases.csv or scenes.csv column, KEY=VALUE (repeatable)");
+}
+
+void report_progress(int done, int total, const std::string& what) {
+    if (!isatty(STDERR_FILENO)) return;
+    std::fprintf(stderr, "\r\033[K[%d/%d] %s", done, total, what.c_str());
+    if (done == total) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+}
+
+}  // namespace tramp::app

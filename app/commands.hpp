@@ -1,0 +1,34 @@
+// The `tramp` subcommands. Each registers its options on the CLI11 app and returns the action to
+// run once parsing succeeded; actions return the exit status (0 good, 1 a check failed) and throw
+// InputError for bad input (exit 2).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tramp::app {
+
+using Action = std::function<int()>;
+
+struct Command {
+    CLI::App* parser;
+    Action action;
+};
+
+// Options shared by the commands that select cases.
+struct CaseSelection {
+    std::string cases_dir;
+    std::vector<std::string> case_names;
+    std::vector<std::string> overrides;
+};
+void add_case_selection(CLI::App& command, CaseSelection& selection);
+
+Command add_run_command(CLI::App& app);
+
+// A one-line progress report on stderr, only when stderr is a terminal.
+void report_progress(int done, int total, const std::string& what);
+
+}  // namespace tramp::app

@@ -1,0 +1,32 @@
+// tramp: the command line of trampoline-validate (spec §6). Parses arguments and calls suite/
+// and reports/; exit 0 all good, 1 a check failed, 2 bad input or usage.
+#include "app/commands.hpp"
+
+#include <iostream>
+#include <stdexcept>
+
+int main(int argc, char** argv) {
+    CLI::App app{"trampoline-validate: the spring–dashpot trampoline model against Bullet and exact answers"};
+    app.require_subcommand(1);
+    const std::vector<tramp::app::Command> commands = {
+        tramp::app::add_run_command(app),
+    };
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp&) {
+        std::cout << app.help();
+        return 0;
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "tramp: " << e.what() << " (see tramp --help)\n";
+        return 2;
+    }
+    try {
+        for (const auto& command : commands)
+            if (command.parser->parsed()) return command.action();
+        return 2;
+    } catch (const std::exception& e) {
+        // Bad input, an unstable dt, an unwritable output folder or a run that blew up: one line.
+        std::cerr << "tramp: " << e.what() << "\n";
+        return 2;
+    }
+}

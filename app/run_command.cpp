@@ -1,0 +1,56 @@
+// tramp run: every selected case on its engines; writes OUT/metrics.csv and the trajectories.
+#include "app/commands.hpp"
+#include "suite/case_table.hpp"
+#include "suite/runner.hpp"
+
+#include <iostream>
+#include <memory>
+
+namespace tramp::app {
+
+namespace {
+
+struct RunOptions {
+    CaseSelection selection;
+    std::vector<std::string> engines;
+
+    int jobs = 1;
+    std::string out = "out";
+};
+
+int run(const RunOptions& o) {
+    std::vector<Override> overrides;
+    for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
+    const CaseLibrary library = load_cases(o.selection.cases_dir, overrides, o.selection.case_names);
+    std::vector<RunJob> jobs;
+    for (const auto& c : library.cases)
+        for (const auto& engine : engines_for(c, o.engines)) {
+            preflight(c, engine);
+            jobs.push_back({&c, engine});
+        }
+    const auto results = run_jobs(jobs, o.jobs, [](int done, int total, const RunJob& job) {
+        report_progress(done, total, job.spec->name + " " + job.engine);
+    });
+    for (const auto& r : results)
+        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    write_trajectories(o.out, results);
+    write_metrics(o.out, results);
+    std::cout << "wrote " << (std::filesystem::path(o.out) / "metrics.csv").string() << " (" << results.size()
+              << " case-engine runs)\n";
+    return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& app) {
+    auto options = std::make_shared<RunOptions>();
+    CLI::App* command = app.add_subcommand("run", "simulate cases, write metrics.csv and ball.csv per case and engine");
+    add_case_selection(*command, options->selection);
+    command->add_option("--engine", options->engines, "engine to run instead of the case's engines column (repeatable)")
+        ->check(CLI::IsMember({"model", "bullet", "exact"}));
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);
+    command->add_option("--out", options->out, "output folder")->capture_default_str();
+    return {command, [options] { return run(*options); }};
+}
+
+}  // namespace tramp::app

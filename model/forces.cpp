@@ -1,0 +1,53 @@
+#include "model/forces.hpp"
+
+#include "model/contact_term.hpp"
+#include "model/gravity_term.hpp"
+#include "model/link_term.hpp"
+
+namespace tramp {
+
+ForceModel::ForceModel(const Scene& scene) : scene_(scene) {
+    validate_scene(scene);
+    inverse_mass_.resize(scene.total_nodes());
+    int offset = 0;
+    for (const auto& t : scene.trampolines) {
+        for (int iy = 0; iy < t.n; ++iy)
+            for (int ix = 0; ix < t.n; ++ix)
+                inverse_mass_[offset + ix + t.n * iy] = t.is_boundary(ix, iy) ? 0.0 : 1.0 / t.node_mass;
+        offset += t.node_count();
+    }
+    if (scene.gravity != 0) terms_.push_back(std::make_unique<GravityTerm>(scene, inverse_mass_));
+    offset = 0;
+    for (const auto& t : scene.trampolines) {
+        if (t.stiffness != 0 || t.damping != 0) terms_.push_back(std::make_unique<LinkTerm>(t, offset));
+        offset += t.node_count();
+    }
+    if (scene.ball) {
+        ball_inverse_mass_ = 1.0 / scene.ball->mass;
+        auto contact = std::make_unique<ContactTerm>(scene);
+        contact_ = contact.get();
+        terms_.push_back(std::move(contact));
+    }
+}
+
+ForceModel::~ForceModel() = default;
+
+void ForceModel::evaluate(const State& state, Forces& forces) const {
+    forces.resize(node_count());
+    forces.clear();
+    for (const auto& term : terms_) term->accumulate(state, forces);
+}
+
+void ForceModel::count_contacts(const State& state, Forces& forces) const {
+    forces.contact_nodes = 0;
+    forces.first_trampoline = -1;
+    if (contact_) contact_->count(state, forces);
+}
+
+std::vector<std::string> ForceModel::term_names() const {
+    std::vector<std::string> names;
+    for (const auto& term : terms_) names.push_back(term->name());
+    return names;
+}
+
+}  // namespace tramp

@@ -1,0 +1,60 @@
+// The force terms of the hand-written model (spec §2), each a separate piece assembled from what
+// the scene contains: gravity always, one link term per trampoline, ball contact only when the
+// case has a ball. An integrator sees only ForceModel::evaluate and the inverse masses.
+#pragma once
+
+#include "model/scene.hpp"
+#include "model/state.hpp"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+// Forces at one state (N), same layout as State.
+struct Forces {
+    NodeArrays node;
+    Vec3 ball = Vec3::Zero();
+    int contact_nodes = 0;          // nodes with |X − C| ≤ ball_radius at this state
+    int first_trampoline = -1;      // lowest trampoline index among them, −1 if none
+    void resize(int nodes) { node.resize(nodes); }
+    void clear() { node.set_zero(); ball.setZero(); contact_nodes = 0; first_trampoline = -1; }
+};
+
+class ForceTerm {
+public:
+    virtual ~ForceTerm() = default;
+    virtual std::string name() const = 0;
+    // Adds this term's forces at `state` to `forces`.
+    virtual void accumulate(const State& state, Forces& forces) const = 0;
+};
+
+class ForceModel {
+public:
+    explicit ForceModel(const Scene& scene);
+    ForceModel(const ForceModel&) = delete;
+    ForceModel& operator=(const ForceModel&) = delete;
+    ~ForceModel();
+
+    // Every force from the state at one instant.
+    void evaluate(const State& state, Forces& forces) const;
+    // Contacts only, through the same search window as the contact term.
+    void count_contacts(const State& state, Forces& forces) const;
+
+    // 1/node_mass for free nodes, 0 for fixed (boundary) nodes (1/kg).
+    const Eigen::ArrayXd& inverse_mass() const { return inverse_mass_; }
+    double ball_inverse_mass() const { return ball_inverse_mass_; }
+    const Scene& scene() const { return scene_; }
+    int node_count() const { return static_cast<int>(inverse_mass_.size()); }
+    std::vector<std::string> term_names() const;
+
+private:
+    Scene scene_;
+    Eigen::ArrayXd inverse_mass_;
+    double ball_inverse_mass_ = 0;
+    std::vector<std::unique_ptr<ForceTerm>> terms_;
+    const class ContactTerm* contact_ = nullptr;
+};
+
+}  // namespace tramp

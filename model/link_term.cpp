@@ -1,0 +1,99 @@
+#include "model/link_term.hpp"
+
+#include <cmath>
+
+namespace tramp {
+
+namespace {
+
+struct LinkEnds {
+    const double *xa, *ya, *za, *ua, *va, *wa;   // first node: position (m), velocity (m/s)
+    const double *xb, *yb, *zb, *ub, *vb, *wb;   // second node
+};
+
+LinkEnds ends(const State& s, int first, int second) {
+    return {s.position.x.data() + first,  s.position.y.data() + first,  s.position.z.data() + first,
+            s.velocity.x.data() + first,  s.velocity.y.data() + first,  s.velocity.z.data() + first,
+            s.position.x.data() + second, s.position.y.data() + second, s.position.z.data() + second,
+            s.velocity.x.data() + second, s.velocity.y.data() + second, s.velocity.z.data() + second};
+}
+
+// Force on the first end of `count` consecutive links: (T/L)·d with d = X_b − X_a.
+// T/L = k·(1 − L0/L) + c·(d·ḋ)/L²; with L0 = 0 no square root is needed.
+void link_forces(const LinkEnds& e, int count, double k, double c, double rest_length,
+                 double* __restrict fx, double* __restrict fy, double* __restrict fz) {
+    if (rest_length == 0.0) {
+        for (int i = 0; i < count; ++i) {
+            const double dx = e.xb[i] - e.xa[i], dy = e.yb[i] - e.ya[i], dz = e.zb[i] - e.za[i];
+            const double du = e.ub[i] - e.ua[i], dv = e.vb[i] - e.va[i], dw = e.wb[i] - e.wa[i];
+            const double length2 = dx * dx + dy * dy + dz * dz;
+            // Coincident ends have no direction: no dashpot force (the spring force k·d is 0 there).
+            const double inv_length2 = length2 > 0 ? 1.0 / length2 : 0.0;
+            const double tension_per_length = k + c * (dx * du + dy * dv + dz * dw) * inv_length2;
+            fx[i] = tension_per_length * dx;
+            fy[i] = tension_per_length * dy;
+            fz[i] = tension_per_length * dz;
+        }
+        return;
+    }
+    for (int i = 0; i < count; ++i) {
+        const double dx = e.xb[i] - e.xa[i], dy = e.yb[i] - e.ya[i], dz = e.zb[i] - e.za[i];
+        const double du = e.ub[i] - e.ua[i], dv = e.vb[i] - e.va[i], dw = e.wb[i] - e.wa[i];
+        const double length2 = dx * dx + dy * dy + dz * dz;
+        const double length = std::sqrt(length2);
+        const double inv_length = length > 0 ? 1.0 / length : 0.0;
+        const double tension_per_length =
+            k * (1.0 - rest_length * inv_length) + c * (dx * du + dy * dv + dz * dw) * inv_length * inv_length;
+        fx[i] = tension_per_length * dx;
+        fy[i] = tension_per_length * dy;
+        fz[i] = tension_per_length * dz;
+    }
+}
+
+}  // namespace
+
+LinkTerm::LinkTerm(const TrampolineSpec& t, int node_offset)
+    : offset_(node_offset), n_(t.n), stiffness_(t.stiffness), damping_(t.damping), rest_length_(t.rest_length) {
+    const int nodes = n_ * n_;
+    horizontal_.resize(nodes + 1);
+    horizontal_.set_zero();
+    vertical_.resize(nodes - n_);
+}
+
+void LinkTerm::accumulate(const State& state, Forces& forces) const {
+    const int nodes = n_ * n_;
+    const int n = n_;
+    double* hx = horizontal_.x.data() + 1;  // hx[i]: link i → i+1
+    double* hy = horizontal_.y.data() + 1;
+    double* hz = horizontal_.z.data() + 1;
+    // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are not links
+    // and are zeroed below, which is cheaper than breaking the loop at every row end.
+    link_forces(ends(state, offset_, offset_ + 1), nodes - 1, stiffness_, damping_, rest_length_, hx, hy, hz);
+    for (int i = n - 1; i < nodes; i += n) hx[i] = hy[i] = hz[i] = 0.0;
+
+    double* vx = vertical_.x.data();
+    double* vy = vertical_.y.data();
+    double* vz = vertical_.z.data();
+    link_forces(ends(state, offset_, offset_ + n), nodes - n, stiffness_, damping_, rest_length_, vx, vy, vz);
+
+    double* __restrict fx = forces.node.x.data() + offset_;
+    double* __restrict fy = forces.node.y.data() + offset_;
+    double* __restrict fz = forces.node.z.data() + offset_;
+    for (int i = 0; i < nodes; ++i) {
+        fx[i] += hx[i] - hx[i - 1];
+        fy[i] += hy[i] - hy[i - 1];
+        fz[i] += hz[i] - hz[i - 1];
+    }
+    for (int i = 0; i < nodes - n; ++i) {
+        fx[i] += vx[i];
+        fy[i] += vy[i];
+        fz[i] += vz[i];
+    }
+    for (int i = 0; i < nodes - n; ++i) {
+        fx[i + n] -= vx[i];
+        fy[i + n] -= vy[i];
+        fz[i + n] -= vz[i];
+    }
+}
+
+}  // namespace tramp

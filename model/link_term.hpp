@@ -1,0 +1,28 @@
+// Spring–dashpot links of one trampoline: T = k·(L − L0) + c·dL/dt along each link, on both ends
+// (spec §2). The grid's links are id–id+1 (horizontal) and id–id+n (vertical), so both families
+// are contiguous loops over the node arrays: link tensions go to a scratch array first and are
+// scattered in a second loop, which keeps every loop free of cross-iteration writes (vectorises).
+#pragma once
+
+#include "model/forces.hpp"
+
+namespace tramp {
+
+class LinkTerm final : public ForceTerm {
+public:
+    LinkTerm(const TrampolineSpec& trampoline, int node_offset);
+    std::string name() const override { return "links"; }
+    void accumulate(const State& state, Forces& forces) const override;
+
+private:
+    int offset_;
+    int n_;
+    double stiffness_;     // N/m
+    double damping_;       // N·s/m
+    double rest_length_;   // m
+    // Force on the first node of each link (N); horizontal links carry a leading and trailing 0
+    // so that node i receives horizontal[i+1] − horizontal[i].
+    mutable NodeArrays horizontal_, vertical_;
+};
+
+}  // namespace tramp

@@ -1,0 +1,32 @@
+// Quantities every engine is judged by, computed by one definition from a State (spec §4), so
+// the model and Bullet are measured the same way.
+#pragma once
+
+#include "model/scene.hpp"
+#include "model/state.hpp"
+
+namespace tramp {
+
+struct ContactCount {
+    int nodes = 0;               // nodes of any trampoline with |X − C| ≤ ball_radius
+    int first_trampoline = -1;   // lowest trampoline index with a node in contact, −1 if none
+};
+
+// Brute force over every node: the reference definition (the model's own contact term finds the
+// same nodes through its search window; a test holds the two equal).
+ContactCount count_contacts(const Scene& scene, const State& state);
+
+struct Energy {
+    double kinetic = 0;        // nodes and ball (J)
+    double gravitational = 0;  // free nodes and ball, m·g·z with z = 0 as reference (J)
+    double spring = 0;         // ½·k·(L − L0)² over every link (J)
+    double penalty = 0;        // ½·k_c·(r − |X − C|)² over nodes in contact (J)
+    double total() const { return kinetic + gravitational + spring + penalty; }
+};
+
+Energy energy(const Scene& scene, const State& state);
+
+// Displacement of every node of trampoline t along its plate normal, from its flat position (m).
+Eigen::ArrayXd normal_displacement(const Scene& scene, const State& state, int trampoline);
+
+}  // namespace tramp

@@ -1,0 +1,73 @@
+// Scene description shared by every engine (spec §2). Plain data: no CSV, no Bullet, no CLI.
+// Units are SI: m, kg, s, N/m, N·s/m, rad.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+using Vec3 = Eigen::Vector3d;
+
+// One square n×n spring–dashpot net, fixed on its boundary, rotated about x and translated.
+struct TrampolineSpec {
+    int n = 7;                     // nodes per side (≥ 3)
+    double spacing = 1.0;          // distance between neighbouring nodes at t = 0 (m)
+    double node_mass = 0.1;        // kg
+    double stiffness = 500.0;      // link stiffness (N/m)
+    double damping = 10.0;         // link dashpot along the link (N·s/m)
+    double rest_length = 0.0;      // link rest length (m)
+    double theta_x = 0.0;          // right-hand rotation about x (rad)
+    Vec3 translation = Vec3::Zero();  // world position of the plate centre (m)
+
+    int node_count() const { return n * n; }
+    int link_count() const { return 2 * n * (n - 1); }
+    double half_width() const { return spacing * (n - 1) / 2.0; }
+    bool is_boundary(int ix, int iy) const { return ix == 0 || iy == 0 || ix == n - 1 || iy == n - 1; }
+    // Local flat coordinates (u, v) of node (ix, iy); the plate is centred on its translation.
+    double local_u(int ix) const { return ix * spacing - half_width(); }
+    double local_v(int iy) const { return iy * spacing - half_width(); }
+    // Rx(theta_x)·(u, v, w) + translation.
+    Vec3 to_world(double u, double v, double w) const;
+    Vec3 flat_position(int ix, int iy) const { return to_world(local_u(ix), local_v(iy), 0.0); }
+    Vec3 normal() const { return to_world(0, 0, 1) - translation; }  // Rx(theta_x)·ẑ
+    // Local coordinates of a world point: the inverse of to_world.
+    Vec3 to_local(const Vec3& world) const;
+};
+
+// Frictionless point-mass ball with a radius, pushed out of nodes by a penalty spring.
+struct BallSpec {
+    double mass = 1.0;                     // kg (> 0; a case with ball_mass 0 has no ball)
+    double radius = 2.0;                   // m
+    Vec3 position = Vec3(0, 0, 7);         // centre at t = 0 (m)
+    Vec3 velocity = Vec3::Zero();          // velocity at release (m/s)
+    double release_time = 0.0;             // held fixed before this time (s)
+    double contact_stiffness = 1e5;        // penalty stiffness (N/m)
+};
+
+struct Scene {
+    std::vector<TrampolineSpec> trampolines;
+    std::optional<BallSpec> ball;
+    double gravity = 9.8;  // m/s², acting along −z
+
+    int total_nodes() const;
+    // Index of the first node of trampoline t in the concatenated node arrays.
+    int node_offset(int trampoline) const;
+    // "node <id> of trampoline <t>" for a node index into the concatenated arrays.
+    std::string describe_node(int global_index) const;
+};
+
+// How a run is stepped: shared by every dynamic engine.
+struct RunSettings {
+    double dt = 1e-3;          // s
+    double duration = 3.0;     // s
+    std::string integrator = "symplectic_euler";
+};
+
+// Throws std::invalid_argument naming the parameter when a value is outside its domain.
+void validate_scene(const Scene& scene);
+
+}  // namespace tramp

@@ -1,0 +1,1 @@
+add_library(tramp_reports INTERFACE)

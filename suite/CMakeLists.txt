@@ -1,0 +1,12 @@
+add_library(tramp_suite
+  csv.cpp
+  case_table.cpp
+  metrics.cpp
+  engine_factory.cpp
+  runner.cpp
+)
+target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
+if(TRAMP_WITH_BULLET)
+  target_link_libraries(tramp_suite PUBLIC tramp_reference)
+  target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_BULLET)
+endif()

@@ -1,0 +1,30 @@
+#include "suite/engine_factory.hpp"
+
+#include "model/model_engine.hpp"
+#ifdef TRAMP_WITH_BULLET
+#include "reference/bullet_engine.hpp"
+#endif
+
+#include <stdexcept>
+
+namespace tramp {
+
+bool bullet_available() {
+#ifdef TRAMP_WITH_BULLET
+    return true;
+#else
+    return false;
+#endif
+}
+
+std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
+    if (engine == "model") return std::make_unique<ModelEngine>(scene, run);
+#ifdef TRAMP_WITH_BULLET
+    if (engine == "bullet") return make_bullet_engine(scene, run);
+#else
+    if (engine == "bullet") throw std::invalid_argument("engine 'bullet' is not built (TRAMP_WITH_BULLET=OFF)");
+#endif
+    throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
+}
+
+}  // namespace tramp

@@ -1,0 +1,15 @@
+// Builds a dynamic engine by name: `model` (model/) or `bullet` (reference/).
+#pragma once
+
+#include "model/engine.hpp"
+
+#include <memory>
+#include <string>
+
+namespace tramp {
+
+// Throws std::invalid_argument for an unknown engine or a scene or dt the engine refuses.
+std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run);
+bool bullet_available();
+
+}  // namespace tramp

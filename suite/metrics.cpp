@@ -1,0 +1,75 @@
+#include "suite/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tramp {
+
+std::optional<double> find_metric(const Metrics& metrics, const std::string& name) {
+    for (const auto& m : metrics)
+        if (m.name == name) return m.value;
+    return std::nullopt;
+}
+
+std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight) {
+    std::vector<Phase> raw;
+    for (std::size_t i = 0; i < trajectory.size(); ++i) {
+        const bool contact = trajectory[i].contacts > 0;
+        if (raw.empty() && !contact) continue;  // before the first contact
+        if (raw.empty() || raw.back().contact != contact) {
+            if (!raw.empty()) raw.back().end = i;
+            raw.push_back({contact, i, i, false});
+        }
+    }
+    if (raw.empty()) return raw;
+    raw.back().end = trajectory.size();
+    raw.back().open = true;
+
+    auto duration = [&](const Phase& p) { return trajectory[std::min(p.end, trajectory.size() - 1)].time - trajectory[p.begin].time; };
+    std::vector<Phase> merged;
+    for (std::size_t k = 0; k < raw.size(); ++k) {
+        const Phase& p = raw[k];
+        const bool chatter = !p.contact && !p.open && duration(p) < min_flight;
+        if ((p.contact || chatter) && !merged.empty() && merged.back().contact) {
+            merged.back().end = p.end;
+            merged.back().open = p.open;
+            continue;
+        }
+        merged.push_back(p);
+    }
+    return merged;
+}
+
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) {
+    Metrics metrics;
+    const std::vector<Phase> phases = contact_phases(trajectory, min_flight);
+    int flights = 0, contacts = 0;
+    for (const Phase& p : phases) {
+        if (p.contact) {
+            ++contacts;
+            metrics.push_back({"touch_" + std::to_string(contacts), double(trajectory[p.begin].first_trampoline)});
+            if (!p.open)
+                metrics.push_back({"contact_duration_" + std::to_string(contacts),
+                                   trajectory[p.end].time - trajectory[p.begin].time});
+            continue;
+        }
+        // An open flight counts only once the ball is already descending: its apex is behind it.
+        if (p.open && !(trajectory.back().velocity.z() < 0)) continue;
+        double apex = -INFINITY;
+        for (std::size_t i = p.begin; i < p.end; ++i) apex = std::max(apex, trajectory[i].position.z());
+        metrics.push_back({"apex_" + std::to_string(++flights), apex});
+    }
+    if (!trajectory.empty() && trajectory.front().energy != 0) {
+        const double initial = trajectory.front().energy;
+        double gain = -INFINITY;
+        for (const Sample& s : trajectory) gain = std::max(gain, (s.energy - initial) / std::abs(initial));
+        metrics.push_back({"max_energy_gain", gain});
+    }
+    std::stable_sort(metrics.begin(), metrics.end(), [](const Metric& a, const Metric& b) {
+        auto family = [](const std::string& n) { return n.substr(0, n.rfind('_')); };
+        return family(a.name) < family(b.name);
+    });
+    return metrics;
+}
+
+}  // namespace tramp

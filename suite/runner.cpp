@@ -1,0 +1,182 @@
+#include "suite/runner.hpp"
+
+#include "model/equilibrium.hpp"
+#include "model/integrator.hpp"
+#include "model/relaxation.hpp"
+#include "model/stability.hpp"
+#include "model/static_problem.hpp"
+#include "suite/csv.hpp"
+#include "suite/engine_factory.hpp"
+
+#include <atomic>
+#include <cmath>
+#include <ctime>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+namespace tramp {
+
+namespace {
+
+// Relaxation stops at 1e-9 m/s (spec §4); a budget keeps a case that never settles finite.
+constexpr long kRelaxationSteps = 2'000'000;
+
+double thread_cpu_seconds() {
+    timespec ts{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+Sample sample_of(const Engine& engine) {
+    const State& s = engine.state();
+    const ContactCount contacts = engine.contacts();
+    return {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline,
+            energy(engine.scene(), s).total()};
+}
+
+void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
+    auto relaxed = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
+        auto engine = make_engine(engine_name, problem, c.run);
+        const RelaxationResult r = relax(*engine, kRelaxationSteps);
+        if (!r.converged) {
+            result.notes.push_back(std::string(what) + ": relaxation did not settle below 1e-9 m/s in " +
+                                   std::to_string(r.steps) + " steps (last speed " + std::to_string(r.max_speed) + " m/s)");
+            return std::nullopt;
+        }
+        return measure_static(problem, engine->state());
+    };
+    if (auto rest = relaxed(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    std::string why;
+    if (const auto loaded = loaded_problem(c.scene, &why)) {
+        if (auto m = relaxed(*loaded, "loaded_sag")) {
+            result.metrics.push_back({"loaded_sag", m->sag});
+            result.metrics.push_back({"ball_rest_z", m->ball_height});
+        }
+    }
+}
+
+void static_metrics_exact(const CaseSpec& c, EngineResult& result) {
+    auto solved = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
+        const EquilibriumResult r = solve_equilibrium(problem);
+        if (!r.converged) {
+            result.notes.push_back(std::string(what) + ": Newton did not converge: " + r.failure);
+            return std::nullopt;
+        }
+        return measure_static(problem, r.state);
+    };
+    if (auto rest = solved(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    std::string why;
+    if (const auto loaded = loaded_problem(c.scene, &why)) {
+        if (auto m = solved(*loaded, "loaded_sag")) {
+            result.metrics.push_back({"loaded_sag", m->sag});
+            result.metrics.push_back({"ball_rest_z", m->ball_height});
+        }
+    }
+}
+
+void dynamic_run(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
+    auto engine = make_engine(engine_name, c.scene, c.run);
+    const long steps = std::lround(c.run.duration / c.run.dt);
+    result.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
+    result.trajectory.push_back(sample_of(*engine));
+    const double start = thread_cpu_seconds();
+    for (long k = 0; k < steps; ++k) {
+        engine->step();
+        result.trajectory.push_back(sample_of(*engine));
+    }
+    const double cpu = thread_cpu_seconds() - start;
+    for (const Metric& m : dynamic_metrics(result.trajectory)) result.metrics.push_back(m);
+    result.metrics.push_back({"steps", static_cast<double>(steps)});
+    result.metrics.push_back({"cpu_seconds", cpu});
+}
+
+}  // namespace
+
+std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
+    return forced.empty() ? c.engines : forced;
+}
+
+void preflight(const CaseSpec& c, const std::string& engine) {
+    if (engine != "model") return;
+    const auto integrator = make_integrator(c.run.integrator);
+    try {
+        require_stable_dt(c.scene, c.run.dt, integrator->name(), integrator->stability_limit());
+    } catch (const std::invalid_argument& e) {
+        throw InputError("case '" + c.name + "': " + e.what());
+    }
+}
+
+EngineResult run_engine(const CaseSpec& c, const std::string& engine) {
+    EngineResult result{c.name, engine, {}, {}, {}};
+    if (engine == "exact") {
+        static_metrics_exact(c, result);
+        return result;
+    }
+    static_metrics_by_relaxation(c, engine, result);
+    dynamic_run(c, engine, result);
+    return result;
+}
+
+std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
+                                   const std::function<void(int, int, const RunJob&)>& progress) {
+    std::vector<EngineResult> results(jobs.size());
+    std::atomic<std::size_t> next{0};
+    std::mutex lock;
+    std::exception_ptr failure;
+    int done = 0;
+    auto worker = [&] {
+        for (std::size_t i = next++; i < jobs.size(); i = next++) {
+            try {
+                results[i] = run_engine(*jobs[i].spec, jobs[i].engine);
+            } catch (...) {
+                std::lock_guard guard(lock);
+                if (!failure) failure = std::current_exception();
+                next = jobs.size();
+                return;
+            }
+            std::lock_guard guard(lock);
+            ++done;
+            if (progress) progress(done, static_cast<int>(jobs.size()), jobs[i]);
+        }
+    };
+    const int count = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < count; ++t) pool.emplace_back(worker);
+    worker();
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+    return results;
+}
+
+void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : results)
+        for (const auto& m : r.metrics) rows.push_back({r.case_name, r.engine, m.name, csv::format_number(m.value)});
+    std::filesystem::create_directories(out);
+    csv::write_file_atomic(out / "metrics.csv", {"case", "engine", "metric", "value"}, rows);
+}
+
+void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
+    for (const auto& r : results) {
+        if (r.trajectory.empty()) continue;
+        // Every step is kept in memory for the metrics; the file holds at most one row per
+        // millisecond of simulated time, enough to plot and small at dt = 1e-5.
+        const double dt = r.trajectory.size() > 1 ? r.trajectory[1].time - r.trajectory[0].time : 1e-3;
+        const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(1e-3 / dt)));
+        std::vector<std::vector<std::string>> rows;
+        for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
+            if (i % stride != 0 && i + 1 != r.trajectory.size()) continue;
+            const Sample& s = r.trajectory[i];
+            rows.push_back({csv::format_number(s.time), csv::format_number(s.position.x()), csv::format_number(s.position.y()),
+                            csv::format_number(s.position.z()), csv::format_number(s.velocity.x()),
+                            csv::format_number(s.velocity.y()), csv::format_number(s.velocity.z()),
+                            std::to_string(s.contacts), csv::format_number(s.energy)});
+        }
+        const auto folder = out / r.case_name / r.engine;
+        std::filesystem::create_directories(folder);
+        csv::write_file_atomic(folder / "ball.csv", {"t", "x", "y", "z", "vx", "vy", "vz", "contacts", "energy"}, rows);
+    }
+}
+
+}  // namespace tramp

@@ -1,0 +1,3 @@
+tramp_add_test(suite_unit_tests LABEL unit
+  SOURCES csv_test.cpp
+  LIBS tramp_suite)
