@@ -27,6 +27,7 @@ struct CaseSelection {
 void add_case_selection(CLI::App& command, CaseSelection& selection);
 
 Command add_run_command(CLI::App& app);
+Command add_validate_command(CLI::App& app);
 
 // A one-line progress report on stderr, only when stderr is a terminal.
 void report_progress(int done, int total, const std::string& what);

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     const std::vector<tramp::app::Command> commands = {
         tramp::app::add_run_command(app),
+        tramp::app::add_validate_command(app),
     };
     try {
         app.parse(argc, argv);

@@ -22,6 +22,7 @@ int run(const RunOptions& o) {
     std::vector<Override> overrides;
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
     const CaseLibrary library = load_cases(o.selection.cases_dir, overrides, o.selection.case_names);
+    prepare_output_folder(o.out);
     std::vector<RunJob> jobs;
     for (const auto& c : library.cases)
         for (const auto& engine : engines_for(c, o.engines)) {

@@ -19,7 +19,8 @@ constexpr double kRunawayFactor = 100.0;
 
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
     : model_(scene), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt) {
-    require_stable_dt(scene, dt_, integrator_->name(), integrator_->stability_limit());
+    if (!(dt_ > 0) || !std::isfinite(dt_)) throw std::invalid_argument("dt must be > 0");
+    if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, integrator_->name(), integrator_->stability_limit());
     initial_energy_ = energy(scene, state_).total();
 }
 

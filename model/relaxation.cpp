@@ -33,6 +33,7 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
     RelaxationResult result;
     double previous_energy = 0;
     bool just_reset = true;
+    long steps_without_contact = 0;
     for (result.steps = 1; result.steps <= max_steps; ++result.steps) {
         engine.step();
         const State& s = engine.state();
@@ -42,6 +43,15 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
         if (result.max_speed < speed_tolerance) {
             result.converged = true;
             return result;
+        }
+        // A ball out of contact for a simulated second has rolled off or fallen through: there is
+        // no resting state to find.
+        if (engine.scene().ball) {
+            steps_without_contact = engine.contacts().nodes > 0 ? 0 : steps_without_contact + 1;
+            if (steps_without_contact * engine.dt() > 1.0) {
+                result.ball_left_the_net = true;
+                return result;
+            }
         }
         const double energy = kinetic_energy(engine.scene(), s);
         if (!just_reset && energy < previous_energy) {

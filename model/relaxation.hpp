@@ -13,6 +13,7 @@ struct RelaxationResult {
     bool converged = false;
     long steps = 0;
     double max_speed = 0;   // m/s, after the last step
+    bool ball_left_the_net = false;   // stopped: the ball was out of contact for 1 s
 };
 
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);

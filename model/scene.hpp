@@ -65,6 +65,9 @@ struct RunSettings {
     double dt = 1e-3;          // s
     double duration = 3.0;     // s
     std::string integrator = "symplectic_euler";
+    // Off only to measure where a scheme really goes unstable (stability maps, tests of the
+    // blow-up guard); every user-facing run keeps the estimate enforced.
+    bool enforce_stability_estimate = true;
 };
 
 // Throws std::invalid_argument naming the parameter when a value is outside its domain.

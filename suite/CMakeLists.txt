@@ -4,6 +4,7 @@ add_library(tramp_suite
   metrics.cpp
   engine_factory.cpp
   runner.cpp
+  checks.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
 if(TRAMP_WITH_BULLET)

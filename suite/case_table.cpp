@@ -133,8 +133,12 @@ std::string position(const std::string& file, const csv::Cell& cell) {
     return file + ":" + std::to_string(cell.line) + ":" + std::to_string(cell.column);
 }
 
-// The cell of `column` in `row` when the table has that column, else just the row's line.
-std::string cell_position(const csv::Table& table, const csv::Row& row, const std::string& column) {
+// Where the value of `column` for `row` came from: the override that set it, the cell when the
+// table has that column, else just the row's line.
+std::string cell_position(const csv::Table& table, const csv::Row& row, const std::string& column,
+                          const std::vector<Override>& overrides) {
+    for (const auto& o : overrides)
+        if (o.key == column) return "--set " + o.key + "=" + o.value;
     const int index = table.column(column);
     return index >= 0 ? position(table.file, row.cells[index]) : table.file + ":" + std::to_string(row.line);
 }
@@ -195,7 +199,7 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
             std::string what = e.what();
             what = what.substr(0, what.find(" (trampoline"));
             // The message starts with the parameter's name: point at its cell when it has one.
-            throw InputError(cell_position(table, row, what.substr(0, what.find(' '))) + ": scene '" + name.text +
+            throw InputError(cell_position(table, row, what.substr(0, what.find(' ')), overrides) + ": scene '" + name.text +
                              "': " + what);
         }
         scenes[name.text].push_back({t, row});
@@ -254,7 +258,7 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         for (const auto& [trampoline, scene_row] : scene->second) draft.spec.scene.trampolines.push_back(trampoline);
         fill(draft, table, row, case_columns(), case_overrides);
         auto fail = [&](const std::string& column, const std::string& what) {
-            throw InputError(cell_position(table, row, column) + ": case '" + name.text + "': " + what);
+            throw InputError(cell_position(table, row, column, case_overrides) + ": case '" + name.text + "': " + what);
         };
         if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
         if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;

@@ -29,7 +29,8 @@ std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_fligh
     std::vector<Phase> merged;
     for (std::size_t k = 0; k < raw.size(); ++k) {
         const Phase& p = raw[k];
-        const bool chatter = !p.contact && !p.open && duration(p) < min_flight;
+        // Times are k·dt with round-off: a flight of exactly min_flight must not count as shorter.
+        const bool chatter = !p.contact && !p.open && duration(p) < min_flight * (1 - 1e-9);
         if ((p.contact || chatter) && !merged.empty() && merged.back().contact) {
             merged.back().end = p.end;
             merged.back().open = p.open;

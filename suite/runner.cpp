@@ -39,6 +39,10 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
     auto relaxed = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
         auto engine = make_engine(engine_name, problem, c.run);
         const RelaxationResult r = relax(*engine, kRelaxationSteps);
+        if (r.ball_left_the_net) {
+            result.notes.push_back(std::string(what) + ": no resting state, the ball left the net during relaxation");
+            return std::nullopt;
+        }
         if (!r.converged) {
             result.notes.push_back(std::string(what) + ": relaxation did not settle below 1e-9 m/s in " +
                                    std::to_string(r.steps) + " steps (last speed " + std::to_string(r.max_speed) + " m/s)");
@@ -53,6 +57,8 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             result.metrics.push_back({"loaded_sag", m->sag});
             result.metrics.push_back({"ball_rest_z", m->ball_height});
         }
+    } else if (c.scene.ball) {
+        result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
     }
 }
 
@@ -72,6 +78,8 @@ void static_metrics_exact(const CaseSpec& c, EngineResult& result) {
             result.metrics.push_back({"loaded_sag", m->sag});
             result.metrics.push_back({"ball_rest_z", m->ball_height});
         }
+    } else if (c.scene.ball) {
+        result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
     }
 }
 
@@ -147,6 +155,16 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
     return results;
+}
+
+void prepare_output_folder(const std::filesystem::path& out) {
+    try {
+        std::filesystem::create_directories(out);
+        csv::write_text_atomic(out / ".tramp-write-probe", "");
+        std::filesystem::remove(out / ".tramp-write-probe");
+    } catch (const std::exception& e) {
+        throw InputError("cannot write to output folder " + out.string() + ": " + e.what());
+    }
 }
 
 void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results) {

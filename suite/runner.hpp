@@ -43,6 +43,9 @@ struct RunJob {
 std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
                                    const std::function<void(int, int, const RunJob&)>& progress = {});
 
+// Creates `out` and proves it writable before any work is done; InputError naming it otherwise.
+void prepare_output_folder(const std::filesystem::path& out);
+
 // OUT/metrics.csv and OUT/<case>/<engine>/ball.csv, each written atomically.
 void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results);
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results);

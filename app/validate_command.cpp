@@ -1,0 +1,112 @@
+// tramp validate: runs what cases/checks.csv needs, prints one line per check, writes
+// OUT/checks.csv (and what `run` writes), exits 1 on any failed check.
+#include "app/commands.hpp"
+#include "suite/case_table.hpp"
+#include "suite/checks.hpp"
+#include "suite/runner.hpp"
+
+#include <algorithm>
+#include <iostream>
+#include <memory>
+
+namespace tramp::app {
+
+namespace {
+
+struct ValidateOptions {
+    CaseSelection selection;
+    int jobs = 1;
+    std::string shard;
+    std::string out = "out";
+    bool update_baseline = false;
+};
+
+struct Shard {
+    int index = 1, count = 1;   // 1 ≤ index ≤ count
+};
+
+Shard parse_shard(const std::string& text) {
+    if (text.empty()) return {};
+    const auto slash = text.find('/');
+    try {
+        std::size_t used_k = 0, used_n = 0;
+        const Shard s{std::stoi(text.substr(0, slash), &used_k), std::stoi(text.substr(slash + 1), &used_n)};
+        if (slash == std::string::npos || used_k != slash || used_n != text.size() - slash - 1 || s.count < 1 ||
+            s.index < 1 || s.index > s.count)
+            throw std::invalid_argument("range");
+        return s;
+    } catch (const std::exception&) {
+        throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N");
+    }
+}
+
+int validate(const ValidateOptions& o) {
+    std::vector<Override> overrides;
+    for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
+    const std::filesystem::path cases_dir = o.selection.cases_dir;
+    const CaseLibrary library = load_cases(cases_dir, overrides);
+    const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
+
+    // The cases to validate: those named, else every case with a check; then this shard's slice,
+    // every N-th case in cases.csv order, so the slices stay fixed as results come and go.
+    std::vector<const CaseSpec*> selected;
+    for (const auto& name : o.selection.case_names) selected.push_back(&library.find(name));
+    if (selected.empty())
+        for (const auto& c : library.cases)
+            if (!engines_needed(checks, c.name).empty()) selected.push_back(&c);
+    const Shard shard = parse_shard(o.shard);
+    std::vector<const CaseSpec*> slice;
+    for (std::size_t i = 0; i < selected.size(); ++i)
+        if (static_cast<int>(i % shard.count) == shard.index - 1) slice.push_back(selected[i]);
+
+    prepare_output_folder(o.out);
+    std::vector<RunJob> jobs;
+    for (const CaseSpec* c : slice)
+        for (const auto& engine : engines_needed(checks, c->name)) {
+            preflight(*c, engine);
+            jobs.push_back({c, engine});
+        }
+    const auto results = run_jobs(jobs, o.jobs, [](int done, int total, const RunJob& job) {
+        report_progress(done, total, job.spec->name + " " + job.engine);
+    });
+    for (const auto& r : results)
+        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+
+    const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
+    Baseline baseline = load_baseline(baseline_path);
+    if (o.update_baseline) {
+        bless(baseline, results);
+        write_baseline(baseline_path, baseline);
+        std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
+    }
+
+    std::vector<CheckResult> outcomes;
+    int failed = 0;
+    for (const auto& check : checks) {
+        const bool in_slice = std::any_of(slice.begin(), slice.end(), [&](const CaseSpec* c) { return c->name == check.case_name; });
+        if (!in_slice) continue;
+        outcomes.push_back(evaluate_check(check, results, baseline));
+        failed += !outcomes.back().pass;
+        std::cout << format_check_line(outcomes.back()) << "\n";
+    }
+    write_trajectories(o.out, results);
+    write_metrics(o.out, results);
+    write_check_results(std::filesystem::path(o.out) / "checks.csv", outcomes);
+    std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
+    return failed == 0 ? 0 : 1;
+}
+
+}  // namespace
+
+Command add_validate_command(CLI::App& app) {
+    auto options = std::make_shared<ValidateOptions>();
+    CLI::App* command = app.add_subcommand("validate", "run what cases/checks.csv needs and judge every check");
+    add_case_selection(*command, options->selection);
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);
+    command->add_option("--shard", options->shard, "take every N-th case starting at the K-th (K/N, 1 <= K <= N)");
+    command->add_option("--out", options->out, "output folder")->capture_default_str();
+    command->add_flag("--update-baseline", options->update_baseline, "rewrite cases/baseline.csv from this run");
+    return {command, [options] { return validate(*options); }};
+}
+
+}  // namespace tramp::app

@@ -1,0 +1,170 @@
+#include "suite/checks.hpp"
+
+#include "suite/csv.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace tramp {
+
+namespace {
+
+std::string at(const std::string& file, const csv::Cell& cell) {
+    return file + ":" + std::to_string(cell.line) + ":" + std::to_string(cell.column);
+}
+
+// Exactly these columns, in any order.
+void require_columns(const csv::Table& table, const std::vector<std::string>& columns) {
+    for (const auto& cell : table.header)
+        if (std::find(columns.begin(), columns.end(), cell.text) == columns.end())
+            throw InputError(at(table.file, cell) + ": unknown column '" + cell.text + "'");
+    for (const auto& name : columns)
+        if (table.column(name) < 0)
+            throw InputError(table.file + ":" + std::to_string(table.header.front().line) + ":1: missing required column '" + name + "'");
+}
+
+const csv::Cell& cell(const csv::Table& table, const csv::Row& row, const std::string& column) {
+    const csv::Cell& c = row.cells[table.column(column)];
+    if (c.text.empty()) throw InputError(at(table.file, c) + ": column '" + column + "' is required");
+    return c;
+}
+
+void require_one_of(const csv::Table& table, const csv::Cell& c, const std::string& column,
+                    const std::vector<std::string>& allowed) {
+    if (std::find(allowed.begin(), allowed.end(), c.text) != allowed.end()) return;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw InputError(at(table.file, c) + ": column '" + column + "': '" + c.text + "' is not one of " + list);
+}
+
+}  // namespace
+
+std::string CheckSpec::id() const { return case_name + "/" + metric + "/" + reference + "/" + candidate; }
+
+std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const CaseLibrary& library) {
+    const csv::Table table = csv::read_file(path);
+    require_columns(table, {"case", "metric", "reference", "candidate", "tolerance", "kind"});
+    std::vector<CheckSpec> checks;
+    std::set<std::string> ids;
+    for (const auto& row : table.rows) {
+        CheckSpec c;
+        c.line = row.line;
+        const csv::Cell& name = cell(table, row, "case");
+        c.case_name = name.text;
+        bool known = false;
+        for (const auto& spec : library.cases) known = known || spec.name == c.case_name;
+        if (!known) throw InputError(at(table.file, name) + ": unknown case '" + c.case_name + "'");
+        c.metric = cell(table, row, "metric").text;
+        const csv::Cell& reference = cell(table, row, "reference");
+        require_one_of(table, reference, "reference", {"exact", "bullet", "model", "baseline"});
+        c.reference = reference.text;
+        const csv::Cell& candidate = cell(table, row, "candidate");
+        require_one_of(table, candidate, "candidate", {"exact", "bullet", "model"});
+        c.candidate = candidate.text;
+        const csv::Cell& tolerance = cell(table, row, "tolerance");
+        c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");
+        if (c.tolerance < 0) throw InputError(at(table.file, tolerance) + ": column 'tolerance' must be >= 0");
+        const csv::Cell& kind = cell(table, row, "kind");
+        require_one_of(table, kind, "kind", {"abs", "rel"});
+        c.kind = kind.text;
+        if (!ids.insert(c.id()).second) throw InputError(at(table.file, name) + ": duplicate check " + c.id());
+        checks.push_back(c);
+    }
+    return checks;
+}
+
+Baseline load_baseline(const std::filesystem::path& path) {
+    Baseline baseline;
+    if (!std::filesystem::exists(path)) return baseline;
+    const csv::Table table = csv::read_file(path);
+    require_columns(table, {"case", "engine", "metric", "value"});
+    for (const auto& row : table.rows) {
+        const BaselineKey key{cell(table, row, "case").text, cell(table, row, "engine").text, cell(table, row, "metric").text};
+        const csv::Cell& value = cell(table, row, "value");
+        if (!baseline.emplace(key, csv::parse_number(value, table.file, "value")).second)
+            throw InputError(at(table.file, value) + ": duplicate baseline row");
+    }
+    return baseline;
+}
+
+void write_baseline(const std::filesystem::path& path, const Baseline& baseline) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& [key, value] : baseline)
+        rows.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), csv::format_number(value)});
+    csv::write_file_atomic(path, {"case", "engine", "metric", "value"}, rows);
+}
+
+void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
+    for (const auto& r : results) {
+        // The run defines the case's metrics anew: drop what it no longer produces.
+        for (auto it = baseline.begin(); it != baseline.end();)
+            it = (std::get<0>(it->first) == r.case_name && std::get<1>(it->first) == r.engine) ? baseline.erase(it) : std::next(it);
+        for (const auto& m : r.metrics)
+            if (m.name != "cpu_seconds") baseline[{r.case_name, r.engine, m.name}] = m.value;
+    }
+}
+
+std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name) {
+    std::vector<std::string> engines;
+    auto add = [&](const std::string& e) {
+        if (e != "baseline" && std::find(engines.begin(), engines.end(), e) == engines.end()) engines.push_back(e);
+    };
+    for (const auto& c : checks)
+        if (c.case_name == name) {
+            add(c.reference);
+            add(c.candidate);
+        }
+    return engines;
+}
+
+CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResult>& results, const Baseline& baseline) {
+    CheckResult r;
+    r.spec = check;
+    auto value_of = [&](const std::string& engine) -> std::optional<double> {
+        for (const auto& result : results)
+            if (result.case_name == check.case_name && result.engine == engine) return find_metric(result.metrics, check.metric);
+        return std::nullopt;
+    };
+    if (check.reference == "baseline") {
+        const auto it = baseline.find({check.case_name, check.candidate, check.metric});
+        if (it != baseline.end()) r.reference_value = it->second;
+    } else {
+        r.reference_value = value_of(check.reference);
+    }
+    r.candidate_value = value_of(check.candidate);
+    if (!r.reference_value || !r.candidate_value) {
+        r.status = "MISSING";
+        return r;
+    }
+    r.difference = std::abs(*r.candidate_value - *r.reference_value);
+    if (check.kind == "rel") r.difference /= std::abs(*r.reference_value);
+    // NaN differences fail: the comparison is written so that only a number within tolerance passes.
+    r.pass = r.difference <= check.tolerance;
+    r.status = r.pass ? "PASS" : "FAIL";
+    return r;
+}
+
+void write_check_results(const std::filesystem::path& path, const std::vector<CheckResult>& results) {
+    std::vector<std::vector<std::string>> rows;
+    auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string(); };
+    for (const auto& r : results)
+        rows.push_back({r.spec.case_name, r.spec.metric, r.spec.reference, r.spec.candidate, number(r.reference_value),
+                        number(r.candidate_value), r.status == "MISSING" ? "" : csv::format_number(r.difference),
+                        csv::format_number(r.spec.tolerance), r.spec.kind, r.status});
+    csv::write_file_atomic(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value", "difference",
+                                  "tolerance", "kind", "status"}, rows);
+}
+
+std::string format_check_line(const CheckResult& r) {
+    std::ostringstream line;
+    auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string("-"); };
+    line << (r.status == "PASS" ? "PASS" : "FAIL") << "  " << r.spec.case_name << "  " << r.spec.metric << "  "
+         << r.spec.reference << " -> " << r.spec.candidate << "  reference " << number(r.reference_value) << "  candidate "
+         << number(r.candidate_value) << "  difference " << (r.status == "MISSING" ? "missing" : csv::format_number(r.difference))
+         << "  tolerance " << csv::format_number(r.spec.tolerance) << " (" << r.spec.kind << ")";
+    return line.str();
+}
+
+}  // namespace tramp

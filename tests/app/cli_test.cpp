@@ -1,0 +1,312 @@
+// The `tramp` command line (spec §6), run as a child process: a tiny valid run, and every kind of
+// bad input or usage exiting 2 with one line on stderr and nothing half-written.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef TRAMP_EXE
+#error "TRAMP_EXE must name the tramp executable"
+#endif
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+}
+
+struct Outcome {
+    int status = -1;   // exit status, or -1 when the process did not exit normally
+    std::string out;   // stdout
+    std::string err;   // stderr
+};
+
+// A fresh folder per test: DIR/cases holds the tables, DIR/out is where runs write.
+class CliTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        static std::atomic<int> counter{0};
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        std::string name = info->name();
+        for (char& c : name)
+            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+        dir_ = fs::temp_directory_path() /
+               ("tramp-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
+        fs::remove_all(dir_);
+        fs::create_directories(dir_ / "cases");
+        out_ = dir_ / "out";
+    }
+    void TearDown() override {
+        std::error_code ignored;
+        fs::remove_all(dir_, ignored);
+    }
+
+    void tables(const std::string& scenes, const std::string& cases) {
+        write(dir_ / "cases" / "scenes.csv", scenes);
+        write(dir_ / "cases" / "cases.csv", cases);
+    }
+    static void write(const fs::path& path, const std::string& text) {
+        std::ofstream out(path, std::ios::binary);
+        out << text;
+        ASSERT_TRUE(out.good()) << "cannot write " << path;
+    }
+    std::string cases_file(const std::string& name) const { return (dir_ / "cases" / name).string(); }
+
+    // Runs `tramp <args>` with stdout and stderr captured in files of the test folder.
+    Outcome tramp(const std::string& args) const {
+        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
+        const std::string command = std::string("'") + TRAMP_EXE + "' " + args + " >'" + out.string() + "' 2>'" +
+                                    err.string() + "' </dev/null";
+        const int raw = std::system(command.c_str());
+        Outcome o;
+        o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+        o.out = read_text(out);
+        o.err = read_text(err);
+        return o;
+    }
+    // `tramp run` on the test's cases into the test's out folder.
+    Outcome run(const std::string& more = "") const {
+        return tramp("run --cases '" + (dir_ / "cases").string() + "' --out '" + out_.string() + "' " + more);
+    }
+
+    // Nothing half-written: no metrics.csv and no temp file anywhere under the out folder.
+    ::testing::AssertionResult out_is_clean() const {
+        if (fs::exists(out_ / "metrics.csv")) return ::testing::AssertionFailure() << "metrics.csv was written";
+        return no_temp_files();
+    }
+    ::testing::AssertionResult no_temp_files() const {
+        if (!fs::is_directory(out_)) return ::testing::AssertionSuccess();
+        for (const auto& entry : fs::recursive_directory_iterator(out_))
+            if (entry.path().filename().string().find(".tmp-") != std::string::npos)
+                return ::testing::AssertionFailure() << "temp file left: " << entry.path();
+        return ::testing::AssertionSuccess();
+    }
+
+    fs::path dir_, out_;
+};
+
+// Exit status 2 with exactly one line on stderr containing every piece of `expected`.
+::testing::AssertionResult bad_input(const Outcome& o, const std::vector<std::string>& expected) {
+    if (o.status != 2) return ::testing::AssertionFailure() << "exit status " << o.status << ", stderr: " << o.err;
+    const auto lines = lines_of(o.err);
+    if (lines.size() != 1 || o.err.back() != '\n')
+        return ::testing::AssertionFailure() << "stderr is not exactly one line: \"" << o.err << "\"";
+    for (const auto& piece : expected)
+        if (o.err.find(piece) == std::string::npos)
+            return ::testing::AssertionFailure() << "stderr lacks \"" << piece << "\": " << o.err;
+    return ::testing::AssertionSuccess();
+}
+
+// A 3×3 net and a ball 7 m up: 0.05 s of flight, 50 steps, fast enough for a unit test. The ball
+// radius is 0.5 m: with the default 2 m the ball's static rest state on a 3×3 net touches the fixed
+// border and relaxation runs its whole 2e6-step budget (≈1 s) before giving up with a note.
+const std::string kScenes = "scene,n\ntiny,3\n";
+const std::string kCases = "case,scene,ball_radius,duration,engines\ntiny_drop,tiny,0.5,0.05,model;exact\n";
+
+// ------------------------------------------------------------------------------------------------
+
+class CliRun : public CliTest {};
+
+TEST_F(CliRun, TinyCaseWritesMetricsAndBallTrajectory) {
+    tables(kScenes, kCases);
+    const Outcome o = run();
+    ASSERT_EQ(o.status, 0) << "stderr: " << o.err;
+
+    const auto metrics = lines_of(read_text(out_ / "metrics.csv"));
+    ASSERT_FALSE(metrics.empty()) << "no " << out_ / "metrics.csv";
+    EXPECT_EQ(metrics[0], "case,engine,metric,value");
+    bool model_steps = false, exact_rows = false;
+    for (std::size_t i = 1; i < metrics.size(); ++i) {
+        EXPECT_TRUE(metrics[i].starts_with("tiny_drop,model,") || metrics[i].starts_with("tiny_drop,exact,"))
+            << metrics[i];
+        model_steps |= metrics[i] == "tiny_drop,model,steps,50";  // 0.05 s / 1 ms
+        exact_rows |= metrics[i].starts_with("tiny_drop,exact,");
+    }
+    EXPECT_TRUE(model_steps) << "no 'tiny_drop,model,steps,50' row";
+    EXPECT_TRUE(exact_rows) << "no row for the exact engine";
+
+    const auto ball = lines_of(read_text(out_ / "tiny_drop" / "model" / "ball.csv"));
+    ASSERT_FALSE(ball.empty()) << "no " << out_ / "tiny_drop" / "model" / "ball.csv";
+    EXPECT_EQ(ball[0], "t,x,y,z,vx,vy,vz,contacts,energy");
+    ASSERT_EQ(ball.size(), 52u) << "header and one row per 1 ms step, t = 0 … 0.05 s";
+    // The ball starts at rest at (0, 0, 7) with no contact; 50 ms of free fall keeps it out of reach.
+    EXPECT_TRUE(ball[1].starts_with("0,0,0,7,0,0,0,0,")) << ball[1];
+    EXPECT_TRUE(no_temp_files());
+}
+
+// The tiny case's 0.5 m ball fits through a 1 m cell (corner distance √0.5 m), so it cannot rest on
+// the net and loaded_sag / ball_rest_z cannot be computed. runner.hpp: EngineResult::notes holds
+// "metrics that could not be computed, and why", and `tramp run` prints each note on stderr; the
+// missing metric must be explained, not silently dropped.
+TEST_F(CliRun, UncomputableLoadedSagIsExplained) {
+    tables(kScenes, kCases);
+    const Outcome o = run();
+    ASSERT_EQ(o.status, 0) << "stderr: " << o.err;
+    const std::string metrics = read_text(out_ / "metrics.csv");
+    ASSERT_EQ(metrics.find(",loaded_sag,"), std::string::npos) << "the ball cannot rest on the net: " << metrics;
+    for (const std::string engine : {"model", "exact"}) {
+        bool noted = false;
+        for (const auto& line : lines_of(o.err))
+            noted |= line.find("tiny_drop " + engine) != std::string::npos && line.find("loaded_sag") != std::string::npos;
+        EXPECT_TRUE(noted) << "no note on " << engine << "'s missing loaded_sag; stderr: \"" << o.err << "\"";
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Bad tables: status 2, one line naming file:line:column, nothing written.
+
+struct BadTable {
+    std::string name;
+    std::string scenes, cases;
+    std::string file;       // scenes.csv or cases.csv
+    std::string location;   // ":line:column:" (or ": " for a file that cannot be read)
+    std::string what;       // another piece the message must contain
+};
+
+void PrintTo(const BadTable& b, std::ostream* os) { *os << b.name; }
+
+const std::string kCaseHead = "case,scene,duration,";
+
+const std::vector<BadTable> kBadTables = {
+    {"unknown_column", "scene,n,colour\ntiny,3,red\n", kCases, "scenes.csv", ":1:9:", "colour"},
+    {"missing_scene_column", "n\n3\n", kCases, "scenes.csv", ":1:", "scene"},
+    {"missing_case_column", kScenes, "scene,duration\ntiny,0.05\n", "cases.csv", ":1:", "case"},
+    {"non_numeric", kScenes, kCaseHead + "dt\ntiny_drop,tiny,0.05,fast\n", "cases.csv", ":2:21:", "fast"},
+    {"nan_text", kScenes, kCaseHead + "dt\ntiny_drop,tiny,0.05,nan\n", "cases.csv", ":2:21:", "dt"},
+    {"inf_text", "scene,n,stiffness\ntiny,3,inf\n", kCases, "scenes.csv", ":2:8:", "stiffness"},
+    {"duplicate_case", kScenes, "case,scene,duration\ntiny_drop,tiny,0.05\ntiny_drop,tiny,0.05\n", "cases.csv",
+     ":3:1:", "tiny_drop"},
+    {"unknown_scene", kScenes, "case,scene,duration\ntiny_drop,huge,0.05\n", "cases.csv", ":2:11:", "huge"},
+    {"negative_ball_mass", kScenes, kCaseHead + "ball_mass\ntiny_drop,tiny,0.05,-1\n", "cases.csv", ":2:21:",
+     "ball_mass"},
+    {"node_mass_zero", "scene,n,node_mass\ntiny,3,0\n", kCases, "scenes.csv", ":2:8:", "node_mass"},
+    {"node_mass_negative", "scene,n,node_mass\ntiny,3,-0.1\n", kCases, "scenes.csv", ":2:8:", "node_mass"},
+    {"n_below_three", "scene,n\ntiny,2\n", kCases, "scenes.csv", ":2:6:", "n"},
+    {"n_not_whole", "scene,n\ntiny,3.5\n", kCases, "scenes.csv", ":2:6:", "n"},
+    {"dt_zero", kScenes, kCaseHead + "dt\ntiny_drop,tiny,0.05,0\n", "cases.csv", ":2:21:", "dt"},
+    {"dt_negative", kScenes, kCaseHead + "dt\ntiny_drop,tiny,0.05,-1e-3\n", "cases.csv", ":2:21:", "dt"},
+    {"duration_zero", kScenes, "case,scene,duration\ntiny_drop,tiny,0\n", "cases.csv", ":2:16:", "duration"},
+    {"unknown_engine", kScenes, kCaseHead + "engines\ntiny_drop,tiny,0.05,model;warp\n", "cases.csv", ":2:21:",
+     "warp"},
+    {"unknown_integrator", kScenes, kCaseHead + "integrator\ntiny_drop,tiny,0.05,rk99\n", "cases.csv", ":2:21:",
+     "rk99"},
+    {"empty_case_cell", kScenes, "case,scene,duration\n,tiny,0.05\n", "cases.csv", ":2:1:", "case"},
+    {"empty_scene_cell", kScenes, "case,scene,duration\ntiny_drop,,0.05\n", "cases.csv", ":2:11:", "scene"},
+    {"missing_scenes_file", "", kCases, "scenes.csv", ": ", "cannot open"},
+    {"missing_cases_file", kScenes, "", "cases.csv", ": ", "cannot open"},
+};
+
+class CliBadTable : public CliTest, public ::testing::WithParamInterface<BadTable> {};
+
+TEST_P(CliBadTable, ExitsTwoWithOneLineAndWritesNothing) {
+    const BadTable& b = GetParam();
+    // An empty text stands for "no such file".
+    if (!b.scenes.empty()) write(dir_ / "cases" / "scenes.csv", b.scenes);
+    if (!b.cases.empty()) write(dir_ / "cases" / "cases.csv", b.cases);
+    const Outcome o = run();
+    EXPECT_TRUE(bad_input(o, {cases_file(b.file) + b.location, b.what}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes, CliBadTable, ::testing::ValuesIn(kBadTables),
+                         [](const ::testing::TestParamInfo<BadTable>& info) { return info.param.name; });
+
+// ------------------------------------------------------------------------------------------------
+// Bad parameters and usage.
+
+class CliUsage : public CliTest {};
+
+// contact_stiffness 1e6 on 0.1 kg nodes: ω ≈ √((8·500 + 2·1e6)/0.1) ≈ 4.5e3 rad/s, so symplectic
+// Euler needs dt below ≈ 4.5e-4 s; the table's 1e-4 is fine, --set dt=2e-3 is not.
+TEST_F(CliUsage, UnstableDtIsRefusedWithTheEstimateAndASuggestion) {
+    tables(kScenes, "case,scene,ball_radius,contact_stiffness,dt,duration,engines\nstiff,tiny,0.5,1e6,1e-4,0.01,model\n");
+    const Outcome o = run("--set dt=2e-3");
+    EXPECT_TRUE(bad_input(o, {"stability estimate"}));
+    EXPECT_TRUE(out_is_clean());
+
+    // The suggestion is a dt the same case accepts.
+    std::smatch match;
+    ASSERT_TRUE(std::regex_search(o.err, match, std::regex(R"(dt\s*<=?\s*([0-9.eE+-]+))"))) << o.err;
+    const std::string suggested = match[1];
+    const double value = std::stod(suggested);
+    EXPECT_GT(value, 0);
+    EXPECT_LT(value, 2e-3);
+    const Outcome retry = run("--set dt=" + suggested);
+    EXPECT_EQ(retry.status, 0) << "suggested dt " << suggested << " refused: " << retry.err;
+}
+
+TEST_F(CliUsage, UnknownSetKey) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--set colour=red"), {"--set colour=red", "colour"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+TEST_F(CliUsage, MalformedSet) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--set dt"), {"--set dt"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+TEST_F(CliUsage, BadSetValueNamesTheParameter) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--set dt=fast"), {"--set dt=fast"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+TEST_F(CliUsage, UnknownCase) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--case nosuch"), {"nosuch"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+// CLI11 reports this as "A subcommand is required"; only the status and the one line are contract.
+TEST_F(CliUsage, UnknownSubcommand) { EXPECT_TRUE(bad_input(tramp("frobnicate"), {})); }
+
+TEST_F(CliUsage, NoSubcommand) { EXPECT_TRUE(bad_input(tramp(""), {})); }
+
+TEST_F(CliUsage, UnknownOption) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--frobnicate"), {"--frobnicate"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+TEST_F(CliUsage, UnknownEngineOption) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--engine warp"), {"warp"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
+// --out inside a regular file: nothing can be created there.
+TEST_F(CliUsage, UnwritableOutFolder) {
+    tables(kScenes, kCases);
+    const fs::path blocker = dir_ / "blocker";
+    write(blocker, "a regular file\n");
+    const Outcome o =
+        tramp("run --cases '" + (dir_ / "cases").string() + "' --out '" + (blocker / "out").string() + "'");
+    EXPECT_TRUE(bad_input(o, {(blocker / "out").string()}));
+    EXPECT_TRUE(fs::is_regular_file(blocker));
+    EXPECT_EQ(read_text(blocker), "a regular file\n");
+}
+
+}  // namespace
