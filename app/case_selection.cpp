@@ -13,6 +13,20 @@ void add_case_selection(CLI::App& command, CaseSelection& selection) {
     command.add_option("--set", selection.overrides, "override a cases.csv or scenes.csv column, KEY=VALUE (repeatable)");
 }
 
+std::string join_arguments(const CLI::App& command) {
+    std::string text;
+    for (const CLI::Option* option : command.get_options()) {
+        if (option->count() == 0 || option->get_name() == "--help") continue;
+        const std::string name = option->get_name(false, true).substr(0, option->get_name(false, true).find(','));
+        if (option->get_expected_min() == 0) {
+            text += (text.empty() ? "" : " ") + name;
+            continue;
+        }
+        for (const auto& value : option->results()) text += (text.empty() ? "" : " ") + name + " " + value;
+    }
+    return text;
+}
+
 void report_progress(int done, int total, const std::string& what) {
     if (!isatty(STDERR_FILENO)) return;
     std::fprintf(stderr, "\r\033[K[%d/%d] %s", done, total, what.c_str());

@@ -29,6 +29,9 @@ void add_case_selection(CLI::App& command, CaseSelection& selection);
 Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
 
+// The parsed options of a subcommand, as they would be typed again.
+std::string join_arguments(const CLI::App& command);
+
 // A one-line progress report on stderr, only when stderr is a terminal.
 void report_progress(int done, int total, const std::string& what);
 

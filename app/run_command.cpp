@@ -1,6 +1,7 @@
 // tramp run: every selected case on its engines; writes OUT/metrics.csv and the trajectories.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
+#include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 
 #include <iostream>
@@ -13,9 +14,11 @@ namespace {
 struct RunOptions {
     CaseSelection selection;
     std::vector<std::string> engines;
+    int frames = 0;
 
     int jobs = 1;
     std::string out = "out";
+    std::string command_line;
 };
 
 int run(const RunOptions& o) {
@@ -29,11 +32,13 @@ int run(const RunOptions& o) {
             preflight(c, engine);
             jobs.push_back({&c, engine});
         }
-    const auto results = run_jobs(jobs, o.jobs, [](int done, int total, const RunJob& job) {
-        report_progress(done, total, job.spec->name + " " + job.engine);
-    });
+    const auto results = run_jobs(
+        jobs, o.jobs,
+        [](int done, int total, const RunJob& job) { report_progress(done, total, job.spec->name + " " + job.engine); },
+        {o.frames, o.out});
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    write_run_info(o.out, current_run_info(o.command_line), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
     std::cout << "wrote " << (std::filesystem::path(o.out) / "metrics.csv").string() << " (" << results.size()
@@ -49,9 +54,14 @@ Command add_run_command(CLI::App& app) {
     add_case_selection(*command, options->selection);
     command->add_option("--engine", options->engines, "engine to run instead of the case's engines column (repeatable)")
         ->check(CLI::IsMember({"model", "bullet", "exact"}));
+    command->add_option("--frames", options->frames, "also write every K-th step as VTK for ParaView (0: none)")
+        ->check(CLI::NonNegativeNumber);
     command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);
     command->add_option("--out", options->out, "output folder")->capture_default_str();
-    return {command, [options] { return run(*options); }};
+    return {command, [options, command] {
+                options->command_line = "tramp run " + join_arguments(*command);
+                return run(*options);
+            }};
 }
 
 }  // namespace tramp::app

@@ -3,6 +3,7 @@
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
+#include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 
 #include <algorithm>
@@ -19,6 +20,7 @@ struct ValidateOptions {
     std::string shard;
     std::string out = "out";
     bool update_baseline = false;
+    std::string command_line;
 };
 
 struct Shard {
@@ -89,6 +91,7 @@ int validate(const ValidateOptions& o) {
         failed += !outcomes.back().pass;
         std::cout << format_check_line(outcomes.back()) << "\n";
     }
+    write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
     write_check_results(std::filesystem::path(o.out) / "checks.csv", outcomes);
@@ -106,7 +109,10 @@ Command add_validate_command(CLI::App& app) {
     command->add_option("--shard", options->shard, "take every N-th case starting at the K-th (K/N, 1 <= K <= N)");
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     command->add_flag("--update-baseline", options->update_baseline, "rewrite cases/baseline.csv from this run");
-    return {command, [options] { return validate(*options); }};
+    return {command, [options, command] {
+                options->command_line = "tramp validate " + join_arguments(*command);
+                return validate(*options);
+            }};
 }
 
 }  // namespace tramp::app

@@ -5,8 +5,11 @@ add_library(tramp_suite
   engine_factory.cpp
   runner.cpp
   checks.cpp
+  run_info.cpp
+  vtk_frames.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
+target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TRAMP_WITH_BULLET)
   target_link_libraries(tramp_suite PUBLIC tramp_reference)
   target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_BULLET)

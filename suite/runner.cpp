@@ -7,6 +7,7 @@
 #include "model/static_problem.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
+#include "suite/vtk_frames.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -83,17 +84,37 @@ void static_metrics_exact(const CaseSpec& c, EngineResult& result) {
     }
 }
 
-void dynamic_run(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
+// Snapshots are for pictures: nets up to this many nodes in all (a 141×141 net).
+constexpr int kSnapshotNodeLimit = 20000;
+
+void dynamic_run(const CaseSpec& c, const std::string& engine_name, const RecordOptions& record, EngineResult& result) {
     auto engine = make_engine(engine_name, c.scene, c.run);
     const long steps = std::lround(c.run.duration / c.run.dt);
+    std::optional<FrameWriter> frames;
+    if (record.frame_stride > 0) frames.emplace(record.out / c.name / engine_name / "frames", c.scene);
+    const bool snapshots = c.scene.total_nodes() <= kSnapshotNodeLimit;
+    // cpu_seconds counts the steps and the observables every engine needs, not the pictures.
+    double recording_seconds = 0;
+    auto record_state = [&](long k) {
+        const bool frame = frames && k % record.frame_stride == 0;
+        const bool snapshot = snapshots && (k == 0 || (k * 4) / steps != ((k - 1) * 4) / steps);
+        if (!frame && !snapshot) return;
+        const double start = thread_cpu_seconds();
+        if (frame) frames->write(engine->state());
+        if (snapshot) result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
+        recording_seconds += thread_cpu_seconds() - start;
+    };
     result.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
     result.trajectory.push_back(sample_of(*engine));
+    record_state(0);
     const double start = thread_cpu_seconds();
-    for (long k = 0; k < steps; ++k) {
+    for (long k = 1; k <= steps; ++k) {
         engine->step();
         result.trajectory.push_back(sample_of(*engine));
+        record_state(k);
     }
-    const double cpu = thread_cpu_seconds() - start;
+    const double cpu = thread_cpu_seconds() - start - recording_seconds;
+    if (frames) frames->finish();
     for (const Metric& m : dynamic_metrics(result.trajectory)) result.metrics.push_back(m);
     result.metrics.push_back({"steps", static_cast<double>(steps)});
     result.metrics.push_back({"cpu_seconds", cpu});
@@ -115,19 +136,20 @@ void preflight(const CaseSpec& c, const std::string& engine) {
     }
 }
 
-EngineResult run_engine(const CaseSpec& c, const std::string& engine) {
-    EngineResult result{c.name, engine, {}, {}, {}};
+EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record) {
+    EngineResult result{c.name, engine, {}, {}, {}, {}};
     if (engine == "exact") {
         static_metrics_exact(c, result);
         return result;
     }
     static_metrics_by_relaxation(c, engine, result);
-    dynamic_run(c, engine, result);
+    dynamic_run(c, engine, record, result);
     return result;
 }
 
 std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
-                                   const std::function<void(int, int, const RunJob&)>& progress) {
+                                   const std::function<void(int, int, const RunJob&)>& progress,
+                                   const RecordOptions& record) {
     std::vector<EngineResult> results(jobs.size());
     std::atomic<std::size_t> next{0};
     std::mutex lock;
@@ -136,7 +158,7 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
     auto worker = [&] {
         for (std::size_t i = next++; i < jobs.size(); i = next++) {
             try {
-                results[i] = run_engine(*jobs[i].spec, jobs[i].engine);
+                results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record);
             } catch (...) {
                 std::lock_guard guard(lock);
                 if (!failure) failure = std::current_exception();
@@ -175,6 +197,22 @@ void write_metrics(const std::filesystem::path& out, const std::vector<EngineRes
     csv::write_file_atomic(out / "metrics.csv", {"case", "engine", "metric", "value"}, rows);
 }
 
+namespace {
+
+void write_snapshots(const std::filesystem::path& path, const std::vector<Snapshot>& snapshots) {
+    if (snapshots.empty()) return;
+    std::vector<std::vector<std::string>> rows;
+    for (const Snapshot& s : snapshots)
+        for (int i = 0; i < s.positions.size(); ++i)
+            rows.push_back({csv::format_number(s.time), std::to_string(i), csv::format_number(s.positions.x[i]),
+                            csv::format_number(s.positions.y[i]), csv::format_number(s.positions.z[i]),
+                            csv::format_number(s.ball_position.x()), csv::format_number(s.ball_position.y()),
+                            csv::format_number(s.ball_position.z())});
+    csv::write_file_atomic(path, {"t", "node", "x", "y", "z", "ball_x", "ball_y", "ball_z"}, rows);
+}
+
+}  // namespace
+
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
     for (const auto& r : results) {
         if (r.trajectory.empty()) continue;
@@ -194,6 +232,7 @@ void write_trajectories(const std::filesystem::path& out, const std::vector<Engi
         const auto folder = out / r.case_name / r.engine;
         std::filesystem::create_directories(folder);
         csv::write_file_atomic(folder / "ball.csv", {"t", "x", "y", "z", "vx", "vy", "vz", "contacts", "energy"}, rows);
+        write_snapshots(folder / "snapshots.csv", r.snapshots);
     }
 }
 

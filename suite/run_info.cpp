@@ -1,0 +1,63 @@
+#include "suite/run_info.hpp"
+
+#include "suite/csv.hpp"
+#ifdef TRAMP_WITH_BULLET
+#include "reference/bullet_engine.hpp"
+#endif
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+
+namespace tramp {
+
+namespace {
+
+std::string git_describe() {
+    const std::string command = "git -C \"" TRAMP_SOURCE_DIR "\" describe --always --dirty --abbrev=12 2>/dev/null";
+    std::FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return "unknown";
+    std::array<char, 128> buffer{};
+    std::string text;
+    while (std::fgets(buffer.data(), buffer.size(), pipe)) text += buffer.data();
+    const int status = pclose(pipe);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    return status == 0 && !text.empty() ? text : "unknown";
+}
+
+std::string utc_now() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return text;
+}
+
+}  // namespace
+
+RunInfo current_run_info(const std::string& command) {
+#ifdef TRAMP_WITH_BULLET
+    const std::string bullet = bullet_version();
+#else
+    const std::string bullet = "none";
+#endif
+    return {command, utc_now(), git_describe(), bullet};
+}
+
+void write_run_info(const std::filesystem::path& out, const RunInfo& info, const std::filesystem::path& cases_dir) {
+    csv::write_file_atomic(out / "run_info.csv", {"key", "value"},
+                           {{"command", info.command},
+                            {"date_utc", info.date_utc},
+                            {"git_commit", info.git_commit},
+                            {"bullet_version", info.bullet_version}});
+    std::filesystem::create_directories(out / "cases");
+    for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "baseline.csv"}) {
+        const auto source = cases_dir / table;
+        if (!std::filesystem::exists(source)) continue;
+        std::filesystem::copy_file(source, out / "cases" / table, std::filesystem::copy_options::overwrite_existing);
+    }
+}
+
+}  // namespace tramp
