@@ -8,6 +8,10 @@ add_library(tramp_model
   contact_term.cpp
   integrator.cpp
   symplectic_euler.cpp
+  velocity_verlet.cpp
+  rk4.cpp
+  contact_substep.cpp
+  derivative.cpp
   stability.cpp
   model_engine.cpp
   relaxation.cpp

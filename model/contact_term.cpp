@@ -51,12 +51,12 @@ void index_range(double low, double high, const TrampolineSpec& t, int& begin, i
 
 }  // namespace
 
-ContactWindow ContactTerm::window(const State& state, int trampoline) const {
+ContactWindow ContactTerm::window(const State& state, int trampoline, double margin) const {
     const TrampolineSpec& t = trampolines_[trampoline];
     const DriftBounds drift = drift_bounds(t, state, offsets_[trampoline]);
     const Vec3 ball = t.to_local(state.ball_position);
     // Widen by a round-off margin: the window only needs to be conservative, the test is exact.
-    const double slack = radius_ + 1e-9 * (t.half_width() + radius_ + ball.cwiseAbs().maxCoeff());
+    const double slack = radius_ + margin + 1e-9 * (t.half_width() + radius_ + ball.cwiseAbs().maxCoeff());
     ContactWindow w;
     if (ball.z() - slack > drift.normal_max || ball.z() + slack < drift.normal_min) return w;
     index_range(ball.x() - slack - drift.in_plane_u, ball.x() + slack + drift.in_plane_u, t, w.ix_begin, w.ix_end);
@@ -65,11 +65,11 @@ ContactWindow ContactTerm::window(const State& state, int trampoline) const {
 }
 
 template <bool WithForces>
-void ContactTerm::visit(const State& state, Forces& forces) const {
-    const double r2 = radius_ * radius_;
+void ContactTerm::visit(const State& state, Forces& forces, double margin) const {
+    const double r2 = (radius_ + margin) * (radius_ + margin);
     const Vec3 c = state.ball_position;
     for (int t = 0; t < static_cast<int>(trampolines_.size()); ++t) {
-        const ContactWindow w = window(state, t);
+        const ContactWindow w = window(state, t, margin);
         if (w.empty()) continue;
         const int n = trampolines_[t].n;
         for (int iy = w.iy_begin; iy < w.iy_end; ++iy) {
@@ -94,7 +94,13 @@ void ContactTerm::visit(const State& state, Forces& forces) const {
     }
 }
 
-void ContactTerm::accumulate(const State& state, Forces& forces) const { visit<true>(state, forces); }
-void ContactTerm::count(const State& state, Forces& forces) const { visit<false>(state, forces); }
+void ContactTerm::accumulate(const State& state, Forces& forces) const { visit<true>(state, forces, 0.0); }
+void ContactTerm::count(const State& state, Forces& forces) const { visit<false>(state, forces, 0.0); }
+
+bool ContactTerm::within_reach(const State& state, double margin) const {
+    Forces found;
+    visit<false>(state, found, margin);
+    return found.contact_nodes > 0;
+}
 
 }  // namespace tramp

@@ -24,11 +24,13 @@ public:
     void accumulate(const State& state, Forces& forces) const override;
     // The same search without forces.
     void count(const State& state, Forces& forces) const;
-    ContactWindow window(const State& state, int trampoline) const;
+    // Whether any node is within ball_radius + margin (m): contact may begin within a step.
+    bool within_reach(const State& state, double margin) const;
+    ContactWindow window(const State& state, int trampoline, double margin = 0) const;
 
 private:
     template <bool WithForces>
-    void visit(const State& state, Forces& forces) const;
+    void visit(const State& state, Forces& forces, double margin) const;
 
     std::vector<TrampolineSpec> trampolines_;
     std::vector<int> offsets_;

@@ -44,6 +44,10 @@ void ForceModel::count_contacts(const State& state, Forces& forces) const {
     if (contact_) contact_->count(state, forces);
 }
 
+bool ForceModel::contact_within_reach(const State& state, double margin) const {
+    return contact_ && contact_->within_reach(state, margin);
+}
+
 std::vector<std::string> ForceModel::term_names() const {
     std::vector<std::string> names;
     for (const auto& term : terms_) names.push_back(term->name());

@@ -42,6 +42,9 @@ public:
     // Contacts only, through the same search window as the contact term.
     void count_contacts(const State& state, Forces& forces) const;
 
+    // Whether contact may begin within `margin` (m) of the ball's surface (false without a ball).
+    bool contact_within_reach(const State& state, double margin) const;
+
     // 1/node_mass for free nodes, 0 for fixed (boundary) nodes (1/kg).
     const Eigen::ArrayXd& inverse_mass() const { return inverse_mass_; }
     double ball_inverse_mass() const { return ball_inverse_mass_; }

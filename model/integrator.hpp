@@ -20,6 +20,11 @@ public:
     virtual double stability_limit() const = 0;
     // Advances `state` by dt. The ball moves with `ball_inverse_mass` (0 while it is held).
     virtual void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) = 0;
+    // The state was changed from outside (velocities zeroed, ball released): drop cached forces.
+    virtual void reset() {}
+    // Largest stable dt for this scene by the Gershgorin estimate (model/stability.hpp). Schemes
+    // that treat a term implicitly or subcycle it leave that term out.
+    virtual double dt_limit(const Scene& scene) const;
 };
 
 // Throws std::invalid_argument for an unknown name, listing the known ones.

@@ -20,7 +20,7 @@ constexpr double kRunawayFactor = 100.0;
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
     : model_(scene), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt) {
     if (!(dt_ > 0) || !std::isfinite(dt_)) throw std::invalid_argument("dt must be > 0");
-    if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, integrator_->name(), integrator_->stability_limit());
+    if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, *integrator_);
     initial_energy_ = energy(scene, state_).total();
 }
 
@@ -33,6 +33,7 @@ void ModelEngine::release_ball_now() {
     if (!scene().ball || released_) return;
     released_ = true;
     state_.ball_velocity = scene().ball->velocity;
+    integrator_->reset();
 }
 
 void ModelEngine::step() {
@@ -52,6 +53,7 @@ ContactCount ModelEngine::contacts() const {
 void ModelEngine::remove_kinetic_energy() {
     state_.velocity.set_zero();
     state_.ball_velocity.setZero();
+    integrator_->reset();
 }
 
 void ModelEngine::guard_against_blow_up() {
@@ -59,7 +61,7 @@ void ModelEngine::guard_against_blow_up() {
         const StabilityEstimate estimate = estimate_stability(scene());
         std::ostringstream message;
         message << "at t = " << state_.time << " s " << what << "; likely cause: dt = " << dt_
-                << " s is too large for the stiffest term (estimate " << estimate.dt_limit(integrator_->stability_limit())
+                << " s is too large for the stiffest term (estimate " << integrator_->dt_limit(scene())
                 << " s from " << estimate.stiffest << ") or a contact deeper than the penalty can resolve";
         throw SimulationError(message.str());
     };

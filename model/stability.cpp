@@ -1,5 +1,7 @@
 #include "model/stability.hpp"
 
+#include "model/integrator.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -41,13 +43,13 @@ double suggested_dt(double dt_limit) {
     return decade;
 }
 
-void require_stable_dt(const Scene& scene, double dt, const std::string& integrator_name, double integrator_limit) {
+void require_stable_dt(const Scene& scene, double dt, const Integrator& integrator) {
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("dt must be > 0 (got " + std::to_string(dt) + ")");
-    const StabilityEstimate estimate = estimate_stability(scene);
-    const double limit = estimate.dt_limit(integrator_limit);
+    const double limit = integrator.dt_limit(scene);
     if (dt <= limit) return;
+    const StabilityEstimate estimate = estimate_stability(scene);
     std::ostringstream message;
-    message << "dt = " << dt << " s exceeds the stability estimate " << limit << " s of " << integrator_name
+    message << "dt = " << dt << " s exceeds the stability estimate " << limit << " s of " << integrator.name()
             << " (omega_max = " << estimate.omega_max << " rad/s from " << estimate.stiffest
             << "); use dt <= " << suggested_dt(limit);
     throw std::invalid_argument(message.str());

@@ -20,9 +20,11 @@ struct StabilityEstimate {
 
 StabilityEstimate estimate_stability(const Scene& scene);
 
+class Integrator;
+
 // Throws std::invalid_argument when dt exceeds the integrator's limit for this scene; the message
 // prints the estimate and a dt that would work.
-void require_stable_dt(const Scene& scene, double dt, const std::string& integrator_name, double integrator_limit);
+void require_stable_dt(const Scene& scene, double dt, const Integrator& integrator);
 
 // A round number at or below 0.9 of the limit.
 double suggested_dt(double dt_limit);

@@ -130,7 +130,7 @@ void preflight(const CaseSpec& c, const std::string& engine) {
     if (engine != "model") return;
     const auto integrator = make_integrator(c.run.integrator);
     try {
-        require_stable_dt(c.scene, c.run.dt, integrator->name(), integrator->stability_limit());
+        require_stable_dt(c.scene, c.run.dt, *integrator);
     } catch (const std::invalid_argument& e) {
         throw InputError("case '" + c.name + "': " + e.what());
     }

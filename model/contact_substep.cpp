@@ -1,0 +1,35 @@
+#include "model/contact_substep.hpp"
+
+#include "model/stability.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tramp {
+
+int ContactSubstep::substeps(const Scene& scene, double dt) {
+    if (!scene.ball) return 1;
+    double lightest = scene.trampolines.front().node_mass;
+    for (const auto& t : scene.trampolines) lightest = std::min(lightest, t.node_mass);
+    const double omega_contact = std::sqrt(scene.ball->contact_stiffness * (1 / lightest + 1 / scene.ball->mass));
+    return std::max(1, static_cast<int>(std::ceil(dt * omega_contact / kContactResolution)));
+}
+
+double ContactSubstep::dt_limit(const Scene& scene) const {
+    Scene links_only = scene;
+    links_only.ball.reset();
+    return estimate_stability(links_only).dt_limit(stability_limit());
+}
+
+void ContactSubstep::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
+    // Contact can begin within this step if a node is closer to the ball's surface than the ball
+    // travels in two steps, plus a twentieth of the radius for the nodes' own motion.
+    const Scene& scene = model.scene();
+    const double margin = scene.ball ? 2 * dt * state.ball_velocity.norm() + 0.05 * scene.ball->radius : 0;
+    const int count = model.contact_within_reach(state, margin) ? substeps(scene, dt) : 1;
+    const double start = state.time;
+    for (int i = 0; i < count; ++i) base_.step(model, ball_inverse_mass, state, dt / count);
+    state.time = start + dt;
+}
+
+}  // namespace tramp
