@@ -12,10 +12,19 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TRAMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAMP_WITH_BULLET "Build the Bullet reference engine" ON)
 
-# Warnings on for our code. -fno-math-errno lets sqrt vectorise while results stay IEEE-exact
-# (no -ffast-math: reproducible runs matter more than the last percent).
+set(TRAMP_ARCH "x86-64-v3" CACHE STRING "-march level for our code (x86-64-v3: AVX2; empty: compiler default)")
+
+# Warnings on for our code. The floating-point flags keep every result IEEE-exact and
+# reproducible while letting the hot loops vectorise: -fno-math-errno (sqrt needs no errno),
+# -fno-trapping-math (we never trap on FP exceptions, so a guarded division may be computed
+# unconditionally), -ffp-contract=off (no FMA contraction: the same bits with or without FMA
+# hardware). No -ffast-math: it would reorder sums and change results.
 add_library(tramp_options INTERFACE)
-target_compile_options(tramp_options INTERFACE -Wall -Wextra -Wpedantic -fno-math-errno)
+target_compile_options(tramp_options INTERFACE -Wall -Wextra -Wpedantic
+  -fno-math-errno -fno-trapping-math -ffp-contract=off)
+if(TRAMP_ARCH)
+  target_compile_options(tramp_options INTERFACE -march=${TRAMP_ARCH})
+endif()
 target_include_directories(tramp_options INTERFACE ${PROJECT_SOURCE_DIR})
 
 find_package(Eigen3 3.3 REQUIRED CONFIG)

@@ -18,27 +18,61 @@ struct DriftBounds {
     double normal_min = 0, normal_max = 0;   // range of w
 };
 
+// One row of nodes: |Δu|, |Δv| and w from their flat positions, folded into `bounds`. Written on
+// four-wide GCC vector types: the compiler does not vectorise a max/min reduction on doubles by
+// itself without -ffast-math (NaN and −0 rules), and this pass runs every step a ball exists.
+using Lanes = double __attribute__((vector_size(32)));
+
+inline Lanes lanes_abs(Lanes a) { return a < 0 ? -a : a; }
+inline Lanes lanes_max(Lanes a, Lanes b) { return a > b ? a : b; }
+inline Lanes lanes_min(Lanes a, Lanes b) { return a < b ? a : b; }
+
+void fold_row(int count, const double* __restrict x, const double* __restrict y, const double* __restrict z,
+              double u0, double spacing, double v_rest, double c, double s, double tx, double ty, double tz,
+              DriftBounds& bounds) {
+    constexpr int kWidth = 4;
+    Lanes du_max = {}, dv_max = {}, w_min = {}, w_max = {};
+    const Lanes step = {0, 1, 2, 3};
+    int ix = 0;
+    for (; ix + kWidth <= count; ix += kWidth) {
+        Lanes xs, ys, zs;
+        __builtin_memcpy(&xs, x + ix, sizeof xs);
+        __builtin_memcpy(&ys, y + ix, sizeof ys);
+        __builtin_memcpy(&zs, z + ix, sizeof zs);
+        const Lanes dy = ys - ty, dz = zs - tz;
+        const Lanes u_rest = u0 + (ix + step) * spacing;
+        du_max = lanes_max(du_max, lanes_abs(xs - tx - u_rest));
+        dv_max = lanes_max(dv_max, lanes_abs(dy * c + dz * s - v_rest));
+        const Lanes w = dz * c - dy * s;
+        w_min = lanes_min(w_min, w);
+        w_max = lanes_max(w_max, w);
+    }
+    double u = bounds.in_plane_u, v = bounds.in_plane_v, lo = bounds.normal_min, hi = bounds.normal_max;
+    for (int lane = 0; lane < kWidth; ++lane) {
+        u = std::max(u, du_max[lane]);
+        v = std::max(v, dv_max[lane]);
+        lo = std::min(lo, w_min[lane]);
+        hi = std::max(hi, w_max[lane]);
+    }
+    for (; ix < count; ++ix) {
+        const double dy = y[ix] - ty, dz = z[ix] - tz;
+        u = std::max(u, std::abs(x[ix] - tx - (u0 + ix * spacing)));
+        v = std::max(v, std::abs(dy * c + dz * s - v_rest));
+        lo = std::min(lo, dz * c - dy * s);
+        hi = std::max(hi, dz * c - dy * s);
+    }
+    bounds = {u, v, lo, hi};
+}
+
 DriftBounds drift_bounds(const TrampolineSpec& t, const State& s, int offset) {
     const double c = std::cos(t.theta_x), sn = std::sin(t.theta_x);
-    const double tx = t.translation.x(), ty = t.translation.y(), tz = t.translation.z();
-    double du_max = 0, dv_max = 0, w_min = 0, w_max = 0;
+    DriftBounds bounds;
     for (int iy = 0; iy < t.n; ++iy) {
-        const double v_rest = t.local_v(iy);
-        const double* x = s.position.x.data() + offset + iy * t.n;
-        const double* y = s.position.y.data() + offset + iy * t.n;
-        const double* z = s.position.z.data() + offset + iy * t.n;
-        for (int ix = 0; ix < t.n; ++ix) {
-            const double dy = y[ix] - ty, dz = z[ix] - tz;
-            const double du = std::abs(x[ix] - tx - t.local_u(ix));
-            const double dv = std::abs(dy * c + dz * sn - v_rest);
-            const double w = dz * c - dy * sn;
-            du_max = std::max(du_max, du);
-            dv_max = std::max(dv_max, dv);
-            w_min = std::min(w_min, w);
-            w_max = std::max(w_max, w);
-        }
+        const int row = offset + iy * t.n;
+        fold_row(t.n, s.position.x.data() + row, s.position.y.data() + row, s.position.z.data() + row, t.local_u(0),
+                 t.spacing, t.local_v(iy), c, sn, t.translation.x(), t.translation.y(), t.translation.z(), bounds);
     }
-    return {du_max, dv_max, w_min, w_max};
+    return bounds;
 }
 
 // Indices i in [0, n) with local coordinate −h + i·spacing within [low, high].

@@ -28,13 +28,29 @@ ForceModel::ForceModel(const Scene& scene) : scene_(scene) {
         contact_ = contact.get();
         terms_.push_back(std::move(contact));
     }
+    base_.resize(node_count());
+    base_.clear();
+    const State flat = initial_state(scene);
+    for (auto it = terms_.begin(); it != terms_.end();) {
+        if (!(*it)->is_constant()) {
+            ++it;
+            continue;
+        }
+        (*it)->accumulate(flat, base_);
+        constant_term_names_.push_back((*it)->name());
+        it = terms_.erase(it);
+    }
 }
 
 ForceModel::~ForceModel() = default;
 
 void ForceModel::evaluate(const State& state, Forces& forces) const {
-    forces.resize(node_count());
-    forces.clear();
+    forces.node.x = base_.node.x;   // no reallocation once sized
+    forces.node.y = base_.node.y;
+    forces.node.z = base_.node.z;
+    forces.ball = base_.ball;
+    forces.contact_nodes = 0;
+    forces.first_trampoline = -1;
     for (const auto& term : terms_) term->accumulate(state, forces);
 }
 
@@ -49,7 +65,7 @@ bool ForceModel::contact_within_reach(const State& state, double margin) const {
 }
 
 std::vector<std::string> ForceModel::term_names() const {
-    std::vector<std::string> names;
+    std::vector<std::string> names = constant_term_names_;
     for (const auto& term : terms_) names.push_back(term->name());
     return names;
 }

@@ -28,6 +28,9 @@ public:
     virtual std::string name() const = 0;
     // Adds this term's forces at `state` to `forces`.
     virtual void accumulate(const State& state, Forces& forces) const = 0;
+    // A force that never changes (gravity) is summed once into the model's base force, which
+    // every evaluation starts from, instead of costing a pass over the nodes each time.
+    virtual bool is_constant() const { return false; }
 };
 
 class ForceModel {
@@ -56,7 +59,9 @@ private:
     Scene scene_;
     Eigen::ArrayXd inverse_mass_;
     double ball_inverse_mass_ = 0;
-    std::vector<std::unique_ptr<ForceTerm>> terms_;
+    std::vector<std::unique_ptr<ForceTerm>> terms_;   // state-dependent terms, in order
+    std::vector<std::string> constant_term_names_;
+    Forces base_;                                     // sum of the constant terms
     const class ContactTerm* contact_ = nullptr;
 };
 

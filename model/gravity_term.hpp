@@ -10,6 +10,7 @@ public:
     GravityTerm(const Scene& scene, const Eigen::ArrayXd& inverse_mass);
     std::string name() const override { return "gravity"; }
     void accumulate(const State& state, Forces& forces) const override;
+    bool is_constant() const override { return true; }
 
 private:
     Eigen::ArrayXd node_weight_;   // m·g on free nodes, 0 on fixed ones (N)

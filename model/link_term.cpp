@@ -1,5 +1,6 @@
 #include "model/link_term.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tramp {
@@ -27,8 +28,9 @@ void link_forces(const LinkEnds& e, int count, double k, double c, double rest_l
             const double dx = e.xb[i] - e.xa[i], dy = e.yb[i] - e.ya[i], dz = e.zb[i] - e.za[i];
             const double du = e.ub[i] - e.ua[i], dv = e.vb[i] - e.va[i], dw = e.wb[i] - e.wa[i];
             const double length2 = dx * dx + dy * dy + dz * dz;
-            // Coincident ends have no direction: no dashpot force (the spring force k·d is 0 there).
-            const double inv_length2 = length2 > 0 ? 1.0 / length2 : 0.0;
+            // Coincident ends have no direction; the floor keeps 1/L² finite there, where d = 0
+            // makes the force 0 anyway. A max, not a branch, so the loop vectorises.
+            const double inv_length2 = 1.0 / std::max(length2, 1e-300);
             const double tension_per_length = k + c * (dx * du + dy * dv + dz * dw) * inv_length2;
             fx[i] = tension_per_length * dx;
             fy[i] = tension_per_length * dy;
@@ -40,14 +42,22 @@ void link_forces(const LinkEnds& e, int count, double k, double c, double rest_l
         const double dx = e.xb[i] - e.xa[i], dy = e.yb[i] - e.ya[i], dz = e.zb[i] - e.za[i];
         const double du = e.ub[i] - e.ua[i], dv = e.vb[i] - e.va[i], dw = e.wb[i] - e.wa[i];
         const double length2 = dx * dx + dy * dy + dz * dz;
-        const double length = std::sqrt(length2);
-        const double inv_length = length > 0 ? 1.0 / length : 0.0;
+        // Floored like inv_length2 above: finite for any rest length below 1e150 m.
+        const double inv_length = 1.0 / std::max(std::sqrt(length2), 1e-150);
         const double tension_per_length =
             k * (1.0 - rest_length * inv_length) + c * (dx * du + dy * dv + dz * dw) * inv_length * inv_length;
         fx[i] = tension_per_length * dx;
         fy[i] = tension_per_length * dy;
         fz[i] = tension_per_length * dz;
     }
+}
+
+// One force component in one pass: node i gets +link i and −link i−1 horizontally, +link i and
+// −link i−n vertically. Both buffers are padded with zeros (horizontal[−1], the row ends,
+// vertical[−n..−1] and past the last vertical link), so every node takes the same expression.
+void scatter(int nodes, int n, const double* __restrict horizontal, const double* __restrict vertical,
+             double* __restrict force) {
+    for (int i = 0; i < nodes; ++i) force[i] += (horizontal[i] - horizontal[i - 1]) + (vertical[i] - vertical[i - n]);
 }
 
 }  // namespace
@@ -57,7 +67,8 @@ LinkTerm::LinkTerm(const TrampolineSpec& t, int node_offset)
     const int nodes = n_ * n_;
     horizontal_.resize(nodes + 1);
     horizontal_.set_zero();
-    vertical_.resize(nodes - n_);
+    vertical_.resize(nodes + n_);
+    vertical_.set_zero();
 }
 
 void LinkTerm::accumulate(const State& state, Forces& forces) const {
@@ -71,29 +82,14 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
     link_forces(ends(state, offset_, offset_ + 1), nodes - 1, stiffness_, damping_, rest_length_, hx, hy, hz);
     for (int i = n - 1; i < nodes; i += n) hx[i] = hy[i] = hz[i] = 0.0;
 
-    double* vx = vertical_.x.data();
-    double* vy = vertical_.y.data();
-    double* vz = vertical_.z.data();
+    double* vx = vertical_.x.data() + n;  // vx[i]: link i → i+n, zero for i < 0 and i ≥ nodes − n
+    double* vy = vertical_.y.data() + n;
+    double* vz = vertical_.z.data() + n;
     link_forces(ends(state, offset_, offset_ + n), nodes - n, stiffness_, damping_, rest_length_, vx, vy, vz);
 
-    double* __restrict fx = forces.node.x.data() + offset_;
-    double* __restrict fy = forces.node.y.data() + offset_;
-    double* __restrict fz = forces.node.z.data() + offset_;
-    for (int i = 0; i < nodes; ++i) {
-        fx[i] += hx[i] - hx[i - 1];
-        fy[i] += hy[i] - hy[i - 1];
-        fz[i] += hz[i] - hz[i - 1];
-    }
-    for (int i = 0; i < nodes - n; ++i) {
-        fx[i] += vx[i];
-        fy[i] += vy[i];
-        fz[i] += vz[i];
-    }
-    for (int i = 0; i < nodes - n; ++i) {
-        fx[i + n] -= vx[i];
-        fy[i + n] -= vy[i];
-        fz[i + n] -= vz[i];
-    }
+    scatter(nodes, n, hx, vx, forces.node.x.data() + offset_);
+    scatter(nodes, n, hy, vy, forces.node.y.data() + offset_);
+    scatter(nodes, n, hz, vz, forces.node.z.data() + offset_);
 }
 
 }  // namespace tramp

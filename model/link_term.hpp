@@ -20,8 +20,8 @@ private:
     double stiffness_;     // N/m
     double damping_;       // N·s/m
     double rest_length_;   // m
-    // Force on the first node of each link (N); horizontal links carry a leading and trailing 0
-    // so that node i receives horizontal[i+1] − horizontal[i].
+    // Force on the first node of each link (N), zero-padded so that node i receives
+    // horizontal[i+1] − horizontal[i] + vertical[i+n] − vertical[i].
     mutable NodeArrays horizontal_, vertical_;
 };
 
