@@ -7,6 +7,9 @@ add_library(tramp_suite
   checks.cpp
   run_info.cpp
   vtk_frames.cpp
+  parallel.cpp
+  convergence.cpp
+  sweep.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,16 +5,14 @@
 #include "model/relaxation.hpp"
 #include "model/stability.hpp"
 #include "model/static_problem.hpp"
+#include "suite/cpu_time.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
+#include "suite/parallel.hpp"
 #include "suite/vtk_frames.hpp"
 
-#include <atomic>
 #include <cmath>
-#include <ctime>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 namespace tramp {
 
@@ -22,12 +20,6 @@ namespace {
 
 // Relaxation stops at 1e-9 m/s (spec §4); a budget keeps a case that never settles finite.
 constexpr long kRelaxationSteps = 2'000'000;
-
-double thread_cpu_seconds() {
-    timespec ts{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 Sample sample_of(const Engine& engine) {
     const State& s = engine.state();
@@ -151,31 +143,14 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
                                    const std::function<void(int, int, const RunJob&)>& progress,
                                    const RecordOptions& record) {
     std::vector<EngineResult> results(jobs.size());
-    std::atomic<std::size_t> next{0};
     std::mutex lock;
-    std::exception_ptr failure;
     int done = 0;
-    auto worker = [&] {
-        for (std::size_t i = next++; i < jobs.size(); i = next++) {
-            try {
-                results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record);
-            } catch (...) {
-                std::lock_guard guard(lock);
-                if (!failure) failure = std::current_exception();
-                next = jobs.size();
-                return;
-            }
-            std::lock_guard guard(lock);
-            ++done;
-            if (progress) progress(done, static_cast<int>(jobs.size()), jobs[i]);
-        }
-    };
-    const int count = std::max(1, std::min<int>(threads, static_cast<int>(jobs.size())));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < count; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (failure) std::rethrow_exception(failure);
+    parallel_for(static_cast<int>(jobs.size()), threads, [&](int i) {
+        results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record);
+        std::lock_guard guard(lock);
+        ++done;
+        if (progress) progress(done, static_cast<int>(jobs.size()), jobs[i]);
+    });
     return results;
 }
 

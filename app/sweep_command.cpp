@@ -1,0 +1,59 @@
+// tramp sweep: speed against error — every integrator over a dt ladder against converged
+// references; writes OUT/work_precision.csv.
+#include "app/commands.hpp"
+#include "suite/case_table.hpp"
+#include "suite/parallel.hpp"
+#include "suite/runner.hpp"
+#include "suite/sweep.hpp"
+
+#include <iostream>
+#include <memory>
+#include <mutex>
+
+namespace tramp::app {
+
+namespace {
+
+struct SweepCommandOptions {
+    CaseSelection selection;
+    int jobs = 2;
+    std::string out = "out";
+};
+
+int sweep(const SweepCommandOptions& o) {
+    std::vector<Override> overrides;
+    for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
+    const CaseLibrary library = load_cases(o.selection.cases_dir, overrides, o.selection.case_names);
+    // Without --case: the seed cases with a ball, the ones whose bounces the sweep measures.
+    std::vector<const CaseSpec*> cases;
+    for (const auto& c : library.cases)
+        if (!o.selection.case_names.empty() || (c.has_tag("seed") && c.scene.ball)) cases.push_back(&c);
+    prepare_output_folder(o.out);
+    std::vector<std::vector<SweepPoint>> per_case(cases.size());
+    std::mutex lock;
+    int done = 0;
+    parallel_for(static_cast<int>(cases.size()), o.jobs, [&](int i) {
+        per_case[i] = sweep_case(*cases[i], std::filesystem::path(o.out) / "converged", SweepOptions{});
+        std::lock_guard guard(lock);
+        report_progress(++done, static_cast<int>(cases.size()), cases[i]->name);
+    });
+    std::vector<SweepPoint> points;
+    for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
+    write_work_precision(std::filesystem::path(o.out) / "work_precision.csv", points);
+    std::cout << "wrote " << (std::filesystem::path(o.out) / "work_precision.csv").string() << " (" << points.size()
+              << " points, " << cases.size() << " cases)\n";
+    return 0;
+}
+
+}  // namespace
+
+Command add_sweep_command(CLI::App& app) {
+    auto options = std::make_shared<SweepCommandOptions>();
+    CLI::App* command = app.add_subcommand("sweep", "integrators × dt ladder against converged references: work_precision.csv");
+    add_case_selection(*command, options->selection);
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+    command->add_option("--out", options->out, "output folder")->capture_default_str();
+    return {command, [options] { return sweep(*options); }};
+}
+
+}  // namespace tramp::app
