@@ -30,6 +30,7 @@ target_include_directories(tramp_options INTERFACE ${PROJECT_SOURCE_DIR})
 find_package(Eigen3 3.3 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)   # part of GCC: one large net on both cores
 if(TRAMP_WITH_BULLET)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)

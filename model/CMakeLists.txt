@@ -18,4 +18,4 @@ add_library(tramp_model
   static_problem.cpp
   equilibrium.cpp
 )
-target_link_libraries(tramp_model PUBLIC tramp_options Eigen3::Eigen)
+target_link_libraries(tramp_model PUBLIC tramp_options Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

@@ -4,9 +4,11 @@
 #include "model/gravity_term.hpp"
 #include "model/link_term.hpp"
 
+#include <algorithm>
+
 namespace tramp {
 
-ForceModel::ForceModel(const Scene& scene) : scene_(scene) {
+ForceModel::ForceModel(const Scene& scene, int threads) : scene_(scene), threads_(std::max(1, threads)) {
     validate_scene(scene);
     inverse_mass_.resize(scene.total_nodes());
     int offset = 0;
@@ -19,7 +21,7 @@ ForceModel::ForceModel(const Scene& scene) : scene_(scene) {
     if (scene.gravity != 0) terms_.push_back(std::make_unique<GravityTerm>(scene, inverse_mass_));
     offset = 0;
     for (const auto& t : scene.trampolines) {
-        if (t.stiffness != 0 || t.damping != 0) terms_.push_back(std::make_unique<LinkTerm>(t, offset));
+        if (t.stiffness != 0 || t.damping != 0) terms_.push_back(std::make_unique<LinkTerm>(t, offset, threads_));
         offset += t.node_count();
     }
     if (scene.ball) {

@@ -35,7 +35,7 @@ public:
 
 class ForceModel {
 public:
-    explicit ForceModel(const Scene& scene);
+    explicit ForceModel(const Scene& scene, int threads = 1);
     ForceModel(const ForceModel&) = delete;
     ForceModel& operator=(const ForceModel&) = delete;
     ~ForceModel();
@@ -53,12 +53,14 @@ public:
     double ball_inverse_mass() const { return ball_inverse_mass_; }
     const Scene& scene() const { return scene_; }
     int node_count() const { return static_cast<int>(inverse_mass_.size()); }
+    int threads() const { return threads_; }
     std::vector<std::string> term_names() const;
 
 private:
     Scene scene_;
     Eigen::ArrayXd inverse_mass_;
     double ball_inverse_mass_ = 0;
+    int threads_ = 1;
     std::vector<std::unique_ptr<ForceTerm>> terms_;   // state-dependent terms, in order
     std::vector<std::string> constant_term_names_;
     Forces base_;                                     // sum of the constant terms

@@ -62,8 +62,9 @@ void scatter(int nodes, int n, const double* __restrict horizontal, const double
 
 }  // namespace
 
-LinkTerm::LinkTerm(const TrampolineSpec& t, int node_offset)
-    : offset_(node_offset), n_(t.n), stiffness_(t.stiffness), damping_(t.damping), rest_length_(t.rest_length) {
+LinkTerm::LinkTerm(const TrampolineSpec& t, int node_offset, int threads)
+    : offset_(node_offset), n_(t.n), threads_(threads), stiffness_(t.stiffness), damping_(t.damping),
+      rest_length_(t.rest_length) {
     const int nodes = n_ * n_;
     horizontal_.resize(nodes + 1);
     horizontal_.set_zero();
@@ -77,19 +78,36 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
     double* hx = horizontal_.x.data() + 1;  // hx[i]: link i → i+1
     double* hy = horizontal_.y.data() + 1;
     double* hz = horizontal_.z.data() + 1;
-    // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are not links
-    // and are zeroed below, which is cheaper than breaking the loop at every row end.
-    link_forces(ends(state, offset_, offset_ + 1), nodes - 1, stiffness_, damping_, rest_length_, hx, hy, hz);
-    for (int i = n - 1; i < nodes; i += n) hx[i] = hy[i] = hz[i] = 0.0;
-
     double* vx = vertical_.x.data() + n;  // vx[i]: link i → i+n, zero for i < 0 and i ≥ nodes − n
     double* vy = vertical_.y.data() + n;
     double* vz = vertical_.z.data() + n;
-    link_forces(ends(state, offset_, offset_ + n), nodes - n, stiffness_, damping_, rest_length_, vx, vy, vz);
-
-    scatter(nodes, n, hx, vx, forces.node.x.data() + offset_);
-    scatter(nodes, n, hy, vy, forces.node.y.data() + offset_);
-    scatter(nodes, n, hz, vz, forces.node.z.data() + offset_);
+    // Threads take contiguous slices of the links, then (after the implicit barrier) of the nodes;
+    // below ~20 000 nodes a step is too short for a second thread to pay for waking up.
+    const int threads = nodes >= 20000 ? threads_ : 1;
+    const int slices = threads;
+    auto slice = [&](int count, int k) { return std::pair<int, int>{count * k / slices, count * (k + 1) / slices}; };
+#pragma omp parallel num_threads(threads) if (threads > 1)
+    {
+#pragma omp for schedule(static)
+        for (int k = 0; k < slices; ++k) {
+            // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are
+            // not links and are zeroed below, which is cheaper than breaking the loop at row ends.
+            const auto [h_begin, h_end] = slice(nodes - 1, k);
+            link_forces(ends(state, offset_ + h_begin, offset_ + h_begin + 1), h_end - h_begin, stiffness_, damping_,
+                        rest_length_, hx + h_begin, hy + h_begin, hz + h_begin);
+            for (int i = h_begin + (n - 1 - h_begin % n); i < h_end; i += n) hx[i] = hy[i] = hz[i] = 0.0;
+            const auto [v_begin, v_end] = slice(nodes - n, k);
+            link_forces(ends(state, offset_ + v_begin, offset_ + v_begin + n), v_end - v_begin, stiffness_, damping_,
+                        rest_length_, vx + v_begin, vy + v_begin, vz + v_begin);
+        }
+#pragma omp for schedule(static)
+        for (int k = 0; k < slices; ++k) {
+            const auto [begin, end] = slice(nodes, k);
+            scatter(end - begin, n, hx + begin, vx + begin, forces.node.x.data() + offset_ + begin);
+            scatter(end - begin, n, hy + begin, vy + begin, forces.node.y.data() + offset_ + begin);
+            scatter(end - begin, n, hz + begin, vz + begin, forces.node.z.data() + offset_ + begin);
+        }
+    }
 }
 
 }  // namespace tramp

@@ -10,13 +10,14 @@ namespace tramp {
 
 class LinkTerm final : public ForceTerm {
 public:
-    LinkTerm(const TrampolineSpec& trampoline, int node_offset);
+    LinkTerm(const TrampolineSpec& trampoline, int node_offset, int threads = 1);
     std::string name() const override { return "links"; }
     void accumulate(const State& state, Forces& forces) const override;
 
 private:
     int offset_;
     int n_;
+    int threads_;
     double stiffness_;     // N/m
     double damping_;       // N·s/m
     double rest_length_;   // m

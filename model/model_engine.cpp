@@ -18,7 +18,7 @@ constexpr double kRunawayFactor = 100.0;
 }  // namespace
 
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
-    : model_(scene), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt) {
+    : model_(scene, run.threads), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt) {
     if (!(dt_ > 0) || !std::isfinite(dt_)) throw std::invalid_argument("dt must be > 0");
     if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, *integrator_);
     initial_energy_ = energy(scene, state_).total();

@@ -68,6 +68,9 @@ struct RunSettings {
     // Off only to measure where a scheme really goes unstable (stability maps, tests of the
     // blow-up guard); every user-facing run keeps the estimate enforced.
     bool enforce_stability_estimate = true;
+    // Threads for one large net's force and update loops (OpenMP); results are the same bits for
+    // any count, since every loop is element-wise.
+    int threads = 1;
 };
 
 // Throws std::invalid_argument naming the parameter when a value is outside its domain.

@@ -5,13 +5,20 @@ namespace tramp {
 void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     model.evaluate(state, forces_);
     const Eigen::ArrayXd& inverse_mass = model.inverse_mass();
+    const int nodes = model.node_count();
+    const int threads = nodes >= 20000 ? model.threads() : 1;   // as in LinkTerm
     // Fixed nodes have inverse mass 0: their velocity stays 0 and their position is unchanged.
-    state.velocity.x += dt * forces_.node.x * inverse_mass;
-    state.velocity.y += dt * forces_.node.y * inverse_mass;
-    state.velocity.z += dt * forces_.node.z * inverse_mass;
-    state.position.x += dt * state.velocity.x;
-    state.position.y += dt * state.velocity.y;
-    state.position.z += dt * state.velocity.z;
+#pragma omp parallel for num_threads(threads) schedule(static) if (threads > 1)
+    for (int k = 0; k < threads; ++k) {
+        const int begin = nodes * k / threads, count = nodes * (k + 1) / threads - begin;
+        auto update = [&](Eigen::ArrayXd& x, Eigen::ArrayXd& v, const Eigen::ArrayXd& f) {
+            v.segment(begin, count) += dt * f.segment(begin, count) * inverse_mass.segment(begin, count);
+            x.segment(begin, count) += dt * v.segment(begin, count);
+        };
+        update(state.position.x, state.velocity.x, forces_.node.x);
+        update(state.position.y, state.velocity.y, forces_.node.y);
+        update(state.position.z, state.velocity.z, forces_.node.z);
+    }
     state.ball_velocity += dt * ball_inverse_mass * forces_.ball;
     state.ball_position += dt * state.ball_velocity;
     state.time += dt;

@@ -10,6 +10,7 @@ add_library(tramp_suite
   parallel.cpp
   convergence.cpp
   sweep.cpp
+  bench.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

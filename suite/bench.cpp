@@ -1,0 +1,72 @@
+#include "suite/bench.hpp"
+
+#include "suite/csv.hpp"
+#include "suite/engine_factory.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace tramp {
+
+namespace {
+
+Scene bench_scene(int n, bool contact) {
+    TrampolineSpec t;
+    t.n = n;
+    t.spacing = 6.0 / (n - 1);
+    Scene s;
+    s.trampolines = {t};
+    BallSpec ball;
+    // Held (release far in the future) so the measured state stays the same for every step.
+    ball.release_time = 1e9;
+    ball.position = contact ? Vec3(0.013, 0.007, ball.radius - 0.05) : Vec3(0, 0, ball.radius + 5);
+    s.ball = ball;
+    return s;
+}
+
+BenchRow measure(const std::string& engine, const std::string& integrator, int n, int threads, bool contact,
+                 const BenchOptions& o) {
+    RunSettings run;
+    run.dt = o.dt;
+    run.integrator = integrator;
+    run.threads = threads;
+    const double work = engine == "model" ? o.model_node_steps : o.bullet_node_steps;
+    BenchRow row{engine, integrator, n, threads, contact ? 1 : 0, std::max(10L, std::lround(work / (double(n) * n))), INFINITY};
+    for (int r = 0; r < o.repeats; ++r) {
+        auto e = make_engine(engine, bench_scene(n, contact), run);
+        for (int k = 0; k < 5; ++k) e->step();   // warm caches and Bullet's lazy set-up
+        const auto start = std::chrono::steady_clock::now();
+        for (long k = 0; k < row.steps; ++k) e->step();
+        row.seconds = std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    }
+    return row;
+}
+
+}  // namespace
+
+std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(const BenchRow&)>& on_row) {
+    std::vector<BenchRow> rows;
+    auto add = [&](BenchRow row) {
+        if (on_row) on_row(row);
+        rows.push_back(std::move(row));
+    };
+    for (int n : o.sizes)
+        for (bool contact : {false, true}) {
+            add(measure("model", "symplectic_euler", n, 1, contact, o));
+            if (n >= 301) add(measure("model", "symplectic_euler", n, 2, contact, o));
+            if (o.with_bullet && bullet_available()) add(measure("bullet", "deformable", n, 1, contact, o));
+        }
+    return rows;
+}
+
+void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& r : rows)
+        out.push_back({r.engine, r.integrator, std::to_string(r.n), std::to_string(r.threads), std::to_string(r.contact),
+                       std::to_string(r.steps), csv::format_number(r.seconds), csv::format_number(r.node_steps_per_second())});
+    csv::write_file_atomic(path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"},
+                           out);
+}
+
+}  // namespace tramp

@@ -1,0 +1,33 @@
+// tramp bench (issue 5): node-steps per second of the model and Bullet on the same scenes and dt,
+// n = 7, 31, 101, 301, the net kept the seed's 6 m square (spacing 6/(n − 1)), the ball held
+// either 5 m above the net (contact 0) or pressed 5 cm into its centre (contact 1).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+struct BenchRow {
+    std::string engine, integrator;
+    int n = 0, threads = 1, contact = 0;
+    long steps = 0;
+    double seconds = 0;   // wall time of the steps, best of repeats
+    double node_steps_per_second() const { return seconds > 0 ? double(n) * n * steps / seconds : 0; }
+};
+
+struct BenchOptions {
+    std::vector<int> sizes = {7, 31, 101, 301};
+    double dt = 1e-4;                 // s, stable for every size and both engines
+    double model_node_steps = 3e8;    // work per model measurement (about 1 s)
+    double bullet_node_steps = 3e6;   // Bullet is ~100× slower per node-step
+    int repeats = 3;
+    bool with_bullet = true;
+};
+
+std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
+void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
+
+}  // namespace tramp
