@@ -11,6 +11,7 @@ add_library(tramp_model
   velocity_verlet.cpp
   rk4.cpp
   contact_substep.cpp
+  implicit_euler.cpp
   derivative.cpp
   stability.cpp
   model_engine.cpp

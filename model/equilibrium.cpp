@@ -1,5 +1,7 @@
 #include "model/equilibrium.hpp"
 
+#include "model/link_tangent.hpp"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
@@ -77,12 +79,8 @@ private:
         const Vec3 d = s.position.at(b) - s.position.at(a);
         const double length = d.norm();
         if (length == 0) return;
-        const Vec3 e = d / length;
-        // f_a = k·(L − L0)·e; ∂f_a/∂d = k·[(1 − L0/L)·I + (L0/L)·e·eᵀ].
-        const Vec3 f = t.stiffness * (length - t.rest_length) * e;
-        const double ratio = t.rest_length / length;
-        const Matrix3 j = t.stiffness * ((1.0 - ratio) * Matrix3::Identity() + ratio * e * e.transpose());
-        add_pair(u_.block_of_node[a], u_.block_of_node[b], f, j, r, k);
+        const Vec3 f = t.stiffness * (length - t.rest_length) * d / length;   // f_a = k·(L − L0)·d̂
+        add_pair(u_.block_of_node[a], u_.block_of_node[b], f, link_tangent(d, t.stiffness, t.rest_length), r, k);
     }
 
     void add_ball(const State& s, Eigen::VectorXd& r, Triplets* k) const {

@@ -13,7 +13,7 @@
 namespace tramp {
 
 struct SweepOptions {
-    std::vector<std::string> integrators = {"symplectic_euler", "velocity_verlet", "rk4", "contact_substep"};
+    std::vector<std::string> integrators = {"symplectic_euler", "velocity_verlet", "rk4", "implicit_euler", "contact_substep"};
     std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};   // × the case's dt
     std::vector<double> bullet_dt_factors = {2, 1, 0.5, 0.25};
     int repeats = 3;            // CPU time is the minimum over repeats (runs under 1 s CPU)
