@@ -28,6 +28,9 @@ void add_case_selection(CLI::App& command, CaseSelection& selection);
 
 Command add_run_command(CLI::App& app);
 Command add_validate_command(CLI::App& app);
+Command add_sweep_command(CLI::App& app);
+Command add_bench_command(CLI::App& app);
+Command add_report_command(CLI::App& app);
 
 // The parsed options of a subcommand, as they would be typed again.
 std::string join_arguments(const CLI::App& command);

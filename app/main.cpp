@@ -11,6 +11,9 @@ int main(int argc, char** argv) {
     const std::vector<tramp::app::Command> commands = {
         tramp::app::add_run_command(app),
         tramp::app::add_validate_command(app),
+        tramp::app::add_sweep_command(app),
+        tramp::app::add_bench_command(app),
+        tramp::app::add_report_command(app),
     };
     try {
         app.parse(argc, argv);

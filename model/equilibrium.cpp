@@ -129,19 +129,55 @@ bool solve(const Eigen::SparseMatrix<double>& k, const Eigen::VectorXd& r, Eigen
 
 }  // namespace
 
+namespace {
+
+// Newton from `start`; on success also checks that the equilibrium is stable (K positive
+// definite), since a compressed (slack) net also balances gravity as an inverted arch.
+EquilibriumResult newton(const Scene& scene, const State& start, const EquilibriumOptions& options);
+
+}  // namespace
+
 EquilibriumResult solve_equilibrium(const Scene& scene, const EquilibriumOptions& options) {
     validate_scene(scene);
+    bool any_rest_length = false;
+    for (const auto& t : scene.trampolines) any_rest_length = any_rest_length || t.rest_length > 0;
+    if (!any_rest_length) return newton(scene, initial_state(scene), options);
+    // Start from the zero-rest-length net, which is linear and always hangs: from the flat state a
+    // slack net may converge to the arch above it.
+    Scene linear = scene;
+    for (auto& t : linear.trampolines) t.rest_length = 0;
+    const EquilibriumResult hanging = newton(linear, initial_state(linear), options);
+    if (hanging.converged) {
+        State start = initial_state(scene);
+        start.position = hanging.state.position;
+        start.ball_position = hanging.state.ball_position;
+        EquilibriumResult warm = newton(scene, start, options);
+        if (warm.converged) return warm;
+    }
+    return newton(scene, initial_state(scene), options);
+}
+
+namespace {
+
+bool stable(const Eigen::SparseMatrix<double>& k) {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(k);
+    return ldlt.info() == Eigen::Success && (ldlt.vectorD().array() > 0).all();
+}
+
+EquilibriumResult newton(const Scene& scene, const State& start, const EquilibriumOptions& options) {
     const Unknowns unknowns = number_unknowns(scene);
     const EquilibriumSystem system(scene, unknowns);
     EquilibriumResult result;
-    result.state = initial_state(scene);
+    result.state = start;
     Triplets triplets;
     Eigen::SparseMatrix<double> k(3 * unknowns.blocks, 3 * unknowns.blocks);
     Eigen::VectorXd r = system.residual(result.state, &triplets);
     for (result.iterations = 0; result.iterations < options.max_iterations; ++result.iterations) {
         result.residual = r.lpNorm<Eigen::Infinity>();
         if (result.residual < options.residual_tolerance) {
-            result.converged = true;
+            k.setFromTriplets(triplets.begin(), triplets.end());
+            result.converged = stable(k);
+            if (!result.converged) result.failure = "the equilibrium found is unstable (tangent stiffness not positive definite)";
             return result;
         }
         k.setFromTriplets(triplets.begin(), triplets.end());
@@ -170,9 +206,10 @@ EquilibriumResult solve_equilibrium(const Scene& scene, const EquilibriumOptions
         r = system.residual(result.state, &triplets);
     }
     result.residual = r.lpNorm<Eigen::Infinity>();
-    result.converged = result.residual < options.residual_tolerance;
-    if (!result.converged) result.failure = "no convergence in " + std::to_string(options.max_iterations) + " Newton iterations";
+    result.failure = "no convergence in " + std::to_string(options.max_iterations) + " Newton iterations";
     return result;
 }
+
+}  // namespace
 
 }  // namespace tramp

@@ -1,5 +1,6 @@
 #include "model/observables.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tramp {
@@ -21,6 +22,24 @@ ContactCount count_contacts(const Scene& scene, const State& state) {
         offset += nodes;
     }
     return count;
+}
+
+bool ball_behind_net(const Scene& scene, const State& state) {
+    if (!scene.ball) return false;
+    for (int t = 0; t < static_cast<int>(scene.trampolines.size()); ++t) {
+        const TrampolineSpec& spec = scene.trampolines[t];
+        const Vec3 ball = spec.to_local(state.ball_position);
+        const double h = spec.half_width();
+        if (std::abs(ball.x()) > h || std::abs(ball.y()) > h) continue;
+        const int ix = std::clamp(static_cast<int>(std::floor((ball.x() + h) / spec.spacing)), 0, spec.n - 2);
+        const int iy = std::clamp(static_cast<int>(std::floor((ball.y() + h) / spec.spacing)), 0, spec.n - 2);
+        const int corner = scene.node_offset(t) + ix + spec.n * iy;
+        double lowest = INFINITY;
+        for (int node : {corner, corner + 1, corner + spec.n, corner + spec.n + 1})
+            lowest = std::min(lowest, spec.to_local(state.position.at(node)).z());
+        if (ball.z() < lowest) return true;
+    }
+    return false;
 }
 
 Energy energy(const Scene& scene, const State& state) {

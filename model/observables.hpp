@@ -16,6 +16,11 @@ struct ContactCount {
 // same nodes through its search window; a test holds the two equal).
 ContactCount count_contacts(const Scene& scene, const State& state);
 
+// Whether the ball's centre is behind a net: inside a plate's footprint and below (along its
+// normal) the lowest of the four nodes of the grid cell it is over. A ball held or thrown back by
+// the net stays in front of that cell; one that punched or slipped through is behind it.
+bool ball_behind_net(const Scene& scene, const State& state);
+
 struct Energy {
     double kinetic = 0;        // nodes and ball (J)
     double gravitational = 0;  // free nodes and ball, m·g·z with z = 0 as reference (J)

@@ -1,1 +1,30 @@
-add_library(tramp_reports INTERFACE)
+# Report rendering (spec §1): SVG charts, one self-contained HTML page and a Markdown summary,
+# drawn from a run's output tables alone.
+add_library(tramp_reports
+  svg.cpp
+  ticks.cpp
+  plot.cpp
+  loglog.cpp
+  number_format.cpp
+  table_reader.cpp
+  result_tables.cpp
+  series_tables.cpp
+  sweep_tables.cpp
+  run_data.cpp
+  phases.cpp
+  summary.cpp
+  chart_height.cpp
+  chart_scene.cpp
+  chart_checks.cpp
+  chart_work_precision.cpp
+  chart_bench.cpp
+  chart_stability.cpp
+  html_page.cpp
+  html_summary.cpp
+  html_checks.cpp
+  html_case.cpp
+  html_studies.cpp
+  markdown_report.cpp
+  report.cpp
+)
+target_link_libraries(tramp_reports PUBLIC tramp_suite tramp_options)

@@ -36,7 +36,7 @@ double to_number(const Source& s) {
     try {
         return csv::parse_number(s.cell, s.file, s.column);
     } catch (const csv::Error&) {
-        throw InputError(s.where + ": '" + s.text + "' is not a number");
+        throw InputError(s.where + ": " + csv::quoted_for_message(s.text) + " is not a number");
     }
 }
 
@@ -120,13 +120,13 @@ void check_header(const csv::Table& table, const std::vector<Column<Target>>& co
             for (const auto& k : keys) known += k + ", ";
             for (const auto& c : columns) known += c.name + (&c == &columns.back() ? "" : ", ");
             throw InputError(table.file + ":" + std::to_string(cell.line) + ":" + std::to_string(cell.column) +
-                             ": unknown column '" + cell.text + "' (known: " + known + ")");
+                             ": unknown column " + csv::quoted_for_message(cell.text) + " (known: " + known + ")");
         }
     }
     for (const auto& key : keys)
         if (table.column(key) < 0)
             throw InputError(table.file + ":" + std::to_string(table.header.front().line) +
-                             ":1: missing required column '" + key + "'");
+                             ":1: missing required column " + csv::quoted_for_message(key) + "");
 }
 
 std::string position(const std::string& file, const csv::Cell& cell) {
@@ -145,7 +145,7 @@ std::string cell_position(const csv::Table& table, const csv::Row& row, const st
 
 const csv::Cell& key_cell(const csv::Table& table, const csv::Row& row, const std::string& key) {
     const csv::Cell& cell = row.cells[table.column(key)];
-    if (cell.text.empty()) throw InputError(position(table.file, cell) + ": column '" + key + "' is required");
+    if (cell.text.empty()) throw InputError(position(table.file, cell) + ": column " + csv::quoted_for_message(key) + " is required");
     return cell;
 }
 
@@ -175,7 +175,7 @@ void fill(Target& target, const csv::Table& table, const csv::Row& row, const st
             // Checked before the conversion to int, which would overflow far outside the range.
             const double v = to_number(source);
             if (v != std::floor(v) || v < 3 || v > 10001)
-                fail_at(source, "column 'n': '" + source.text + "' must be a whole number from 3 to 10001");
+                fail_at(source, "column 'n': " + csv::quoted_for_message(source.text) + " must be a whole number from 3 to 10001");
         }
         column.apply(target, source.text, [&] { return to_number(source); });
     }
@@ -199,8 +199,8 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
             std::string what = e.what();
             what = what.substr(0, what.find(" (trampoline"));
             // The message starts with the parameter's name: point at its cell when it has one.
-            throw InputError(cell_position(table, row, what.substr(0, what.find(' ')), overrides) + ": scene '" + name.text +
-                             "': " + what);
+            throw InputError(cell_position(table, row, what.substr(0, what.find(' ')), overrides) + ": scene " + csv::quoted_for_message(name.text) +
+                             ": " + what);
         }
         scenes[name.text].push_back({t, row});
     }
@@ -223,7 +223,7 @@ Override parse_override(const std::string& text) {
 const CaseSpec& CaseLibrary::find(const std::string& name) const {
     for (const auto& c : cases)
         if (c.name == name) return c;
-    throw InputError("unknown case '" + name + "' in " + (folder / "cases.csv").string());
+    throw InputError("unknown case " + csv::quoted_for_message(name) + " in " + (folder / "cases.csv").string());
 }
 
 CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Override>& overrides,
@@ -232,7 +232,7 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
     for (const auto& o : overrides) {
         if (find_column(scene_columns(), o.key)) scene_overrides.push_back(o);
         else if (find_column(case_columns(), o.key)) case_overrides.push_back(o);
-        else throw InputError("--set " + o.key + "=" + o.value + ": unknown key '" + o.key + "'");
+        else throw InputError("--set " + o.key + "=" + o.value + ": unknown key " + csv::quoted_for_message(o.key));
     }
     const auto scenes = read_scenes(folder / "scenes.csv", scene_overrides);
     const csv::Table table = csv::read_file(folder / "cases.csv");
@@ -245,12 +245,12 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         const csv::Cell& name = key_cell(table, row, "case");
         const csv::Cell& scene_cell = key_cell(table, row, "scene");
         if (!seen.insert(name.text).second)
-            throw InputError(position(table.file, name) + ": duplicate case '" + name.text + "'");
+            throw InputError(position(table.file, name) + ": duplicate case " + csv::quoted_for_message(name.text) + "");
         const bool wanted = selected.empty() || std::find(selected.begin(), selected.end(), name.text) != selected.end();
         if (!wanted) continue;
         const auto scene = scenes.find(scene_cell.text);
         if (scene == scenes.end())
-            throw InputError(position(table.file, scene_cell) + ": unknown scene '" + scene_cell.text + "'");
+            throw InputError(position(table.file, scene_cell) + ": unknown scene " + csv::quoted_for_message(scene_cell.text) + "");
 
         CaseDraft draft;
         draft.spec.name = name.text;
@@ -258,22 +258,23 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         for (const auto& [trampoline, scene_row] : scene->second) draft.spec.scene.trampolines.push_back(trampoline);
         fill(draft, table, row, case_columns(), case_overrides);
         auto fail = [&](const std::string& column, const std::string& what) {
-            throw InputError(cell_position(table, row, column, case_overrides) + ": case '" + name.text + "': " + what);
+            throw InputError(cell_position(table, row, column, case_overrides) + ": case " + csv::quoted_for_message(name.text) + ": " + what);
         };
         if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
         if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;
         for (const auto& engine : draft.spec.engines) {
             const auto known = known_engines();
             if (std::find(known.begin(), known.end(), engine) == known.end())
-                fail("engines", "unknown engine '" + engine + "' (known: model, bullet, exact)");
+                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: model, bullet, exact)");
         }
         const RunSettings& run = draft.spec.run;
         if (!(run.dt > 0)) fail("dt", "dt must be > 0");
         if (!(run.duration > 0)) fail("duration", "duration must be > 0");
-        try {
-            make_integrator(run.integrator);
-        } catch (const std::invalid_argument& e) {
-            fail("integrator", e.what());
+        const auto integrators = integrator_names();
+        if (std::find(integrators.begin(), integrators.end(), run.integrator) == integrators.end()) {
+            std::string known;
+            for (const auto& i : integrators) known += (known.empty() ? "" : ", ") + i;
+            fail("integrator", "unknown integrator " + csv::quoted_for_message(run.integrator) + " (known: " + known + ")");
         }
         try {
             validate_scene(draft.spec.scene);
@@ -284,7 +285,7 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         library.cases.push_back(std::move(draft.spec));
     }
     for (const auto& name : selected)
-        if (!seen.count(name)) throw InputError("unknown case '" + name + "' in " + table.file);
+        if (!seen.count(name)) throw InputError("unknown case " + csv::quoted_for_message(name) + " in " + table.file);
     return library;
 }
 

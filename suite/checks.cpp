@@ -19,15 +19,15 @@ std::string at(const std::string& file, const csv::Cell& cell) {
 void require_columns(const csv::Table& table, const std::vector<std::string>& columns) {
     for (const auto& cell : table.header)
         if (std::find(columns.begin(), columns.end(), cell.text) == columns.end())
-            throw InputError(at(table.file, cell) + ": unknown column '" + cell.text + "'");
+            throw InputError(at(table.file, cell) + ": unknown column " + csv::quoted_for_message(cell.text) + "");
     for (const auto& name : columns)
         if (table.column(name) < 0)
-            throw InputError(table.file + ":" + std::to_string(table.header.front().line) + ":1: missing required column '" + name + "'");
+            throw InputError(table.file + ":" + std::to_string(table.header.front().line) + ":1: missing required column " + csv::quoted_for_message(name) + "");
 }
 
 const csv::Cell& cell(const csv::Table& table, const csv::Row& row, const std::string& column) {
     const csv::Cell& c = row.cells[table.column(column)];
-    if (c.text.empty()) throw InputError(at(table.file, c) + ": column '" + column + "' is required");
+    if (c.text.empty()) throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + " is required");
     return c;
 }
 
@@ -36,7 +36,7 @@ void require_one_of(const csv::Table& table, const csv::Cell& c, const std::stri
     if (std::find(allowed.begin(), allowed.end(), c.text) != allowed.end()) return;
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw InputError(at(table.file, c) + ": column '" + column + "': '" + c.text + "' is not one of " + list);
+    throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + ": " + csv::quoted_for_message(c.text) + " is not one of " + list);
 }
 
 }  // namespace
@@ -55,7 +55,7 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         c.case_name = name.text;
         bool known = false;
         for (const auto& spec : library.cases) known = known || spec.name == c.case_name;
-        if (!known) throw InputError(at(table.file, name) + ": unknown case '" + c.case_name + "'");
+        if (!known) throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
         require_one_of(table, reference, "reference", {"exact", "bullet", "model", "baseline"});

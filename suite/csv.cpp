@@ -288,10 +288,12 @@ std::string read_whole_file(const fs::path& path) {
 
 // Comma, quote, CR and LF would split or end the field. A leading '#' on the first field would
 // turn the record into a comment, and a record of one empty field into a blank line; our reader
-// would silently drop either, so they are quoted too.
+// would silently drop either, so they are quoted too, as is a leading byte order mark.
 bool needs_quotes(std::string_view field, bool first, bool only) {
   if (field.find_first_of(",\"\r\n") != std::string_view::npos) return true;
   if (first && field.starts_with('#')) return true;
+  // A byte order mark at the start of the file would be dropped as one.
+  if (first && field.starts_with("\xEF\xBB\xBF")) return true;
   return only && field.empty();
 }
 
@@ -398,6 +400,8 @@ void write_text_atomic(const fs::path& path, std::string_view text) {
     write_failed(path, "cannot rename " + temp.string() + " over it: " + ec.message());
   }
 }
+
+std::string quoted_for_message(std::string_view text) { return for_message(text); }
 
 std::string format_number(double value) {
   if (std::isnan(value)) return "nan";  // to_chars may say "-nan"; the sign of a NaN means nothing here

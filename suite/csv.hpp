@@ -83,6 +83,10 @@ void write_text_atomic(const std::filesystem::path& path, std::string_view text)
 // non-finite values.
 std::string format_number(double value);
 
+// User text for an error message: in single quotes, control characters escaped (one line), cut
+// short past 60 bytes. Every message that repeats a cell or argument goes through this.
+std::string quoted_for_message(std::string_view text);
+
 // The whole cell must be a finite decimal number (std::from_chars syntax: no surrounding spaces,
 // no leading '+', no hex, no "nan"/"inf"). Throws Error at the cell, e.g.
 // "<file>:<l>:<c>: column 'dt': 'abc' is not a number".

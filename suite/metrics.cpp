@@ -74,3 +74,13 @@ Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) {
 }
 
 }  // namespace tramp
+
+namespace tramp {
+
+Metric passage_metric(const Trajectory& trajectory) {
+    for (const Sample& s : trajectory)
+        if (s.behind_net && s.contacts == 0) return {"passed_through", 1.0};
+    return {"passed_through", 0.0};
+}
+
+}  // namespace tramp

@@ -35,3 +35,13 @@ std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_fligh
 Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight = 0.05);
 
 }  // namespace tramp
+
+namespace tramp {
+
+// `passed_through` (1 or 0) for a run with a ball: at some sample the ball was behind a net
+// (Sample::behind_net: below the cell it is over) and touching no node — it went through (a heavy
+// ball punching through, a small ball slipping between nodes) rather than being held or thrown
+// back. A ball deep in a sagging net stays in front of its cell and does not count.
+Metric passage_metric(const Trajectory& trajectory);
+
+}  // namespace tramp

@@ -11,6 +11,7 @@
 #include "suite/parallel.hpp"
 #include "suite/vtk_frames.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <mutex>
 
@@ -18,20 +19,24 @@ namespace tramp {
 
 namespace {
 
-// Relaxation stops at 1e-9 m/s (spec §4); a budget keeps a case that never settles finite.
-constexpr long kRelaxationSteps = 2'000'000;
+// Relaxation stops at 1e-9 m/s (spec §4); a budget of node-steps keeps a case that never
+// settles (or a very fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps,
+// and 5e8 node-steps (a few seconds of CPU).
+long relaxation_budget(const Scene& problem) {
+    return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
+}
 
 Sample sample_of(const Engine& engine) {
     const State& s = engine.state();
     const ContactCount contacts = engine.contacts();
     return {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline,
-            energy(engine.scene(), s).total()};
+            energy(engine.scene(), s).total(), ball_behind_net(engine.scene(), s)};
 }
 
 void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
     auto relaxed = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
         auto engine = make_engine(engine_name, problem, c.run);
-        const RelaxationResult r = relax(*engine, kRelaxationSteps);
+        const RelaxationResult r = relax(*engine, relaxation_budget(problem));
         if (r.ball_left_the_net) {
             result.notes.push_back(std::string(what) + ": no resting state, the ball left the net during relaxation");
             return std::nullopt;
@@ -108,6 +113,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     const double cpu = thread_cpu_seconds() - start - recording_seconds;
     if (frames) frames->finish();
     for (const Metric& m : dynamic_metrics(result.trajectory)) result.metrics.push_back(m);
+    if (c.scene.ball) result.metrics.push_back(passage_metric(result.trajectory));
     result.metrics.push_back({"steps", static_cast<double>(steps)});
     result.metrics.push_back({"cpu_seconds", cpu});
 }

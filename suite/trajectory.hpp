@@ -15,6 +15,7 @@ struct Sample {
     int contacts = 0;             // nodes within the ball radius
     int first_trampoline = -1;    // lowest trampoline index among them
     double energy = 0;            // J, kinetic + gravitational + spring + penalty
+    bool behind_net = false;      // ball_behind_net() at this state
 };
 
 using Trajectory = std::vector<Sample>;

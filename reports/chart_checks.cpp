@@ -1,0 +1,64 @@
+// Every check's difference against its tolerance: one bar per check on a log scale.
+#include "reports/charts.hpp"
+#include "reports/number_format.hpp"
+#include "reports/palette.hpp"
+#include "reports/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tramp::reports {
+
+std::string checks_chart(const std::vector<CheckOutcome>& checks) {
+    // The axis spans the finite positive ratios and always includes 1 (the tolerance) with a
+    // decade of room on each side; zero differences sit at its left end.
+    double lo = std::numeric_limits<double>::infinity(), hi = 10;
+    for (const auto& c : checks) {
+        const auto r = c.ratio();
+        if (r && std::isfinite(*r) && *r > 0) lo = std::min(lo, *r), hi = std::max(hi, *r);
+    }
+    lo = std::min(std::isfinite(lo) ? lo : 0.1, 0.1);
+    // Beyond 10⁻¹⁰ and 10⁶ nothing is learned about closeness to 1; such bars stop at the edge and
+    // their labels still give the true ratio.
+    lo = std::max(lo, 1e-10);
+    hi = std::min(hi, 1e6);
+    const double row_h = 18, label_w = 400;
+    const double rows = static_cast<double>(std::max<std::size_t>(checks.size(), 1));
+    Svg svg(1060, 28 + rows * row_h + 8 + 46, "checks: difference / tolerance");
+    Ticks y;
+    y.lo = 0, y.hi = rows, y.major = {0, rows};
+    Plot plot(svg, log_axis(lo, hi, "difference / tolerance (log scale; the check fails above 1)"), {y, ""}, 0, label_w);
+    svg.text({10, 18}, "Checks — difference against tolerance", {13, Anchor::start, true, "#222", 0});
+    plot.frame(false);
+    const Ticks x = log_ticks(lo, hi);
+    for (std::size_t i = 0; i < checks.size(); ++i) {
+        const CheckOutcome& c = checks[i];
+        const double top = plot.top() + static_cast<double>(i) * row_h;
+        const double mid = top + row_h / 2;
+        const std::string colour = c.passed() ? palette::pass : palette::fail;
+        svg.text({plot.left() - 8, mid + 4}, c.id(), {11, Anchor::end, false, "#222", 0});
+        const auto r = c.ratio();
+        const std::string tip = c.id() + ": " + c.status + ", difference " + display_number(c.difference) + ", tolerance " +
+                                display_number(c.tolerance) + " (" + c.kind + ")";
+        if (!r) {
+            svg.text({plot.left() + 6, mid + 4}, "MISSING: no value to compare", {11, Anchor::start, true, palette::fail, 0});
+            continue;
+        }
+        const double end = *r <= x.lo ? plot.left() : *r >= x.hi ? plot.right() : plot.px(*r);
+        svg.rect(plot.left(), top + 3, std::max(end - plot.left(), 2.0), row_h - 6, {}, {colour, 0.85}, tip);
+        std::string note = c.status + " " + display_number(*r, 3);
+        if (*r == 0) note = c.status + " (difference 0)";
+        // The note goes right of the bar, or right of the tolerance line when it would cross it.
+        double note_x = std::min(end, plot.right() - 80) + 5;
+        const double note_w = 6.0 * static_cast<double>(note.size());
+        if (note_x < plot.px(1) && note_x + note_w > plot.px(1) - 2) note_x = plot.px(1) + 5;
+        svg.text({note_x, mid + 4}, note, {10, Anchor::start, false, "#222", 0});
+    }
+    // The tolerance: a check fails to the right of this line.
+    svg.line({plot.px(1), plot.top()}, {plot.px(1), plot.bottom()}, {palette::black, 1.8, "5 3", 1});
+    svg.text({plot.px(1) + 4, plot.top() - 4}, "tolerance", {10, Anchor::start, false, "#222", 0});
+    return svg.str();
+}
+
+}  // namespace tramp::reports

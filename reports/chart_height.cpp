@@ -1,0 +1,68 @@
+// Ball height z(t) for one case.
+#include "reports/charts.hpp"
+#include "reports/number_format.hpp"
+#include "reports/palette.hpp"
+#include "reports/phases.hpp"
+#include "reports/plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace tramp::reports {
+
+std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series) {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, z_lo = t_lo, z_hi = -t_lo;
+    for (const auto& s : series) {
+        for (std::size_t i = 0; i < s.ball->t.size(); ++i) {
+            if (!std::isfinite(s.ball->t[i]) || !std::isfinite(s.ball->z[i])) continue;
+            t_lo = std::min(t_lo, s.ball->t[i]), t_hi = std::max(t_hi, s.ball->t[i]);
+            z_lo = std::min(z_lo, s.ball->z[i]), z_hi = std::max(z_hi, s.ball->z[i]);
+        }
+        for (const double a : s.apexes)
+            if (std::isfinite(a)) z_lo = std::min(z_lo, a), z_hi = std::max(z_hi, a);
+    }
+    Svg svg(1060, 340, "ball height of " + case_name);
+    Plot plot(svg, linear_axis(t_lo, t_hi, "time t (s)", 8), linear_axis(z_lo, z_hi, "ball centre height z (m)"), 170);
+    plot.title("Ball height — " + case_name);
+
+    // Shading first, so lines and marks stay on top.
+    std::vector<LegendEntry> legend;
+    for (const auto& s : series) {
+        const std::string colour = palette::engine(s.engine);
+        for (const Interval& run : contact_phases(*s.ball))
+            svg.rect(plot.px(run.begin), plot.top(), plot.px(run.end) - plot.px(run.begin), plot.bottom() - plot.top(), {},
+                     {colour, 0.14},
+                     s.engine + " contact phase " + display_number(run.begin, 4) + "–" + display_number(run.end, 4) + " s");
+    }
+    plot.frame();
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const auto& s = series[i];
+        const std::string colour = palette::engine(s.engine);
+        // The first engine solid and wider; later ones dashed on top, so identical curves stay visible.
+        const Stroke stroke{colour, i == 0 ? 2.0 : 1.6, dash_pattern(static_cast<int>(i)), 1};
+        std::vector<Point> points;
+        for (std::size_t k = 0; k < s.ball->t.size(); ++k) points.push_back(plot.at(s.ball->t[k], s.ball->z[k]));
+        svg.polyline(thin_points(points), stroke);
+        legend.push_back({s.engine, stroke, "", {}});
+        legend.push_back({s.engine + " in contact", {}, "", {colour, 0.14}});
+    }
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const auto& s = series[i];
+        const std::string colour = palette::engine(s.engine);
+        for (const ApexMark& m : locate_apexes(*s.ball, s.apexes)) {
+            const Point p = plot.at(m.t, m.z);
+            svg.circle(p, 4.5, {"white", 1.2, "", 1}, {colour, 1},
+                       s.engine + " apex_" + std::to_string(m.k) + " = " + display_number(m.z) + " m at t ≈ " +
+                           display_number(m.t, 4) + " s");
+            // Labels above for the first engine, below for the others, so two engines' marks at
+            // the same apex do not print over each other.
+            svg.text({p.x, i == 0 ? p.y - 8 : p.y + 17}, std::to_string(m.k), {10, Anchor::middle, false, colour, 0});
+        }
+        if (!s.apexes.empty()) legend.push_back({s.engine + " apex_k", {}, colour, {}});
+    }
+    plot.legend(legend);
+    return svg.str();
+}
+
+}  // namespace tramp::reports

@@ -1,0 +1,40 @@
+// The report's charts, each a complete SVG document (each drawn in its own chart_*.cpp). They
+// take the tables as read from OUT and draw nothing they would have to simulate.
+#pragma once
+
+#include "reports/run_data.hpp"
+
+#include <string>
+#include <vector>
+
+namespace tramp::reports {
+
+// One engine's trajectory for the height chart, with its apex_1, apex_2, … from metrics.csv.
+struct HeightSeries {
+    std::string engine;
+    const BallSeries* ball = nullptr;
+    std::vector<double> apexes;
+};
+
+// Ball height z(t), engines overlaid, contact phases (contacts > 0) shaded, apexes marked.
+std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series);
+
+// The nets and the ball seen from +x, slightly above, at each snapshot moment (one row of small
+// multiples per engine); the flat scene at t = 0 when no snapshots were written.
+std::string scene_chart(const CaseData& c);
+
+// One bar per check: difference / tolerance on a log scale, a line at 1, PASS green, FAIL red.
+std::string checks_chart(const std::vector<CheckOutcome>& checks);
+
+// Relative error against CPU time, log-log, one line per engine, integrator and metric, for the
+// points of one case.
+std::string work_precision_chart(const std::string& case_name, const std::vector<WorkPrecisionPoint>& points);
+
+// Node-steps per second against nodes per net (n²), log-log, one line per engine, integrator,
+// threads and contact.
+std::string bench_chart(const std::vector<BenchPoint>& points);
+
+// Largest stable dt against contact stiffness, log-log, with the stability estimate dashed.
+std::string stability_chart(const std::vector<StabilityPoint>& points);
+
+}  // namespace tramp::reports

@@ -1,0 +1,110 @@
+// One case's section of report.html: what the case is, the ball height and the scene, every
+// metric by engine, and the checks on them.
+#include "reports/charts.hpp"
+#include "reports/html_parts.hpp"
+#include "reports/number_format.hpp"
+#include "reports/summary.hpp"
+#include "reports/svg.hpp"
+
+namespace tramp::reports::html {
+
+namespace {
+
+std::string joined(const std::vector<std::string>& items) {
+    std::string s;
+    for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+    return s.empty() ? "—" : s;
+}
+
+std::string facts(const CaseSpec& spec) {
+    const Scene& scene = spec.scene;
+    std::string nets;
+    for (const auto& t : scene.trampolines)
+        nets += (nets.empty() ? "" : "; ") + std::to_string(t.n) + "×" + std::to_string(t.n) + ", spacing " +
+                display_number(t.spacing) + " m, theta_x " + display_number(t.theta_x) + " rad, centre (" +
+                display_number(t.translation.x()) + ", " + display_number(t.translation.y()) + ", " +
+                display_number(t.translation.z()) + ") m";
+    std::string ball = "none";
+    if (scene.ball)
+        ball = display_number(scene.ball->mass) + " kg, radius " + display_number(scene.ball->radius) + " m, from (" +
+               display_number(scene.ball->position.x()) + ", " + display_number(scene.ball->position.y()) + ", " +
+               display_number(scene.ball->position.z()) + ") m, contact stiffness " +
+               display_number(scene.ball->contact_stiffness) + " N/m";
+    auto fact = [](const std::string& k, const std::string& v) {
+        return "<dt>" + xml_escape(k) + "</dt><dd>" + xml_escape(v) + "</dd>\n";
+    };
+    return "<dl class=\"facts\">\n" + fact("scene", spec.scene_name + " (" + std::to_string(scene.trampolines.size()) +
+                                                       (scene.trampolines.size() == 1 ? " trampoline)" : " trampolines)")) +
+           fact("nets", nets) + fact("ball", ball) +
+           fact("run", "dt " + display_number(spec.run.dt) + " s, duration " + display_number(spec.run.duration) + " s, " +
+                           spec.run.integrator + ", gravity " + display_number(scene.gravity) + " m/s²") +
+           fact("engines", joined(spec.engines)) + fact("tags", joined(spec.tags)) + "</dl>\n";
+}
+
+std::string metrics_table(const RunData& data, const std::string& name) {
+    const MetricTable t = metric_table(data, name, true);
+    if (t.metrics.empty()) return "<p>No metrics for this case in metrics.csv.</p>\n";
+    std::vector<std::string> header = {"metric"};
+    header.insert(header.end(), t.columns.begin(), t.columns.end());
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& m : t.metrics) {
+        std::vector<std::string> row = {m};
+        for (const auto& c : t.columns) row.push_back(display_number(t.value(m, c)));
+        rows.push_back(std::move(row));
+    }
+    return table(header, rows, {}, 1);
+}
+
+std::string checks_table(const RunData& data, const std::string& name) {
+    const auto checks = checks_of(data, name);
+    if (checks.empty()) return "";
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> classes;
+    int passed = 0;
+    for (const CheckOutcome* k : checks) {
+        rows.push_back(check_row(*k, false));
+        classes.push_back(k->passed() ? "pass" : "fail");
+        passed += k->passed();
+    }
+    return "<h3>Checks: " + std::to_string(passed) + " of " + std::to_string(checks.size()) + " passed</h3>\n" +
+           table(check_header(false), rows, classes, 4);
+}
+
+std::string figures(const RunData& data, const CaseData& c) {
+    std::string s;
+    // The height chart only for a case with a ball: without one, ball.csv holds zeros.
+    const bool has_ball = !c.spec || c.spec->scene.ball.has_value();
+    std::vector<HeightSeries> series;
+    for (const auto& run : c.runs)
+        if (!run.ball.empty()) series.push_back({run.engine, &run.ball, apex_values(data, c.name, run.engine)});
+    if (has_ball && !series.empty())
+        s += "<figure>\n" + height_chart(c.name, series) +
+             "<figcaption>Ball centre height against time; shaded over each contact phase (contacts &gt; 0 in ball.csv, "
+             "flights shorter than 0.05 s joined, as spec §4 defines the phases); dots mark apex_k from "
+             "metrics.csv (hover for values).</figcaption>\n</figure>\n";
+    if (c.spec || !c.runs.empty())
+        s += "<figure>\n" + scene_chart(c) +
+             "<figcaption>The nets and the ball at the snapshot moments (0, ¼, ½, ¾ and the end of the run), drawn to "
+             "scale.</figcaption>\n</figure>\n";
+    return s;
+}
+
+}  // namespace
+
+// What the case is, then the pictures, then the numbers: the metrics and the checks on them.
+std::string case_section(const RunData& data, std::size_t index) {
+    const CaseData& c = data.cases[index];
+    std::string s = "<section id=\"" + case_anchor(index, c.name) + "\">\n<h2>Case " + xml_escape(c.name) + "</h2>\n";
+    if (c.spec) {
+        if (!c.spec->description.empty()) s += "<p class=\"description\">" + xml_escape(c.spec->description) + "</p>\n";
+        s += facts(*c.spec);
+    } else {
+        s += "<p>This case is not in the copy of the case tables (OUT/cases), so only its results are shown.</p>\n";
+    }
+    s += figures(data, c);
+    s += "<h3>Metrics</h3>\n" + metrics_table(data, c.name);
+    s += checks_table(data, c.name);
+    return s + "</section>\n";
+}
+
+}  // namespace tramp::reports::html

@@ -1,0 +1,48 @@
+// The checks section of report.html: one bar per check (which names every check), then the
+// failed ones in a table; each case's section lists its own checks in full.
+#include "reports/charts.hpp"
+#include "reports/html_parts.hpp"
+#include "reports/number_format.hpp"
+#include "reports/summary.hpp"
+#include "reports/svg.hpp"
+
+namespace tramp::reports::html {
+
+std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
+    std::vector<std::string> row = {c.status, c.case_name, c.metric, c.reference, c.candidate,
+                                    display_number(c.reference_value), display_number(c.candidate_value),
+                                    display_number(c.difference), display_number(c.tolerance) + " " + c.kind,
+                                    c.ratio() ? display_number(*c.ratio(), 3) : "—"};
+    if (!with_case) row.erase(row.begin() + 1);
+    return row;
+}
+
+std::vector<std::string> check_header(bool with_case) {
+    std::vector<std::string> header = {"status",          "case",       "metric",    "reference",
+                                       "candidate",       "reference value", "candidate value", "difference",
+                                       "tolerance",       "difference / tolerance"};
+    if (!with_case) header.erase(header.begin() + 1);
+    return header;
+}
+
+std::string checks_section(const RunData& data) {
+    std::string s = "<section id=\"checks\">\n<h2>Checks</h2>\n";
+    if (!data.checks) return s + "<p>This output has no checks.csv (run <code>tramp validate</code>).</p>\n</section>\n";
+    if (data.checks->empty()) return s + "<p>checks.csv lists no checks.</p>\n</section>\n";
+    s += "<figure>\n" + checks_chart(*data.checks) +
+         "<figcaption>Each check's difference divided by its tolerance, on a log scale: a check passes to the left of "
+         "the dashed line at 1. A relative check (rel) divides the difference by the reference's magnitude first. "
+         "Differences of exactly 0 sit at the left edge.</figcaption>\n</figure>\n";
+    std::vector<std::vector<std::string>> rows;
+    std::vector<std::string> classes;
+    for (const auto& c : *data.checks)
+        if (!c.passed()) {
+            rows.push_back(check_row(c));
+            classes.push_back("fail");
+        }
+    if (rows.empty())
+        return s + "<p>Every check passed; each case's section below lists its checks with their values.</p>\n</section>\n";
+    return s + "<h3>Failed checks</h3>\n" + table(check_header(), rows, classes, 5) + "</section>\n";
+}
+
+}  // namespace tramp::reports::html

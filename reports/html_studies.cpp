@@ -1,0 +1,36 @@
+// The optional studies of report.html: work precision, benchmark and stability map, each only
+// when its table is in OUT.
+#include "reports/charts.hpp"
+#include "reports/html_parts.hpp"
+#include "reports/svg.hpp"
+
+#include <algorithm>
+
+namespace tramp::reports::html {
+
+std::string studies_section(const RunData& data) {
+    if (data.work_precision.empty() && data.bench.empty() && data.stability.empty()) return "";
+    std::string s = "<section id=\"studies\">\n<h2>Studies</h2>\n";
+    if (!data.work_precision.empty()) {
+        s += "<h3>Work–precision (work_precision.csv)</h3>\n";
+        std::vector<std::string> cases;
+        for (const auto& p : data.work_precision)
+            if (std::find(cases.begin(), cases.end(), p.case_name) == cases.end()) cases.push_back(p.case_name);
+        for (const auto& c : cases)
+            s += "<figure>\n" + work_precision_chart(c, data.work_precision) +
+                 "<figcaption>Relative error against the converged reference versus CPU time for case " + xml_escape(c) +
+                 "; lower left is better.</figcaption>\n</figure>\n";
+    }
+    if (!data.bench.empty())
+        s += "<h3>Benchmark (bench.csv)</h3>\n<figure>\n" + bench_chart(data.bench) +
+             "<figcaption>Node-steps per second against the number of nodes per net; flat lines scale "
+             "linearly.</figcaption>\n</figure>\n";
+    if (!data.stability.empty())
+        s += "<h3>Stability map (stability_map.csv)</h3>\n<figure>\n" + stability_chart(data.stability) +
+             "<figcaption>Largest time step that stayed stable (solid) and the integrator's estimate "
+             "(dashed) against the contact stiffness; the estimate should stay below the solid line.</figcaption>\n"
+             "</figure>\n";
+    return s + "</section>\n";
+}
+
+}  // namespace tramp::reports::html

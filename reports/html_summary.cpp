@@ -1,0 +1,62 @@
+// The top of report.html: the verdict, the worst discrepancy, where the numbers came from, and
+// the table of contents.
+#include "reports/html_parts.hpp"
+#include "reports/number_format.hpp"
+#include "reports/summary.hpp"
+#include "reports/svg.hpp"
+
+namespace tramp::reports::html {
+
+namespace {
+
+std::string fact(const std::string& name, const std::string& value) {
+    return "<dt>" + xml_escape(name) + "</dt><dd>" + xml_escape(value) + "</dd>\n";
+}
+
+std::string bullet_text(const RunData& data) {
+    const std::string v = data.info_value("bullet_version");
+    return v == "none" ? "none (built without Bullet, TRAMP_WITH_BULLET=OFF)" : v;
+}
+
+}  // namespace
+
+std::string summary_section(const RunData& data) {
+    std::string s = "<section id=\"summary\">\n";
+    if (!data.checks) {
+        s += "<div class=\"verdict none\">No checks in this output: it was written by <code>tramp run</code>; "
+             "<code>tramp validate</code> judges the checks.</div>\n";
+    } else {
+        const CheckTotals t = check_totals(*data.checks);
+        std::string text = std::to_string(t.passed) + " passed, " + std::to_string(t.failed) + " failed";
+        if (t.missing > 0) text += " (" + std::to_string(t.missing) + " of them missing a value)";
+        text += " — " + std::to_string(data.checks->size()) + " checks";
+        s += std::string("<div class=\"verdict ") + (t.failed == 0 ? "pass" : "fail") + "\">" + xml_escape(text) + "</div>\n";
+    }
+    s += "<dl class=\"facts\">\n";
+    if (data.checks) {
+        const CheckOutcome* worst = worst_check(*data.checks);
+        s += fact("worst discrepancy",
+                  worst ? worst->id() + ": difference " + display_number(worst->difference) + " against tolerance " +
+                              display_number(worst->tolerance) + " (" + worst->kind + "), " + display_number(*worst->ratio(), 3) +
+                              "× the tolerance, " + worst->status
+                        : "none (no check produced a difference)");
+    }
+    s += fact("Bullet version and build", bullet_text(data));
+    s += fact("date (UTC)", data.info_value("date_utc"));
+    s += fact("git commit", data.info_value("git_commit"));
+    s += fact("command", data.info_value("command"));
+    s += fact("output folder", data.out.string());
+    s += fact("cases", std::to_string(data.cases.size()) + ", " + std::to_string(data.metrics.size()) + " metric values");
+    return s + "</dl>\n</section>\n";
+}
+
+std::string contents_section(const RunData& data) {
+    std::string s = "<nav>\n<h2>Contents</h2>\n<ul>\n<li><a href=\"#checks\">Checks</a></li>\n";
+    for (std::size_t i = 0; i < data.cases.size(); ++i)
+        s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escape(data.cases[i].name) + "</a></li>\n";
+    if (!data.work_precision.empty() || !data.bench.empty() || !data.stability.empty())
+        s += "<li><a href=\"#studies\">Studies</a></li>\n";
+    return s + "</ul>\n</nav>\n";
+}
+
+}  // namespace tramp::reports::html

@@ -1,0 +1,108 @@
+// report.md: the few lines a CI job summary or a pull request comment needs — the totals, the
+// worst discrepancy, the failed checks, and every case's metrics side by side.
+#include "reports/number_format.hpp"
+#include "reports/report.hpp"
+#include "reports/summary.hpp"
+
+namespace tramp::reports {
+
+namespace {
+
+// A table cell: pipes would split it and raw < > & could open HTML, which GitHub renders.
+std::string cell(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+            case '|': out += "\\|"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '&': out += "&amp;"; break;
+            case '\n': case '\r': out += ' '; break;
+            default: out += c;
+        }
+    }
+    return out;
+}
+
+std::string row(const std::vector<std::string>& cells) {
+    std::string r = "|";
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) about " " + std::string.
+    for (const auto& c : cells) {
+        r += ' ';
+        r += cell(c);
+        r += " |";
+    }
+    return r + "\n";
+}
+
+std::string rule(std::size_t columns, std::size_t numeric_from) {
+    std::string r = "|";
+    for (std::size_t i = 0; i < columns; ++i) r += i >= numeric_from ? " ---: |" : " --- |";
+    return r + "\n";
+}
+
+}  // namespace
+
+std::string render_markdown(const RunData& data) {
+    std::string md = "# trampoline-validate report\n\n";
+    if (data.checks) {
+        const CheckTotals t = check_totals(*data.checks);
+        md += std::string(t.failed == 0 ? "✅" : "❌") + " **" + std::to_string(t.passed) + " passed, " +
+              std::to_string(t.failed) + " failed**" +
+              (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
+              std::to_string(data.checks->size()) + " checks\n\n";
+        const CheckOutcome* worst = worst_check(*data.checks);
+        if (worst)
+            md += "Worst discrepancy: " + cell(worst->id()) + " — difference " + display_number(worst->difference) +
+                  " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind) + "), " +
+                  display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status) + ")\n\n";
+    } else {
+        md += "No checks in this output (written by `tramp run`).\n\n";
+    }
+    // bullet_version names itself ("Bullet 3.24 (float64)"), or is "none" for a build without it.
+    const std::string bullet = data.info_value("bullet_version");
+    md += (bullet == "none" ? std::string("built without Bullet") : cell(bullet)) + " · " +
+          cell(data.info_value("date_utc")) + " · commit " +
+          cell(data.info_value("git_commit")) + " · " + std::to_string(data.cases.size()) + " cases\n\n";
+
+    if (data.checks) {
+        std::vector<const CheckOutcome*> failed;
+        for (const auto& c : *data.checks)
+            if (!c.passed()) failed.push_back(&c);
+        md += "## Failed checks\n\n";
+        if (failed.empty()) {
+            md += "None.\n\n";
+        } else {
+            md += row({"check", "status", "reference value", "candidate value", "difference", "tolerance", "difference / tolerance"});
+            md += rule(7, 2);
+            for (const CheckOutcome* c : failed)
+                md += row({c->id(), c->status, display_number(c->reference_value), display_number(c->candidate_value),
+                           display_number(c->difference), display_number(c->tolerance) + " " + c->kind,
+                           c->ratio() ? display_number(*c->ratio(), 3) : "—"});
+            md += "\n";
+        }
+    }
+
+    md += "## Metrics by case\n\n";
+    for (const auto& c : data.cases) {
+        const MetricTable t = metric_table(data, c.name, false);
+        md += "### " + cell(c.name) + "\n\n";
+        if (t.metrics.empty()) {
+            md += "No metrics.\n\n";
+            continue;
+        }
+        std::vector<std::string> header = {"metric"};
+        header.insert(header.end(), t.columns.begin(), t.columns.end());
+        md += row(header) + rule(header.size(), 1);
+        for (const auto& m : t.metrics) {
+            std::vector<std::string> r = {m};
+            for (const auto& col : t.columns) r.push_back(display_number(t.value(m, col)));
+            md += row(r);
+        }
+        md += "\n";
+    }
+    md += "Charts and every check: report.html in the same folder.\n";
+    return md;
+}
+
+}  // namespace tramp::reports

@@ -1,0 +1,54 @@
+// run_info.csv, metrics.csv and checks.csv: the small tables at the top of a run's folder.
+#include "reports/run_data.hpp"
+#include "reports/table_reader.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace tramp::reports {
+
+std::string CheckOutcome::id() const { return case_name + "/" + metric + "/" + reference + "/" + candidate; }
+
+std::optional<double> CheckOutcome::ratio() const {
+    if (!difference) return std::nullopt;
+    if (tolerance > 0) return *difference / tolerance;
+    return *difference == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+}
+
+std::map<std::string, std::string> load_run_info(const std::filesystem::path& path) {
+    const TableReader t(path, {"key", "value"});
+    std::map<std::string, std::string> info;
+    for (std::size_t i = 0; i < t.size(); ++i) info[t.text(i, "key")] = t.text(i, "value");
+    return info;
+}
+
+std::vector<MetricValue> load_metric_values(const std::filesystem::path& path) {
+    const TableReader t(path, {"case", "engine", "metric", "value"});
+    std::vector<MetricValue> values;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        values.push_back({t.text(i, "case"), t.text(i, "engine"), t.text(i, "metric"), t.number(i, "value")});
+    return values;
+}
+
+std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path) {
+    const TableReader t(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value",
+                               "difference", "tolerance", "kind", "status"});
+    std::vector<CheckOutcome> checks;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        CheckOutcome c;
+        c.case_name = t.text(i, "case");
+        c.metric = t.text(i, "metric");
+        c.reference = t.text(i, "reference");
+        c.candidate = t.text(i, "candidate");
+        c.reference_value = t.optional_number(i, "reference_value");
+        c.candidate_value = t.optional_number(i, "candidate_value");
+        c.difference = t.optional_number(i, "difference");
+        c.tolerance = t.number(i, "tolerance");
+        c.kind = t.text(i, "kind");
+        c.status = t.text(i, "status");
+        checks.push_back(std::move(c));
+    }
+    return checks;
+}
+
+}  // namespace tramp::reports

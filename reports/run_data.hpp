@@ -1,0 +1,107 @@
+// Everything a report shows, read from a run's output folder alone (spec §1: reports/ renders
+// from the suite's tables, never by running an engine). Optional files that are absent leave
+// their part empty; a required file that is absent or malformed is an InputError naming it.
+#pragma once
+
+#include "model/scene.hpp"
+#include "suite/case_table.hpp"
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tramp::reports {
+
+struct MetricValue {
+    std::string case_name, engine, metric;
+    double value = 0;
+};
+
+// One row of OUT/checks.csv.
+struct CheckOutcome {
+    std::string case_name, metric, reference, candidate;
+    std::optional<double> reference_value, candidate_value, difference;
+    double tolerance = 0;
+    std::string kind;     // abs or rel
+    std::string status;   // PASS, FAIL, MISSING
+    bool passed() const { return status == "PASS"; }
+    // "seed_drop/rest_sag/exact/model", as the suite names a check.
+    std::string id() const;
+    // difference / tolerance: how far into its budget the check went (> 1 fails). None when the
+    // value is missing; infinite for a nonzero difference against a zero tolerance.
+    std::optional<double> ratio() const;
+};
+
+// OUT/<case>/<engine>/ball.csv, column by column.
+struct BallSeries {
+    std::vector<double> t, x, y, z;
+    std::vector<int> contacts;
+    std::vector<double> energy;
+    bool empty() const { return t.empty(); }
+};
+
+// One moment of OUT/<case>/<engine>/snapshots.csv: every node (global index) and the ball.
+struct SceneFrame {
+    double time = 0;
+    std::vector<Vec3> nodes;
+    Vec3 ball = Vec3::Zero();
+};
+
+struct EngineRun {
+    std::string engine;
+    BallSeries ball;
+    std::vector<SceneFrame> frames;   // empty when snapshots.csv is absent (very large nets)
+};
+
+struct CaseData {
+    std::string name;
+    std::optional<CaseSpec> spec;   // from OUT/cases, when the tables were copied there
+    std::vector<EngineRun> runs;    // dynamic runs found on disk: model, bullet, then others
+};
+
+struct WorkPrecisionPoint {
+    std::string case_name, engine, integrator, metric;
+    double dt = 0, cpu_seconds = 0, error = 0;
+};
+
+struct BenchPoint {
+    std::string engine, integrator;
+    long n = 0, threads = 0, contact = 0, steps = 0;
+    double seconds = 0, node_steps_per_second = 0;
+};
+
+struct StabilityPoint {
+    std::string case_name, integrator;
+    double contact_stiffness = 0, dt_estimate = 0, dt_largest_stable = 0;
+};
+
+struct RunData {
+    std::filesystem::path out;
+    std::map<std::string, std::string> info;        // OUT/run_info.csv
+    std::vector<MetricValue> metrics;               // OUT/metrics.csv (required)
+    std::optional<std::vector<CheckOutcome>> checks;   // OUT/checks.csv, written by validate only
+    std::vector<MetricValue> baseline;              // OUT/cases/baseline.csv
+    std::vector<CaseData> cases;                    // every case with a result, cases.csv order first
+    std::vector<WorkPrecisionPoint> work_precision;
+    std::vector<BenchPoint> bench;
+    std::vector<StabilityPoint> stability;
+
+    // run_info value, or `fallback` when the key or the file is missing.
+    std::string info_value(const std::string& key, const std::string& fallback = "unknown") const;
+};
+
+RunData load_run(const std::filesystem::path& out);
+
+// The parts of load_run, one file each.
+std::map<std::string, std::string> load_run_info(const std::filesystem::path& path);
+std::vector<MetricValue> load_metric_values(const std::filesystem::path& path);
+std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path);
+BallSeries load_ball(const std::filesystem::path& path);
+std::vector<SceneFrame> load_snapshots(const std::filesystem::path& path);
+std::vector<WorkPrecisionPoint> load_work_precision(const std::filesystem::path& path);
+std::vector<BenchPoint> load_bench(const std::filesystem::path& path);
+std::vector<StabilityPoint> load_stability(const std::filesystem::path& path);
+
+}  // namespace tramp::reports

@@ -1,0 +1,108 @@
+#include "reports/summary.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace tramp::reports {
+
+CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
+    CheckTotals t;
+    for (const auto& c : checks) {
+        if (c.passed())
+            ++t.passed;
+        else
+            ++t.failed;
+        if (c.status == "MISSING") ++t.missing;
+    }
+    return t;
+}
+
+const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks) {
+    const CheckOutcome* worst = nullptr;
+    for (const auto& c : checks)
+        if (c.ratio() && (!worst || *c.ratio() > *worst->ratio())) worst = &c;
+    return worst;
+}
+
+std::optional<double> MetricTable::value(const std::string& metric, const std::string& column) const {
+    const auto it = values.find({metric, column});
+    if (it == values.end()) return std::nullopt;
+    return it->second;
+}
+
+namespace {
+
+// "apex_12" → ("apex", 12); a name without a numeric suffix has index 0.
+std::pair<std::string, long> split_index(const std::string& name) {
+    const auto underscore = name.rfind('_');
+    if (underscore == std::string::npos || underscore + 1 == name.size()) return {name, 0};
+    const std::string tail = name.substr(underscore + 1);
+    if (!std::all_of(tail.begin(), tail.end(), [](unsigned char c) { return std::isdigit(c); }) || tail.size() > 9)
+        return {name, 0};
+    return {name.substr(0, underscore), std::stol(tail)};
+}
+
+int engine_rank(const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : e == "exact" ? 2 : 3; }
+
+}  // namespace
+
+MetricTable metric_table(const RunData& data, const std::string& case_name, bool with_baseline) {
+    MetricTable table;
+    std::vector<std::string> families, engines, baseline_engines;
+    auto note = [&](const MetricValue& m, const std::string& column) {
+        table.values[{m.metric, column}] = m.value;
+        if (std::find(table.metrics.begin(), table.metrics.end(), m.metric) == table.metrics.end()) {
+            table.metrics.push_back(m.metric);
+            const auto family = split_index(m.metric).first;
+            if (std::find(families.begin(), families.end(), family) == families.end()) families.push_back(family);
+        }
+    };
+    for (const auto& m : data.metrics) {
+        if (m.case_name != case_name) continue;
+        note(m, m.engine);
+        if (std::find(engines.begin(), engines.end(), m.engine) == engines.end()) engines.push_back(m.engine);
+    }
+    if (with_baseline)
+        for (const auto& m : data.baseline) {
+            if (m.case_name != case_name) continue;
+            note(m, "baseline " + m.engine);
+            if (std::find(baseline_engines.begin(), baseline_engines.end(), m.engine) == baseline_engines.end())
+                baseline_engines.push_back(m.engine);
+        }
+    auto by_engine = [](const std::string& a, const std::string& b) {
+        return engine_rank(a) != engine_rank(b) ? engine_rank(a) < engine_rank(b) : a < b;
+    };
+    std::sort(engines.begin(), engines.end(), by_engine);
+    std::sort(baseline_engines.begin(), baseline_engines.end(), by_engine);
+    table.columns = engines;
+    for (const auto& e : baseline_engines) table.columns.push_back("baseline " + e);
+    auto family_rank = [&](const std::string& metric) {
+        const auto [family, k] = split_index(metric);
+        return std::make_pair(std::find(families.begin(), families.end(), family) - families.begin(), k);
+    };
+    std::stable_sort(table.metrics.begin(), table.metrics.end(),
+                     [&](const std::string& a, const std::string& b) { return family_rank(a) < family_rank(b); });
+    return table;
+}
+
+std::vector<double> apex_values(const RunData& data, const std::string& case_name, const std::string& engine) {
+    std::map<long, double> by_k;
+    for (const auto& m : data.metrics) {
+        if (m.case_name != case_name || m.engine != engine) continue;
+        const auto [family, k] = split_index(m.metric);
+        if (family == "apex" && k > 0) by_k[k] = m.value;
+    }
+    std::vector<double> values;
+    for (long k = 1; by_k.count(k); ++k) values.push_back(by_k[k]);
+    return values;
+}
+
+std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::string& case_name) {
+    std::vector<const CheckOutcome*> found;
+    if (data.checks)
+        for (const auto& c : *data.checks)
+            if (c.case_name == case_name) found.push_back(&c);
+    return found;
+}
+
+}  // namespace tramp::reports

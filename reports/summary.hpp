@@ -1,0 +1,42 @@
+// The numbers both the HTML page and the Markdown summary lead with: check totals, the worst
+// discrepancy, and per case a table of every metric by engine.
+#pragma once
+
+#include "reports/run_data.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace tramp::reports {
+
+struct CheckTotals {
+    int passed = 0;
+    int failed = 0;    // FAIL and MISSING: a value that was not produced fails its check
+    int missing = 0;   // of those, MISSING
+};
+CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
+
+// The check with the largest difference / tolerance, or null when no check has a difference.
+const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks);
+
+// Every metric of one case by engine: rows in a stable natural order (families as they first
+// appear, apex_2 before apex_10), columns model, bullet, exact, then others, then the blessed
+// baseline values as "baseline <engine>".
+struct MetricTable {
+    std::vector<std::string> metrics;
+    std::vector<std::string> columns;
+    std::map<std::pair<std::string, std::string>, double> values;   // (metric, column)
+    std::optional<double> value(const std::string& metric, const std::string& column) const;
+};
+MetricTable metric_table(const RunData& data, const std::string& case_name, bool with_baseline);
+
+// apex_1, apex_2, … of one case and engine, in k order, stopping at the first gap.
+std::vector<double> apex_values(const RunData& data, const std::string& case_name, const std::string& engine);
+
+// The checks of one case, in checks.csv order.
+std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::string& case_name);
+
+}  // namespace tramp::reports

@@ -1,0 +1,142 @@
+#include "reports/svg.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace tramp::reports {
+
+std::string xml_escape(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (const char c : text) {
+        switch (c) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&#39;"; break;
+            default:
+                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
+                out += c;
+        }
+    }
+    return out;
+}
+
+std::string svg_number(double value) {
+    if (!std::isfinite(value)) return "0";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", value);
+    std::string s = text;
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    if (s == "-0") s = "0";
+    return s;
+}
+
+namespace {
+
+std::string stroke_attributes(const Stroke& s) {
+    std::string a = " stroke=\"" + xml_escape(s.colour) + "\"";
+    if (s.colour != "none") {
+        a += " stroke-width=\"" + svg_number(s.width) + "\"";
+        if (!s.dash.empty()) a += " stroke-dasharray=\"" + xml_escape(s.dash) + "\"";
+        if (s.opacity < 1) a += " stroke-opacity=\"" + svg_number(s.opacity) + "\"";
+    }
+    return a;
+}
+
+std::string fill_attributes(const Fill& f) {
+    std::string a = " fill=\"" + xml_escape(f.colour) + "\"";
+    if (f.colour != "none" && f.opacity < 1) a += " fill-opacity=\"" + svg_number(f.opacity) + "\"";
+    return a;
+}
+
+std::string points_attribute(const std::vector<Point>& points) {
+    std::string a;
+    for (const Point& p : points) {
+        if (!a.empty()) a += ' ';
+        a += svg_number(p.x) + "," + svg_number(p.y);
+    }
+    return a;
+}
+
+}  // namespace
+
+Svg::Svg(double width, double height, std::string_view title) : width_(width), height_(height) {
+    body_ = "<title>" + xml_escape(title) + "</title>\n";
+}
+
+void Svg::element(std::string_view open, std::string_view tooltip) {
+    body_ += open;
+    if (tooltip.empty()) {
+        body_ += "/>\n";
+        return;
+    }
+    // The tag name is what follows '<' up to the first space.
+    const std::string_view name = open.substr(1, open.find(' ') - 1);
+    body_ += "><title>" + xml_escape(tooltip) + "</title></" + std::string(name) + ">\n";
+}
+
+void Svg::line(Point a, Point b, const Stroke& stroke, std::string_view tooltip) {
+    element("<line x1=\"" + svg_number(a.x) + "\" y1=\"" + svg_number(a.y) + "\" x2=\"" + svg_number(b.x) + "\" y2=\"" +
+                svg_number(b.y) + "\"" + stroke_attributes(stroke),
+            tooltip);
+}
+
+void Svg::polyline(const std::vector<Point>& points, const Stroke& stroke) {
+    std::vector<Point> piece;
+    auto flush = [&] {
+        if (piece.size() >= 2)
+            element("<polyline points=\"" + points_attribute(piece) + "\" fill=\"none\"" + stroke_attributes(stroke) +
+                        " stroke-linejoin=\"round\"",
+                    {});
+        piece.clear();
+    };
+    for (const Point& p : points) {
+        if (std::isfinite(p.x) && std::isfinite(p.y))
+            piece.push_back(p);
+        else
+            flush();
+    }
+    flush();
+}
+
+void Svg::polygon(const std::vector<Point>& points, const Stroke& stroke, const Fill& fill) {
+    for (const Point& p : points)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    element("<polygon points=\"" + points_attribute(points) + "\"" + fill_attributes(fill) + stroke_attributes(stroke), {});
+}
+
+void Svg::rect(double x, double y, double w, double h, const Stroke& stroke, const Fill& fill, std::string_view tooltip) {
+    element("<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(std::max(0.0, w)) +
+                "\" height=\"" + svg_number(std::max(0.0, h)) + "\"" + fill_attributes(fill) + stroke_attributes(stroke),
+            tooltip);
+}
+
+void Svg::circle(Point centre, double radius, const Stroke& stroke, const Fill& fill, std::string_view tooltip) {
+    element("<circle cx=\"" + svg_number(centre.x) + "\" cy=\"" + svg_number(centre.y) + "\" r=\"" +
+                svg_number(std::max(0.0, radius)) + "\"" + fill_attributes(fill) + stroke_attributes(stroke),
+            tooltip);
+}
+
+void Svg::text(Point at, std::string_view content, const TextStyle& style) {
+    static const char* const anchors[] = {"start", "middle", "end"};
+    std::string open = "<text x=\"" + svg_number(at.x) + "\" y=\"" + svg_number(at.y) + "\" font-size=\"" +
+                       svg_number(style.size) + "\" fill=\"" + xml_escape(style.colour) + "\"";
+    if (style.anchor != Anchor::start) open += std::string(" text-anchor=\"") + anchors[static_cast<int>(style.anchor)] + "\"";
+    if (style.bold) open += " font-weight=\"bold\"";
+    if (style.rotate != 0)
+        open += " transform=\"rotate(" + svg_number(style.rotate) + " " + svg_number(at.x) + " " + svg_number(at.y) + ")\"";
+    body_ += open + ">" + xml_escape(content) + "</text>\n";
+}
+
+std::string Svg::str() const {
+    const std::string w = svg_number(width_), h = svg_number(height_);
+    // Width and height in px keep the chart at its designed size; the viewBox lets CSS shrink it.
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " +
+           h + "\" font-family=\"DejaVu Sans, Verdana, sans-serif\" role=\"img\">\n" + body_ + "</svg>\n";
+}
+
+}  // namespace tramp::reports

@@ -1,0 +1,51 @@
+#include "reports/table_reader.hpp"
+
+#include "suite/case_table.hpp"
+
+#include <limits>
+
+namespace tramp::reports {
+
+TableReader::TableReader(const std::filesystem::path& path, const std::vector<std::string>& required) {
+    if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such file (run `tramp run` or `tramp validate` first)");
+    try {
+        table_ = csv::read_file(path);
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+    for (const auto& name : required)
+        if (table_.column(name) < 0) throw InputError(path.string() + ":1: missing column '" + name + "'");
+}
+
+const csv::Cell& TableReader::cell(std::size_t row, const std::string& column) const {
+    return table_.rows.at(row).cells.at(static_cast<std::size_t>(table_.column(column)));
+}
+
+const std::string& TableReader::text(std::size_t row, const std::string& column) const { return cell(row, column).text; }
+
+double TableReader::number(std::size_t row, const std::string& column) const {
+    const csv::Cell& c = cell(row, column);
+    if (c.text == "nan") return std::numeric_limits<double>::quiet_NaN();
+    if (c.text == "inf") return std::numeric_limits<double>::infinity();
+    if (c.text == "-inf") return -std::numeric_limits<double>::infinity();
+    try {
+        return csv::parse_number(c, table_.file, column);
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+}
+
+std::optional<double> TableReader::optional_number(std::size_t row, const std::string& column) const {
+    if (cell(row, column).text.empty()) return std::nullopt;
+    return number(row, column);
+}
+
+long TableReader::integer(std::size_t row, const std::string& column) const {
+    try {
+        return csv::parse_integer(cell(row, column), table_.file, column);
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+}
+
+}  // namespace tramp::reports

@@ -1,0 +1,35 @@
+// Reading one of a run's output tables with the suite's CSV reader: required columns looked up
+// by name (extra columns are ignored, so a newer writer's additions do not break old reports),
+// and every problem reported as an InputError naming file, line and column.
+#pragma once
+
+#include "suite/csv.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tramp::reports {
+
+class TableReader {
+public:
+    // Reads `path`; throws InputError when it is missing, malformed or lacks a required column.
+    TableReader(const std::filesystem::path& path, const std::vector<std::string>& required);
+
+    const csv::Table& table() const { return table_; }
+    std::size_t size() const { return table_.rows.size(); }
+
+    const std::string& text(std::size_t row, const std::string& column) const;
+    // A number as csv::format_number writes it: decimal, or nan / inf / -inf.
+    double number(std::size_t row, const std::string& column) const;
+    // An empty cell is no value (checks.csv leaves a value that was not produced empty).
+    std::optional<double> optional_number(std::size_t row, const std::string& column) const;
+    long integer(std::size_t row, const std::string& column) const;
+
+private:
+    const csv::Cell& cell(std::size_t row, const std::string& column) const;
+    csv::Table table_;
+};
+
+}  // namespace tramp::reports

@@ -1,0 +1,203 @@
+// Every class of bad input, in one table (spec §3 case tables, §6 command line): each row runs the
+// `tramp` binary in a fresh folder and asserts exit status 2, exactly one line on stderr naming
+// where the problem is (file:line:column, or the --set parameter, or the folder), and an out
+// folder without metrics.csv, checks.csv or *.tmp-* files afterwards.
+//
+// Some rows overlap cli_test.cpp's CliBadTable on purpose: this is the complete table, that one
+// tests the CLI's other behaviour around it. The rows named regression_* reproduce findings of
+// tests/fuzz (inputs kept in tests/fuzz/regressions/); they fail until the bug is fixed.
+#include "cli_helpers.hpp"
+
+#include "suite/csv.hpp"
+
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace tramp_cli;
+
+enum class OutFolder {
+    fresh,        // DIR/out, not there yet
+    under_file,   // DIR/blocker/out, where DIR/blocker is a regular file: it cannot be created
+    is_file,      // DIR/blocker itself, a regular file
+};
+
+struct BadInputRow {
+    std::string name;
+    std::optional<std::string> scenes = kScenes;   // nullopt: no scenes.csv
+    std::optional<std::string> cases = kCases;     // nullopt: no cases.csv
+    std::optional<std::string> checks;             // checks.csv, for validate; nullopt: none
+    std::string command = "run";
+    std::string args;                              // more arguments
+    OutFolder out = OutFolder::fresh;
+    std::string file;                              // the table the message names ("" for none)
+    std::string at;                                // what follows the file's path: ":line:column:", or ": "
+    std::vector<std::string> what;                 // more pieces of the message; "{out}" is the out folder
+};
+
+void PrintTo(const BadInputRow& r, std::ostream* os) { *os << r.name; }
+
+const std::string kHead = "case,scene,duration,";   // then one more column, at byte 21 of line 2
+const std::string kChecksHead = "case,metric,reference,candidate,tolerance,kind\n";
+const std::string kGoodCheck = "tiny_drop,rest_sag,exact,model,1e-8,abs\n";
+// contact_stiffness 1e6 on 0.1 kg nodes: the estimate is ω ≈ √((8·500 + 2·1e6)/0.1) ≈ 4.5e3 rad/s,
+// so symplectic Euler needs dt ≲ 2/ω ≈ 4.5e-4 s; 2e-3 s is 4.5× above it, far from the boundary.
+const std::string kStiffHead = "case,scene,ball_radius,contact_stiffness,dt,duration,engines\n";
+
+std::vector<BadInputRow> rows() {
+    return {
+        // Malformed CSV.
+        {.name = "unterminated_quote", .cases = kHead + "description\ntiny_drop,tiny,0.05,\"never closed\n",
+         .file = "cases.csv", .at = ":2:21:", .what = {"never closed"}},
+        {.name = "ragged_row_short", .cases = "case,scene,duration\ntiny_drop,tiny\n", .file = "cases.csv",
+         .at = ":2:15:", .what = {"2 cells", "header has 3"}},
+        {.name = "ragged_row_long", .scenes = "scene,n\ntiny,3,4\n", .file = "scenes.csv", .at = ":2:8:",
+         .what = {"3 cells", "header has 2"}},
+        {.name = "quote_inside_unquoted_field", .cases = "case,scene,duration\ntiny_drop,ti\"ny,0.05\n",
+         .file = "cases.csv", .at = ":2:13:", .what = {"quote"}},
+        {.name = "invalid_utf8", .cases = "case,scene,duration\ntiny_drop,tiny\xff,0.05\n", .file = "cases.csv",
+         .at = ":2:15:", .what = {"UTF-8"}},
+        // Unknown and missing columns.
+        {.name = "unknown_column_scenes", .scenes = "scene,n,colour\ntiny,3,red\n", .file = "scenes.csv",
+         .at = ":1:9:", .what = {"colour"}},
+        {.name = "unknown_column_cases", .cases = kHead + "colour\ntiny_drop,tiny,0.05,red\n", .file = "cases.csv",
+         .at = ":1:21:", .what = {"colour"}},
+        {.name = "missing_required_column", .cases = "scene,duration\ntiny,0.05\n", .file = "cases.csv",
+         .at = ":1:", .what = {"'case'"}},
+        // Wrong types.
+        {.name = "text_in_number_column", .cases = "case,scene,duration\ntiny_drop,tiny,fast\n", .file = "cases.csv",
+         .at = ":2:16:", .what = {"duration", "fast"}},
+        {.name = "text_in_scene_number_column", .scenes = "scene,n,spacing\ntiny,3,wide\n", .file = "scenes.csv",
+         .at = ":2:8:", .what = {"spacing", "wide"}},
+        {.name = "n_not_whole", .scenes = "scene,n\ntiny,3.5\n", .file = "scenes.csv", .at = ":2:6:", .what = {"'n'"}},
+        // Non-finite numbers.
+        {.name = "nan_cell", .cases = kHead + "dt\ntiny_drop,tiny,0.05,nan\n", .file = "cases.csv", .at = ":2:21:",
+         .what = {"dt", "nan"}},
+        {.name = "infinity_cell", .scenes = "scene,n,stiffness\ntiny,3,inf\n", .file = "scenes.csv", .at = ":2:8:",
+         .what = {"stiffness", "inf"}},
+        {.name = "minus_infinity_cell", .cases = kHead + "ball_z\ntiny_drop,tiny,0.05,-inf\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"ball_z"}},
+        {.name = "overflowing_number", .cases = kHead + "ball_z\ntiny_drop,tiny,0.05,1e999\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"ball_z", "1e999"}},
+        {.name = "nan_by_set", .args = "--set dt=nan", .what = {"--set dt=nan"}},
+        // Values out of their domain.
+        {.name = "node_mass_zero", .scenes = "scene,n,node_mass\ntiny,3,0\n", .file = "scenes.csv", .at = ":2:8:",
+         .what = {"node_mass"}},
+        {.name = "node_mass_negative", .scenes = "scene,n,node_mass\ntiny,3,-0.1\n", .file = "scenes.csv",
+         .at = ":2:8:", .what = {"node_mass"}},
+        {.name = "node_mass_zero_by_set", .args = "--set node_mass=0", .what = {"--set node_mass=0", "node_mass"}},
+        {.name = "ball_mass_negative", .cases = kHead + "ball_mass\ntiny_drop,tiny,0.05,-1\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"ball_mass"}},
+        {.name = "ball_mass_negative_by_set", .args = "--set ball_mass=-1", .what = {"--set ball_mass=-1"}},
+        {.name = "n_two", .scenes = "scene,n\ntiny,2\n", .file = "scenes.csv", .at = ":2:6:", .what = {"'n'"}},
+        {.name = "n_zero", .scenes = "scene,n\ntiny,0\n", .file = "scenes.csv", .at = ":2:6:", .what = {"'n'"}},
+        {.name = "n_negative", .scenes = "scene,n\ntiny,-3\n", .file = "scenes.csv", .at = ":2:6:", .what = {"'n'"}},
+        {.name = "n_two_by_set", .args = "--set n=2", .what = {"--set n=2"}},
+        {.name = "dt_zero", .cases = kHead + "dt\ntiny_drop,tiny,0.05,0\n", .file = "cases.csv", .at = ":2:21:",
+         .what = {"dt"}},
+        {.name = "dt_negative", .cases = kHead + "dt\ntiny_drop,tiny,0.05,-1e-3\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"dt"}},
+        {.name = "dt_zero_by_set", .args = "--set dt=0", .what = {"--set dt=0", "dt"}},
+        {.name = "duration_zero", .cases = "case,scene,duration\ntiny_drop,tiny,0\n", .file = "cases.csv",
+         .at = ":2:16:", .what = {"duration"}},
+        {.name = "duration_negative", .cases = "case,scene,duration\ntiny_drop,tiny,-3\n", .file = "cases.csv",
+         .at = ":2:16:", .what = {"duration"}},
+        {.name = "duration_negative_by_set", .args = "--set duration=-1", .what = {"--set duration=-1", "duration"}},
+        // Unknown names.
+        {.name = "unknown_engine", .cases = kHead + "engines\ntiny_drop,tiny,0.05,model;warp\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"warp"}},
+        {.name = "unknown_integrator", .cases = kHead + "integrator\ntiny_drop,tiny,0.05,rk99\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"rk99"}},
+        {.name = "unknown_integrator_by_set", .args = "--set integrator=rk99", .what = {"--set integrator=rk99", "rk99"}},
+        {.name = "unknown_scene", .cases = "case,scene,duration\ntiny_drop,huge,0.05\n", .file = "cases.csv",
+         .at = ":2:11:", .what = {"huge"}},
+        {.name = "duplicate_case", .cases = "case,scene,duration\ntiny_drop,tiny,0.05\ntiny_drop,tiny,0.05\n",
+         .file = "cases.csv", .at = ":3:1:", .what = {"duplicate", "tiny_drop"}},
+        // Missing files and an output folder that cannot be written.
+        {.name = "missing_scenes_csv", .scenes = std::nullopt, .file = "scenes.csv", .at = ": ", .what = {"cannot open"}},
+        {.name = "missing_cases_csv", .cases = std::nullopt, .file = "cases.csv", .at = ": ", .what = {"cannot open"}},
+        {.name = "out_folder_under_a_file", .out = OutFolder::under_file, .what = {"{out}"}},
+        {.name = "out_folder_is_a_file", .out = OutFolder::is_file, .what = {"{out}"}},
+        // A dt above the stability estimate (spec §5): refused with the estimate and a dt that works.
+        {.name = "unstable_dt_by_set", .cases = kStiffHead + "stiff,tiny,0.5,1e6,1e-4,0.01,model\n",
+         .args = "--set dt=2e-3", .what = {"stiff", "stability estimate", "use dt <="}},
+        {.name = "unstable_dt_in_table", .cases = kStiffHead + "stiff,tiny,0.5,1e6,2e-3,0.01,model\n",
+         .what = {"stiff", "stability estimate", "use dt <="}},
+        // tramp validate with a malformed checks.csv.
+        {.name = "checks_unknown_column",
+         .checks = "case,metric,reference,candidate,tolerance,kind,colour\ntiny_drop,rest_sag,exact,model,1e-8,abs,red\n",
+         .command = "validate", .file = "checks.csv", .at = ":1:48:", .what = {"colour"}},
+        {.name = "checks_missing_column", .checks = "case,metric,reference,candidate,tolerance\ntiny_drop,rest_sag,exact,model,1e-8\n",
+         .command = "validate", .file = "checks.csv", .at = ":1:", .what = {"'kind'"}},
+        {.name = "checks_unknown_case", .checks = kChecksHead + "nosuch,rest_sag,exact,model,1e-8,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:1:", .what = {"nosuch"}},
+        {.name = "checks_bad_kind", .checks = kChecksHead + "tiny_drop,rest_sag,exact,model,1e-8,sqrt\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:37:", .what = {"kind", "sqrt"}},
+        {.name = "checks_bad_reference", .checks = kChecksHead + "tiny_drop,rest_sag,warp,model,1e-8,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:20:", .what = {"reference", "warp"}},
+        {.name = "checks_negative_tolerance", .checks = kChecksHead + "tiny_drop,rest_sag,exact,model,-1e-8,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:32:", .what = {"tolerance"}},
+        {.name = "checks_nan_tolerance", .checks = kChecksHead + "tiny_drop,rest_sag,exact,model,nan,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:32:", .what = {"tolerance"}},
+        {.name = "checks_missing", .command = "validate", .file = "checks.csv", .at = ": ", .what = {"cannot open"}},
+        {.name = "checks_valid_but_tables_bad", .cases = "case,scene,duration\ntiny_drop,tiny,0\n", .checks = kChecksHead + kGoodCheck,
+         .command = "validate", .file = "cases.csv", .at = ":2:16:", .what = {"duration"}},
+        // Found by tests/fuzz (fuzz_cases, tests/fuzz/regressions/fuzz_cases/): a quoted cell may hold a
+        // line break, and messages that quote the cell copy it in raw, so stderr gets two lines.
+        {.name = "regression_line_break_in_unknown_scene", .cases = "case,scene,duration\ntiny_drop,\"ti\nny\",0.05\n",
+         .file = "cases.csv", .at = ":2:11:", .what = {"unknown scene"}},
+        {.name = "regression_line_break_in_unknown_column", .scenes = "scene,n,\"col\nour\"\ntiny,3,1\n",
+         .file = "scenes.csv", .at = ":1:9:", .what = {"unknown column"}},
+        {.name = "regression_line_break_in_unknown_engine", .cases = kHead + "engines\ntiny_drop,tiny,0.05,\"model;wa\nrp\"\n",
+         .file = "cases.csv", .at = ":2:21:", .what = {"unknown engine"}},
+        {.name = "regression_line_break_in_checks_unknown_case",
+         .checks = kChecksHead + "\"no\nsuch\",rest_sag,exact,model,1e-8,abs\n", .command = "validate",
+         .file = "checks.csv", .at = ":2:1:", .what = {"unknown case"}},
+    };
+}
+
+class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputRow> {};
+
+TEST_P(BadInput, ExitsTwoWithOneLineNamingWhereAndWritesNothing) {
+    const BadInputRow& r = GetParam();
+    if (r.scenes) write(dir_ / "cases" / "scenes.csv", *r.scenes);
+    if (r.cases) write(dir_ / "cases" / "cases.csv", *r.cases);
+    if (r.checks) write(dir_ / "cases" / "checks.csv", *r.checks);
+    const fs::path blocker = dir_ / "blocker";
+    fs::path out = out_;
+    if (r.out != OutFolder::fresh) {
+        write(blocker, "a regular file\n");
+        out = r.out == OutFolder::under_file ? blocker / "out" : blocker;
+    }
+
+    const Outcome o = tramp(r.command + " --cases '" + cases_dir() + "' --out '" + out.string() + "' " + r.args);
+
+    std::vector<std::string> expected;
+    if (!r.file.empty()) expected.push_back(cases_file(r.file) + r.at);
+    for (std::string piece : r.what) {
+        if (const auto at = piece.find("{out}"); at != std::string::npos) piece.replace(at, 5, out.string());
+        expected.push_back(piece);
+    }
+    EXPECT_TRUE(bad_input(o, expected));
+    EXPECT_TRUE(out_is_clean(out));
+    if (r.out != OutFolder::fresh) EXPECT_EQ(read_text(blocker), "a regular file\n") << "the blocking file was changed";
+}
+
+INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(rows()),
+                         [](const ::testing::TestParamInfo<BadInputRow>& info) { return info.param.name; });
+
+// Found by tests/fuzz (fuzz_csv, tests/fuzz/regressions/fuzz_csv/): suite/csv.hpp promises that
+// parse() reads back every row format_row() writes, but a first field starting with a UTF-8 byte
+// order mark is written unquoted, and on the first line of a file parse() drops it as the BOM.
+TEST(BadInputRegression, FirstFieldStartingWithAByteOrderMarkReadsBack) {
+    const std::string bom = "\xEF\xBB\xBF";
+    const std::string text = tramp::csv::format_row({bom + "case", "scene"}) + tramp::csv::format_row({"a", "b"});
+    const tramp::csv::Table table = tramp::csv::parse(text, "round_trip.csv");
+    ASSERT_EQ(table.header.size(), 2u);
+    EXPECT_EQ(table.header[0].text, bom + "case") << "written as: " << text;
+}
+
+}  // namespace

@@ -1,0 +1,109 @@
+// End to end in a real browser: a report from a real `tramp validate` rendered by headless
+// Chromium must be a picture with content, and its charts alone must draw visible, coloured
+// marks. No skipping: without chromium or ImageMagick's convert (.ci/packages.txt) this fails.
+#include "process.hpp"
+#include "xml_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#ifndef TRAMP_EXE
+#error "TRAMP_EXE must name the tramp executable"
+#endif
+
+namespace tramp::test {
+namespace {
+
+bool installed(const std::string& program, const fs::path& scratch) {
+    return run_command("command -v " + program, scratch).status == 0;
+}
+
+// Headless Chromium with a fresh profile and nothing that reaches the network.
+::testing::AssertionResult screenshot(const fs::path& html, const fs::path& png, const fs::path& scratch) {
+    const fs::path profile = scratch / ("profile-" + png.stem().string());
+    const Outcome o = run_command("timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+                                  "--no-first-run --disable-component-update --disable-sync --user-data-dir='" +
+                                      profile.string() + "' --screenshot='" + png.string() +
+                                      "' --window-size=1200,2000 'file://" + html.string() + "'",
+                                  scratch);
+    if (o.status != 0 || !fs::exists(png))
+        return ::testing::AssertionFailure() << "chromium exit " << o.status << ", no " << png << ": " << o.err;
+    return ::testing::AssertionSuccess();
+}
+
+struct PictureStats {
+    int width = 0, height = 0;
+    double deviation = 0;   // standard deviation of all samples, 0…1
+    double coloured = 0;    // fraction of pixels with HSB saturation above 40 %
+};
+
+PictureStats measure(const fs::path& png, const fs::path& scratch) {
+    PictureStats s;
+    const Outcome a = run_command("convert '" + png.string() + "' -format '%w %h %[fx:standard_deviation]' info:", scratch);
+    EXPECT_EQ(a.status, 0) << a.err;
+    std::istringstream in(a.out);
+    std::string deviation;
+    in >> s.width >> s.height >> deviation;
+    // ImageMagick 6 prints "-nan" for a picture of one colour: no deviation at all.
+    s.deviation = std::strtod(deviation.c_str(), nullptr);
+    if (!std::isfinite(s.deviation)) s.deviation = 0;
+    const Outcome b = run_command("convert '" + png.string() +
+                                      "' -colorspace HSB -channel G -separate +channel -threshold 40% -format '%[fx:mean]' info:",
+                                  scratch);
+    EXPECT_EQ(b.status, 0) << b.err;
+    s.coloured = std::strtod(b.out.c_str(), nullptr);
+    if (!std::isfinite(s.coloured)) s.coloured = 0;
+    return s;
+}
+
+TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
+    TempFolder dir;
+    ASSERT_TRUE(installed("chromium", dir.path())) << "chromium is not installed (apt-get install chromium; see .ci/packages.txt)";
+    ASSERT_TRUE(installed("convert", dir.path())) << "ImageMagick's convert is not installed (apt-get install imagemagick)";
+
+    write_small_cases(dir.path() / "cases");
+    const fs::path out = dir.path() / "out";
+    const Outcome v = tramp("validate --cases '" + (dir.path() / "cases").string() + "' --out '" + out.string() + "'", dir.path());
+    ASSERT_EQ(v.status, 1) << "one check is meant to fail; stderr: " << v.err;
+    const Outcome r = tramp("report --out '" + out.string() + "'", dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+
+    // Three pages: an empty one (calibrates the measures on this machine), the report, and the
+    // report's charts alone on white, so the charts are judged apart from the page's text.
+    write_text(dir.path() / "blank.html", "<!DOCTYPE html><html><body></body></html>\n");
+    std::string charts = "<!DOCTYPE html><html><head><meta charset=\"utf-8\"/></head><body style=\"margin:0\">\n";
+    const auto svgs = svg_documents(read_text(out / "report.html"));
+    ASSERT_GE(svgs.size(), 3u) << "checks chart, a height chart and scene pictures expected";
+    for (const auto& svg : svgs) charts += svg;
+    write_text(dir.path() / "charts.html", charts + "</body></html>\n");
+
+    ASSERT_TRUE(screenshot(dir.path() / "blank.html", dir.path() / "blank.png", dir.path()));
+    ASSERT_TRUE(screenshot(out / "report.html", dir.path() / "report.png", dir.path()));
+    ASSERT_TRUE(screenshot(dir.path() / "charts.html", dir.path() / "charts.png", dir.path()));
+    const PictureStats blank = measure(dir.path() / "blank.png", dir.path());
+    const PictureStats page = measure(dir.path() / "report.png", dir.path());
+    const PictureStats drawn = measure(dir.path() / "charts.png", dir.path());
+    std::cout << "deviation: blank " << blank.deviation << ", report " << page.deviation << ", charts " << drawn.deviation
+              << "; coloured fraction: charts " << drawn.coloured << "\n";
+
+    EXPECT_EQ(page.width, 1200);
+    EXPECT_EQ(page.height, 2000);
+    // A blank page is one colour: deviation 0, nothing coloured. If not, the measure is broken.
+    EXPECT_LT(blank.deviation, 0.005);
+    EXPECT_LT(blank.coloured, 1e-4);
+    // Thresholds, from renders on Debian 12 with Chromium and DejaVu fonts: the top 2000 px of
+    // a report (text, tables, the checks chart, a height chart) deviate by about 0.12, the charts
+    // alone by about 0.08 with about 0.5 % strongly coloured pixels (bars, lines, the ball). The
+    // limits sit at less than half of that, room for other fonts and anti-aliasing, while a page
+    // that failed to render — blank, or charts drawn as nothing — measures 0.
+    EXPECT_GT(page.deviation, 0.05) << "the report renders (nearly) blank";
+    EXPECT_GT(drawn.deviation, 0.03) << "the charts render (nearly) blank";
+    EXPECT_GT(drawn.coloured, 0.002) << "the charts show no coloured marks";
+}
+
+}  // namespace
+}  // namespace tramp::test

@@ -1,0 +1,71 @@
+// `tramp report` as a user runs it: after a real `tramp validate`, from the output folder alone;
+// and bad usage exiting 2 with one line naming the problem.
+#include "process.hpp"
+#include "reports/svg.hpp"
+#include "suite/csv.hpp"
+#include "xml_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#ifndef TRAMP_EXE
+#error "TRAMP_EXE must name the tramp executable"
+#endif
+
+namespace tramp::test {
+namespace {
+
+TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
+    TempFolder dir;
+    write_small_cases(dir.path() / "cases");
+    const fs::path out = dir.path() / "out";
+    const Outcome v = tramp("validate --cases '" + (dir.path() / "cases").string() + "' --out '" + out.string() + "'", dir.path());
+    ASSERT_EQ(v.status, 1) << "one check is meant to fail; stderr: " << v.err;
+    const Outcome r = tramp("report --out '" + out.string() + "'", dir.path());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("report.html"), std::string::npos);
+    const std::string html = read_text(out / "report.html"), md = read_text(out / "report.md");
+    ASSERT_FALSE(html.empty());
+    ASSERT_FALSE(md.empty());
+    const auto error = xml_error(html);
+    EXPECT_FALSE(error) << *error;
+
+    // Every check that validate judged, by its id, and every case, by its heading.
+    const csv::Table checks = csv::read_file(out / "checks.csv");
+    ASSERT_EQ(checks.rows.size(), 4u);
+    for (const auto& row : checks.rows) {
+        const std::string id = row.cells[0].text + "/" + row.cells[1].text + "/" + row.cells[2].text + "/" + row.cells[3].text;
+        EXPECT_NE(html.find(id), std::string::npos) << id;
+    }
+    for (const char* name : {"bounce", "net_alone"}) {
+        EXPECT_NE(html.find("Case " + std::string(name) + "<"), std::string::npos) << name;
+        EXPECT_NE(md.find("### " + std::string(name)), std::string::npos) << name;
+    }
+    EXPECT_NE(html.find("2 passed, 2 failed"), std::string::npos);
+    EXPECT_NE(html.find(reports::xml_escape("A ball <&> \"quoted\" bouncing")), std::string::npos);
+    EXPECT_EQ(html.find("A ball <&>"), std::string::npos);
+    // The bounce has a trajectory: its height chart with apex marks is on the page.
+    EXPECT_NE(html.find("Ball height — bounce"), std::string::npos);
+    EXPECT_NE(html.find("model apex_1 = "), std::string::npos);
+}
+
+TEST(ReportCommand, MissingMetricsExitsTwoWithOneLineNamingTheFile) {
+    TempFolder dir;
+    const Outcome r = tramp("report --out '" + dir.path().string() + "'", dir.path());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_NE(r.err.find((dir.path() / "metrics.csv").string()), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir.path() / "report.html"));
+}
+
+TEST(ReportCommand, UnknownOptionIsAUsageError) {
+    TempFolder dir;
+    EXPECT_EQ(tramp("report --cases x", dir.path()).status, 2);
+    const Outcome help = tramp("--help", dir.path());
+    EXPECT_EQ(help.status, 0);
+    EXPECT_NE(help.out.find("report"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace tramp::test

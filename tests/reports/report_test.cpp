@@ -1,0 +1,176 @@
+// The whole report rendered in-process from a hand-made output folder: every case and check is
+// named, markup in a description is escaped, the page is well-formed, the summary leads, the
+// Markdown carries totals and failures, and bad input is an InputError naming the file.
+#include "reports/report.hpp"
+#include "reports/svg.hpp"
+#include "sample_out.hpp"
+#include "xml_check.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tramp::reports {
+namespace {
+
+using test::read_text;
+using test::TempFolder;
+using test::write_text;
+
+struct Rendered {
+    std::string html, md;
+};
+
+Rendered render(const std::filesystem::path& out) {
+    const ReportFiles files = write_report(out);
+    EXPECT_EQ(files.html, out / "report.html");
+    EXPECT_EQ(files.markdown, out / "report.md");
+    return {read_text(files.html), read_text(files.markdown)};
+}
+
+TEST(Report, NamesEveryCaseAndEveryCheck) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const Rendered r = render(dir.path());
+    for (const char* name : {"drop", "still", "orphan_case"}) {
+        EXPECT_NE(r.html.find("Case " + std::string(name) + "<"), std::string::npos) << name;
+        EXPECT_NE(r.md.find("### " + std::string(name)), std::string::npos) << name;
+    }
+    for (const char* id : {"drop/rest_sag/exact/model", "drop/apex_1/bullet/model", "still/rest_sag/baseline/model"})
+        EXPECT_NE(r.html.find(id), std::string::npos) << id;
+}
+
+TEST(Report, EscapesMarkupInACaseDescription) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const Rendered r = render(dir.path());
+    EXPECT_EQ(r.html.find(test::kHostileDescription), std::string::npos) << "the description went in unescaped";
+    EXPECT_NE(r.html.find(xml_escape(test::kHostileDescription)), std::string::npos);
+}
+
+TEST(Report, PageAndEveryChartAreWellFormedXml) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const Rendered r = render(dir.path());
+    const auto page_error = test::xml_error(r.html);
+    EXPECT_FALSE(page_error) << *page_error;
+    const auto svgs = test::svg_documents(r.html);
+    // The checks chart, the height chart of `drop`, and the scenes of `drop` and `still`.
+    EXPECT_GE(svgs.size(), 4u);
+    for (const auto& svg : svgs) {
+        const auto error = test::xml_error(svg);
+        EXPECT_FALSE(error) << *error;
+    }
+}
+
+TEST(Report, SelfContainedWithoutScriptOrNetwork) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const Rendered r = render(dir.path());
+    EXPECT_EQ(r.html.find("<script"), std::string::npos);
+    EXPECT_EQ(r.html.find("<link"), std::string::npos);
+    EXPECT_EQ(r.html.find("<img"), std::string::npos);
+    EXPECT_EQ(r.html.find("src="), std::string::npos);
+    EXPECT_EQ(r.html.find("url("), std::string::npos);
+    EXPECT_NE(r.html.find("<style>"), std::string::npos);
+}
+
+TEST(Report, SummaryLeadsWithTotalsWorstDiscrepancyAndProvenance) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const Rendered r = render(dir.path());
+    const std::string top = r.html.substr(0, r.html.find("<h2"));
+    EXPECT_NE(top.find("1 passed, 2 failed"), std::string::npos) << top;
+    EXPECT_NE(top.find("drop/apex_1/bullet/model"), std::string::npos) << "worst discrepancy: " << top;
+    EXPECT_NE(top.find("Bullet 3.24 (float64)"), std::string::npos);
+    EXPECT_NE(top.find("2030-01-02T03:04:05Z"), std::string::npos);
+    EXPECT_NE(top.find("abc123def456"), std::string::npos);
+}
+
+TEST(Report, MarkdownHasTotalsFailedChecksAndMetricTables) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const Rendered r = render(dir.path());
+    EXPECT_NE(r.md.find("1 passed, 2 failed"), std::string::npos);
+    EXPECT_NE(r.md.find("Worst discrepancy: drop/apex_1/bullet/model"), std::string::npos);
+    const std::string failed = r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
+    EXPECT_NE(failed.find("| drop/apex_1/bullet/model | FAIL |"), std::string::npos) << failed;
+    EXPECT_NE(failed.find("| still/rest_sag/baseline/model | MISSING |"), std::string::npos) << failed;
+    EXPECT_EQ(failed.find("drop/rest_sag/exact/model"), std::string::npos) << "a passed check is listed as failed";
+    EXPECT_NE(r.md.find("| metric | model | bullet | exact |"), std::string::npos);
+    EXPECT_NE(r.md.find("| apex_1 | 1.52 | 1.45 | — |"), std::string::npos);
+}
+
+TEST(Report, RunOutputWithoutChecksSaysSo) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    std::filesystem::remove(dir.path() / "checks.csv");
+    const Rendered r = render(dir.path());
+    EXPECT_NE(r.html.find("No checks in this output"), std::string::npos);
+    EXPECT_NE(r.md.find("No checks in this output"), std::string::npos);
+    EXPECT_FALSE(test::xml_error(r.html));
+}
+
+TEST(Report, StudiesAppearOnlyWhenTheirTablesExist) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    EXPECT_EQ(render(dir.path()).html.find("id=\"studies\""), std::string::npos);
+    write_text(dir.path() / "work_precision.csv",
+               "case,engine,integrator,dt,cpu_seconds,metric,error,reference\n"
+               "drop,model,symplectic_euler,0.001,0.01,apex_1,0.08,1.5\ndrop,model,symplectic_euler,0.0005,0.02,apex_1,0.04,1.5\n");
+    write_text(dir.path() / "bench.csv",
+               "engine,integrator,n,threads,contact,steps,seconds,node_steps_per_second\n"
+               "model,symplectic_euler,7,1,0,100,0.001,4.9e6\nmodel,symplectic_euler,31,1,0,100,0.02,4.8e6\n");
+    write_text(dir.path() / "stability_map.csv",
+               "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable\n"
+               "drop,symplectic_euler,1e4,0.002,0.003\ndrop,symplectic_euler,1e5,0.0007,0.001\n");
+    const Rendered r = render(dir.path());
+    EXPECT_NE(r.html.find("id=\"studies\""), std::string::npos);
+    for (const char* title : {"Work–precision — drop", "Benchmark — throughput", "Stability map"})
+        EXPECT_NE(r.html.find(title), std::string::npos) << title;
+    EXPECT_FALSE(test::xml_error(r.html));
+}
+
+TEST(Report, MissingMetricsIsAnInputErrorNamingTheFile) {
+    TempFolder dir;
+    try {
+        write_report(dir.path());
+        FAIL() << "no error for an empty folder";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find((dir.path() / "metrics.csv").string()), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "report.html"));
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "report.md"));
+}
+
+TEST(Report, MalformedTablesAreInputErrorsNamingFileAndColumn) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    write_text(dir.path() / "metrics.csv", "case,engine,metric\ndrop,model,apex_1\n");
+    try {
+        write_report(dir.path());
+        FAIL() << "no error for a metrics.csv without its value column";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("metrics.csv"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("value"), std::string::npos) << e.what();
+    }
+    test::write_sample_out(dir.path());
+    write_text(dir.path() / "drop" / "model" / "ball.csv", "t,x,y,z,vx,vy,vz,contacts,energy\n0,0,0,abc,0,0,0,0,1\n");
+    try {
+        write_report(dir.path());
+        FAIL() << "no error for a non-numeric height";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("ball.csv:2:"), std::string::npos) << e.what();
+    }
+}
+
+TEST(Report, WritesAtomicallyAndReplacesAnOldReport) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    write_text(dir.path() / "report.html", "old");
+    render(dir.path());
+    EXPECT_NE(read_text(dir.path() / "report.html"), "old");
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path()))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp-"), std::string::npos) << entry.path();
+}
+
+}  // namespace
+}  // namespace tramp::reports

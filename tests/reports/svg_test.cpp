@@ -1,0 +1,207 @@
+// The SVG writer and every chart: escaping, number output, and well-formed XML for ordinary,
+// hostile (<&>" in names) and degenerate (empty, zero, non-finite) input.
+#include "reports/charts.hpp"
+#include "reports/svg.hpp"
+#include "xml_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace tramp::reports {
+namespace {
+
+using test::xml_error;
+
+::testing::AssertionResult well_formed(const std::string& xml) {
+    if (const auto error = xml_error(xml)) return ::testing::AssertionFailure() << *error << "\n" << xml.substr(0, 2000);
+    return ::testing::AssertionSuccess();
+}
+
+const std::string kHostile = "a<b & c>\"d\" 'e'";
+
+TEST(XmlChecker, AcceptsWellFormedAndRejectsEachKindOfMistake) {
+    // The checker is the tests' only parser, so it must itself catch what it claims to.
+    EXPECT_FALSE(xml_error("<a x=\"1\"><b/>t &amp; &#38; &#x26;</a>"));
+    EXPECT_FALSE(xml_error("<!DOCTYPE html>\n<html><!-- c < & --><p>x</p></html>"));
+    EXPECT_TRUE(xml_error("<a><b></a></b>"));          // crossed
+    EXPECT_TRUE(xml_error("<a><b></b>"));              // unclosed
+    EXPECT_TRUE(xml_error("<a x=1></a>"));             // unquoted
+    EXPECT_TRUE(xml_error("<a x=\"1\" x=\"2\"></a>")); // duplicate attribute
+    EXPECT_TRUE(xml_error("<a>1 & 2</a>"));            // bare &
+    EXPECT_TRUE(xml_error("<a>1 < 2</a>"));            // bare <
+    EXPECT_TRUE(xml_error("<a x=\"<\"></a>"));         // < in attribute
+    EXPECT_TRUE(xml_error("<a></a><b></b>"));          // two roots
+    EXPECT_TRUE(xml_error("text"));                    // no root
+}
+
+TEST(XmlEscape, EscapesMarkupCharactersAndDropsControlCharacters) {
+    EXPECT_EQ(xml_escape("<&>\"'"), "&lt;&amp;&gt;&quot;&#39;");
+    EXPECT_EQ(xml_escape("plain text, 1.5 m/s²"), "plain text, 1.5 m/s²");
+    EXPECT_EQ(xml_escape(std::string("a\x01" "b\tc\n")), "ab\tc\n");
+}
+
+TEST(SvgNumber, TwoDecimalsAtMostWithoutTrailingZeros) {
+    EXPECT_EQ(svg_number(3), "3");
+    EXPECT_EQ(svg_number(2.5), "2.5");
+    EXPECT_EQ(svg_number(-0.001), "0");
+    EXPECT_EQ(svg_number(12.3456), "12.35");
+    EXPECT_EQ(svg_number(std::numeric_limits<double>::quiet_NaN()), "0");
+}
+
+TEST(Svg, EveryElementKindIsWellFormedAndTextIsEscaped) {
+    Svg svg(200, 100, kHostile);
+    svg.line({0, 0}, {10, 10}, {"#000", 1, "2 2", 0.5}, kHostile);
+    svg.polyline({{0, 0}, {1, 1}, {2, 0}}, {"#123456", 2, "", 1});
+    svg.polygon({{0, 0}, {1, 1}, {2, 0}}, {"#000", 1, "", 1}, {"#fff", 0.5});
+    svg.rect(1, 2, 3, 4, {}, {"red", 0.3}, kHostile);
+    svg.circle({5, 5}, 2, {"#000", 1, "", 1}, {"none", 1});
+    svg.text({1, 1}, kHostile, {12, Anchor::end, true, "#222", -90});
+    const std::string doc = svg.str();
+    EXPECT_TRUE(well_formed(doc));
+    EXPECT_EQ(doc.find(kHostile), std::string::npos) << "raw text leaked into the markup";
+    EXPECT_NE(doc.find(xml_escape(kHostile)), std::string::npos);
+    EXPECT_NE(doc.find("xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
+}
+
+TEST(Svg, NonFinitePointsSplitAPolylineInsteadOfCorruptingIt) {
+    Svg svg(100, 100, "t");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    svg.polyline({{0, 0}, {1, 1}, {nan, 2}, {3, 3}, {4, 4}}, {"#000", 1, "", 1});
+    const std::string doc = svg.str();
+    EXPECT_TRUE(well_formed(doc));
+    std::size_t count = 0;
+    for (auto at = doc.find("<polyline"); at != std::string::npos; at = doc.find("<polyline", at + 1)) ++count;
+    EXPECT_EQ(count, 2u);
+    EXPECT_EQ(doc.find("nan"), std::string::npos);
+}
+
+BallSeries bounce() {
+    BallSeries b;
+    for (int i = 0; i <= 2000; ++i) {
+        const double t = i * 1e-3;
+        const double phase = std::fmod(t, 0.8);
+        b.t.push_back(t);
+        b.x.push_back(0);
+        b.y.push_back(0);
+        b.z.push_back(0.5 + 4 * phase * (0.8 - phase));
+        b.contacts.push_back(phase < 0.05 || phase > 0.75 ? 2 : 0);
+        b.energy.push_back(1);
+    }
+    return b;
+}
+
+TEST(Charts, HeightChartIsWellFormedWithHostileNames) {
+    const BallSeries model = bounce(), other = bounce();
+    const std::string doc = height_chart(kHostile, {{"model", &model, {1.14, 1.14}}, {kHostile, &other, {}}});
+    EXPECT_TRUE(well_formed(doc));
+    EXPECT_NE(doc.find("apex_1"), std::string::npos);
+    EXPECT_NE(doc.find("apex_2"), std::string::npos);
+}
+
+TEST(Charts, HeightChartOfAFlatOrEmptySeriesIsStillWellFormed) {
+    BallSeries flat = bounce();
+    for (double& z : flat.z) z = 1;
+    const BallSeries empty;
+    EXPECT_TRUE(well_formed(height_chart("flat", {{"model", &flat, {}}})));
+    EXPECT_TRUE(well_formed(height_chart("empty", {{"model", &empty, {2.0}}})));
+}
+
+CaseData sample_case() {
+    CaseData c;
+    c.name = kHostile;
+    CaseSpec spec;
+    spec.name = kHostile;
+    TrampolineSpec a, b;
+    b.theta_x = 0.5;
+    b.translation = Vec3(0, 8, -3);
+    spec.scene.trampolines = {a, b};
+    spec.scene.ball = BallSpec{};
+    c.spec = spec;
+    EngineRun run;
+    run.engine = "model";
+    for (const double t : {0.0, 1.0, 2.0}) {
+        SceneFrame f;
+        f.time = t;
+        for (int tr = 0; tr < 2; ++tr)
+            for (int iy = 0; iy < 7; ++iy)
+                for (int ix = 0; ix < 7; ++ix) f.nodes.push_back(spec.scene.trampolines[tr].flat_position(ix, iy));
+        // The last moment has the ball far below the nets: drawn as an arrow at the edge.
+        f.ball = t < 2 ? Vec3(0, 0, 7 - 3 * t) : Vec3(0, 0, -80);
+        run.frames.push_back(f);
+    }
+    c.runs = {run};
+    return c;
+}
+
+TEST(Charts, SceneChartDrawsEveryNetAndTheBall) {
+    const CaseData c = sample_case();
+    const std::string doc = scene_chart(c);
+    EXPECT_TRUE(well_formed(doc));
+    // Two nets × 7 lines × 2 directions per panel, three panels.
+    std::size_t lines = 0;
+    for (auto at = doc.find("<polyline"); at != std::string::npos; at = doc.find("<polyline", at + 1)) ++lines;
+    EXPECT_EQ(lines, 3u * 2 * 7 * 2);
+    EXPECT_NE(doc.find("<circle"), std::string::npos);
+    EXPECT_NE(doc.find("ball at z = -80 m"), std::string::npos);
+}
+
+TEST(Charts, SceneChartWithoutSnapshotsDrawsTheFlatScene) {
+    CaseData c = sample_case();
+    c.runs.clear();
+    const std::string doc = scene_chart(c);
+    EXPECT_TRUE(well_formed(doc));
+    EXPECT_NE(doc.find("no snapshots were written"), std::string::npos);
+    CaseData nothing;
+    nothing.name = "bare";
+    EXPECT_TRUE(well_formed(scene_chart(nothing)));
+}
+
+TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
+    std::vector<CheckOutcome> checks;
+    auto add = [&](const std::string& metric, std::optional<double> difference, double tolerance, const std::string& status) {
+        CheckOutcome c;
+        c.case_name = kHostile;
+        c.metric = metric;
+        c.reference = "exact";
+        c.candidate = "model";
+        c.difference = difference;
+        c.tolerance = tolerance;
+        c.kind = "abs";
+        c.status = status;
+        checks.push_back(c);
+    };
+    add("small", 1e-12, 1e-6, "PASS");
+    add("zero", 0.0, 1e-9, "PASS");
+    add("over", 3.0, 1.0, "FAIL");
+    add("zero_tolerance", 1.0, 0.0, "FAIL");   // infinitely over
+    add("missing", std::nullopt, 1.0, "MISSING");
+    const std::string doc = checks_chart(checks);
+    EXPECT_TRUE(well_formed(doc));
+    for (const auto& c : checks) EXPECT_NE(doc.find(xml_escape(c.id())), std::string::npos) << c.id();
+    EXPECT_NE(doc.find("tolerance"), std::string::npos);
+    EXPECT_NE(doc.find("MISSING"), std::string::npos);
+}
+
+TEST(Charts, StudyChartsAreWellFormedForDataAndForNothing) {
+    std::vector<WorkPrecisionPoint> wp = {{"c", "model", "symplectic_euler", "apex_1", 1e-3, 0.01, 0.05},
+                                          {"c", "model", "symplectic_euler", "apex_1", 5e-4, 0.02, 0.025},
+                                          {"c", "model", "rk4", "apex_1", 1e-3, 0.04, 0.0},   // not drawable on log
+                                          {"c", kHostile, kHostile, kHostile, 1e-3, 0.04, 1e-6}};
+    const std::string w = work_precision_chart("c", wp);
+    EXPECT_TRUE(well_formed(w));
+    EXPECT_NE(w.find("not drawn"), std::string::npos);
+    std::vector<BenchPoint> bench = {{"model", "symplectic_euler", 7, 1, 0, 100, 0.01, 1e6},
+                                     {"model", "symplectic_euler", 15, 1, 0, 100, 0.05, 1.2e6},
+                                     {"bullet", "symplectic_euler", 7, 4, 1, 100, 0.1, 2e5}};
+    EXPECT_TRUE(well_formed(bench_chart(bench)));
+    std::vector<StabilityPoint> map = {{"c", "symplectic_euler", 1e4, 1e-3, 2e-3}, {"c", "symplectic_euler", 1e5, 3e-4, 6e-4}};
+    EXPECT_TRUE(well_formed(stability_chart(map)));
+    EXPECT_TRUE(well_formed(work_precision_chart("none", {})));
+    EXPECT_TRUE(well_formed(bench_chart({})));
+    EXPECT_TRUE(well_formed(stability_chart({})));
+}
+
+}  // namespace
+}  // namespace tramp::reports
