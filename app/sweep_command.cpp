@@ -1,9 +1,11 @@
 // tramp sweep: speed against error — every integrator over a dt ladder against converged
 // references; writes OUT/work_precision.csv.
 #include "app/commands.hpp"
+#include "model/integrator.hpp"
 #include "suite/case_table.hpp"
 #include "suite/parallel.hpp"
 #include "suite/runner.hpp"
+#include "suite/stability_map.hpp"
 #include "suite/sweep.hpp"
 
 #include <iostream>
@@ -40,6 +42,17 @@ int sweep(const SweepCommandOptions& o) {
     std::vector<SweepPoint> points;
     for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
     write_work_precision(std::filesystem::path(o.out) / "work_precision.csv", points);
+    // The stability map's family: seed_drop started 0.2 m above the net, 0.6 s, when it is there.
+    for (const auto& c : library.cases)
+        if (c.name == "seed_drop") {
+            CaseSpec family = c;
+            family.name = "seed_drop_near";
+            family.scene.ball->position.z() = family.scene.ball->radius + 0.2;
+            family.run.duration = 0.6;
+            const auto map = stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7});
+            write_stability_map(std::filesystem::path(o.out) / "stability_map.csv", map);
+            std::cout << "wrote " << (std::filesystem::path(o.out) / "stability_map.csv").string() << "\n";
+        }
     std::cout << "wrote " << (std::filesystem::path(o.out) / "work_precision.csv").string() << " (" << points.size()
               << " points, " << cases.size() << " cases)\n";
     return 0;

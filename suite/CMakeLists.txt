@@ -11,6 +11,7 @@ add_library(tramp_suite
   convergence.cpp
   sweep.cpp
   bench.cpp
+  stability_map.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
