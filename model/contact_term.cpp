@@ -93,8 +93,13 @@ ContactWindow ContactTerm::window(const State& state, int trampoline, double mar
     const double slack = radius_ + margin + 1e-9 * (t.half_width() + radius_ + ball.cwiseAbs().maxCoeff());
     ContactWindow w;
     if (ball.z() - slack > drift.normal_max || ball.z() + slack < drift.normal_min) return w;
-    index_range(ball.x() - slack - drift.in_plane_u, ball.x() + slack + drift.in_plane_u, t, w.ix_begin, w.ix_end);
-    index_range(ball.y() - slack - drift.in_plane_v, ball.y() + slack + drift.in_plane_v, t, w.iy_begin, w.iy_end);
+    // Every node lies in the slab normal_min ≤ w ≤ normal_max; a ball centre outside it by a gap g
+    // reaches only √(r² − g²) in the plane (the contact disk of a ball pressed into a flat net,
+    // far smaller than r), so the window shrinks to the nodes that can really be touched.
+    const double gap = std::max({0.0, ball.z() - drift.normal_max, drift.normal_min - ball.z()});
+    const double reach = std::sqrt(std::max(0.0, slack * slack - gap * gap)) + (slack - radius_);
+    index_range(ball.x() - reach - drift.in_plane_u, ball.x() + reach + drift.in_plane_u, t, w.ix_begin, w.ix_end);
+    index_range(ball.y() - reach - drift.in_plane_v, ball.y() + reach + drift.in_plane_v, t, w.iy_begin, w.iy_end);
     return w;
 }
 

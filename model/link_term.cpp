@@ -86,10 +86,9 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
     const int threads = nodes >= 20000 ? threads_ : 1;
     const int slices = threads;
     auto slice = [&](int count, int k) { return std::pair<int, int>{count * k / slices, count * (k + 1) / slices}; };
-#pragma omp parallel num_threads(threads) if (threads > 1)
-    {
-#pragma omp for schedule(static)
-        for (int k = 0; k < slices; ++k) {
+    // Entering the OpenMP runtime costs microseconds even with if(false), longer than a whole step
+    // of a small net: one thread runs the same slices without it.
+    auto link_slice = [&](int k) {
             // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are
             // not links and are zeroed below, which is cheaper than breaking the loop at row ends.
             const auto [h_begin, h_end] = slice(nodes - 1, k);
@@ -99,14 +98,24 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
             const auto [v_begin, v_end] = slice(nodes - n, k);
             link_forces(ends(state, offset_ + v_begin, offset_ + v_begin + n), v_end - v_begin, stiffness_, damping_,
                         rest_length_, vx + v_begin, vy + v_begin, vz + v_begin);
-        }
-#pragma omp for schedule(static)
-        for (int k = 0; k < slices; ++k) {
+    };
+    auto scatter_slice = [&](int k) {
             const auto [begin, end] = slice(nodes, k);
             scatter(end - begin, n, hx + begin, vx + begin, forces.node.x.data() + offset_ + begin);
             scatter(end - begin, n, hy + begin, vy + begin, forces.node.y.data() + offset_ + begin);
             scatter(end - begin, n, hz + begin, vz + begin, forces.node.z.data() + offset_ + begin);
-        }
+    };
+    if (threads == 1) {
+        link_slice(0);
+        scatter_slice(0);
+        return;
+    }
+#pragma omp parallel num_threads(threads)
+    {
+#pragma omp for schedule(static)
+        for (int k = 0; k < slices; ++k) link_slice(k);
+#pragma omp for schedule(static)
+        for (int k = 0; k < slices; ++k) scatter_slice(k);
     }
 }
 

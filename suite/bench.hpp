@@ -21,7 +21,7 @@ struct BenchRow {
 struct BenchOptions {
     std::vector<int> sizes = {7, 31, 101, 301};
     double dt = 1e-4;                 // s, stable for every size and both engines
-    double model_node_steps = 3e8;    // work per model measurement (about 1 s)
+    double model_node_steps = 1e8;    // work per model measurement (about 0.5 s)
     double bullet_node_steps = 3e6;   // Bullet is ~100× slower per node-step
     int repeats = 3;
     bool with_bullet = true;
