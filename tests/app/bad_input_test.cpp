@@ -5,7 +5,8 @@
 //
 // Some rows overlap cli_test.cpp's CliBadTable on purpose: this is the complete table, that one
 // tests the CLI's other behaviour around it. The rows named regression_* reproduce findings of
-// tests/fuzz (inputs kept in tests/fuzz/regressions/); they fail until the bug is fixed.
+// tests/fuzz (inputs kept in tests/fuzz/regressions/), fixed by quoting user text through
+// csv::quoted_for_message; they stay so the fix stays.
 #include "cli_helpers.hpp"
 
 #include "suite/csv.hpp"
@@ -47,6 +48,10 @@ const std::string kGoodCheck = "tiny_drop,rest_sag,exact,model,1e-8,abs\n";
 // so symplectic Euler needs dt ≲ 2/ω ≈ 4.5e-4 s; 2e-3 s is 4.5× above it, far from the boundary.
 const std::string kStiffHead = "case,scene,ball_radius,contact_stiffness,dt,duration,engines\n";
 
+// Rows name only the fields that differ from the defaults above; GCC's -Wextra would flag every
+// field a designated initializer leaves to its default member initializer, which is the point here.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
 std::vector<BadInputRow> rows() {
     return {
         // Malformed CSV.
@@ -158,6 +163,7 @@ std::vector<BadInputRow> rows() {
          .file = "checks.csv", .at = ":2:1:", .what = {"unknown case"}},
     };
 }
+#pragma GCC diagnostic pop
 
 class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputRow> {};
 
@@ -183,7 +189,9 @@ TEST_P(BadInput, ExitsTwoWithOneLineNamingWhereAndWritesNothing) {
     }
     EXPECT_TRUE(bad_input(o, expected));
     EXPECT_TRUE(out_is_clean(out));
-    if (r.out != OutFolder::fresh) EXPECT_EQ(read_text(blocker), "a regular file\n") << "the blocking file was changed";
+    if (r.out != OutFolder::fresh) {
+        EXPECT_EQ(read_text(blocker), "a regular file\n") << "the blocking file was changed";
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(rows()),
@@ -191,7 +199,8 @@ INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(rows()),
 
 // Found by tests/fuzz (fuzz_csv, tests/fuzz/regressions/fuzz_csv/): suite/csv.hpp promises that
 // parse() reads back every row format_row() writes, but a first field starting with a UTF-8 byte
-// order mark is written unquoted, and on the first line of a file parse() drops it as the BOM.
+// order mark was written unquoted, and on the first line of a file parse() dropped it as the BOM
+// (fixed: format_row now quotes such a field).
 TEST(BadInputRegression, FirstFieldStartingWithAByteOrderMarkReadsBack) {
     const std::string bom = "\xEF\xBB\xBF";
     const std::string text = tramp::csv::format_row({bom + "case", "scene"}) + tramp::csv::format_row({"a", "b"});

@@ -1,0 +1,149 @@
+// fuzz_cases: the input is split at NUL bytes into up to five sections, written into a temp folder
+// and read by tramp::load_cases (and load_checks), as `tramp run` / `tramp validate` would:
+//
+//   scenes.csv \0 cases.csv \0 checks.csv \0 overrides (one KEY=VALUE a line) \0 case names (one a line)
+//
+// A section that is not there is a file that is not there (an input without NUL has no cases.csv).
+// Expected rejections: tramp::InputError, tramp::csv::Error, std::invalid_argument, each with a
+// one-line message (spec §6). Anything else (a crash, another exception, a sanitizer report, a
+// hang, a loaded case that breaks what load_cases promises) is a bug.
+#include "model/integrator.hpp"
+#include "model/stability.hpp"
+#include "suite/case_table.hpp"
+#include "suite/checks.hpp"
+#include "suite/csv.hpp"
+
+#include "fuzz_support.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using tramp_fuzz::bug;
+
+// One folder per fuzzer process, reused for every input and removed at exit.
+const fs::path& folder() {
+    static const fs::path dir = [] {
+        std::string pattern = (fs::temp_directory_path() / "tramp-fuzz-cases-XXXXXX").string();
+        if (!::mkdtemp(pattern.data())) bug("cannot create a temp folder");
+        std::atexit([] {
+            std::error_code ignored;
+            fs::remove_all(folder(), ignored);
+        });
+        return fs::path(pattern);
+    }();
+    return dir;
+}
+
+void put(const fs::path& path, const std::string* text) {
+    std::error_code ignored;
+    fs::remove(path, ignored);
+    if (!text) return;
+    std::ofstream out(path, std::ios::binary);
+    out << *text;
+    if (!out.good()) bug("cannot write the fuzz input", path.string());
+}
+
+// Overrides and case names come from argv in `tramp`, one shell word each: split at CR as well as
+// LF, so no value carries a line break (a message quoting a user's own argument is not the issue).
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < text.size()) {
+        const std::size_t end = std::min(text.find_first_of("\r\n", start), text.size());
+        if (end > start) lines.push_back(text.substr(start, end - start));
+        start = end + 1;
+    }
+    return lines;
+}
+
+// What load_cases promises about every case it returns (suite/case_table.hpp, spec §3).
+void check_library(const tramp::CaseLibrary& library, const std::vector<std::string>& selected) {
+    std::set<std::string> names;
+    const auto engines = tramp::known_engines();
+    for (const auto& c : library.cases) {
+        if (c.name.empty()) bug("a case without a name");
+        if (!names.insert(c.name).second) bug("duplicate case accepted", c.name);
+        if (!selected.empty() && std::find(selected.begin(), selected.end(), c.name) == selected.end())
+            bug("a case that was not selected", c.name);
+        if (c.scene.trampolines.empty()) bug("a case without trampolines", c.name);
+        try {
+            tramp::validate_scene(c.scene);
+        } catch (const std::invalid_argument& e) {
+            bug("load_cases returned a scene that validate_scene rejects", e.what());
+        }
+        if (!(c.run.dt > 0) || !(c.run.duration > 0)) bug("dt or duration not > 0 accepted", c.name);
+        for (const auto& e : c.engines)
+            if (std::find(engines.begin(), engines.end(), e) == engines.end()) bug("unknown engine accepted", e);
+        std::unique_ptr<tramp::Integrator> integrator;
+        try {
+            integrator = tramp::make_integrator(c.run.integrator);
+        } catch (const std::invalid_argument& e) {
+            bug("load_cases accepted an integrator make_integrator rejects", e.what());
+        }
+        // The preflight of `tramp run` (suite/runner.cpp): a dt above the estimate is bad input.
+        try {
+            tramp::require_stable_dt(c.scene, c.run.dt, *integrator);
+        } catch (const std::invalid_argument& e) {
+            tramp_fuzz::require_one_line(e.what(), "require_stable_dt std::invalid_argument");
+        }
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string input(reinterpret_cast<const char*>(data), size);
+    std::vector<std::string> sections;
+    std::size_t start = 0;
+    while (sections.size() < 4) {
+        const std::size_t nul = input.find('\0', start);
+        if (nul == std::string::npos) break;
+        sections.push_back(input.substr(start, nul - start));
+        start = nul + 1;
+    }
+    sections.push_back(input.substr(start));
+    auto section = [&](std::size_t i) -> const std::string* { return i < sections.size() ? &sections[i] : nullptr; };
+
+    const fs::path& dir = folder();
+    put(dir / "scenes.csv", section(0));
+    put(dir / "cases.csv", section(1));
+    put(dir / "checks.csv", section(2));
+    const std::vector<std::string> override_lines = section(3) ? lines_of(*section(3)) : std::vector<std::string>{};
+    const std::vector<std::string> selected = section(4) ? lines_of(*section(4)) : std::vector<std::string>{};
+
+    try {
+        std::vector<tramp::Override> overrides;
+        for (const auto& line : override_lines) overrides.push_back(tramp::parse_override(line));
+        const tramp::CaseLibrary library = tramp::load_cases(dir, overrides, selected);
+        check_library(library, selected);
+        if (section(2)) {
+            const auto checks = tramp::load_checks(dir / "checks.csv", library);
+            for (const auto& c : checks) {
+                if (!(c.tolerance >= 0)) bug("negative or NaN tolerance accepted", c.id());
+                if (c.kind != "abs" && c.kind != "rel") bug("unknown kind accepted", c.kind);
+            }
+        }
+    } catch (const tramp::InputError& e) {
+        tramp_fuzz::require_one_line(e.what(), "tramp::InputError");
+    } catch (const tramp::csv::Error& e) {
+        tramp_fuzz::require_one_line(e.what(), "tramp::csv::Error");
+    } catch (const std::invalid_argument& e) {
+        tramp_fuzz::require_one_line(e.what(), "std::invalid_argument");
+    } catch (const std::exception& e) {
+        bug("unexpected exception type", e.what());
+    } catch (...) {
+        bug("a non-exception was thrown");
+    }
+    return 0;
+}

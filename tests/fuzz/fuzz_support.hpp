@@ -1,0 +1,37 @@
+// Shared by the fuzz targets: how a finding is reported. A finding aborts, so libFuzzer saves the
+// input as a crash-* artifact and tests/fuzz/run fails.
+#pragma once
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+namespace tramp_fuzz {
+
+[[noreturn]] inline void bug(std::string_view what, std::string_view detail = {}) {
+    std::fprintf(stderr, "\n==tramp-fuzz== BUG: %.*s\n==tramp-fuzz== detail: %.*s\n", static_cast<int>(what.size()),
+                 what.data(), static_cast<int>(detail.size()), detail.data());
+    std::fflush(stderr);
+    std::abort();
+}
+
+// TRAMP_FUZZ_LENIENT=1 turns off the contract checks that are not memory or UB safety (one-line
+// messages, the CSV round trip), to keep hunting crashes while a known contract finding is open.
+inline bool strict() {
+    static const bool value = [] {
+        const char* lenient = std::getenv("TRAMP_FUZZ_LENIENT");
+        return !(lenient && *lenient && std::string(lenient) != "0");
+    }();
+    return value;
+}
+
+// Spec §6: bad input ends with a one-line message on stderr. `tramp` prints what() as it is, so a
+// message with a line break (e.g. a quoted cell's newline copied in raw) breaks that contract.
+inline void require_one_line(std::string_view message, std::string_view kind) {
+    if (message.empty()) bug(std::string(kind) + " with an empty message");
+    if (strict() && message.find_first_of("\r\n") != std::string_view::npos)
+        bug(std::string(kind) + " message is not one line", message);
+}
+
+}  // namespace tramp_fuzz
