@@ -6,6 +6,8 @@ add_library(tramp_model
   gravity_term.cpp
   link_term.cpp
   contact_term.cpp
+  drift_bounds.cpp
+  row_sweep.cpp
   integrator.cpp
   symplectic_euler.cpp
   velocity_verlet.cpp

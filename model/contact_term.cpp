@@ -1,5 +1,7 @@
 #include "model/contact_term.hpp"
 
+#include "model/drift_bounds.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -12,69 +14,6 @@ ContactTerm::ContactTerm(const Scene& scene)
 
 namespace {
 
-// How far the nodes of one trampoline are from their flat grid positions, in its frame (m).
-struct DriftBounds {
-    double in_plane_u = 0, in_plane_v = 0;   // largest |Δu|, |Δv|
-    double normal_min = 0, normal_max = 0;   // range of w
-};
-
-// One row of nodes: |Δu|, |Δv| and w from their flat positions, folded into `bounds`. Written on
-// four-wide GCC vector types: the compiler does not vectorise a max/min reduction on doubles by
-// itself without -ffast-math (NaN and −0 rules), and this pass runs every step a ball exists.
-using Lanes = double __attribute__((vector_size(32)));
-
-inline Lanes lanes_abs(Lanes a) { return a < 0 ? -a : a; }
-inline Lanes lanes_max(Lanes a, Lanes b) { return a > b ? a : b; }
-inline Lanes lanes_min(Lanes a, Lanes b) { return a < b ? a : b; }
-
-void fold_row(int count, const double* __restrict x, const double* __restrict y, const double* __restrict z,
-              double u0, double spacing, double v_rest, double c, double s, double tx, double ty, double tz,
-              DriftBounds& bounds) {
-    constexpr int kWidth = 4;
-    Lanes du_max = {}, dv_max = {}, w_min = {}, w_max = {};
-    const Lanes step = {0, 1, 2, 3};
-    int ix = 0;
-    for (; ix + kWidth <= count; ix += kWidth) {
-        Lanes xs, ys, zs;
-        __builtin_memcpy(&xs, x + ix, sizeof xs);
-        __builtin_memcpy(&ys, y + ix, sizeof ys);
-        __builtin_memcpy(&zs, z + ix, sizeof zs);
-        const Lanes dy = ys - ty, dz = zs - tz;
-        const Lanes u_rest = u0 + (ix + step) * spacing;
-        du_max = lanes_max(du_max, lanes_abs(xs - tx - u_rest));
-        dv_max = lanes_max(dv_max, lanes_abs(dy * c + dz * s - v_rest));
-        const Lanes w = dz * c - dy * s;
-        w_min = lanes_min(w_min, w);
-        w_max = lanes_max(w_max, w);
-    }
-    double u = bounds.in_plane_u, v = bounds.in_plane_v, lo = bounds.normal_min, hi = bounds.normal_max;
-    for (int lane = 0; lane < kWidth; ++lane) {
-        u = std::max(u, du_max[lane]);
-        v = std::max(v, dv_max[lane]);
-        lo = std::min(lo, w_min[lane]);
-        hi = std::max(hi, w_max[lane]);
-    }
-    for (; ix < count; ++ix) {
-        const double dy = y[ix] - ty, dz = z[ix] - tz;
-        u = std::max(u, std::abs(x[ix] - tx - (u0 + ix * spacing)));
-        v = std::max(v, std::abs(dy * c + dz * s - v_rest));
-        lo = std::min(lo, dz * c - dy * s);
-        hi = std::max(hi, dz * c - dy * s);
-    }
-    bounds = {u, v, lo, hi};
-}
-
-DriftBounds drift_bounds(const TrampolineSpec& t, const State& s, int offset) {
-    const double c = std::cos(t.theta_x), sn = std::sin(t.theta_x);
-    DriftBounds bounds;
-    for (int iy = 0; iy < t.n; ++iy) {
-        const int row = offset + iy * t.n;
-        fold_row(t.n, s.position.x.data() + row, s.position.y.data() + row, s.position.z.data() + row, t.local_u(0),
-                 t.spacing, t.local_v(iy), c, sn, t.translation.x(), t.translation.y(), t.translation.z(), bounds);
-    }
-    return bounds;
-}
-
 // Indices i in [0, n) with local coordinate −h + i·spacing within [low, high].
 void index_range(double low, double high, const TrampolineSpec& t, int& begin, int& end) {
     const double h = t.half_width();
@@ -86,8 +25,11 @@ void index_range(double low, double high, const TrampolineSpec& t, int& begin, i
 }  // namespace
 
 ContactWindow ContactTerm::window(const State& state, int trampoline, double margin) const {
+    return window(state, trampoline, drift_bounds(trampolines_[trampoline], state, offsets_[trampoline]), margin);
+}
+
+ContactWindow ContactTerm::window(const State& state, int trampoline, const DriftBounds& drift, double margin) const {
     const TrampolineSpec& t = trampolines_[trampoline];
-    const DriftBounds drift = drift_bounds(t, state, offsets_[trampoline]);
     const Vec3 ball = t.to_local(state.ball_position);
     // Widen by a round-off margin: the window only needs to be conservative, the test is exact.
     const double slack = radius_ + margin + 1e-9 * (t.half_width() + radius_ + ball.cwiseAbs().maxCoeff());
@@ -103,12 +45,13 @@ ContactWindow ContactTerm::window(const State& state, int trampoline, double mar
     return w;
 }
 
-template <bool WithForces>
-void ContactTerm::visit(const State& state, Forces& forces, double margin) const {
+template <bool WithForces, class PushSink>
+void ContactTerm::visit(const State& state, const DriftBounds* known_bounds, double margin, ContactTally& tally,
+                        PushSink&& apply_push) const {
     const double r2 = (radius_ + margin) * (radius_ + margin);
     const Vec3 c = state.ball_position;
     for (int t = 0; t < static_cast<int>(trampolines_.size()); ++t) {
-        const ContactWindow w = window(state, t, margin);
+        const ContactWindow w = known_bounds ? window(state, t, known_bounds[t], margin) : window(state, t, margin);
         if (w.empty()) continue;
         const int n = trampolines_[t].n;
         for (int iy = w.iy_begin; iy < w.iy_end; ++iy) {
@@ -117,29 +60,46 @@ void ContactTerm::visit(const State& state, Forces& forces, double margin) const
                 const Vec3 d = state.position.at(i) - c;
                 const double distance2 = d.squaredNorm();
                 if (distance2 > r2) continue;
-                if (forces.first_trampoline < 0) forces.first_trampoline = t;
-                ++forces.contact_nodes;
+                if (tally.first_trampoline < 0) tally.first_trampoline = t;
+                ++tally.contact_nodes;
                 if constexpr (WithForces) {
                     const double distance = std::sqrt(distance2);
                     if (distance == 0.0) continue;  // a node at the centre has no push direction
-                    const Vec3 push = contact_stiffness_ * (radius_ - distance) / distance * d;
-                    forces.node.x[i] += push.x();
-                    forces.node.y[i] += push.y();
-                    forces.node.z[i] += push.z();
-                    forces.ball -= push;
+                    apply_push(i, Vec3(contact_stiffness_ * (radius_ - distance) / distance * d));
                 }
             }
         }
     }
 }
 
-void ContactTerm::accumulate(const State& state, Forces& forces) const { visit<true>(state, forces, 0.0); }
-void ContactTerm::count(const State& state, Forces& forces) const { visit<false>(state, forces, 0.0); }
+void ContactTerm::accumulate(const State& state, Forces& forces) const {
+    ContactTally tally{forces.contact_nodes, forces.first_trampoline};
+    visit<true>(state, nullptr, 0.0, tally, [&](int i, const Vec3& push) {
+        forces.node.x[i] += push.x();
+        forces.node.y[i] += push.y();
+        forces.node.z[i] += push.z();
+        forces.ball -= push;
+    });
+    forces.contact_nodes = tally.contact_nodes;
+    forces.first_trampoline = tally.first_trampoline;
+}
+
+void ContactTerm::pushes(const State& state, const DriftBounds* bounds, ContactPushes& out) const {
+    out.clear();
+    visit<true>(state, bounds, 0.0, out.tally, [&](int i, const Vec3& push) { out.pushes.push_back({i, push}); });
+}
+
+void ContactTerm::count(const State& state, Forces& forces) const {
+    ContactTally tally{forces.contact_nodes, forces.first_trampoline};
+    visit<false>(state, nullptr, 0.0, tally, [](int, const Vec3&) {});
+    forces.contact_nodes = tally.contact_nodes;
+    forces.first_trampoline = tally.first_trampoline;
+}
 
 bool ContactTerm::within_reach(const State& state, double margin) const {
-    Forces found;
-    visit<false>(state, found, margin);
-    return found.contact_nodes > 0;
+    ContactTally tally;
+    visit<false>(state, nullptr, margin, tally, [](int, const Vec3&) {});
+    return tally.contact_nodes > 0;
 }
 
 }  // namespace tramp

@@ -9,7 +9,29 @@
 
 #include "model/forces.hpp"
 
+#include <vector>
+
 namespace tramp {
+
+struct DriftBounds;
+
+struct ContactTally {
+    int contact_nodes = 0;        // nodes with |X − C| ≤ ball_radius
+    int first_trampoline = -1;    // lowest trampoline index among them, −1 if none
+};
+
+// The push on each node in contact, in the order the search visits them (trampoline, row,
+// column: increasing node index), so that the ball's reaction sums in the same order as
+// ContactTerm::accumulate and comes out the same bits.
+struct ContactPush {
+    int node;
+    Vec3 push;   // N, on the node; the ball takes −push
+};
+struct ContactPushes {
+    std::vector<ContactPush> pushes;
+    ContactTally tally;
+    void clear() { pushes.clear(); tally = {}; }
+};
 
 // Grid index ranges [ix_begin, ix_end) × [iy_begin, iy_end) that may hold nodes in contact.
 struct ContactWindow {
@@ -26,11 +48,16 @@ public:
     void count(const State& state, Forces& forces) const;
     // Whether any node is within ball_radius + margin (m): contact may begin within a step.
     bool within_reach(const State& state, double margin) const;
+    // The same forces as accumulate, as a list; `bounds` (one per trampoline, of this state's
+    // nodes) spares the drift pass when the caller already has them, nullptr computes them.
+    void pushes(const State& state, const DriftBounds* bounds, ContactPushes& out) const;
     ContactWindow window(const State& state, int trampoline, double margin = 0) const;
+    ContactWindow window(const State& state, int trampoline, const DriftBounds& bounds, double margin = 0) const;
 
 private:
-    template <bool WithForces>
-    void visit(const State& state, Forces& forces, double margin) const;
+    template <bool WithForces, class PushSink>
+    void visit(const State& state, const DriftBounds* known_bounds, double margin, ContactTally& tally,
+               PushSink&& apply_push) const;
 
     std::vector<TrampolineSpec> trampolines_;
     std::vector<int> offsets_;

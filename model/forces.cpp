@@ -21,7 +21,13 @@ ForceModel::ForceModel(const Scene& scene, int threads) : scene_(scene), threads
     if (scene.gravity != 0) terms_.push_back(std::make_unique<GravityTerm>(scene, inverse_mass_));
     offset = 0;
     for (const auto& t : scene.trampolines) {
-        if (t.stiffness != 0 || t.damping != 0) terms_.push_back(std::make_unique<LinkTerm>(t, offset, threads_));
+        const LinkTerm* links = nullptr;
+        if (t.stiffness != 0 || t.damping != 0) {
+            auto term = std::make_unique<LinkTerm>(t, offset, threads_);
+            links = term.get();
+            terms_.push_back(std::move(term));
+        }
+        links_of_.push_back(links);
         offset += t.node_count();
     }
     if (scene.ball) {
@@ -42,6 +48,9 @@ ForceModel::ForceModel(const Scene& scene, int threads) : scene_(scene), threads
         constant_term_names_.push_back((*it)->name());
         it = terms_.erase(it);
     }
+    base_is_zero_[0] = (base_.node.x == 0.0).all();
+    base_is_zero_[1] = (base_.node.y == 0.0).all();
+    base_is_zero_[2] = (base_.node.z == 0.0).all();
 }
 
 ForceModel::~ForceModel() = default;

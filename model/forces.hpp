@@ -54,7 +54,19 @@ public:
     const Scene& scene() const { return scene_; }
     int node_count() const { return static_cast<int>(inverse_mass_.size()); }
     int threads() const { return threads_; }
+    // Below this many nodes in one net a step is too short for a second thread to pay for
+    // waking up (tramp bench at n = 101 and 301), so smaller nets run on one.
+    static constexpr int kThreadedNodes = 20000;
+    int threads_for(int net_nodes) const { return net_nodes >= kThreadedNodes ? threads_ : 1; }
     std::vector<std::string> term_names() const;
+
+    // The pieces evaluate() sums, for the row sweep (row_sweep.hpp) that rebuilds it row by row.
+    const Forces& base_force() const { return base_; }
+    // Whether the base force has this component (0 = x, 1 = y, 2 = z) zero at every node.
+    bool base_is_zero(int axis) const { return base_is_zero_[axis]; }
+    // The link term of a trampoline, nullptr if its links carry no force (stiffness = damping = 0).
+    const class LinkTerm* links_of(int trampoline) const { return links_of_[trampoline]; }
+    const class ContactTerm* contact() const { return contact_; }
 
 private:
     Scene scene_;
@@ -64,6 +76,8 @@ private:
     std::vector<std::unique_ptr<ForceTerm>> terms_;   // state-dependent terms, in order
     std::vector<std::string> constant_term_names_;
     Forces base_;                                     // sum of the constant terms
+    bool base_is_zero_[3] = {true, true, true};
+    std::vector<const class LinkTerm*> links_of_;     // one per trampoline
     const class ContactTerm* contact_ = nullptr;
 };
 

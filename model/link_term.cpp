@@ -1,56 +1,13 @@
 #include "model/link_term.hpp"
 
+#include "model/link_kernel.hpp"
+
 #include <algorithm>
 #include <cmath>
 
 namespace tramp {
 
 namespace {
-
-struct LinkEnds {
-    const double *xa, *ya, *za, *ua, *va, *wa;   // first node: position (m), velocity (m/s)
-    const double *xb, *yb, *zb, *ub, *vb, *wb;   // second node
-};
-
-LinkEnds ends(const State& s, int first, int second) {
-    return {s.position.x.data() + first,  s.position.y.data() + first,  s.position.z.data() + first,
-            s.velocity.x.data() + first,  s.velocity.y.data() + first,  s.velocity.z.data() + first,
-            s.position.x.data() + second, s.position.y.data() + second, s.position.z.data() + second,
-            s.velocity.x.data() + second, s.velocity.y.data() + second, s.velocity.z.data() + second};
-}
-
-// Force on the first end of `count` consecutive links: (T/L)·d with d = X_b − X_a.
-// T/L = k·(1 − L0/L) + c·(d·ḋ)/L²; with L0 = 0 no square root is needed.
-void link_forces(const LinkEnds& e, int count, double k, double c, double rest_length,
-                 double* __restrict fx, double* __restrict fy, double* __restrict fz) {
-    if (rest_length == 0.0) {
-        for (int i = 0; i < count; ++i) {
-            const double dx = e.xb[i] - e.xa[i], dy = e.yb[i] - e.ya[i], dz = e.zb[i] - e.za[i];
-            const double du = e.ub[i] - e.ua[i], dv = e.vb[i] - e.va[i], dw = e.wb[i] - e.wa[i];
-            const double length2 = dx * dx + dy * dy + dz * dz;
-            // Coincident ends have no direction; the floor keeps 1/L² finite there, where d = 0
-            // makes the force 0 anyway. A max, not a branch, so the loop vectorises.
-            const double inv_length2 = 1.0 / std::max(length2, 1e-300);
-            const double tension_per_length = k + c * (dx * du + dy * dv + dz * dw) * inv_length2;
-            fx[i] = tension_per_length * dx;
-            fy[i] = tension_per_length * dy;
-            fz[i] = tension_per_length * dz;
-        }
-        return;
-    }
-    for (int i = 0; i < count; ++i) {
-        const double dx = e.xb[i] - e.xa[i], dy = e.yb[i] - e.ya[i], dz = e.zb[i] - e.za[i];
-        const double du = e.ub[i] - e.ua[i], dv = e.vb[i] - e.va[i], dw = e.wb[i] - e.wa[i];
-        const double length2 = dx * dx + dy * dy + dz * dz;
-        // Floored like inv_length2 above: finite for any rest length below 1e150 m.
-        const double inv_length = 1.0 / std::max(std::sqrt(length2), 1e-150);
-        const double tension_per_length =
-            k * (1.0 - rest_length * inv_length) + c * (dx * du + dy * dv + dz * dw) * inv_length * inv_length;
-        fx[i] = tension_per_length * dx;
-        fy[i] = tension_per_length * dy;
-        fz[i] = tension_per_length * dz;
-    }
-}
 
 // One force component in one pass: node i gets +link i and −link i−1 horizontally, +link i and
 // −link i−n vertically. Both buffers are padded with zeros (horizontal[−1], the row ends,
@@ -81,9 +38,8 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
     double* vx = vertical_.x.data() + n;  // vx[i]: link i → i+n, zero for i < 0 and i ≥ nodes − n
     double* vy = vertical_.y.data() + n;
     double* vz = vertical_.z.data() + n;
-    // Threads take contiguous slices of the links, then (after the implicit barrier) of the nodes;
-    // below ~20 000 nodes a step is too short for a second thread to pay for waking up.
-    const int threads = nodes >= 20000 ? threads_ : 1;
+    // Threads take contiguous slices of the links, then (after the implicit barrier) of the nodes.
+    const int threads = nodes >= ForceModel::kThreadedNodes ? threads_ : 1;
     const int slices = threads;
     auto slice = [&](int count, int k) { return std::pair<int, int>{count * k / slices, count * (k + 1) / slices}; };
     // Entering the OpenMP runtime costs microseconds even with if(false), longer than a whole step
@@ -92,11 +48,11 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
             // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are
             // not links and are zeroed below, which is cheaper than breaking the loop at row ends.
             const auto [h_begin, h_end] = slice(nodes - 1, k);
-            link_forces(ends(state, offset_ + h_begin, offset_ + h_begin + 1), h_end - h_begin, stiffness_, damping_,
+            link_forces(link_ends(state, offset_ + h_begin, offset_ + h_begin + 1), h_end - h_begin, stiffness_, damping_,
                         rest_length_, hx + h_begin, hy + h_begin, hz + h_begin);
             for (int i = h_begin + (n - 1 - h_begin % n); i < h_end; i += n) hx[i] = hy[i] = hz[i] = 0.0;
             const auto [v_begin, v_end] = slice(nodes - n, k);
-            link_forces(ends(state, offset_ + v_begin, offset_ + v_begin + n), v_end - v_begin, stiffness_, damping_,
+            link_forces(link_ends(state, offset_ + v_begin, offset_ + v_begin + n), v_end - v_begin, stiffness_, damping_,
                         rest_length_, vx + v_begin, vy + v_begin, vz + v_begin);
     };
     auto scatter_slice = [&](int k) {

@@ -2,29 +2,34 @@
 
 namespace tramp {
 
-void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
-    model.evaluate(state, forces_);
-    const Eigen::ArrayXd& inverse_mass = model.inverse_mass();
-    const int nodes = model.node_count();
-    const int threads = nodes >= 20000 ? model.threads() : 1;   // as in LinkTerm
-    // Fixed nodes have inverse mass 0: their velocity stays 0 and their position is unchanged.
-    auto update_slice = [&](int k) {
-        const int begin = nodes * k / threads, count = nodes * (k + 1) / threads - begin;
-        auto update = [&](Eigen::ArrayXd& x, Eigen::ArrayXd& v, const Eigen::ArrayXd& f) {
-            v.segment(begin, count) += dt * f.segment(begin, count) * inverse_mass.segment(begin, count);
-            x.segment(begin, count) += dt * v.segment(begin, count);
-        };
-        update(state.position.x, state.velocity.x, forces_.node.x);
-        update(state.position.y, state.velocity.y, forces_.node.y);
-        update(state.position.z, state.velocity.z, forces_.node.z);
-    };
-    if (threads == 1) {
-        update_slice(0);   // no OpenMP runtime entry for one thread (see LinkTerm)
-    } else {
-#pragma omp parallel for num_threads(threads) schedule(static)
-        for (int k = 0; k < threads; ++k) update_slice(k);
+namespace {
+
+// Fixed nodes have inverse mass 0: their velocity stays 0 and their position is unchanged.
+// (dt·F)·(1/m), the grouping of the other schemes' whole-array Eigen updates.
+void kick_drift(int count, double dt, const double* __restrict force, const double* __restrict inverse_mass,
+                double* __restrict position, double* __restrict velocity) {
+    for (int i = 0; i < count; ++i) {
+        velocity[i] += dt * force[i] * inverse_mass[i];
+        position[i] += dt * velocity[i];
     }
-    state.ball_velocity += dt * ball_inverse_mass * forces_.ball;
+}
+
+}  // namespace
+
+void SymplecticEuler::RowUpdate::consume_row(State& state, int first, int count, const double* fx, const double* fy,
+                                             const double* fz) const {
+    const double* inverse_mass = model->inverse_mass().data() + first;
+    kick_drift(count, dt, fx, inverse_mass, state.position.x.data() + first, state.velocity.x.data() + first);
+    kick_drift(count, dt, fy, inverse_mass, state.position.y.data() + first, state.velocity.y.data() + first);
+    kick_drift(count, dt, fz, inverse_mass, state.position.z.data() + first, state.velocity.z.data() + first);
+}
+
+void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
+    RowUpdate update;
+    update.model = &model;
+    update.dt = dt;
+    sweep_.run(model, state, update);
+    state.ball_velocity += dt * ball_inverse_mass * sweep_.ball_force();
     state.ball_position += dt * state.ball_velocity;
     state.time += dt;
 }

@@ -5,22 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <random>
-
 namespace tramp {
 namespace {
-
-// A net with every free node moved randomly (positions and velocities).
-State shaken_state(const Scene& s, std::uint32_t seed, double amplitude) {
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<double> uniform(-amplitude, amplitude);
-    State state = initial_state(s);
-    for (int i = 0; i < state.position.size(); ++i) {
-        state.position.set(i, state.position.at(i) + Vec3(uniform(random), uniform(random), uniform(random)));
-        state.velocity.set(i, Vec3(uniform(random), uniform(random), uniform(random)));
-    }
-    return state;
-}
 
 double largest_component(const Forces& f) {
     return std::max({f.node.x.abs().maxCoeff(), f.node.y.abs().maxCoeff(), f.node.z.abs().maxCoeff()});
@@ -34,7 +20,7 @@ TEST(Forces, InternalForcesSumToZero) {
     s.trampolines[0].rest_length = 0.4;
     s.ball->position = Vec3(0.3, -0.2, 1.2);  // well inside the net's reach: many contacts
     const ForceModel model(s);
-    const State state = shaken_state(s, 7, 0.3);
+    const State state = test::shaken_state(s, 7, 0.3);
     Forces f;
     model.evaluate(state, f);
     ASSERT_GT(f.contact_nodes, 3);
@@ -122,7 +108,7 @@ TEST(Forces, ContactWindowFindsExactlyTheNodesBruteForceFinds) {
     std::uniform_real_distribution<double> where(-5, 5);
     int with_contact = 0;
     for (int trial = 0; trial < 400; ++trial) {
-        State state = shaken_state(s, 100 + trial, 0.8 * 0.6);
+        State state = test::shaken_state(s, 100 + trial, 0.8 * 0.6);
         state.ball_position = Vec3(where(random), where(random), where(random));
         Forces f;
         model.count_contacts(state, f);

@@ -2,6 +2,10 @@
 #pragma once
 
 #include "model/scene.hpp"
+#include "model/state.hpp"
+
+#include <cstdint>
+#include <random>
 
 namespace tramp::test {
 
@@ -17,6 +21,18 @@ inline RunSettings run_with_dt(double dt) {
     RunSettings r;
     r.dt = dt;
     return r;
+}
+
+// A net with every free node moved randomly (positions and velocities).
+inline State shaken_state(const Scene& s, std::uint32_t seed, double amplitude) {
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> uniform(-amplitude, amplitude);
+    State state = initial_state(s);
+    for (int i = 0; i < state.position.size(); ++i) {
+        state.position.set(i, state.position.at(i) + Vec3(uniform(random), uniform(random), uniform(random)));
+        state.velocity.set(i, Vec3(uniform(random), uniform(random), uniform(random)));
+    }
+    return state;
 }
 
 }  // namespace tramp::test

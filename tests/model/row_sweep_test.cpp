@@ -1,0 +1,161 @@
+// The row sweep (model/row_sweep.hpp) must be ForceModel::evaluate delivered row by row, and the
+// symplectic Euler step built on it must be the spec's step (every force from the state at t,
+// then every velocity, then every position): both are compared value for value (==, so −0 and
+// +0 are equal, the one difference the sweep allows) on scenes with everything that changes the
+// arithmetic: several rotated nets, rest length, a net without links, the ball in contact.
+#include "model/forces.hpp"
+#include "model/integrator.hpp"
+#include "model/model_engine.hpp"
+#include "model/row_sweep.hpp"
+#include "test_scenes.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tramp {
+namespace {
+
+Scene mixed_scene() {
+    Scene s;
+    TrampolineSpec pressed;   // the ball is pushed into this one
+    pressed.n = 11;
+    pressed.spacing = 0.5;
+    TrampolineSpec tilted;
+    tilted.n = 6;
+    tilted.theta_x = 0.6;
+    tilted.rest_length = 0.8;
+    tilted.translation = Vec3(0, 1.5, -2);
+    TrampolineSpec slack;     // no link force at all: gravity and contact only
+    slack.n = 4;
+    slack.stiffness = 0;
+    slack.damping = 0;
+    slack.translation = Vec3(0.3, -0.2, -0.5);
+    s.trampolines = {pressed, tilted, slack};
+    BallSpec ball;   // falls onto the first net at 1 m/s from 1 cm above it
+    ball.radius = 1.2;
+    ball.position = Vec3(0.1, -0.05, 1.21);
+    ball.velocity = Vec3(0, 0, -1);
+    s.ball = ball;
+    return s;
+}
+
+// Copies of every delivered row, without changing the state.
+struct RowRecorder final : RowForceConsumer {
+    mutable NodeArrays force;   // one thread: the net is far below the threaded size
+    mutable std::vector<int> first_nodes;
+    void consume_row(State&, int first, int count, const double* fx, const double* fy, const double* fz) const override {
+        first_nodes.push_back(first);
+        for (int i = 0; i < count; ++i) force.set(first + i, Vec3(fx[i], fy[i], fz[i]));
+    }
+};
+
+void expect_same_arrays(const NodeArrays& a, const NodeArrays& b, const char* what) {
+    ASSERT_EQ(a.size(), b.size());
+    for (int i = 0; i < a.size(); ++i) ASSERT_TRUE(a.at(i) == b.at(i)) << what << " differs at node " << i;
+}
+
+TEST(RowSweep, DeliversEvaluateRowByRowInNodeOrder) {
+    const Scene s = mixed_scene();
+    const ForceModel model(s);
+    State state = test::shaken_state(s, 5, 0.2);
+    state.ball_position = s.ball->position - Vec3(0, 0, 0.3);
+    Forces expected;
+    model.evaluate(state, expected);
+    ASSERT_GT(expected.contact_nodes, 3);   // the comparison does cover contact
+
+    RowSweep sweep;
+    RowRecorder recorder;
+    recorder.force.resize(s.total_nodes());
+    sweep.run(model, state, recorder);
+    expect_same_arrays(recorder.force, expected.node, "node force");
+    EXPECT_TRUE(sweep.ball_force() == expected.ball);
+    EXPECT_EQ(sweep.contacts().contact_nodes, expected.contact_nodes);
+    EXPECT_EQ(sweep.contacts().first_trampoline, expected.first_trampoline);
+    ASSERT_FALSE(recorder.first_nodes.empty());
+    for (std::size_t r = 1; r < recorder.first_nodes.size(); ++r)
+        EXPECT_LT(recorder.first_nodes[r - 1], recorder.first_nodes[r]);
+    EXPECT_EQ(int(recorder.first_nodes.size()), 11 + 6 + 4);
+}
+
+// The spec's step written out with whole-net passes.
+void reference_step(const ForceModel& model, double ball_inverse_mass, State& s, double dt) {
+    Forces f;
+    model.evaluate(s, f);
+    s.velocity.x += dt * f.node.x * model.inverse_mass();
+    s.velocity.y += dt * f.node.y * model.inverse_mass();
+    s.velocity.z += dt * f.node.z * model.inverse_mass();
+    s.position.x += dt * s.velocity.x;
+    s.position.y += dt * s.velocity.y;
+    s.position.z += dt * s.velocity.z;
+    s.ball_velocity += dt * ball_inverse_mass * f.ball;
+    s.ball_position += dt * s.ball_velocity;
+    s.time += dt;
+}
+
+TEST(RowSweep, SymplecticEulerStepIsTheSpecStepExactly) {
+    // 3000 steps of 1e-4 s (ω_c·dt = 0.1 for the contact): the ball lands, sinks in and comes
+    // back up, so the contact set changes and the drift bounds carried from sweep to sweep are
+    // used throughout.
+    const Scene s = mixed_scene();
+    const ForceModel model(s);
+    State fused = initial_state(s), reference = initial_state(s);
+    fused.ball_velocity = reference.ball_velocity = s.ball->velocity;
+    auto scheme = make_integrator("symplectic_euler");
+    int steps_in_contact = 0;
+    for (int k = 0; k < 3000; ++k) {
+        scheme->step(model, model.ball_inverse_mass(), fused, 1e-4);
+        reference_step(model, model.ball_inverse_mass(), reference, 1e-4);
+        Forces contacts;
+        model.count_contacts(reference, contacts);
+        steps_in_contact += contacts.contact_nodes > 0;
+    }
+    EXPECT_GT(steps_in_contact, 300);
+    EXPECT_LT(steps_in_contact, 3000);
+    expect_same_arrays(fused.position, reference.position, "position");
+    expect_same_arrays(fused.velocity, reference.velocity, "velocity");
+    EXPECT_TRUE(fused.ball_position == reference.ball_position);
+}
+
+TEST(RowSweep, ANodeMovedFromOutsideIsFoundAfterReset) {
+    // The sweep keeps drift bounds of the positions it left; a node moved by anyone else makes
+    // them wrong until reset() drops them. Without them the window could miss this node.
+    Scene s = test::seed_scene(true);
+    s.ball->release_time = 1e9;   // held 7 m up: the flat net is far out of reach
+    const ForceModel model(s);
+    State state = initial_state(s);
+    auto scheme = make_integrator("symplectic_euler");
+    scheme->step(model, 0.0, state, 1e-3);
+    const int centre = 3 + 7 * 3;
+    state.position.set(centre, s.ball->position + Vec3(0, 0, -1.5));   // inside the ball
+    scheme->reset();
+    State reference = state;
+    scheme->step(model, 0.0, state, 1e-3);
+    reference_step(model, 0.0, reference, 1e-3);
+    expect_same_arrays(state.velocity, reference.velocity, "velocity");
+    // The push, 1e5 N/m · 0.5 m on 0.1 kg for 1 ms, is most of the change.
+    EXPECT_LT(state.velocity.at(centre).z(), -0.9 * 1e5 * 0.5 / 0.1 * 1e-3);
+}
+
+TEST(RowSweep, OneAndTwoThreadsGiveTheSameNet) {
+    // 151² nodes: above the 20 000 at which a second thread is used, so the two slices meet at
+    // row 75, where the links across are computed before either side moves.
+    Scene s = test::seed_scene(true);
+    s.trampolines[0].n = 151;
+    s.trampolines[0].spacing = 6.0 / 150;
+    s.ball->position = Vec3(0.01, 0.02, s.ball->radius - 0.05);   // held, pressed in 5 cm
+    s.ball->release_time = 1e9;
+    RunSettings one = test::run_with_dt(1e-4), two = one;
+    two.threads = 2;
+    ModelEngine single(s, one), pair(s, two);
+    int steps_in_contact = 0;
+    for (int k = 0; k < 50; ++k) {
+        single.step();
+        pair.step();
+        steps_in_contact += single.contacts().nodes > 0;
+    }
+    EXPECT_GT(steps_in_contact, 5);
+    expect_same_arrays(single.state().position, pair.state().position, "position");
+    EXPECT_TRUE(single.state().ball_position == pair.state().ball_position);
+}
+
+}  // namespace
+}  // namespace tramp
