@@ -28,13 +28,26 @@ ContactWindow ContactTerm::window(const State& state, int trampoline, double mar
     return window(state, trampoline, drift_bounds(trampolines_[trampoline], state, offsets_[trampoline]), margin);
 }
 
+double ContactTerm::search_radius(const TrampolineSpec& t, const Vec3& ball_local, double margin) const {
+    // Widened by a round-off margin: the window only needs to be conservative, the test is exact.
+    return radius_ + margin + 1e-9 * (t.half_width() + radius_ + ball_local.cwiseAbs().maxCoeff());
+}
+
+bool ContactTerm::reaches_slab(const State& state, int trampoline, const DriftBounds& drift, double margin) const {
+    const TrampolineSpec& t = trampolines_[trampoline];
+    const Vec3 ball = t.to_local(state.ball_position);
+    const double slack = search_radius(t, ball, margin);
+    return ball.z() - slack <= drift.normal_max && ball.z() + slack >= drift.normal_min;
+}
+
 ContactWindow ContactTerm::window(const State& state, int trampoline, const DriftBounds& drift, double margin) const {
     const TrampolineSpec& t = trampolines_[trampoline];
     const Vec3 ball = t.to_local(state.ball_position);
-    // Widen by a round-off margin: the window only needs to be conservative, the test is exact.
-    const double slack = radius_ + margin + 1e-9 * (t.half_width() + radius_ + ball.cwiseAbs().maxCoeff());
+    const double slack = search_radius(t, ball, margin);
     ContactWindow w;
     if (ball.z() - slack > drift.normal_max || ball.z() + slack < drift.normal_min) return w;
+    // Bounds without their in-plane part rule out only a ball clear of the slab.
+    if (!drift.has_in_plane) return window(state, trampoline, margin);
     // Every node lies in the slab normal_min ≤ w ≤ normal_max; a ball centre outside it by a gap g
     // reaches only √(r² − g²) in the plane (the contact disk of a ball pressed into a flat net,
     // far smaller than r), so the window shrinks to the nodes that can really be touched.

@@ -53,8 +53,11 @@ public:
     void pushes(const State& state, const DriftBounds* bounds, ContactPushes& out) const;
     ContactWindow window(const State& state, int trampoline, double margin = 0) const;
     ContactWindow window(const State& state, int trampoline, const DriftBounds& bounds, double margin = 0) const;
+    // Whether the ball, grown by `margin` (m), overlaps the slab of w the bounds' nodes lie in.
+    bool reaches_slab(const State& state, int trampoline, const DriftBounds& bounds, double margin) const;
 
 private:
+    double search_radius(const TrampolineSpec& t, const Vec3& ball_local, double margin) const;
     template <bool WithForces, class PushSink>
     void visit(const State& state, const DriftBounds* known_bounds, double margin, ContactTally& tally,
                PushSink&& apply_push) const;

@@ -16,25 +16,42 @@ inline Lanes lanes_abs(Lanes a) { return a < 0 ? -a : a; }
 inline Lanes lanes_max(Lanes a, Lanes b) { return a > b ? a : b; }
 inline Lanes lanes_min(Lanes a, Lanes b) { return a < b ? a : b; }
 
-// One row of nodes: |Δu|, |Δv| and w from their flat positions (u0 + ix·spacing, v_rest, 0),
-// with (c, s) = (cos θx, sin θx) and (tx, ty, tz) the plate's translation.
+// One row of nodes: |Δu|, |Δv| and w from their flat positions, with flat_x[ix] the flat world x
+// (the rotation about x leaves it unchanged), v_rest the row's local v, (c, s) = (cos θx, sin θx)
+// and (ty, tz) the plate's translation. An unrotated plate (c = 1, s = 0) skips the products,
+// which changes no value: dy·1 + dz·0 = dy. `InPlane` false folds only w.
+template <bool InPlane, bool Rotated>
 void fold_row(int count, const double* __restrict x, const double* __restrict y, const double* __restrict z,
-              double u0, double spacing, double v_rest, double c, double s, double tx, double ty, double tz,
+              const double* __restrict flat_x, double v_rest, double c, double s, double ty, double tz,
               DriftBounds& bounds) {
     constexpr int kWidth = 4;
+    auto drift = [&](auto xs, auto ys, auto zs, auto fx, auto& du, auto& dv, auto& w) {
+        const auto dy = ys - ty, dz = zs - tz;
+        if constexpr (InPlane) du = xs - fx;
+        if constexpr (Rotated) {
+            if constexpr (InPlane) dv = dy * c + dz * s - v_rest;
+            w = dz * c - dy * s;
+        } else {
+            if constexpr (InPlane) dv = dy - v_rest;
+            w = dz;
+        }
+    };
     Lanes du_max = {}, dv_max = {}, w_min = {}, w_max = {};
-    const Lanes step = {0, 1, 2, 3};
     int ix = 0;
     for (; ix + kWidth <= count; ix += kWidth) {
-        Lanes xs, ys, zs;
-        __builtin_memcpy(&xs, x + ix, sizeof xs);
+        Lanes xs = {}, ys, zs, fx = {};
+        if constexpr (InPlane) {
+            __builtin_memcpy(&xs, x + ix, sizeof xs);
+            __builtin_memcpy(&fx, flat_x + ix, sizeof fx);
+        }
         __builtin_memcpy(&ys, y + ix, sizeof ys);
         __builtin_memcpy(&zs, z + ix, sizeof zs);
-        const Lanes dy = ys - ty, dz = zs - tz;
-        const Lanes u_rest = u0 + (ix + step) * spacing;
-        du_max = lanes_max(du_max, lanes_abs(xs - tx - u_rest));
-        dv_max = lanes_max(dv_max, lanes_abs(dy * c + dz * s - v_rest));
-        const Lanes w = dz * c - dy * s;
+        Lanes du = {}, dv = {}, w;
+        drift(xs, ys, zs, fx, du, dv, w);
+        if constexpr (InPlane) {
+            du_max = lanes_max(du_max, lanes_abs(du));
+            dv_max = lanes_max(dv_max, lanes_abs(dv));
+        }
         w_min = lanes_min(w_min, w);
         w_max = lanes_max(w_max, w);
     }
@@ -46,25 +63,37 @@ void fold_row(int count, const double* __restrict x, const double* __restrict y,
         hi = std::max(hi, w_max[lane]);
     }
     for (; ix < count; ++ix) {
-        const double dy = y[ix] - ty, dz = z[ix] - tz;
-        u = std::max(u, std::abs(x[ix] - tx - (u0 + ix * spacing)));
-        v = std::max(v, std::abs(dy * c + dz * s - v_rest));
-        lo = std::min(lo, dz * c - dy * s);
-        hi = std::max(hi, dz * c - dy * s);
+        double du = 0, dv = 0, w;
+        drift(InPlane ? x[ix] : 0.0, y[ix], z[ix], InPlane ? flat_x[ix] : 0.0, du, dv, w);
+        u = std::max(u, std::abs(du));
+        v = std::max(v, std::abs(dv));
+        lo = std::min(lo, w);
+        hi = std::max(hi, w);
     }
-    bounds = {u, v, lo, hi};
+    bounds = {u, v, lo, hi, InPlane};
 }
 
 }  // namespace
 
 PlateFrame::PlateFrame(const TrampolineSpec& t)
-    : n(t.n), u0(t.local_u(0)), spacing(t.spacing), half_width(t.half_width()), cos_theta(std::cos(t.theta_x)),
-      sin_theta(std::sin(t.theta_x)), translation(t.translation) {}
+    : n(t.n), spacing(t.spacing), half_width(t.half_width()), cos_theta(std::cos(t.theta_x)),
+      sin_theta(std::sin(t.theta_x)), rotated(t.theta_x != 0.0), translation(t.translation) {
+    flat_x.resize(n);
+    for (int ix = 0; ix < n; ++ix) flat_x[ix] = t.flat_position(ix, 0).x();
+}
 
-void fold_row_drift(const PlateFrame& f, int iy, const State& s, int row, DriftBounds& bounds) {
+void fold_row_drift(const PlateFrame& f, int iy, const State& s, int row, DriftBounds& bounds, bool in_plane) {
     const double v_rest = iy * f.spacing - f.half_width;   // TrampolineSpec::local_v
-    fold_row(f.n, s.position.x.data() + row, s.position.y.data() + row, s.position.z.data() + row, f.u0, f.spacing,
-             v_rest, f.cos_theta, f.sin_theta, f.translation.x(), f.translation.y(), f.translation.z(), bounds);
+    const double *x = s.position.x.data() + row, *y = s.position.y.data() + row, *z = s.position.z.data() + row;
+    const double c = f.cos_theta, sn = f.sin_theta, ty = f.translation.y(), tz = f.translation.z();
+    const double* fx = f.flat_x.data();
+    if (in_plane) {
+        if (f.rotated) fold_row<true, true>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+        else fold_row<true, false>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+    } else {
+        if (f.rotated) fold_row<false, true>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+        else fold_row<false, false>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+    }
 }
 
 DriftBounds drift_bounds(const TrampolineSpec& t, const State& s, int offset) {

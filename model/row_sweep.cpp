@@ -30,10 +30,19 @@ void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer
 #ifndef NDEBUG
         // The folds below must give what a fresh pass gives (asserts are on in the sanitizer
         // build, which runs every unit test through this check).
-        for (int t = 0; t < trampolines; ++t)
-            assert(bounds_[t] == drift_bounds(scene.trampolines[t], state, scene.node_offset(t)));
+        for (int t = 0; t < trampolines; ++t) {
+            DriftBounds fresh = drift_bounds(scene.trampolines[t], state, scene.node_offset(t));
+            if (!bounds_[t].has_in_plane) fresh.in_plane_u = fresh.in_plane_v = 0, fresh.has_in_plane = false;
+            assert(bounds_[t] == fresh);
+        }
 #endif
         contact->pushes(state, bounds_.data(), pushes_);
+        // The in-plane part is folded for the next sweep only where the ball is within a diameter
+        // of the slab now. A ball that gets closer within one step costs the search a pass of its
+        // own (ContactTerm::window), never a missed contact.
+        const double lookahead = 2.0 * scene.ball->radius;
+        fold_in_plane_.assign(trampolines, true);
+        for (int t = 0; t < trampolines; ++t) fold_in_plane_[t] = contact->reaches_slab(state, t, bounds_[t], lookahead);
         next_bounds_.assign(trampolines, DriftBounds{});
     } else {
         pushes_.clear();
@@ -174,7 +183,7 @@ void RowSweep::sweep_rows(const ForceModel& model, int trampoline, State& state,
             force[2][i] += pushes[next_push].push.z();
         }
         consumer.consume_row(state, row, n, force[0], force[1], force[2]);
-        if (fold_drift) fold_row_drift(frame, iy, state, row, bounds);
+        if (fold_drift) fold_row_drift(frame, iy, state, row, bounds, fold_in_plane_[trampoline]);
         // This row's links up are the next row's links down; the other buffer takes the next.
         for (int axis = 0; axis < 3; ++axis) {
             below[axis] = above[axis];

@@ -13,7 +13,8 @@
 // The contact search needs bounds on how far every node has drifted (drift_bounds.hpp), a pass
 // over the net of its own. The sweep folds each delivered row into the bounds for the next
 // sweep, while the row is still in cache; they are used while they describe the state
-// (forget_drift_bounds when anything else moves a node), and rebuilt by a pass otherwise.
+// (forget_drift_bounds when anything else moves a node), and rebuilt by a pass otherwise. While
+// the ball is more than a diameter from a net's slab only its normal range is folded.
 #pragma once
 
 #include "model/contact_term.hpp"
@@ -65,6 +66,7 @@ private:
     ContactPushes pushes_;
     Vec3 ball_force_ = Vec3::Zero();
     std::vector<DriftBounds> bounds_, next_bounds_;      // per trampoline
+    std::vector<char> fold_in_plane_;                    // per trampoline, for next_bounds_
     std::vector<DriftBounds> slice_bounds_;              // per thread, for one trampoline
     const State* bounds_state_ = nullptr;                // the state bounds_ describe
     const ForceModel* bounds_model_ = nullptr;

@@ -115,6 +115,47 @@ TEST(RowSweep, SymplecticEulerStepIsTheSpecStepExactly) {
     EXPECT_TRUE(fused.ball_position == reference.ball_position);
 }
 
+TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
+    // Far from a net's slab the sweep folds only the nets' normal range; it must complete the
+    // bounds the step the ball comes within reach, even when the ball crosses more than the
+    // look-ahead (a diameter) in one step. 5 m/s crosses 5 mm per step; 3000 m/s, 3 m. One node
+    // of the first net starts 1.6 m from its grid place, right under the ball: a window that
+    // left out in-plane drift would not reach it.
+    for (const double speed : {5.0, 3000.0}) {
+        Scene s = mixed_scene();
+        s.ball->radius = 0.6;
+        s.ball->position = Vec3(0.1, -0.05, 6.0);
+        s.ball->velocity = Vec3(0, 0, -speed);
+        const ForceModel model(s);
+        State fused = initial_state(s);
+        const int dragged = 9 + 11 * 5;   // flat at (2, 0, 0)
+        fused.position.set(dragged, Vec3(0.4, -0.05, 0));
+        fused.ball_velocity = s.ball->velocity;
+        State reference = fused;
+        auto scheme = make_integrator("symplectic_euler");
+        int steps_in_contact = 0;
+        const int steps = speed > 100 ? 5 : 1400;
+        for (int k = 0; k < steps && steps_in_contact == 0; ++k) {
+            scheme->step(model, model.ball_inverse_mass(), fused, 1e-3);
+            reference_step(model, model.ball_inverse_mass(), reference, 1e-3);
+            Forces contacts;
+            model.count_contacts(reference, contacts);
+            steps_in_contact += contacts.contact_nodes > 0;
+            ASSERT_TRUE(fused.ball_velocity == reference.ball_velocity) << "speed " << speed << ", step " << k;
+        }
+        EXPECT_EQ(steps_in_contact, 1) << "speed " << speed;   // the loop ran until the first contact
+        scheme->step(model, model.ball_inverse_mass(), fused, 1e-3);   // the step that sees it
+        reference_step(model, model.ball_inverse_mass(), reference, 1e-3);
+        EXPECT_TRUE(fused.ball_velocity == reference.ball_velocity) << "speed " << speed;
+        expect_same_arrays(fused.velocity, reference.velocity, "velocity");
+        if (speed > 100) {   // arrived within one step: the dragged node is the one it lands on
+            Forces found;
+            model.count_contacts(reference, found);
+            EXPECT_GT(found.contact_nodes, 0);
+        }
+    }
+}
+
 TEST(RowSweep, ANodeMovedFromOutsideIsFoundAfterReset) {
     // The sweep keeps drift bounds of the positions it left; a node moved by anyone else makes
     // them wrong until reset() drops them. Without them the window could miss this node.
