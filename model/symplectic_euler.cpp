@@ -25,11 +25,26 @@ void SymplecticEuler::RowUpdate::consume_row(State& state, int first, int count,
 }
 
 void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
-    RowUpdate update;
-    update.model = &model;
-    update.dt = dt;
-    sweep_.run(model, state, update);
-    state.ball_velocity += dt * ball_inverse_mass * sweep_.ball_force();
+    Vec3 ball_force;
+    const bool row_sweep = passes_ == Passes::row_sweep ||
+                           (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes);
+    if (row_sweep) {
+        RowUpdate update;
+        update.model = &model;
+        update.dt = dt;
+        sweep_.run(model, state, update);
+        ball_force = sweep_.ball_force();
+    } else {
+        sweep_.forget_drift_bounds();
+        model.evaluate(state, forces_);
+        const int nodes = model.node_count();
+        const double* inverse_mass = model.inverse_mass().data();
+        kick_drift(nodes, dt, forces_.node.x.data(), inverse_mass, state.position.x.data(), state.velocity.x.data());
+        kick_drift(nodes, dt, forces_.node.y.data(), inverse_mass, state.position.y.data(), state.velocity.y.data());
+        kick_drift(nodes, dt, forces_.node.z.data(), inverse_mass, state.position.z.data(), state.velocity.z.data());
+        ball_force = forces_.ball;
+    }
+    state.ball_velocity += dt * ball_inverse_mass * ball_force;
     state.ball_position += dt * state.ball_velocity;
     state.time += dt;
 }

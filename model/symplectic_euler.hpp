@@ -2,8 +2,13 @@
 // velocity U += dt·F/m, then every position X += dt·U with the new velocity.
 // Order 1. Stable for ω_max·dt < 2 on an undamped oscillator.
 //
-// Each row is updated as soon as its forces are complete (row_sweep.hpp), which changes nothing
-// in the arithmetic: a row's forces come from rows that have not moved yet.
+// Two ways to run the same arithmetic (the same bits): whole-net passes, ForceModel::evaluate then
+// one update loop per axis; or a row sweep (row_sweep.hpp) that updates each row as soon as its
+// forces are complete, which is allowed because a row's forces come from rows that have not
+// moved yet. The passes touch about 150 bytes per node; past a few thousand nodes they outgrow
+// the core's L2 and the sweep, which reads the net once, wins (force_kernel_benchmark: at n = 51
+// both give 2.3e8 node-steps/s; at n = 71 the passes 2.0e8 and the sweep 2.6e8; at n = 7 the
+// passes 1.1e8 and the sweep, on rows too short to vectorise, 0.9e8).
 #pragma once
 
 #include "model/integrator.hpp"
@@ -13,6 +18,10 @@ namespace tramp {
 
 class SymplecticEuler final : public Integrator {
 public:
+    enum class Passes { automatic, whole_net, row_sweep };
+    static constexpr int kRowSweepNodes = 3000;   // automatic: the sweep from this many nodes
+    explicit SymplecticEuler(Passes passes = Passes::automatic) : passes_(passes) {}
+
     std::string name() const override { return "symplectic_euler"; }
     int order() const override { return 1; }
     double stability_limit() const override { return 2.0; }
@@ -26,7 +35,9 @@ private:
         void consume_row(State& state, int first_node, int count, const double* fx, const double* fy,
                          const double* fz) const override;
     };
+    Passes passes_;
     RowSweep sweep_;
+    Forces forces_;   // of the whole-net passes
 };
 
 }  // namespace tramp

@@ -50,7 +50,7 @@ void SymplecticEulerStep(benchmark::State& bench) {
 }
 
 BENCHMARK(ForceEvaluation)->ArgsProduct({{7, 31, 101, 301}, {0, 1, 2}});
-BENCHMARK(SymplecticEulerStep)->ArgsProduct({{7, 31, 101, 301}, {0, 1, 2}});
+BENCHMARK(SymplecticEulerStep)->ArgsProduct({{7, 31, 51, 71, 101, 301}, {0, 1, 2}});
 
 }  // namespace
 }  // namespace tramp

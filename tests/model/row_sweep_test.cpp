@@ -7,6 +7,7 @@
 #include "model/integrator.hpp"
 #include "model/model_engine.hpp"
 #include "model/row_sweep.hpp"
+#include "model/symplectic_euler.hpp"
 #include "test_scenes.hpp"
 
 #include <gtest/gtest.h>
@@ -91,28 +92,33 @@ void reference_step(const ForceModel& model, double ball_inverse_mass, State& s,
     s.time += dt;
 }
 
+using Passes = SymplecticEuler::Passes;
+
 TEST(RowSweep, SymplecticEulerStepIsTheSpecStepExactly) {
-    // 3000 steps of 1e-4 s (ω_c·dt = 0.1 for the contact): the ball lands, sinks in and comes
-    // back up, so the contact set changes and the drift bounds carried from sweep to sweep are
-    // used throughout.
-    const Scene s = mixed_scene();
-    const ForceModel model(s);
-    State fused = initial_state(s), reference = initial_state(s);
-    fused.ball_velocity = reference.ball_velocity = s.ball->velocity;
-    auto scheme = make_integrator("symplectic_euler");
-    int steps_in_contact = 0;
-    for (int k = 0; k < 3000; ++k) {
-        scheme->step(model, model.ball_inverse_mass(), fused, 1e-4);
-        reference_step(model, model.ball_inverse_mass(), reference, 1e-4);
-        Forces contacts;
-        model.count_contacts(reference, contacts);
-        steps_in_contact += contacts.contact_nodes > 0;
+    for (const Passes passes : {Passes::row_sweep, Passes::whole_net}) {
+        SCOPED_TRACE(passes == Passes::row_sweep ? "row sweep" : "whole-net passes");
+        // 3000 steps of 1e-4 s (ω_c·dt = 0.1 for the contact): the ball lands, sinks in and comes
+        // back up, so the contact set changes and the drift bounds carried from sweep to sweep are
+        // used throughout.
+        const Scene s = mixed_scene();
+        const ForceModel model(s);
+        State fused = initial_state(s), reference = initial_state(s);
+        fused.ball_velocity = reference.ball_velocity = s.ball->velocity;
+        auto scheme = std::make_unique<SymplecticEuler>(passes);
+        int steps_in_contact = 0;
+        for (int k = 0; k < 3000; ++k) {
+            scheme->step(model, model.ball_inverse_mass(), fused, 1e-4);
+            reference_step(model, model.ball_inverse_mass(), reference, 1e-4);
+            Forces contacts;
+            model.count_contacts(reference, contacts);
+            steps_in_contact += contacts.contact_nodes > 0;
+        }
+        EXPECT_GT(steps_in_contact, 300);
+        EXPECT_LT(steps_in_contact, 3000);
+        expect_same_arrays(fused.position, reference.position, "position");
+        expect_same_arrays(fused.velocity, reference.velocity, "velocity");
+        EXPECT_TRUE(fused.ball_position == reference.ball_position);
     }
-    EXPECT_GT(steps_in_contact, 300);
-    EXPECT_LT(steps_in_contact, 3000);
-    expect_same_arrays(fused.position, reference.position, "position");
-    expect_same_arrays(fused.velocity, reference.velocity, "velocity");
-    EXPECT_TRUE(fused.ball_position == reference.ball_position);
 }
 
 TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
@@ -132,7 +138,7 @@ TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
         fused.position.set(dragged, Vec3(0.4, -0.05, 0));
         fused.ball_velocity = s.ball->velocity;
         State reference = fused;
-        auto scheme = make_integrator("symplectic_euler");
+        auto scheme = std::make_unique<SymplecticEuler>(Passes::row_sweep);
         int steps_in_contact = 0;
         const int steps = speed > 100 ? 5 : 1400;
         for (int k = 0; k < steps && steps_in_contact == 0; ++k) {
@@ -163,7 +169,7 @@ TEST(RowSweep, ANodeMovedFromOutsideIsFoundAfterReset) {
     s.ball->release_time = 1e9;   // held 7 m up: the flat net is far out of reach
     const ForceModel model(s);
     State state = initial_state(s);
-    auto scheme = make_integrator("symplectic_euler");
+    auto scheme = std::make_unique<SymplecticEuler>(Passes::row_sweep);
     scheme->step(model, 0.0, state, 1e-3);
     const int centre = 3 + 7 * 3;
     state.position.set(centre, s.ball->position + Vec3(0, 0, -1.5));   // inside the ball
