@@ -22,6 +22,8 @@ Command add_bench_command(CLI::App& app) {
                     std::fflush(stdout);
                 });
                 write_bench(std::filesystem::path(*out) / "bench.csv", rows);
+                std::printf("\n");
+                for (const auto& summary : bench_summary(rows)) std::printf("%s\n", summary.c_str());
                 return 0;
             }};
 }

@@ -60,6 +60,55 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
     return rows;
 }
 
+namespace {
+
+const BenchRow* find_row(const std::vector<BenchRow>& rows, const std::string& engine, int n, int threads, int contact) {
+    for (const auto& r : rows)
+        if (r.engine == engine && r.n == n && r.threads == threads && r.contact == contact) return &r;
+    return nullptr;
+}
+
+std::string line(const char* format, auto... values) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, format, values...);
+    return buffer;
+}
+
+}  // namespace
+
+std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
+    std::vector<std::string> lines;
+    if (const BenchRow* r = find_row(rows, "model", 101, 1, 0))
+        lines.push_back(line("model at n = 101 without contact: %.3g node-steps/s (target >= 2.5e8)",
+                             r->node_steps_per_second()));
+    std::vector<int> sizes;
+    for (const auto& r : rows)
+        if (std::find(sizes.begin(), sizes.end(), r.n) == sizes.end()) sizes.push_back(r.n);
+    for (int n : sizes) {
+        const BenchRow* model = find_row(rows, "model", n, 1, 0);
+        const BenchRow* bullet = find_row(rows, "bullet", n, 1, 0);
+        const BenchRow* model_contact = find_row(rows, "model", n, 1, 1);
+        const BenchRow* bullet_contact = find_row(rows, "bullet", n, 1, 1);
+        if (model && bullet)
+            lines.push_back(line("n = %d: model/Bullet per node-step %.0fx without contact (target >= 100x)%s", n,
+                                 model->node_steps_per_second() / bullet->node_steps_per_second(),
+                                 model_contact && bullet_contact
+                                     ? line(", %.0fx in contact", model_contact->node_steps_per_second() /
+                                                                      bullet_contact->node_steps_per_second())
+                                           .c_str()
+                                     : ""));
+        if (model && model_contact)
+            lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)", n,
+                                 model_contact->seconds / model->seconds));
+        for (int contact : {0, 1})
+            if (const BenchRow* two = find_row(rows, "model", n, 2, contact))
+                if (const BenchRow* one = find_row(rows, "model", n, 1, contact))
+                    lines.push_back(line("n = %d, contact %d: 2 threads run %.2fx as fast as 1", n, contact,
+                                         one->seconds / two->seconds));
+    }
+    return lines;
+}
+
 void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
     std::vector<std::vector<std::string>> out;
     for (const auto& r : rows)

@@ -23,11 +23,16 @@ struct BenchOptions {
     double dt = 1e-4;                 // s, stable for every size and both engines
     double model_node_steps = 1e8;    // work per model measurement (about 0.5 s)
     double bullet_node_steps = 3e6;   // Bullet is ~100× slower per node-step
-    int repeats = 3;
+    int repeats = 5;                  // best of: the machine is shared, noise only slows a run
     bool with_bullet = true;
 };
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
 void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
+
+// What the rows say against issue 5's targets, one line each: node-steps per second at n = 101
+// without contact, the model against Bullet per node-step, a step in contact against one
+// without, and two threads against one.
+std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows);
 
 }  // namespace tramp

@@ -2,4 +2,5 @@ tramp_add_test(suite_unit_tests LABEL unit
   SOURCES csv_test.cpp
           case_table_test.cpp
           metrics_test.cpp
+          bench_test.cpp
   LIBS tramp_suite)
