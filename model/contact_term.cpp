@@ -1,7 +1,5 @@
 #include "model/contact_term.hpp"
 
-#include "model/drift_bounds.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +7,10 @@ namespace tramp {
 
 ContactTerm::ContactTerm(const Scene& scene)
     : trampolines_(scene.trampolines), radius_(scene.ball->radius), contact_stiffness_(scene.ball->contact_stiffness) {
-    for (std::size_t t = 0; t < trampolines_.size(); ++t) offsets_.push_back(scene.node_offset(static_cast<int>(t)));
+    for (std::size_t t = 0; t < trampolines_.size(); ++t) {
+        offsets_.push_back(scene.node_offset(static_cast<int>(t)));
+        frames_.emplace_back(trampolines_[t]);
+    }
 }
 
 namespace {
@@ -25,7 +26,7 @@ void index_range(double low, double high, const TrampolineSpec& t, int& begin, i
 }  // namespace
 
 ContactWindow ContactTerm::window(const State& state, int trampoline, double margin) const {
-    return window(state, trampoline, drift_bounds(trampolines_[trampoline], state, offsets_[trampoline]), margin);
+    return window(state, trampoline, drift_bounds_of(state, trampoline), margin);
 }
 
 double ContactTerm::search_radius(const TrampolineSpec& t, const Vec3& ball_local, double margin) const {

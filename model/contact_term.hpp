@@ -7,13 +7,12 @@
 // ball can reach is tested, node by node, with the exact world-space test.
 #pragma once
 
+#include "model/drift_bounds.hpp"
 #include "model/forces.hpp"
 
 #include <vector>
 
 namespace tramp {
-
-struct DriftBounds;
 
 struct ContactTally {
     int contact_nodes = 0;        // nodes with |X − C| ≤ ball_radius
@@ -55,6 +54,10 @@ public:
     ContactWindow window(const State& state, int trampoline, const DriftBounds& bounds, double margin = 0) const;
     // Whether the ball, grown by `margin` (m), overlaps the slab of w the bounds' nodes lie in.
     bool reaches_slab(const State& state, int trampoline, const DriftBounds& bounds, double margin) const;
+    const PlateFrame& plate_frame(int trampoline) const { return frames_[trampoline]; }
+    DriftBounds drift_bounds_of(const State& state, int trampoline) const {
+        return drift_bounds(frames_[trampoline], state, offsets_[trampoline]);
+    }
 
 private:
     double search_radius(const TrampolineSpec& t, const Vec3& ball_local, double margin) const;
@@ -64,6 +67,7 @@ private:
 
     std::vector<TrampolineSpec> trampolines_;
     std::vector<int> offsets_;
+    std::vector<PlateFrame> frames_;
     double radius_;              // m
     double contact_stiffness_;   // N/m
 };

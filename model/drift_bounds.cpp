@@ -79,7 +79,8 @@ PlateFrame::PlateFrame(const TrampolineSpec& t)
     : n(t.n), spacing(t.spacing), half_width(t.half_width()), cos_theta(std::cos(t.theta_x)),
       sin_theta(std::sin(t.theta_x)), rotated(t.theta_x != 0.0), translation(t.translation) {
     flat_x.resize(n);
-    for (int ix = 0; ix < n; ++ix) flat_x[ix] = t.flat_position(ix, 0).x();
+    // TrampolineSpec::to_world's x: the rotation about x leaves u as it is.
+    for (int ix = 0; ix < n; ++ix) flat_x[ix] = t.local_u(ix) + t.translation.x();
 }
 
 void fold_row_drift(const PlateFrame& f, int iy, const State& s, int row, DriftBounds& bounds, bool in_plane) {
@@ -96,10 +97,9 @@ void fold_row_drift(const PlateFrame& f, int iy, const State& s, int row, DriftB
     }
 }
 
-DriftBounds drift_bounds(const TrampolineSpec& t, const State& s, int offset) {
-    const PlateFrame frame(t);
+DriftBounds drift_bounds(const PlateFrame& frame, const State& s, int offset) {
     DriftBounds bounds;
-    for (int iy = 0; iy < t.n; ++iy) fold_row_drift(frame, iy, s, offset + iy * t.n, bounds);
+    for (int iy = 0; iy < frame.n; ++iy) fold_row_drift(frame, iy, s, offset + iy * frame.n, bounds);
     return bounds;
 }
 

@@ -35,7 +35,7 @@ struct PlateFrame {
 void fold_row_drift(const PlateFrame& frame, int iy, const State& state, int row_first_node, DriftBounds& bounds,
                     bool in_plane = true);
 
-// Bounds of every node of trampoline `t`, whose nodes start at `node_offset`: one pass.
-DriftBounds drift_bounds(const TrampolineSpec& t, const State& state, int node_offset);
+// Bounds of every node of a trampoline, whose nodes start at `node_offset`: one pass.
+DriftBounds drift_bounds(const PlateFrame& frame, const State& state, int node_offset);
 
 }  // namespace tramp

@@ -48,11 +48,11 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
             // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are
             // not links and are zeroed below, which is cheaper than breaking the loop at row ends.
             const auto [h_begin, h_end] = slice(nodes - 1, k);
-            link_forces(link_ends(state, offset_ + h_begin, offset_ + h_begin + 1), h_end - h_begin, stiffness_, damping_,
+            link_forces(state, offset_ + h_begin, 1, h_end - h_begin, stiffness_, damping_,
                         rest_length_, hx + h_begin, hy + h_begin, hz + h_begin);
             for (int i = h_begin + (n - 1 - h_begin % n); i < h_end; i += n) hx[i] = hy[i] = hz[i] = 0.0;
             const auto [v_begin, v_end] = slice(nodes - n, k);
-            link_forces(link_ends(state, offset_ + v_begin, offset_ + v_begin + n), v_end - v_begin, stiffness_, damping_,
+            link_forces(state, offset_ + v_begin, n, v_end - v_begin, stiffness_, damping_,
                         rest_length_, vx + v_begin, vy + v_begin, vz + v_begin);
     };
     auto scatter_slice = [&](int k) {

@@ -8,7 +8,22 @@
 
 namespace tramp {
 
+namespace {
+
+// One axis of one row: the grouping of ForceModel::evaluate, base (when not zero throughout) plus
+// the scatter's (h[i] − h[i−1]) + (up[i] − down[i]). Parameters, so that __restrict holds.
+void row_force(int n, const double* __restrict base, const double* __restrict h, const double* __restrict up,
+               const double* __restrict down, double* __restrict f) {
+    if (base)
+        for (int i = 0; i < n; ++i) f[i] = base[i] + ((h[i] - h[i - 1]) + (up[i] - down[i]));
+    else
+        for (int i = 0; i < n; ++i) f[i] = (h[i] - h[i - 1]) + (up[i] - down[i]);
+}
+
+}  // namespace
+
 void RowSweep::RowBuffers::size_for(int n) {
+    if (static_cast<int>(force[0].size()) == n) return;   // the zero pads are never written
     for (int axis = 0; axis < 3; ++axis) {
         horizontal[axis].assign(n + 1, 0.0);   // [0] is the zero in front, [n] the zero at the end
         vertical_a[axis].resize(n);
@@ -25,13 +40,13 @@ void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer
         if (bounds_state_ != &state || bounds_model_ != &model) {
             bounds_.clear();
             for (int t = 0; t < trampolines; ++t)
-                bounds_.push_back(drift_bounds(scene.trampolines[t], state, scene.node_offset(t)));
+                bounds_.push_back(contact->drift_bounds_of(state, t));
         }
 #ifndef NDEBUG
         // The folds below must give what a fresh pass gives (asserts are on in the sanitizer
         // build, which runs every unit test through this check).
         for (int t = 0; t < trampolines; ++t) {
-            DriftBounds fresh = drift_bounds(scene.trampolines[t], state, scene.node_offset(t));
+            DriftBounds fresh = contact->drift_bounds_of(state, t);
             if (!bounds_[t].has_in_plane) fresh.in_plane_u = fresh.in_plane_v = 0, fresh.has_in_plane = false;
             assert(bounds_[t] == fresh);
         }
@@ -53,7 +68,7 @@ void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer
 
     for (int t = 0; t < trampolines; ++t) {
         const int n = scene.trampolines[t].n;
-        zeros_.assign(n, 0.0);
+        if (static_cast<int>(zeros_.size()) < n) zeros_.assign(n, 0.0);   // read only
         const double* const none[3] = {zeros_.data(), zeros_.data(), zeros_.data()};
         const int threads = std::min(model.threads_for(n * n), n);
         if (static_cast<int>(buffers_.size()) < threads) buffers_.resize(threads);
@@ -79,7 +94,7 @@ void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer
                 for (int axis = 0; axis < 3; ++axis) slice_links_[3 * k + axis].assign(n, 0.0);
                 if (!links) continue;
                 const int row_below = offset + (first_row(k) - 1) * n;
-                link_forces(link_ends(state, row_below, row_below + n), n, links->stiffness(), links->damping(),
+                link_forces(state, row_below, n, n, links->stiffness(), links->damping(),
                             links->rest_length(), slice_links_[3 * k].data(), slice_links_[3 * k + 1].data(),
                             slice_links_[3 * k + 2].data());
             }
@@ -123,8 +138,7 @@ void RowSweep::sweep_rows(const ForceModel& model, int trampoline, State& state,
     const int n = spec.n;
     const int offset = model.scene().node_offset(trampoline);
     const LinkTerm* links = model.links_of(trampoline);
-    const PlateFrame frame(spec);
-    const bool fold_drift = model.contact() != nullptr;
+    const ContactTerm* contact = model.contact();   // without a ball nothing needs the bounds
 
     const NodeArrays& base_force = model.base_force().node;
     const double* const base_of[3] = {base_force.x.data(), base_force.y.data(), base_force.z.data()};
@@ -150,32 +164,22 @@ void RowSweep::sweep_rows(const ForceModel& model, int trampoline, State& state,
         const int row = offset + iy * n;
         const double* up[3] = {above[0], above[1], above[2]};
         if (links) {
-            link_forces(link_ends(state, row, row + 1), n - 1, links->stiffness(), links->damping(),
+            link_forces(state, row, 1, n - 1, links->stiffness(), links->damping(),
                         links->rest_length(), horizontal[0], horizontal[1], horizontal[2]);
             if (iy + 1 == iy_end) {
                 for (int axis = 0; axis < 3; ++axis) up[axis] = above_last[axis];   // computed before the sweep
             } else {
-                link_forces(link_ends(state, row, row + n), n, links->stiffness(), links->damping(),
+                link_forces(state, row, n, n, links->stiffness(), links->damping(),
                             links->rest_length(), above[0], above[1], above[2]);
             }
         }
         for (int axis = 0; axis < 3; ++axis) {
-            const double* __restrict h = horizontal[axis];
-            const double* __restrict to_above = up[axis];
-            const double* __restrict to_below = below[axis];
-            double* __restrict f = force[axis];
-            // The grouping of ForceModel::evaluate: base, plus the scatter's
-            // (h[i] − h[i−1]) + (up[i] − down[i]), then contact.
-            if (!links) {
-                if (base[axis]) std::copy(base[axis] + iy * n, base[axis] + iy * n + n, f);
-                else std::fill(f, f + n, 0.0);
-            } else if (base[axis]) {
-                const double* __restrict b = base[axis] + iy * n;
-                for (int i = 0; i < n; ++i) f[i] = b[i] + ((h[i] - h[i - 1]) + (to_above[i] - to_below[i]));
-            } else {
-                for (int i = 0; i < n; ++i) f[i] = (h[i] - h[i - 1]) + (to_above[i] - to_below[i]);
-            }
+            const double* row_base = base[axis] ? base[axis] + iy * n : nullptr;
+            if (links) row_force(n, row_base, horizontal[axis], up[axis], below[axis], force[axis]);
+            else if (row_base) std::copy(row_base, row_base + n, force[axis]);
+            else std::fill(force[axis], force[axis] + n, 0.0);
         }
+        // then contact, as ForceModel::evaluate adds it last.
         for (; next_push < pushes.size() && pushes[next_push].node < row + n; ++next_push) {
             const int i = pushes[next_push].node - row;
             force[0][i] += pushes[next_push].push.x();
@@ -183,7 +187,8 @@ void RowSweep::sweep_rows(const ForceModel& model, int trampoline, State& state,
             force[2][i] += pushes[next_push].push.z();
         }
         consumer.consume_row(state, row, n, force[0], force[1], force[2]);
-        if (fold_drift) fold_row_drift(frame, iy, state, row, bounds, fold_in_plane_[trampoline]);
+        if (contact)
+            fold_row_drift(contact->plate_frame(trampoline), iy, state, row, bounds, fold_in_plane_[trampoline]);
         // This row's links up are the next row's links down; the other buffer takes the next.
         for (int axis = 0; axis < 3; ++axis) {
             below[axis] = above[axis];
