@@ -68,7 +68,7 @@ void ModelEngine::guard_against_blow_up() {
     if (!state_.ball_position.allFinite() || !state_.ball_velocity.allFinite()) fail("the ball has a non-finite state");
     if (steps_ % kFiniteCheckInterval == 0) {
         const auto& p = state_.position;
-        if (!(p.x.allFinite() && p.y.allFinite() && p.z.allFinite())) {
+        if (!p.all_finite()) {
             for (int i = 0; i < p.size(); ++i)
                 if (!p.at(i).allFinite()) fail(scene().describe_node(i) + " has a non-finite position");
         }

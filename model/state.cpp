@@ -2,6 +2,30 @@
 
 namespace tramp {
 
+namespace {
+
+// x − x is 0 for a finite x and NaN for NaN or ±∞; NaN survives every later addition, so one sum
+// per lane tells. Four lanes of GCC vector type: the compiler will not reassociate a plain sum.
+bool finite_everywhere(const Eigen::ArrayXd& values) {
+    using Lanes = double __attribute__((vector_size(32)));
+    const double* v = values.data();
+    const long count = values.size();
+    Lanes sum = {};
+    long i = 0;
+    for (; i + 4 <= count; i += 4) {
+        Lanes lanes;
+        __builtin_memcpy(&lanes, v + i, sizeof lanes);
+        sum += lanes - lanes;
+    }
+    double total = sum[0] + sum[1] + sum[2] + sum[3];
+    for (; i < count; ++i) total += v[i] - v[i];
+    return total == 0.0;
+}
+
+}  // namespace
+
+bool NodeArrays::all_finite() const { return finite_everywhere(x) && finite_everywhere(y) && finite_everywhere(z); }
+
 NodeArrays flat_positions(const Scene& scene) {
     NodeArrays p;
     p.resize(scene.total_nodes());

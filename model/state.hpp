@@ -15,6 +15,9 @@ struct NodeArrays {
     Vec3 at(int i) const { return Vec3(x[i], y[i], z[i]); }
     void set(int i, const Vec3& v) { x[i] = v.x(); y[i] = v.y(); z[i] = v.z(); }
     int size() const { return static_cast<int>(x.size()); }
+    // No NaN or infinity in any component; a vectorised pass (Eigen's allFinite is element by
+    // element, and the engine's blow-up guard calls this on every net every 16 steps).
+    bool all_finite() const;
 };
 
 struct State {

@@ -5,23 +5,35 @@ namespace tramp {
 namespace {
 
 // Fixed nodes have inverse mass 0: their velocity stays 0 and their position is unchanged.
-// (dt·F)·(1/m), the grouping of the other schemes' whole-array Eigen updates.
-void kick_drift(int count, double dt, const double* __restrict force, const double* __restrict inverse_mass,
-                double* __restrict position, double* __restrict velocity) {
+// (dt·F)·(1/m), the grouping of the other schemes' whole-array Eigen updates. The three axes in
+// one loop, so the inverse mass is loaded once per node.
+void kick_drift(int count, double dt, const double* __restrict fx, const double* __restrict fy,
+                const double* __restrict fz, const double* __restrict inverse_mass, double* __restrict x,
+                double* __restrict y, double* __restrict z, double* __restrict u, double* __restrict v,
+                double* __restrict w) {
     for (int i = 0; i < count; ++i) {
-        velocity[i] += dt * force[i] * inverse_mass[i];
-        position[i] += dt * velocity[i];
+        const double im = inverse_mass[i];
+        u[i] += dt * fx[i] * im;
+        v[i] += dt * fy[i] * im;
+        w[i] += dt * fz[i] * im;
+        x[i] += dt * u[i];
+        y[i] += dt * v[i];
+        z[i] += dt * w[i];
     }
+}
+
+void kick_drift(const ForceModel& model, int first, int count, double dt, const double* fx, const double* fy,
+                const double* fz, State& s) {
+    kick_drift(count, dt, fx, fy, fz, model.inverse_mass().data() + first, s.position.x.data() + first,
+               s.position.y.data() + first, s.position.z.data() + first, s.velocity.x.data() + first,
+               s.velocity.y.data() + first, s.velocity.z.data() + first);
 }
 
 }  // namespace
 
 void SymplecticEuler::RowUpdate::consume_row(State& state, int first, int count, const double* fx, const double* fy,
                                              const double* fz) const {
-    const double* inverse_mass = model->inverse_mass().data() + first;
-    kick_drift(count, dt, fx, inverse_mass, state.position.x.data() + first, state.velocity.x.data() + first);
-    kick_drift(count, dt, fy, inverse_mass, state.position.y.data() + first, state.velocity.y.data() + first);
-    kick_drift(count, dt, fz, inverse_mass, state.position.z.data() + first, state.velocity.z.data() + first);
+    kick_drift(*model, first, count, dt, fx, fy, fz, state);
 }
 
 void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
@@ -37,11 +49,8 @@ void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, St
     } else {
         sweep_.forget_drift_bounds();
         model.evaluate(state, forces_);
-        const int nodes = model.node_count();
-        const double* inverse_mass = model.inverse_mass().data();
-        kick_drift(nodes, dt, forces_.node.x.data(), inverse_mass, state.position.x.data(), state.velocity.x.data());
-        kick_drift(nodes, dt, forces_.node.y.data(), inverse_mass, state.position.y.data(), state.velocity.y.data());
-        kick_drift(nodes, dt, forces_.node.z.data(), inverse_mass, state.position.z.data(), state.velocity.z.data());
+        kick_drift(model, 0, model.node_count(), dt, forces_.node.x.data(), forces_.node.y.data(),
+                   forces_.node.z.data(), state);
         ball_force = forces_.ball;
     }
     state.ball_velocity += dt * ball_inverse_mass * ball_force;
