@@ -25,38 +25,44 @@ Scene bench_scene(int n, bool contact) {
     return s;
 }
 
-BenchRow measure(const std::string& engine, const std::string& integrator, int n, int threads, bool contact,
-                 const BenchOptions& o) {
+// One timed run of `row.steps` steps; the row keeps the fastest.
+void measure_once(BenchRow& row, const BenchOptions& o) {
     RunSettings run;
     run.dt = o.dt;
-    run.integrator = integrator;
-    run.threads = threads;
-    const double work = engine == "model" ? o.model_node_steps : o.bullet_node_steps;
-    BenchRow row{engine, integrator, n, threads, contact ? 1 : 0, std::max(10L, std::lround(work / (double(n) * n))), INFINITY};
-    for (int r = 0; r < o.repeats; ++r) {
-        auto e = make_engine(engine, bench_scene(n, contact), run);
-        for (int k = 0; k < 5; ++k) e->step();   // warm caches and Bullet's lazy set-up
-        const auto start = std::chrono::steady_clock::now();
-        for (long k = 0; k < row.steps; ++k) e->step();
-        row.seconds = std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    }
-    return row;
+    run.integrator = row.integrator;
+    run.threads = row.threads;
+    auto e = make_engine(row.engine, bench_scene(row.n, row.contact != 0), run);
+    for (int k = 0; k < 5; ++k) e->step();   // warm caches and Bullet's lazy set-up
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < row.steps; ++k) e->step();
+    row.seconds = std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace
 
 std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(const BenchRow&)>& on_row) {
     std::vector<BenchRow> rows;
-    auto add = [&](BenchRow row) {
-        if (on_row) on_row(row);
-        rows.push_back(std::move(row));
-    };
-    for (int n : o.sizes)
-        for (bool contact : {false, true}) {
-            add(measure("model", "symplectic_euler", n, 1, contact, o));
-            if (n >= 301) add(measure("model", "symplectic_euler", n, 2, contact, o));
-            if (o.with_bullet && bullet_available()) add(measure("bullet", "deformable", n, 1, contact, o));
+    for (int n : o.sizes) {
+        std::vector<BenchRow> size_rows;
+        auto add = [&](const std::string& engine, const std::string& integrator, int threads, int contact) {
+            const double work = engine == "model" ? o.model_node_steps : o.bullet_node_steps;
+            size_rows.push_back(
+                {engine, integrator, n, threads, contact, std::max(10L, std::lround(work / (double(n) * n))), INFINITY});
+        };
+        for (int contact : {0, 1}) {
+            add("model", "symplectic_euler", 1, contact);
+            if (n >= 301) add("model", "symplectic_euler", 2, contact);
+            if (o.with_bullet && bullet_available()) add("bullet", "deformable", 1, contact);
         }
+        // Repeats go round every configuration of this size in turn, so that a slow spell of the
+        // shared machine falls on all of them and the ratios between them hold.
+        for (int r = 0; r < o.repeats; ++r)
+            for (auto& row : size_rows) measure_once(row, o);
+        for (auto& row : size_rows) {
+            if (on_row) on_row(row);
+            rows.push_back(std::move(row));
+        }
+    }
     return rows;
 }
 
