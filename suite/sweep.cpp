@@ -16,6 +16,8 @@ namespace tramp {
 
 namespace {
 
+constexpr int kMaxRepeats = 50;   // of one sweep point (SweepOptions::repeats)
+
 const std::vector<std::string> kMetrics = {"apex_1", "contact_duration_1"};
 
 struct Run {
@@ -186,9 +188,16 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
             if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene)) continue;  // refused
             Run best;
             best.cpu_seconds = INFINITY;
-            // Repeats tame timer noise on short runs; a run of a second or more is its own average.
-            for (int r = 0; r < options.repeats && (r == 0 || best.cpu_seconds < 1.0); ++r) {
+            // Repeats tame the shared machine's noise: at least options.repeats, and more until
+            // they add up to min_repeat_seconds (a quarter second), so a run of a few milliseconds gets tens of tries
+            // (min of 3 put seed_drop's contact_substep at 2.8x symplectic_euler's CPU in one
+            // sweep; min of 30, 1.6x). A run of a second or more is its own average.
+            double spent = 0;
+            for (int r = 0; r < kMaxRepeats && (r == 0 || best.cpu_seconds < 1.0) &&
+                            (r < options.repeats || spent < options.min_repeat_seconds);
+                 ++r) {
                 Run run = simulate(c, engine, integrator, dt);
+                spent += run.cpu_seconds;
                 if (run.cpu_seconds < best.cpu_seconds) best = std::move(run);
             }
             const Metrics m = dynamic_metrics(best.trajectory);

@@ -16,7 +16,9 @@ struct SweepOptions {
     std::vector<std::string> integrators = {"symplectic_euler", "velocity_verlet", "rk4", "implicit_euler", "contact_substep"};
     std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};   // × the case's dt
     std::vector<double> bullet_dt_factors = {2, 1, 0.5, 0.25};
-    int repeats = 3;            // CPU time is the minimum over repeats (runs under 1 s CPU)
+    int repeats = 3;            // CPU time is the minimum over at least this many repeats (runs under
+                                // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50
+    double min_repeat_seconds = 0.25;
     bool with_bullet = true;
 };
 

@@ -3,4 +3,6 @@ tramp_add_test(suite_unit_tests LABEL unit
           case_table_test.cpp
           metrics_test.cpp
           bench_test.cpp
+          convergence_test.cpp
+          sweep_test.cpp
   LIBS tramp_suite)
