@@ -50,8 +50,10 @@ void require_stable_dt(const Scene& scene, double dt, const Integrator& integrat
     const StabilityEstimate estimate = estimate_stability(scene);
     std::ostringstream message;
     message << "dt = " << dt << " s exceeds the stability estimate " << limit << " s of " << integrator.name()
-            << " (omega_max = " << estimate.omega_max << " rad/s from " << estimate.stiffest
-            << "); use dt <= " << suggested_dt(limit);
+            << " (omega_max = " << estimate.omega_max << " rad/s from " << estimate.stiffest << ")";
+    // A stiffness near the double range overflows ω_max, and then no dt > 0 would do.
+    if (limit > 0) message << "; use dt <= " << suggested_dt(limit);
+    else message << "; no dt > 0 is stable: lower that stiffness or raise the node mass";
     throw std::invalid_argument(message.str());
 }
 

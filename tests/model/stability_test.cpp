@@ -34,6 +34,22 @@ TEST(Stability, DtAboveTheEstimateIsRefusedWithTheEstimateAndADtThatWorks) {
     }
 }
 
+TEST(Stability, AStiffnessThatOverflowsTheEstimateSuggestsNoDt) {
+    // 1e308 N/m times a node's four links overflows ω_max² to infinity: the estimate is 0 s, and
+    // the refusal must not suggest "dt <= 0".
+    Scene s = test::seed_scene(false);
+    s.trampolines[0].stiffness = 1e308;
+    try {
+        ModelEngine engine(s, test::run_with_dt(1e-3));
+        FAIL() << "an infinite omega_max was accepted";
+    } catch (const std::invalid_argument& e) {
+        const std::string message = e.what();
+        EXPECT_EQ(message.find("use dt <="), std::string::npos) << message;
+        EXPECT_NE(message.find("no dt > 0 is stable"), std::string::npos) << message;
+        EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    }
+}
+
 TEST(Stability, DtSafelyBelowTheEstimateRunsWithBoundedEnergy) {
     Scene s = test::seed_scene(true);
     s.ball->contact_stiffness = 1e6;
