@@ -19,7 +19,7 @@ struct DriftBounds {
     bool operator==(const DriftBounds&) const = default;
 };
 
-// What a row fold needs of a trampoline, worked out once per sweep.
+// What a row fold needs of a trampoline, worked out once per model (ContactTerm keeps one per net).
 struct PlateFrame {
     int n = 0;
     double spacing = 0, half_width = 0;   // m

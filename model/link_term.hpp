@@ -14,7 +14,6 @@ public:
     std::string name() const override { return "links"; }
     void accumulate(const State& state, Forces& forces) const override;
 
-    int node_offset() const { return offset_; }
     double stiffness() const { return stiffness_; }
     double damping() const { return damping_; }
     double rest_length() const { return rest_length_; }

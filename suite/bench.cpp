@@ -9,21 +9,22 @@
 
 namespace tramp {
 
-namespace {
-
-Scene bench_scene(int n, bool contact) {
+Scene bench_scene(int n, BenchBall ball) {
     TrampolineSpec t;
     t.n = n;
     t.spacing = 6.0 / (n - 1);
     Scene s;
     s.trampolines = {t};
-    BallSpec ball;
-    // Held (release far in the future) so the measured state stays the same for every step.
-    ball.release_time = 1e9;
-    ball.position = contact ? Vec3(0.013, 0.007, ball.radius - 0.05) : Vec3(0, 0, ball.radius + 5);
-    s.ball = ball;
+    if (ball != BenchBall::none) {
+        BallSpec b;
+        b.release_time = 1e9;
+        b.position = ball == BenchBall::in_contact ? Vec3(0.013, 0.007, b.radius - 0.05) : Vec3(0, 0, b.radius + 5);
+        s.ball = b;
+    }
     return s;
 }
+
+namespace {
 
 // One timed run of `row.steps` steps; the row keeps the fastest.
 void measure_once(BenchRow& row, const BenchOptions& o) {
@@ -31,7 +32,7 @@ void measure_once(BenchRow& row, const BenchOptions& o) {
     run.dt = o.dt;
     run.integrator = row.integrator;
     run.threads = row.threads;
-    auto e = make_engine(row.engine, bench_scene(row.n, row.contact != 0), run);
+    auto e = make_engine(row.engine, bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above), run);
     for (int k = 0; k < 5; ++k) e->step();   // warm caches and Bullet's lazy set-up
     const auto start = std::chrono::steady_clock::now();
     for (long k = 0; k < row.steps; ++k) e->step();

@@ -3,12 +3,19 @@
 // either 5 m above the net (contact 0) or pressed 5 cm into its centre (contact 1).
 #pragma once
 
+#include "model/scene.hpp"
+
 #include <filesystem>
 #include <functional>
 #include <string>
 #include <vector>
 
 namespace tramp {
+
+// The benchmark scene: one n×n net keeping the seed's 6 m square (spacing 6/(n − 1)), the ball,
+// if any, held (released far in the future) so every measured step sees the same situation.
+enum class BenchBall { none, above, in_contact };   // above: 5 m over the net; in_contact: pressed 5 cm in
+Scene bench_scene(int n, BenchBall ball);
 
 struct BenchRow {
     std::string engine, integrator;
