@@ -3,15 +3,11 @@
 // checks for spec §6's bad-input contract (exit 2, one line on stderr, nothing half-written).
 #pragma once
 
-#include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include "tests/support/process.hpp"
 
-#include <atomic>
-#include <cctype>
-#include <cstdlib>
+#include <gtest/gtest.h>
+
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -24,13 +20,6 @@ namespace tramp_cli {
 
 namespace fs = std::filesystem;
 
-inline std::string read_text(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
-
 inline std::vector<std::string> lines_of(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
@@ -38,55 +27,29 @@ inline std::vector<std::string> lines_of(const std::string& text) {
     return lines;
 }
 
-struct Outcome {
-    int status = -1;   // exit status, or -1 when the process did not exit normally
-    std::string out;   // stdout
-    std::string err;   // stderr
-};
+using tramp::test::Outcome;
+using tramp::test::read_text;
 
 // A fresh folder per test: DIR/cases holds the tables, DIR/out is where runs write.
 class CliTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        static std::atomic<int> counter{0};
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = info->name();
-        for (char& c : name)
-            if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-        dir_ = fs::temp_directory_path() /
-               ("tramp-cli-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
-        fs::remove_all(dir_);
+        dir_ = folder_.path();
         fs::create_directories(dir_ / "cases");
         out_ = dir_ / "out";
-    }
-    void TearDown() override {
-        std::error_code ignored;
-        fs::remove_all(dir_, ignored);
     }
 
     void tables(const std::string& scenes, const std::string& cases) {
         write(dir_ / "cases" / "scenes.csv", scenes);
         write(dir_ / "cases" / "cases.csv", cases);
     }
-    static void write(const fs::path& path, const std::string& text) {
-        std::ofstream out(path, std::ios::binary);
-        out << text;
-        ASSERT_TRUE(out.good()) << "cannot write " << path;
-    }
+    static void write(const fs::path& path, const std::string& text) { ::tramp::test::write_text(path, text); }
     std::string cases_dir() const { return (dir_ / "cases").string(); }
     std::string cases_file(const std::string& name) const { return (dir_ / "cases" / name).string(); }
 
     // Runs `tramp <args>` with stdout and stderr captured in files of the test folder.
     Outcome tramp(const std::string& args) const {
-        const fs::path out = dir_ / "stdout.txt", err = dir_ / "stderr.txt";
-        const std::string command = std::string("'") + TRAMP_EXE + "' " + args + " >'" + out.string() + "' 2>'" +
-                                    err.string() + "' </dev/null";
-        const int raw = std::system(command.c_str());
-        Outcome o;
-        o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-        o.out = read_text(out);
-        o.err = read_text(err);
-        return o;
+        return ::tramp::test::run_command(std::string("'") + TRAMP_EXE + "' " + args, dir_);
     }
     // `tramp run` on the test's cases into the test's out folder.
     Outcome run(const std::string& more = "") const {
@@ -109,6 +72,7 @@ protected:
     }
     ::testing::AssertionResult no_temp_files() const { return no_temp_files(out_); }
 
+    ::tramp::test::TempFolder folder_;   // removed with the fixture
     fs::path dir_, out_;
 };
 

@@ -65,12 +65,9 @@ TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
     ASSERT_TRUE(installed("chromium", dir.path())) << "chromium is not installed (apt-get install chromium; see .ci/packages.txt)";
     ASSERT_TRUE(installed("convert", dir.path())) << "ImageMagick's convert is not installed (apt-get install imagemagick)";
 
-    write_small_cases(dir.path() / "cases");
+    Outcome r;
+    ASSERT_NO_FATAL_FAILURE(validate_and_report_small_cases(dir.path(), r));
     const fs::path out = dir.path() / "out";
-    const Outcome v = tramp("validate --cases '" + (dir.path() / "cases").string() + "' --out '" + out.string() + "'", dir.path());
-    ASSERT_EQ(v.status, 1) << "one check is meant to fail; stderr: " << v.err;
-    const Outcome r = tramp("report --out '" + out.string() + "'", dir.path());
-    ASSERT_EQ(r.status, 0) << r.err;
 
     // Three pages: an empty one (calibrates the measures on this machine), the report, and the
     // report's charts alone on white, so the charts are judged apart from the page's text.

@@ -1,31 +1,9 @@
-// Running a command line from a test with its output captured.
+// The `tramp` command line from the report tests, and the small case table they run.
 #pragma once
 
-#include "test_folder.hpp"
-
-#include <sys/wait.h>
-
-#include <cstdlib>
-#include <string>
+#include "tests/support/process.hpp"
 
 namespace tramp::test {
-
-struct Outcome {
-    int status = -1;   // exit status, or -1 when the process did not exit normally
-    std::string out, err;
-};
-
-// Runs `command` through the shell, stdout and stderr into files of `scratch`.
-inline Outcome run_command(const std::string& command, const fs::path& scratch) {
-    const fs::path out = scratch / "stdout.txt", err = scratch / "stderr.txt";
-    const std::string full = command + " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-    const int raw = std::system(full.c_str());
-    Outcome o;
-    o.status = raw != -1 && WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    o.out = read_text(out);
-    o.err = read_text(err);
-    return o;
-}
 
 // The `tramp` executable this build made (TRAMP_EXE is set by the test's CMakeLists).
 inline Outcome tramp(const std::string& args, const fs::path& scratch) {
@@ -48,6 +26,16 @@ inline void write_small_cases(const fs::path& folder) {
                "bounce,loaded_sag,exact,model,1e-300,abs\n"
                "bounce,apex_1,baseline,model,1e-9,rel\n"
                "net_alone,rest_sag,exact,model,1e-6,rel\n");
+}
+
+// The small cases validated into dir/out (one check fails on purpose: exit 1), then reported.
+inline void validate_and_report_small_cases(const fs::path& dir, Outcome& report) {
+    write_small_cases(dir / "cases");
+    const fs::path out = dir / "out";
+    const Outcome v = tramp("validate --cases '" + (dir / "cases").string() + "' --out '" + out.string() + "'", dir);
+    ASSERT_EQ(v.status, 1) << "one check is meant to fail; stderr: " << v.err;
+    report = tramp("report --out '" + out.string() + "'", dir);
+    ASSERT_EQ(report.status, 0) << report.err;
 }
 
 }  // namespace tramp::test

@@ -18,12 +18,9 @@ namespace {
 
 TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
     TempFolder dir;
-    write_small_cases(dir.path() / "cases");
+    Outcome r;
+    ASSERT_NO_FATAL_FAILURE(validate_and_report_small_cases(dir.path(), r));
     const fs::path out = dir.path() / "out";
-    const Outcome v = tramp("validate --cases '" + (dir.path() / "cases").string() + "' --out '" + out.string() + "'", dir.path());
-    ASSERT_EQ(v.status, 1) << "one check is meant to fail; stderr: " << v.err;
-    const Outcome r = tramp("report --out '" + out.string() + "'", dir.path());
-    ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("report.html"), std::string::npos);
     const std::string html = read_text(out / "report.html"), md = read_text(out / "report.md");
     ASSERT_FALSE(html.empty());

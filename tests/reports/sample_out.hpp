@@ -3,7 +3,7 @@
 // know, a PASS, a FAIL and a MISSING check, trajectories with bounces and snapshots.
 #pragma once
 
-#include "test_folder.hpp"
+#include "tests/support/test_folder.hpp"
 
 #include <cmath>
 #include <string>

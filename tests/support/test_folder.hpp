@@ -1,4 +1,5 @@
-// Test helpers: a fresh temporary folder per test, and reading and writing whole files.
+// Test helpers shared by every test folder: a fresh temporary folder per test, and reading and
+// writing whole files.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ public:
         for (char& c : name)
             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
         path_ = fs::temp_directory_path() /
-                ("tramp-reports-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
+                ("tramp-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
         fs::remove_all(path_);
         fs::create_directories(path_);
     }
