@@ -1,7 +1,4 @@
 add_library(tramp_model
-  scene.cpp
-  state.cpp
-  observables.cpp
   forces.cpp
   gravity_term.cpp
   link_term.cpp
@@ -17,8 +14,5 @@ add_library(tramp_model
   derivative.cpp
   stability.cpp
   model_engine.cpp
-  relaxation.cpp
-  static_problem.cpp
-  equilibrium.cpp
 )
-target_link_libraries(tramp_model PUBLIC tramp_options Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(tramp_model PUBLIC tramp_core PRIVATE OpenMP::OpenMP_CXX)

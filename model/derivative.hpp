@@ -4,7 +4,7 @@
 #pragma once
 
 #include "model/forces.hpp"
-#include "model/state.hpp"
+#include "core/state.hpp"
 
 namespace tramp {
 

@@ -3,8 +3,8 @@
 // ball cannot reach and to shrink the index window of one it can.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <vector>
 

@@ -3,8 +3,8 @@
 // case has a ball. An integrator sees only ForceModel::evaluate and the inverse masses.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <memory>
 #include <string>

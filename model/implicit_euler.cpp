@@ -1,6 +1,6 @@
 #include "model/implicit_euler.hpp"
 
-#include "model/link_tangent.hpp"
+#include "core/link_tangent.hpp"
 #include "model/stability.hpp"
 
 #include <Eigen/SparseLU>

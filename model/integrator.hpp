@@ -3,7 +3,7 @@
 #pragma once
 
 #include "model/forces.hpp"
-#include "model/state.hpp"
+#include "core/state.hpp"
 
 #include <memory>
 #include <string>

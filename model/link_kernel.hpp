@@ -2,7 +2,7 @@
 // arrays (vectorises): shared by LinkTerm's whole-net pass and the row sweep (row_sweep.hpp).
 #pragma once
 
-#include "model/state.hpp"
+#include "core/state.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "model/model_engine.hpp"
 
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 #include "model/stability.hpp"
 
 #include <cmath>

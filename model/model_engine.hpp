@@ -3,7 +3,7 @@
 // gains energy without bound, naming the time, the node and the likely cause.
 #pragma once
 
-#include "model/engine.hpp"
+#include "core/engine.hpp"
 #include "model/forces.hpp"
 #include "model/integrator.hpp"
 

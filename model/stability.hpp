@@ -6,7 +6,7 @@
 // 2·k_c/ball_mass. Dashpots are left out: along-link damping barely touches the stiff modes here.
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <string>
 

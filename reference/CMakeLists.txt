@@ -10,5 +10,5 @@ add_library(tramp_reference
   bullet_version.cpp
 )
 target_link_libraries(tramp_reference
-  PUBLIC tramp_model
+  PUBLIC tramp_core
   PRIVATE tramp_options PkgConfig::BULLET)

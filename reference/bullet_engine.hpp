@@ -3,8 +3,8 @@
 // reference/README.md maps every case column onto Bullet and lists what cannot map.
 #pragma once
 
-#include "model/engine.hpp"
-#include "model/scene.hpp"
+#include "core/engine.hpp"
+#include "core/scene.hpp"
 
 #include <memory>
 #include <string>

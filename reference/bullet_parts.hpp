@@ -3,7 +3,7 @@
 // -DBT_USE_DOUBLE_PRECISION from pkg-config's bullet-float64).
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 #include "reference/bullet_engine.hpp"
 
 // GCC reports -Wmaybe-uninitialized from inside Bullet's inline templates (btAlignedObjectArray

@@ -2,6 +2,8 @@ add_library(tramp_suite
   csv.cpp
   case_table.cpp
   metrics.cpp
+  relaxation.cpp
+  static_problem.cpp
   engine_factory.cpp
   runner.cpp
   checks.cpp
@@ -13,7 +15,7 @@ add_library(tramp_suite
   bench.cpp
   stability_map.cpp
 )
-target_link_libraries(tramp_suite PUBLIC tramp_model tramp_options Threads::Threads)
+target_link_libraries(tramp_suite PUBLIC tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(TRAMP_WITH_BULLET)
   target_link_libraries(tramp_suite PUBLIC tramp_reference)

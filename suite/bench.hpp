@@ -3,7 +3,7 @@
 // either 5 m above the net (contact 0) or pressed 5 cm into its centre (contact 1).
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <filesystem>
 #include <functional>

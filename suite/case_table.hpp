@@ -3,7 +3,7 @@
 // the raw cells before conversion, so an override is checked exactly like a cell.
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <filesystem>
 #include <map>

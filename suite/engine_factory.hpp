@@ -1,7 +1,7 @@
 // Builds a dynamic engine by name: `model` (model/) or `bullet` (reference/).
 #pragma once
 
-#include "model/engine.hpp"
+#include "core/engine.hpp"
 
 #include <memory>
 #include <string>

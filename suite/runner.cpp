@@ -1,10 +1,10 @@
 #include "suite/runner.hpp"
 
-#include "model/equilibrium.hpp"
+#include "exact/equilibrium.hpp"
 #include "model/integrator.hpp"
-#include "model/relaxation.hpp"
+#include "suite/relaxation.hpp"
 #include "model/stability.hpp"
-#include "model/static_problem.hpp"
+#include "suite/static_problem.hpp"
 #include "suite/cpu_time.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"

@@ -2,7 +2,7 @@
 // engine, and the ball trajectory of every dynamic run.
 #pragma once
 
-#include "model/state.hpp"
+#include "core/state.hpp"
 #include "suite/case_table.hpp"
 #include "suite/metrics.hpp"
 #include "suite/trajectory.hpp"

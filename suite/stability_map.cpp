@@ -2,7 +2,7 @@
 
 #include "model/integrator.hpp"
 #include "model/model_engine.hpp"
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 #include "suite/csv.hpp"
 
 #include <cmath>

@@ -2,7 +2,7 @@
 // the same for every engine.
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <vector>
 

@@ -3,8 +3,8 @@
 // every frame its physical time.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <filesystem>
 #include <string>

@@ -1,8 +1,8 @@
-#include "model/equilibrium.hpp"
+#include "exact/equilibrium.hpp"
 #include "model/model_engine.hpp"
-#include "model/relaxation.hpp"
-#include "model/static_problem.hpp"
-#include "test_scenes.hpp"
+#include "suite/relaxation.hpp"
+#include "suite/static_problem.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 

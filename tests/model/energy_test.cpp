@@ -1,7 +1,7 @@
 #include "model/forces.hpp"
 #include "model/model_engine.hpp"
-#include "model/observables.hpp"
-#include "test_scenes.hpp"
+#include "core/observables.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -8,7 +8,7 @@
 #include "model/model_engine.hpp"
 #include "model/row_sweep.hpp"
 #include "model/symplectic_euler.hpp"
-#include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "model/model_engine.hpp"
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 #include "model/stability.hpp"
-#include "test_scenes.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,7 @@
 // through the net, forces merged across trampolines, layout and index mapping.
 #include "reference/bullet_engine.hpp"
 
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // Cost is process CPU time (std::clock), less sensitive to other load than wall time.
 #include "reference/bullet_engine.hpp"
 
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 
 #include <gtest/gtest.h>
 

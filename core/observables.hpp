@@ -2,8 +2,8 @@
 // the model and Bullet are measured the same way.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 namespace tramp {
 

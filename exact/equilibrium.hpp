@@ -4,8 +4,8 @@
 // search on |R|. Dashpots carry no force at rest and do not enter.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <string>
 

@@ -1,4 +1,4 @@
-#include "model/state.hpp"
+#include "core/state.hpp"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // occupies [Scene::node_offset(t), +n²)), and the ball.
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <Eigen/Core>
 

@@ -1,4 +1,4 @@
-#include "model/relaxation.hpp"
+#include "suite/relaxation.hpp"
 
 #include <algorithm>
 #include <cmath>

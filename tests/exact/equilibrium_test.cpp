@@ -1,7 +1,7 @@
-#include "model/equilibrium.hpp"
+#include "exact/equilibrium.hpp"
 #include "model/forces.hpp"
-#include "model/static_problem.hpp"
-#include "test_scenes.hpp"
+#include "suite/static_problem.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
-#include "model/static_problem.hpp"
+#include "suite/static_problem.hpp"
 
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 
 #include <cmath>
 

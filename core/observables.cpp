@@ -1,4 +1,4 @@
-#include "model/observables.hpp"
+#include "core/observables.hpp"
 
 #include <algorithm>
 #include <cmath>

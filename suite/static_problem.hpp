@@ -2,8 +2,8 @@
 // (trampolines never touch each other), under its own weight, and with the ball resting in a cell.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <optional>
 #include <string>

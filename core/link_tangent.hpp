@@ -3,7 +3,7 @@
 // solve and the implicit integrator.
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <Eigen/Core>
 

@@ -5,7 +5,7 @@
 // the largest node and ball speed is below the tolerance.
 #pragma once
 
-#include "model/engine.hpp"
+#include "core/engine.hpp"
 
 namespace tramp {
 

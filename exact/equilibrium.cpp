@@ -1,6 +1,6 @@
-#include "model/equilibrium.hpp"
+#include "exact/equilibrium.hpp"
 
-#include "model/link_tangent.hpp"
+#include "core/link_tangent.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>

@@ -3,9 +3,9 @@
 // suite, so all engines are judged by one definition.
 #pragma once
 
-#include "model/observables.hpp"
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/observables.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <string>
 

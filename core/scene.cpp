@@ -1,4 +1,4 @@
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,8 +1,8 @@
 // Small scenes shared by the model tests.
 #pragma once
 
-#include "model/scene.hpp"
-#include "model/state.hpp"
+#include "core/scene.hpp"
+#include "core/state.hpp"
 
 #include <cstdint>
 #include <random>
