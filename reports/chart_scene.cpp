@@ -4,7 +4,7 @@
 #include "reports/palette.hpp"
 #include "reports/plot.hpp"
 
-#include "model/state.hpp"
+#include "core/state.hpp"
 
 #include <algorithm>
 #include <cmath>

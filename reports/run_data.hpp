@@ -3,7 +3,7 @@
 // their part empty; a required file that is absent or malformed is an InputError naming it.
 #pragma once
 
-#include "model/scene.hpp"
+#include "core/scene.hpp"
 #include "suite/case_table.hpp"
 
 #include <filesystem>
