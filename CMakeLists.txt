@@ -11,6 +11,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TRAMP_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TRAMP_WITH_BULLET "Build the Bullet reference engine" ON)
+option(TRAMP_WITH_MUJOCO "Build the MuJoCo engine" ON)
 
 set(TRAMP_ARCH "x86-64-v3" CACHE STRING "-march level for our code (x86-64-v3: AVX2; empty: compiler default)")
 
@@ -35,12 +36,29 @@ if(TRAMP_WITH_BULLET)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 endif()
+if(TRAMP_WITH_MUJOCO)
+  find_package(mujoco REQUIRED CONFIG)   # Debian libmujoco-dev 2.2.2: target mujoco::mujoco
+  # Debian's mujocoTargets.cmake also lists /usr/include/libqhull_r/, a build-time dependency of
+  # MuJoCo that none of its public headers includes; CMake refuses a target with a missing
+  # include folder, so keep only the folders that exist (no need to install libqhull-dev).
+  get_target_property(_mujoco_includes mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(_mujoco_existing "")
+  foreach(_dir IN LISTS _mujoco_includes)
+    if(EXISTS "${_dir}")
+      list(APPEND _mujoco_existing "${_dir}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mujoco_existing}")
+endif()
 
 add_subdirectory(core)
 add_subdirectory(model)
 add_subdirectory(exact)
 if(TRAMP_WITH_BULLET)
   add_subdirectory(reference)
+endif()
+if(TRAMP_WITH_MUJOCO)
+  add_subdirectory(mujoco)
 endif()
 add_subdirectory(suite)
 add_subdirectory(reports)

@@ -4,6 +4,9 @@
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
 #endif
+#ifdef TRAMP_WITH_MUJOCO
+#include "mujoco/mujoco_engine.hpp"
+#endif
 
 #include <stdexcept>
 
@@ -23,6 +26,11 @@ std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scen
     if (engine == "bullet") return make_bullet_engine(scene, run);
 #else
     if (engine == "bullet") throw std::invalid_argument("engine 'bullet' is not built (TRAMP_WITH_BULLET=OFF)");
+#endif
+#ifdef TRAMP_WITH_MUJOCO
+    if (engine == "mujoco") return make_mujoco_engine(scene, run);
+#else
+    if (engine == "mujoco") throw std::invalid_argument("engine 'mujoco' is not built (TRAMP_WITH_MUJOCO=OFF)");
 #endif
     throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
 }
