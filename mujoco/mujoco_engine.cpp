@@ -5,6 +5,7 @@
 #include "mujoco/mujoco_parts.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <vector>
 
@@ -31,6 +32,8 @@ public:
     double dt() const override { return run_.dt; }
     void remove_kinetic_energy() override;
     void release_ball_now() override;
+    // contacts(): Engine's default, count_contacts() on the state (MuJoCo's contact distance is
+    // |X − C| − ball_radius, so its contacts are exactly those nodes).
 
     MujocoIntrospection introspect() const;
 

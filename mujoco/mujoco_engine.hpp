@@ -18,7 +18,7 @@ enum class MujocoSolver { automatic, newton, cg };
 struct MujocoSettings {
     // Constraint solver. automatic: Newton up to 4000 DOFs (a 38×38 net; its dense Hessian takes
     // 3·nv² mjtNums of stack, 384 MB there), CG above (stack linear in nv). Both solve the same
-    // problem: the seed drop's apex_1 agrees to 1e-9 m (mujoco_measure).
+    // problem: the seed drop's apex_1 agrees to 1e-12 m (mujoco_measure).
     MujocoSolver solver = MujocoSolver::automatic;
     // Contacts MuJoCo's buffers hold (nconmax, and njmax: a frictionless contact is one
     // constraint row). 0: sized from the scene, see MujocoSizes::contact_capacity. MuJoCo drops
