@@ -1,4 +1,4 @@
-// tramp: the command line of trampoline-validate (spec §6). Parses arguments and calls suite/
+// tramp: the command line of trampoline-validate (docs/cli.md). Parses arguments and calls suite/
 // and reports/; exit 0 all good, 1 a check failed, 2 bad input or usage.
 #include "app/commands.hpp"
 

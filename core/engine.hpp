@@ -25,7 +25,7 @@ public:
     virtual void remove_kinetic_energy() = 0;
     // Releases the ball now, whatever the release time (used by static relaxation).
     virtual void release_ball_now() = 0;
-    // Nodes within the ball radius at the current state (spec §4 definition).
+    // Nodes within the ball radius at the current state (docs/metrics.md definition).
     virtual ContactCount contacts() const { return count_contacts(scene(), state()); }
 };
 

@@ -1,4 +1,4 @@
-// Quantities every engine is judged by, computed by one definition from a State (spec §4), so
+// Quantities every engine is judged by, computed by one definition from a State (docs/metrics.md), so
 // the model and Bullet are measured the same way.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Scene description shared by every engine (spec §2). Plain data: no CSV, no Bullet, no CLI.
+// Scene description shared by every engine (docs/physics.md). Plain data: no CSV, no Bullet, no CLI.
 // Units are SI: m, kg, s, N/m, N·s/m, rad.
 #pragma once
 

@@ -20,7 +20,7 @@ struct EquilibriumResult {
 };
 
 struct EquilibriumOptions {
-    double residual_tolerance = 1e-10;   // N, spec §4
+    double residual_tolerance = 1e-10;   // N, docs/metrics.md
     int max_iterations = 200;
 };
 

@@ -1,5 +1,7 @@
 #include "model/contact_term.hpp"
 
+#include "model/force_laws.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -79,7 +81,7 @@ void ContactTerm::visit(const State& state, const DriftBounds* known_bounds, dou
                 if constexpr (WithForces) {
                     const double distance = std::sqrt(distance2);
                     if (distance == 0.0) continue;  // a node at the centre has no push direction
-                    apply_push(i, Vec3(contact_stiffness_ * (radius_ - distance) / distance * d));
+                    apply_push(i, penalty_push(d, distance, radius_, contact_stiffness_));
                 }
             }
         }

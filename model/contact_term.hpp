@@ -1,4 +1,4 @@
-// Frictionless penalty contact between the ball and every node (spec §2): a node with
+// Frictionless penalty contact between the ball and every node (docs/physics.md): a node with
 // |X − C| ≤ r is pushed by k_c·(r − |X − C|)·(X − C)/|X − C|, the ball by the opposite force.
 //
 // Cost follows the ball, not the net: each step one pass per trampoline bounds how far its nodes

@@ -23,7 +23,7 @@ ForceModel::ForceModel(const Scene& scene, int threads) : scene_(scene), threads
     for (const auto& t : scene.trampolines) {
         const LinkTerm* links = nullptr;
         if (t.stiffness != 0 || t.damping != 0) {
-            auto term = std::make_unique<LinkTerm>(t, offset, threads_);
+            auto term = std::make_unique<LinkTerm>(t, static_cast<int>(links_of_.size()), offset, threads_);
             links = term.get();
             terms_.push_back(std::move(term));
         }
@@ -38,22 +38,34 @@ ForceModel::ForceModel(const Scene& scene, int threads) : scene_(scene), threads
     }
     base_.resize(node_count());
     base_.clear();
-    const State flat = initial_state(scene);
     for (auto it = terms_.begin(); it != terms_.end();) {
         if (!(*it)->is_constant()) {
             ++it;
             continue;
         }
-        (*it)->accumulate(flat, base_);
-        constant_term_names_.push_back((*it)->name());
+        add_to_base(**it);
         it = terms_.erase(it);
     }
+}
+
+ForceModel::~ForceModel() = default;
+
+void ForceModel::add_to_base(const ForceTerm& constant_term) {
+    constant_term.accumulate(initial_state(scene_), base_);
+    constant_term_names_.push_back(constant_term.name());
     base_is_zero_[0] = (base_.node.x == 0.0).all();
     base_is_zero_[1] = (base_.node.y == 0.0).all();
     base_is_zero_[2] = (base_.node.z == 0.0).all();
 }
 
-ForceModel::~ForceModel() = default;
+void ForceModel::add_term(std::unique_ptr<ForceTerm> term) {
+    if (term->is_constant()) {
+        add_to_base(*term);
+        return;
+    }
+    unknown_to_row_sweep_.push_back(term->name());
+    terms_.push_back(std::move(term));
+}
 
 void ForceModel::evaluate(const State& state, Forces& forces) const {
     forces.node.x = base_.node.x;   // no reallocation once sized

@@ -1,4 +1,4 @@
-// The force terms of the hand-written model (spec §2), each a separate piece assembled from what
+// The force terms of the hand-written model (docs/physics.md), each a separate piece assembled from what
 // the scene contains: gravity always, one link term per trampoline, ball contact only when the
 // case has a ball. An integrator sees only ForceModel::evaluate and the inverse masses.
 #pragma once
@@ -12,9 +12,25 @@
 
 namespace tramp {
 
-// Forces at one state (N), same layout as State.
+// Below this many nodes in one net a step is too short for a second thread to pay for waking up
+// (tramp bench at n = 101 and 301), so smaller nets run on one: the threads one net of
+// `net_nodes` nodes gets out of `requested`.
+inline constexpr int kThreadedNodes = 20000;
+constexpr int threads_for_net(int requested, int net_nodes) { return net_nodes >= kThreadedNodes ? requested : 1; }
+
+// Working memory of one link term's evaluation: the force on the first end of each link (N),
+// before the scatter onto nodes; zero-padded so that node i receives horizontal[i+1] −
+// horizontal[i] + vertical[i+n] − vertical[i].
+struct LinkScratch {
+    NodeArrays horizontal, vertical;
+};
+
+// Forces at one state (N), same layout as State, and the scratch their evaluation needs. The
+// scratch lives here, with the caller, not in the terms: ForceModel::evaluate is const and two
+// threads may evaluate one model at once, each into its own Forces.
 struct Forces {
     NodeArrays node;
+    std::vector<LinkScratch> link_scratch;   // per trampoline, sized by its link term on first use
     Vec3 ball = Vec3::Zero();
     int contact_nodes = 0;          // nodes with |X − C| ≤ ball_radius at this state
     int first_trampoline = -1;      // lowest trampoline index among them, −1 if none
@@ -42,6 +58,9 @@ public:
 
     // Every force from the state at one instant.
     void evaluate(const State& state, Forces& forces) const;
+    // Adds a term beyond what the scene builds (a drag, a bending force): evaluate() sums it
+    // after the others; a constant one joins the base force.
+    void add_term(std::unique_ptr<ForceTerm> term);
     // Contacts only, through the same search window as the contact term.
     void count_contacts(const State& state, Forces& forces) const;
 
@@ -54,10 +73,7 @@ public:
     const Scene& scene() const { return scene_; }
     int node_count() const { return static_cast<int>(inverse_mass_.size()); }
     int threads() const { return threads_; }
-    // Below this many nodes in one net a step is too short for a second thread to pay for
-    // waking up (tramp bench at n = 101 and 301), so smaller nets run on one.
-    static constexpr int kThreadedNodes = 20000;
-    int threads_for(int net_nodes) const { return net_nodes >= kThreadedNodes ? threads_ : 1; }
+    int threads_for(int net_nodes) const { return threads_for_net(threads_, net_nodes); }
     std::vector<std::string> term_names() const;
 
     // The pieces evaluate() sums, for the row sweep (row_sweep.hpp) that rebuilds it row by row.
@@ -67,6 +83,12 @@ public:
     // The link term of a trampoline, nullptr if its links carry no force (stiffness = damping = 0).
     const class LinkTerm* links_of(int trampoline) const { return links_of_[trampoline]; }
     const class ContactTerm* contact() const { return contact_; }
+    // Whether every state-dependent term is one of links_of() or contact(): what the row sweep
+    // rebuilds. A term it does not know makes the sweep refuse to run (row_sweep.hpp), so no
+    // physics can silently drop out of the fast path.
+    bool row_sweep_covers_every_term() const { return unknown_to_row_sweep_.empty(); }
+    // Names of the terms the row sweep does not know, in evaluation order.
+    const std::vector<std::string>& terms_unknown_to_row_sweep() const { return unknown_to_row_sweep_; }
 
 private:
     Scene scene_;
@@ -79,6 +101,9 @@ private:
     bool base_is_zero_[3] = {true, true, true};
     std::vector<const class LinkTerm*> links_of_;     // one per trampoline
     const class ContactTerm* contact_ = nullptr;
+    std::vector<std::string> unknown_to_row_sweep_;
+
+    void add_to_base(const ForceTerm& constant_term);
 };
 
 }  // namespace tramp

@@ -1,4 +1,4 @@
-// Gravity −m·g·ẑ on every free node and on the ball (spec §2).
+// Gravity −m·g·ẑ on every free node and on the ball (docs/physics.md).
 #pragma once
 
 #include "model/forces.hpp"

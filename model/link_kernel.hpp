@@ -1,32 +1,11 @@
-// The spring–dashpot force of a run of consecutive links, in one contiguous loop over the node
+// The spring–dashpot force (force_laws.hpp) of a run of consecutive links, in one contiguous loop over the node
 // arrays (vectorises): shared by LinkTerm's whole-net pass and the row sweep (row_sweep.hpp).
 #pragma once
 
 #include "core/state.hpp"
-
-#include <algorithm>
-#include <cmath>
+#include "model/force_laws.hpp"
 
 namespace tramp {
-
-// T/L for one link with d = X_b − X_a and ḋ = U_b − U_a: T/L = k·(1 − L0/L) + c·(d·ḋ)/L², so
-// that (T/L)·d is the force on the first end; with L0 = 0 no square root is needed.
-template <bool ZeroRestLength>
-inline double tension_per_length(double dx, double dy, double dz, double du, double dv, double dw, double k, double c,
-                                 double rest_length) {
-    const double length2 = dx * dx + dy * dy + dz * dz;
-    const double stretch_rate = dx * du + dy * dv + dz * dw;   // L·dL/dt
-    if constexpr (ZeroRestLength) {
-        // Coincident ends have no direction; the floor keeps 1/L² finite there, where d = 0
-        // makes the force 0 anyway. A max, not a branch, so the loops vectorise.
-        const double inv_length2 = 1.0 / std::max(length2, 1e-300);
-        return k + c * stretch_rate * inv_length2;
-    } else {
-        // Floored likewise: finite for any rest length below 1e150 m.
-        const double inv_length = 1.0 / std::max(std::sqrt(length2), 1e-150);
-        return k * (1.0 - rest_length * inv_length) + c * stretch_rate * inv_length * inv_length;
-    }
-}
 
 // Links from node first + i to node first + i + span, i in [0, count): one array pointer per
 // quantity and the span as an index offset, so the loop needs few registers (with a pointer per

@@ -19,27 +19,39 @@ void scatter(int nodes, int n, const double* __restrict horizontal, const double
 
 }  // namespace
 
-LinkTerm::LinkTerm(const TrampolineSpec& t, int node_offset, int threads)
-    : offset_(node_offset), n_(t.n), threads_(threads), stiffness_(t.stiffness), damping_(t.damping),
-      rest_length_(t.rest_length) {
-    const int nodes = n_ * n_;
-    horizontal_.resize(nodes + 1);
-    horizontal_.set_zero();
-    vertical_.resize(nodes + n_);
-    vertical_.set_zero();
+LinkTerm::LinkTerm(const TrampolineSpec& t, int trampoline_index, int node_offset, int threads)
+    : trampoline_(trampoline_index), offset_(node_offset), n_(t.n), threads_(threads), stiffness_(t.stiffness),
+      damping_(t.damping), rest_length_(t.rest_length) {}
+
+namespace {
+
+// The pads are zeroed once, when the scratch is sized; the loops below never write them.
+LinkScratch& sized_scratch(Forces& forces, int trampoline, int n) {
+    if (static_cast<int>(forces.link_scratch.size()) <= trampoline) forces.link_scratch.resize(trampoline + 1);
+    LinkScratch& scratch = forces.link_scratch[trampoline];
+    if (scratch.horizontal.size() != n * n + 1) {
+        scratch.horizontal.resize(n * n + 1);
+        scratch.horizontal.set_zero();
+        scratch.vertical.resize(n * n + n);
+        scratch.vertical.set_zero();
+    }
+    return scratch;
 }
+
+}  // namespace
 
 void LinkTerm::accumulate(const State& state, Forces& forces) const {
     const int nodes = n_ * n_;
     const int n = n_;
-    double* hx = horizontal_.x.data() + 1;  // hx[i]: link i → i+1
-    double* hy = horizontal_.y.data() + 1;
-    double* hz = horizontal_.z.data() + 1;
-    double* vx = vertical_.x.data() + n;  // vx[i]: link i → i+n, zero for i < 0 and i ≥ nodes − n
-    double* vy = vertical_.y.data() + n;
-    double* vz = vertical_.z.data() + n;
+    LinkScratch& scratch = sized_scratch(forces, trampoline_, n);
+    double* hx = scratch.horizontal.x.data() + 1;  // hx[i]: link i → i+1
+    double* hy = scratch.horizontal.y.data() + 1;
+    double* hz = scratch.horizontal.z.data() + 1;
+    double* vx = scratch.vertical.x.data() + n;  // vx[i]: link i → i+n, zero for i < 0 and i ≥ nodes − n
+    double* vy = scratch.vertical.y.data() + n;
+    double* vz = scratch.vertical.z.data() + n;
     // Threads take contiguous slices of the links, then (after the implicit barrier) of the nodes.
-    const int threads = nodes >= ForceModel::kThreadedNodes ? threads_ : 1;
+    const int threads = threads_for_net(threads_, nodes);
     const int slices = threads;
     auto slice = [&](int count, int k) { return std::pair<int, int>{count * k / slices, count * (k + 1) / slices}; };
     // Entering the OpenMP runtime costs microseconds even with if(false), longer than a whole step

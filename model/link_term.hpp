@@ -1,5 +1,5 @@
 // Spring–dashpot links of one trampoline: T = k·(L − L0) + c·dL/dt along each link, on both ends
-// (spec §2). The grid's links are id–id+1 (horizontal) and id–id+n (vertical), so both families
+// (docs/physics.md). The grid's links are id–id+1 (horizontal) and id–id+n (vertical), so both families
 // are contiguous loops over the node arrays: link tensions go to a scratch array first and are
 // scattered in a second loop, which keeps every loop free of cross-iteration writes (vectorises).
 #pragma once
@@ -10,7 +10,7 @@ namespace tramp {
 
 class LinkTerm final : public ForceTerm {
 public:
-    LinkTerm(const TrampolineSpec& trampoline, int node_offset, int threads = 1);
+    LinkTerm(const TrampolineSpec& trampoline, int trampoline_index, int node_offset, int threads = 1);
     std::string name() const override { return "links"; }
     void accumulate(const State& state, Forces& forces) const override;
 
@@ -19,15 +19,13 @@ public:
     double rest_length() const { return rest_length_; }
 
 private:
+    int trampoline_;   // index into Forces::link_scratch
     int offset_;
     int n_;
     int threads_;
     double stiffness_;     // N/m
     double damping_;       // N·s/m
     double rest_length_;   // m
-    // Force on the first node of each link (N), zero-padded so that node i receives
-    // horizontal[i+1] − horizontal[i] + vertical[i+n] − vertical[i].
-    mutable NodeArrays horizontal_, vertical_;
 };
 
 }  // namespace tramp

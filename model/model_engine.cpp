@@ -1,5 +1,7 @@
 #include "model/model_engine.hpp"
 
+#include "core/release.hpp"
+
 #include "core/observables.hpp"
 #include "model/stability.hpp"
 
@@ -25,8 +27,7 @@ ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
 }
 
 bool ModelEngine::ball_free_at(double time) const {
-    // Times are k·dt; the tolerance keeps a release at an exact multiple of dt on that step.
-    return scene().ball && time >= scene().ball->release_time - 1e-9 * dt_;
+    return scene().ball && ball_free_for_step(time, scene().ball->release_time, dt_);
 }
 
 void ModelEngine::release_ball_now() {

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <stdexcept>
 
 namespace tramp {
 
@@ -33,6 +34,9 @@ void RowSweep::RowBuffers::size_for(int n) {
 }
 
 void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer& consumer) {
+    if (!model.row_sweep_covers_every_term())
+        throw std::logic_error("row sweep: force term '" + model.terms_unknown_to_row_sweep().front() +
+                               "' is not one it evaluates (links, contact, constant); use whole-net passes");
     const Scene& scene = model.scene();
     const int trampolines = static_cast<int>(scene.trampolines.size());
     const ContactTerm* contact = model.contact();

@@ -38,7 +38,9 @@ public:
 class RowSweep {
 public:
     // Every node row of `state`, in order within each thread's slice, to `consumer`; the ball is
-    // left to the caller. Nets of ForceModel::kThreadedNodes or more use model.threads().
+    // left to the caller. Nets of kThreadedNodes or more use model.threads(). Throws
+    // std::logic_error, before touching the state, when the model holds a term the sweep does
+    // not rebuild (ForceModel::row_sweep_covers_every_term).
     void run(const ForceModel& model, State& state, const RowForceConsumer& consumer);
     // Of the last run, at the state it started from.
     const Vec3& ball_force() const { return ball_force_; }         // N

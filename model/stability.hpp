@@ -1,4 +1,4 @@
-// Explicit stability estimate (spec §5): a Gershgorin bound on the eigenvalues of M⁻¹K at the flat
+// Explicit stability estimate (docs/integrators.md): a Gershgorin bound on the eigenvalues of M⁻¹K at the flat
 // start, with the link stiffness and, when the case has a ball, the penalty stiffness on a node.
 // A free node row holds its four links twice (diagonal and neighbour blocks) and the contact twice
 // (node and ball blocks): ω_max² ≤ (8·‖K_link‖ + 2·k_c)/node_mass, where ‖K_link‖ = k·max(1, |1 − L0/L|)

@@ -38,8 +38,11 @@ void SymplecticEuler::RowUpdate::consume_row(State& state, int first, int count,
 
 void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     Vec3 ball_force;
+    // Automatic passes honour a term the sweep does not know by taking the whole-net passes;
+    // asking for the sweep by name with such a term is refused by the sweep itself.
     const bool row_sweep = passes_ == Passes::row_sweep ||
-                           (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes);
+                           (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes &&
+                            model.row_sweep_covers_every_term());
     if (row_sweep) {
         RowUpdate update;
         update.model = &model;

@@ -1,4 +1,4 @@
-// symplectic_euler — the seed's scheme (spec §2): every force from the state at t, then every free
+// symplectic_euler — the seed's scheme (docs/physics.md): every force from the state at t, then every free
 // velocity U += dt·F/m, then every position X += dt·U with the new velocity.
 // Order 1. Stable for ω_max·dt < 2 on an undamped oscillator.
 //

@@ -4,6 +4,8 @@
 
 #include "reference/bullet_parts.hpp"
 
+#include "core/release.hpp"
+
 #include <stdexcept>
 #include <vector>
 
@@ -119,9 +121,7 @@ BulletEngine::BulletEngine(const Scene& scene, const RunSettings& run,
 
 void BulletEngine::step() {
     const double t = steps_ * run_.dt;
-    // The ball is free for the step starting at t once t reaches release_time (the 1e-9·dt
-    // slack absorbs round-off in release_time, never a whole step).
-    if (ball_ && !ball_->released() && t >= scene_.ball->release_time - 1e-9 * run_.dt)
+    if (ball_ && !ball_->released() && ball_free_for_step(t, scene_.ball->release_time, run_.dt))
         ball_->release(*world_);
     world_->stepSimulation(run_.dt, 0);  // maxSubSteps 0: exactly one internal step of dt
     ++steps_;

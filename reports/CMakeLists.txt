@@ -1,4 +1,4 @@
-# Report rendering (spec §1): SVG charts, one self-contained HTML page and a Markdown summary,
+# Report rendering (docs/README.md): SVG charts, one self-contained HTML page and a Markdown summary,
 # drawn from a run's output tables alone.
 add_library(tramp_reports
   svg.cpp

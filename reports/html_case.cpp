@@ -80,7 +80,7 @@ std::string figures(const RunData& data, const CaseData& c) {
     if (has_ball && !series.empty())
         s += "<figure>\n" + height_chart(c.name, series) +
              "<figcaption>Ball centre height against time; shaded over each contact phase (contacts &gt; 0 in ball.csv, "
-             "flights shorter than 0.05 s joined, as spec §4 defines the phases); dots mark apex_k from "
+             "flights shorter than 0.05 s joined, as docs/metrics.md defines the phases); dots mark apex_k from "
              "metrics.csv (hover for values).</figcaption>\n</figure>\n";
     if (c.spec || !c.runs.empty())
         s += "<figure>\n" + scene_chart(c) +

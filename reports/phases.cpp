@@ -18,13 +18,12 @@ std::vector<Interval> contact_runs(const BallSeries& ball) {
 }
 
 std::vector<Interval> contact_phases(const BallSeries& ball, double min_flight) {
+    const std::size_t n = ball.t.size();
     std::vector<Interval> phases;
-    for (const Interval& run : contact_runs(ball)) {
-        if (!phases.empty() && run.begin - phases.back().end < min_flight)
-            phases.back().end = run.end;
-        else
-            phases.push_back(run);
-    }
+    for (const Phase& p : tramp::contact_phases(
+             n, [&](std::size_t i) { return ball.t[i]; }, [&](std::size_t i) { return ball.contacts[i] > 0; },
+             min_flight))
+        if (p.contact) phases.push_back({ball.t[p.begin], ball.t[p.end < n ? p.end : n - 1]});
     return phases;
 }
 

@@ -1,8 +1,9 @@
-// Contact and flight phases of a ball trajectory as spec §4 defines them, recovered from the
+// Contact and flight phases of a ball trajectory as docs/metrics.md defines them, recovered from the
 // contacts column of ball.csv, so the height chart can shade contact and put each apex_k from
 // metrics.csv where the trajectory reaches it.
 #pragma once
 
+#include "core/contact_phases.hpp"
 #include "reports/run_data.hpp"
 
 #include <vector>
@@ -17,9 +18,9 @@ struct Interval {
 // sample without contact (or the last sample), so a one-sample contact still has a width.
 std::vector<Interval> contact_runs(const BallSeries& ball);
 
-// Contact runs joined across flights shorter than `min_flight` (chatter belongs to the contact
-// phase around it).
-std::vector<Interval> contact_phases(const BallSeries& ball, double min_flight = 0.05);
+// The contact phases of core/contact_phases.hpp (the rule contact_duration_k is measured by), each
+// from its first sample to the first sample of the flight after it.
+std::vector<Interval> contact_phases(const BallSeries& ball, double min_flight = kMinFlight);
 
 struct ApexMark {
     int k = 0;        // apex_k
@@ -32,6 +33,6 @@ struct ApexMark {
 // (the file is thinned, the metric came from every step), at the sample after the previous
 // mark whose height is closest to the value.
 std::vector<ApexMark> locate_apexes(const BallSeries& ball, const std::vector<double>& apex_values,
-                                    double min_flight = 0.05);
+                                    double min_flight = kMinFlight);
 
 }  // namespace tramp::reports

@@ -1,4 +1,4 @@
-// Everything a report shows, read from a run's output folder alone (spec §1: reports/ renders
+// Everything a report shows, read from a run's output folder alone (docs/README.md: reports/ renders
 // from the suite's tables, never by running an engine). Optional files that are absent leave
 // their part empty; a required file that is absent or malformed is an InputError naming it.
 #pragma once

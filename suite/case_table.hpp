@@ -1,4 +1,4 @@
-// The case tables of spec §3: scenes.csv (one row per trampoline) and cases.csv (one row per
+// The case tables of docs/tables.md: scenes.csv (one row per trampoline) and cases.csv (one row per
 // case), read strictly, with defaults for empty cells, and `--set KEY=VALUE` overrides applied to
 // the raw cells before conversion, so an override is checked exactly like a cell.
 #pragma once

@@ -1,4 +1,4 @@
-// checks.csv and baseline.csv (spec §3): what validation asserts, and the blessed metrics that
+// checks.csv and baseline.csv (docs/tables.md): what validation asserts, and the blessed metrics that
 // guard model changes.
 #pragma once
 

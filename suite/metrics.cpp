@@ -12,33 +12,9 @@ std::optional<double> find_metric(const Metrics& metrics, const std::string& nam
 }
 
 std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight) {
-    std::vector<Phase> raw;
-    for (std::size_t i = 0; i < trajectory.size(); ++i) {
-        const bool contact = trajectory[i].contacts > 0;
-        if (raw.empty() && !contact) continue;  // before the first contact
-        if (raw.empty() || raw.back().contact != contact) {
-            if (!raw.empty()) raw.back().end = i;
-            raw.push_back({contact, i, i, false});
-        }
-    }
-    if (raw.empty()) return raw;
-    raw.back().end = trajectory.size();
-    raw.back().open = true;
-
-    auto duration = [&](const Phase& p) { return trajectory[std::min(p.end, trajectory.size() - 1)].time - trajectory[p.begin].time; };
-    std::vector<Phase> merged;
-    for (std::size_t k = 0; k < raw.size(); ++k) {
-        const Phase& p = raw[k];
-        // Times are k·dt with round-off: a flight of exactly min_flight must not count as shorter.
-        const bool chatter = !p.contact && !p.open && duration(p) < min_flight * (1 - 1e-9);
-        if ((p.contact || chatter) && !merged.empty() && merged.back().contact) {
-            merged.back().end = p.end;
-            merged.back().open = p.open;
-            continue;
-        }
-        merged.push_back(p);
-    }
-    return merged;
+    return contact_phases(
+        trajectory.size(), [&](std::size_t i) { return trajectory[i].time; },
+        [&](std::size_t i) { return trajectory[i].contacts > 0; }, min_flight);
 }
 
 Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) {

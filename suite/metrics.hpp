@@ -1,7 +1,8 @@
-// Metric definitions of spec §4, computed from a recorded trajectory or a static solution, so
+// Metric definitions of docs/metrics.md, computed from a recorded trajectory or a static solution, so
 // every engine is measured by the same code.
 #pragma once
 
+#include "core/contact_phases.hpp"
 #include "suite/trajectory.hpp"
 
 #include <optional>
@@ -18,21 +19,11 @@ using Metrics = std::vector<Metric>;
 
 std::optional<double> find_metric(const Metrics& metrics, const std::string& name);
 
-// A contact or flight phase: samples [begin, end); `end` is the first sample of the next phase
-// or the trajectory's size when the phase is still open.
-struct Phase {
-    bool contact = false;
-    std::size_t begin = 0, end = 0;
-    bool open = false;
-};
-
-// Phases from the first contact on. The ball is in contact while at least one node is within its
-// radius; flight phases shorter than min_flight between two contact phases are chatter and are
-// merged with the contact phases around them.
-std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight = 0.05);
+// core/contact_phases.hpp's phases of a recorded trajectory.
+std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight = kMinFlight);
 
 // apex_k, contact_duration_k, touch_k and max_energy_gain.
-Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight = 0.05);
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight = kMinFlight);
 
 }  // namespace tramp
 

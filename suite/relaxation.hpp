@@ -1,4 +1,4 @@
-// Static equilibrium found by a dynamic engine (spec §4): the net's own dashpots act along almost
+// Static equilibrium found by a dynamic engine (docs/metrics.md): the net's own dashpots act along almost
 // horizontal links and hardly damp vertical motion, so relaxation adds kinetic damping — every
 // velocity is zeroed whenever the total kinetic energy stops rising (the state passed an energy
 // minimum along its path) — which changes no equilibrium. Converged when, after an ordinary step,

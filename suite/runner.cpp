@@ -19,7 +19,7 @@ namespace tramp {
 
 namespace {
 
-// Relaxation stops at 1e-9 m/s (spec §4); a budget of node-steps keeps a case that never
+// Relaxation stops at 1e-9 m/s (docs/metrics.md); a budget of node-steps keeps a case that never
 // settles (or a very fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps,
 // and 5e8 node-steps (a few seconds of CPU).
 long relaxation_budget(const Scene& problem) {

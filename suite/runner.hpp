@@ -1,4 +1,4 @@
-// Runs cases on engines and collects what `tramp run` writes (spec §6): metrics per case and
+// Runs cases on engines and collects what `tramp run` writes (docs/cli.md): metrics per case and
 // engine, and the ball trajectory of every dynamic run.
 #pragma once
 

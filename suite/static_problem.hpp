@@ -1,4 +1,4 @@
-// The static problems behind rest_sag, loaded_sag and ball_rest_z (spec §4): trampoline 0 alone
+// The static problems behind rest_sag, loaded_sag and ball_rest_z (docs/metrics.md): trampoline 0 alone
 // (trampolines never touch each other), under its own weight, and with the ball resting in a cell.
 #pragma once
 

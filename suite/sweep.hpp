@@ -4,6 +4,7 @@
 // extrapolation from dt/8, dt/16, dt/32.
 #pragma once
 
+#include "model/integrator.hpp"
 #include "suite/case_table.hpp"
 
 #include <filesystem>
@@ -13,7 +14,7 @@
 namespace tramp {
 
 struct SweepOptions {
-    std::vector<std::string> integrators = {"symplectic_euler", "velocity_verlet", "rk4", "implicit_euler", "contact_substep"};
+    std::vector<std::string> integrators = integrator_names();
     std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};   // × the case's dt
     std::vector<double> bullet_dt_factors = {2, 1, 0.5, 0.25};
     int repeats = 3;            // CPU time is the minimum over at least this many repeats (runs under

@@ -1,4 +1,4 @@
-// Every class of bad input, in one table (spec §3 case tables, §6 command line): each row runs the
+// Every class of bad input, in one table (docs/tables.md case tables, docs/cli.md command line): each row runs the
 // `tramp` binary in a fresh folder and asserts exit status 2, exactly one line on stderr naming
 // where the problem is (file:line:column, or the --set parameter, or the folder), and an out
 // folder without metrics.csv, checks.csv or *.tmp-* files afterwards.
@@ -126,7 +126,7 @@ std::vector<BadInputRow> rows() {
         {.name = "missing_cases_csv", .cases = std::nullopt, .file = "cases.csv", .at = ": ", .what = {"cannot open"}},
         {.name = "out_folder_under_a_file", .out = OutFolder::under_file, .what = {"{out}"}},
         {.name = "out_folder_is_a_file", .out = OutFolder::is_file, .what = {"{out}"}},
-        // A dt above the stability estimate (spec §5): refused with the estimate and a dt that works.
+        // A dt above the stability estimate (docs/integrators.md): refused with the estimate and a dt that works.
         {.name = "unstable_dt_by_set", .cases = kStiffHead + "stiff,tiny,0.5,1e6,1e-4,0.01,model\n",
          .args = "--set dt=2e-3", .what = {"stiff", "stability estimate", "use dt <="}},
         {.name = "unstable_dt_in_table", .cases = kStiffHead + "stiff,tiny,0.5,1e6,2e-3,0.01,model\n",

@@ -1,6 +1,6 @@
 // Shared by the tests that run the `tramp` command line as a child process (cli_test.cpp,
 // bad_input_test.cpp): a fresh folder per test, running tramp with captured output, and the
-// checks for spec §6's bad-input contract (exit 2, one line on stderr, nothing half-written).
+// checks for docs/cli.md's bad-input contract (exit 2, one line on stderr, nothing half-written).
 #pragma once
 
 #include "tests/support/process.hpp"

@@ -1,4 +1,4 @@
-// The `tramp` command line (spec §6), run as a child process: a tiny valid run, and every kind of
+// The `tramp` command line (docs/cli.md), run as a child process: a tiny valid run, and every kind of
 // bad input or usage exiting 2 with one line on stderr and nothing half-written.
 #include "cli_helpers.hpp"
 

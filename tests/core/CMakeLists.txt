@@ -1,3 +1,3 @@
 tramp_add_test(core_unit_tests LABEL unit
-  SOURCES state_test.cpp
+  SOURCES state_test.cpp contact_phases_test.cpp
   LIBS tramp_core)

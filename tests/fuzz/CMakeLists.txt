@@ -1,4 +1,4 @@
-# libFuzzer targets for the input readers (spec §3 case tables). A project of its own, built by
+# libFuzzer targets for the input readers (docs/tables.md case tables). A project of its own, built by
 # tests/fuzz/run with clang++ into build/fuzz; it is deliberately not part of the main build
 # (tests/CMakeLists.txt does not add it): libFuzzer needs clang, and the main build uses g++.
 #

@@ -5,7 +5,7 @@
 //
 // A section that is not there is a file that is not there (an input without NUL has no cases.csv).
 // Expected rejections: tramp::InputError, tramp::csv::Error, std::invalid_argument, each with a
-// one-line message (spec §6). Anything else (a crash, another exception, a sanitizer report, a
+// one-line message (docs/cli.md). Anything else (a crash, another exception, a sanitizer report, a
 // hang, a loaded case that breaks what load_cases promises) is a bug.
 #include "model/integrator.hpp"
 #include "model/stability.hpp"
@@ -67,7 +67,7 @@ std::vector<std::string> lines_of(const std::string& text) {
     return lines;
 }
 
-// What load_cases promises about every case it returns (suite/case_table.hpp, spec §3).
+// What load_cases promises about every case it returns (suite/case_table.hpp, docs/tables.md).
 void check_library(const tramp::CaseLibrary& library, const std::vector<std::string>& selected) {
     std::set<std::string> names;
     const auto engines = tramp::known_engines();

@@ -26,7 +26,7 @@ inline bool strict() {
     return value;
 }
 
-// Spec §6: bad input ends with a one-line message on stderr. `tramp` prints what() as it is, so a
+// docs/cli.md: bad input ends with a one-line message on stderr. `tramp` prints what() as it is, so a
 // message with a line break (e.g. a quoted cell's newline copied in raw) breaks that contract.
 inline void require_one_line(std::string_view message, std::string_view kind) {
     if (message.empty()) bug(std::string(kind) + " with an empty message");

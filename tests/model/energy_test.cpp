@@ -76,7 +76,7 @@ TEST(Energy, DampedSceneNeverGainsEnergyAboveRoundOff) {
 }
 
 TEST(Energy, PlainEnergyGainOfTheSeedSchemeIsFirstOrderInDt) {
-    // The plain ½·m·v² energy of symplectic Euler rises above E(0) by O(dt) (spec §4 calls that a
+    // The plain ½·m·v² energy of symplectic Euler rises above E(0) by O(dt) (docs/metrics.md calls that a
     // defect of the integrator): ten times smaller dt must give at least five times less gain
     // (measured 10.5× without the ball).
     const Scene s = test::seed_scene(false);

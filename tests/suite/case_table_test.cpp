@@ -1,4 +1,4 @@
-// Case tables (spec §3): defaults, scenes of several trampolines, --set overrides, case selection
+// Case tables (docs/tables.md): defaults, scenes of several trampolines, --set overrides, case selection
 // and every class of bad input with the exact file:line:column it must name.
 #include "suite/case_table.hpp"
 
@@ -19,7 +19,7 @@ using tramp::CaseLibrary;
 using tramp::InputError;
 using tramp::Override;
 
-// Every column of spec §3, in the order of the spec's tables.
+// Every column of docs/tables.md, in the order of the spec's tables.
 const std::vector<std::string> kSceneColumns = {"scene",  "n",           "spacing", "node_mass", "stiffness", "damping",
                                                 "rest_length", "theta_x", "x",       "y",         "z"};
 const std::vector<std::string> kCaseColumns = {
@@ -102,7 +102,7 @@ const std::string kCases = "case,scene\na,s\n";
 
 class CaseTableDefaults : public CaseTableTest {};
 
-// Every column present and every non-key cell empty: each must take exactly the default of §3.
+// Every column present and every non-key cell empty: each must take exactly the default of docs/tables.md.
 // Exact comparisons: the defaults are decimal literals parsed by from_chars, which rounds exactly
 // like the compiler does for the same literal.
 TEST_F(CaseTableDefaults, EmptyCellsTakeTheSpecDefaults) {
@@ -296,7 +296,7 @@ TEST_F(CaseTableOverrides, NonNumericOverrideNamesTheParameter) {
     EXPECT_TRUE(fails("--set n=2", "n", {{"n", "2"}}));
 }
 
-// Spec §6/case_table.hpp: a bad value must be reported against where it came from — "or the
+// docs/cli.md, case_table.hpp: a bad value must be reported against where it came from — "or the
 // parameter". A value out of its domain that came from --set must name "--set KEY=VALUE"; the
 // cell of cases.csv/scenes.csv holds a valid value (or does not exist), so pointing there misleads.
 TEST_F(CaseTableOverrides, OutOfDomainOverrideNamesTheParameter) {

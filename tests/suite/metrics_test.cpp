@@ -1,4 +1,4 @@
-// Dynamic metrics (spec §4) on hand-built trajectories: contact phases, chatter merging, apex_k,
+// Dynamic metrics (docs/metrics.md) on hand-built trajectories: contact phases, chatter merging, apex_k,
 // contact_duration_k, touch_k and max_energy_gain.
 #include "suite/metrics.hpp"
 
@@ -159,7 +159,7 @@ TEST(Metrics, FlightsLongerThanMinFlightAreNotMerged) {
     }
 }
 
-// A flight of exactly min_flight (50 steps of 1 ms) is not "shorter than min_flight" (spec §4), so
+// A flight of exactly min_flight (50 steps of 1 ms) is not "shorter than min_flight" (docs/metrics.md), so
 // it is a flight phase — wherever it starts. Its length must not depend on the round-off of
 // t[end] − t[begin] (e.g. 0.15 − 0.1 = 0.04999999999999999 in doubles).
 TEST(Metrics, FlightOfExactlyMinFlightIsNotMerged) {

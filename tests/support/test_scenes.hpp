@@ -9,7 +9,7 @@
 
 namespace tramp::test {
 
-// The seed net (spec §3 defaults) with or without the seed ball.
+// The seed net (docs/tables.md defaults) with or without the seed ball.
 inline Scene seed_scene(bool with_ball) {
     Scene s;
     s.trampolines.push_back(TrampolineSpec{});
