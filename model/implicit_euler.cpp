@@ -82,55 +82,64 @@ void ImplicitEuler::prepare(const ForceModel& model, double dt) {
     prepared_dt_ = dt;
 }
 
+void ImplicitEuler::solve_linear_springs(const Net& net, State& state, double dt) const {
+    const int free = static_cast<int>(net.free_nodes.size());
+    const double m = net.spec.node_mass;
+    // Right-hand side M·v + dt·F per coordinate; the same factor solves all three.
+    auto solve = [&](Eigen::ArrayXd& v, const Eigen::ArrayXd& f) {
+        Eigen::VectorXd rhs(free);
+        for (int r = 0; r < free; ++r) {
+            const int i = net.offset + net.free_nodes[r];
+            rhs[r] = m * v[i] + dt * f[i];
+        }
+        const Eigen::VectorXd next = net.scalar.solve(rhs);
+        for (int r = 0; r < free; ++r) v[net.offset + net.free_nodes[r]] = next[r];
+    };
+    solve(state.velocity.x, forces_.node.x);
+    solve(state.velocity.y, forces_.node.y);
+    solve(state.velocity.z, forces_.node.z);
+}
+
+void ImplicitEuler::solve_tangent_springs(const Net& net, State& state, double dt) const {
+    const int free = static_cast<int>(net.free_nodes.size());
+    const double m = net.spec.node_mass;
+    // The 3×3 blocks of M + dt²·K at the current link directions.
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::VectorXd rhs(3 * free);
+    for (int r = 0; r < free; ++r) {
+        const int id = net.free_nodes[r], i = net.offset + id;
+        Eigen::Matrix3d diagonal = m * Eigen::Matrix3d::Identity();
+        for_each_link_end(net.spec, id, [&](int other) {
+            const Eigen::Matrix3d k = dt * dt *
+                link_tangent(state.position.at(net.offset + other) - state.position.at(i), net.spec.stiffness,
+                             net.spec.rest_length);
+            diagonal += k;
+            if (net.unknown[other] >= 0)
+                for (int a = 0; a < 3; ++a)
+                    for (int b = 0; b < 3; ++b) entries.emplace_back(3 * r + a, 3 * net.unknown[other] + b, -k(a, b));
+        });
+        for (int a = 0; a < 3; ++a)
+            for (int b = 0; b < 3; ++b) entries.emplace_back(3 * r + a, 3 * r + b, diagonal(a, b));
+        rhs.segment<3>(3 * r) = m * state.velocity.at(i) + dt * forces_.node.at(i);
+    }
+    Sparse a(3 * free, 3 * free);
+    a.setFromTriplets(entries.begin(), entries.end());
+    // Compressed links (rest length above their length) make K indefinite: LU, not Cholesky.
+    Eigen::SparseLU<Sparse> lu(a);
+    if (lu.info() != Eigen::Success) throw std::runtime_error("implicit_euler: singular step matrix");
+    const Eigen::VectorXd next = lu.solve(rhs);
+    for (int r = 0; r < free; ++r) state.velocity.set(net.offset + net.free_nodes[r], next.segment<3>(3 * r));
+}
+
 void ImplicitEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     if (dt != prepared_dt_ || nets_.size() != model.scene().trampolines.size()) prepare(model, dt);
+    // Every force from the state at t; the springs' part is then taken implicitly per net.
     model.evaluate(state, forces_);
     for (const auto& net : nets_) {
-        const int free = static_cast<int>(net->free_nodes.size());
-        const double m = net->spec.node_mass;
-        if (net->spec.rest_length == 0) {
-            // Right-hand side M·v + dt·F per coordinate; the same factor solves all three.
-            auto solve = [&](Eigen::ArrayXd& v, const Eigen::ArrayXd& f) {
-                Eigen::VectorXd rhs(free);
-                for (int r = 0; r < free; ++r) {
-                    const int i = net->offset + net->free_nodes[r];
-                    rhs[r] = m * v[i] + dt * f[i];
-                }
-                const Eigen::VectorXd next = net->scalar.solve(rhs);
-                for (int r = 0; r < free; ++r) v[net->offset + net->free_nodes[r]] = next[r];
-            };
-            solve(state.velocity.x, forces_.node.x);
-            solve(state.velocity.y, forces_.node.y);
-            solve(state.velocity.z, forces_.node.z);
-            continue;
-        }
-        // Rest length > 0: the 3×3 blocks of M + dt²·K at the current link directions.
-        std::vector<Eigen::Triplet<double>> entries;
-        Eigen::VectorXd rhs(3 * free);
-        for (int r = 0; r < free; ++r) {
-            const int id = net->free_nodes[r], i = net->offset + id;
-            Eigen::Matrix3d diagonal = m * Eigen::Matrix3d::Identity();
-            for_each_link_end(net->spec, id, [&](int other) {
-                const Eigen::Matrix3d k = dt * dt *
-                    link_tangent(state.position.at(net->offset + other) - state.position.at(i), net->spec.stiffness,
-                                 net->spec.rest_length);
-                diagonal += k;
-                if (net->unknown[other] >= 0)
-                    for (int a = 0; a < 3; ++a)
-                        for (int b = 0; b < 3; ++b) entries.emplace_back(3 * r + a, 3 * net->unknown[other] + b, -k(a, b));
-            });
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b) entries.emplace_back(3 * r + a, 3 * r + b, diagonal(a, b));
-            rhs.segment<3>(3 * r) = m * state.velocity.at(i) + dt * forces_.node.at(i);
-        }
-        Sparse a(3 * free, 3 * free);
-        a.setFromTriplets(entries.begin(), entries.end());
-        // Compressed links (rest length above their length) make K indefinite: LU, not Cholesky.
-        Eigen::SparseLU<Sparse> lu(a);
-        if (lu.info() != Eigen::Success) throw std::runtime_error("implicit_euler: singular step matrix");
-        const Eigen::VectorXd next = lu.solve(rhs);
-        for (int r = 0; r < free; ++r) state.velocity.set(net->offset + net->free_nodes[r], next.segment<3>(3 * r));
+        if (net->spec.rest_length == 0) solve_linear_springs(*net, state, dt);
+        else solve_tangent_springs(*net, state, dt);
     }
+    // Positions with the new velocities; the ball explicitly, as in symplectic Euler.
     state.position.x += dt * state.velocity.x;
     state.position.y += dt * state.velocity.y;
     state.position.z += dt * state.velocity.z;

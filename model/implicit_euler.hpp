@@ -31,6 +31,10 @@ public:
 private:
     struct Net;   // one trampoline's free nodes and its factorisation
     void prepare(const ForceModel& model, double dt);
+    // The new free velocities of one net: one scalar factor for all three axes (rest length 0),
+    // or a 3×3-block system at the current link directions (rest length > 0).
+    void solve_linear_springs(const Net& net, State& state, double dt) const;
+    void solve_tangent_springs(const Net& net, State& state, double dt) const;
 
     Forces forces_;
     std::vector<std::unique_ptr<Net>> nets_;

@@ -37,101 +37,105 @@ void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer
     if (!model.row_sweep_covers_every_term())
         throw std::logic_error("row sweep: force term '" + model.terms_unknown_to_row_sweep().front() +
                                "' is not one it evaluates (links, contact, constant); use whole-net passes");
-    const Scene& scene = model.scene();
-    const int trampolines = static_cast<int>(scene.trampolines.size());
-    const ContactTerm* contact = model.contact();
-    if (contact) {
-        if (bounds_state_ != &state || bounds_model_ != &model) {
-            bounds_.clear();
-            for (int t = 0; t < trampolines; ++t)
-                bounds_.push_back(contact->drift_bounds_of(state, t));
-        }
-#ifndef NDEBUG
-        // The folds below must give what a fresh pass gives (asserts are on in the sanitizer
-        // build, which runs every unit test through this check).
-        for (int t = 0; t < trampolines; ++t) {
-            DriftBounds fresh = contact->drift_bounds_of(state, t);
-            if (!bounds_[t].has_in_plane) fresh.in_plane_u = fresh.in_plane_v = 0, fresh.has_in_plane = false;
-            assert(bounds_[t] == fresh);
-        }
-#endif
-        contact->pushes(state, bounds_.data(), pushes_);
-        // The in-plane part is folded for the next sweep only where the ball is within a diameter
-        // of the slab now. A ball that gets closer within one step costs the search a pass of its
-        // own (ContactTerm::window), never a missed contact.
-        const double lookahead = 2.0 * scene.ball->radius;
-        fold_in_plane_.assign(trampolines, true);
-        for (int t = 0; t < trampolines; ++t) fold_in_plane_[t] = contact->reaches_slab(state, t, bounds_[t], lookahead);
-        next_bounds_.assign(trampolines, DriftBounds{});
-    } else {
-        pushes_.clear();
-    }
+    const bool contact = model.contact() != nullptr;
+    if (contact) find_contacts(model, state);
+    else pushes_.clear();
     // Summed in the search's order, as ContactTerm::accumulate does.
     ball_force_ = model.base_force().ball;
     for (const ContactPush& p : pushes_.pushes) ball_force_ -= p.push;
-
-    for (int t = 0; t < trampolines; ++t) {
-        const int n = scene.trampolines[t].n;
-        if (static_cast<int>(zeros_.size()) < n) zeros_.assign(n, 0.0);   // read only
-        const double* const none[3] = {zeros_.data(), zeros_.data(), zeros_.data()};
-        const int threads = std::min(model.threads_for(n * n), n);
-        if (static_cast<int>(buffers_.size()) < threads) buffers_.resize(threads);
-        for (int k = 0; k < threads; ++k) buffers_[k].size_for(n);
-        if (threads == 1) {
-            DriftBounds bounds;
-            sweep_rows(model, t, state, consumer, 0, n, none, none, buffers_[0], bounds);
-            if (contact) next_bounds_[t] = bounds;
-            continue;
-        }
-        // Slice k takes rows [first_row(k), first_row(k + 1)). The vertical links across each
-        // slice boundary are computed before any row moves (the barrier), because the rows on
-        // both sides are updated by different threads.
-        auto first_row = [&](int k) { return n * k / threads; };
-        slice_links_.resize(3 * threads);
-        slice_bounds_.assign(threads, DriftBounds{});
-        const LinkTerm* links = model.links_of(t);
-        const int offset = scene.node_offset(t);
-#pragma omp parallel num_threads(threads)
-        {
-#pragma omp for schedule(static)
-            for (int k = 1; k < threads; ++k) {
-                for (int axis = 0; axis < 3; ++axis) slice_links_[3 * k + axis].assign(n, 0.0);
-                if (!links) continue;
-                const int row_below = offset + (first_row(k) - 1) * n;
-                link_forces(state, row_below, n, n, links->stiffness(), links->damping(),
-                            links->rest_length(), slice_links_[3 * k].data(), slice_links_[3 * k + 1].data(),
-                            slice_links_[3 * k + 2].data());
-            }
-#pragma omp for schedule(static)
-            for (int k = 0; k < threads; ++k) {
-                auto boundary = [&](int slice, const double* const* fallback, const double** out) {
-                    for (int axis = 0; axis < 3; ++axis)
-                        out[axis] = slice > 0 && slice < threads ? slice_links_[3 * slice + axis].data() : fallback[axis];
-                };
-                const double *below_first[3], *above_last[3];
-                boundary(k, none, below_first);
-                boundary(k + 1, none, above_last);
-                sweep_rows(model, t, state, consumer, first_row(k), first_row(k + 1), below_first, above_last,
-                           buffers_[k], slice_bounds_[k]);
-            }
-        }
-        if (contact) {
-            // max and min are exact, so the merged bounds equal one pass over the whole net.
-            DriftBounds& merged = next_bounds_[t];
-            merged = slice_bounds_[0];
-            for (int k = 1; k < threads; ++k) {
-                const DriftBounds& b = slice_bounds_[k];
-                merged.in_plane_u = std::max(merged.in_plane_u, b.in_plane_u);
-                merged.in_plane_v = std::max(merged.in_plane_v, b.in_plane_v);
-                merged.normal_min = std::min(merged.normal_min, b.normal_min);
-                merged.normal_max = std::max(merged.normal_max, b.normal_max);
-            }
-        }
-    }
+    for (int t = 0; t < static_cast<int>(model.scene().trampolines.size()); ++t)
+        sweep_trampoline(model, t, state, consumer);
     if (contact) {
         std::swap(bounds_, next_bounds_);
         bounds_state_ = &state;
         bounds_model_ = &model;
+    }
+}
+
+void RowSweep::find_contacts(const ForceModel& model, const State& state) {
+    const Scene& scene = model.scene();
+    const int trampolines = static_cast<int>(scene.trampolines.size());
+    const ContactTerm* contact = model.contact();
+    if (bounds_state_ != &state || bounds_model_ != &model) {
+        bounds_.clear();
+        for (int t = 0; t < trampolines; ++t) bounds_.push_back(contact->drift_bounds_of(state, t));
+    }
+#ifndef NDEBUG
+    // The folds of the last sweep must give what a fresh pass gives (asserts are on in the
+    // sanitizer build, which runs every unit test through this check).
+    for (int t = 0; t < trampolines; ++t) {
+        DriftBounds fresh = contact->drift_bounds_of(state, t);
+        if (!bounds_[t].has_in_plane) fresh.in_plane_u = fresh.in_plane_v = 0, fresh.has_in_plane = false;
+        assert(bounds_[t] == fresh);
+    }
+#endif
+    contact->pushes(state, bounds_.data(), pushes_);
+    // The in-plane part is folded for the next sweep only where the ball is within a diameter of
+    // the slab now. A ball that gets closer within one step costs the search a pass of its own
+    // (ContactTerm::window), never a missed contact.
+    const double lookahead = 2.0 * scene.ball->radius;
+    fold_in_plane_.assign(trampolines, true);
+    for (int t = 0; t < trampolines; ++t) fold_in_plane_[t] = contact->reaches_slab(state, t, bounds_[t], lookahead);
+    next_bounds_.assign(trampolines, DriftBounds{});
+}
+
+void RowSweep::sweep_trampoline(const ForceModel& model, int t, State& state, const RowForceConsumer& consumer) {
+    const Scene& scene = model.scene();
+    const bool contact = model.contact() != nullptr;
+    const int n = scene.trampolines[t].n;
+    if (static_cast<int>(zeros_.size()) < n) zeros_.assign(n, 0.0);   // read only
+    const double* const none[3] = {zeros_.data(), zeros_.data(), zeros_.data()};
+    const int threads = std::min(model.threads_for(n * n), n);
+    if (static_cast<int>(buffers_.size()) < threads) buffers_.resize(threads);
+    for (int k = 0; k < threads; ++k) buffers_[k].size_for(n);
+    if (threads == 1) {
+        DriftBounds bounds;
+        sweep_rows(model, t, state, consumer, 0, n, none, none, buffers_[0], bounds);
+        if (contact) next_bounds_[t] = bounds;
+        return;
+    }
+    // Slice k takes rows [first_row(k), first_row(k + 1)). The vertical links across each slice
+    // boundary are computed before any row moves (the barrier), because the rows on both sides
+    // are updated by different threads.
+    auto first_row = [&](int k) { return n * k / threads; };
+    slice_links_.resize(3 * threads);
+    slice_bounds_.assign(threads, DriftBounds{});
+    const LinkTerm* links = model.links_of(t);
+    const int offset = scene.node_offset(t);
+#pragma omp parallel num_threads(threads)
+    {
+#pragma omp for schedule(static)
+        for (int k = 1; k < threads; ++k) {
+            for (int axis = 0; axis < 3; ++axis) slice_links_[3 * k + axis].assign(n, 0.0);
+            if (!links) continue;
+            const int row_below = offset + (first_row(k) - 1) * n;
+            link_forces(state, row_below, n, n, links->stiffness(), links->damping(), links->rest_length(),
+                        slice_links_[3 * k].data(), slice_links_[3 * k + 1].data(), slice_links_[3 * k + 2].data());
+        }
+#pragma omp for schedule(static)
+        for (int k = 0; k < threads; ++k) {
+            auto boundary = [&](int slice, const double* const* fallback, const double** out) {
+                for (int axis = 0; axis < 3; ++axis)
+                    out[axis] = slice > 0 && slice < threads ? slice_links_[3 * slice + axis].data() : fallback[axis];
+            };
+            const double *below_first[3], *above_last[3];
+            boundary(k, none, below_first);
+            boundary(k + 1, none, above_last);
+            sweep_rows(model, t, state, consumer, first_row(k), first_row(k + 1), below_first, above_last,
+                       buffers_[k], slice_bounds_[k]);
+        }
+    }
+    if (contact) {
+        // max and min are exact, so the merged bounds equal one pass over the whole net.
+        DriftBounds& merged = next_bounds_[t];
+        merged = slice_bounds_[0];
+        for (int k = 1; k < threads; ++k) {
+            const DriftBounds& b = slice_bounds_[k];
+            merged.in_plane_u = std::max(merged.in_plane_u, b.in_plane_u);
+            merged.in_plane_v = std::max(merged.in_plane_v, b.in_plane_v);
+            merged.normal_min = std::min(merged.normal_min, b.normal_min);
+            merged.normal_max = std::max(merged.normal_max, b.normal_max);
+        }
     }
 }
 

@@ -56,6 +56,10 @@ private:
         std::vector<double> horizontal[3], vertical_a[3], vertical_b[3], force[3];
         void size_for(int n);
     };
+    // The pushes of this state and which nets fold in-plane bounds for the next sweep.
+    void find_contacts(const ForceModel& model, const State& state);
+    // Every row of trampoline t, on one thread or split in slices between threads.
+    void sweep_trampoline(const ForceModel& model, int t, State& state, const RowForceConsumer& consumer);
     // Rows [iy_begin, iy_end) of one trampoline; the vertical links across the slice's ends come
     // from `below_first` and `above_last` (computed before any row moved).
     void sweep_rows(const ForceModel& model, int trampoline, State& state, const RowForceConsumer& consumer,
