@@ -139,7 +139,8 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
         return r;
     }
     r.difference = std::abs(*r.candidate_value - *r.reference_value);
-    if (check.kind == "rel") r.difference /= std::abs(*r.reference_value);
+    // Relative to a reference of 0 only an equal candidate has a finite difference: 0, not 0/0.
+    if (check.kind == "rel" && r.difference != 0) r.difference /= std::abs(*r.reference_value);
     // NaN differences fail: the comparison is written so that only a number within tolerance passes.
     r.pass = r.difference <= check.tolerance;
     r.status = r.pass ? "PASS" : "FAIL";

@@ -47,9 +47,14 @@ TEST(Sweep, SeedDropPointsConvergeAgainstACachedReference) {
                 const SweepPoint* p = point(points, integrator, dt, metric);
                 ASSERT_NE(p, nullptr) << integrator << " " << dt << " " << metric;
                 EXPECT_GT(p->cpu_seconds, 0.0);
-                EXPECT_GE(p->error, 0.0);
+                // No discretised run lands exactly on the extrapolated reference: an error of 0
+                // would mean a run was compared with itself.
+                EXPECT_GT(p->error, 0.0);
                 if (std::string(metric) != "trajectory_rms") {   // error is relative to the reference
                     EXPECT_NEAR(p->error, std::abs(p->value - p->reference) / std::abs(p->reference), 1e-12);
+                } else {   // the RMS difference over one height scale of the reference, the same for all
+                    const SweepPoint* first = point(points, "symplectic_euler", 1e-3, "trajectory_rms");
+                    EXPECT_NEAR(p->value / p->error, first->value / first->error, 1e-12 * first->value / first->error);
                 }
             }
     const SweepPoint* coarse = point(points, "symplectic_euler", 1e-3, "apex_1");
