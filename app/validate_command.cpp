@@ -5,6 +5,7 @@
 #include "suite/checks.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
+#include "suite/selection.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -23,25 +24,6 @@ struct ValidateOptions {
     std::string command_line;
 };
 
-struct Shard {
-    int index = 1, count = 1;   // 1 ≤ index ≤ count
-};
-
-Shard parse_shard(const std::string& text) {
-    if (text.empty()) return {};
-    const auto slash = text.find('/');
-    try {
-        std::size_t used_k = 0, used_n = 0;
-        const Shard s{std::stoi(text.substr(0, slash), &used_k), std::stoi(text.substr(slash + 1), &used_n)};
-        if (slash == std::string::npos || used_k != slash || used_n != text.size() - slash - 1 || s.count < 1 ||
-            s.index < 1 || s.index > s.count)
-            throw std::invalid_argument("range");
-        return s;
-    } catch (const std::exception&) {
-        throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N");
-    }
-}
-
 int validate(const ValidateOptions& o) {
     std::vector<Override> overrides;
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
@@ -49,17 +31,8 @@ int validate(const ValidateOptions& o) {
     const CaseLibrary library = load_cases(cases_dir, overrides);
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
 
-    // The cases to validate: those named, else every case with a check; then this shard's slice,
-    // every N-th case in cases.csv order, so the slices stay fixed as results come and go.
-    std::vector<const CaseSpec*> selected;
-    for (const auto& name : o.selection.case_names) selected.push_back(&library.find(name));
-    if (selected.empty())
-        for (const auto& c : library.cases)
-            if (!engines_needed(checks, c.name).empty()) selected.push_back(&c);
-    const Shard shard = parse_shard(o.shard);
-    std::vector<const CaseSpec*> slice;
-    for (std::size_t i = 0; i < selected.size(); ++i)
-        if (static_cast<int>(i % shard.count) == shard.index - 1) slice.push_back(selected[i]);
+    const std::vector<const CaseSpec*> slice =
+        select_cases(library, checks, o.selection.case_names, parse_shard(o.shard));
 
     prepare_output_folder(o.out);
     std::vector<RunJob> jobs;

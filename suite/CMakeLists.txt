@@ -7,6 +7,7 @@ add_library(tramp_suite
   engine_factory.cpp
   runner.cpp
   checks.cpp
+  selection.cpp
   run_info.cpp
   vtk_frames.cpp
   parallel.cpp

@@ -2,6 +2,7 @@
 // bad input or usage exiting 2 with one line on stderr and nothing half-written.
 #include "cli_helpers.hpp"
 
+#include <cstdio>
 #include <regex>
 #include <string>
 #include <vector>
@@ -57,6 +58,32 @@ TEST_F(CliRun, UncomputableLoadedSagIsExplained) {
             noted |= line.find("tiny_drop " + engine) != std::string::npos && line.find("loaded_sag") != std::string::npos;
         EXPECT_TRUE(noted) << "no note on " << engine << "'s missing loaded_sag; stderr: \"" << o.err << "\"";
     }
+}
+
+// --frames K: every K-th step of each dynamic run as VTK, frames numbered in order, and the
+// .series files giving each frame its time (k·K·dt), so ParaView plays them at the right pace.
+TEST_F(CliRun, FramesWritesEveryKthStepWithItsTime) {
+    tables(kScenes, kCases);
+    const Outcome o = run("--engine model --frames 10");
+    ASSERT_EQ(o.status, 0) << "stderr: " << o.err;
+    const fs::path frames = out_ / "tiny_drop" / "model" / "frames";
+    // 50 steps of 1 ms: steps 0, 10, 20, 30, 40, 50.
+    const std::string series = read_text(frames / "nets.vtk.series");
+    for (int k = 0; k < 6; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "nets_%06d.vtk", k);
+        EXPECT_TRUE(fs::exists(frames / name)) << name;
+        EXPECT_NE(series.find(std::string("\"") + name + "\""), std::string::npos) << series;
+    }
+    EXPECT_FALSE(fs::exists(frames / "nets_000006.vtk"));
+    EXPECT_NE(series.find("\"time\": 0.03"), std::string::npos) << series;
+    // A 3×3 net: 9 points and 2·3·2 = 12 links; the ball one point with its radius.
+    const std::string net = read_text(frames / "nets_000003.vtk");
+    EXPECT_NE(net.find("POINTS 9 double"), std::string::npos) << net;
+    EXPECT_NE(net.find("LINES 12 36"), std::string::npos) << net;
+    const std::string ball = read_text(frames / "ball_000003.vtk");
+    EXPECT_NE(ball.find("SCALARS radius double 1"), std::string::npos) << ball;
+    EXPECT_TRUE(no_temp_files());
 }
 
 // ------------------------------------------------------------------------------------------------

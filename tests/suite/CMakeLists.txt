@@ -7,4 +7,5 @@ tramp_add_test(suite_unit_tests LABEL unit
           sweep_test.cpp
           checks_test.cpp
           parallel_test.cpp
+          selection_test.cpp
   LIBS tramp_suite)
