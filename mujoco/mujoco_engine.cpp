@@ -2,6 +2,7 @@
 // nodes and the ball into a tramp::State after every step.
 #include "mujoco/mujoco_engine.hpp"
 
+#include "core/release.hpp"
 #include "mujoco/mujoco_parts.hpp"
 
 #include <cmath>
@@ -114,9 +115,8 @@ void MujocoEngine::hold_ball() {
 
 void MujocoEngine::step() {
     const double t = steps_ * run_.dt;
-    // The ball is free for the step starting at t once t reaches release_time (the 1e-9·dt
-    // slack absorbs round-off in release_time, never a whole step), as for the other engines.
-    if (scene_.ball && !released_ && t >= scene_.ball->release_time - 1e-9 * run_.dt) release();
+    // core's release rule: free for the step starting at t once t reaches release_time.
+    if (scene_.ball && !released_ && ball_free_for_step(t, scene_.ball->release_time, run_.dt)) release();
     const bool held = scene_.ball && !released_;
     if (held) hold_ball();
     mj_step(model_.get(), data_.get());
