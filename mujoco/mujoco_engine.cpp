@@ -48,8 +48,8 @@ private:
     RunSettings run_;
     MujocoSizes sizes_;
     State state_;
-    NodeArrays flat_;           // t = 0 positions: a node's position is flat + its slide displacements
-    long steps_ = 0;            // state time is steps_·dt, never a running sum
+    NodeArrays flat_;  // t = 0 positions: a node's position is flat + its slide displacements
+    long steps_ = 0;  // state time is steps_·dt, never a running sum
     bool released_ = false;
     ModelPtr model_;
     DataPtr data_;
@@ -65,13 +65,15 @@ MujocoEngine::MujocoEngine(const Scene& scene, const RunSettings& run, const Muj
     if (!(run_.dt > 0) || !std::isfinite(run_.dt)) throw std::invalid_argument("dt must be > 0");
     mujoco_detail::integrator_option(run_.integrator);  // throws for an integrator MuJoCo lacks
     if (scene_.ball && !(scene_.ball->radius > 2 * mujoco_detail::kNodeGeomRadius))
-        throw std::invalid_argument("engine 'mujoco': ball_radius must be above 2e-6 m (the node geoms are 1e-6 m spheres)");
+        throw std::invalid_argument(
+            "engine 'mujoco': ball_radius must be above 2e-6 m (the node geoms are 1e-6 m spheres)");
     if (const std::string why = mujoco_refusal(scene_, settings); !why.empty()) throw std::invalid_argument(why);
     sizes_ = mujoco_sizes(scene_, settings);
 
     model_ = mujoco_detail::load_mjcf(mujoco_detail::scene_mjcf(scene_, run_, sizes_));
     const mjModel& m = *model_;
-    if (m.nbody != sizes_.nbody || m.nv != sizes_.nv || m.ntendon != sizes_.ntendon || m.nconmax != sizes_.contact_capacity)
+    if (m.nbody != sizes_.nbody || m.nv != sizes_.nv || m.ntendon != sizes_.ntendon ||
+        m.nconmax != sizes_.contact_capacity)
         throw std::logic_error("mujoco: the compiled model does not have the sizes computed from the scene");
 
     // Bodies are numbered as written: world 0, node i is body 1 + i, the ball comes last.
@@ -79,8 +81,10 @@ MujocoEngine::MujocoEngine(const Scene& scene, const RunSettings& run, const Muj
     node_qpos_.assign(nodes, -1);
     for (int i = 0; i < nodes; ++i) {
         const int body = 1 + i;
-        if (m.body_jntnum[body] == 3) node_qpos_[i] = m.jnt_qposadr[m.body_jntadr[body]];
-        else if (m.body_jntnum[body] != 0) throw std::logic_error("mujoco: a node body with neither 0 nor 3 joints");
+        if (m.body_jntnum[body] == 3)
+            node_qpos_[i] = m.jnt_qposadr[m.body_jntadr[body]];
+        else if (m.body_jntnum[body] != 0)
+            throw std::logic_error("mujoco: a node body with neither 0 nor 3 joints");
     }
     if (scene_.ball) {
         ball_body_ = 1 + nodes;
@@ -132,17 +136,18 @@ void MujocoEngine::check_warnings() const {
     const mjData& d = *data_;
     const std::string at = " at t = " + seconds_text((steps_ + 1) * run_.dt) + " s";
     if (d.warning[mjWARN_CONTACTFULL].number > 0)
-        throw std::runtime_error("mujoco: contact buffer full" + at + ": the ball touched more than nconmax = " +
-                                 std::to_string(model_->nconmax) +
+        throw std::runtime_error("mujoco: contact buffer full" + at +
+                                 ": the ball touched more than nconmax = " + std::to_string(model_->nconmax) +
                                  " nodes and MuJoCo dropped the rest (MujocoSettings::contact_capacity)");
     if (d.warning[mjWARN_CNSTRFULL].number > 0)
-        throw std::runtime_error("mujoco: constraint buffer full" + at + ": more than njmax = " +
-                                 std::to_string(model_->njmax) +
+        throw std::runtime_error("mujoco: constraint buffer full" + at +
+                                 ": more than njmax = " + std::to_string(model_->njmax) +
                                  " contact rows, MuJoCo dropped the contacts (MujocoSettings::contact_capacity)");
     for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_INERTIA})
         if (d.warning[w].number > 0)
-            throw std::runtime_error("mujoco: MuJoCo found a bad number" + at + " (" + mujoco_detail::last_warning() +
-                                     ") and reset its state: the run blew up, likely a dt too large for the stiffnesses");
+            throw std::runtime_error(
+                "mujoco: MuJoCo found a bad number" + at + " (" + mujoco_detail::last_warning() +
+                ") and reset its state: the run blew up, likely a dt too large for the stiffnesses");
 }
 
 void MujocoEngine::copy_state() {
@@ -152,7 +157,7 @@ void MujocoEngine::copy_state() {
     for (int i = 0; i < static_cast<int>(node_qpos_.size()); ++i) {
         const int a = node_qpos_[i];
         if (a < 0) continue;  // fixed: stays at its flat position and at rest, as initial_state set it
-        const int dof = a;    // slide joints: one qpos per dof, laid out alike
+        const int dof = a;  // slide joints: one qpos per dof, laid out alike
         state_.position.x[i] = flat_.x[i] + q[a];
         state_.position.y[i] = flat_.y[i] + q[a + 1];
         state_.position.z[i] = flat_.z[i] + q[a + 2];

@@ -33,12 +33,12 @@ struct MujocoSettings {
 // What MuJoCo 2.2.2 would allocate for a scene, computed from the scene alone, before anything
 // is built (a scene too large for MuJoCo must be refused before MuJoCo tries).
 struct MujocoSizes {
-    int nbody = 0;            // world + one body per node + the ball
-    int nv = 0;               // degrees of freedom: 3 slide joints per interior node and the ball
-    int ntendon = 0;          // one spatial tendon per link
-    int contact_capacity = 0; // nconmax = njmax: the most nodes the ball can touch, summed over trampolines
-    bool newton = true;       // constraint solver: Newton (3·nv² of stack for its Hessian) or CG
-    long long nstack = 0;     // mjData stack, mjtNums (an int in MuJoCo)
+    int nbody = 0;  // world + one body per node + the ball
+    int nv = 0;  // degrees of freedom: 3 slide joints per interior node and the ball
+    int ntendon = 0;  // one spatial tendon per link
+    int contact_capacity = 0;  // nconmax = njmax: the most nodes the ball can touch, summed over trampolines
+    bool newton = true;  // constraint solver: Newton (3·nv² of stack for its Hessian) or CG
+    long long nstack = 0;  // mjData stack, mjtNums (an int in MuJoCo)
     // mjData's main buffer in bytes, summed over mjData's arrays exactly as mj_makeData does
     // (64-byte aligned). An int in MuJoCo 2.2.2, so at most 2^31 − 1; dominated by the dense
     // tendon Jacobian (12 bytes × ntendon × nv with its column indices).
@@ -68,19 +68,19 @@ std::string mujoco_version();
 // What MuJoCo holds, for tests that pin MuJoCo's silent traps. Tendons in scene order (per
 // trampoline, links id–id+1 then id–id+n as they are created), nodes in State's layout.
 struct MujocoIntrospection {
-    std::vector<double> tendon_spring_length;   // m (tendon_lengthspring)
-    std::vector<double> tendon_stiffness;       // N/m
-    std::vector<double> tendon_damping;         // N·s/m
-    std::vector<int> node_joint_count;          // slide joints on each node's body (0: fixed)
-    std::vector<double> node_contact_solref;    // geom_solref[0] of each node's geom after calibration
+    std::vector<double> tendon_spring_length;  // m (tendon_lengthspring)
+    std::vector<double> tendon_stiffness;  // N/m
+    std::vector<double> tendon_damping;  // N·s/m
+    std::vector<int> node_joint_count;  // slide joints on each node's body (0: fixed)
+    std::vector<double> node_contact_solref;  // geom_solref[0] of each node's geom after calibration
     int nconmax = 0, njmax = 0;
-    long long nstack = 0;        // mjtNums
-    long long nbuffer = 0;       // mjData's main buffer, bytes
+    long long nstack = 0;  // mjtNums
+    long long nbuffer = 0;  // mjData's main buffer, bytes
     long long maxuse_stack = 0;  // most stack used so far, mjtNums
-    int maxuse_con = 0;          // most contacts so far
-    int ncon = 0;                // contacts found in the last step
-    std::string solver;          // "Newton" or "CG"
-    std::string integrator;      // "Euler" or "RK4"
+    int maxuse_con = 0;  // most contacts so far
+    int ncon = 0;  // contacts found in the last step
+    std::string solver;  // "Newton" or "CG"
+    std::string integrator;  // "Euler" or "RK4"
 };
 
 // Throws std::invalid_argument if `engine` is not made by make_mujoco_engine.

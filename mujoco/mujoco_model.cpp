@@ -69,12 +69,12 @@ ModelSizes model_sizes(const Scene& scene, int contact_capacity) {
     const int nodes = scene.total_nodes();
     const int ball = scene.ball ? 1 : 0;
     free_bodies += ball;
-    s.nbody = 1 + nodes + ball;          // world, nodes, ball
-    s.njnt = 3 * free_bodies;            // three slide joints each
+    s.nbody = 1 + nodes + ball;  // world, nodes, ball
+    s.njnt = 3 * free_bodies;  // three slide joints each
     s.nq = s.nv = s.njnt;
     s.ngeom = nodes + ball;
     s.nsite = nodes;
-    s.nwrap = 2 * s.ntendon;             // two sites per tendon
+    s.nwrap = 2 * s.ntendon;  // two sites per tendon
     // Per free body the three slide dofs form a chain: 1 + 2 + 3 entries of the sparse inertia,
     // and MuJoCo sets nD = 2·nM − nv.
     s.nM = 6 * free_bodies;
@@ -119,16 +119,16 @@ MujocoSizes mujoco_sizes(const Scene& scene, const MujocoSettings& settings) {
     out.nv = m.nv;
     out.ntendon = m.ntendon;
     out.contact_capacity = m.nconmax;
-    out.newton = settings.solver == MujocoSolver::automatic ? m.nv <= kNewtonMaxDofs
-                                                            : settings.solver == MujocoSolver::newton;
+    out.newton =
+        settings.solver == MujocoSolver::automatic ? m.nv <= kNewtonMaxDofs : settings.solver == MujocoSolver::newton;
     // Stack (mjtNums): the broadphase's body-pair list nbody·(nbody − 1)/2 (mj_collision), a
     // generous linear term for the contact Jacobians (24·nv), RK4's stage buffers (~14·nv), CG's
     // vectors and the constraint rows, Newton's 3·nv² Hessian when it is the solver, and slack.
     // Tests hold d->maxuse_stack below it; a shortfall is mju_error, which throws here.
     const long long nv = m.nv, nbody = m.nbody, rows = m.njmax;
-    out.nstack = settings.nstack > 0 ? settings.nstack
-                                     : nbody * (nbody - 1) / 2 + 64 * (nv + nbody + rows) +
-                                           (out.newton ? 3 * nv * nv + 8 * nv : 0) + 100000;
+    out.nstack = settings.nstack > 0
+        ? settings.nstack
+        : nbody * (nbody - 1) / 2 + 64 * (nv + nbody + rows) + (out.newton ? 3 * nv * nv + 8 * nv : 0) + 100000;
     out.data_buffer_bytes = data_buffer_bytes(&m);
     return out;
 }
@@ -137,14 +137,14 @@ std::string mujoco_refusal(const Scene& scene, const MujocoSettings& settings) {
     const MujocoSizes s = mujoco_sizes(scene, settings);
     if (s.data_buffer_bytes > INT_MAX)
         return "MuJoCo 2.2.2 cannot build this scene: its mjData buffer would take " + gigabytes(s.data_buffer_bytes) +
-               " (the tendon Jacobian is dense, " + std::to_string(s.ntendon) + " tendons x " + std::to_string(s.nv) +
-               " DOFs), above MuJoCo's 2 GB limit (a 32-bit size)";
+            " (the tendon Jacobian is dense, " + std::to_string(s.ntendon) + " tendons x " + std::to_string(s.nv) +
+            " DOFs), above MuJoCo's 2 GB limit (a 32-bit size)";
     if (s.nstack > INT_MAX)
         return "MuJoCo 2.2.2 cannot build this scene: its mjData stack would need " + std::to_string(s.nstack) +
-               " numbers, above MuJoCo's 32-bit limit";
+            " numbers, above MuJoCo's 32-bit limit";
     if (s.nbody > kMaxBodies)
         return "MuJoCo 2.2.2 cannot build this scene: " + std::to_string(s.nbody) +
-               " bodies, above the 65535 its broadphase can number";
+            " bodies, above the 65535 its broadphase can number";
     return {};
 }
 
@@ -159,12 +159,13 @@ const char* integrator_option(const std::string& integrator) {
 
 std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoSizes& sizes) {
     std::string x;
-    x.reserve(static_cast<std::size_t>(scene.total_nodes()) * 160 + static_cast<std::size_t>(sizes.ntendon) * 150 + 4096);
+    x.reserve(static_cast<std::size_t>(scene.total_nodes()) * 160 + static_cast<std::size_t>(sizes.ntendon) * 150 +
+              4096);
     x += "<mujoco model=\"trampoline\">\n";
     // Masses and inertias as written, never from geoms (a node geom is a 1e-6 m sphere).
     x += "<compiler inertiafromgeom=\"false\" angle=\"radian\"/>\n";
     x += "<size nconmax=\"" + std::to_string(sizes.contact_capacity) + "\" njmax=\"" +
-         std::to_string(sizes.contact_capacity) + "\" nstack=\"" + std::to_string(sizes.nstack) + "\"/>\n";
+        std::to_string(sizes.contact_capacity) + "\" nstack=\"" + std::to_string(sizes.nstack) + "\"/>\n";
     x += "<option timestep=\"";
     append_number(x, run.dt);
     x += "\" gravity=\"0 0 ";
@@ -190,7 +191,8 @@ std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoS
     x += ' ';
     append_number(x, kImpedance);
     x += " 0.001 0.5 2\"/></default>\n";
-    x += "<default class=\"ball\"><geom type=\"sphere\" contype=\"1\" conaffinity=\"0\" condim=\"1\" margin=\"0\" gap=\"0\"/></default>\n";
+    x += "<default class=\"ball\"><geom type=\"sphere\" contype=\"1\" conaffinity=\"0\" condim=\"1\" margin=\"0\" "
+         "gap=\"0\"/></default>\n";
     x += "</default>\n";
 
     const std::string inertia = [] {
@@ -198,9 +200,7 @@ std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoS
         append_number(s, kBodyInertia);
         return s + ' ' + s + ' ' + s;
     }();
-    auto slide_joints = [&x] {
-        x += "<joint axis=\"1 0 0\"/><joint axis=\"0 1 0\"/><joint axis=\"0 0 1\"/>";
-    };
+    auto slide_joints = [&x] { x += "<joint axis=\"1 0 0\"/><joint axis=\"0 1 0\"/><joint axis=\"0 0 1\"/>"; };
 
     x += "<worldbody>\n";
     int id = 0;
@@ -246,7 +246,7 @@ std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoS
         law += "\" limited=\"false\">";
         auto link = [&](int a, int b) {
             x += "<spatial" + law + "<site site=\"s" + std::to_string(offset + a) + "\"/><site site=\"s" +
-                 std::to_string(offset + b) + "\"/></spatial>\n";
+                std::to_string(offset + b) + "\"/></spatial>\n";
         };
         for (int iy = 0; iy < t.n; ++iy)
             for (int ix = 0; ix < t.n; ++ix) {
@@ -302,9 +302,7 @@ namespace {
 
 thread_local std::string warning_text;
 
-void throw_on_error(const char* message) {
-    throw std::runtime_error(std::string("mujoco: MuJoCo error: ") + message);
-}
+void throw_on_error(const char* message) { throw std::runtime_error(std::string("mujoco: MuJoCo error: ") + message); }
 
 void keep_warning(const char* message) { warning_text = message; }
 

@@ -513,8 +513,9 @@ TEST(MujocoEngine, TrampolinesKeepTheirLayoutAndMoveIndependently) {
     }
     double difference = 0;
     for (int i = 0; i < b.node_count(); ++i)
-        difference = std::max(difference, (together->state().position.at(scene.node_offset(1) + i) -
-                                           single->state().position.at(i)).norm());
+        difference =
+            std::max(difference,
+                     (together->state().position.at(scene.node_offset(1) + i) - single->state().position.at(i)).norm());
     EXPECT_LT(difference, 1e-12);
     EXPECT_GT(-normal_displacement(scene, together->state(), 1).minCoeff(), 1e-4);  // it did sag
 }

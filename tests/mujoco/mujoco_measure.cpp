@@ -88,13 +88,14 @@ TEST(MujocoMeasure, StaticMetricsAgainstExact) {
                     std::abs(m_rest.sag / exact_rest.sag - 1));
         std::printf("  loaded_sag  exact %.14g  mujoco %.14g  rel %.2e\n", exact_loaded.sag, m_loaded.sag,
                     std::abs(m_loaded.sag / exact_loaded.sag - 1));
-        std::printf("  ball_rest_z exact %.14g  mujoco %.14g  rel %.2e\n", exact_loaded.ball_height, m_loaded.ball_height,
-                    std::abs(m_loaded.ball_height / exact_loaded.ball_height - 1));
+        std::printf("  ball_rest_z exact %.14g  mujoco %.14g  rel %.2e\n", exact_loaded.ball_height,
+                    m_loaded.ball_height, std::abs(m_loaded.ball_height / exact_loaded.ball_height - 1));
     }
 }
 
 TEST(MujocoMeasure, SeedDropApex) {
-    std::printf("seed drop: integrator, dt (s), apex_1 (m), rel. to 5.08743, contact_duration_1 (s), chatter, CPU (s)\n");
+    std::printf(
+        "seed drop: integrator, dt (s), apex_1 (m), rel. to 5.08743, contact_duration_1 (s), chatter, CPU (s)\n");
     auto row = [](const char* integrator, double dt, const MujocoSettings& settings = {}, const char* note = "") {
         const Drop d = seed_drop(integrator, dt, settings);
         std::printf("%s %s, %g, %.9f, %+.2e, %.5f, %d, %.2f\n", integrator, note, dt, d.apex_1, d.apex_1 / 5.08743 - 1,
@@ -107,13 +108,16 @@ TEST(MujocoMeasure, SeedDropApex) {
     cg.solver = MujocoSolver::cg;
     const double newton_euler = row("symplectic_euler", 1e-3), cg_euler = row("symplectic_euler", 1e-3, cg, "(CG)");
     const double newton_rk4 = row("rk4", 1e-4), cg_rk4 = row("rk4", 1e-4, cg, "(CG)");
-    std::printf("CG - Newton: Euler dt 1e-3 %.2e m, RK4 dt 1e-4 %.2e m\n", cg_euler - newton_euler, cg_rk4 - newton_rk4);
+    std::printf("CG - Newton: Euler dt 1e-3 %.2e m, RK4 dt 1e-4 %.2e m\n", cg_euler - newton_euler,
+                cg_rk4 - newton_rk4);
 }
 
 // node-steps per CPU second on tramp bench's scenes (the seed's 6 m square, spacing 6/(n − 1)):
 // no ball, and the ball held pressed 5 cm into the centre.
 TEST(MujocoMeasure, Cost) {
-    std::printf("n, spacing, integrator, ball, solver, load (s), mjData buffer (MB), stack (MB), node-steps/s, max stack used (MB)\n");
+    std::printf(
+        "n, spacing, integrator, ball, solver, load (s), mjData buffer (MB), stack (MB), node-steps/s, max stack used "
+        "(MB)\n");
     for (int n : {7, 31, 71}) {
         for (BenchBall ball : {BenchBall::none, BenchBall::in_contact}) {
             for (const char* integrator : {"symplectic_euler", "rk4"}) {
@@ -133,8 +137,8 @@ TEST(MujocoMeasure, Cost) {
                 for (long k = 0; k < steps; ++k) engine->step();
                 const double seconds = cpu_now() - start;
                 const MujocoIntrospection info = introspect_mujoco_engine(*engine);
-                std::printf("%d, %.3g, %s, %s, %s, %.2f, %.0f, %.0f, %.3g, %.1f\n", n, scene.trampolines[0].spacing, integrator,
-                            ball == BenchBall::none ? "none" : "in contact", info.solver.c_str(), load,
+                std::printf("%d, %.3g, %s, %s, %s, %.2f, %.0f, %.0f, %.3g, %.1f\n", n, scene.trampolines[0].spacing,
+                            integrator, ball == BenchBall::none ? "none" : "in contact", info.solver.c_str(), load,
                             info.nbuffer / 1048576.0, info.nstack * 8 / 1048576.0, double(n) * n * steps / seconds,
                             info.maxuse_stack * 8 / 1048576.0);
                 std::fflush(stdout);
