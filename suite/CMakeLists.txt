@@ -13,6 +13,8 @@ add_library(tramp_suite
   parallel.cpp
   convergence.cpp
   sweep.cpp
+  truth_run.cpp
+  truth.cpp
   bench.cpp
   stability_map.cpp
 )
