@@ -1,11 +1,14 @@
-// tramp validate: runs what cases/checks.csv needs, prints one line per check, writes
-// OUT/checks.csv (and what `run` writes), exits 1 on any failed check.
+// tramp validate: runs what cases/checks.csv needs and the converged truth, prints one line per
+// check, writes OUT/checks.csv and OUT/truth.csv (and what `run` writes), exits 1 on any check
+// that did not pass, UNPREDICTABLE included.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
+#include "suite/horizon.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 #include "suite/selection.hpp"
+#include "suite/truth.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -46,30 +49,36 @@ int validate(const ValidateOptions& o) {
     });
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
+    const std::vector<CaseTruth> truths =
+        case_truths(cases_needing_truth(slice, checks), std::filesystem::path(o.out) / "converged", o.jobs);
+    std::vector<EngineResult> judged = results;
+    for (const auto& t : truths) judged.push_back(converged_result(t));
 
     const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
     Baseline baseline = load_baseline(baseline_path);
     if (o.update_baseline) {
-        bless(baseline, results);
+        bless(baseline, predictable_only(results, truths));   // never a metric past the horizon
         write_baseline(baseline_path, baseline);
         std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
     }
 
     std::vector<CheckResult> outcomes;
-    int failed = 0;
     for (const auto& check : checks) {
         const bool in_slice = std::any_of(slice.begin(), slice.end(), [&](const CaseSpec* c) { return c->name == check.case_name; });
         if (!in_slice) continue;
-        outcomes.push_back(evaluate_check(check, results, baseline));
-        failed += !outcomes.back().pass;
+        outcomes.push_back(evaluate_check(check, judged, baseline));
+        apply_horizon(outcomes.back(), truths);
         std::cout << format_check_line(outcomes.back()) << "\n";
     }
     write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
-    write_metrics(o.out, results);
+    write_metrics(o.out, judged);
+    write_truth_table(std::filesystem::path(o.out) / "truth.csv", truths);
     write_check_results(std::filesystem::path(o.out) / "checks.csv", outcomes);
-    std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
-    return failed == 0 ? 0 : 1;
+    const CheckTotals totals = tally(outcomes);
+    std::cout << format_totals(totals) << "\n";
+    return totals.all_passed() ? 0 : 1;
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ add_library(tramp_suite
   sweep.cpp
   truth_run.cpp
   truth.cpp
+  horizon.cpp
   bench.cpp
   stability_map.cpp
 )

@@ -58,7 +58,7 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         if (!known) throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
-        require_one_of(table, reference, "reference", {"exact", "bullet", "mujoco", "model", "baseline"});
+        require_one_of(table, reference, "reference", {"exact", "converged", "bullet", "mujoco", "model", "baseline"});
         c.reference = reference.text;
         const csv::Cell& candidate = cell(table, row, "candidate");
         require_one_of(table, candidate, "candidate", {"exact", "bullet", "mujoco", "model"});
@@ -109,7 +109,7 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
 std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name) {
     std::vector<std::string> engines;
     auto add = [&](const std::string& e) {
-        if (e != "baseline" && std::find(engines.begin(), engines.end(), e) == engines.end()) engines.push_back(e);
+        if (e != "baseline" && e != "converged" && std::find(engines.begin(), engines.end(), e) == engines.end()) engines.push_back(e);
     };
     for (const auto& c : checks)
         if (c.case_name == name) {
@@ -153,18 +153,19 @@ void write_check_results(const std::filesystem::path& path, const std::vector<Ch
     for (const auto& r : results)
         rows.push_back({r.spec.case_name, r.spec.metric, r.spec.reference, r.spec.candidate, number(r.reference_value),
                         number(r.candidate_value), r.status == "MISSING" ? "" : csv::format_number(r.difference),
-                        csv::format_number(r.spec.tolerance), r.spec.kind, r.status});
+                        csv::format_number(r.spec.tolerance), r.spec.kind, r.status, r.reason});
     csv::write_file_atomic(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value", "difference",
-                                  "tolerance", "kind", "status"}, rows);
+                                  "tolerance", "kind", "status", "reason"}, rows);
 }
 
 std::string format_check_line(const CheckResult& r) {
     std::ostringstream line;
     auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string("-"); };
-    line << (r.status == "PASS" ? "PASS" : "FAIL") << "  " << r.spec.case_name << "  " << r.spec.metric << "  "
+    line << (r.status == "PASS" || r.status == "UNPREDICTABLE" ? r.status : "FAIL") << "  " << r.spec.case_name << "  " << r.spec.metric << "  "
          << r.spec.reference << " -> " << r.spec.candidate << "  reference " << number(r.reference_value) << "  candidate "
          << number(r.candidate_value) << "  difference " << (r.status == "MISSING" ? "missing" : csv::format_number(r.difference))
          << "  tolerance " << csv::format_number(r.spec.tolerance) << " (" << r.spec.kind << ")";
+    if (!r.reason.empty()) line << "  " << r.reason;
     return line.str();
 }
 

@@ -17,7 +17,7 @@ namespace tramp {
 struct CheckSpec {
     std::string case_name;
     std::string metric;
-    std::string reference;   // exact, bullet, model, baseline
+    std::string reference;   // exact, converged, an engine, or baseline
     std::string candidate;   // the engine judged
     double tolerance = 0;
     std::string kind;        // abs or rel
@@ -44,10 +44,13 @@ struct CheckResult {
     std::optional<double> reference_value, candidate_value;
     double difference = 0;   // |candidate − reference|, divided by |reference| for kind rel
     bool pass = false;
-    std::string status;      // PASS, FAIL, or MISSING (a value that was not produced fails)
+    std::string status;      // PASS, FAIL, MISSING (a value that was not produced fails), or
+                             // UNPREDICTABLE (suite/horizon.hpp: beyond the horizon, never passes)
+    std::string reason;      // why, for UNPREDICTABLE
 };
 
-// Engines that must run for these checks on case `name`.
+// Engines that must run for these checks on case `name` (not `baseline` or `converged`, which
+// are no engines).
 std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name);
 
 CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResult>& results, const Baseline& baseline);

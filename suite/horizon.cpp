@@ -1,0 +1,86 @@
+#include "suite/horizon.hpp"
+
+#include <algorithm>
+
+namespace tramp {
+
+namespace {
+
+const CaseTruth* truth_of(const std::vector<CaseTruth>& truths, const std::string& case_name) {
+    for (const auto& t : truths)
+        if (t.case_name == case_name) return &t;
+    return nullptr;
+}
+
+}  // namespace
+
+std::vector<const CaseSpec*> cases_needing_truth(const std::vector<const CaseSpec*>& slice,
+                                                 const std::vector<CheckSpec>& checks) {
+    std::vector<const CaseSpec*> needed;
+    for (const CaseSpec* c : slice)
+        for (const auto& check : checks)
+            if (check.case_name == c->name && (is_dynamic_metric(check.metric) || check.reference == "converged")) {
+                needed.push_back(c);
+                break;
+            }
+    return needed;
+}
+
+std::optional<std::string> unpredictable_reason(const std::vector<CaseTruth>& truths, const std::string& case_name,
+                                                const std::string& metric) {
+    if (!is_dynamic_metric(metric)) return std::nullopt;
+    const CaseTruth* truth = truth_of(truths, case_name);
+    if (!truth) return std::nullopt;
+    const TruthMetric* m = truth->find(metric);
+    if (!m) return "no " + metric + " in any converged run";
+    if (m->predictable) return std::nullopt;
+    return m->reason;
+}
+
+void apply_horizon(CheckResult& result, const std::vector<CaseTruth>& truths) {
+    const auto reason = unpredictable_reason(truths, result.spec.case_name, result.spec.metric);
+    if (!reason) return;
+    result.status = "UNPREDICTABLE";
+    result.pass = false;
+    result.reason = *reason;
+}
+
+std::vector<EngineResult> predictable_only(const std::vector<EngineResult>& results, const std::vector<CaseTruth>& truths) {
+    std::vector<EngineResult> kept = results;
+    for (auto& r : kept)
+        r.metrics.erase(std::remove_if(r.metrics.begin(), r.metrics.end(),
+                                       [&](const Metric& m) { return unpredictable_reason(truths, r.case_name, m.name).has_value(); }),
+                        r.metrics.end());
+    return kept;
+}
+
+bool is_regression(const CheckSpec& check) { return check.reference == "baseline"; }
+
+bool CheckTotals::all_passed() const {
+    return validation.failed + validation.unpredictable + regression.failed + regression.unpredictable == 0;
+}
+
+CheckTotals tally(const std::vector<CheckResult>& results) {
+    CheckTotals t;
+    for (const auto& r : results) {
+        CheckTally& kind = is_regression(r.spec) ? t.regression : t.validation;
+        if (r.status == "UNPREDICTABLE")
+            ++kind.unpredictable;
+        else if (r.pass)
+            ++kind.passed;
+        else
+            ++kind.failed;
+    }
+    return t;
+}
+
+std::string format_totals(const CheckTotals& totals) {
+    auto part = [](const char* name, const CheckTally& k) {
+        std::string s = std::string(name) + ": " + std::to_string(k.passed) + " passed, " + std::to_string(k.failed) + " failed";
+        if (k.unpredictable) s += ", " + std::to_string(k.unpredictable) + " unpredictable";
+        return s;
+    };
+    return part("validation", totals.validation) + "; " + part("regression", totals.regression);
+}
+
+}  // namespace tramp
