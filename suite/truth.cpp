@@ -67,6 +67,7 @@ struct RunSummary {
     Metrics metrics;
     std::vector<int> touches;          // touch_1, touch_2, …
     std::vector<double> phase_begins;  // start time of phase 1, 2, … (s)
+    std::optional<double> first_passage;   // first sample behind a net touching nothing (s)
 };
 
 RunSummary summarise(const CaseSpec& c, const Trajectory& trajectory) {
@@ -77,6 +78,11 @@ RunSummary summarise(const CaseSpec& c, const Trajectory& trajectory) {
         r.phase_begins.push_back(trajectory[p.begin].time);
         if (p.contact) r.touches.push_back(trajectory[p.begin].first_trampoline);
     }
+    for (const Sample& s : trajectory)
+        if (s.behind_net && s.contacts == 0) {
+            r.first_passage = s.time;
+            break;
+        }
     return r;
 }
 
@@ -160,7 +166,7 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
                 m.reason = std::string("passed_through differs at ") + kRunLabels[i];
                 return m;
             }
-        m.predictable = true;
+        m.predictable = true;   // until the horizon says otherwise (analyse)
         m.reason = "the same on every run";
         return m;
     }
@@ -281,6 +287,19 @@ CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h, c
             }
         }
     }
+
+    // passed_through is a statement about the whole run: a pass it found before the horizon is a
+    // fact, but "no pass" is one only if the whole run is inside the horizon.
+    if (cause)
+        for (auto& m : truth.metrics)
+            if (m.name == "passed_through" && m.predictable) {
+                const auto& when = summaries[2].first_passage;
+                if (m.value == 1 && when && *when < truth.horizon) continue;
+                m.predictable = false;
+                m.reason = m.value == 1 ? "the first pass comes after the horizon at t = " + short_number(truth.horizon) + " s"
+                                        : "no pass on any run, but the run goes past the horizon at t = " +
+                                              short_number(truth.horizon) + " s, after which one cannot be ruled out";
+            }
 
     // Heights for the sweep's trajectory error.
     const Trajectory& fine = runs[2];

@@ -1,16 +1,17 @@
 include(GoogleTest)
 
-# tramp_add_test(<target> LABEL <label> SOURCES <files...> LIBS <targets...>)
-# One executable per group; every GoogleTest case becomes its own ctest test carrying the label.
+# tramp_add_test(<target> LABEL <label> SOURCES <files...> LIBS <targets...> [PROPERTIES <ctest properties...>])
+# One executable per group; every GoogleTest case becomes its own ctest test carrying the label
+# (and the extra properties, e.g. FIXTURES_REQUIRED).
 function(tramp_add_test target)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tramp_options)
   target_compile_definitions(${target} PRIVATE
     TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     TRAMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${target}
-    PROPERTIES LABELS ${ARG_LABEL}
+    PROPERTIES LABELS ${ARG_LABEL} ${ARG_PROPERTIES}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

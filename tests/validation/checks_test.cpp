@@ -1,7 +1,11 @@
-// Every row of cases/checks.csv is its own test, so `ctest -L validation` names each check.
+// Every row of cases/checks.csv is its own test, so `ctest -L validation` names each check. The
+// converged truth comes from the cache the validation_truth fixture filled.
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
+#include "suite/horizon.hpp"
 #include "suite/runner.hpp"
+#include "suite/truth.hpp"
+#include "tests/validation/truth_cache.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +14,7 @@
 namespace tramp {
 namespace {
 
-const std::filesystem::path kCases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
+const std::filesystem::path& kCases = kValidationCases;
 
 const CaseLibrary& library() {
     static const CaseLibrary cases = load_cases(kCases);
@@ -18,6 +22,12 @@ const CaseLibrary& library() {
 }
 
 std::vector<CheckSpec> all_checks() { return load_checks(kCases / "checks.csv", library()); }
+
+// The case's truth, read from the shared cache (computed there only if the fixture did not run).
+std::vector<CaseTruth> truth_for(const std::string& case_name) {
+    const CaseSpec& spec = library().find(case_name);
+    return case_truths(cases_needing_truth({&spec}, all_checks()), kValidationTruthCache, 1);
+}
 
 // ctest runs each check in its own process; within one, a case's engines run once.
 const std::vector<EngineResult>& results_for(const std::string& case_name) {
@@ -27,6 +37,7 @@ const std::vector<EngineResult>& results_for(const std::string& case_name) {
     const CaseSpec& spec = library().find(case_name);
     std::vector<EngineResult> results;
     for (const auto& engine : engines_needed(all_checks(), case_name)) results.push_back(run_engine(spec, engine));
+    for (const auto& t : truth_for(case_name)) results.push_back(converged_result(t));
     return cache.emplace(case_name, std::move(results)).first->second;
 }
 
@@ -34,7 +45,8 @@ class Check : public ::testing::TestWithParam<CheckSpec> {};
 
 TEST_P(Check, Holds) {
     const CheckSpec& check = GetParam();
-    const CheckResult r = evaluate_check(check, results_for(check.case_name), load_baseline(kCases / "baseline.csv"));
+    CheckResult r = evaluate_check(check, results_for(check.case_name), load_baseline(kCases / "baseline.csv"));
+    apply_horizon(r, truth_for(check.case_name));   // a check past the horizon fails as UNPREDICTABLE
     EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
 }
 
