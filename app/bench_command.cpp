@@ -1,4 +1,5 @@
-// tramp bench: node-steps per second of the model and Bullet, printed and written to bench.csv.
+// tramp bench: node-steps per second of the model and both Bullet engines, printed and written to
+// bench.csv.
 #include "app/commands.hpp"
 #include "suite/bench.hpp"
 #include "suite/runner.hpp"
@@ -10,14 +11,15 @@ namespace tramp::app {
 
 Command add_bench_command(CLI::App& app) {
     auto out = std::make_shared<std::string>("out");
-    CLI::App* command = app.add_subcommand("bench", "node-steps per second of the model and Bullet, n = 7 … 301");
+    CLI::App* command =
+        app.add_subcommand("bench", "node-steps per second of the model and both Bullet engines, n = 7 … 301");
     command->add_option("--out", *out, "output folder")->capture_default_str();
     return {command, [out] {
                 prepare_output_folder(*out);
-                std::printf("%-7s %-17s %4s %7s %7s %8s %10s %16s\n", "engine", "integrator", "n", "threads", "contact",
+                std::printf("%-13s %-17s %4s %7s %7s %8s %10s %16s\n", "engine", "integrator", "n", "threads", "contact",
                             "steps", "seconds", "node-steps/s");
                 const auto rows = run_bench(BenchOptions{}, [](const BenchRow& r) {
-                    std::printf("%-7s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(), r.integrator.c_str(), r.n,
+                    std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(), r.integrator.c_str(), r.n,
                                 r.threads, r.contact, r.steps, r.seconds, r.node_steps_per_second());
                     std::fflush(stdout);
                 });

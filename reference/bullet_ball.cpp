@@ -10,9 +10,10 @@ namespace {
 const btVector3 kNoSpin(0, 0, 0);
 }  // namespace
 
-Ball::Ball(const BallSpec& spec, double collision_margin)
-    : spec_(spec), shape_(std::make_unique<btSphereShape>(spec.radius - collision_margin)) {
-    // Mass 0 makes a static body: held, it cannot move but nodes still collide with it.
+Ball::Ball(const BallSpec& spec, double shape_radius, std::optional<CollisionFilter> filter)
+    : spec_(spec), filter_(filter), shape_(std::make_unique<btSphereShape>(shape_radius)) {
+    // Mass 0 makes a static body: held, it cannot move (but nodes still collide with it when
+    // Bullet's contact is on).
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape_.get(), kNoSpin);
     info.m_startWorldTransform.setIdentity();
     info.m_startWorldTransform.setOrigin(to_bt(spec.position));
@@ -26,7 +27,10 @@ Ball::Ball(const BallSpec& spec, double collision_margin)
     body_->setActivationState(DISABLE_DEACTIVATION);
 }
 
-void Ball::add_to(btDeformableMultiBodyDynamicsWorld& world) { world.addRigidBody(body_.get()); }
+void Ball::add_to(btDeformableMultiBodyDynamicsWorld& world) {
+    if (filter_) world.addRigidBody(body_.get(), filter_->group, filter_->mask);
+    else world.addRigidBody(body_.get());  // Bullet's default filter for a static or dynamic body
+}
 
 void Ball::release(btDeformableMultiBodyDynamicsWorld& world) {
     if (released_) return;
@@ -38,7 +42,10 @@ void Ball::release(btDeformableMultiBodyDynamicsWorld& world) {
     body_->setLinearVelocity(to_bt(spec_.velocity));  // m/s, the case's velocity at release
     body_->setAngularVelocity(btVector3(0, 0, 0));
     body_->forceActivationState(DISABLE_DEACTIVATION);
-    world.addRigidBody(body_.get());  // sets the body's gravity from world->setGravity
+    // Back with its own collision filter, if any (the one-argument addRigidBody would file a
+    // dynamic body in the default group and let engine `bullet`'s nets collide with it); this
+    // also sets the body's gravity from world->setGravity.
+    add_to(world);
     released_ = true;
 }
 

@@ -1,5 +1,10 @@
-// Engine `bullet`: the scene of spec §2 built in Bullet 3.24's deformable world (float64) and
-// stepped by it. No Bullet header is included here, so nothing outside reference/ sees Bullet.
+// Two engines built on Bullet 3.24's deformable world (float64), the same soft bodies and rigid
+// sphere, two contact laws:
+//   `bullet`         spec §2's penalty ball, applied through Bullet's force API (the reference
+//                    that judges the model: the same physics, other code);
+//   `bullet_native`  Bullet's own node–rigid constraint contact, as a Bullet user gets it (a
+//                    labelled contact-law study, never a judge of bounce heights).
+// No Bullet header is included here, so nothing outside reference/ sees Bullet.
 // reference/README.md maps every case column onto Bullet and lists what cannot map.
 #pragma once
 
@@ -12,9 +17,25 @@
 
 namespace tramp {
 
-// Bullet-only knobs that have no column in the case tables. Defaults measured with
-// `build/release/tests/reference/bullet_measure`.
+// Where the link dashpot of engine `bullet` is integrated (reference/README.md, "Link damping").
+enum class BulletLinkDamping {
+    // An explicit dashpot in our own Bullet force, from the velocities at the start of the step;
+    // btDeformableMassSpringForce keeps only the spring (damping 0). The step is then spec §2's
+    // symplectic_euler. The default.
+    explicit_dashpot,
+    // btDeformableMassSpringForce's own damper, which Bullet solves implicitly (backward Euler on
+    // the end-of-step velocity): O(dt) off symplectic_euler, the same limit as dt → 0.
+    bullet_implicit,
+};
+
+// Knobs of engine `bullet` that have no column in the case tables.
 struct BulletSettings {
+    BulletLinkDamping link_damping = BulletLinkDamping::explicit_dashpot;
+};
+
+// Knobs of engine `bullet_native` that have no column in the case tables. Defaults measured with
+// `build/release/tests/reference/bullet_measure`.
+struct BulletNativeSettings {
     // Soft-body collision margin (m). Bullet holds a node on a skin one margin outside its
     // sphere; the engine makes the sphere one margin smaller than ball_radius, so contact sits
     // at |X − C| = ball_radius as in spec §2 and the margin itself drops out: the seed drop's
@@ -31,30 +52,57 @@ struct BulletSettings {
     // 1e-3 m: a kick below 0.1% of the 7.6 m/s rebound speed for ~25% more time on seed-sized
     // nets; raise it for dense nets where cost matters more than a mm/s sideways.
     double sdf_voxel_size = 1e-3;
+    // Bullet's node contact never acts on a fixed node (inverse mass 0), so nothing stops the
+    // ball at the boundary: on seed_offcentre it passes through the fixed corner nodes near
+    // t = 8 s and gains 387% energy. The engine refuses to go on (std::runtime_error) once the
+    // ball's centre is closer than ball_radius·(1 − fixed_node_depth) to a fixed node. A
+    // fraction of the radius, measured (reference/README.md): free nodes sink at most 0.3% of
+    // the radius into Bullet's sphere in an impact, and spec §2's penalty would hold a fixed
+    // node 1.2% deep in the hardest impact of the seed cases; 5% is a pass-through under way.
+    double fixed_node_depth = 0.01;
 };
 
-// Builds the scene in a btDeformableMultiBodyDynamicsWorld. RunSettings::integrator is ignored:
-// Bullet has one scheme (explicit elastic and gravity forces, implicit link damping, then
-// positions from the new velocities), closest to our symplectic_euler.
-// Throws std::invalid_argument for a scene validate_scene() rejects, dt ≤ 0, a collision margin
-// ≤ 0 or not below ball_radius, or a voxel size ≤ 0.
+// Engine `bullet`: spec §2's scene in a btDeformableMultiBodyDynamicsWorld, the penalty ball in
+// our own Bullet force (nodes) and a velocity kick (ball), Bullet's own node–rigid contact off.
+// RunSettings::integrator is ignored: the step is symplectic_euler (explicit_dashpot) or
+// symplectic_euler with backward-Euler link damping (bullet_implicit).
+// Throws std::invalid_argument for a scene validate_scene() rejects or dt ≤ 0.
 std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const RunSettings& run,
                                            const BulletSettings& settings = {});
+
+// Engine `bullet_native`: the same world with Bullet's node–rigid contact (a velocity-level
+// constraint, inelastic impact, no contact_stiffness). RunSettings::integrator is ignored.
+// Throws std::invalid_argument for a scene validate_scene() rejects, dt ≤ 0, a collision margin
+// ≤ 0 or not below ball_radius, a voxel size ≤ 0 or a fixed_node_depth outside (0, 1).
+// step() throws std::runtime_error naming the time and the node when the ball passes through a
+// fixed node (see BulletNativeSettings::fixed_node_depth).
+std::unique_ptr<Engine> make_bullet_native_engine(const Scene& scene, const RunSettings& run,
+                                                  const BulletNativeSettings& settings = {});
 
 // "Bullet 3.24 (float64)": btGetVersion() of the headers compiled in (Bullet has no run-time
 // version query) and the width of btScalar.
 std::string bullet_version();
 
 // What Bullet holds, for tests that pin Bullet's silent traps (rest lengths reset on the first
-// step, fixed nodes). Arrays are concatenated over trampolines in scene order; links of one
-// trampoline in Bullet's link order, nodes in State's layout.
+// step, forces merged by type, applied force counted twice, contact that must be off). Arrays are
+// concatenated over trampolines in scene order; links of one trampoline in Bullet's link order,
+// nodes in State's layout.
 struct BulletIntrospection {
     std::vector<double> link_rest_length;    // m
     std::vector<double> node_inverse_mass;   // 1/kg, 0 for fixed nodes
     bool ball_is_dynamic = false;            // false while held (a static body) or absent
+    // The deformable solver's force list: Bullet's btDeformableLagrangianForceType of each.
+    std::vector<int> force_types;
+    // Bullet's own node–rigid contacts found in the last step, over every net (`bullet`: always 0).
+    int bullet_node_contacts = 0;
+    // `bullet` only: how often Bullet has called the penalty force's explicit-force method (once
+    // per step when registered once), and the nodes it pushed in the last step.
+    long penalty_force_calls = 0;
+    int penalty_nodes = 0;
 };
 
-// Throws std::invalid_argument if `engine` is not made by make_bullet_engine.
+// Throws std::invalid_argument if `engine` is made by neither make_bullet_engine nor
+// make_bullet_native_engine.
 BulletIntrospection introspect_bullet_engine(const Engine& engine);
 
 }  // namespace tramp

@@ -9,7 +9,7 @@
 namespace tramp::bullet {
 
 std::unique_ptr<btSoftBody> make_net(btSoftBodyWorldInfo& world_info, const TrampolineSpec& spec,
-                                     const BulletSettings& settings) {
+                                     double collision_margin) {
     const int n = spec.n;
     std::vector<btVector3> position(spec.node_count());
     std::vector<btScalar> mass(spec.node_count());  // kg; 0 makes Bullet's inverse mass 0 (fixed)
@@ -33,9 +33,11 @@ std::unique_ptr<btSoftBody> make_net(btSoftBodyWorldInfo& world_info, const Tram
     // Node–rigid contact through the sphere's signed-distance field. The default flags and
     // SDF_RD alone let the ball fall through; face contact (SDF_RDF) would rest the ball on
     // triangles, which is not our per-node contact. No soft–soft flag: trampolines never touch.
+    // Engine `bullet` builds the same net and turns this contact off by collision groups (World),
+    // so the two engines differ only in contact.
     net->m_cfg.collisions = btSoftBody::fCollision::SDF_RD | btSoftBody::fCollision::SDF_RDN;
     net->m_cfg.kDF = 0;  // dynamic friction coefficient: our contact is frictionless
-    net->getCollisionShape()->setMargin(settings.collision_margin);
+    net->getCollisionShape()->setMargin(collision_margin);
     net->setActivationState(DISABLE_DEACTIVATION);  // a net at rest must not fall asleep
 
     pin_link_rest_length(*net, spec.rest_length);  // last: appendLink re-arms the reset

@@ -25,10 +25,12 @@ inline const char* series(int i) {
     return order[((i % 8) + 8) % 8];
 }
 
-// model blue, bullet vermillion, exact bluish green; anything else by its position.
+// model blue, bullet vermillion, bullet_native orange (Bullet's other contact law, next to
+// bullet's hue yet told apart from it), exact bluish green; anything else reddish purple.
 inline std::string engine(const std::string& name) {
     if (name == "model") return blue;
     if (name == "bullet") return vermillion;
+    if (name == "bullet_native") return orange;
     if (name == "exact") return bluish_green;
     if (name == "baseline") return grey;
     return reddish_purple;

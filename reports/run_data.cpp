@@ -15,13 +15,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Engines with a ball.csv under OUT/<case>/: model and bullet first, then any other in name order.
+// Engines with a ball.csv under OUT/<case>/: model, bullet, bullet_native first, then any other in
+// name order.
 std::vector<EngineRun> load_engine_runs(const fs::path& folder) {
     std::vector<std::string> engines;
     if (fs::is_directory(folder))
         for (const auto& entry : fs::directory_iterator(folder))
             if (fs::exists(entry.path() / "ball.csv")) engines.push_back(entry.path().filename().string());
-    auto rank = [](const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : 2; };
+    auto rank = [](const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : e == "bullet_native" ? 2 : 3; };
     std::sort(engines.begin(), engines.end(), [&](const std::string& a, const std::string& b) {
         return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
     });

@@ -58,7 +58,7 @@ struct EngineRun {
 struct CaseData {
     std::string name;
     std::optional<CaseSpec> spec;   // from OUT/cases, when the tables were copied there
-    std::vector<EngineRun> runs;    // dynamic runs found on disk: model, bullet, then others
+    std::vector<EngineRun> runs;    // dynamic runs found on disk: model, bullet, bullet_native, then others
 };
 
 struct WorkPrecisionPoint {

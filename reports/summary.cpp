@@ -42,7 +42,9 @@ std::pair<std::string, long> split_index(const std::string& name) {
     return {name.substr(0, underscore), std::stol(tail)};
 }
 
-int engine_rank(const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : e == "exact" ? 2 : 3; }
+int engine_rank(const std::string& e) {
+    return e == "model" ? 0 : e == "bullet" ? 1 : e == "bullet_native" ? 2 : e == "exact" ? 3 : 4;
+}
 
 }  // namespace
 

@@ -23,8 +23,8 @@ CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
 const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks);
 
 // Every metric of one case by engine: rows in a stable natural order (families as they first
-// appear, apex_2 before apex_10), columns model, bullet, exact, then others, then the blessed
-// baseline values as "baseline <engine>".
+// appear, apex_2 before apex_10), columns model, bullet, bullet_native, exact, then others, then
+// the blessed baseline values as "baseline <engine>".
 struct MetricTable {
     std::vector<std::string> metrics;
     std::vector<std::string> columns;

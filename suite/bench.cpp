@@ -53,7 +53,10 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         for (int contact : {0, 1}) {
             add("model", "symplectic_euler", 1, contact);
             if (n >= 301) add("model", "symplectic_euler", 2, contact);
-            if (o.with_bullet && bullet_available()) add("bullet", "deformable", 1, contact);
+            if (o.with_bullet && bullet_available()) {
+                add("bullet", "deformable", 1, contact);         // the penalty ball
+                add("bullet_native", "deformable", 1, contact);  // Bullet's own contact
+            }
         }
         // Repeats go round every configuration of this size in turn, so that a slow spell of the
         // shared machine falls on all of them and the ratios between them hold.
@@ -107,6 +110,13 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
         if (model && model_contact)
             lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)", n,
                                  model_contact->seconds / model->seconds));
+        for (const char* engine : {"bullet", "bullet_native"})
+            if (const BenchRow* alone = find_row(rows, engine, n, 1, 0)) {
+                const BenchRow* contact = find_row(rows, engine, n, 1, 1);
+                lines.push_back(line("n = %d: %s %.3g node-steps/s without contact%s", n, engine,
+                                     alone->node_steps_per_second(),
+                                     contact ? line(", %.3g in contact", contact->node_steps_per_second()).c_str() : ""));
+            }
         for (int contact : {0, 1})
             if (const BenchRow* two = find_row(rows, "model", n, 2, contact))
                 if (const BenchRow* one = find_row(rows, "model", n, 1, contact))

@@ -1,5 +1,6 @@
-// tramp bench (issue 5): node-steps per second of the model and Bullet on the same scenes and dt,
-// n = 7, 31, 101, 301, the net kept the seed's 6 m square (spacing 6/(n − 1)), the ball held
+// tramp bench (issues 5, 11): node-steps per second of the model and both Bullet engines (`bullet`,
+// the penalty ball; `bullet_native`, Bullet's own contact) on the same scenes and dt,
+// n = 7, 31, 71, 101, 301, the net kept the seed's 6 m square (spacing 6/(n − 1)), the ball held
 // either 5 m above the net (contact 0) or pressed 5 cm into its centre (contact 1).
 #pragma once
 
@@ -26,10 +27,10 @@ struct BenchRow {
 };
 
 struct BenchOptions {
-    std::vector<int> sizes = {7, 31, 101, 301};
+    std::vector<int> sizes = {7, 31, 71, 101, 301};
     double dt = 1e-4;                 // s, stable for every size and both engines
     double model_node_steps = 1e8;    // work per model measurement (about 0.5 s)
-    double bullet_node_steps = 3e6;   // Bullet is ~100× slower per node-step
+    double bullet_node_steps = 3e6;   // per Bullet engine; Bullet is ~100× slower per node-step
     int repeats = 5;                  // best of: the machine is shared, noise only slows a run
     bool with_bullet = true;
 };
@@ -38,8 +39,9 @@ std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function
 void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
 
 // What the rows say against issue 5's targets, one line each: node-steps per second at n = 101
-// without contact, the model against Bullet per node-step, a step in contact against one
-// without, and two threads against one.
+// without contact, the model against Bullet (`bullet`) per node-step, each Bullet engine's
+// node-steps per second (issue 11), a step in contact against one without, and two threads
+// against one.
 std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows);
 
 }  // namespace tramp

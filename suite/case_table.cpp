@@ -211,7 +211,7 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
 
 bool CaseSpec::has_tag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
 
-std::vector<std::string> known_engines() { return {"model", "bullet", "exact"}; }
+std::vector<std::string> known_engines() { return {"model", "bullet", "bullet_native", "exact"}; }
 
 Override parse_override(const std::string& text) {
     const auto eq = text.find('=');
@@ -265,7 +265,7 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         for (const auto& engine : draft.spec.engines) {
             const auto known = known_engines();
             if (std::find(known.begin(), known.end(), engine) == known.end())
-                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: model, bullet, exact)");
+                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: model, bullet, bullet_native, exact)");
         }
         const RunSettings& run = draft.spec.run;
         if (!(run.dt > 0)) fail("dt", "dt must be > 0");

@@ -58,10 +58,10 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         if (!known) throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
-        require_one_of(table, reference, "reference", {"exact", "bullet", "model", "baseline"});
+        require_one_of(table, reference, "reference", {"exact", "bullet", "bullet_native", "model", "baseline"});
         c.reference = reference.text;
         const csv::Cell& candidate = cell(table, row, "candidate");
-        require_one_of(table, candidate, "candidate", {"exact", "bullet", "model"});
+        require_one_of(table, candidate, "candidate", {"exact", "bullet", "bullet_native", "model"});
         c.candidate = candidate.text;
         const csv::Cell& tolerance = cell(table, row, "tolerance");
         c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");

@@ -20,9 +20,11 @@ bool bullet_available() {
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
     if (engine == "model") return std::make_unique<ModelEngine>(scene, run);
 #ifdef TRAMP_WITH_BULLET
-    if (engine == "bullet") return make_bullet_engine(scene, run);
+    if (engine == "bullet") return make_bullet_engine(scene, run);  // the penalty ball
+    if (engine == "bullet_native") return make_bullet_native_engine(scene, run);  // Bullet's contact
 #else
-    if (engine == "bullet") throw std::invalid_argument("engine 'bullet' is not built (TRAMP_WITH_BULLET=OFF)");
+    if (engine == "bullet" || engine == "bullet_native")
+        throw std::invalid_argument("engine '" + engine + "' is not built (TRAMP_WITH_BULLET=OFF)");
 #endif
     throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
 }

@@ -1,4 +1,5 @@
-// Builds a dynamic engine by name: `model` (model/) or `bullet` (reference/).
+// Builds a dynamic engine by name: `model` (model/), `bullet` (reference/: Bullet with the
+// penalty ball) or `bullet_native` (reference/: Bullet's own contact, a contact-law study).
 #pragma once
 
 #include "core/engine.hpp"

@@ -2,11 +2,14 @@
 // named, markup in a description is escaped, the page is well-formed, the summary leads, the
 // Markdown carries totals and failures, and bad input is an InputError naming the file.
 #include "reports/report.hpp"
+#include "reports/run_data.hpp"
 #include "reports/svg.hpp"
 #include "sample_out.hpp"
 #include "xml_check.hpp"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 namespace tramp::reports {
 namespace {
@@ -24,6 +27,20 @@ Rendered render(const std::filesystem::path& out) {
     EXPECT_EQ(files.html, out / "report.html");
     EXPECT_EQ(files.markdown, out / "report.md");
     return {read_text(files.html), read_text(files.markdown)};
+}
+
+// The dynamic runs of a case come model, bullet, bullet_native first, then others by name.
+TEST(Report, RunsOfACaseInEngineOrder) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    for (const char* engine : {"zeta", "bullet_native", "mujoco"})
+        write_text(dir.path() / "drop" / engine / "ball.csv", test::bounce_csv(0.5));
+    const RunData data = load_run(dir.path());
+    const auto found = std::find_if(data.cases.begin(), data.cases.end(), [](const auto& c) { return c.name == "drop"; });
+    ASSERT_NE(found, data.cases.end());
+    std::vector<std::string> engines;
+    for (const auto& run : found->runs) engines.push_back(run.engine);
+    EXPECT_EQ(engines, (std::vector<std::string>{"model", "bullet", "bullet_native", "mujoco", "zeta"}));
 }
 
 TEST(Report, NamesEveryCaseAndEveryCheck) {

@@ -24,12 +24,16 @@ TEST(Bench, SummaryDividesTheMatchingRows) {
     const std::vector<BenchRow> rows = {
         row("model", 101, 1, 0, 1.0),  row("model", 101, 1, 1, 1.25), row("bullet", 101, 1, 0, 100.0),
         row("bullet", 101, 1, 1, 50.0), row("model", 301, 1, 0, 2.0),  row("model", 301, 2, 0, 1.0),
-        row("model", 301, 1, 1, 2.1),
+        row("model", 301, 1, 1, 2.1),  row("bullet_native", 101, 1, 0, 200.0), row("bullet_native", 101, 1, 1, 400.0),
     };
     const auto lines = bench_summary(rows);
     EXPECT_TRUE(has_line(lines, "n = 101 without contact: 1.02e+07 node-steps/s")) << lines[0];
     EXPECT_TRUE(has_line(lines, "n = 101: model/Bullet per node-step 100x without contact"));
     EXPECT_TRUE(has_line(lines, ", 40x in contact"));
+    // 101² node-steps × 1000 steps over 100 s and 50 s; bullet_native over 200 s and 400 s.
+    EXPECT_TRUE(has_line(lines, "n = 101: bullet 1.02e+05 node-steps/s without contact, 2.04e+05 in contact"));
+    EXPECT_TRUE(has_line(lines, "n = 101: bullet_native 5.1e+04 node-steps/s without contact, 2.55e+04 in contact"));
+    EXPECT_FALSE(has_line(lines, "n = 301: bullet"));
     EXPECT_TRUE(has_line(lines, "n = 101: a model step in contact costs 1.250x"));
     EXPECT_TRUE(has_line(lines, "n = 301: a model step in contact costs 1.050x"));
     EXPECT_TRUE(has_line(lines, "n = 301, contact 0: 2 threads run 2.00x as fast as 1"));
@@ -44,7 +48,8 @@ TEST(Bench, MeasuresEveryEngineAndWritesTheTable) {
     options.bullet_node_steps = 5e3;
     options.repeats = 1;
     const auto rows = run_bench(options);
-    ASSERT_EQ(rows.size(), bullet_available() ? 4u : 2u);
+    // model, bullet and bullet_native, each without and with contact.
+    ASSERT_EQ(rows.size(), bullet_available() ? 6u : 2u);
     for (const auto& r : rows) {
         EXPECT_EQ(r.n, 7);
         EXPECT_GE(r.steps, 10);
