@@ -53,12 +53,15 @@ struct BulletNativeSettings {
     // nets; raise it for dense nets where cost matters more than a mm/s sideways.
     double sdf_voxel_size = 1e-3;
     // Bullet's node contact never acts on a fixed node (inverse mass 0), so nothing stops the
-    // ball at the boundary: on seed_offcentre it passes through the fixed corner nodes near
-    // t = 8 s and gains 387% energy. The engine refuses to go on (std::runtime_error) once the
-    // ball's centre is closer than ball_radius·(1 − fixed_node_depth) to a fixed node. A
-    // fraction of the radius, measured (reference/README.md): free nodes sink at most 0.3% of
-    // the radius into Bullet's sphere in an impact, and spec §2's penalty would hold a fixed
-    // node 1.2% deep in the hardest impact of the seed cases; 5% is a pass-through under way.
+    // ball at the boundary: on seed_offcentre it ran through the fixed corner nodes near
+    // t = 8 s and gained 387% energy. The engine refuses to go on (std::runtime_error naming the
+    // time and the node) once the ball's centre is closer than ball_radius·(1 − fixed_node_depth)
+    // to a fixed node. Measured (reference/README.md, "Fixed nodes"): where bullet_native is
+    // sound the nearest fixed node stays 1.73 radii from the centre (seed_drop); where it fails,
+    // fixed nodes get 13% (seed_four), 30% (hard_boundary) and 58% (seed_offcentre) of the
+    // radius deep. 1% is 20 collision margins (a node Bullet holds sits one margin out) and
+    // trips at the start of each pass-through (seed_offcentre: t = 7.339 s), before its energy
+    // gain shows.
     double fixed_node_depth = 0.01;
 };
 
