@@ -38,7 +38,9 @@ public:
 class RowSweep {
 public:
     // Every node row of `state`, in order within each thread's slice, to `consumer`; the ball is
-    // left to the caller. Nets of ForceModel::kThreadedNodes or more use model.threads().
+    // left to the caller. Nets of kThreadedNodes or more use model.threads(). Throws
+    // std::logic_error, before touching the state, when the model holds a term the sweep does
+    // not rebuild (ForceModel::row_sweep_covers_every_term).
     void run(const ForceModel& model, State& state, const RowForceConsumer& consumer);
     // Of the last run, at the state it started from.
     const Vec3& ball_force() const { return ball_force_; }         // N
@@ -54,6 +56,10 @@ private:
         std::vector<double> horizontal[3], vertical_a[3], vertical_b[3], force[3];
         void size_for(int n);
     };
+    // The pushes of this state and which nets fold in-plane bounds for the next sweep.
+    void find_contacts(const ForceModel& model, const State& state);
+    // Every row of trampoline t, on one thread or split in slices between threads.
+    void sweep_trampoline(const ForceModel& model, int t, State& state, const RowForceConsumer& consumer);
     // Rows [iy_begin, iy_end) of one trampoline; the vertical links across the slice's ends come
     // from `below_first` and `above_last` (computed before any row moved).
     void sweep_rows(const ForceModel& model, int trampoline, State& state, const RowForceConsumer& consumer,

@@ -122,8 +122,7 @@ public:
         return raw;
     }
 
-    // Frees the ball for the step starting at t once t reaches release_time (the 1e-9·dt
-    // slack absorbs round-off in release_time, never a whole step).
+    // Frees the ball for the step starting at t by core's release rule (core/release.hpp).
     void release_if_due(double t, double dt);
     void release_ball_now();
     void step(double dt) { world_->stepSimulation(dt, 0); }  // maxSubSteps 0: exactly one step of dt

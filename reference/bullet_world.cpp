@@ -2,6 +2,8 @@
 // gravity forces, the ball.
 #include "reference/bullet_parts.hpp"
 
+#include "core/release.hpp"
+
 #include <stdexcept>
 
 namespace tramp::bullet {
@@ -80,8 +82,7 @@ void World::register_force(btDeformableLagrangianForce& force) {
 }
 
 void World::release_if_due(double t, double dt) {
-    if (ball_ && !ball_->released() && t >= ball_->spec().release_time - 1e-9 * dt)
-        ball_->release(*world_);
+    if (ball_ && !ball_->released() && ball_free_for_step(t, ball_->spec().release_time, dt)) ball_->release(*world_);
 }
 
 void World::release_ball_now() {

@@ -7,6 +7,7 @@ add_library(tramp_suite
   engine_factory.cpp
   runner.cpp
   checks.cpp
+  selection.cpp
   run_info.cpp
   vtk_frames.cpp
   parallel.cpp
@@ -20,4 +21,8 @@ target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURC
 if(TRAMP_WITH_BULLET)
   target_link_libraries(tramp_suite PUBLIC tramp_reference)
   target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_BULLET)
+endif()
+if(TRAMP_WITH_MUJOCO)
+  target_link_libraries(tramp_suite PUBLIC tramp_mujoco)
+  target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_MUJOCO)
 endif()

@@ -58,10 +58,10 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         if (!known) throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
-        require_one_of(table, reference, "reference", {"exact", "bullet", "bullet_native", "model", "baseline"});
+        require_one_of(table, reference, "reference", {"exact", "bullet", "bullet_native", "mujoco", "model", "baseline"});
         c.reference = reference.text;
         const csv::Cell& candidate = cell(table, row, "candidate");
-        require_one_of(table, candidate, "candidate", {"exact", "bullet", "bullet_native", "model"});
+        require_one_of(table, candidate, "candidate", {"exact", "bullet", "bullet_native", "mujoco", "model"});
         c.candidate = candidate.text;
         const csv::Cell& tolerance = cell(table, row, "tolerance");
         c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");
@@ -139,7 +139,8 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
         return r;
     }
     r.difference = std::abs(*r.candidate_value - *r.reference_value);
-    if (check.kind == "rel") r.difference /= std::abs(*r.reference_value);
+    // Relative to a reference of 0 only an equal candidate has a finite difference: 0, not 0/0.
+    if (check.kind == "rel" && r.difference != 0) r.difference /= std::abs(*r.reference_value);
     // NaN differences fail: the comparison is written so that only a number within tolerance passes.
     r.pass = r.difference <= check.tolerance;
     r.status = r.pass ? "PASS" : "FAIL";
