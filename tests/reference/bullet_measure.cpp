@@ -19,6 +19,7 @@
 #include <ctime>
 #include <functional>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 namespace tramp {
@@ -139,6 +140,41 @@ TEST(BulletMeasure, BounceStudy) {
                  {1e-3, 2e-4, 1e-4, 5e-5, 2.5e-5}, 5.08743);
     bounce_table("9×9 drop (spacing 0.75, node 0.08 kg, k 400, c 6; ball 0.7 kg r 1.2 m from z = 4 m, k_c 7e4)",
                  other_drop(), 2.0, {1e-3, 2.5e-4, 1e-4, 5e-5, 2.5e-5}, 1.87603);
+}
+
+// Scenes nobody tuned (issue 11): n, spacing, masses, stiffness, damping, rest length, tilt and
+// ball drawn at random (fixed seed), the ball dropped a little off the plate's centre along its
+// normal. apex_1 and contact_duration_1 of the model and `bullet` at the same dt = 1e-4 s.
+TEST(BulletMeasure, UntunedScenes) {
+    std::mt19937 random(11);
+    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
+    std::printf("| n | spacing | node_mass | k | c | rest | theta_x | ball m, r, k_c | model apex_1 | bullet apex_1 | rel. diff | model cd_1 | bullet cd_1 |\n"
+                "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    for (int i = 0; i < 8; ++i) {
+        TrampolineSpec t;
+        t.n = 5 + static_cast<int>(uniform(0, 8));
+        t.spacing = uniform(0.4, 1.2);
+        t.node_mass = uniform(0.03, 0.2);
+        t.stiffness = uniform(200, 1000);
+        t.damping = uniform(1, 15);
+        t.rest_length = uniform(0, 0.8) * t.spacing;
+        t.theta_x = uniform(-0.4, 0.4);
+        Scene scene;
+        scene.trampolines = {t};
+        BallSpec b;
+        b.mass = uniform(0.3, 2);
+        b.radius = uniform(0.8, 2) * t.spacing;
+        b.contact_stiffness = uniform(2e4, 1e5);
+        b.position = t.to_world(uniform(-0.3, 0.3) * t.spacing, uniform(-0.3, 0.3) * t.spacing, b.radius + uniform(1, 4));
+        scene.ball = b;
+        const Bounce model = bounce(all_engines()[0].make, scene, 1e-4, 2.0);
+        const Bounce penalty = bounce(all_engines()[1].make, scene, 1e-4, 2.0);
+        std::printf("| %d | %.3f | %.3f | %.0f | %.1f | %.3f | %.3f | %.2f, %.2f, %.0f | %.6f | %.6f | %.1e | %.4f | %.4f |\n", t.n,
+                    t.spacing, t.node_mass, t.stiffness, t.damping, t.rest_length, t.theta_x, b.mass, b.radius,
+                    b.contact_stiffness, model.apex_1, penalty.apex_1, std::abs(penalty.apex_1 / model.apex_1 - 1),
+                    model.contact_duration_1, penalty.contact_duration_1);
+        std::fflush(stdout);
+    }
 }
 
 // How deep fixed nodes get into the ball (fraction of its radius), and when; for bullet_native
