@@ -1,6 +1,7 @@
 // tramp bench: node-steps per second of the model and Bullet, printed and written to bench.csv.
 #include "app/commands.hpp"
 #include "suite/bench.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/runner.hpp"
 
 #include <cstdio>
@@ -21,7 +22,7 @@ Command add_bench_command(CLI::App& app) {
                                 r.threads, r.contact, r.steps, r.seconds, r.node_steps_per_second());
                     std::fflush(stdout);
                 });
-                write_bench(std::filesystem::path(*out) / "bench.csv", rows);
+                write_bench(output_path(*out, {"bench.csv"}), rows);
                 std::printf("\n");
                 for (const auto& summary : bench_summary(rows)) std::printf("%s\n", summary.c_str());
                 return 0;

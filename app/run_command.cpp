@@ -1,6 +1,7 @@
 // tramp run: every selected case on its engines; writes OUT/metrics.csv and the trajectories.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 
@@ -41,7 +42,7 @@ int run(const RunOptions& o) {
     write_run_info(o.out, current_run_info(o.command_line), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
-    std::cout << "wrote " << (std::filesystem::path(o.out) / "metrics.csv").string() << " (" << results.size()
+    std::cout << "wrote " << output_path(o.out, {"metrics.csv"}).string() << " (" << results.size()
               << " case-engine runs)\n";
     return 0;
 }

@@ -3,6 +3,7 @@
 #include "app/commands.hpp"
 #include "model/integrator.hpp"
 #include "suite/case_table.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
 #include "suite/runner.hpp"
 #include "suite/stability_map.hpp"
@@ -35,13 +36,13 @@ int sweep(const SweepCommandOptions& o) {
     std::mutex lock;
     int done = 0;
     parallel_for(static_cast<int>(cases.size()), o.jobs, [&](int i) {
-        per_case[i] = sweep_case(*cases[i], std::filesystem::path(o.out) / "converged", SweepOptions{});
+        per_case[i] = sweep_case(*cases[i], output_path(o.out, {"converged"}), SweepOptions{});
         std::lock_guard guard(lock);
         report_progress(++done, static_cast<int>(cases.size()), cases[i]->name);
     });
     std::vector<SweepPoint> points;
     for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
-    write_work_precision(std::filesystem::path(o.out) / "work_precision.csv", points);
+    write_work_precision(output_path(o.out, {"work_precision.csv"}), points);
     // The stability map's family: seed_drop started 0.2 m above the net, 0.6 s, when it is there.
     for (const auto& c : library.cases)
         if (c.name == "seed_drop") {
@@ -50,10 +51,10 @@ int sweep(const SweepCommandOptions& o) {
             family.scene.ball->position.z() = family.scene.ball->radius + 0.2;
             family.run.duration = 0.6;
             const auto map = stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7});
-            write_stability_map(std::filesystem::path(o.out) / "stability_map.csv", map);
-            std::cout << "wrote " << (std::filesystem::path(o.out) / "stability_map.csv").string() << "\n";
+            write_stability_map(output_path(o.out, {"stability_map.csv"}), map);
+            std::cout << "wrote " << output_path(o.out, {"stability_map.csv"}).string() << "\n";
         }
-    std::cout << "wrote " << (std::filesystem::path(o.out) / "work_precision.csv").string() << " (" << points.size()
+    std::cout << "wrote " << output_path(o.out, {"work_precision.csv"}).string() << " (" << points.size()
               << " points, " << cases.size() << " cases)\n";
     return 0;
 }

@@ -3,6 +3,7 @@
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 
@@ -94,7 +95,7 @@ int validate(const ValidateOptions& o) {
     write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
-    write_check_results(std::filesystem::path(o.out) / "checks.csv", outcomes);
+    write_check_results(output_path(o.out, {"checks.csv"}), outcomes);
     std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
     return failed == 0 ? 0 : 1;
 }

@@ -5,5 +5,6 @@ add_library(tramp_core
   scene.cpp
   state.cpp
   observables.cpp
+  identifier.cpp
 )
 target_link_libraries(tramp_core PUBLIC tramp_options Eigen3::Eigen)

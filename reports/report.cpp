@@ -1,6 +1,7 @@
 #include "reports/report.hpp"
 
 #include "suite/csv.hpp"
+#include "suite/output_paths.hpp"
 
 namespace tramp::reports {
 
@@ -8,7 +9,7 @@ ReportFiles write_report(const std::filesystem::path& out) {
     const RunData data = load_run(out);
     // Both are rendered before either is written: an error in one leaves the old pair in place.
     const std::string html = render_html(data), markdown = render_markdown(data);
-    const ReportFiles files{out / "report.html", out / "report.md"};
+    const ReportFiles files{output_path(out, {"report.html"}), output_path(out, {"report.md"})};
     csv::write_text_atomic(files.html, html);
     csv::write_text_atomic(files.markdown, markdown);
     return files;

@@ -26,7 +26,7 @@ std::vector<MetricValue> load_metric_values(const std::filesystem::path& path) {
     const TableReader t(path, {"case", "engine", "metric", "value"});
     std::vector<MetricValue> values;
     for (std::size_t i = 0; i < t.size(); ++i)
-        values.push_back({t.text(i, "case"), t.text(i, "engine"), t.text(i, "metric"), t.number(i, "value")});
+        values.push_back({t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "metric"), t.number(i, "value")});
     return values;
 }
 
@@ -36,7 +36,7 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
     std::vector<CheckOutcome> checks;
     for (std::size_t i = 0; i < t.size(); ++i) {
         CheckOutcome c;
-        c.case_name = t.text(i, "case");
+        c.case_name = t.name(i, "case", "case");
         c.metric = t.text(i, "metric");
         c.reference = t.text(i, "reference");
         c.candidate = t.text(i, "candidate");

@@ -1,6 +1,9 @@
 // load_run: gathers the tables of one output folder and finds every case that has a result.
 #include "reports/run_data.hpp"
 
+#include "core/identifier.hpp"
+#include "suite/output_paths.hpp"
+
 #include <algorithm>
 #include <set>
 
@@ -16,19 +19,24 @@ namespace {
 namespace fs = std::filesystem;
 
 // Engines with a ball.csv under OUT/<case>/: model and bullet first, then any other in name order.
-std::vector<EngineRun> load_engine_runs(const fs::path& folder) {
+// A folder whose name is not an identifier was not written by tramp and is not looked into.
+std::vector<EngineRun> load_engine_runs(const fs::path& out, const std::string& case_name) {
     std::vector<std::string> engines;
+    const fs::path folder = output_path(out, {case_name});
     if (fs::is_directory(folder))
-        for (const auto& entry : fs::directory_iterator(folder))
-            if (fs::exists(entry.path() / "ball.csv")) engines.push_back(entry.path().filename().string());
+        for (const auto& entry : fs::directory_iterator(folder)) {
+            const std::string engine = entry.path().filename().string();
+            if (is_identifier(engine) && fs::exists(output_path(out, {case_name, engine, "ball.csv"}))) engines.push_back(engine);
+        }
     auto rank = [](const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : 2; };
     std::sort(engines.begin(), engines.end(), [&](const std::string& a, const std::string& b) {
         return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
     });
     std::vector<EngineRun> runs;
     for (const auto& engine : engines) {
-        EngineRun run{engine, load_ball(folder / engine / "ball.csv"), {}};
-        if (fs::exists(folder / engine / "snapshots.csv")) run.frames = load_snapshots(folder / engine / "snapshots.csv");
+        EngineRun run{engine, load_ball(output_path(out, {case_name, engine, "ball.csv"})), {}};
+        const fs::path snapshots = output_path(out, {case_name, engine, "snapshots.csv"});
+        if (fs::exists(snapshots)) run.frames = load_snapshots(snapshots);
         runs.push_back(std::move(run));
     }
     return runs;
@@ -39,17 +47,23 @@ std::vector<EngineRun> load_engine_runs(const fs::path& folder) {
 RunData load_run(const fs::path& out) {
     RunData data;
     data.out = out;
-    data.metrics = load_metric_values(out / "metrics.csv");
-    if (fs::exists(out / "run_info.csv")) data.info = load_run_info(out / "run_info.csv");
-    if (fs::exists(out / "checks.csv")) data.checks = load_check_outcomes(out / "checks.csv");
-    if (fs::exists(out / "cases" / "baseline.csv")) data.baseline = load_metric_values(out / "cases" / "baseline.csv");
-    if (fs::exists(out / "work_precision.csv")) data.work_precision = load_work_precision(out / "work_precision.csv");
-    if (fs::exists(out / "bench.csv")) data.bench = load_bench(out / "bench.csv");
-    if (fs::exists(out / "stability_map.csv")) data.stability = load_stability(out / "stability_map.csv");
+    // An optional table's path when the table is there.
+    auto present = [&](std::initializer_list<std::string_view> parts) -> std::optional<fs::path> {
+        fs::path path = output_path(out, parts);
+        if (!fs::exists(path)) return std::nullopt;
+        return path;
+    };
+    data.metrics = load_metric_values(output_path(out, {"metrics.csv"}));
+    if (const auto p = present({"run_info.csv"})) data.info = load_run_info(*p);
+    if (const auto p = present({"checks.csv"})) data.checks = load_check_outcomes(*p);
+    if (const auto p = present({"cases", "baseline.csv"})) data.baseline = load_metric_values(*p);
+    if (const auto p = present({"work_precision.csv"})) data.work_precision = load_work_precision(*p);
+    if (const auto p = present({"bench.csv"})) data.bench = load_bench(*p);
+    if (const auto p = present({"stability_map.csv"})) data.stability = load_stability(*p);
 
     std::optional<CaseLibrary> library;
-    if (fs::exists(out / "cases" / "cases.csv") && fs::exists(out / "cases" / "scenes.csv"))
-        library = load_cases(out / "cases");
+    if (present({"cases", "cases.csv"}) && present({"cases", "scenes.csv"}))
+        library = load_cases(output_path(out, {"cases"}));
 
     // The cases this run has results for, in the order they first appear.
     std::vector<std::string> names;
@@ -70,7 +84,7 @@ RunData load_run(const fs::path& out) {
         names = std::move(ordered);
     }
     for (const auto& name : names) {
-        CaseData c{name, std::nullopt, load_engine_runs(out / name)};
+        CaseData c{name, std::nullopt, load_engine_runs(out, name)};
         if (library)
             for (const auto& spec : library->cases)
                 if (spec.name == name) c.spec = spec;

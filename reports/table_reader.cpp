@@ -1,6 +1,7 @@
 #include "reports/table_reader.hpp"
 
 #include "suite/case_table.hpp"
+#include "suite/names.hpp"
 
 #include <limits>
 
@@ -22,6 +23,12 @@ const csv::Cell& TableReader::cell(std::size_t row, const std::string& column) c
 }
 
 const std::string& TableReader::text(std::size_t row, const std::string& column) const { return cell(row, column).text; }
+
+const std::string& TableReader::name(std::size_t row, const std::string& column, std::string_view kind) const {
+    const csv::Cell& c = cell(row, column);
+    require_name(c, table_.file, kind);
+    return c.text;
+}
 
 double TableReader::number(std::size_t row, const std::string& column) const {
     const csv::Cell& c = cell(row, column);

@@ -21,6 +21,9 @@ public:
     std::size_t size() const { return table_.rows.size(); }
 
     const std::string& text(std::size_t row, const std::string& column) const;
+    // A case or engine name: the text, which must be an identifier (core/identifier.hpp, checked by
+    // suite/names.hpp), else InputError "<file>:<line>:<column>: <kind> '...' is not a valid name: ...".
+    const std::string& name(std::size_t row, const std::string& column, std::string_view kind) const;
     // A number as csv::format_number writes it: decimal, or nan / inf / -inf.
     double number(std::size_t row, const std::string& column) const;
     // An empty cell is no value (checks.csv leaves a value that was not produced empty).

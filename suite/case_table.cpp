@@ -2,6 +2,8 @@
 
 #include "model/integrator.hpp"
 #include "suite/csv.hpp"
+#include "suite/names.hpp"
+#include "suite/output_paths.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -186,8 +188,11 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
     const csv::Table table = csv::read_file(path);
     check_header(table, scene_columns(), {"scene"});
     std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> scenes;
+    UniqueNames names("scene", /*repeats_allowed=*/true);   // one row per trampoline
     for (const auto& row : table.rows) {
         const csv::Cell& name = key_cell(table, row, "scene");
+        require_name(name, table.file, "scene");
+        names.add(name, table.file);
         TrampolineSpec t;
         fill(t, table, row, scene_columns(), overrides);
         // Domain checks with the row's position: validate_scene would only name the trampoline.
@@ -205,6 +210,16 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
         scenes[name.text].push_back({t, row});
     }
     return scenes;
+}
+
+// A case name becomes OUT/<case>/: an identifier, not one of the names at the top of OUT, and
+// unique ignoring letter case (core/identifier.hpp).
+void check_case_name(const csv::Table& table, const csv::Cell& name, UniqueNames& names) {
+    require_name(name, table.file, "case");
+    if (is_reserved_output_name(name.text))
+        throw InputError(position(table.file, name) + ": case " + csv::quoted_for_message(name.text) +
+                         " is not a valid name: tramp writes a file or folder of that name at the top of the output folder");
+    names.add(name, table.file);
 }
 
 }  // namespace
@@ -241,11 +256,12 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
     CaseLibrary library;
     library.folder = folder;
     std::set<std::string> seen;
+    UniqueNames case_names("case");
     for (const auto& row : table.rows) {
         const csv::Cell& name = key_cell(table, row, "case");
+        check_case_name(table, name, case_names);
+        seen.insert(name.text);
         const csv::Cell& scene_cell = key_cell(table, row, "scene");
-        if (!seen.insert(name.text).second)
-            throw InputError(position(table.file, name) + ": duplicate case " + csv::quoted_for_message(name.text) + "");
         const bool wanted = selected.empty() || std::find(selected.begin(), selected.end(), name.text) != selected.end();
         if (!wanted) continue;
         const auto scene = scenes.find(scene_cell.text);
@@ -267,6 +283,9 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
             if (std::find(known.begin(), known.end(), engine) == known.end())
                 fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: model, bullet, exact)");
         }
+        // Each engine writes OUT/<case>/<engine>/: one run of it per case.
+        for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
+            if (std::find(draft.spec.engines.begin(), e, *e) != e) fail("engines", "engine " + csv::quoted_for_message(*e) + " is listed twice");
         const RunSettings& run = draft.spec.run;
         if (!(run.dt > 0)) fail("dt", "dt must be > 0");
         if (!(run.duration > 0)) fail("duration", "duration must be > 0");

@@ -49,7 +49,10 @@ std::vector<std::string> known_engines();
 // Reads DIR/scenes.csv and DIR/cases.csv. Every override must name a cases.csv column other than
 // `case` and `scene`, or a scenes.csv column other than `scene` (applied to every trampoline of
 // the case's scene). `selected` limits the cases (empty: all); an unknown name is an error.
-// Every case is checked (its scene via validate_scene) before anything runs.
+// Every case is checked (its scene via validate_scene) before anything runs. Names become paths
+// under OUT, so every case and scene name in the tables, selected or not, must be an identifier
+// (core/identifier.hpp) and unique ignoring letter case; a case name must not be one of the names
+// at the top of OUT (suite/output_paths.hpp); a case lists each engine at most once.
 CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Override>& overrides = {},
                        const std::vector<std::string>& selected = {});
 

@@ -1,6 +1,7 @@
 #include "suite/run_info.hpp"
 
 #include "suite/csv.hpp"
+#include "suite/output_paths.hpp"
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
 #endif
@@ -47,16 +48,16 @@ RunInfo current_run_info(const std::string& command) {
 }
 
 void write_run_info(const std::filesystem::path& out, const RunInfo& info, const std::filesystem::path& cases_dir) {
-    csv::write_file_atomic(out / "run_info.csv", {"key", "value"},
+    csv::write_file_atomic(output_path(out, {"run_info.csv"}), {"key", "value"},
                            {{"command", info.command},
                             {"date_utc", info.date_utc},
                             {"git_commit", info.git_commit},
                             {"bullet_version", info.bullet_version}});
-    std::filesystem::create_directories(out / "cases");
+    std::filesystem::create_directories(output_path(out, {"cases"}));
     for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "baseline.csv"}) {
         const auto source = cases_dir / table;
         if (!std::filesystem::exists(source)) continue;
-        std::filesystem::copy_file(source, out / "cases" / table, std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::copy_file(source, output_path(out, {"cases", table}), std::filesystem::copy_options::overwrite_existing);
     }
 }
 

@@ -8,6 +8,7 @@
 #include "suite/cpu_time.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
 #include "suite/vtk_frames.hpp"
 
@@ -88,7 +89,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     auto engine = make_engine(engine_name, c.scene, c.run);
     const long steps = std::lround(c.run.duration / c.run.dt);
     std::optional<FrameWriter> frames;
-    if (record.frame_stride > 0) frames.emplace(record.out / c.name / engine_name / "frames", c.scene);
+    if (record.frame_stride > 0) frames.emplace(output_path(record.out, {c.name, engine_name, "frames"}), c.scene);
     const bool snapshots = c.scene.total_nodes() <= kSnapshotNodeLimit;
     // cpu_seconds counts the steps and the observables every engine needs, not the pictures.
     double recording_seconds = 0;
@@ -162,9 +163,10 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
 
 void prepare_output_folder(const std::filesystem::path& out) {
     try {
+        const auto probe = output_path(out, {".tramp-write-probe"});
         std::filesystem::create_directories(out);
-        csv::write_text_atomic(out / ".tramp-write-probe", "");
-        std::filesystem::remove(out / ".tramp-write-probe");
+        csv::write_text_atomic(probe, "");
+        std::filesystem::remove(probe);
     } catch (const std::exception& e) {
         throw InputError("cannot write to output folder " + out.string() + ": " + e.what());
     }
@@ -175,7 +177,7 @@ void write_metrics(const std::filesystem::path& out, const std::vector<EngineRes
     for (const auto& r : results)
         for (const auto& m : r.metrics) rows.push_back({r.case_name, r.engine, m.name, csv::format_number(m.value)});
     std::filesystem::create_directories(out);
-    csv::write_file_atomic(out / "metrics.csv", {"case", "engine", "metric", "value"}, rows);
+    csv::write_file_atomic(output_path(out, {"metrics.csv"}), {"case", "engine", "metric", "value"}, rows);
 }
 
 namespace {
@@ -210,10 +212,10 @@ void write_trajectories(const std::filesystem::path& out, const std::vector<Engi
                             csv::format_number(s.velocity.y()), csv::format_number(s.velocity.z()),
                             std::to_string(s.contacts), csv::format_number(s.energy)});
         }
-        const auto folder = out / r.case_name / r.engine;
-        std::filesystem::create_directories(folder);
-        csv::write_file_atomic(folder / "ball.csv", {"t", "x", "y", "z", "vx", "vy", "vz", "contacts", "energy"}, rows);
-        write_snapshots(folder / "snapshots.csv", r.snapshots);
+        std::filesystem::create_directories(output_path(out, {r.case_name, r.engine}));
+        csv::write_file_atomic(output_path(out, {r.case_name, r.engine, "ball.csv"}),
+                               {"t", "x", "y", "z", "vx", "vy", "vz", "contacts", "energy"}, rows);
+        write_snapshots(output_path(out, {r.case_name, r.engine, "snapshots.csv"}), r.snapshots);
     }
 }
 

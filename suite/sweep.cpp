@@ -6,6 +6,7 @@
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
 #include "suite/metrics.hpp"
+#include "suite/output_paths.hpp"
 
 #include <cmath>
 #include <map>
@@ -117,9 +118,16 @@ Reference compute_reference(const CaseSpec& c, const std::string& engine, const 
 }
 
 // Cache: OUT/converged/<case>/<engine>.csv (field,value) and <engine>_z.csv (z on the grid).
-std::optional<Reference> read_cached(const std::filesystem::path& folder, const std::string& engine,
+std::filesystem::path cached_scalars(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine) {
+    return output_path(cache_dir, {c.name, engine + ".csv"});
+}
+std::filesystem::path cached_heights(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine) {
+    return output_path(cache_dir, {c.name, engine + "_z.csv"});
+}
+
+std::optional<Reference> read_cached(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine,
                                      const std::string& key) {
-    const auto scalars = folder / (engine + ".csv"), heights = folder / (engine + "_z.csv");
+    const auto scalars = cached_scalars(cache_dir, c, engine), heights = cached_heights(cache_dir, c, engine);
     if (!std::filesystem::exists(scalars) || !std::filesystem::exists(heights)) return std::nullopt;
     try {
         const csv::Table table = csv::read_file(scalars);
@@ -144,9 +152,9 @@ std::optional<Reference> read_cached(const std::filesystem::path& folder, const 
     }
 }
 
-void write_cached(const std::filesystem::path& folder, const std::string& engine, const std::string& key,
-                  const Reference& r) {
-    std::filesystem::create_directories(folder);
+void write_cached(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine,
+                  const std::string& key, const Reference& r) {
+    std::filesystem::create_directories(output_path(cache_dir, {c.name}));
     std::vector<std::vector<std::string>> rows = {{"fingerprint", key},
                                                   {"grid_dt", csv::format_number(r.grid_dt)},
                                                   {"window_end", csv::format_number(r.window_end)},
@@ -156,10 +164,10 @@ void write_cached(const std::filesystem::path& folder, const std::string& engine
         rows.push_back({name + "_error", csv::format_number(e.error_estimate)});
         rows.push_back({name + "_order", e.observed_order ? csv::format_number(*e.observed_order) : ""});
     }
-    csv::write_file_atomic(folder / (engine + ".csv"), {"field", "value"}, rows);
+    csv::write_file_atomic(cached_scalars(cache_dir, c, engine), {"field", "value"}, rows);
     std::vector<std::vector<std::string>> z;
     for (double v : r.z) z.push_back({csv::format_number(v)});
-    csv::write_file_atomic(folder / (engine + "_z.csv"), {"z"}, z);
+    csv::write_file_atomic(cached_heights(cache_dir, c, engine), {"z"}, z);
 }
 
 Reference reference_for(const CaseSpec& c, const std::string& engine, const std::filesystem::path& cache_dir) {
@@ -167,10 +175,9 @@ Reference reference_for(const CaseSpec& c, const std::string& engine, const std:
     const std::vector<double> ladder = engine == "model" ? std::vector<double>{1.0 / 16, 1.0 / 32, 1.0 / 64}
                                                          : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32};
     const std::string key = fingerprint(c, engine + "/" + integrator, ladder);
-    const auto folder = cache_dir / c.name;
-    if (auto cached = read_cached(folder, engine, key)) return *cached;
+    if (auto cached = read_cached(cache_dir, c, engine, key)) return *cached;
     Reference r = compute_reference(c, engine, integrator, ladder);
-    write_cached(folder, engine, key, r);
+    write_cached(cache_dir, c, engine, key, r);
     return r;
 }
 

@@ -31,8 +31,9 @@ struct SweepPoint {
     double reference = 0, reference_error = 0;   // converged value and its error estimate
 };
 
-// Runs the sweep for one case. Converged references are cached in `cache_dir` and reused while
-// the case's parameters are unchanged.
+// Runs the sweep for one case. Converged references are cached in `cache_dir` (tramp sweep:
+// output_path(OUT, {"converged"})), as cache_dir/<case>/<engine>.csv joined by output_path, and
+// reused while the case's parameters are unchanged.
 std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir, const SweepOptions& options);
 
 void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points);

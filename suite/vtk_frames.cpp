@@ -1,6 +1,7 @@
 #include "suite/vtk_frames.hpp"
 
 #include "suite/csv.hpp"
+#include "suite/output_paths.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -67,17 +68,17 @@ FrameWriter::FrameWriter(const std::filesystem::path& folder, const Scene& scene
 void FrameWriter::write(const State& state) {
     char name[32];
     std::snprintf(name, sizeof name, "nets_%06zu.vtk", nets_.size());
-    csv::write_text_atomic(folder_ / name, nets_polydata(scene_, state.position, state.time));
+    csv::write_text_atomic(output_path(folder_, {name}), nets_polydata(scene_, state.position, state.time));
     nets_.push_back({name, state.time});
     if (!scene_.ball) return;
     std::snprintf(name, sizeof name, "ball_%06zu.vtk", ball_.size());
-    csv::write_text_atomic(folder_ / name, ball_polydata(state.ball_position, scene_.ball->radius, state.time));
+    csv::write_text_atomic(output_path(folder_, {name}), ball_polydata(state.ball_position, scene_.ball->radius, state.time));
     ball_.push_back({name, state.time});
 }
 
 void FrameWriter::finish() const {
-    csv::write_text_atomic(folder_ / "nets.vtk.series", series_json(nets_));
-    if (scene_.ball) csv::write_text_atomic(folder_ / "ball.vtk.series", series_json(ball_));
+    csv::write_text_atomic(output_path(folder_, {"nets.vtk.series"}), series_json(nets_));
+    if (scene_.ball) csv::write_text_atomic(output_path(folder_, {"ball.vtk.series"}), series_json(ball_));
 }
 
 }  // namespace tramp

@@ -18,7 +18,8 @@ std::string ball_polydata(const Vec3& centre, double radius, double time);
 // {"file-series-version": "1.0", "files": [{"name": ..., "time": ...}, ...]}
 std::string series_json(const std::vector<std::pair<std::string, double>>& files);
 
-// Writes frames into one folder as they come, and the series files at the end.
+// Writes frames into one folder as they come, and the series files at the end. `folder` is
+// output_path(OUT, {case, engine, "frames"}); the files in it are joined by output_path too.
 class FrameWriter {
 public:
     FrameWriter(const std::filesystem::path& folder, const Scene& scene);

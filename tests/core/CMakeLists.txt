@@ -1,3 +1,4 @@
 tramp_add_test(core_unit_tests LABEL unit
   SOURCES state_test.cpp
+          identifier_test.cpp
   LIBS tramp_core)
