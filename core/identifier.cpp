@@ -44,15 +44,15 @@ std::string upper(std::string text) {
 
 std::optional<std::string> identifier_problem(std::string_view name) {
     if (name.empty()) return "it is empty";
-    if (name.size() > kIdentifierMaxLength)
-        return "it is longer than " + std::to_string(kIdentifierMaxLength) + " characters (" + std::to_string(name.size()) +
-               " bytes)";
     if (name.front() == '.') return "it starts with '.'";
     for (std::size_t i = 0; i < name.size(); ++i)
         if (!allowed(name[i]))
             return shown(name[i]) + " at character " + std::to_string(i + 1) +
                    " is not allowed (only ASCII letters, digits, '_', '-' and '.')";
     if (name.back() == '.') return "it ends with '.'";
+    if (name.size() > kIdentifierMaxLength)
+        return "it has " + std::to_string(name.size()) + " characters, at most " + std::to_string(kIdentifierMaxLength) +
+               " are allowed";
     if (const auto device = device_name(name)) return "it names the Windows device " + upper(*device) + " (in any letter case, with any extension)";
     return std::nullopt;
 }

@@ -7,11 +7,20 @@
 // tests the CLI's other behaviour around it. The rows named regression_* reproduce findings of
 // tests/fuzz (inputs kept in tests/fuzz/regressions/), fixed by quoting user text through
 // csv::quoted_for_message; they stay so the fix stays.
+//
+// Names that are not identifiers (issue 17, core/identifier.hpp) are a class of their own: a case
+// name became a path under OUT unchecked, so `../../escape` or an absolute path wrote outside it.
+// For those rows "nothing written" is checked in full: no file or folder appears anywhere in the
+// test folder but the tables (the out folder itself is not created), and the out folder is nested
+// two deep, so that the `../../escape` of a regression lands inside the test folder where it is
+// seen (and cleaned up). tests/fuzz/regressions/fuzz_cases/case-name-* are the same inputs for
+// the fuzzer, whose fuzz_cases target treats a path outside OUT as a crash.
 #include "cli_helpers.hpp"
 
 #include "suite/csv.hpp"
 
 #include <optional>
+#include <set>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -24,10 +33,12 @@ enum class OutFolder {
     fresh,        // DIR/out, not there yet
     under_file,   // DIR/blocker/out, where DIR/blocker is a regular file: it cannot be created
     is_file,      // DIR/blocker itself, a regular file
+    nested,       // DIR/nest/out: OUT/../../x is DIR/x
 };
 
 struct BadInputRow {
     std::string name;
+    // Table texts may hold "{dir}", the test folder (an absolute path), e.g. for an absolute name.
     std::optional<std::string> scenes = kScenes;   // nullopt: no scenes.csv
     std::optional<std::string> cases = kCases;     // nullopt: no cases.csv
     std::optional<std::string> checks;             // checks.csv, for validate; nullopt: none
@@ -47,6 +58,17 @@ const std::string kGoodCheck = "tiny_drop,rest_sag,exact,model,1e-8,abs\n";
 // contact_stiffness 1e6 on 0.1 kg nodes: the estimate is ω ≈ √((8·500 + 2·1e6)/0.1) ≈ 4.5e3 rad/s,
 // so symplectic Euler needs dt ≲ 2/ω ≈ 4.5e-4 s; 2e-3 s is 4.5× above it, far from the boundary.
 const std::string kStiffHead = "case,scene,ball_radius,contact_stiffness,dt,duration,engines\n";
+
+// cases.csv with one case called `name` (quoted, so its cell starts at 2:1), the tiny case otherwise.
+std::string case_named(const std::string& name) {
+    return "case,scene,ball_radius,duration,engines\n\"" + name + "\",tiny,0.5,0.05,model\n";
+}
+// scenes.csv with the scene `name` and cases.csv with a case on it.
+std::string scene_named(const std::string& name) { return "scene,n\n\"" + name + "\",3\n"; }
+std::string case_on_scene(const std::string& name) {
+    return "case,scene,ball_radius,duration\ntiny_drop,\"" + name + "\",0.5,0.05\n";
+}
+const std::string kNotAName = "is not a valid name: ";
 
 // Rows name only the fields that differ from the defaults above; GCC's -Wextra would flag every
 // field a designated initializer leaves to its default member initializer, which is the point here.
@@ -121,6 +143,66 @@ std::vector<BadInputRow> rows() {
          .at = ":2:11:", .what = {"huge"}},
         {.name = "duplicate_case", .cases = "case,scene,duration\ntiny_drop,tiny,0.05\ntiny_drop,tiny,0.05\n",
          .file = "cases.csv", .at = ":3:1:", .what = {"duplicate", "tiny_drop"}},
+        // Names that are not identifiers (issue 17): each would have become a path under OUT.
+        {.name = "name_parent_escape", .cases = case_named("../../escape"), .out = OutFolder::nested, .file = "cases.csv",
+         .at = ":2:1:", .what = {"case '../../escape' " + kNotAName + "it starts with '.'"}},
+        {.name = "name_parent", .cases = case_named(".."), .out = OutFolder::nested, .file = "cases.csv", .at = ":2:1:",
+         .what = {"case '..' " + kNotAName + "it starts with '.'"}},
+        {.name = "name_inner_parent", .cases = case_named("a/../../../escape"), .out = OutFolder::nested,
+         .file = "cases.csv", .at = ":2:1:", .what = {kNotAName + "'/' at character 2"}},
+        {.name = "name_absolute", .cases = case_named("{dir}/escaped"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "'/' at character 1"}},
+        {.name = "name_backslash", .cases = case_named("..\\escape"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName}},
+        {.name = "name_empty", .cases = case_named(""), .file = "cases.csv", .at = ":2:1:", .what = {"column 'case' is required"}},
+        {.name = "name_control_character", .cases = case_named("a b\x01" "c"), .file = "cases.csv", .at = ":2:1:",
+         .what = {"case 'a b\\x01c' " + kNotAName + "a space at character 2"}},
+        {.name = "name_control_character_only", .cases = case_named("ab\x01" "c"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "byte 0x01 at character 3"}},
+        {.name = "name_line_break", .cases = case_named("a\nb"), .file = "cases.csv", .at = ":2:1:",
+         .what = {"case 'a\\nb' " + kNotAName + "byte 0x0A at character 2"}},
+        {.name = "name_too_long", .cases = case_named(std::string(65, 'x')), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it has 65 characters, at most 64 are allowed"}},
+        {.name = "name_very_long", .cases = case_named(std::string(5000, 'x')), .file = "cases.csv", .at = ":2:1:",
+         .what = {"...' " + kNotAName + "it has 5000 characters, at most 64 are allowed"}},
+        {.name = "name_non_ascii", .cases = case_named("caf\xC3\xA9"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "byte 0xC3 at character 4"}},
+        {.name = "name_trailing_dot", .cases = case_named("drop."), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it ends with '.'"}},
+        {.name = "name_device_CON", .cases = case_named("CON"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it names the Windows device CON"}},
+        {.name = "name_device_nul", .cases = case_named("nul"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it names the Windows device NUL"}},
+        {.name = "name_device_COM1", .cases = case_named("COM1"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it names the Windows device COM1"}},
+        {.name = "name_device_lpt1", .cases = case_named("lpt1"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it names the Windows device LPT1"}},
+        {.name = "name_device_Aux", .cases = case_named("Aux"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it names the Windows device AUX"}},
+        {.name = "name_device_PRN", .cases = case_named("PRN"), .file = "cases.csv", .at = ":2:1:",
+         .what = {kNotAName + "it names the Windows device PRN"}},
+        {.name = "name_device_with_extension", .cases = case_named("con.txt"), .file = "cases.csv", .at = ":2:1:",
+         .what = {"case 'con.txt' " + kNotAName + "it names the Windows device CON"}},
+        {.name = "name_of_a_file_at_the_top_of_out", .cases = case_named("metrics.csv"), .file = "cases.csv", .at = ":2:1:",
+         .what = {"case 'metrics.csv' " + kNotAName + "tramp writes"}},
+        {.name = "names_differ_only_in_case", .cases = case_named("tiny_drop") + "Tiny_Drop,tiny,0.5,0.05,model\n",
+         .file = "cases.csv", .at = ":3:1:", .what = {"case 'Tiny_Drop' differs from case 'tiny_drop' (at 2:1) only in letter case"}},
+        {.name = "name_parent_escape_validate", .cases = case_named("../../escape"), .checks = kChecksHead + kGoodCheck,
+         .command = "validate", .out = OutFolder::nested, .file = "cases.csv", .at = ":2:1:", .what = {kNotAName}},
+        {.name = "name_parent_escape_sweep", .cases = case_named("../../escape"), .command = "sweep",
+         .out = OutFolder::nested, .file = "cases.csv", .at = ":2:1:", .what = {kNotAName}},
+        {.name = "scene_name_parent_escape", .scenes = scene_named("../net"), .cases = case_on_scene("../net"),
+         .file = "scenes.csv", .at = ":2:1:", .what = {"scene '../net' " + kNotAName + "it starts with '.'"}},
+        {.name = "scene_name_absolute", .scenes = scene_named("/net"), .cases = case_on_scene("/net"), .file = "scenes.csv",
+         .at = ":2:1:", .what = {kNotAName + "'/' at character 1"}},
+        {.name = "scene_name_device", .scenes = scene_named("nul.csv"), .cases = case_on_scene("nul.csv"),
+         .file = "scenes.csv", .at = ":2:1:", .what = {kNotAName + "it names the Windows device NUL"}},
+        {.name = "scene_names_differ_only_in_case", .scenes = "scene,n\ntiny,3\nTiny,3\n", .file = "scenes.csv",
+         .at = ":3:1:", .what = {"scene 'Tiny' differs from scene 'tiny' (at 2:1) only in letter case"}},
+        {.name = "engine_listed_twice", .cases = kHead + "engines\ntiny_drop,tiny,0.05,model;model\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"engine 'model' is listed twice"}},
+        {.name = "engine_path", .cases = kHead + "engines\ntiny_drop,tiny,0.05,model;../../x\n", .out = OutFolder::nested,
+         .file = "cases.csv", .at = ":2:21:", .what = {"unknown engine '../../x'"}},
         // Missing files and an output folder that cannot be written.
         {.name = "missing_scenes_csv", .scenes = std::nullopt, .file = "scenes.csv", .at = ": ", .what = {"cannot open"}},
         {.name = "missing_cases_csv", .cases = std::nullopt, .file = "cases.csv", .at = ": ", .what = {"cannot open"}},
@@ -165,16 +247,44 @@ std::vector<BadInputRow> rows() {
 }
 #pragma GCC diagnostic pop
 
-class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputRow> {};
+class BadInput : public CliTest, public ::testing::WithParamInterface<BadInputRow> {
+protected:
+    // Nothing in the test folder but the tables, the captured output, the blocking file, the
+    // nest/ folder and what is under `out`: a run wrote no file or folder anywhere else in it.
+    ::testing::AssertionResult nothing_outside(const fs::path& out) const {
+        const std::set<fs::path> expected = {dir_ / "cases", dir_ / "stdout.txt", dir_ / "stderr.txt", dir_ / "blocker",
+                                             dir_ / "nest"};
+        for (auto it = fs::recursive_directory_iterator(dir_); it != fs::recursive_directory_iterator(); ++it) {
+            const fs::path& path = it->path();
+            const fs::path relative = path.lexically_relative(out);
+            const bool inside_out = !relative.empty() && *relative.begin() != "..";
+            if (path.parent_path() == dir_ / "cases" || inside_out) continue;
+            if (expected.count(path)) {
+                if (path != dir_ / "nest") it.disable_recursion_pending();
+                continue;
+            }
+            return ::testing::AssertionFailure() << "written outside the out folder " << out << ": " << path;
+        }
+        return ::testing::AssertionSuccess();
+    }
+};
 
 TEST_P(BadInput, ExitsTwoWithOneLineNamingWhereAndWritesNothing) {
     const BadInputRow& r = GetParam();
-    if (r.scenes) write(dir_ / "cases" / "scenes.csv", *r.scenes);
-    if (r.cases) write(dir_ / "cases" / "cases.csv", *r.cases);
-    if (r.checks) write(dir_ / "cases" / "checks.csv", *r.checks);
+    auto with_dir = [&](std::string text) {
+        for (auto at = text.find("{dir}"); at != std::string::npos; at = text.find("{dir}"))
+            text.replace(at, 5, dir_.string());
+        return text;
+    };
+    if (r.scenes) write(dir_ / "cases" / "scenes.csv", with_dir(*r.scenes));
+    if (r.cases) write(dir_ / "cases" / "cases.csv", with_dir(*r.cases));
+    if (r.checks) write(dir_ / "cases" / "checks.csv", with_dir(*r.checks));
     const fs::path blocker = dir_ / "blocker";
     fs::path out = out_;
-    if (r.out != OutFolder::fresh) {
+    if (r.out == OutFolder::nested) {
+        out = dir_ / "nest" / "out";
+        fs::create_directories(dir_ / "nest");
+    } else if (r.out != OutFolder::fresh) {
         write(blocker, "a regular file\n");
         out = r.out == OutFolder::under_file ? blocker / "out" : blocker;
     }
@@ -189,13 +299,32 @@ TEST_P(BadInput, ExitsTwoWithOneLineNamingWhereAndWritesNothing) {
     }
     EXPECT_TRUE(bad_input(o, expected));
     EXPECT_TRUE(out_is_clean(out));
-    if (r.out != OutFolder::fresh) {
+    EXPECT_TRUE(nothing_outside(out));
+    // A fault in the tables is found before the out folder is made.
+    if (!r.file.empty()) {
+        EXPECT_FALSE(fs::exists(out)) << out << " was created";
+    }
+    if (r.out == OutFolder::under_file || r.out == OutFolder::is_file) {
         EXPECT_EQ(read_text(blocker), "a regular file\n") << "the blocking file was changed";
     }
 }
 
 INSTANTIATE_TEST_SUITE_P(Classes, BadInput, ::testing::ValuesIn(rows()),
                          [](const ::testing::TestParamInfo<BadInputRow>& info) { return info.param.name; });
+
+// The other side of the name rows: the longest name allowed, with every kind of character the rule
+// allows, runs and writes its results where they belong.
+class NameBoundary : public CliTest {};
+
+TEST_F(NameBoundary, LongestNameWithEveryAllowedCharacterRuns) {
+    const std::string name = "Az09_-." + std::string(57, 'n');
+    ASSERT_EQ(name.size(), 64u);
+    tables("scene,n\nnet-1.b,3\n", "case,scene,ball_radius,duration,engines\n" + name + ",net-1.b,0.5,0.05,model\n");
+    const Outcome o = run();
+    ASSERT_EQ(o.status, 0) << o.err;
+    EXPECT_TRUE(fs::exists(out_ / name / "model" / "ball.csv"));
+    EXPECT_NE(read_text(out_ / "metrics.csv").find(name + ",model,steps,50"), std::string::npos);
+}
 
 // Found by tests/fuzz (fuzz_csv, tests/fuzz/regressions/fuzz_csv/): suite/csv.hpp promises that
 // parse() reads back every row format_row() writes, but a first field starting with a UTF-8 byte

@@ -25,10 +25,11 @@ TEST(Identifier, AcceptsLettersDigitsUnderscoreDashAndInnerDots) {
 TEST(Identifier, RefusesEmpty) { EXPECT_EQ(reason(""), "it is empty"); }
 
 TEST(Identifier, RefusesMoreThanSixtyFourCharacters) {
-    EXPECT_EQ(reason(std::string(65, 'a')), "it is longer than 64 characters (65 bytes)");
+    EXPECT_EQ(reason(std::string(65, 'a')), "it has 65 characters, at most 64 are allowed");
     EXPECT_NE(reason(std::string(100000, 'a')), "");
-    // Only ASCII is allowed, so bytes are characters; a long non-ASCII name is refused by length first.
-    EXPECT_NE(reason(std::string(40, 'a') + std::string(30, '\xC3')).find("longer than 64"), std::string::npos);
+    // The first character problem from the left is named before the length: an absolute path that is
+    // long is refused for its '/'.
+    EXPECT_EQ(reason("/" + std::string(100, 'a')).substr(0, 24), "'/' at character 1 is no");
 }
 
 TEST(Identifier, RefusesDotsThatMakeAPathOrAHiddenFile) {

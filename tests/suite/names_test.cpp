@@ -55,7 +55,7 @@ TEST_F(CaseTableNames, EachClassOfBadCaseNameIsRefusedAtItsCell) {
         {"a b\x01" "c", "a space at character 2 is not allowed"},
         {"a\x01" "c", "byte 0x01 at character 2"},
         {"a\nb", "byte 0x0A at character 2"},
-        {std::string(65, 'x'), "longer than 64 characters"},
+        {std::string(65, 'x'), "65 characters, at most 64 are allowed"},
         {"CON", "Windows device CON"},
         {"nul", "Windows device NUL"},
         {"Com1", "Windows device COM1"},

@@ -87,8 +87,8 @@ TEST(OutputPath, RefusesControlCharacters) {
 }
 
 TEST(OutputPath, RefusesVeryLongNames) {
-    EXPECT_TRUE(refused_everywhere(std::string(65, 'a'), "it is longer than 64 characters (65 bytes)"));
-    EXPECT_TRUE(refused_everywhere(std::string(5000, 'a'), "it is longer than 64 characters (5000 bytes)"));
+    EXPECT_TRUE(refused_everywhere(std::string(65, 'a'), "it has 65 characters, at most 64 are allowed"));
+    EXPECT_TRUE(refused_everywhere(std::string(5000, 'a'), "it has 5000 characters, at most 64 are allowed"));
 }
 
 TEST(OutputPath, RefusesWindowsDeviceNames) {
