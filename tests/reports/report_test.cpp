@@ -8,6 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace tramp::reports {
 namespace {
 
@@ -160,6 +164,47 @@ TEST(Report, MalformedTablesAreInputErrorsNamingFileAndColumn) {
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("ball.csv:2:"), std::string::npos) << e.what();
     }
+}
+
+// Issue 17: the report reads OUT/<case>/<engine>/ for every case named in metrics.csv and
+// checks.csv, so a name there that is not an identifier (a tampered or hand-made folder) would
+// read outside OUT; it is bad input at its cell, and no report is written.
+TEST(Report, ACaseNameThatIsNotAnIdentifierIsAnInputErrorAtItsCell) {
+    const std::vector<std::pair<std::string, std::string>> tables = {
+        {"metrics.csv", "case,engine,metric,value\ndrop,model,steps,1\n../../etc,model,steps,1\n"},
+        {"metrics.csv", "case,engine,metric,value\ndrop,model,steps,1\n/etc,model,steps,1\n"},
+        {"checks.csv", "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status\n"
+                       "drop,rest_sag,exact,model,1,1,0,0.001,abs,PASS\n../../etc,rest_sag,exact,model,1,1,0,0.001,abs,PASS\n"},
+        {"metrics.csv", "case,engine,metric,value\ndrop,model,steps,1\ndrop,../x,steps,1\n"},
+    };
+    for (const auto& [table, text] : tables) {
+        SCOPED_TRACE(text);
+        TempFolder dir;
+        test::write_sample_out(dir.path());
+        write_text(dir.path() / table, text);
+        try {
+            write_report(dir.path());
+            FAIL() << "no error for a name that is not an identifier";
+        } catch (const InputError& e) {
+            const std::string message = e.what();
+            const std::string at = (dir.path() / table).string() + ":3:";
+            EXPECT_TRUE(message.starts_with(at)) << message;
+            EXPECT_NE(message.find("is not a valid name"), std::string::npos) << message;
+        }
+        EXPECT_FALSE(std::filesystem::exists(dir.path() / "report.html"));
+    }
+}
+
+// A folder under OUT/<case>/ whose name is not an identifier was not written by tramp: not an
+// engine, and not read (its ball.csv here is not even a table).
+TEST(Report, AFolderUnderACaseThatIsNotAnEngineNameIsNotRead) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    for (const char* folder : {"bad name", ".hidden", "con"})
+        write_text(dir.path() / "drop" / folder / "ball.csv", "not \" a table");
+    const Rendered r = render(dir.path());
+    EXPECT_NE(r.html.find("Case drop<"), std::string::npos);
+    EXPECT_EQ(r.html.find("bad name"), std::string::npos);
 }
 
 TEST(Report, WritesAtomicallyAndReplacesAnOldReport) {
