@@ -13,8 +13,11 @@
 // For those rows "nothing written" is checked in full: no file or folder appears anywhere in the
 // test folder but the tables (the out folder itself is not created), and the out folder is nested
 // two deep, so that the `../../escape` of a regression lands inside the test folder where it is
-// seen (and cleaned up). tests/fuzz/regressions/fuzz_cases/case-name-* are the same inputs for
-// the fuzzer, whose fuzz_cases target treats a path outside OUT as a crash.
+// seen (and cleaned up). The rows name_parent_escape, name_absolute, name_control_character,
+// name_device_with_extension, names_differ_only_in_case and scene_name_parent_escape have their
+// inputs for the fuzzer in tests/fuzz/regressions/fuzz_cases/ (case-name-*, case-names-*,
+// scene-name-*), where fuzz_cases treats a name that is not an identifier, or a path outside OUT,
+// as a crash.
 #include "cli_helpers.hpp"
 
 #include "suite/csv.hpp"

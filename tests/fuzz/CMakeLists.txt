@@ -39,6 +39,8 @@ file(GLOB TRAMP_MODEL_SOURCES CONFIGURE_DEPENDS "${TRAMP_ROOT}/core/*.cpp" "${TR
 add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/suite/csv.cpp"
   "${TRAMP_ROOT}/suite/case_table.cpp"
+  "${TRAMP_ROOT}/suite/names.cpp"
+  "${TRAMP_ROOT}/suite/output_paths.cpp"
   "${TRAMP_ROOT}/suite/checks.cpp"
   "${TRAMP_ROOT}/suite/metrics.cpp"
   ${TRAMP_MODEL_SOURCES})

@@ -6,12 +6,18 @@
 // A section that is not there is a file that is not there (an input without NUL has no cases.csv).
 // Expected rejections: tramp::InputError, tramp::csv::Error, std::invalid_argument, each with a
 // one-line message (spec §6). Anything else (a crash, another exception, a sanitizer report, a
-// hang, a loaded case that breaks what load_cases promises) is a bug.
+// hang, a loaded case that breaks what load_cases promises) is a bug. Among those promises
+// (issue 17): every case, scene and engine name is an identifier, and every path a run of a loaded
+// case writes lies inside the output folder; a path outside OUT is a crash. The paths are checked
+// twice, joined naively as the code once did (OUT / case / engine / ...) and through
+// tramp::output_path, which must accept every loaded name and agree with the naive join.
+#include "core/identifier.hpp"
 #include "model/integrator.hpp"
 #include "model/stability.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/csv.hpp"
+#include "suite/output_paths.hpp"
 
 #include "fuzz_support.hpp"
 
@@ -67,13 +73,57 @@ std::vector<std::string> lines_of(const std::string& text) {
     return lines;
 }
 
+// Whether `path` lies strictly inside `out`, judged on the text alone (no file is written).
+bool inside(const fs::path& path, const fs::path& out) {
+    const fs::path relative = path.lexically_normal().lexically_relative(out.lexically_normal());
+    return !relative.empty() && relative.is_relative() && *relative.begin() != ".." && relative != ".";
+}
+
+// Every path a run, validate or sweep of case `c` on `engine` writes under OUT (suite/runner.cpp,
+// suite/vtk_frames.cpp, suite/sweep.cpp), must be inside OUT: joined naively, and by output_path.
+void check_output_paths(const tramp::CaseSpec& c, const std::string& engine) {
+    const fs::path out = folder() / "out";   // never created: the paths are only looked at
+    const std::vector<std::vector<std::string>> written = {
+        {c.name, engine, "ball.csv"},       {c.name, engine, "snapshots.csv"},
+        {c.name, engine, "frames", "nets_000000.vtk"}, {c.name, engine, "frames", "ball.vtk.series"},
+        {"converged", c.name, engine + ".csv"}, {"converged", c.name, engine + "_z.csv"}};
+    for (const auto& parts : written) {
+        fs::path naive = out;
+        for (const auto& part : parts) naive /= part;
+        if (!inside(naive, out)) bug("a loaded case writes outside the output folder", naive.string());
+        fs::path checked;
+        try {
+            checked = parts.size() == 3 ? tramp::output_path(out, {parts[0], parts[1], parts[2]})
+                                        : tramp::output_path(out, {parts[0], parts[1], parts[2], parts[3]});
+        } catch (const std::invalid_argument& e) {
+            bug("output_path refuses a path of a loaded case", e.what());
+        }
+        if (!inside(checked, out)) bug("output_path returned a path outside the output folder", checked.string());
+        if (checked != naive.lexically_normal()) bug("output_path and the plain join disagree", checked.string());
+    }
+}
+
+void require_identifier(const std::string& name, const char* what) {
+    if (const auto problem = tramp::identifier_problem(name)) bug(std::string(what) + " that is not an identifier accepted: " + *problem, name);
+}
+
 // What load_cases promises about every case it returns (suite/case_table.hpp, spec §3).
 void check_library(const tramp::CaseLibrary& library, const std::vector<std::string>& selected) {
     std::set<std::string> names;
+    std::set<std::string> folded;
     const auto engines = tramp::known_engines();
+    for (const auto& e : engines) require_identifier(e, "a known engine");
     for (const auto& c : library.cases) {
         if (c.name.empty()) bug("a case without a name");
         if (!names.insert(c.name).second) bug("duplicate case accepted", c.name);
+        require_identifier(c.name, "a case name");
+        require_identifier(c.scene_name, "a scene name");
+        if (tramp::is_reserved_output_name(c.name)) bug("a case named like a file at the top of OUT accepted", c.name);
+        if (!folded.insert(tramp::identifier_fold(c.name)).second) bug("case names differing only in letter case accepted", c.name);
+        for (auto e = c.engines.begin(); e != c.engines.end(); ++e) {
+            if (std::find(c.engines.begin(), e, *e) != e) bug("an engine listed twice accepted", *e);
+            check_output_paths(c, *e);
+        }
         if (!selected.empty() && std::find(selected.begin(), selected.end(), c.name) == selected.end())
             bug("a case that was not selected", c.name);
         if (c.scene.trampolines.empty()) bug("a case without trampolines", c.name);
