@@ -12,9 +12,14 @@
 //     AUX, NUL, COM0-COM9, LPT0-LPT9 ("con", "NUL.csv" and "com1.tar.gz" are all refused);
 //   - unique ignoring letter case among the names of its kind (two cases "Drop" and "drop" would
 //     share one folder on a case-insensitive file system); identifier_fold() gives the key.
-// The case-table loader (suite/case_table.cpp) applies the rule to every case and scene name and
+// Besides, a case name must not be one of the names written at the top of OUT (metrics.csv,
+// cases, converged, ...: is_reserved_output_name in suite/output_paths.hpp), and a case lists
+// each engine once.
+// The case-table loader (suite/case_table.cpp) applies the rule to every case and scene name, and
 // the known engines are identifiers; suite/names.hpp applies it to names read from other tables
-// or made by a generator, and suite/output_paths.hpp refuses any path part that breaks it.
+// (a report, `tramp merge`) or made by a generator (`--random`), and suite/output_paths.hpp
+// refuses any path part that breaks it. identifier_problem() below checks everything but
+// uniqueness.
 #pragma once
 
 #include <cstddef>
@@ -26,9 +31,13 @@ namespace tramp {
 
 inline constexpr std::size_t kIdentifierMaxLength = 64;
 
-// Why `name` is not an identifier, as a phrase to follow "... is not a valid name: " (e.g. "it
-// starts with '.'", "'/' at character 3 is not allowed (...)"), one line, naming the first problem
-// from the left; nullopt when it is one. Uniqueness is the caller's to check.
+// Why `name` is not an identifier, as a phrase to follow "... is not a valid name: ", one line;
+// nullopt when it is one. The checks, in order: empty ("it is empty"), a leading dot ("it starts
+// with '.'"), the first character not allowed ("'/' at character 1 is not allowed (only ASCII
+// letters, digits, '_', '-' and '.')", "byte 0x01 at character 2 ...", "a space at ..."), a
+// trailing dot, the length ("it has 65 characters, at most 64 are allowed"), a device name ("it
+// names the Windows device CON (in any letter case, with any extension)"). Uniqueness is the
+// caller's to check.
 std::optional<std::string> identifier_problem(std::string_view name);
 
 inline bool is_identifier(std::string_view name) { return !identifier_problem(name); }
