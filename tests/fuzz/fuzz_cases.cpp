@@ -5,7 +5,7 @@
 //
 // A section that is not there is a file that is not there (an input without NUL has no cases.csv).
 // Expected rejections: tramp::InputError, tramp::csv::Error, std::invalid_argument, each with a
-// one-line message (spec §6). Anything else (a crash, another exception, a sanitizer report, a
+// one-line message (docs/cli.md). Anything else (a crash, another exception, a sanitizer report, a
 // hang, a loaded case that breaks what load_cases promises) is a bug. Among those promises
 // (issue 17): every case, scene and engine name is an identifier, and every path a run of a loaded
 // case writes lies inside the output folder; a path outside OUT is a crash. The paths are checked
@@ -107,7 +107,7 @@ void require_identifier(const std::string& name, const char* what) {
     if (const auto problem = tramp::identifier_problem(name)) bug(std::string(what) + " that is not an identifier accepted: " + *problem, name);
 }
 
-// What load_cases promises about every case it returns (suite/case_table.hpp, spec §3).
+// What load_cases promises about every case it returns (suite/case_table.hpp, docs/tables.md).
 void check_library(const tramp::CaseLibrary& library, const std::vector<std::string>& selected) {
     std::set<std::string> names;
     std::set<std::string> folded;
