@@ -8,7 +8,8 @@ namespace tramp {
 namespace {
 
 bool allowed(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' ||
+        c == '.';
 }
 
 char lower(char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; }
@@ -48,12 +49,13 @@ std::optional<std::string> identifier_problem(std::string_view name) {
     for (std::size_t i = 0; i < name.size(); ++i)
         if (!allowed(name[i]))
             return shown(name[i]) + " at character " + std::to_string(i + 1) +
-                   " is not allowed (only ASCII letters, digits, '_', '-' and '.')";
+                " is not allowed (only ASCII letters, digits, '_', '-' and '.')";
     if (name.back() == '.') return "it ends with '.'";
     if (name.size() > kIdentifierMaxLength)
-        return "it has " + std::to_string(name.size()) + " characters, at most " + std::to_string(kIdentifierMaxLength) +
-               " are allowed";
-    if (const auto device = device_name(name)) return "it names the Windows device " + upper(*device) + " (in any letter case, with any extension)";
+        return "it has " + std::to_string(name.size()) + " characters, at most " +
+            std::to_string(kIdentifierMaxLength) + " are allowed";
+    if (const auto device = device_name(name))
+        return "it names the Windows device " + upper(*device) + " (in any letter case, with any extension)";
     return std::nullopt;
 }
 

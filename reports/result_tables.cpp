@@ -26,7 +26,8 @@ std::vector<MetricValue> load_metric_values(const std::filesystem::path& path) {
     const TableReader t(path, {"case", "engine", "metric", "value"});
     std::vector<MetricValue> values;
     for (std::size_t i = 0; i < t.size(); ++i)
-        values.push_back({t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "metric"), t.number(i, "value")});
+        values.push_back(
+            {t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "metric"), t.number(i, "value")});
     return values;
 }
 

@@ -26,7 +26,8 @@ std::vector<EngineRun> load_engine_runs(const fs::path& out, const std::string& 
     if (fs::is_directory(folder))
         for (const auto& entry : fs::directory_iterator(folder)) {
             const std::string engine = entry.path().filename().string();
-            if (is_identifier(engine) && fs::exists(output_path(out, {case_name, engine, "ball.csv"}))) engines.push_back(engine);
+            if (is_identifier(engine) && fs::exists(output_path(out, {case_name, engine, "ball.csv"})))
+                engines.push_back(engine);
         }
     auto rank = [](const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : 2; };
     std::sort(engines.begin(), engines.end(), [&](const std::string& a, const std::string& b) {

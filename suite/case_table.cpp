@@ -218,7 +218,8 @@ void check_case_name(const csv::Table& table, const csv::Cell& name, UniqueNames
     require_name(name, table.file, "case");
     if (is_reserved_output_name(name.text))
         throw InputError(position(table.file, name) + ": case " + csv::quoted_for_message(name.text) +
-                         " is not a valid name: tramp writes a file or folder of that name at the top of the output folder");
+                         " is not a valid name: tramp writes a file or folder of that name at the top of the output "
+                         "folder");
     names.add(name, table.file);
 }
 
@@ -285,7 +286,8 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         }
         // Each engine writes OUT/<case>/<engine>/: one run of it per case.
         for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
-            if (std::find(draft.spec.engines.begin(), e, *e) != e) fail("engines", "engine " + csv::quoted_for_message(*e) + " is listed twice");
+            if (std::find(draft.spec.engines.begin(), e, *e) != e)
+                fail("engines", "engine " + csv::quoted_for_message(*e) + " is listed twice");
         const RunSettings& run = draft.spec.run;
         if (!(run.dt > 0)) fail("dt", "dt must be > 0");
         if (!(run.duration > 0)) fail("duration", "duration must be > 0");

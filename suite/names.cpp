@@ -25,21 +25,25 @@ void require_name(const csv::Cell& cell, const std::string& file, std::string_vi
 }
 
 void require_name(std::string_view name, std::string_view kind, std::string_view where) {
-    if (const auto problem = identifier_problem(name)) throw InputError(std::string(where) + ": " + refusal(kind, name, *problem));
+    if (const auto problem = identifier_problem(name))
+        throw InputError(std::string(where) + ": " + refusal(kind, name, *problem));
 }
 
-UniqueNames::UniqueNames(std::string kind, bool repeats_allowed) : kind_(std::move(kind)), repeats_allowed_(repeats_allowed) {}
+UniqueNames::UniqueNames(std::string kind, bool repeats_allowed)
+    : kind_(std::move(kind)), repeats_allowed_(repeats_allowed) {}
 
 void UniqueNames::add(const csv::Cell& cell, const std::string& file) {
-    const auto [it, first_time] = seen_.try_emplace(identifier_fold(cell.text), First{cell.text, file, cell.line, cell.column});
+    const auto [it, first_time] =
+        seen_.try_emplace(identifier_fold(cell.text), First{cell.text, file, cell.line, cell.column});
     if (first_time) return;
     const First& first = it->second;
     if (first.name == cell.text && repeats_allowed_) return;
-    const std::string at = (first.file == file ? "" : first.file + ":") + std::to_string(first.line) + ":" +
-                           std::to_string(first.column);
+    const std::string at =
+        (first.file == file ? "" : first.file + ":") + std::to_string(first.line) + ":" + std::to_string(first.column);
     const std::string here = position(file, cell.line, cell.column) + ": ";
     if (first.name == cell.text)
-        throw InputError(here + "duplicate " + kind_ + " " + csv::quoted_for_message(cell.text) + " (first at " + at + ")");
+        throw InputError(here + "duplicate " + kind_ + " " + csv::quoted_for_message(cell.text) + " (first at " + at +
+                         ")");
     throw InputError(here + kind_ + " " + csv::quoted_for_message(cell.text) + " differs from " + kind_ + " " +
                      csv::quoted_for_message(first.name) + " (at " + at + ") only in letter case");
 }

@@ -46,7 +46,7 @@ private:
     };
     std::string kind_;
     bool repeats_allowed_;
-    std::map<std::string, First> seen_;   // by identifier_fold()
+    std::map<std::string, First> seen_;  // by identifier_fold()
 };
 
 }  // namespace tramp

@@ -36,7 +36,7 @@ fs::path output_path(const fs::path& out, std::initializer_list<std::string_view
     if (out.empty()) throw std::invalid_argument("output path: the output folder is empty");
     if (parts.size() == 0) refuse(out, "no part below the output folder");
     fs::path joined = out;
-    fs::path expected;   // the parts alone, which is what the result must be relative to OUT
+    fs::path expected;  // the parts alone, which is what the result must be relative to OUT
     for (const auto part : parts) {
         if (!is_fixed_name(part))
             if (const auto problem = identifier_problem(part))

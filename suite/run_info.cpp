@@ -57,7 +57,8 @@ void write_run_info(const std::filesystem::path& out, const RunInfo& info, const
     for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "baseline.csv"}) {
         const auto source = cases_dir / table;
         if (!std::filesystem::exists(source)) continue;
-        std::filesystem::copy_file(source, output_path(out, {"cases", table}), std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::copy_file(source, output_path(out, {"cases", table}),
+                                   std::filesystem::copy_options::overwrite_existing);
     }
 }
 

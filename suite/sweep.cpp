@@ -118,14 +118,15 @@ Reference compute_reference(const CaseSpec& c, const std::string& engine, const 
 }
 
 // Cache: OUT/converged/<case>/<engine>.csv (field,value) and <engine>_z.csv (z on the grid).
-std::filesystem::path cached_scalars(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine) {
+namespace fs = std::filesystem;
+fs::path cached_scalars(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine) {
     return output_path(cache_dir, {c.name, engine + ".csv"});
 }
-std::filesystem::path cached_heights(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine) {
+fs::path cached_heights(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine) {
     return output_path(cache_dir, {c.name, engine + "_z.csv"});
 }
 
-std::optional<Reference> read_cached(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine,
+std::optional<Reference> read_cached(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine,
                                      const std::string& key) {
     const auto scalars = cached_scalars(cache_dir, c, engine), heights = cached_heights(cache_dir, c, engine);
     if (!std::filesystem::exists(scalars) || !std::filesystem::exists(heights)) return std::nullopt;
@@ -152,7 +153,7 @@ std::optional<Reference> read_cached(const std::filesystem::path& cache_dir, con
     }
 }
 
-void write_cached(const std::filesystem::path& cache_dir, const CaseSpec& c, const std::string& engine,
+void write_cached(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine,
                   const std::string& key, const Reference& r) {
     std::filesystem::create_directories(output_path(cache_dir, {c.name}));
     std::vector<std::vector<std::string>> rows = {{"fingerprint", key},

@@ -72,7 +72,8 @@ void FrameWriter::write(const State& state) {
     nets_.push_back({name, state.time});
     if (!scene_.ball) return;
     std::snprintf(name, sizeof name, "ball_%06zu.vtk", ball_.size());
-    csv::write_text_atomic(output_path(folder_, {name}), ball_polydata(state.ball_position, scene_.ball->radius, state.time));
+    csv::write_text_atomic(output_path(folder_, {name}),
+                           ball_polydata(state.ball_position, scene_.ball->radius, state.time));
     ball_.push_back({name, state.time});
 }
 

@@ -15,8 +15,8 @@ namespace {
 std::string reason(std::string_view name) { return identifier_problem(name).value_or(""); }
 
 TEST(Identifier, AcceptsLettersDigitsUnderscoreDashAndInnerDots) {
-    for (const std::string& name : std::vector<std::string>{"a", "Z", "7", "_", "-", "seed_drop", "seed-drop.v2", "A.b.C",
-                                                           "a..b", "-x", "9lives", std::string(64, 'x')}) {
+    for (const std::string& name : std::vector<std::string>{"a", "Z", "7", "_", "-", "seed_drop", "seed-drop.v2",
+                                                            "A.b.C", "a..b", "-x", "9lives", std::string(64, 'x')}) {
         EXPECT_EQ(reason(name), "") << "'" << name << "'";
         EXPECT_TRUE(is_identifier(name)) << name;
     }
@@ -51,10 +51,20 @@ TEST(Identifier, RefusesSeparatorsAndNamesTheFirstBadCharacter) {
 }
 
 TEST(Identifier, RefusesSpacesControlCharactersAndNonAscii) {
-    EXPECT_EQ(reason("a b\x01" "c").substr(0, 28), "a space at character 2 is no");
-    EXPECT_EQ(reason(std::string("a\x01" "c")).substr(0, 32), "byte 0x01 at character 2 is not ");
+    EXPECT_EQ(reason("a b\x01"
+                     "c")
+                  .substr(0, 28),
+              "a space at character 2 is no");
+    EXPECT_EQ(reason(std::string("a\x01"
+                                 "c"))
+                  .substr(0, 32),
+              "byte 0x01 at character 2 is not ");
     EXPECT_EQ(reason(std::string("a\0c", 3)).substr(0, 32), "byte 0x00 at character 2 is not ");
-    for (const std::string name : {"a\tb", "a\nb", "a\rb", "a\x7f" "b", "a\x1b" "b"})
+    for (const std::string name : {"a\tb", "a\nb", "a\rb",
+                                   "a\x7f"
+                                   "b",
+                                   "a\x1b"
+                                   "b"})
         EXPECT_NE(reason(name).find("at character 2 is not allowed"), std::string::npos);
     EXPECT_EQ(reason("caf\xC3\xA9").substr(0, 32), "byte 0xC3 at character 4 is not ");
     EXPECT_NE(reason(" a"), "");
@@ -67,11 +77,13 @@ TEST(Identifier, RefusesWindowsDeviceNamesInAnyCaseWithOrWithoutExtension) {
         for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
         const std::string mixed = device.substr(0, 1) + lower.substr(1);
         for (const std::string& name : {device, lower, mixed, lower + ".txt", device + ".csv", mixed + ".tar.gz"})
-            EXPECT_EQ(reason(name), "it names the Windows device " + device + " (in any letter case, with any extension)")
+            EXPECT_EQ(reason(name),
+                      "it names the Windows device " + device + " (in any letter case, with any extension)")
                 << "'" << name << "'";
     }
     // Only the whole part before the first dot counts.
-    for (const std::string name : {"console", "con_1", "null", "nul-x", "com10", "lpt", "comx", "auxiliary", "xcon", "a.con"})
+    for (const std::string name :
+         {"console", "con_1", "null", "nul-x", "com10", "lpt", "comx", "auxiliary", "xcon", "a.con"})
         EXPECT_EQ(reason(name), "") << "'" << name << "'";
 }
 

@@ -84,9 +84,12 @@ bool inside(const fs::path& path, const fs::path& out) {
 void check_output_paths(const tramp::CaseSpec& c, const std::string& engine) {
     const fs::path out = folder() / "out";   // never created: the paths are only looked at
     const std::vector<std::vector<std::string>> written = {
-        {c.name, engine, "ball.csv"},       {c.name, engine, "snapshots.csv"},
-        {c.name, engine, "frames", "nets_000000.vtk"}, {c.name, engine, "frames", "ball.vtk.series"},
-        {"converged", c.name, engine + ".csv"}, {"converged", c.name, engine + "_z.csv"}};
+        {c.name, engine, "ball.csv"},
+        {c.name, engine, "snapshots.csv"},
+        {c.name, engine, "frames", "nets_000000.vtk"},
+        {c.name, engine, "frames", "ball.vtk.series"},
+        {"converged", c.name, engine + ".csv"},
+        {"converged", c.name, engine + "_z.csv"}};
     for (const auto& parts : written) {
         fs::path naive = out;
         for (const auto& part : parts) naive /= part;
@@ -104,7 +107,8 @@ void check_output_paths(const tramp::CaseSpec& c, const std::string& engine) {
 }
 
 void require_identifier(const std::string& name, const char* what) {
-    if (const auto problem = tramp::identifier_problem(name)) bug(std::string(what) + " that is not an identifier accepted: " + *problem, name);
+    if (const auto problem = tramp::identifier_problem(name))
+        bug(std::string(what) + " that is not an identifier accepted: " + *problem, name);
 }
 
 // What load_cases promises about every case it returns (suite/case_table.hpp, docs/tables.md).
@@ -119,7 +123,8 @@ void check_library(const tramp::CaseLibrary& library, const std::vector<std::str
         require_identifier(c.name, "a case name");
         require_identifier(c.scene_name, "a scene name");
         if (tramp::is_reserved_output_name(c.name)) bug("a case named like a file at the top of OUT accepted", c.name);
-        if (!folded.insert(tramp::identifier_fold(c.name)).second) bug("case names differing only in letter case accepted", c.name);
+        if (!folded.insert(tramp::identifier_fold(c.name)).second)
+            bug("case names differing only in letter case accepted", c.name);
         for (auto e = c.engines.begin(); e != c.engines.end(); ++e) {
             if (std::find(c.engines.begin(), e, *e) != e) bug("an engine listed twice accepted", *e);
             check_output_paths(c, *e);

@@ -52,8 +52,12 @@ TEST_F(CaseTableNames, EachClassOfBadCaseNameIsRefusedAtItsCell) {
         {"../../escape", "it starts with '.'"},
         {"..", "it starts with '.'"},
         {"/abs/path", "'/' at character 1 is not allowed"},
-        {"a b\x01" "c", "a space at character 2 is not allowed"},
-        {"a\x01" "c", "byte 0x01 at character 2"},
+        {"a b\x01"
+         "c",
+         "a space at character 2 is not allowed"},
+        {"a\x01"
+         "c",
+         "byte 0x01 at character 2"},
         {"a\nb", "byte 0x0A at character 2"},
         {std::string(65, 'x'), "65 characters, at most 64 are allowed"},
         {"CON", "Windows device CON"},
@@ -94,12 +98,14 @@ TEST_F(CaseTableNames, LongestNameAndEveryAllowedCharacterLoad) {
 
 TEST_F(CaseTableNames, BadNamesAreRefusedEvenInRowsNotSelected) {
     tables(kScenes, "case,scene\na,s\n../x,s\n");
-    EXPECT_TRUE(refusal({"a"}).starts_with(at("cases.csv", 3, 1) + "case '../x' is not a valid name")) << refusal({"a"});
+    EXPECT_TRUE(refusal({"a"}).starts_with(at("cases.csv", 3, 1) + "case '../x' is not a valid name"))
+        << refusal({"a"});
 }
 
 TEST_F(CaseTableNames, CaseNamesAreUniqueIgnoringLetterCase) {
     tables(kScenes, "case,scene\nseed_drop,s\nb,s\nSeed_Drop,s\n");
-    EXPECT_EQ(refusal(), at("cases.csv", 4, 1) + "case 'Seed_Drop' differs from case 'seed_drop' (at 2:1) only in letter case");
+    EXPECT_EQ(refusal(),
+              at("cases.csv", 4, 1) + "case 'Seed_Drop' differs from case 'seed_drop' (at 2:1) only in letter case");
     tables(kScenes, "case,scene\nseed_drop,s\nseed_drop,s\n");
     EXPECT_EQ(refusal(), at("cases.csv", 3, 1) + "duplicate case 'seed_drop' (first at 2:1)");
 }
@@ -108,13 +114,15 @@ TEST_F(CaseTableNames, CaseNamesMustNotBeTheNamesAtTheTopOfOut) {
     for (const std::string name : {"metrics.csv", "cases", "Converged", "report.html", "checks.csv", "run_info.csv"}) {
         SCOPED_TRACE(name);
         tables(kScenes, cases_with_name(name));
-        EXPECT_TRUE(refusal().starts_with(at("cases.csv", 2, 1) + "case '" + name + "' is not a valid name: tramp writes"))
+        EXPECT_TRUE(
+            refusal().starts_with(at("cases.csv", 2, 1) + "case '" + name + "' is not a valid name: tramp writes"))
             << refusal();
     }
 }
 
 TEST_F(CaseTableNames, EachClassOfBadSceneNameIsRefusedAtItsCell) {
-    for (const std::string& name : std::vector<std::string>{"../net", "/abs", "NUL", ".hidden", "a b", std::string(65, 's')}) {
+    for (const std::string& name :
+         std::vector<std::string>{"../net", "/abs", "NUL", ".hidden", "a b", std::string(65, 's')}) {
         SCOPED_TRACE(name);
         tables("scene,n\n\"" + name + "\",3\n", "case,scene\na,s\n");
         const std::string message = refusal();
@@ -177,7 +185,9 @@ TEST(Names, UniqueNamesAcrossFilesNamesTheFirstFile) {
         names.add({"DROP", 5, 1}, "b/metrics.csv");
         FAIL() << "accepted 'DROP' after 'drop'";
     } catch (const InputError& e) {
-        EXPECT_STREQ(e.what(), "b/metrics.csv:5:1: case 'DROP' differs from case 'drop' (at a/metrics.csv:2:1) only in letter case");
+        EXPECT_STREQ(
+            e.what(),
+            "b/metrics.csv:5:1: case 'DROP' differs from case 'drop' (at a/metrics.csv:2:1) only in letter case");
     }
     EXPECT_THROW(names.add({"rest", 9, 1}, "a/metrics.csv"), InputError);
     tramp::UniqueNames repeats("scene", true);

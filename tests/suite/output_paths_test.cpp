@@ -27,8 +27,8 @@ std::string refusal(const fs::path& out, std::initializer_list<std::string_view>
 
 // Refused as the only part, as the case under a good part, and below it: wherever it stands.
 ::testing::AssertionResult refused_everywhere(const std::string& part, const std::string& why) {
-    for (const std::string& message : {refusal("out", {part}), refusal("out", {"drop", part}),
-                                       refusal("/tmp/out", {part, "model", "ball.csv"})}) {
+    for (const std::string& message :
+         {refusal("out", {part}), refusal("out", {"drop", part}), refusal("/tmp/out", {part, "model", "ball.csv"})}) {
         if (message.empty()) return ::testing::AssertionFailure() << "accepted part '" << part << "'";
         if (message.find("is not a valid name: " + why) == std::string::npos)
             return ::testing::AssertionFailure() << "message lacks \"" << why << "\": " << message;
@@ -78,8 +78,14 @@ TEST(OutputPath, RefusesEmptyNames) {
 }
 
 TEST(OutputPath, RefusesControlCharacters) {
-    EXPECT_TRUE(refused_everywhere("a b\x01" "c", "a space at character 2"));
-    EXPECT_TRUE(refused_everywhere("a\x01" "c", "byte 0x01 at character 2"));
+    EXPECT_TRUE(
+        refused_everywhere("a b\x01"
+                           "c",
+                           "a space at character 2"));
+    EXPECT_TRUE(
+        refused_everywhere("a\x01"
+                           "c",
+                           "byte 0x01 at character 2"));
     EXPECT_TRUE(refused_everywhere(std::string("a\0c", 3), "byte 0x00 at character 2"));
     EXPECT_TRUE(refused_everywhere("a\nb", "byte 0x0A at character 2"));
     EXPECT_TRUE(refused_everywhere("a\tb", "byte 0x09 at character 2"));
@@ -98,7 +104,8 @@ TEST(OutputPath, RefusesWindowsDeviceNames) {
         for (const std::string& name : {device, first_lower})
             EXPECT_TRUE(refused_everywhere(name, "it names the Windows device " + device));
     }
-    for (const std::string name : {"con", "Con", "con.txt", "CON.csv", "nul.tar.gz", "com1.vtk", "Lpt1.series", "aux.md", "prn.html"})
+    for (const std::string name :
+         {"con", "Con", "con.txt", "CON.csv", "nul.tar.gz", "com1.vtk", "Lpt1.series", "aux.md", "prn.html"})
         EXPECT_TRUE(refused_everywhere(name, "it names the Windows device"));
 }
 
@@ -118,9 +125,9 @@ TEST(OutputPath, EveryResultIsInsideOut) {
 }
 
 TEST(OutputPath, ReservedNamesAreTheTopOfOutIgnoringCase) {
-    for (const std::string name : {"metrics.csv", "checks.csv", "run_info.csv", "work_precision.csv", "bench.csv",
-                                   "stability_map.csv", "report.html", "report.md", "cases", "converged", "Cases",
-                                   "METRICS.CSV"})
+    for (const std::string name :
+         {"metrics.csv", "checks.csv", "run_info.csv", "work_precision.csv", "bench.csv", "stability_map.csv",
+          "report.html", "report.md", "cases", "converged", "Cases", "METRICS.CSV"})
         EXPECT_TRUE(is_reserved_output_name(name)) << name;
     for (const std::string name : {"seed_drop", "metrics", "ball.csv", "model", "frames", "case"})
         EXPECT_FALSE(is_reserved_output_name(name)) << name;
