@@ -227,7 +227,7 @@ void check_case_name(const csv::Table& table, const csv::Cell& name, UniqueNames
 
 bool CaseSpec::has_tag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
 
-std::vector<std::string> known_engines() { return {"model", "bullet", "exact"}; }
+std::vector<std::string> known_engines() { return {"model", "bullet", "mujoco", "exact"}; }
 
 Override parse_override(const std::string& text) {
     const auto eq = text.find('=');
@@ -282,7 +282,7 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         for (const auto& engine : draft.spec.engines) {
             const auto known = known_engines();
             if (std::find(known.begin(), known.end(), engine) == known.end())
-                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: model, bullet, exact)");
+                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: model, bullet, mujoco, exact)");
         }
         // Each engine writes OUT/<case>/<engine>/: one run of it per case.
         for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
