@@ -2,7 +2,7 @@
 // the output folder (OUT/<case>/<engine>/ball.csv, OUT/converged/<case>/<engine>.csv), so a name
 // must be one harmless path component on every file system the outputs may be copied to.
 //
-// The rule (cases/README.md states the same):
+// The rule (docs/tables.md, Names, is the statement; this is its summary for the code):
 //   - 1 to 64 characters;
 //   - only ASCII letters (A-Z, a-z), digits (0-9), '_', '-' and '.';
 //     so no '/', '\', space, control character or non-ASCII byte;
