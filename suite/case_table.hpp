@@ -24,7 +24,7 @@ struct CaseSpec {
     std::string scene_name;
     Scene scene;
     RunSettings run;
-    std::vector<std::string> engines;   // model, bullet, bullet_native, exact
+    std::vector<std::string> engines;   // model, bullet, bullet_native, mujoco, exact
     std::vector<std::string> tags;
     std::string description;
     bool has_tag(const std::string& tag) const;

@@ -17,7 +17,7 @@ namespace tramp {
 struct CheckSpec {
     std::string case_name;
     std::string metric;
-    std::string reference;   // exact, bullet, bullet_native, model, baseline
+    std::string reference;   // exact, bullet, bullet_native, mujoco, model, baseline
     std::string candidate;   // the engine judged
     double tolerance = 0;
     std::string kind;        // abs or rel
