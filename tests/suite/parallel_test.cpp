@@ -17,16 +17,26 @@ TEST(ParallelFor, RunsEveryItemExactlyOnce) {
     for (const auto& r : runs) EXPECT_EQ(r.load(), 1);
 }
 
-TEST(ParallelFor, AFailureIsRethrownAndStopsTheHandOut) {
-    std::atomic<int> started{0};
+TEST(ParallelFor, AFailureOnAnyThreadIsRethrown) {
+    // How many items the other thread finishes meanwhile depends on the scheduler, so only the
+    // rethrow is asserted with two threads.
     EXPECT_THROW(parallel_for(1000, 2,
+                              [&](int i) {
+                                  if (i == 3) throw std::runtime_error("item 3 failed");
+                              }),
+                 std::runtime_error);
+}
+
+TEST(ParallelFor, AfterAFailureNoNewItemIsHandedOut) {
+    // On one thread the hand-out order is fixed: items 0 to 3 start, 3 fails, none after it.
+    int started = 0;
+    EXPECT_THROW(parallel_for(1000, 1,
                               [&](int i) {
                                   ++started;
                                   if (i == 3) throw std::runtime_error("item 3 failed");
                               }),
                  std::runtime_error);
-    // Items already taken by the other thread finish; nothing near all 1000 is started.
-    EXPECT_LT(started.load(), 100);
+    EXPECT_EQ(started, 4);
 }
 
 TEST(ParallelFor, TheFailureMessageIsTheItemsOwn) {
