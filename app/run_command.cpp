@@ -1,6 +1,7 @@
 // tramp run: every selected case on its engines; writes OUT/metrics.csv and the trajectories.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 
@@ -41,7 +42,7 @@ int run(const RunOptions& o) {
     write_run_info(o.out, current_run_info(o.command_line), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
-    std::cout << "wrote " << (std::filesystem::path(o.out) / "metrics.csv").string() << " (" << results.size()
+    std::cout << "wrote " << output_path(o.out, {"metrics.csv"}).string() << " (" << results.size()
               << " case-engine runs)\n";
     return 0;
 }
@@ -53,7 +54,7 @@ Command add_run_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand("run", "simulate cases, write metrics.csv and ball.csv per case and engine");
     add_case_selection(*command, options->selection);
     command->add_option("--engine", options->engines, "engine to run instead of the case's engines column (repeatable)")
-        ->check(CLI::IsMember({"model", "bullet", "mujoco", "exact"}));
+        ->check(CLI::IsMember({"model", "bullet", "bullet_native", "mujoco", "exact"}));
     command->add_option("--frames", options->frames, "also write every K-th step as VTK for ParaView (0: none)")
         ->check(CLI::NonNegativeNumber);
     command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);

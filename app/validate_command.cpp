@@ -5,6 +5,7 @@
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 #include "suite/selection.hpp"
@@ -51,7 +52,7 @@ int validate(const ValidateOptions& o) {
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
     const std::vector<CaseTruth> truths =
-        case_truths(cases_needing_truth(slice, checks), std::filesystem::path(o.out) / "converged", o.jobs);
+        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs);
     std::vector<EngineResult> judged = results;
     for (const auto& t : truths) judged.push_back(converged_result(t));
 
@@ -74,8 +75,8 @@ int validate(const ValidateOptions& o) {
     write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, judged);
-    write_truth_table(std::filesystem::path(o.out) / "truth.csv", truths);
-    write_check_results(std::filesystem::path(o.out) / "checks.csv", outcomes);
+    write_truth_table(output_path(o.out, {"truth.csv"}), truths);
+    write_check_results(output_path(o.out, {"checks.csv"}), outcomes);
     const CheckTotals totals = tally(outcomes);
     std::cout << format_totals(totals) << "\n";
     return totals.all_passed() ? 0 : 1;

@@ -4,6 +4,7 @@
 #include "suite/convergence.hpp"
 #include "suite/csv.hpp"
 #include "suite/metrics.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
 #include "suite/truth_run.hpp"
 
@@ -332,7 +333,8 @@ struct CacheFiles {
 
 CacheFiles cache_files(const std::filesystem::path& cache_dir, const std::string& fingerprint) {
     const std::string stem = "truth-" + hash_text(fingerprint);
-    return {cache_dir / (stem + ".csv"), cache_dir / (stem + "_metrics.csv"), cache_dir / (stem + "_z.csv")};
+    return {output_path(cache_dir, {stem + ".csv"}), output_path(cache_dir, {stem + "_metrics.csv"}),
+            output_path(cache_dir, {stem + "_z.csv"})};
 }
 
 const std::vector<std::string> kMetricColumns = {
