@@ -160,6 +160,16 @@ int main_(int argc, char** argv) {
             const double c1 = *b - *a, c2 = *q - *b;
             const double estimate = std::max(std::max(std::abs(c1), std::abs(c2)) * factor, duration ? c.run.dt : 0.0);
             const double distance = std::abs(*value - m.value);
+            if (integer) {   // equal or not: tolerance 0
+                if (as_csv)
+                    std::snprintf(line, sizeof line, "%s%s,%s,converged,%s,0,abs", distance == 0 ? "" : "# differs: ",
+                                  c.name.c_str(), m.name.c_str(), job.engine.c_str());
+                else
+                    std::snprintf(line, sizeof line, "%s %s %s: truth %g, dt %g%s", c.name.c_str(), job.engine.c_str(),
+                                  m.name.c_str(), m.value, *value, distance == 0 ? "" : "   # differs from the truth");
+                job.lines.push_back(line);
+                continue;
+            }
             // The estimate bounds something only where the engine is converging on the metric:
             // the change from step/2 to step/4 at most twice the one before (a first-order scheme
             // halves it; more than doubling means the engine has not begun to converge), or, for
