@@ -1,10 +1,14 @@
 include(GoogleTest)
 
-# tramp_add_test(<target> LABEL <label> SOURCES <files...> LIBS <targets...> [PROPERTIES <ctest properties...>])
+# tramp_add_test(<target> LABEL <label> SOURCES <files...> LIBS <targets...>
+#                [PROPERTIES <ctest properties...>] [DISCOVERY_MODE POST_BUILD|PRE_TEST])
 # One executable per group; every GoogleTest case becomes its own ctest test carrying the label
 # (and the extra properties, e.g. FIXTURES_REQUIRED).
 function(tramp_add_test target)
-  cmake_parse_arguments(ARG "" "LABEL" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL;DISCOVERY_MODE" "SOURCES;LIBS;PROPERTIES" ${ARGN})
+  if(NOT ARG_DISCOVERY_MODE)
+    set(ARG_DISCOVERY_MODE POST_BUILD)
+  endif()
   add_executable(${target} ${ARG_SOURCES})
   target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main tramp_options)
   target_compile_definitions(${target} PRIVATE
@@ -12,7 +16,8 @@ function(tramp_add_test target)
     TRAMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${target}
     PROPERTIES LABELS ${ARG_LABEL} ${ARG_PROPERTIES}
-    DISCOVERY_TIMEOUT 60)
+    DISCOVERY_TIMEOUT 60
+    DISCOVERY_MODE ${ARG_DISCOVERY_MODE})
 endfunction()
 
 add_subdirectory(core)

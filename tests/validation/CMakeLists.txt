@@ -1,18 +1,22 @@
-# The converged truth every validation test shares: computed once into the build tree by the
-# fixture validation_truth (a few seconds on a cold cache, a read when warm), then read by each
-# test process, so no test row recomputes it.
-add_executable(validation_truth truth_cache_main.cpp)
-target_link_libraries(validation_truth PRIVATE tramp_suite tramp_options)
-target_compile_definitions(validation_truth PRIVATE
+# What every validation test judges is computed once, by the fixture validation_run: every engine
+# cases/checks.csv names, on every case it checks, and the converged truth (cached in the build
+# tree, a read when warm), written as OUT/metrics.csv into build/…/validation_run. Each test then
+# reads those values and judges its one row, so no row reruns an engine or the truth.
+add_executable(validation_run validation_run_main.cpp)
+target_link_libraries(validation_run PRIVATE tramp_suite tramp_options)
+target_compile_definitions(validation_run PRIVATE
   TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TRAMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
-add_test(NAME validation_truth COMMAND validation_truth)
-set_tests_properties(validation_truth PROPERTIES LABELS validation FIXTURES_SETUP validation_truth)
+add_test(NAME validation_run COMMAND validation_run)
+set_tests_properties(validation_run PROPERTIES LABELS validation FIXTURES_SETUP validation_run)
 
+# Discovered when ctest runs (PRE_TEST), not when the executable is linked, so an edit of
+# cases/checks.csv gives its rows as tests without a rebuild.
 tramp_add_test(validation_tests LABEL validation
   SOURCES checks_test.cpp guard_test.cpp
   LIBS tramp_suite
-  PROPERTIES FIXTURES_REQUIRED validation_truth)
-add_dependencies(validation_tests tramp validation_truth)
+  PROPERTIES FIXTURES_REQUIRED validation_run
+  DISCOVERY_MODE PRE_TEST)
+add_dependencies(validation_tests tramp validation_run)
 target_compile_definitions(validation_tests PRIVATE TRAMP_EXE="$<TARGET_FILE:tramp>")
 
 # The measurements behind the tolerances against `converged` (cases/README.md). A tool, not a

@@ -1,11 +1,15 @@
 // Every row of cases/checks.csv is its own test, so `ctest -L validation` names each check. The
-// converged truth comes from the cache the validation_truth fixture filled.
+// engines and the converged truth ran once, in the validation_run fixture; each test reads their
+// values from its metrics.csv (exact to the bit: numbers are written as the shortest text that
+// reads back as the same double) and judges its row as `tramp validate` does.
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
+#include "suite/csv.hpp"
 #include "suite/horizon.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/runner.hpp"
 #include "suite/truth.hpp"
-#include "tests/validation/truth_cache.hpp"
+#include "tests/validation/validation_run.hpp"
 
 #include <gtest/gtest.h>
 
@@ -23,22 +27,26 @@ const CaseLibrary& library() {
 
 std::vector<CheckSpec> all_checks() { return load_checks(kCases / "checks.csv", library()); }
 
-// The case's truth, read from the shared cache (computed there only if the fixture did not run).
-std::vector<CaseTruth> truth_for(const std::string& case_name) {
-    const CaseSpec& spec = library().find(case_name);
-    return case_truths(cases_needing_truth({&spec}, all_checks()), kValidationTruthCache, 1);
+// The fixture's results of one case, engine `converged` among them.
+std::vector<EngineResult> results_for(const std::string& case_name) {
+    static const std::map<std::pair<std::string, std::string>, Metrics> values = [] {
+        std::map<std::pair<std::string, std::string>, Metrics> v;
+        const csv::Table table = csv::read_file(output_path(kValidationRun, {"metrics.csv"}));
+        for (const auto& row : table.rows)
+            v[{row.cells.at(0).text, row.cells.at(1).text}].push_back(
+                {row.cells.at(2).text, csv::parse_number(row.cells.at(3), table.file, "value")});
+        return v;
+    }();
+    std::vector<EngineResult> results;
+    for (const auto& [key, metrics] : values)
+        if (key.first == case_name) results.push_back({key.first, key.second, metrics, {}, {}, {}});
+    return results;
 }
 
-// ctest runs each check in its own process; within one, a case's engines run once.
-const std::vector<EngineResult>& results_for(const std::string& case_name) {
-    static std::map<std::string, std::vector<EngineResult>> cache;
-    auto found = cache.find(case_name);
-    if (found != cache.end()) return found->second;
+// The case's truth, from the fixture's cache (computed there, once, only if the fixture did not run).
+std::vector<CaseTruth> truth_for(const std::string& case_name) {
     const CaseSpec& spec = library().find(case_name);
-    std::vector<EngineResult> results;
-    for (const auto& engine : engines_needed(all_checks(), case_name)) results.push_back(run_engine(spec, engine));
-    for (const auto& t : truth_for(case_name)) results.push_back(converged_result(t));
-    return cache.emplace(case_name, std::move(results)).first->second;
+    return case_truths(cases_needing_truth({&spec}, all_checks()), output_path(kValidationRun, {"converged"}), 1);
 }
 
 class Check : public ::testing::TestWithParam<CheckSpec> {};
