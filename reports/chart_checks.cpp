@@ -36,11 +36,15 @@ std::string checks_chart(const std::vector<CheckOutcome>& checks) {
         const CheckOutcome& c = checks[i];
         const double top = plot.top() + static_cast<double>(i) * row_h;
         const double mid = top + row_h / 2;
-        const std::string colour = c.passed() ? palette::pass : palette::fail;
+        const std::string colour = c.passed() ? palette::pass : c.unpredictable() ? palette::grey : palette::fail;
         svg.text({plot.left() - 8, mid + 4}, c.id(), {11, Anchor::end, false, "#222", 0});
         const auto r = c.ratio();
         const std::string tip = c.id() + ": " + c.status + ", difference " + display_number(c.difference) + ", tolerance " +
                                 display_number(c.tolerance) + " (" + c.kind + ")";
+        if (c.unpredictable()) {
+            svg.text({plot.left() + 6, mid + 4}, "UNPREDICTABLE: " + c.reason, {11, Anchor::start, true, palette::grey, 0});
+            continue;
+        }
         if (!r) {
             svg.text({plot.left() + 6, mid + 4}, "MISSING: no value to compare", {11, Anchor::start, true, palette::fail, 0});
             continue;

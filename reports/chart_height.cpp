@@ -11,7 +11,8 @@
 
 namespace tramp::reports {
 
-std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series) {
+std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
+                         std::optional<double> horizon) {
     double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, z_lo = t_lo, z_hi = -t_lo;
     for (const auto& s : series) {
         for (std::size_t i = 0; i < s.ball->t.size(); ++i) {
@@ -34,6 +35,14 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
             svg.rect(plot.px(run.begin), plot.top(), plot.px(run.end) - plot.px(run.begin), plot.bottom() - plot.top(), {},
                      {colour, 0.14},
                      s.engine + " contact phase " + display_number(run.begin, 4) + "–" + display_number(run.end, 4) + " s");
+    }
+    const bool beyond = horizon && std::isfinite(*horizon) && *horizon < t_hi;
+    if (beyond) {
+        const double from = plot.px(std::max(*horizon, t_lo));
+        svg.rect(from, plot.top(), plot.px(t_hi) - from, plot.bottom() - plot.top(), {}, {palette::grey, 0.22},
+                 "beyond the predictable horizon: from t = " + display_number(*horizon, 4) +
+                     " s the converged truth depends on a 1e-9 m nudge of the start (truth.csv)");
+        svg.text({from + 4, plot.top() + 12}, "beyond the horizon", {10, Anchor::start, true, "#444", 0});
     }
     plot.frame();
     for (std::size_t i = 0; i < series.size(); ++i) {
@@ -61,6 +70,7 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
         }
         if (!s.apexes.empty()) legend.push_back({s.engine + " apex_k", {}, colour, {}});
     }
+    if (beyond) legend.push_back({"beyond the predictable horizon", {}, "", {palette::grey, 0.22}});
     plot.legend(legend);
     return svg.str();
 }

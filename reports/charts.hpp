@@ -4,6 +4,7 @@
 
 #include "reports/run_data.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,8 +17,11 @@ struct HeightSeries {
     std::vector<double> apexes;
 };
 
-// Ball height z(t), engines overlaid, contact phases (contacts > 0) shaded, apexes marked.
-std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series);
+// Ball height z(t), engines overlaid, contact phases (contacts > 0) shaded, apexes marked; from
+// `horizon` on (truth.csv: the start of the first unpredictable phase) the chart is hatched grey:
+// what the engines show there is not a fact of the physics.
+std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
+                         std::optional<double> horizon = std::nullopt);
 
 // The nets and the ball seen from +x, slightly above, at each snapshot moment (one row of small
 // multiples per engine); the flat scene at t = 0 when no snapshots were written.

@@ -63,11 +63,41 @@ std::string checks_table(const RunData& data, const std::string& name) {
     int passed = 0;
     for (const CheckOutcome* k : checks) {
         rows.push_back(check_row(*k, false));
-        classes.push_back(k->passed() ? "pass" : "fail");
+        classes.push_back(k->passed() ? "pass" : k->unpredictable() ? "unpredictable" : "fail");
         passed += k->passed();
     }
     return "<h3>Checks: " + std::to_string(passed) + " of " + std::to_string(checks.size()) + " passed</h3>\n" +
            table(check_header(false), rows, classes, 4);
+}
+
+// The converged truth (truth.csv) and every engine's distance to it, with the horizon.
+std::string truth_section(const RunData& data, const std::string& name) {
+    const TruthTable t = truth_table(data, name);
+    const auto rows_of_case = truth_of(data, name);
+    if (rows_of_case.empty()) return "";
+    std::string s = "<h3>Converged truth</h3>\n<p>";
+    s += t.horizon ? "Predictable horizon: t = " + xml_escape(display_number(*t.horizon, 4)) +
+                         " s. Metrics of that phase and later are not facts of the physics and are not judged."
+                   : std::string("Every dynamic metric is predictable.");
+    s += " rk4 with every contact kink located, Richardson-extrapolated over h, h/2, h/4; distance: relative for "
+         "apex_k and contact_duration_k, absolute otherwise.</p>\n";
+    std::vector<std::string> header = {"metric", "converged", "error estimate"};
+    for (const auto& e : t.engines) header.push_back(e);
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : t.rows) {
+        std::vector<std::string> cells = {r.metric, display_number(r.value), display_number(r.error_estimate)};
+        for (const auto& d : r.distances) cells.push_back(d ? display_number(*d, 3) : "—");
+        rows.push_back(std::move(cells));
+    }
+    s += table(header, rows, {}, 1);
+    std::vector<std::vector<std::string>> unpredictable;
+    for (const TruthRow* r : rows_of_case)
+        if (!r->predictable) unpredictable.push_back({r->metric, display_number(r->value), r->reason});
+    if (!unpredictable.empty())
+        s += "<details><summary>" + std::to_string(unpredictable.size()) +
+             " unpredictable metrics</summary>\n" + table({"metric", "value at h/4", "why"}, unpredictable, {}, 1) +
+             "</details>\n";
+    return s;
 }
 
 std::string figures(const RunData& data, const CaseData& c) {
@@ -78,10 +108,11 @@ std::string figures(const RunData& data, const CaseData& c) {
     for (const auto& run : c.runs)
         if (!run.ball.empty()) series.push_back({run.engine, &run.ball, apex_values(data, c.name, run.engine)});
     if (has_ball && !series.empty())
-        s += "<figure>\n" + height_chart(c.name, series) +
+        s += "<figure>\n" + height_chart(c.name, series, horizon_of(data, c.name)) +
              "<figcaption>Ball centre height against time; shaded over each contact phase (contacts &gt; 0 in ball.csv, "
              "flights shorter than 0.05 s joined, as docs/metrics.md defines the phases); dots mark apex_k from "
-             "metrics.csv (hover for values).</figcaption>\n</figure>\n";
+             "metrics.csv (hover for values). Grey from the predictable horizon on (truth.csv), where the converged "
+             "path depends on a 1e-9 m change of the start: no metric there is judged.</figcaption>\n</figure>\n";
     if (c.spec || !c.runs.empty())
         s += "<figure>\n" + scene_chart(c) +
              "<figcaption>The nets and the ball at the snapshot moments (0, ¼, ½, ¾ and the end of the run), drawn to "
@@ -102,6 +133,7 @@ std::string case_section(const RunData& data, std::size_t index) {
         s += "<p>This case is not in the copy of the case tables (OUT/cases), so only its results are shown.</p>\n";
     }
     s += figures(data, c);
+    s += truth_section(data, c.name);
     s += "<h3>Metrics</h3>\n" + metrics_table(data, c.name);
     s += checks_table(data, c.name);
     return s + "</section>\n";

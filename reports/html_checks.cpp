@@ -12,7 +12,7 @@ std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
     std::vector<std::string> row = {c.status, c.case_name, c.metric, c.reference, c.candidate,
                                     display_number(c.reference_value), display_number(c.candidate_value),
                                     display_number(c.difference), display_number(c.tolerance) + " " + c.kind,
-                                    c.ratio() ? display_number(*c.ratio(), 3) : "—"};
+                                    c.ratio() ? display_number(*c.ratio(), 3) : "—", c.reason.empty() ? "—" : c.reason};
     if (!with_case) row.erase(row.begin() + 1);
     return row;
 }
@@ -20,7 +20,7 @@ std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
 std::vector<std::string> check_header(bool with_case) {
     std::vector<std::string> header = {"status",          "case",       "metric",    "reference",
                                        "candidate",       "reference value", "candidate value", "difference",
-                                       "tolerance",       "difference / tolerance"};
+                                       "tolerance",       "difference / tolerance", "reason"};
     if (!with_case) header.erase(header.begin() + 1);
     return header;
 }
@@ -38,11 +38,11 @@ std::string checks_section(const RunData& data) {
     for (const auto& c : *data.checks)
         if (!c.passed()) {
             rows.push_back(check_row(c));
-            classes.push_back("fail");
+            classes.push_back(c.unpredictable() ? "unpredictable" : "fail");
         }
     if (rows.empty())
         return s + "<p>Every check passed; each case's section below lists its checks with their values.</p>\n</section>\n";
-    return s + "<h3>Failed checks</h3>\n" + table(check_header(), rows, classes, 5) + "</section>\n";
+    return s + "<h3>Checks that did not pass</h3>\n" + table(check_header(), rows, classes, 5) + "</section>\n";
 }
 
 }  // namespace tramp::reports::html

@@ -53,6 +53,8 @@ td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; white-sp
 tr.fail td { background: #fbe9df; }
 tr.pass td:first-child { color: #00664a; font-weight: bold; }
 tr.fail td:first-child { color: #8a3d00; font-weight: bold; }
+tr.unpredictable td { background: #eeeeee; }
+tr.unpredictable td:first-child { color: #444; font-weight: bold; }
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 14px; margin: 6px 0 10px; font-size: 13px; }
 dl.facts dt { font-weight: bold; }
 dl.facts dd { margin: 0; }

@@ -27,10 +27,10 @@ std::string summary_section(const RunData& data) {
              "<code>tramp validate</code> judges the checks.</div>\n";
     } else {
         const CheckTotals t = check_totals(*data.checks);
-        std::string text = std::to_string(t.passed) + " passed, " + std::to_string(t.failed) + " failed";
-        if (t.missing > 0) text += " (" + std::to_string(t.missing) + " of them missing a value)";
+        std::string text = totals_line(t);
+        if (t.missing > 0) text += " (" + std::to_string(t.missing) + " missing a value)";
         text += " — " + std::to_string(data.checks->size()) + " checks";
-        s += std::string("<div class=\"verdict ") + (t.failed == 0 ? "pass" : "fail") + "\">" + xml_escape(text) + "</div>\n";
+        s += std::string("<div class=\"verdict ") + (t.all_passed() ? "pass" : "fail") + "\">" + xml_escape(text) + "</div>\n";
     }
     s += "<dl class=\"facts\">\n";
     if (data.checks) {

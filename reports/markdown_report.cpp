@@ -41,14 +41,32 @@ std::string rule(std::size_t columns, std::size_t numeric_from) {
     return r + "\n";
 }
 
+// The converged truth of a case and every engine's distance to it, and where the horizon is.
+std::string truth_markdown(const RunData& data, const std::string& name) {
+    const TruthTable t = truth_table(data, name);
+    if (t.rows.empty()) return "";
+    std::string md = "Distance of each engine to the converged truth. ";
+    md += t.horizon ? "Predictable horizon: t = " + display_number(*t.horizon, 4) +
+                                     " s; the metrics of later phases are not judged.\n\n"
+                               : std::string("Every dynamic metric is predictable.\n\n");
+    std::vector<std::string> header = {"metric", "converged", "± error"};
+    for (const auto& e : t.engines) header.push_back(e + " distance");
+    md += row(header) + rule(header.size(), 1);
+    for (const auto& r : t.rows) {
+        std::vector<std::string> cells = {r.metric, display_number(r.value), display_number(r.error_estimate)};
+        for (const auto& d : r.distances) cells.push_back(d ? display_number(*d, 3) : "—");
+        md += row(cells);
+    }
+    return md + "\n";
+}
+
 }  // namespace
 
 std::string render_markdown(const RunData& data) {
     std::string md = "# trampoline-validate report\n\n";
     if (data.checks) {
         const CheckTotals t = check_totals(*data.checks);
-        md += std::string(t.failed == 0 ? "✅" : "❌") + " **" + std::to_string(t.passed) + " passed, " +
-              std::to_string(t.failed) + " failed**" +
+        md += std::string(t.all_passed() ? "✅" : "❌") + " **" + totals_line(t) + "**" +
               (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
               std::to_string(data.checks->size()) + " checks\n\n";
         const CheckOutcome* worst = worst_check(*data.checks);
@@ -73,12 +91,14 @@ std::string render_markdown(const RunData& data) {
         if (failed.empty()) {
             md += "None.\n\n";
         } else {
-            md += row({"check", "status", "reference value", "candidate value", "difference", "tolerance", "difference / tolerance"});
-            md += rule(7, 2);
+            md += row({"check", "kind", "status", "reference value", "candidate value", "difference", "tolerance",
+                       "difference / tolerance", "reason"});
+            md += rule(9, 3);
             for (const CheckOutcome* c : failed)
-                md += row({c->id(), c->status, display_number(c->reference_value), display_number(c->candidate_value),
+                md += row({c->id(), c->regression() ? "regression" : "validation", c->status,
+                           display_number(c->reference_value), display_number(c->candidate_value),
                            display_number(c->difference), display_number(c->tolerance) + " " + c->kind,
-                           c->ratio() ? display_number(*c->ratio(), 3) : "—"});
+                           c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
             md += "\n";
         }
     }
@@ -87,6 +107,7 @@ std::string render_markdown(const RunData& data) {
     for (const auto& c : data.cases) {
         const MetricTable t = metric_table(data, c.name, false);
         md += "### " + cell(c.name) + "\n\n";
+        md += truth_markdown(data, c.name);
         if (t.metrics.empty()) {
             md += "No metrics.\n\n";
             continue;

@@ -47,9 +47,30 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
         c.tolerance = t.number(i, "tolerance");
         c.kind = t.text(i, "kind");
         c.status = t.text(i, "status");
+        if (t.table().column("reason") >= 0) c.reason = t.text(i, "reason");
         checks.push_back(std::move(c));
     }
     return checks;
+}
+
+std::vector<TruthRow> load_truth(const std::filesystem::path& path) {
+    const TableReader t(path, {"case", "metric", "value", "error_estimate", "observed_order", "predictable", "reason",
+                               "phase_begin", "horizon"});
+    std::vector<TruthRow> rows;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        TruthRow r;
+        r.case_name = t.name(i, "case", "case");
+        r.metric = t.text(i, "metric");
+        r.value = t.number(i, "value");
+        r.error_estimate = t.number(i, "error_estimate");
+        r.observed_order = t.optional_number(i, "observed_order");
+        r.predictable = t.integer(i, "predictable") == 1;
+        r.reason = t.text(i, "reason");
+        r.phase_begin = t.optional_number(i, "phase_begin");
+        r.horizon = t.number(i, "horizon");
+        rows.push_back(std::move(r));
+    }
+    return rows;
 }
 
 }  // namespace tramp::reports

@@ -59,6 +59,7 @@ RunData load_run(const fs::path& out) {
     if (const auto p = present({"run_info.csv"})) data.info = load_run_info(*p);
     if (const auto p = present({"checks.csv"})) data.checks = load_check_outcomes(*p);
     if (const auto p = present({"cases", "baseline.csv"})) data.baseline = load_metric_values(*p);
+    if (const auto p = present({"truth.csv"})) data.truth = load_truth(*p);
     if (const auto p = present({"work_precision.csv"})) data.work_precision = load_work_precision(*p);
     if (const auto p = present({"bench.csv"})) data.bench = load_bench(*p);
     if (const auto p = present({"stability_map.csv"})) data.stability = load_stability(*p);

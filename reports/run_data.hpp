@@ -25,8 +25,12 @@ struct CheckOutcome {
     std::optional<double> reference_value, candidate_value, difference;
     double tolerance = 0;
     std::string kind;     // abs or rel
-    std::string status;   // PASS, FAIL, MISSING
+    std::string status;   // PASS, FAIL, MISSING, UNPREDICTABLE
+    std::string reason;   // why it is UNPREDICTABLE (empty when checks.csv has no reason column)
     bool passed() const { return status == "PASS"; }
+    bool unpredictable() const { return status == "UNPREDICTABLE"; }
+    // A check against baseline guards regressions; every other one validates (suite/horizon.hpp).
+    bool regression() const { return reference == "baseline"; }
     // "seed_drop/rest_sag/exact/model", as the suite names a check.
     std::string id() const;
     // difference / tolerance: how far into its budget the check went (> 1 fails). None when the
@@ -61,6 +65,16 @@ struct CaseData {
     std::vector<EngineRun> runs;    // dynamic runs found on disk: model, bullet, bullet_native, then others
 };
 
+// One row of OUT/truth.csv: the converged truth of a dynamic metric and whether it is predictable.
+struct TruthRow {
+    std::string case_name, metric;
+    double value = 0, error_estimate = 0;
+    std::optional<double> observed_order, phase_begin;
+    bool predictable = false;
+    std::string reason;
+    double horizon = 0;   // start of the case's first unpredictable phase (s); its duration if none
+};
+
 struct WorkPrecisionPoint {
     std::string case_name, engine, integrator, metric;
     double dt = 0, cpu_seconds = 0, error = 0;
@@ -83,6 +97,7 @@ struct RunData {
     std::vector<MetricValue> metrics;               // OUT/metrics.csv (required)
     std::optional<std::vector<CheckOutcome>> checks;   // OUT/checks.csv, written by validate only
     std::vector<MetricValue> baseline;              // OUT/cases/baseline.csv
+    std::vector<TruthRow> truth;                    // OUT/truth.csv, written by validate
     std::vector<CaseData> cases;                    // every case with a result, cases.csv order first
     std::vector<WorkPrecisionPoint> work_precision;
     std::vector<BenchPoint> bench;
@@ -98,6 +113,7 @@ RunData load_run(const std::filesystem::path& out);
 std::map<std::string, std::string> load_run_info(const std::filesystem::path& path);
 std::vector<MetricValue> load_metric_values(const std::filesystem::path& path);
 std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path);
+std::vector<TruthRow> load_truth(const std::filesystem::path& path);
 BallSeries load_ball(const std::filesystem::path& path);
 std::vector<SceneFrame> load_snapshots(const std::filesystem::path& path);
 std::vector<WorkPrecisionPoint> load_work_precision(const std::filesystem::path& path);

@@ -2,25 +2,52 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace tramp::reports {
 
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
     CheckTotals t;
     for (const auto& c : checks) {
+        CheckTotals::Kind& kind = c.regression() ? t.regression : t.validation;
         if (c.passed())
-            ++t.passed;
+            ++t.passed, ++kind.passed;
+        else if (c.unpredictable())
+            ++t.unpredictable, ++kind.unpredictable;
         else
-            ++t.failed;
+            ++t.failed, ++kind.failed;
         if (c.status == "MISSING") ++t.missing;
     }
     return t;
 }
 
+std::string totals_line(const CheckTotals& totals) {
+    auto part = [](const char* name, const CheckTotals::Kind& k) {
+        std::string s = std::string(name) + ": " + std::to_string(k.passed) + " passed, " + std::to_string(k.failed) + " failed";
+        if (k.unpredictable) s += ", " + std::to_string(k.unpredictable) + " unpredictable";
+        return s;
+    };
+    return part("validation", totals.validation) + "; " + part("regression", totals.regression);
+}
+
+std::vector<const TruthRow*> truth_of(const RunData& data, const std::string& case_name) {
+    std::vector<const TruthRow*> rows;
+    for (const auto& r : data.truth)
+        if (r.case_name == case_name) rows.push_back(&r);
+    return rows;
+}
+
+std::optional<double> horizon_of(const RunData& data, const std::string& case_name) {
+    const auto rows = truth_of(data, case_name);
+    const bool all = std::all_of(rows.begin(), rows.end(), [](const TruthRow* r) { return r->predictable; });
+    if (rows.empty() || all) return std::nullopt;
+    return rows.front()->horizon;   // the same on every row of a case
+}
+
 const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks) {
     const CheckOutcome* worst = nullptr;
     for (const auto& c : checks)
-        if (c.ratio() && (!worst || *c.ratio() > *worst->ratio())) worst = &c;
+        if (!c.unpredictable() && c.ratio() && (!worst || *c.ratio() > *worst->ratio())) worst = &c;
     return worst;
 }
 
@@ -105,6 +132,35 @@ std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::strin
         for (const auto& c : *data.checks)
             if (c.case_name == case_name) found.push_back(&c);
     return found;
+}
+
+TruthTable truth_table(const RunData& data, const std::string& case_name) {
+    TruthTable t;
+    t.horizon = horizon_of(data, case_name);
+    for (const auto& m : data.metrics)
+        if (m.case_name == case_name && m.engine != "converged" && m.engine != "exact" &&
+            std::find(t.engines.begin(), t.engines.end(), m.engine) == t.engines.end())
+            t.engines.push_back(m.engine);
+    std::sort(t.engines.begin(), t.engines.end(), [](const std::string& a, const std::string& b) {
+        return engine_rank(a) != engine_rank(b) ? engine_rank(a) < engine_rank(b) : a < b;
+    });
+    for (const TruthRow* r : truth_of(data, case_name)) {
+        if (!r->predictable) continue;
+        TruthTable::Row row{r->metric, r->value, r->error_estimate, false, {}};
+        const std::string family = split_index(r->metric).first;
+        row.relative = family == "apex" || family == "contact_duration";
+        for (const auto& e : t.engines) {
+            std::optional<double> d;
+            for (const auto& m : data.metrics)
+                if (m.case_name == case_name && m.engine == e && m.metric == r->metric) {
+                    d = std::abs(m.value - r->value);
+                    if (row.relative && r->value != 0) *d /= std::abs(r->value);
+                }
+            row.distances.push_back(d);
+        }
+        t.rows.push_back(std::move(row));
+    }
+    return t;
 }
 
 }  // namespace tramp::reports

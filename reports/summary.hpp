@@ -14,12 +14,44 @@ namespace tramp::reports {
 
 struct CheckTotals {
     int passed = 0;
-    int failed = 0;    // FAIL and MISSING: a value that was not produced fails its check
-    int missing = 0;   // of those, MISSING
+    int failed = 0;          // FAIL and MISSING: a value that was not produced fails its check
+    int missing = 0;         // of those, MISSING
+    int unpredictable = 0;   // UNPREDICTABLE: past the horizon, neither passed nor failed
+    // The same, for validation checks (against exact, converged or an engine) and regression
+    // checks (against baseline) apart.
+    struct Kind {
+        int passed = 0, failed = 0, unpredictable = 0;
+    } validation, regression;
+    bool all_passed() const { return failed == 0 && unpredictable == 0; }
 };
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
+// "validation: 40 passed, 0 failed; regression: 52 passed, 0 failed", with ", U unpredictable"
+// after a kind that has any: the line tramp validate prints.
+std::string totals_line(const CheckTotals& totals);
 
-// The check with the largest difference / tolerance, or null when no check has a difference.
+// The truth rows of one case (OUT/truth.csv), and its horizon: the start of its first
+// unpredictable phase (s), none when every metric is predictable or the case has no truth.
+std::vector<const TruthRow*> truth_of(const RunData& data, const std::string& case_name);
+std::optional<double> horizon_of(const RunData& data, const std::string& case_name);
+
+// The predictable truth of one case against every dynamic engine of metrics.csv: per metric the
+// converged value, its error estimate and each engine's distance to it (relative for apex_k and
+// contact_duration_k, absolute otherwise; none when the engine has no value).
+struct TruthTable {
+    struct Row {
+        std::string metric;
+        double value = 0, error_estimate = 0;
+        bool relative = false;
+        std::vector<std::optional<double>> distances;   // one per engine
+    };
+    std::vector<std::string> engines;
+    std::vector<Row> rows;
+    std::optional<double> horizon;
+};
+TruthTable truth_table(const RunData& data, const std::string& case_name);
+
+// The check with the largest difference / tolerance, or null when no check has a difference
+// (UNPREDICTABLE checks left out: their difference judges nothing).
 const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks);
 
 // Every metric of one case by engine: rows in a stable natural order (families as they first

@@ -538,16 +538,20 @@ EngineResult converged_result(const CaseTruth& truth) {
 }
 
 void write_truth_table(const std::filesystem::path& path, const std::vector<CaseTruth>& truths) {
+    // The cache's columns with the case first and the case's horizon after phase_begin.
+    const auto at_horizon = std::find(kMetricColumns.begin(), kMetricColumns.end(), "phase_begin") + 1;
+    const auto offset = at_horizon - kMetricColumns.begin();
     std::vector<std::vector<std::string>> rows;
     for (const auto& t : truths)
         for (const auto& m : t.metrics) {
             std::vector<std::string> cells = metric_cells(m);
+            cells.insert(cells.begin() + offset, number(t.horizon));
             cells.insert(cells.begin(), t.case_name);
             rows.push_back(std::move(cells));
         }
-    std::vector<std::string> header = {"case"};
-    header.insert(header.end(), kMetricColumns.begin(), kMetricColumns.end());
-    header[1] = "metric";
+    std::vector<std::string> header(kMetricColumns.begin(), kMetricColumns.end());
+    header.insert(header.begin() + offset, "horizon");
+    header.insert(header.begin(), "case");
     csv::write_file_atomic(path, header, rows);
 }
 

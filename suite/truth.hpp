@@ -110,7 +110,8 @@ std::vector<CaseTruth> case_truths(const std::vector<const CaseSpec*>& cases, co
 EngineResult converged_result(const CaseTruth& truth);
 
 // OUT/truth.csv: case,metric,value,error_estimate,observed_order,predictable,reason, then
-// phase_begin and the four runs' values (h, h/2, h/4, nudged).
+// phase_begin, the case's horizon and the four runs' values (value_h, value_h2, value_h4,
+// value_nudged).
 void write_truth_table(const std::filesystem::path& path, const std::vector<CaseTruth>& truths);
 
 }  // namespace tramp

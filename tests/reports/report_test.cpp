@@ -98,7 +98,7 @@ TEST(Report, SummaryLeadsWithTotalsWorstDiscrepancyAndProvenance) {
     test::write_sample_out(dir.path());
     const Rendered r = render(dir.path());
     const std::string top = r.html.substr(0, r.html.find("<h2"));
-    EXPECT_NE(top.find("1 passed, 2 failed"), std::string::npos) << top;
+    EXPECT_NE(top.find("validation: 1 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos) << top;
     EXPECT_NE(top.find("drop/apex_1/bullet/model"), std::string::npos) << "worst discrepancy: " << top;
     EXPECT_NE(top.find("Bullet 3.24 (float64)"), std::string::npos);
     EXPECT_NE(top.find("2030-01-02T03:04:05Z"), std::string::npos);
@@ -109,14 +109,61 @@ TEST(Report, MarkdownHasTotalsFailedChecksAndMetricTables) {
     TempFolder dir;
     test::write_sample_out(dir.path());
     const Rendered r = render(dir.path());
-    EXPECT_NE(r.md.find("1 passed, 2 failed"), std::string::npos);
+    EXPECT_NE(r.md.find("validation: 1 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos);
     EXPECT_NE(r.md.find("Worst discrepancy: drop/apex_1/bullet/model"), std::string::npos);
     const std::string failed = r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
-    EXPECT_NE(failed.find("| drop/apex_1/bullet/model | FAIL |"), std::string::npos) << failed;
-    EXPECT_NE(failed.find("| still/rest_sag/baseline/model | MISSING |"), std::string::npos) << failed;
+    EXPECT_NE(failed.find("| drop/apex_1/bullet/model | validation | FAIL |"), std::string::npos) << failed;
+    EXPECT_NE(failed.find("| still/rest_sag/baseline/model | regression | MISSING |"), std::string::npos) << failed;
     EXPECT_EQ(failed.find("drop/rest_sag/exact/model"), std::string::npos) << "a passed check is listed as failed";
     EXPECT_NE(r.md.find("| metric | model | bullet | exact |"), std::string::npos);
     EXPECT_NE(r.md.find("| apex_1 | 1.52 | 1.45 | — |"), std::string::npos);
+}
+
+// With truth.csv (tramp validate): a check past the horizon is UNPREDICTABLE, counted apart from
+// passed and failed and listed with its reason; the case shows the truth with every engine's
+// distance to it, and its height chart is hatched from the horizon on.
+void write_truth(const std::filesystem::path& out) {
+    write_text(out / "truth.csv",
+               "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon\n"
+               "drop,apex_1,1.5,1e-08,4.1,1,extrapolated,0.45,0.9\n"
+               "drop,apex_2,1.2,0.01,,0,the 1e-9 m nudge moves it by 0.01,0.9,0.9\n");
+    write_text(out / "checks.csv",
+               "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
+               "drop,apex_1,converged,model,1.5,1.52,0.0133333333333333,0.02,rel,PASS,\n"
+               "drop,apex_2,baseline,model,1.1,1.1,0,1e-09,rel,UNPREDICTABLE,the 1e-9 m nudge moves it by 0.01\n");
+}
+
+TEST(Report, UnpredictableChecksAreCountedApartWithTheirReason) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    write_truth(dir.path());
+    const Rendered r = render(dir.path());
+    const std::string line = "validation: 1 passed, 0 failed; regression: 0 passed, 0 failed, 1 unpredictable";
+    EXPECT_NE(r.html.find(line), std::string::npos);
+    EXPECT_NE(r.md.find(line), std::string::npos);
+    EXPECT_NE(r.md.find("❌"), std::string::npos) << "an unpredictable check is no pass";
+    const std::string failed = r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
+    EXPECT_NE(failed.find("| drop/apex_2/baseline/model | regression | UNPREDICTABLE |"), std::string::npos) << failed;
+    EXPECT_NE(failed.find("the 1e-9 m nudge moves it by 0.01"), std::string::npos) << failed;
+    // The worst discrepancy is a judged check, never the unpredictable one.
+    EXPECT_NE(r.md.find("Worst discrepancy: drop/apex_1/converged/model"), std::string::npos);
+    EXPECT_FALSE(test::xml_error(r.html)) << *test::xml_error(r.html);
+}
+
+TEST(Report, TruthTableAndHorizonShading) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    write_truth(dir.path());
+    const Rendered r = render(dir.path());
+    // model's apex_1 1.52 and bullet's 1.45 against the converged 1.5, relative.
+    EXPECT_NE(r.md.find("| apex_1 | 1.5 | 1e-08 | 0.0133 | 0.0333 |"), std::string::npos) << r.md;
+    EXPECT_NE(r.md.find("Predictable horizon: t = 0.9 s"), std::string::npos);
+    EXPECT_NE(r.html.find("<h3>Converged truth</h3>"), std::string::npos);
+    EXPECT_NE(r.html.find("1 unpredictable metrics"), std::string::npos);
+    EXPECT_NE(r.html.find("beyond the predictable horizon: from t = 0.9 s"), std::string::npos);
+    // Without truth.csv nothing is hatched.
+    std::filesystem::remove(dir.path() / "truth.csv");
+    EXPECT_EQ(render(dir.path()).html.find("beyond the predictable horizon"), std::string::npos);
 }
 
 TEST(Report, RunOutputWithoutChecksSaysSo) {

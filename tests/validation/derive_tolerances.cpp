@@ -23,10 +23,11 @@
 #include "suite/engine_factory.hpp"
 #include "suite/horizon.hpp"
 #include "suite/metrics.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
 #include "suite/runner.hpp"
 #include "suite/truth.hpp"
-#include "tests/validation/truth_cache.hpp"
+#include "tests/validation/validation_run.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -104,7 +105,7 @@ int main_(int argc, char** argv) {
                                          : std::find(names.begin(), names.end(), c.name) != names.end();
         if (named && c.scene.ball) cases.push_back(&c);
     }
-    const std::vector<CaseTruth> truths = case_truths(cases, kValidationTruthCache, 2);
+    const std::vector<CaseTruth> truths = case_truths(cases, output_path(kValidationRun, {"converged"}), 2);
 
     struct Job {
         const CaseSpec* spec;
