@@ -32,11 +32,13 @@ int sweep(const SweepCommandOptions& o) {
     for (const auto& c : library.cases)
         if (!o.selection.case_names.empty() || (c.has_tag("seed") && c.scene.ball)) cases.push_back(&c);
     prepare_output_folder(o.out);
+    // One converged truth per distinct physics, shared by the cases that have it (cached in OUT/converged).
+    const std::vector<CaseTruth> truths = case_truths(cases, output_path(o.out, {"converged"}), o.jobs);
     std::vector<std::vector<SweepPoint>> per_case(cases.size());
     std::mutex lock;
     int done = 0;
     parallel_for(static_cast<int>(cases.size()), o.jobs, [&](int i) {
-        per_case[i] = sweep_case(*cases[i], output_path(o.out, {"converged"}), SweepOptions{});
+        per_case[i] = sweep_case(*cases[i], truths[static_cast<std::size_t>(i)], SweepOptions{});
         std::lock_guard guard(lock);
         report_progress(++done, static_cast<int>(cases.size()), cases[i]->name);
     });

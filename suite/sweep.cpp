@@ -6,7 +6,7 @@
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
 #include "suite/metrics.hpp"
-#include "suite/output_paths.hpp"
+#include "suite/truth.hpp"
 
 #include <cmath>
 #include <map>
@@ -51,135 +51,38 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
     return run;
 }
 
-// The converged reference of one engine for one case.
+// The converged reference: the case's truth (suite/truth.hpp), its predictable apex_1 and
+// contact_duration_1, and its ball height for the trajectory error.
 struct Reference {
     std::map<std::string, Extrapolation> metrics;
     double grid_dt = 0;        // trajectories are compared at multiples of this (s)
     double window_end = 0;     // up to the second touch: later paths may part chaotically (s)
-    std::vector<double> z;     // ball height on the grid, from the finest run (m)
-    double z_error = 0;        // RMS change of z between the two finest runs (m)
+    const CaseTruth* truth = nullptr;   // z(t) of its finest run
+    double z_error = 0;        // RMS change of z between its two finest runs (m)
 };
 
-std::string fingerprint(const CaseSpec& c, const std::string& engine, const std::vector<double>& ladder) {
-    std::ostringstream f;
-    auto n = [&](double v) { f << csv::format_number(v) << ';'; };
-    f << engine << ';';
-    for (const auto& t : c.scene.trampolines) {
-        f << t.n << ';';
-        for (double v : {t.spacing, t.node_mass, t.stiffness, t.damping, t.rest_length, t.theta_x}) n(v);
-        for (int i = 0; i < 3; ++i) n(t.translation[i]);
-    }
-    if (c.scene.ball) {
-        const BallSpec& b = *c.scene.ball;
-        for (double v : {b.mass, b.radius, b.release_time, b.contact_stiffness}) n(v);
-        for (int i = 0; i < 3; ++i) n(b.position[i]), n(b.velocity[i]);
-    }
-    for (double v : {c.scene.gravity, c.run.dt, c.run.duration}) n(v);
-    for (double v : ladder) n(v);
-    return f.str();
+Reference reference_of(const CaseSpec& c, const CaseTruth& truth) {
+    Reference r;
+    for (const auto& name : kMetrics)
+        if (const TruthMetric* m = truth.find(name); m && m->predictable)
+            r.metrics[name] = {m->value, m->error_estimate, m->observed_order};
+    r.grid_dt = 2 * c.run.dt;
+    r.window_end = truth.window_end;
+    r.truth = &truth;
+    r.z_error = truth.z_error;
+    return r;
 }
 
-double grid_rms(const std::vector<double>& a, const Trajectory& b, std::size_t stride, double window_end,
-                double grid_dt) {
+// RMS of the run's z against the reference's, at multiples of grid_dt up to window_end.
+double grid_rms(const Reference& ref, const Trajectory& b, std::size_t stride) {
     double sum = 0;
     std::size_t count = 0;
-    for (std::size_t j = 0; j < a.size() && j * stride < b.size() && j * grid_dt <= window_end + 1e-12; ++j) {
-        const double d = b[j * stride].position.z() - a[j];
+    for (std::size_t j = 0; j * stride < b.size() && static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12; ++j) {
+        const double d = b[j * stride].position.z() - ref.truth->z_at(static_cast<double>(j) * ref.grid_dt);
         sum += d * d;
         ++count;
     }
-    return count ? std::sqrt(sum / count) : 0;
-}
-
-Reference compute_reference(const CaseSpec& c, const std::string& engine, const std::string& integrator,
-                            const std::vector<double>& ladder) {
-    std::vector<Run> runs;
-    for (double factor : ladder) runs.push_back(simulate(c, engine, integrator, c.run.dt * factor));
-    Reference r;
-    std::vector<Metrics> metrics;
-    for (const Run& run : runs) metrics.push_back(dynamic_metrics(run.trajectory));
-    for (const auto& name : kMetrics) {
-        const auto coarse = find_metric(metrics[0], name), medium = find_metric(metrics[1], name),
-                   fine = find_metric(metrics[2], name);
-        if (coarse && medium && fine) r.metrics[name] = richardson(*coarse, *medium, *fine);
-    }
-    r.grid_dt = 2 * c.run.dt;
-    const Trajectory& finest = runs[2].trajectory;
-    const auto phases = contact_phases(finest);
-    r.window_end = c.run.duration;
-    int contacts_seen = 0;
-    for (const Phase& p : phases)
-        if (p.contact && ++contacts_seen == 2) r.window_end = finest[p.begin].time;
-    const std::size_t stride = static_cast<std::size_t>(std::llround(r.grid_dt / (c.run.dt * ladder[2])));
-    for (std::size_t i = 0; i < finest.size(); i += stride) r.z.push_back(finest[i].position.z());
-    const std::size_t medium_stride = stride / 2;
-    r.z_error = grid_rms(r.z, runs[1].trajectory, medium_stride, r.window_end, r.grid_dt);
-    return r;
-}
-
-// Cache: OUT/converged/<case>/<engine>.csv (field,value) and <engine>_z.csv (z on the grid).
-namespace fs = std::filesystem;
-fs::path cached_scalars(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine) {
-    return output_path(cache_dir, {c.name, engine + ".csv"});
-}
-fs::path cached_heights(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine) {
-    return output_path(cache_dir, {c.name, engine + "_z.csv"});
-}
-
-std::optional<Reference> read_cached(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine,
-                                     const std::string& key) {
-    const auto scalars = cached_scalars(cache_dir, c, engine), heights = cached_heights(cache_dir, c, engine);
-    if (!std::filesystem::exists(scalars) || !std::filesystem::exists(heights)) return std::nullopt;
-    try {
-        const csv::Table table = csv::read_file(scalars);
-        std::map<std::string, std::string> fields;
-        for (const auto& row : table.rows) fields[row.cells.at(0).text] = row.cells.at(1).text;
-        if (fields["fingerprint"] != key) return std::nullopt;
-        Reference r;
-        auto number = [&](const std::string& name) { return std::stod(fields.at(name)); };
-        r.grid_dt = number("grid_dt");
-        r.window_end = number("window_end");
-        r.z_error = number("z_error");
-        for (const auto& name : kMetrics) {
-            if (!fields.count(name)) continue;
-            Extrapolation e{number(name), number(name + "_error"), std::nullopt};
-            if (!fields[name + "_order"].empty()) e.observed_order = number(name + "_order");
-            r.metrics[name] = e;
-        }
-        for (const auto& row : csv::read_file(heights).rows) r.z.push_back(std::stod(row.cells.at(0).text));
-        return r;
-    } catch (const std::exception&) {
-        return std::nullopt;   // a damaged cache is recomputed, never trusted
-    }
-}
-
-void write_cached(const fs::path& cache_dir, const CaseSpec& c, const std::string& engine,
-                  const std::string& key, const Reference& r) {
-    std::filesystem::create_directories(output_path(cache_dir, {c.name}));
-    std::vector<std::vector<std::string>> rows = {{"fingerprint", key},
-                                                  {"grid_dt", csv::format_number(r.grid_dt)},
-                                                  {"window_end", csv::format_number(r.window_end)},
-                                                  {"z_error", csv::format_number(r.z_error)}};
-    for (const auto& [name, e] : r.metrics) {
-        rows.push_back({name, csv::format_number(e.value)});
-        rows.push_back({name + "_error", csv::format_number(e.error_estimate)});
-        rows.push_back({name + "_order", e.observed_order ? csv::format_number(*e.observed_order) : ""});
-    }
-    csv::write_file_atomic(cached_scalars(cache_dir, c, engine), {"field", "value"}, rows);
-    std::vector<std::vector<std::string>> z;
-    for (double v : r.z) z.push_back({csv::format_number(v)});
-    csv::write_file_atomic(cached_heights(cache_dir, c, engine), {"z"}, z);
-}
-
-Reference reference_for(const CaseSpec& c, const std::string& engine, const std::filesystem::path& cache_dir) {
-    const std::string integrator = engine == "model" ? "rk4" : "deformable";  // Bullet has one scheme
-    const std::vector<double> ladder = engine == "model" ? std::vector<double>{1.0 / 16, 1.0 / 32, 1.0 / 64}
-                                                         : std::vector<double>{1.0 / 8, 1.0 / 16, 1.0 / 32};
-    const std::string key = fingerprint(c, engine + "/" + integrator, ladder);
-    if (auto cached = read_cached(cache_dir, c, engine, key)) return *cached;
-    Reference r = compute_reference(c, engine, integrator, ladder);
-    write_cached(cache_dir, c, engine, key, r);
-    return r;
+    return count ? std::sqrt(sum / static_cast<double>(count)) : 0;
 }
 
 void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vector<std::string>& integrators,
@@ -187,9 +90,11 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
                   std::vector<SweepPoint>& points) {
     double z_scale = 0;
     std::size_t in_window = 0;
-    for (std::size_t j = 0; j < ref.z.size() && j * ref.grid_dt <= ref.window_end + 1e-12; ++j, ++in_window)
-        z_scale += ref.z[j] * ref.z[j];
-    z_scale = std::sqrt(z_scale / std::max<std::size_t>(in_window, 1));
+    for (std::size_t j = 0; static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12; ++j, ++in_window) {
+        const double z = ref.truth->z_at(static_cast<double>(j) * ref.grid_dt);
+        z_scale += z * z;
+    }
+    z_scale = std::sqrt(z_scale / static_cast<double>(std::max<std::size_t>(in_window, 1)));
     for (const auto& integrator : integrators) {
         for (double factor : factors) {
             const double dt = c.run.dt * factor;
@@ -216,7 +121,7 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
                                   std::abs(*value - e.value) / std::abs(e.value), e.value, e.error_estimate});
             }
             const auto stride = static_cast<std::size_t>(std::llround(ref.grid_dt / dt));
-            const double rms = grid_rms(ref.z, best.trajectory, stride, ref.window_end, ref.grid_dt);
+            const double rms = grid_rms(ref, best.trajectory, stride);
             points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, "trajectory_rms", rms, rms / z_scale, 0,
                               ref.z_error / z_scale});
         }
@@ -225,13 +130,17 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
 
 }  // namespace
 
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir, const SweepOptions& options) {
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options) {
     std::vector<SweepPoint> points;
-    sweep_engine(c, "model", options.integrators, options.dt_factors, options, reference_for(c, "model", cache_dir), points);
+    const Reference ref = reference_of(c, truth);
+    sweep_engine(c, "model", options.integrators, options.dt_factors, options, ref, points);
     if (options.with_bullet && bullet_available())
-        sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options,
-                     reference_for(c, "bullet", cache_dir), points);
+        sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options, ref, points);
     return points;
+}
+
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir, const SweepOptions& options) {
+    return sweep_case(c, case_truths({&c}, cache_dir, 1).front(), options);
 }
 
 void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points) {

@@ -1,11 +1,13 @@
 // Speed against error (issue 5): every integrator over a dt ladder, each run's error against a
-// converged reference, and the CPU time it cost. The model's reference is rk4 extrapolated from
-// dt/16, dt/32, dt/64 (dt: the case's); Bullet, which has one scheme, is judged against its own
-// extrapolation from dt/8, dt/16, dt/32.
+// converged reference, and the CPU time it cost. The reference of every engine is the case's
+// converged truth (suite/truth.hpp: rk4 with the contact kinks located, Richardson over a ladder
+// set by the physics, the one `tramp validate` judges against): Bullet's penalty ball is the
+// model's physics.
 #pragma once
 
 #include "model/integrator.hpp"
 #include "suite/case_table.hpp"
+#include "suite/truth.hpp"
 
 #include <filesystem>
 #include <string>
@@ -32,9 +34,10 @@ struct SweepPoint {
     double reference = 0, reference_error = 0;   // converged value and its error estimate
 };
 
-// Runs the sweep for one case. Converged references are cached in `cache_dir` (tramp sweep:
-// output_path(OUT, {"converged"})), as cache_dir/<case>/<engine>.csv joined by output_path, and
-// reused while the case's parameters are unchanged.
+// Runs the sweep for one case against its truth (case_truths).
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options);
+// The same, the truth read from `cache_dir` (tramp sweep: output_path(OUT, {"converged"})), or
+// computed and cached there.
 std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir, const SweepOptions& options);
 
 void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points);
