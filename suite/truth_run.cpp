@@ -17,8 +17,8 @@ namespace {
 constexpr int kBisections = 30;
 
 // What must not change inside an rk4 step: every node's contact bit (|X − C| ≤ R, the test of
-// docs/metrics.md and of the penalty law) and, once the ball is free, the sign of its vertical
-// velocity.
+// docs/metrics.md and of the penalty law) and, once the ball is free, whether it rises (its
+// vertical velocity > 0: a ball released at rest does not make an event, an apex does).
 class EventSignature {
 public:
     EventSignature(const Scene& scene) : scene_(scene) {}
@@ -34,7 +34,7 @@ public:
             const double dx = s.position.x[i] - c.x(), dy = s.position.y[i] - c.y(), dz = s.position.z[i] - c.z();
             out[static_cast<std::size_t>(i)] = dx * dx + dy * dy + dz * dz <= r2;
         }
-        out[static_cast<std::size_t>(n)] = ball_free && s.ball_velocity.z() < 0;
+        out[static_cast<std::size_t>(n)] = ball_free && s.ball_velocity.z() > 0;   // an apex: + to ≤ 0
     }
 
 private:

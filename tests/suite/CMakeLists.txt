@@ -8,6 +8,8 @@ tramp_add_test(suite_unit_tests LABEL unit
           checks_test.cpp
           parallel_test.cpp
           selection_test.cpp
+          truth_test.cpp
+          horizon_test.cpp
           names_test.cpp
           output_paths_test.cpp
   LIBS tramp_suite)
