@@ -42,6 +42,46 @@ TEST_F(CliRun, TinyCaseWritesMetricsAndBallTrajectory) {
     EXPECT_TRUE(no_temp_files());
 }
 
+// issue 13: a check on a metric past the predictable horizon is UNPREDICTABLE with its reason,
+// makes validate exit 1, and is never blessed. The seed drop at dt = 1e-4 has an apex_2 (its
+// second contact splits in two) that the converged drop does not have.
+class CliValidate : public CliTest {};
+
+TEST_F(CliValidate, AnUnpredictableCheckFailsValidationAndIsNotBlessed) {
+    tables("scene\nseed\n", "case,scene,dt,duration\nfine,seed,0.0001,3\n");
+    write(dir_ / "cases" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\n"
+          "fine,apex_1,converged,model,0.0031,rel\n"
+          "fine,apex_1,baseline,model,1e-9,rel\n"
+          "fine,apex_2,baseline,model,1e-9,rel\n");
+    const std::string validate = "validate --cases '" + cases_dir() + "' --out '" + out_.string() + "'";
+    const Outcome o = tramp(validate + " --update-baseline");
+    EXPECT_EQ(o.status, 1) << o.out << o.err;
+    EXPECT_NE(o.out.find("UNPREDICTABLE  fine  apex_2  baseline -> model"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("no apex_2 in any converged run"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find("validation: 1 passed, 0 failed; regression: 1 passed, 0 failed, 1 unpredictable"),
+              std::string::npos)
+        << o.out;
+    const std::string baseline = read_text(dir_ / "cases" / "baseline.csv");
+    EXPECT_NE(baseline.find("fine,model,apex_1,"), std::string::npos) << baseline;
+    EXPECT_EQ(baseline.find("fine,model,apex_2,"), std::string::npos) << "blessed past the horizon: " << baseline;
+    // The outputs: converged in metrics.csv, the truth with its columns, the reason in checks.csv.
+    EXPECT_NE(read_text(out_ / "metrics.csv").find("fine,converged,apex_1,"), std::string::npos);
+    const auto truth = lines_of(read_text(out_ / "truth.csv"));
+    ASSERT_FALSE(truth.empty());
+    EXPECT_TRUE(truth[0].starts_with("case,metric,value,error_estimate,observed_order,predictable,reason,")) << truth[0];
+    EXPECT_NE(read_text(out_ / "checks.csv").find(",UNPREDICTABLE,no apex_2 in any converged run"), std::string::npos);
+    // Without the row, validation passes, and the cached truth is reused.
+    write(dir_ / "cases" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\n"
+          "fine,apex_1,converged,model,0.0031,rel\n"
+          "fine,apex_1,baseline,model,1e-9,rel\n");
+    const auto cache = fs::last_write_time(*fs::directory_iterator(out_ / "converged"));
+    const Outcome again = tramp(validate);
+    EXPECT_EQ(again.status, 0) << again.out << again.err;
+    EXPECT_EQ(fs::last_write_time(*fs::directory_iterator(out_ / "converged")), cache);
+}
+
 // The tiny case's 0.5 m ball fits through a 1 m cell (corner distance √0.5 m), so it cannot rest on
 // the net and loaded_sag / ball_rest_z cannot be computed. runner.hpp: EngineResult::notes holds
 // "metrics that could not be computed, and why", and `tramp run` prints each note on stderr; the
