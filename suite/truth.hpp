@@ -43,7 +43,7 @@ inline constexpr double kLadderDivisor = 16;
 // really differ: a metric it moves by much more than itself is chaotic, not uncertain.
 inline constexpr double kNudge = 1e-9;   // m
 // (a) sound: the changes over the ladder shrink at an order of at least kMinOrder (rk4 with its
-// kinks located converges at order 4, measured 5–8 on the seed cases from a pre-asymptotic
+// kinks located converges at order 4, measured 5.3–7.9 on the seed cases from a pre-asymptotic
 // coarse rung; plain rk4 across the kinks shows 2, a chaotic metric does not shrink at all), and
 // the error estimate is at most kMaxRelativeError of the value (the truth must be ten times
 // finer than the tightest relative tolerance a check puts on an engine, 1%).
