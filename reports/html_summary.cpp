@@ -13,9 +13,12 @@ std::string fact(const std::string& name, const std::string& value) {
     return "<dt>" + xml_escape(name) + "</dt><dd>" + xml_escape(value) + "</dd>\n";
 }
 
-std::string bullet_text(const RunData& data) {
-    const std::string v = data.info_value("bullet_version");
-    return v == "none" ? "none (built without Bullet, TRAMP_WITH_BULLET=OFF)" : v;
+// run_info's version of an engine library: "none" for a build without it; empty in the output of
+// a tramp that predates the key.
+std::string library_text(const RunData& data, const std::string& key, const std::string& option) {
+    const std::string v = data.info_value(key);
+    if (v.empty()) return "not recorded";
+    return v == "none" ? "none (built with " + option + "=OFF)" : v;
 }
 
 }  // namespace
@@ -41,7 +44,8 @@ std::string summary_section(const RunData& data) {
                               "× the tolerance, " + worst->status
                         : "none (no check produced a difference)");
     }
-    s += fact("Bullet version and build", bullet_text(data));
+    s += fact("Bullet version and build", library_text(data, "bullet_version", "TRAMP_WITH_BULLET"));
+    s += fact("MuJoCo version", library_text(data, "mujoco_version", "TRAMP_WITH_MUJOCO"));
     s += fact("date (UTC)", data.info_value("date_utc"));
     s += fact("git commit", data.info_value("git_commit"));
     s += fact("command", data.info_value("command"));

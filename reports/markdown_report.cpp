@@ -61,7 +61,9 @@ std::string render_markdown(const RunData& data) {
     }
     // bullet_version names itself ("Bullet 3.24 (float64)"), or is "none" for a build without it.
     const std::string bullet = data.info_value("bullet_version");
+    const std::string mujoco = data.info_value("mujoco_version");   // likewise "MuJoCo 2.2.2"
     md += (bullet == "none" ? std::string("built without Bullet") : cell(bullet)) + " · " +
+          (mujoco.empty() ? std::string() : (mujoco == "none" ? std::string("built without MuJoCo") : cell(mujoco)) + " · ") +
           cell(data.info_value("date_utc")) + " · commit " +
           cell(data.info_value("git_commit")) + " · " + std::to_string(data.cases.size()) + " cases\n\n";
 

@@ -26,11 +26,13 @@ inline const char* series(int i) {
 }
 
 // model blue, bullet vermillion, bullet_native orange (Bullet's other contact law, next to
-// bullet's hue yet told apart from it), exact bluish green; anything else reddish purple.
+// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green; anything else
+// reddish purple.
 inline std::string engine(const std::string& name) {
     if (name == "model") return blue;
     if (name == "bullet") return vermillion;
     if (name == "bullet_native") return orange;
+    if (name == "mujoco") return sky_blue;
     if (name == "exact") return bluish_green;
     if (name == "baseline") return grey;
     return reddish_purple;

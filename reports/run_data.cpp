@@ -1,6 +1,8 @@
 // load_run: gathers the tables of one output folder and finds every case that has a result.
 #include "reports/run_data.hpp"
 
+#include "core/engine_names.hpp"
+
 #include "core/identifier.hpp"
 #include "suite/output_paths.hpp"
 
@@ -18,7 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Engines with a ball.csv under OUT/<case>/: model, bullet, bullet_native first, then any other in
+// Engines with a ball.csv under OUT/<case>/, in core/engine_names.hpp's order, then any other in
 // name order. A folder whose name is not an identifier was not written by tramp and is not looked
 // into.
 std::vector<EngineRun> load_engine_runs(const fs::path& out, const std::string& case_name) {
@@ -30,9 +32,8 @@ std::vector<EngineRun> load_engine_runs(const fs::path& out, const std::string& 
             if (is_identifier(engine) && fs::exists(output_path(out, {case_name, engine, "ball.csv"})))
                 engines.push_back(engine);
         }
-    auto rank = [](const std::string& e) { return e == "model" ? 0 : e == "bullet" ? 1 : e == "bullet_native" ? 2 : 3; };
-    std::sort(engines.begin(), engines.end(), [&](const std::string& a, const std::string& b) {
-        return rank(a) != rank(b) ? rank(a) < rank(b) : a < b;
+    std::sort(engines.begin(), engines.end(), [](const std::string& a, const std::string& b) {
+        return engine_rank(a) != engine_rank(b) ? engine_rank(a) < engine_rank(b) : a < b;
     });
     std::vector<EngineRun> runs;
     for (const auto& engine : engines) {

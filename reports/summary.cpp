@@ -1,5 +1,7 @@
 #include "reports/summary.hpp"
 
+#include "core/engine_names.hpp"
+
 #include <algorithm>
 #include <cctype>
 
@@ -40,10 +42,6 @@ std::pair<std::string, long> split_index(const std::string& name) {
     if (!std::all_of(tail.begin(), tail.end(), [](unsigned char c) { return std::isdigit(c); }) || tail.size() > 9)
         return {name, 0};
     return {name.substr(0, underscore), std::stol(tail)};
-}
-
-int engine_rank(const std::string& e) {
-    return e == "model" ? 0 : e == "bullet" ? 1 : e == "bullet_native" ? 2 : e == "exact" ? 3 : 4;
 }
 
 }  // namespace

@@ -46,7 +46,7 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
     for (int n : o.sizes) {
         std::vector<BenchRow> size_rows;
         auto add = [&](const std::string& engine, const std::string& integrator, int threads, int contact) {
-            const double work = engine == "model" ? o.model_node_steps : o.bullet_node_steps;
+            const double work = engine == "model" ? o.model_node_steps : o.reference_node_steps;
             size_rows.push_back(
                 {engine, integrator, n, threads, contact, std::max(10L, std::lround(work / (double(n) * n))), INFINITY});
         };
@@ -57,6 +57,11 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
                 add("bullet", "deformable", 1, contact);         // the penalty ball
                 add("bullet_native", "deformable", 1, contact);  // Bullet's own contact
             }
+            // MuJoCo 2.2.2 cannot hold n ≥ 75, nor the 71-node net under a ball that touches
+            // ~1850 nodes (its contact buffers pass the 2 GB cap): such rows are left out.
+            if (o.with_mujoco && mujoco_available() &&
+                engine_refusal("mujoco", bench_scene(n, contact ? BenchBall::in_contact : BenchBall::above)).empty())
+                add("mujoco", "symplectic_euler", 1, contact);
         }
         // Repeats go round every configuration of this size in turn, so that a slow spell of the
         // shared machine falls on all of them and the ratios between them hold.
@@ -110,7 +115,7 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
         if (model && model_contact)
             lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)", n,
                                  model_contact->seconds / model->seconds));
-        for (const char* engine : {"bullet", "bullet_native"})
+        for (const char* engine : {"bullet", "bullet_native", "mujoco"})
             if (const BenchRow* alone = find_row(rows, engine, n, 1, 0)) {
                 const BenchRow* contact = find_row(rows, engine, n, 1, 1);
                 lines.push_back(line("n = %d: %s %.3g node-steps/s without contact%s", n, engine,

@@ -30,9 +30,10 @@ struct BenchOptions {
     std::vector<int> sizes = {7, 31, 71, 101, 301};
     double dt = 1e-4;                 // s, stable for every size and both engines
     double model_node_steps = 1e8;    // work per model measurement (about 0.5 s)
-    double bullet_node_steps = 3e6;   // per Bullet engine; Bullet is ~100× slower per node-step
+    double reference_node_steps = 3e6;   // per Bullet or MuJoCo engine: ~100× slower per node-step
     int repeats = 5;                  // best of: the machine is shared, noise only slows a run
     bool with_bullet = true;
+    bool with_mujoco = true;
 };
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});

@@ -20,6 +20,22 @@ bool bullet_available() {
 #endif
 }
 
+bool mujoco_available() {
+#ifdef TRAMP_WITH_MUJOCO
+    return true;
+#else
+    return false;
+#endif
+}
+
+std::string engine_refusal(const std::string& engine, const Scene& scene) {
+#ifdef TRAMP_WITH_MUJOCO
+    if (engine == "mujoco") return mujoco_refusal(scene);
+#endif
+    (void)engine, (void)scene;
+    return {};
+}
+
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
     if (engine == "model") return std::make_unique<ModelEngine>(scene, run);
 #ifdef TRAMP_WITH_BULLET

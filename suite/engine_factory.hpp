@@ -12,5 +12,9 @@ namespace tramp {
 // Throws std::invalid_argument for an unknown engine or a scene or dt the engine refuses.
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run);
 bool bullet_available();
+bool mujoco_available();
+// Why `engine` cannot build `scene`, before anything is built (MuJoCo 2.2.2's 2 GB cap); empty when
+// it can.
+std::string engine_refusal(const std::string& engine, const Scene& scene);
 
 }  // namespace tramp

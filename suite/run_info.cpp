@@ -5,6 +5,9 @@
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
 #endif
+#ifdef TRAMP_WITH_MUJOCO
+#include "mujoco/mujoco_engine.hpp"
+#endif
 
 #include <array>
 #include <chrono>
@@ -44,7 +47,12 @@ RunInfo current_run_info(const std::string& command) {
 #else
     const std::string bullet = "none";
 #endif
-    return {command, utc_now(), git_describe(), bullet};
+#ifdef TRAMP_WITH_MUJOCO
+    const std::string mujoco = mujoco_version();
+#else
+    const std::string mujoco = "none";
+#endif
+    return {command, utc_now(), git_describe(), bullet, mujoco};
 }
 
 void write_run_info(const std::filesystem::path& out, const RunInfo& info, const std::filesystem::path& cases_dir) {
@@ -52,7 +60,8 @@ void write_run_info(const std::filesystem::path& out, const RunInfo& info, const
                            {{"command", info.command},
                             {"date_utc", info.date_utc},
                             {"git_commit", info.git_commit},
-                            {"bullet_version", info.bullet_version}});
+                            {"bullet_version", info.bullet_version},
+                            {"mujoco_version", info.mujoco_version}});
     std::filesystem::create_directories(output_path(out, {"cases"}));
     for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "baseline.csv"}) {
         const auto source = cases_dir / table;

@@ -119,20 +119,21 @@ TEST(Summary, MetricTableInNaturalOrderWithEnginesModelBulletExact) {
     EXPECT_EQ(metric_table(sample_data(), "c", false).columns.size(), 3u);
 }
 
-// Both Bullet engines get their own column, after the model and before exact; an engine the
-// reports do not know comes after those.
-TEST(Summary, MetricTableOrdersBothBulletEnginesBeforeExact) {
+// Columns in core/engine_names.hpp's order (the dynamic engines, then exact); a name that is not
+// an engine comes after those.
+TEST(Summary, MetricTableOrdersEnginesAsTheEngineList) {
     RunData d;
     d.metrics = {{"c", "mujoco", "apex_1", 4}, {"c", "exact", "rest_sag", -1}, {"c", "bullet_native", "apex_1", 3},
-                 {"c", "bullet", "apex_1", 2}, {"c", "model", "apex_1", 1}};
+                 {"c", "bullet", "apex_1", 2}, {"c", "model", "apex_1", 1}, {"c", "other", "apex_1", 5}};
     EXPECT_EQ(metric_table(d, "c", false).columns,
-              (std::vector<std::string>{"model", "bullet", "bullet_native", "exact", "mujoco"}));
+              (std::vector<std::string>{"model", "bullet", "bullet_native", "mujoco", "exact", "other"}));
 }
 
 // Every engine keeps one colour everywhere, and no two known engines (nor an unknown one) share it.
 TEST(Palette, EveryKnownEngineHasItsOwnColour) {
     const std::vector<std::string> colours = {palette::engine("model"), palette::engine("bullet"),
-                                              palette::engine("bullet_native"), palette::engine("exact"),
+                                              palette::engine("bullet_native"), palette::engine("mujoco"),
+                                              palette::engine("exact"),
                                               palette::engine("baseline"), palette::engine("something else")};
     for (std::size_t i = 0; i < colours.size(); ++i)
         for (std::size_t j = i + 1; j < colours.size(); ++j) EXPECT_NE(colours[i], colours[j]) << i << " " << j;

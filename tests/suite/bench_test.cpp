@@ -45,11 +45,11 @@ TEST(Bench, MeasuresEveryEngineAndWritesTheTable) {
     BenchOptions options;
     options.sizes = {7};
     options.model_node_steps = 5e4;   // a few ms: this checks the loop, not the speed
-    options.bullet_node_steps = 5e3;
+    options.reference_node_steps = 5e3;
     options.repeats = 1;
     const auto rows = run_bench(options);
-    // model, bullet and bullet_native, each without and with contact.
-    ASSERT_EQ(rows.size(), bullet_available() ? 6u : 2u);
+    // model, bullet, bullet_native and mujoco, each without and with contact.
+    ASSERT_EQ(rows.size(), 2u + (bullet_available() ? 4u : 0u) + (mujoco_available() ? 2u : 0u));
     for (const auto& r : rows) {
         EXPECT_EQ(r.n, 7);
         EXPECT_GE(r.steps, 10);
