@@ -1,4 +1,4 @@
-// Engine `mujoco`: the scene of spec §2 built in MuJoCo 2.2.2 (Debian libmujoco-dev) as MJCF text
+// Engine `mujoco`: the scene of docs/physics.md built in MuJoCo 2.2.2 (Debian libmujoco-dev) as MJCF text
 // and stepped by mj_step. No MuJoCo header is included here, so nothing outside mujoco/ sees
 // MuJoCo. mujoco/README.md maps every case column onto MuJoCo and lists what cannot map.
 #pragma once

@@ -1,5 +1,5 @@
 // The scene as MJCF text, what MuJoCo will allocate for it, loading it, and the contact
-// calibration that makes MuJoCo's soft contact spec §2's penalty spring.
+// calibration that makes MuJoCo's soft contact docs/physics.md's penalty spring.
 #include "mujoco/mujoco_parts.hpp"
 
 #include <mujoco/mjxmacro.h>
@@ -294,7 +294,7 @@ void calibrate_contact(mjModel& model, const Scene& scene, int ball_body) {
         // aref/R = solref[0]·pos/((1 − d)·Â). So solref[0] = −K_c·(1 − d)·Â gives −K_c·pos.
         const double a_hat = ball_weight + model.body_invweight0[2 * body];
         model.geom_solref[mjNREF * g] = -scene.ball->contact_stiffness * (1.0 - kImpedance) * a_hat;
-        model.geom_solref[mjNREF * g + 1] = 0.0;  // no contact damping: spec §2's spring only
+        model.geom_solref[mjNREF * g + 1] = 0.0;  // no contact damping: docs/physics.md's spring only
     }
 }
 

@@ -21,7 +21,7 @@ Ball::Ball(const BallSpec& spec, double shape_radius, std::optional<CollisionFil
     info.m_rollingFriction = 0;
     info.m_spinningFriction = 0;
     info.m_restitution = 0;        // unused by node contact; stated so nobody expects a bounce
-    info.m_linearDamping = 0;      // no air drag in spec §2
+    info.m_linearDamping = 0;      // no air drag in docs/physics.md
     info.m_angularDamping = 0;
     body_ = std::make_unique<btRigidBody>(info);
     body_->setActivationState(DISABLE_DEACTIVATION);

@@ -1,6 +1,6 @@
 // Two engines built on Bullet 3.24's deformable world (float64), the same soft bodies and rigid
 // sphere, two contact laws:
-//   `bullet`         spec §2's penalty ball, applied through Bullet's force API (the reference
+//   `bullet`         docs/physics.md's penalty ball, applied through Bullet's force API (the reference
 //                    that judges the model: the same physics, other code);
 //   `bullet_native`  Bullet's own node–rigid constraint contact, as a Bullet user gets it (a
 //                    labelled contact-law study, never a judge of bounce heights).
@@ -20,7 +20,7 @@ namespace tramp {
 // Where the link dashpot of engine `bullet` is integrated (reference/README.md, "Link damping").
 enum class BulletLinkDamping {
     // An explicit dashpot in our own Bullet force, from the velocities at the start of the step;
-    // btDeformableMassSpringForce keeps only the spring (damping 0). The step is then spec §2's
+    // btDeformableMassSpringForce keeps only the spring (damping 0). The step is then docs/physics.md's
     // symplectic_euler. The default.
     explicit_dashpot,
     // btDeformableMassSpringForce's own damper, which Bullet solves implicitly (backward Euler on
@@ -38,7 +38,7 @@ struct BulletSettings {
 struct BulletNativeSettings {
     // Soft-body collision margin (m). Bullet holds a node on a skin one margin outside its
     // sphere; the engine makes the sphere one margin smaller than ball_radius, so contact sits
-    // at |X − C| = ball_radius as in spec §2 and the margin itself drops out: the seed drop's
+    // at |X − C| = ball_radius as in docs/physics.md and the margin itself drops out: the seed drop's
     // apex and lowest point agree to 5 digits for every margin from 3e-3 m down to 1e-5 m
     // (0.01 m already shifts the apex by 0.75%). 1e-3 m keeps a factor 3 from that edge.
     // Bullet's own default 0.25 m would make a radius-2 ball act as radius 2.25 m.
@@ -65,7 +65,7 @@ struct BulletNativeSettings {
     double fixed_node_depth = 0.01;
 };
 
-// Engine `bullet`: spec §2's scene in a btDeformableMultiBodyDynamicsWorld, the penalty ball in
+// Engine `bullet`: docs/physics.md's scene in a btDeformableMultiBodyDynamicsWorld, the penalty ball in
 // our own Bullet force (nodes) and a velocity kick (ball), Bullet's own node–rigid contact off.
 // RunSettings::integrator is ignored: the step is symplectic_euler (explicit_dashpot) or
 // symplectic_euler with backward-Euler link damping (bullet_implicit).

@@ -21,7 +21,7 @@ btVector3 PenaltyBallForce::prepare() {
             const double distance_squared = out.length2();
             if (distance_squared > radius_squared) continue;
             const double distance = std::sqrt(distance_squared);
-            // A node exactly at the centre has no direction to be pushed in; spec §2's force is
+            // A node exactly at the centre has no direction to be pushed in; docs/physics.md's force is
             // undefined there, so it gets none (it cannot stay there: any other node moves it).
             if (distance == 0) continue;
             // k_c·(r − d)·(X − C)/d: outward along the line of centres, zero at d = r.

@@ -1,5 +1,5 @@
 // Internal to reference/ (includes Bullet): engine `bullet`'s own forces in Bullet's force API,
-// written here from spec §2, not taken from model/, so that a bug in the model's contact or
+// written here from docs/physics.md, not taken from model/, so that a bug in the model's contact or
 // dashpot cannot hide in both engines.
 //
 // How Bullet's explicit scheme uses a btDeformableLagrangianForce (Bullet 3.24,

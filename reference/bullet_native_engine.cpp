@@ -33,7 +33,7 @@ bullet::WorldOptions world_options(const Scene& scene, const BulletNativeSetting
     o.sdf_voxel_size = settings.sdf_voxel_size;
     // Bullet touches a node once it is within the net's collision margin of the sphere and then
     // holds it on that skin, so the sphere is one margin smaller than ball_radius: Bullet's
-    // contact surface is then |X − C| = ball_radius, where spec §2 and count_contacts() put it.
+    // contact surface is then |X − C| = ball_radius, where docs/physics.md and count_contacts() put it.
     // With the full radius, a node Bullet rests on would sit just outside ball_radius and
     // count_contacts() would see no contact at all.
     o.ball_shape_radius = scene.ball ? scene.ball->radius - settings.collision_margin : 0.0;

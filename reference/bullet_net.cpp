@@ -1,4 +1,4 @@
-// A trampoline (spec §2) as a Bullet soft body. Built node by node rather than with
+// A trampoline (docs/physics.md) as a Bullet soft body. Built node by node rather than with
 // btSoftBodyHelpers::CreatePatch: CreatePatch interpolates corner positions (round-off off the
 // spec's positions) and adds triangle faces that node contact does not need; the constructor
 // takes our positions and masses verbatim and appendLink gives exactly the four-neighbour links.

@@ -1,4 +1,4 @@
-// Engine `bullet`: spec §2's penalty ball inside Bullet's deformable world. The nets and the
+// Engine `bullet`: docs/physics.md's penalty ball inside Bullet's deformable world. The nets and the
 // sphere are the ones engine `bullet_native` builds; Bullet's own node–rigid contact is off
 // (collision groups), the penalty force acts on the nodes through PenaltyBallForce and on the
 // ball as a velocity kick before each step.
@@ -57,7 +57,7 @@ public:
             // Bullet adds dt·g and moves it by dt·v (symplectic Euler, like every node).
             // Not applyCentralForce: in this world an applied force reaches the velocity twice
             // (once when Bullet integrates gravity and applied forces, once more in the rigid
-            // solver's write-back), so a ball held up by exactly M·g rose at +g (bullet.md;
+            // solver's write-back), so a ball held up by exactly M·g rose at +g (docs/engines.md;
             // pinned by BulletEngine.BallFeelsContactForceOnce).
             const btVector3 on_ball = penalty_->prepare();
             bullet::Ball& ball = *world_.ball();

@@ -15,7 +15,7 @@ constexpr int kSdfHashBuckets = 262103;  // a prime near 2^18
 // Engine `bullet`'s collision groups: nets in group 1 colliding with group 1, the ball in group 2
 // colliding with group 2. The broadphase pairs two bodies only if each one's group is in the
 // other's mask, so a net and the ball are never paired and Bullet's node–rigid contact never
-// runs (bullet.md: with groups the margin and voxel size stop mattering and the sideways kick of
+// runs (docs/engines.md: with groups the margin and voxel size stop mattering and the sideways kick of
 // the signed-distance field disappears).
 constexpr CollisionFilter kNetFilter{1, 1};
 constexpr CollisionFilter kBallFilter{2, 2};
@@ -29,7 +29,7 @@ World::World(const Scene& scene, const WorldOptions& options) {
     // Explicit scheme (Bullet's default, stated here because it matters): elastic, gravity and
     // our own explicit forces from the state at t, link damping (if any in
     // btDeformableMassSpringForce) implicit, then positions with the new velocity.
-    // setImplicit(true) froze the net or gained energy (bullet.md).
+    // setImplicit(true) froze the net or gained energy (docs/engines.md).
     world_->setImplicit(false);
 
     const btVector3 gravity(0, 0, -scene.gravity);  // m/s²
@@ -60,7 +60,7 @@ World::World(const Scene& scene, const WorldOptions& options) {
     forces_.push_back(std::move(gravity_force));
     for (std::size_t t = 0; t < nets_.size(); ++t) {
         const TrampolineSpec& spec = scene.trampolines[t];
-        // Spring-dashpot per link in N/m and N·s/m; `true` damps along the link, as spec §2.
+        // Spring-dashpot per link in N/m and N·s/m; `true` damps along the link, as docs/physics.md.
         // Not world->addForce: it merges forces of the same type, so every trampoline after the
         // first would get the first one's stiffness and damping. Registered directly.
         const double damping = options.bullet_link_damping ? spec.damping : 0.0;

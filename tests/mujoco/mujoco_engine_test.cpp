@@ -1,4 +1,4 @@
-// Pins the MuJoCo engine's mapping of spec §2 and the traps of /work/shared/spec/mujoco.md that
+// Pins the MuJoCo engine's mapping of docs/physics.md and the traps of docs/engines.md (MuJoCo) that
 // would make MuJoCo silently wrong: contacts dropped when a buffer is full, rest lengths taken
 // from qpos0, the 2 GB limit, the stack, fixed nodes, the contact stiffness calibration, the
 // held ball, the integrator mapping. Physics against the exact equilibrium and the converged drop.
@@ -394,7 +394,7 @@ TEST(MujocoEngine, LoadedSagAndBallRestZMatchNewton) {
 // The seed drop with RK4 at dt = 5e-5 s against the converged apex_1 = 5.08743 m of an
 // independent implementation, within 0.05% (the target); measured +3.6e-5 relative
 // (mujoco_measure: +5.6e-4 at 1e-4, so 1e-4 would not do; +7e-6 at 1e-5). contact_duration_1
-// (spec §4's phases, chatter merged) against 0.10262 s, its value at dt 2.5e-5 and 1e-5: the
+// (docs/metrics.md's phases, chatter merged) against 0.10262 s, its value at dt 2.5e-5 and 1e-5: the
 // phase ends are quantised to dt, so ±2·dt = 1e-4 s, plus the measured 3e-5 s drift from dt
 // 5e-5 to 1e-5: 2e-4 s. The run stops past the apex (the flight's z falls again).
 // Also: the automatic contact buffer and stack were large enough (the run would have thrown).

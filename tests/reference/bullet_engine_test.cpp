@@ -1,4 +1,4 @@
-// Pins both Bullet engines' mapping of spec §2 and the traps of /work/shared/spec/bullet.md that
+// Pins both Bullet engines' mapping of docs/physics.md and the traps of docs/engines.md (Bullet) that
 // would make Bullet silently wrong: rest lengths reset on the first step, forces merged or
 // doubled by their type, an applied force counted twice, Bullet's contact left on in engine
 // `bullet`, the ball falling through the net or through fixed nodes in `bullet_native`.
@@ -263,7 +263,7 @@ TEST_P(BothEngines, RemoveKineticEnergyZeroesEveryVelocity) {
 // Rest sag of the seed net without ball, relaxed by kinetic damping (remove all kinetic energy
 // whenever it drops below the previous step's, stop once the largest node speed after a step
 // is below 1e-9 m/s). The equilibrium is the direct linear solve's −0.0050885 m quoted in
-// bullet.md; 0.1% is far above the relaxation's residual error (speeds < 1e-9 m/s leave
+// docs/engines.md; 0.1% is far above the relaxation's residual error (speeds < 1e-9 m/s leave
 // displacements converged to ~1e-9 m) and far below the 1 m-spacing sag's sensitivity to a
 // wrong rest length (rest length = spacing gives a sag orders of magnitude larger). (The
 // validation checks hold `bullet`'s static metrics to `exact` within 1e-6.)
@@ -431,7 +431,7 @@ TEST(BulletPenalty, FixedNodesPushTheBallAndNeverMove) {
 }
 
 // Trap: Bullet's own node–rigid contact must be off in engine `bullet` (collision groups nets 1/1,
-// ball 2/2), or the ball would feel both laws. With contact_stiffness 0 spec §2 has no contact
+// ball 2/2), or the ball would feel both laws. With contact_stiffness 0 docs/physics.md has no contact
 // at all: the ball must fall through the seed net exactly as in free fall (to the round-off bound
 // of FreeFallIsSemiImplicitEuler), never stopped, never kicked sideways, and Bullet must report no
 // node–rigid contact in any step. The same drop in bullet_native does report Bullet contacts
@@ -460,10 +460,10 @@ TEST(BulletPenalty, BulletsOwnContactIsOff) {
     EXPECT_GT(native->state().ball_position.z(), 1.0);   // caught
 }
 
-// The penalty drop of spec §2 keeps a centred ball on the axis: the field's tilted normals of
+// The penalty drop of docs/physics.md keeps a centred ball on the axis: the field's tilted normals of
 // Bullet's contact (bullet_native kicks it sideways by ~6.6e-3 m/s) are gone, and the nodes'
 // forces cancel by symmetry to round-off. After a full bounce (3 s) the ball must be within
-// 1e-12 m of the axis (measured below 1e-14 m by bullet.md; the native engine drifts 0.04 m).
+// 1e-12 m of the axis (measured below 1e-14 m by docs/engines.md; the native engine drifts 0.04 m).
 TEST(BulletPenalty, CentredDropStaysOnTheAxis) {
     const Scene scene = seed_scene(true);
     auto engine = make_bullet_engine(scene, RunSettings{});
@@ -471,7 +471,7 @@ TEST(BulletPenalty, CentredDropStaysOnTheAxis) {
     EXPECT_LT(engine->state().ball_position.head<2>().norm(), 1e-12);
 }
 
-// The explicit dashpot makes the step spec §2's symplectic_euler. A 3×3 net has one free node,
+// The explicit dashpot makes the step docs/physics.md's symplectic_euler. A 3×3 net has one free node,
 // the centre; under gravity it moves along z only, pulled by four links to fixed nodes at
 // horizontal distance a = 1 m: with L = √(a² + z²) each link's tension is k·(L − L0) + c·dL/dt,
 // dL/dt = z·vz/L, and its vertical component on the node is −T·z/L. Soft links (5 N/m, rest

@@ -75,7 +75,7 @@ std::vector<NamedEngine> all_engines() {
     };
 }
 
-// apex_1 and contact_duration_1 by the suite's own definitions (spec §4).
+// apex_1 and contact_duration_1 by the suite's own definitions (docs/metrics.md).
 struct Bounce {
     double apex_1 = NAN, contact_duration_1 = NAN, cpu_seconds = 0;
 };
@@ -109,7 +109,7 @@ Bounce bounce(const EngineMaker& make, const Scene& scene, double dt, double dur
 // apex_1 and contact_duration_1 of every engine over a range of dt (the last three halving),
 // each engine's Richardson extrapolation from its three finest steps (suite/convergence.hpp), and
 // apex_1's relative error against `converged`, the independent implementation's dt → 0 value
-// (bullet.md, issue 11).
+// (docs/engines.md, issue 11).
 void bounce_table(const char* title, const Scene& scene, double duration, const std::vector<double>& dts,
                   double converged) {
     std::printf("\n%s\n| engine | dt (s) | apex_1 (m) | apex_1 vs %.5f | contact_duration_1 (s) | CPU (s) |\n"
