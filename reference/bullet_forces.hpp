@@ -39,7 +39,7 @@ public:
     void addScaledElasticForceDifferential(btScalar, const TVStack&, TVStack&) override {}
 };
 
-// Spec §2's penalty ball on every node of every net it is registered with: a node at X with
+// The penalty ball of docs/physics.md on every node of every net it is registered with: a node at X with
 // d = |X − C| ≤ r is pushed by k_c·(r − d)·(X − C)/d, the ball by the opposite force. prepare()
 // finds the contacts for the ball where the rigid body is at the start of the step and returns the
 // ball's share; Bullet then adds the nodes' share through addScaledExplicitForce during the step.
@@ -70,7 +70,7 @@ private:
     long calls_ = 0;
 };
 
-// Spec §2's link dashpot, explicit: damping·(dL/dt) along every link of one net, from the
+// The link dashpot of docs/physics.md, explicit: damping·(dL/dt) along every link of one net, from the
 // positions and velocities at the start of the step (Bullet calls addScaledExplicitForce before
 // it changes any velocity), so that with btDeformableMassSpringForce's own damping 0 the step is
 // symplectic_euler.

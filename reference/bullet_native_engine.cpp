@@ -88,7 +88,7 @@ private:
     // Bullet's node–rigid contact leaves out nodes of inverse mass 0 (Bullet 3.24,
     // btDeformableContactProjection::setConstraints: "skip fixed points"), so a fixed node never
     // pushes the ball: the ball runs into the boundary unopposed (seed_offcentre: through the
-    // fixed corner nodes near t = 8 s, +387% energy). Spec §2's penalty would push it back.
+    // fixed corner nodes near t = 8 s, +387% energy). The penalty law of docs/physics.md would push it back.
     // That is this engine's failure, not a result: stop with the time and the node.
     void check_fixed_nodes() const {
         if (!scene_.ball) return;

@@ -300,7 +300,7 @@ TEST_P(BothEngines, RejectsInvalidScenes) {
 // ---------------------------------------------------------------------------------------------
 // Engine `bullet`: the penalty ball through Bullet's force API.
 
-// Spec §2's law, written once more for the tests: the force on a node at X from the ball at C.
+// The penalty law of docs/physics.md, written once more for the tests: the force on a node at X from the ball at C.
 Vec3 penalty_on_node(const Vec3& X, const Vec3& C, double radius, double k) {
     const double d = (X - C).norm();
     return d <= radius && d > 0 ? Vec3(k * (radius - d) * (X - C) / d) : Vec3::Zero();
