@@ -54,7 +54,7 @@ Command add_run_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand("run", "simulate cases, write metrics.csv and ball.csv per case and engine");
     add_case_selection(*command, options->selection);
     command->add_option("--engine", options->engines, "engine to run instead of the case's engines column (repeatable)")
-        ->check(CLI::IsMember({"model", "bullet", "bullet_native", "mujoco", "exact"}));
+        ->check(CLI::IsMember(known_engines()));
     command->add_option("--frames", options->frames, "also write every K-th step as VTK for ParaView (0: none)")
         ->check(CLI::NonNegativeNumber);
     command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);

@@ -1,5 +1,7 @@
 #include "suite/case_table.hpp"
 
+#include "core/engine_names.hpp"
+
 #include "model/integrator.hpp"
 #include "suite/csv.hpp"
 #include "suite/names.hpp"
@@ -227,7 +229,11 @@ void check_case_name(const csv::Table& table, const csv::Cell& name, UniqueNames
 
 bool CaseSpec::has_tag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
 
-std::vector<std::string> known_engines() { return {"model", "bullet", "bullet_native", "mujoco", "exact"}; }
+std::vector<std::string> known_engines() {
+    std::vector<std::string> names;
+    for (const EngineName& e : kEngines) names.emplace_back(e.name);
+    return names;
+}
 
 Override parse_override(const std::string& text) {
     const auto eq = text.find('=');
@@ -280,10 +286,8 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
         if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;
         for (const auto& engine : draft.spec.engines) {
-            const auto known = known_engines();
-            if (std::find(known.begin(), known.end(), engine) == known.end())
-                fail("engines", "unknown engine " + csv::quoted_for_message(engine) +
-                                    " (known: model, bullet, bullet_native, mujoco, exact)");
+            if (!is_engine(engine))
+                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: " + engine_list() + ")");
         }
         // Each engine writes OUT/<case>/<engine>/: one run of it per case.
         for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
