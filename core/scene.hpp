@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -73,7 +74,22 @@ struct RunSettings {
     int threads = 1;
 };
 
-// Throws std::invalid_argument naming the parameter when a value is outside its domain.
+// A scene parameter outside its domain, named as the case tables name it (a scenes.csv or
+// cases.csv column: "spacing", "ball_x", …), so the loader points at the cell without reading
+// the message. what() is the rule and, for a trampoline's parameter, "(trampoline i)".
+class InvalidParameter : public std::invalid_argument {
+public:
+    InvalidParameter(std::string parameter, std::string rule, int trampoline = -1);
+    const std::string& parameter() const { return parameter_; }
+    const std::string& rule() const { return rule_; }   // "spacing must be > 0"
+    int trampoline() const { return trampoline_; }      // −1 for a parameter of the case
+
+private:
+    std::string parameter_, rule_;
+    int trampoline_;
+};
+
+// Throws InvalidParameter for the first value outside its domain.
 void validate_scene(const Scene& scene);
 
 }  // namespace tramp

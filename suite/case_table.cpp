@@ -202,12 +202,9 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
         one.trampolines = {t};
         try {
             validate_scene(one);
-        } catch (const std::invalid_argument& e) {
-            std::string what = e.what();
-            what = what.substr(0, what.find(" (trampoline"));
-            // The message starts with the parameter's name: point at its cell when it has one.
-            throw InputError(cell_position(table, row, what.substr(0, what.find(' ')), overrides) + ": scene " + csv::quoted_for_message(name.text) +
-                             ": " + what);
+        } catch (const InvalidParameter& e) {
+            throw InputError(cell_position(table, row, e.parameter(), overrides) + ": scene " +
+                             csv::quoted_for_message(name.text) + ": " + e.rule());
         }
         scenes[name.text].push_back({t, row});
     }
@@ -304,9 +301,8 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         }
         try {
             validate_scene(draft.spec.scene);
-        } catch (const std::invalid_argument& e) {
-            const std::string what = e.what();
-            fail(what.substr(0, what.find(' ')), what);
+        } catch (const InvalidParameter& e) {
+            fail(e.parameter(), e.what());
         }
         library.cases.push_back(std::move(draft.spec));
     }

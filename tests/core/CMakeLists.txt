@@ -2,4 +2,5 @@ tramp_add_test(core_unit_tests LABEL unit
   SOURCES state_test.cpp
           contact_phases_test.cpp
           identifier_test.cpp
+          scene_test.cpp
   LIBS tramp_core)
