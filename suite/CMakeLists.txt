@@ -15,6 +15,9 @@ add_library(tramp_suite
   parallel.cpp
   convergence.cpp
   sweep.cpp
+  truth_run.cpp
+  truth.cpp
+  horizon.cpp
   bench.cpp
   stability_map.cpp
 )
