@@ -1,5 +1,7 @@
 #include "suite/case_table.hpp"
 
+#include "core/engine_names.hpp"
+
 #include "model/integrator.hpp"
 #include "suite/csv.hpp"
 #include "suite/names.hpp"
@@ -200,12 +202,9 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
         one.trampolines = {t};
         try {
             validate_scene(one);
-        } catch (const std::invalid_argument& e) {
-            std::string what = e.what();
-            what = what.substr(0, what.find(" (trampoline"));
-            // The message starts with the parameter's name: point at its cell when it has one.
-            throw InputError(cell_position(table, row, what.substr(0, what.find(' ')), overrides) + ": scene " + csv::quoted_for_message(name.text) +
-                             ": " + what);
+        } catch (const InvalidParameter& e) {
+            throw InputError(cell_position(table, row, e.parameter(), overrides) + ": scene " +
+                             csv::quoted_for_message(name.text) + ": " + e.rule());
         }
         scenes[name.text].push_back({t, row});
     }
@@ -227,7 +226,11 @@ void check_case_name(const csv::Table& table, const csv::Cell& name, UniqueNames
 
 bool CaseSpec::has_tag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
 
-std::vector<std::string> known_engines() { return {"model", "bullet", "bullet_native", "mujoco", "exact"}; }
+std::vector<std::string> known_engines() {
+    std::vector<std::string> names;
+    for (const EngineName& e : kEngines) names.emplace_back(e.name);
+    return names;
+}
 
 Override parse_override(const std::string& text) {
     const auto eq = text.find('=');
@@ -280,10 +283,8 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
         if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;
         for (const auto& engine : draft.spec.engines) {
-            const auto known = known_engines();
-            if (std::find(known.begin(), known.end(), engine) == known.end())
-                fail("engines", "unknown engine " + csv::quoted_for_message(engine) +
-                                    " (known: model, bullet, bullet_native, mujoco, exact)");
+            if (!is_engine(engine))
+                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: " + engine_list() + ")");
         }
         // Each engine writes OUT/<case>/<engine>/: one run of it per case.
         for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
@@ -300,9 +301,8 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         }
         try {
             validate_scene(draft.spec.scene);
-        } catch (const std::invalid_argument& e) {
-            const std::string what = e.what();
-            fail(what.substr(0, what.find(' ')), what);
+        } catch (const InvalidParameter& e) {
+            fail(e.parameter(), e.what());
         }
         library.cases.push_back(std::move(draft.spec));
     }
