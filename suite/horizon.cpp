@@ -45,11 +45,14 @@ void apply_horizon(CheckResult& result, const std::vector<CaseTruth>& truths) {
     result.reason = *reason;
 }
 
-std::vector<EngineResult> predictable_only(const std::vector<EngineResult>& results, const std::vector<CaseTruth>& truths) {
+std::vector<EngineResult> predictable_only(const std::vector<EngineResult>& results,
+                                           const std::vector<CaseTruth>& truths) {
     std::vector<EngineResult> kept = results;
     for (auto& r : kept)
         r.metrics.erase(std::remove_if(r.metrics.begin(), r.metrics.end(),
-                                       [&](const Metric& m) { return unpredictable_reason(truths, r.case_name, m.name).has_value(); }),
+                                       [&](const Metric& m) {
+                                           return unpredictable_reason(truths, r.case_name, m.name).has_value();
+                                       }),
                         r.metrics.end());
     return kept;
 }
@@ -76,7 +79,8 @@ CheckTotals tally(const std::vector<CheckResult>& results) {
 
 std::string format_totals(const CheckTotals& totals) {
     auto part = [](const char* name, const CheckTally& k) {
-        std::string s = std::string(name) + ": " + std::to_string(k.passed) + " passed, " + std::to_string(k.failed) + " failed";
+        std::string s =
+            std::string(name) + ": " + std::to_string(k.passed) + " passed, " + std::to_string(k.failed) + " failed";
         if (k.unpredictable) s += ", " + std::to_string(k.unpredictable) + " unpredictable";
         return s;
     };

@@ -29,13 +29,14 @@ void apply_horizon(CheckResult& result, const std::vector<CaseTruth>& truths);
 
 // `results` without the metrics that are not predictable, for blessing: the baseline never
 // guards chaos.
-std::vector<EngineResult> predictable_only(const std::vector<EngineResult>& results, const std::vector<CaseTruth>& truths);
+std::vector<EngineResult> predictable_only(const std::vector<EngineResult>& results,
+                                           const std::vector<CaseTruth>& truths);
 
 // A check against baseline guards regressions; every other one validates.
 bool is_regression(const CheckSpec& check);
 
 struct CheckTally {
-    int passed = 0, failed = 0, unpredictable = 0;   // failed: FAIL and MISSING
+    int passed = 0, failed = 0, unpredictable = 0;  // failed: FAIL and MISSING
 };
 struct CheckTotals {
     CheckTally validation, regression;

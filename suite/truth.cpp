@@ -23,13 +23,14 @@ namespace tramp {
 
 namespace {
 
-constexpr int kRuns = 4;   // h, h/2, h/4, nudged at h/4
+constexpr int kRuns = 4;  // h, h/2, h/4, nudged at h/4
 const std::array<const char*, kRuns> kRunLabels = {"h", "h/2", "h/4", "the nudged run"};
 
 // "apex_12" → ("apex", 12); a name without a numeric suffix has index 0.
 std::pair<std::string, int> split_index(const std::string& name) {
     const auto underscore = name.rfind('_');
-    if (underscore == std::string::npos || underscore + 1 == name.size() || name.size() - underscore > 10) return {name, 0};
+    if (underscore == std::string::npos || underscore + 1 == name.size() || name.size() - underscore > 10)
+        return {name, 0};
     const std::string tail = name.substr(underscore + 1);
     if (!std::all_of(tail.begin(), tail.end(), [](unsigned char c) { return std::isdigit(c); })) return {name, 0};
     return {name.substr(0, underscore), std::stoi(tail)};
@@ -49,7 +50,7 @@ double ladder_step(const Scene& scene) {
 }
 
 std::string hash_text(const std::string& text) {
-    std::uint64_t h = 14695981039346656037ull;   // FNV-1a, 64 bits
+    std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
     for (unsigned char c : text) {
         h ^= c;
         h *= 1099511628211ull;
@@ -66,9 +67,9 @@ std::string number(const std::optional<double>& v) { return v ? csv::format_numb
 // One run as the analysis needs it.
 struct RunSummary {
     Metrics metrics;
-    std::vector<int> touches;          // touch_1, touch_2, …
+    std::vector<int> touches;  // touch_1, touch_2, …
     std::vector<double> phase_begins;  // start time of phase 1, 2, … (s)
-    std::optional<double> first_passage;   // first sample behind a net touching nothing (s)
+    std::optional<double> first_passage;  // first sample behind a net touching nothing (s)
 };
 
 RunSummary summarise(const CaseSpec& c, const Trajectory& trajectory) {
@@ -103,7 +104,7 @@ std::string sequence_text(const std::vector<int>& touches, std::size_t count) {
 struct Convergence {
     double value = 0, estimate = 0;
     std::optional<double> order;
-    bool extrapolated = false;   // monotone: Richardson's value and GCI
+    bool extrapolated = false;  // monotone: Richardson's value and GCI
 };
 
 Convergence converge(double coarse, double medium, double fine) {
@@ -156,9 +157,9 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
     if (name == "max_energy_gain") {
         for (int i = 0; i < kRuns; ++i) m.error_estimate = std::max(m.error_estimate, std::abs(*m.runs[i] - m.value));
         m.predictable = m.error_estimate <= kEnergyGainSpread;
-        m.reason = m.predictable ? "not extrapolated: the value at h/4, its error the largest difference over the other runs"
-                                 : "spread " + short_number(m.error_estimate) + " over the runs, above " +
-                                       short_number(kEnergyGainSpread);
+        m.reason = m.predictable
+            ? "not extrapolated: the value at h/4, its error the largest difference over the other runs"
+            : "spread " + short_number(m.error_estimate) + " over the runs, above " + short_number(kEnergyGainSpread);
         return m;
     }
     if (name == "passed_through") {
@@ -167,7 +168,7 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
                 m.reason = std::string("passed_through differs at ") + kRunLabels[i];
                 return m;
             }
-        m.predictable = true;   // until the horizon says otherwise (analyse)
+        m.predictable = true;  // until the horizon says otherwise (analyse)
         m.reason = "the same on every run";
         return m;
     }
@@ -178,7 +179,7 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
         const auto& b = runs[i]->touches;
         if (a.size() < contacts || b.size() < contacts || !std::equal(a.begin(), a.begin() + k, b.begin())) {
             m.reason = std::string("touch sequence differs at ") + kRunLabels[i] + ": " + sequence_text(a, contacts) +
-                       " against " + sequence_text(b, contacts);
+                " against " + sequence_text(b, contacts);
             return m;
         }
     }
@@ -191,7 +192,7 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
     const double largest_change = std::max(std::abs(*m.runs[1] - *m.runs[0]), std::abs(*m.runs[2] - *m.runs[1]));
     const bool ordered = c.order && *c.order >= kMinOrder;
     const bool resolved = largest_change <= kResolution * std::abs(*m.runs[2]);
-    if (!ordered && resolved) {   // converged below the truth's resolution: the whole change is the error
+    if (!ordered && resolved) {  // converged below the truth's resolution: the whole change is the error
         c.value = *m.runs[2];
         c.estimate = largest_change;
         c.extrapolated = false;
@@ -202,23 +203,24 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
     m.error_estimate = std::max(c.estimate, nudged);
     if (!ordered && !resolved) {
         m.reason = "changes over the ladder (" + short_number(*m.runs[1] - *m.runs[0]) + ", " +
-                   short_number(*m.runs[2] - *m.runs[1]) + ") shrink at order " + short_number(c.order.value_or(0)) +
-                   ", below " + short_number(kMinOrder);
+            short_number(*m.runs[2] - *m.runs[1]) + ") shrink at order " + short_number(c.order.value_or(0)) +
+            ", below " + short_number(kMinOrder);
         return m;
     }
     if (!(m.error_estimate <= kMaxRelativeError * std::abs(m.value))) {
         m.reason = "error estimate " + short_number(m.error_estimate) + " above " + short_number(kMaxRelativeError) +
-                   " of the value";
+            " of the value";
         return m;
     }
     if (!(nudged <= std::max(c.estimate, kNudgeRelative * std::abs(m.value)))) {
         m.reason = "the 1e-9 m nudge moves it by " + short_number(nudged) + ", more than the estimate " +
-                   short_number(c.estimate) + " and " + short_number(kNudgeRelative) + " of the value";
+            short_number(c.estimate) + " and " + short_number(kNudgeRelative) + " of the value";
         return m;
     }
     m.predictable = true;
     if (!ordered)
-        m.reason = "every change below " + short_number(kResolution) + " of the value: the value at h/4, the largest change as its error";
+        m.reason = "every change below " + short_number(kResolution) +
+            " of the value: the value at h/4, the largest change as its error";
     else if (c.extrapolated)
         m.reason = "extrapolated";
     else
@@ -245,7 +247,8 @@ double height_at(const Trajectory& t, double time, std::size_t& cursor) {
     return a.position.z() + w * (b.position.z() - a.position.z());
 }
 
-CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h, const std::array<Trajectory, kRuns>& runs) {
+CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h,
+                  const std::array<Trajectory, kRuns>& runs) {
     CaseTruth truth;
     truth.case_name = c.name;
     truth.fingerprint = fingerprint;
@@ -279,7 +282,7 @@ CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h, c
                 break;
             }
         const std::string because = "beyond the horizon at t = " + short_number(truth.horizon) + " s (" + cause->name +
-                                    ": " + cause->reason + ")";
+            ": " + cause->reason + ")";
         for (auto& m : truth.metrics) {
             const auto [family, k] = split_index(m.name);
             if (is_phase_family(family) && m.predictable && phase_number(family, k) >= first) {
@@ -297,9 +300,10 @@ CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h, c
                 const auto& when = summaries[2].first_passage;
                 if (m.value == 1 && when && *when < truth.horizon) continue;
                 m.predictable = false;
-                m.reason = m.value == 1 ? "the first pass comes after the horizon at t = " + short_number(truth.horizon) + " s"
-                                        : "no pass on any run, but the run goes past the horizon at t = " +
-                                              short_number(truth.horizon) + " s, after which one cannot be ruled out";
+                m.reason = m.value == 1
+                    ? "the first pass comes after the horizon at t = " + short_number(truth.horizon) + " s"
+                    : "no pass on any run, but the run goes past the horizon at t = " + short_number(truth.horizon) +
+                        " s, after which one cannot be ruled out";
             }
 
     // Heights for the sweep's trajectory error.
@@ -337,9 +341,9 @@ CacheFiles cache_files(const std::filesystem::path& cache_dir, const std::string
             output_path(cache_dir, {stem + "_z.csv"})};
 }
 
-const std::vector<std::string> kMetricColumns = {
-    "metric", "value", "error_estimate", "observed_order", "predictable", "reason",
-    "phase_begin", "value_h", "value_h2", "value_h4", "value_nudged"};
+const std::vector<std::string> kMetricColumns = {"metric",      "value",    "error_estimate", "observed_order",
+                                                 "predictable", "reason",   "phase_begin",    "value_h",
+                                                 "value_h2",    "value_h4", "value_nudged"};
 
 std::vector<std::string> metric_cells(const TruthMetric& m) {
     return {m.name,
@@ -394,7 +398,7 @@ std::optional<CaseTruth> read_cached(const std::filesystem::path& cache_dir, con
         for (const auto& row : csv::read_file(files.heights).rows) t.z.push_back(std::stod(row.cells.at(0).text));
         return t;
     } catch (const std::exception&) {
-        return std::nullopt;   // a damaged cache is recomputed, never trusted
+        return std::nullopt;  // a damaged cache is recomputed, never trusted
     }
 }
 
@@ -511,7 +515,7 @@ std::vector<CaseTruth> case_truths(const std::vector<const CaseSpec*>& cases, co
         settings.h = run == 0 ? p.h : run == 1 ? p.h / 2 : p.h / 4;
         if (run == 3) settings.ball_offset = Vec3(kNudge, kNudge, kNudge);
         p.runs[static_cast<std::size_t>(run)] = truth_run(*p.spec, settings);
-        if (++p.done == kRuns) {   // the last of its runs: judge it, cache it, free the runs
+        if (++p.done == kRuns) {  // the last of its runs: judge it, cache it, free the runs
             CaseTruth t = analyse(*p.spec, p.key, p.h, p.runs);
             write_cached(cache_dir, t);
             for (auto& r : p.runs) Trajectory().swap(r);

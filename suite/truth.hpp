@@ -41,7 +41,7 @@ inline constexpr double kLadderDivisor = 16;
 // anything a user could mean (a start is written to the millimetre at best, and the CSV reader's
 // round-off alone is 1e-15 m), and far above the round-off of a start of metres, so the runs
 // really differ: a metric it moves by much more than itself is chaotic, not uncertain.
-inline constexpr double kNudge = 1e-9;   // m
+inline constexpr double kNudge = 1e-9;  // m
 // (a) sound: the changes over the ladder shrink at an order of at least kMinOrder (rk4 with its
 // kinks located converges at order 4, measured 5.3–7.9 on the seed cases from a pre-asymptotic
 // coarse rung; plain rk4 across the kinks shows 2, a chaotic metric does not shrink at all), and
@@ -67,30 +67,30 @@ inline constexpr double kEnergyGainSpread = 1e-6;
 struct TruthMetric {
     std::string name;
     double value = 0;
-    double error_estimate = 0;               // absolute, of `value`
-    std::optional<double> observed_order;    // extrapolated metrics only
+    double error_estimate = 0;  // absolute, of `value`
+    std::optional<double> observed_order;  // extrapolated metrics only
     bool predictable = false;
-    std::string reason;                      // one line: why not, or how the value was found
-    std::optional<double> phase_begin;       // start of its contact or flight phase (s), finest run
-    std::array<std::optional<double>, 4> runs;   // the value at h, h/2, h/4 and nudged at h/4
+    std::string reason;  // one line: why not, or how the value was found
+    std::optional<double> phase_begin;  // start of its contact or flight phase (s), finest run
+    std::array<std::optional<double>, 4> runs;  // the value at h, h/2, h/4 and nudged at h/4
 };
 
 struct CaseTruth {
     std::string case_name;
     std::string fingerprint;
-    double h = 0;                 // the ladder's coarsest step (s)
-    double horizon = 0;           // start of the first phase with an unpredictable metric (s); the duration if none
+    double h = 0;  // the ladder's coarsest step (s)
+    double horizon = 0;  // start of the first phase with an unpredictable metric (s); the duration if none
     std::vector<TruthMetric> metrics;
     // Ball height of the finest run, every kHeightStep seconds from 0 (for tramp sweep).
     std::vector<double> z;
-    double window_end = 0;        // start of the second contact phase in the finest run (s), else the duration
-    double z_error = 0;           // RMS of z(h/4) − z(h/2) up to window_end (m)
+    double window_end = 0;  // start of the second contact phase in the finest run (s), else the duration
+    double z_error = 0;  // RMS of z(h/4) − z(h/2) up to window_end (m)
 
     const TruthMetric* find(const std::string& metric) const;
     double z_at(double t) const;  // linear between the stored heights
 };
 
-inline constexpr double kHeightStep = 1e-4;   // s
+inline constexpr double kHeightStep = 1e-4;  // s
 
 // Whether the truth judges this metric: apex_k, contact_duration_k, touch_k, max_energy_gain,
 // passed_through. Static metrics, steps and cpu_seconds are not dynamics.

@@ -34,7 +34,7 @@ public:
             const double dx = s.position.x[i] - c.x(), dy = s.position.y[i] - c.y(), dz = s.position.z[i] - c.z();
             out[static_cast<std::size_t>(i)] = dx * dx + dy * dy + dz * dz <= r2;
         }
-        out[static_cast<std::size_t>(n)] = ball_free && s.ball_velocity.z() > 0;   // an apex: + to ≤ 0
+        out[static_cast<std::size_t>(n)] = ball_free && s.ball_velocity.z() > 0;  // an apex: + to ≤ 0
     }
 
 private:
@@ -43,8 +43,13 @@ private:
 
 Sample sample_of(const Scene& scene, const State& s) {
     const ContactCount contacts = count_contacts(scene, s);
-    return {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline,
-            energy(scene, s).total(), ball_behind_net(scene, s)};
+    return {s.time,
+            s.ball_position,
+            s.ball_velocity,
+            contacts.nodes,
+            contacts.first_trampoline,
+            energy(scene, s).total(),
+            ball_behind_net(scene, s)};
 }
 
 void require_finite(const Scene& scene, const State& s) {
@@ -79,7 +84,7 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
 
     Trajectory trajectory;
     trajectory.reserve(static_cast<std::size_t>(grid_steps) + 1024);
-    trajectory.push_back(sample_of(scene, s));   // t = 0, before the release, as every engine records it
+    trajectory.push_back(sample_of(scene, s));  // t = 0, before the release, as every engine records it
     if (scene.ball && release_time <= 0) release();
     signature.of(s, ball_free, now);
 

@@ -18,8 +18,8 @@
 namespace tramp {
 
 struct TruthRunSettings {
-    double h = 0;                               // grid step (s); substeps land on events
-    Vec3 ball_offset = Vec3::Zero();            // added to the ball's start (the perturbation)
+    double h = 0;  // grid step (s); substeps land on events
+    Vec3 ball_offset = Vec3::Zero();  // added to the ball's start (the perturbation)
 };
 
 // The case's scene (the ball moved by `ball_offset`) from t = 0 to exactly c.run.duration: one

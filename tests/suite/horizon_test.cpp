@@ -24,7 +24,7 @@ CheckSpec spec(const std::string& metric, const std::string& reference) {
     c.metric = metric;
     c.reference = reference;
     c.candidate = "model";
-    c.tolerance = 1;   // so loose that every value present would pass
+    c.tolerance = 1;  // so loose that every value present would pass
     c.kind = "abs";
     return c;
 }
@@ -58,7 +58,8 @@ TEST(Horizon, PredictableStaticAndUntruthedChecksAreJudgedAsBefore) {
     apply_horizon(predictable, truths());
     EXPECT_EQ(predictable.status, "PASS");
     EXPECT_EQ(*predictable.reference_value, 5.0);
-    CheckResult statics = evaluate_check(spec("rest_sag", "baseline"), results(), {{{"drop", "model", "rest_sag"}, -0.005}});
+    CheckResult statics =
+        evaluate_check(spec("rest_sag", "baseline"), results(), {{{"drop", "model", "rest_sag"}, -0.005}});
     apply_horizon(statics, truths());
     EXPECT_EQ(statics.status, "PASS");
     CheckSpec elsewhere = spec("apex_2", "baseline");
@@ -84,7 +85,8 @@ TEST(Horizon, CasesNeedATruthForADynamicMetricOrAConvergedReference) {
     on_statics.case_name = "statics";
     CheckSpec converged = spec("rest_sag", "converged");
     converged.case_name = "other";
-    const auto needed = cases_needing_truth({&drop, &statics, &other}, {spec("apex_1", "baseline"), on_statics, converged});
+    const auto needed =
+        cases_needing_truth({&drop, &statics, &other}, {spec("apex_1", "baseline"), on_statics, converged});
     ASSERT_EQ(needed.size(), 2u);
     EXPECT_EQ(needed[0], &drop);
     EXPECT_EQ(needed[1], &other);

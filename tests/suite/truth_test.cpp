@@ -37,7 +37,7 @@ CaseSpec flight(double vz, double release_time, double duration) {
 
 TEST(TruthRun, EndsExactlyAtTheDurationOnAGridOfH) {
     const Trajectory t = truth_run(flight(0, 0, 0.1), {0.03, Vec3::Zero()});
-    ASSERT_EQ(t.size(), 5u);   // 0, 0.03, 0.06, 0.09, then 0.1 itself
+    ASSERT_EQ(t.size(), 5u);  // 0, 0.03, 0.06, 0.09, then 0.1 itself
     EXPECT_EQ(t.front().time, 0.0);
     EXPECT_EQ(t[2].time, 0.06);
     EXPECT_EQ(t.back().time, 0.1);
@@ -68,10 +68,11 @@ TEST(TruthRun, TheReleaseIsSteppedOnto) {
 // With the contact kinks stepped onto, apex_1 converges over h, h/2, h/4 at an order of at least
 // 3 (plain rk4 across the kinks shows about 2, with scatter: suite/truth_run.hpp).
 TEST(TruthRun, LocatedKinksConvergeAtHighOrder) {
-    const CaseSpec c = seed_drop(2.2);   // past the first apex (about 1.92 s)
+    const CaseSpec c = seed_drop(2.2);  // past the first apex (about 1.92 s)
     const double h = 1.0 / 8192;
     std::vector<double> apex;
-    for (double f : {1.0, 0.5, 0.25}) apex.push_back(*find_metric(dynamic_metrics(truth_run(c, {h * f, Vec3::Zero()})), "apex_1"));
+    for (double f : {1.0, 0.5, 0.25})
+        apex.push_back(*find_metric(dynamic_metrics(truth_run(c, {h * f, Vec3::Zero()})), "apex_1"));
     const double order = std::log2(std::abs(apex[1] - apex[0]) / std::abs(apex[2] - apex[1]));
     EXPECT_GE(order, 3.0) << apex[0] << " " << apex[1] << " " << apex[2];
 }
@@ -141,7 +142,7 @@ TEST(CaseTruth, CachedByThePhysicsAlone) {
 // the start moves by 1e-9 m, so the horizon is there and everything after it is unpredictable,
 // passed_through included (a pass after the horizon cannot be ruled out).
 TEST(CaseTruth, ChaosSetsTheHorizon) {
-    CaseSpec c = seed_drop(6.5);   // the third flight rises from trampoline 2 (z = -15 m) to 4.1 m at about 5 s
+    CaseSpec c = seed_drop(6.5);  // the third flight rises from trampoline 2 (z = -15 m) to 4.1 m at about 5 s
     c.name = "four";
     c.scene.trampolines.clear();
     for (auto [theta, y, z] : {std::tuple{0.5, 6.0, 0.0}, {-0.5, -6.0, 4.0}, {-0.3, -6.0, -15.0}, {0.5, 6.0, -15.0}}) {

@@ -93,16 +93,20 @@ int main_(int argc, char** argv) {
     bool as_csv = false;
     std::vector<std::string> engines, names;
     for (int i = 1; i < argc; ++i) {
-        if (!std::strcmp(argv[i], "--csv")) as_csv = true;
-        else if (!std::strcmp(argv[i], "--engine") && i + 1 < argc) engines.push_back(argv[++i]);
-        else names.push_back(argv[i]);
+        if (!std::strcmp(argv[i], "--csv"))
+            as_csv = true;
+        else if (!std::strcmp(argv[i], "--engine") && i + 1 < argc)
+            engines.push_back(argv[++i]);
+        else
+            names.push_back(argv[i]);
     }
     const CaseLibrary library = load_cases(kValidationCases);
     const std::vector<CheckSpec> checks = load_checks(kValidationCases / "checks.csv", library);
     std::vector<const CaseSpec*> cases;
     for (const auto& c : library.cases) {
-        const bool named = names.empty() ? std::any_of(checks.begin(), checks.end(), [&](const CheckSpec& k) { return k.case_name == c.name; })
-                                         : std::find(names.begin(), names.end(), c.name) != names.end();
+        const bool named = names.empty()
+            ? std::any_of(checks.begin(), checks.end(), [&](const CheckSpec& k) { return k.case_name == c.name; })
+            : std::find(names.begin(), names.end(), c.name) != names.end();
         if (named && c.scene.ball) cases.push_back(&c);
     }
     const std::vector<CaseTruth> truths = case_truths(cases, output_path(kValidationRun, {"converged"}), 2);
@@ -144,11 +148,16 @@ int main_(int argc, char** argv) {
         for (const TruthMetric& m : job.truth->metrics) {
             if (!m.predictable) continue;
             const auto value = find_metric(actual, m.name);
-            const auto a = find_metric(at_dt, m.name), b = find_metric(at_half, m.name), q = find_metric(at_quarter, m.name);
+            const auto a = find_metric(at_dt, m.name), b = find_metric(at_half, m.name),
+                       q = find_metric(at_quarter, m.name);
             char line[512];
             if (!value || !a || !b || !q) {
-                std::snprintf(line, sizeof line, "# %s %s %s: omitted, not produced at %s", c.name.c_str(), job.engine.c_str(),
-                              m.name.c_str(), !value ? "dt" : !a ? "step" : !b ? "step/2" : "step/4");
+                std::snprintf(line, sizeof line, "# %s %s %s: omitted, not produced at %s", c.name.c_str(),
+                              job.engine.c_str(), m.name.c_str(),
+                              !value   ? "dt"
+                                  : !a ? "step"
+                                  : !b ? "step/2"
+                                       : "step/4");
                 job.lines.push_back(line);
                 continue;
             }
@@ -161,10 +170,11 @@ int main_(int argc, char** argv) {
             const double c1 = *b - *a, c2 = *q - *b;
             const double estimate = std::max(std::max(std::abs(c1), std::abs(c2)) * factor, duration ? c.run.dt : 0.0);
             const double distance = std::abs(*value - m.value);
-            if (integer) {   // equal or not: tolerance 0
+            if (integer) {  // equal or not: tolerance 0
                 if (as_csv)
-                    std::snprintf(line, sizeof line, "%s%s,%s,converged,%s,0,abs", distance == 0 ? "" : "# differs: ",
-                                  c.name.c_str(), m.name.c_str(), job.engine.c_str());
+                    std::snprintf(line, sizeof line, "%s%s,%s,converged,%s,0,abs",
+                                  distance == 0 ? "" : "# differs: ", c.name.c_str(), m.name.c_str(),
+                                  job.engine.c_str());
                 else
                     std::snprintf(line, sizeof line, "%s %s %s: truth %g, dt %g%s", c.name.c_str(), job.engine.c_str(),
                                   m.name.c_str(), m.value, *value, distance == 0 ? "" : "   # differs from the truth");
@@ -179,17 +189,19 @@ int main_(int argc, char** argv) {
             const bool sampled = duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * step;
             const bool asymptotic = sampled || std::abs(c2) <= 2 * std::abs(c1);
             if (!asymptotic) {
-                std::snprintf(line, sizeof line,
-                              "# %s %s %s: omitted, not converging at dt: %.6g, %.6g, %.6g at step, step/2, step/4 (order %.2g, "
-                              "truth %.6g)",
-                              c.name.c_str(), job.engine.c_str(), m.name.c_str(), *a, *b, *q, observed, m.value);
+                std::snprintf(
+                    line, sizeof line,
+                    "# %s %s %s: omitted, not converging at dt: %.6g, %.6g, %.6g at step, step/2, step/4 (order %.2g, "
+                    "truth %.6g)",
+                    c.name.c_str(), job.engine.c_str(), m.name.c_str(), *a, *b, *q, observed, m.value);
                 job.lines.push_back(line);
                 continue;
             }
             if (relative && estimate > kUnresolved * std::abs(m.value)) {
-                std::snprintf(line, sizeof line, "# %s %s %s: omitted, estimated error %s of the value at dt (%g, step/2 %g, truth %g)",
-                              c.name.c_str(), job.engine.c_str(), m.name.c_str(), text(estimate / std::abs(m.value)).c_str(), *value,
-                              *b, m.value);
+                std::snprintf(line, sizeof line,
+                              "# %s %s %s: omitted, estimated error %s of the value at dt (%g, step/2 %g, truth %g)",
+                              c.name.c_str(), job.engine.c_str(), m.name.c_str(),
+                              text(estimate / std::abs(m.value)).c_str(), *value, *b, m.value);
                 job.lines.push_back(line);
                 continue;
             }
@@ -198,13 +210,16 @@ int main_(int argc, char** argv) {
             tolerance = round_up(tolerance);
             const double measured = relative ? distance / std::abs(m.value) : distance;
             if (as_csv)
-                std::snprintf(line, sizeof line, "%s%s,%s,converged,%s,%s,%s", measured <= tolerance ? "" : "# fails: ",
-                              c.name.c_str(), m.name.c_str(), job.engine.c_str(), text(tolerance).c_str(), relative ? "rel" : "abs");
+                std::snprintf(line, sizeof line, "%s%s,%s,converged,%s,%s,%s",
+                              measured <= tolerance ? "" : "# fails: ", c.name.c_str(), m.name.c_str(),
+                              job.engine.c_str(), text(tolerance).c_str(), relative ? "rel" : "abs");
             else
                 std::snprintf(line, sizeof line,
-                              "%s %s %s: truth %.9g ± %.2g, dt %.9g, ladder %.9g %.9g %.9g, p %d, E %.2g, tolerance %s %s, distance %.2g (%.2f of it)",
-                              c.name.c_str(), job.engine.c_str(), m.name.c_str(), m.value, m.error_estimate, *value, *a, *b, *q, p, estimate,
-                              text(tolerance).c_str(), relative ? "rel" : "abs", measured, measured / tolerance);
+                              "%s %s %s: truth %.9g ± %.2g, dt %.9g, ladder %.9g %.9g %.9g, p %d, E %.2g, tolerance %s "
+                              "%s, distance %.2g (%.2f of it)",
+                              c.name.c_str(), job.engine.c_str(), m.name.c_str(), m.value, m.error_estimate, *value, *a,
+                              *b, *q, p, estimate, text(tolerance).c_str(), relative ? "rel" : "abs", measured,
+                              measured / tolerance);
             job.lines.push_back(line);
         }
     });

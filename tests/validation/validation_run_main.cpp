@@ -26,11 +26,13 @@ int main() {
             }
         prepare_output_folder(kValidationRun);
         std::vector<EngineResult> results = run_jobs(jobs, 2);
-        const auto truths = case_truths(cases_needing_truth(checked, checks), output_path(kValidationRun, {"converged"}), 2);
+        const auto truths =
+            case_truths(cases_needing_truth(checked, checks), output_path(kValidationRun, {"converged"}), 2);
         for (const auto& t : truths) results.push_back(converged_result(t));
         write_metrics(kValidationRun, results);
         write_truth_table(output_path(kValidationRun, {"truth.csv"}), truths);
-        std::cout << jobs.size() << " engine runs and " << truths.size() << " truths in " << kValidationRun.string() << "\n";
+        std::cout << jobs.size() << " engine runs and " << truths.size() << " truths in " << kValidationRun.string()
+                  << "\n";
         return 0;
     } catch (const std::exception& e) {
         std::cerr << "validation_run: " << e.what() << "\n";
