@@ -10,6 +10,7 @@
 #include "suite/metrics.hpp"
 #include "suite/relaxation.hpp"
 #include "suite/static_problem.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,14 +20,7 @@
 namespace tramp {
 namespace {
 
-// The seed net (n = 7, spacing 1 m, node_mass 0.1 kg, stiffness 500 N/m, damping 10 N·s/m,
-// rest 0, g = 9.8) and, with_ball, the seed ball (1 kg, radius 2 m, from z = 7 m, k_c = 1e5).
-Scene seed_scene(bool with_ball) {
-    Scene scene;
-    scene.trampolines.push_back(TrampolineSpec{});
-    if (with_ball) scene.ball = BallSpec{};
-    return scene;
-}
+using test::seed_scene;   // the seed net and ball (tests/support/test_scenes.hpp)
 
 double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 

@@ -5,6 +5,7 @@
 #include "reference/bullet_engine.hpp"
 
 #include "core/observables.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -20,14 +21,7 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-// The seed net of the report: n = 7, spacing 1 m, node_mass 0.1 kg, stiffness 500 N/m,
-// damping 10 N·s/m, rest length 0; ball 1 kg, radius 2 m, from z = 7 m; dt = 1e-3 s.
-Scene seed_scene(bool with_ball) {
-    Scene scene;
-    scene.trampolines.push_back(TrampolineSpec{});
-    if (with_ball) scene.ball = BallSpec{};
-    return scene;
-}
+using test::seed_scene;   // the seed net and ball (tests/support/test_scenes.hpp)
 
 double largest_node_speed(const State& state) {
     double speed = 0;

@@ -10,6 +10,7 @@
 #include "suite/convergence.hpp"
 #include "suite/engine_factory.hpp"
 #include "suite/metrics.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -25,12 +26,7 @@
 namespace tramp {
 namespace {
 
-Scene seed_scene(bool with_ball) {
-    Scene scene;
-    scene.trampolines.push_back(TrampolineSpec{});
-    if (with_ball) scene.ball = BallSpec{};
-    return scene;
-}
+using test::seed_scene;   // the seed net and ball (tests/support/test_scenes.hpp)
 
 // The drop "a new user would try" of issue 11: nothing in it was tuned to any engine.
 Scene other_drop() {
