@@ -6,6 +6,7 @@
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
 #include "suite/output_paths.hpp"
+#include "suite/random_scenes.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 #include "suite/selection.hpp"
@@ -25,13 +26,21 @@ struct ValidateOptions {
     std::string shard;
     std::string out = "out";
     bool update_baseline = false;
+    int random = 0;           // --random N: N scenes drawn by suite/random_scenes.hpp instead of the tables
+    std::uint64_t seed = 1;
     std::string command_line;
 };
 
 int validate(const ValidateOptions& o) {
     std::vector<Override> overrides;
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
-    const std::filesystem::path cases_dir = o.selection.cases_dir;
+    std::filesystem::path cases_dir = o.selection.cases_dir;
+    if (o.random > 0) {   // scenes nobody tuned, written as ordinary tables into OUT/random and validated
+        if (!o.selection.case_names.empty() || !overrides.empty() || o.update_baseline)
+            throw InputError("--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
+        prepare_output_folder(o.out);
+        cases_dir = write_random_tables(o.out, {o.random, o.seed, o.jobs});
+    }
     const CaseLibrary library = load_cases(cases_dir, overrides);
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
 
@@ -79,6 +88,7 @@ int validate(const ValidateOptions& o) {
     write_check_results(output_path(o.out, {"checks.csv"}), outcomes);
     const CheckTotals totals = tally(outcomes);
     std::cout << format_totals(totals) << "\n";
+    if (o.random > 0) std::cout << random_summary(outcomes, truths, o.seed);
     return totals.all_passed() ? 0 : 1;
 }
 
@@ -92,6 +102,9 @@ Command add_validate_command(CLI::App& app) {
     command->add_option("--shard", options->shard, "take every N-th case starting at the K-th (K/N, 1 <= K <= N)");
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     command->add_flag("--update-baseline", options->update_baseline, "rewrite cases/baseline.csv from this run");
+    command->add_option("--random", options->random, "validate N scenes drawn at random against the converged truth")
+        ->check(CLI::PositiveNumber);
+    command->add_option("--seed", options->seed, "seed of --random")->capture_default_str();
     return {command, [options, command] {
                 options->command_line = "tramp validate " + join_arguments(*command);
                 return validate(*options);

@@ -17,6 +17,8 @@ add_library(tramp_suite
   sweep.cpp
   truth_run.cpp
   truth.cpp
+  derived_tolerance.cpp
+  random_scenes.cpp
   horizon.cpp
   bench.cpp
   stability_map.cpp

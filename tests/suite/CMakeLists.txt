@@ -10,6 +10,7 @@ tramp_add_test(suite_unit_tests LABEL unit
           selection_test.cpp
           truth_test.cpp
           horizon_test.cpp
+          random_scenes_test.cpp
           names_test.cpp
           output_paths_test.cpp
   LIBS tramp_suite)

@@ -12,7 +12,7 @@ set_tests_properties(validation_run PROPERTIES LABELS validation FIXTURES_SETUP 
 # Discovered when ctest runs (PRE_TEST), not when the executable is linked, so an edit of
 # cases/checks.csv gives its rows as tests without a rebuild.
 tramp_add_test(validation_tests LABEL validation
-  SOURCES checks_test.cpp guard_test.cpp
+  SOURCES checks_test.cpp guard_test.cpp random_test.cpp
   LIBS tramp_suite
   PROPERTIES FIXTURES_REQUIRED validation_run
   DISCOVERY_MODE PRE_TEST)
