@@ -70,7 +70,7 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
         }
         if (!s.apexes.empty()) legend.push_back({s.engine + " apex_k", {}, colour, {}});
     }
-    if (beyond) legend.push_back({"beyond the predictable horizon", {}, "", {palette::grey, 0.22}});
+    if (beyond) legend.push_back({"past the horizon", {}, "", {palette::grey, 0.22}});
     plot.legend(legend);
     return svg.str();
 }
