@@ -1,6 +1,6 @@
 // The `tramp` subcommands. Each registers its options on the CLI11 app and returns the action to
-// run once parsing succeeded; actions return the exit status (0 good, 1 a check failed) and throw
-// InputError for bad input (exit 2).
+// run once parsing succeeded; actions return the exit status (0 good, 1 a check or a job failed)
+// and throw InputError for bad input (exit 2).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,6 @@
 // tramp: the command line of trampoline-validate (spec §6). Parses arguments and calls suite/
-// and reports/; exit 0 all good, 1 a check failed, 2 bad input or usage.
+// and reports/; exit 0 all good, 1 a check or a job failed (the results are written), 2 bad input
+// or usage found before anything ran.
 #include "app/commands.hpp"
 
 #include <iostream>
@@ -29,7 +30,7 @@ int main(int argc, char** argv) {
             if (command.parser->parsed()) return command.action();
         return 2;
     } catch (const std::exception& e) {
-        // Bad input, an unstable dt, an unwritable output folder or a run that blew up: one line.
+        // Bad input, an unstable dt (tramp run), an unwritable output folder: one line.
         std::cerr << "tramp: " << e.what() << "\n";
         return 2;
     }

@@ -1,4 +1,6 @@
-// tramp run: every selected case on its engines; writes OUT/metrics.csv and the trajectories.
+// tramp run: every selected case on its engines; writes OUT/metrics.csv, OUT/failures.csv and the
+// trajectories. A dt the stability estimate refuses is bad input (exit 2, before anything runs); a
+// job that fails while it runs is a result (failures.csv, exit 1), and the others still run.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/run_info.hpp"
@@ -38,12 +40,17 @@ int run(const RunOptions& o) {
         {o.frames, o.out});
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    const std::vector<FailureRow> failures = failure_rows(results);
+    for (const auto& f : failures) std::cerr << "tramp: FAILED " << format_failure(f) << "\n";
     write_run_info(o.out, current_run_info(o.command_line), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
+    write_failures(o.out, failures);
     std::cout << "wrote " << (std::filesystem::path(o.out) / "metrics.csv").string() << " (" << results.size()
-              << " case-engine runs)\n";
-    return 0;
+              << " case-engine runs";
+    if (!failures.empty()) std::cout << "; " << failures.size() << " failed, see failures.csv";
+    std::cout << ")\n";
+    return failures.empty() ? 0 : 1;
 }
 
 }  // namespace

@@ -1,12 +1,14 @@
 // tramp validate: runs what cases/checks.csv needs, prints one line per check, writes
-// OUT/checks.csv (and what `run` writes), exits 1 on any failed check.
+// OUT/checks.csv, OUT/failures.csv (and what `run` writes), exits 1 on any failed check or job.
+// A job that fails — a blow-up, a relaxation that does not settle, an engine that throws or
+// refuses its dt — is a result: the checks that needed it fail with its reason, the others run.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
+#include "suite/validation.hpp"
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -23,31 +25,15 @@ struct ValidateOptions {
     std::string command_line;
 };
 
-struct Shard {
-    int index = 1, count = 1;   // 1 ≤ index ≤ count
-};
-
-Shard parse_shard(const std::string& text) {
-    if (text.empty()) return {};
-    const auto slash = text.find('/');
-    try {
-        std::size_t used_k = 0, used_n = 0;
-        const Shard s{std::stoi(text.substr(0, slash), &used_k), std::stoi(text.substr(slash + 1), &used_n)};
-        if (slash == std::string::npos || used_k != slash || used_n != text.size() - slash - 1 || s.count < 1 ||
-            s.index < 1 || s.index > s.count)
-            throw std::invalid_argument("range");
-        return s;
-    } catch (const std::exception&) {
-        throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N");
-    }
-}
-
 int validate(const ValidateOptions& o) {
     std::vector<Override> overrides;
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
+    const Shard shard = parse_shard(o.shard);
     const std::filesystem::path cases_dir = o.selection.cases_dir;
     const CaseLibrary library = load_cases(cases_dir, overrides);
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
+    const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
+    Baseline baseline = load_baseline(baseline_path);
 
     // The cases to validate: those named, else every case with a check; then this shard's slice,
     // every N-th case in cases.csv order, so the slices stay fixed as results come and go.
@@ -56,47 +42,34 @@ int validate(const ValidateOptions& o) {
     if (selected.empty())
         for (const auto& c : library.cases)
             if (!engines_needed(checks, c.name).empty()) selected.push_back(&c);
-    const Shard shard = parse_shard(o.shard);
-    std::vector<const CaseSpec*> slice;
-    for (std::size_t i = 0; i < selected.size(); ++i)
-        if (static_cast<int>(i % shard.count) == shard.index - 1) slice.push_back(selected[i]);
+    const std::vector<const CaseSpec*> slice = shard_of(selected, shard);
 
     prepare_output_folder(o.out);
-    std::vector<RunJob> jobs;
-    for (const CaseSpec* c : slice)
-        for (const auto& engine : engines_needed(checks, c->name)) {
-            preflight(*c, engine);
-            jobs.push_back({c, engine});
-        }
-    const auto results = run_jobs(jobs, o.jobs, [](int done, int total, const RunJob& job) {
-        report_progress(done, total, job.spec->name + " " + job.engine);
-    });
+    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs,
+                                  [](int done, int total, const RunJob& job) {
+                                      report_progress(done, total, job.spec->name + " " + job.engine);
+                                  });
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
 
-    const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
-    Baseline baseline = load_baseline(baseline_path);
     if (o.update_baseline) {
         bless(baseline, results);
         write_baseline(baseline_path, baseline);
         std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
     }
 
-    std::vector<CheckResult> outcomes;
-    int failed = 0;
-    for (const auto& check : checks) {
-        const bool in_slice = std::any_of(slice.begin(), slice.end(), [&](const CaseSpec* c) { return c->name == check.case_name; });
-        if (!in_slice) continue;
-        outcomes.push_back(evaluate_check(check, results, baseline));
-        failed += !outcomes.back().pass;
-        std::cout << format_check_line(outcomes.back()) << "\n";
-    }
+    const Verdict verdict = judge(slice, checks, results, baseline);
+    for (const auto& f : verdict.failures) std::cout << "FAILED  " << format_failure(f) << "\n";
+    for (const auto& outcome : verdict.outcomes) std::cout << format_check_line(outcome) << "\n";
     write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
-    write_check_results(std::filesystem::path(o.out) / "checks.csv", outcomes);
-    std::cout << outcomes.size() - failed << " passed, " << failed << " failed\n";
-    return failed == 0 ? 0 : 1;
+    write_failures(o.out, verdict.failures);
+    write_check_results(std::filesystem::path(o.out) / "checks.csv", verdict.outcomes);
+    std::cout << verdict.outcomes.size() - verdict.failed_checks << " passed, " << verdict.failed_checks << " failed";
+    if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
+    std::cout << "\n";
+    return verdict.passed() ? 0 : 1;
 }
 
 }  // namespace

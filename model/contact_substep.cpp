@@ -1,7 +1,5 @@
 #include "model/contact_substep.hpp"
 
-#include "model/stability.hpp"
-
 #include <algorithm>
 #include <cmath>
 
@@ -15,10 +13,15 @@ int ContactSubstep::substeps(const Scene& scene, double dt) {
     return std::max(1, static_cast<int>(std::ceil(dt * omega_contact / kContactResolution)));
 }
 
-double ContactSubstep::dt_limit(const Scene& scene) const {
-    Scene links_only = scene;
-    links_only.ball.reset();
-    return estimate_stability(links_only).dt_limit(stability_limit());
+Eigen::Matrix2d ContactSubstep::amplification(const DampedMode& mode, double dt) const {
+    return base_.amplification({mode.omega2_links, 0, mode.two_gamma}, dt);
+}
+
+double ContactSubstep::stable_dt(const ModeBounds& bounds) const {
+    const double sliver = bounds.omega2_contact > 0
+                              ? kContactResolution * kContactResolution * bounds.omega2_contact / bounds.omega2_contact_pair
+                              : 0.0;
+    return leapfrog_dt(bounds.omega2_links, bounds.damping, 4.0 - sliver);
 }
 
 void ContactSubstep::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {

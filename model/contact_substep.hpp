@@ -3,8 +3,15 @@
 // about 1050 rad/s for the seed against 200 rad/s for its links), yet it acts for a few percent
 // of a run: resolving it with ω_c·dt_sub ≤ 0.1 only while it can act buys its accuracy without
 // paying the small step in flight. Velocity Verlet is exact in free fall.
-// Order 2 (first order in the dashpot, as velocity_verlet). The case's dt is limited by the links
-// alone, ω_links·dt < 2; contact sets the substep, so the contact stiffness never refuses a dt.
+// Order 2 (first order in the dashpot, as velocity_verlet).
+//
+// Stability: away from contact a step is velocity Verlet's, whose damped-mode condition is
+// ω²·h² + 2·(2γ)·h < 4 (velocity_verlet.hpp) with the links alone. Within reach of contact a
+// substep h_s = dt/count has ω_p·h_s ≤ 0.1, ω_p² = k_c·(1/m_node + 1/m_ball) (one node against
+// the ball), and must satisfy the same condition with the contact's Ω_c² added: since h_s ≤ dt,
+// (Ω_links² + Ω_c²)·h_s² + 2Γ·h_s ≤ Ω_links²·dt² + 2Γ·dt + 0.01·Ω_c²/ω_p². So the case's dt needs
+// Ω_links²·dt² + 2Γ·dt < 4 − 0.01·Ω_c²/ω_p²: the contact stiffness sets the substep and shrinks the
+// bound only by that sliver (0.02 for the seed), never refusing a stiff contact outright.
 #pragma once
 
 #include "model/integrator.hpp"
@@ -19,10 +26,11 @@ public:
 
     std::string name() const override { return "contact_substep"; }
     int order() const override { return 2; }
-    double stability_limit() const override { return 2.0; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
     void reset() override { base_.reset(); }
-    double dt_limit(const Scene& scene) const override;
+    // Velocity Verlet's on the links (contact is subcycled), on (x, u).
+    Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;
+    double stable_dt(const ModeBounds& bounds) const override;
 
     // Substeps per step of dt while contact is within reach.
     static int substeps(const Scene& scene, double dt);

@@ -1,7 +1,6 @@
 #include "model/implicit_euler.hpp"
 
 #include "core/link_tangent.hpp"
-#include "model/stability.hpp"
 
 #include <Eigen/SparseLU>
 
@@ -23,14 +22,11 @@ struct ImplicitEuler::Net {
 ImplicitEuler::ImplicitEuler() = default;
 ImplicitEuler::~ImplicitEuler() = default;
 
-double ImplicitEuler::dt_limit(const Scene& scene) const {
-    Scene explicit_part = scene;
-    double limit = 1e300;
-    for (auto& t : explicit_part.trampolines) {
-        if (t.damping > 0) limit = std::min(limit, stability_limit() * t.node_mass / (8 * t.damping));
-        t.stiffness = 0;   // springs are implicit
-    }
-    return std::min(limit, estimate_stability(explicit_part).dt_limit(stability_limit()));
+Eigen::Matrix2d ImplicitEuler::amplification(const DampedMode& mode, double h) const {
+    const double s = 1 + mode.omega2_links * h * h, w = mode.omega2(), damp = 1 - mode.two_gamma * h;
+    Eigen::Matrix2d a;
+    a << 1 - h * h * w / s, h * damp / s, -h * w / s, damp / s;
+    return a;
 }
 
 namespace {

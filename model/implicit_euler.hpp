@@ -4,8 +4,17 @@
 // With rest length 0 the springs are linear and K is the link Laplacian, the same for x, y and z:
 // M + dt²·K is factored once per trampoline (Cholesky) and each step is three solves. With rest
 // length > 0 K depends on the link directions and is factored every step.
-// Order 1. The springs never limit dt; the explicit terms do: ω_c·dt < 2 for the contact
-// (Gershgorin 2·k_c/node_mass) and dt·8·c/node_mass < 2 for the dashpots.
+// Order 1.
+//
+// Stability, on a damped mode x'' + 2γ·x' + (ω_s² + ω_c²)·x = 0 with ω_s² from the (implicit) links
+// and ω_c² from the (explicit) contact, h = dt, s = 1 + ω_s²h²:
+//   s·v' = (1 − 2γh)·v − (ω_s² + ω_c²)h·x,  x' = x + h·v'
+//   A = [[1 − h²W/s, h(1 − 2γh)/s], [−hW/s, (1 − 2γh)/s]], W = ω_s² + ω_c²,
+//   det A = (1 − 2γh)/s, tr A = 1 − h²W/s + (1 − 2γh)/s. Jury: stable iff
+//   ω_c²·h² − ω_s²·h² + 2·(2γ)·h < 4. The implicit springs only help; the worst mode of the box is a
+//   pure dashpot mode (ω_s = 0) with the full contact: (Ω_c² + Ω_compression²)·h² + 2Γ·h < 4 — a
+//   compressed link (rest length above its length) has a negative tangent, which enters as −ω_s².
+//   Without ball or slack links that is Γ·dt < 2.
 #pragma once
 
 #include "model/integrator.hpp"
@@ -24,9 +33,12 @@ public:
     ~ImplicitEuler() override;
     std::string name() const override { return "implicit_euler"; }
     int order() const override { return 1; }
-    double stability_limit() const override { return 2.0; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
-    double dt_limit(const Scene& scene) const override;
+    // mode.omega2_links is implicit, mode.omega2_contact explicit.
+    Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;
+    double stable_dt(const ModeBounds& bounds) const override {
+        return leapfrog_dt(bounds.omega2_contact + bounds.omega2_compression, bounds.damping);
+    }
 
 private:
     struct Net;   // one trampoline's free nodes and its factorisation

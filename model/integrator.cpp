@@ -3,15 +3,31 @@
 #include "model/contact_substep.hpp"
 #include "model/implicit_euler.hpp"
 #include "model/rk4.hpp"
-#include "model/stability.hpp"
 #include "model/symplectic_euler.hpp"
 #include "model/velocity_verlet.hpp"
+
+#include <Eigen/Eigenvalues>
 
 #include <stdexcept>
 
 namespace tramp {
 
-double Integrator::dt_limit(const Scene& scene) const { return estimate_stability(scene).dt_limit(stability_limit()); }
+double Integrator::dt_limit(const Scene& scene, double duration) const { return stable_dt(mode_bounds(scene, duration)); }
+
+double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, double dt_max) {
+    // Round-off puts |λ| = 1 (an undamped mode, the ω → 0 end) at 1 ± 1e-15.
+    auto unstable = [&](double dt) {
+        return integrator.amplification(mode, dt).eigenvalues().cwiseAbs().maxCoeff() > 1 + 1e-12;
+    };
+    double stable = 0, dt = dt_max * 1e-9;
+    while (dt < dt_max && !unstable(dt)) stable = dt, dt *= 1.1;
+    if (dt >= dt_max) return dt_max;
+    while (dt - stable > 1e-9 * dt) {
+        const double middle = 0.5 * (stable + dt);
+        (unstable(middle) ? dt : stable) = middle;
+    }
+    return dt;
+}
 
 std::vector<std::string> integrator_names() { return {"symplectic_euler", "velocity_verlet", "rk4", "implicit_euler", "contact_substep"}; }
 

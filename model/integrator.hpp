@@ -1,9 +1,14 @@
 // Time integrators: each sees only a State and a force evaluation (ForceModel), and states its
-// order and its stability limit on an undamped oscillation (ω·dt below the limit).
+// order and its stability condition on a damped mode x'' + 2γ·x' + ω²·x = 0, derived from its
+// amplification matrix (model/stability.hpp explains why that condition on the box of modes the
+// scene's Gershgorin bounds allow makes the whole scene stable).
 #pragma once
 
 #include "model/forces.hpp"
+#include "model/stability.hpp"
 #include "core/state.hpp"
+
+#include <Eigen/Core>
 
 #include <memory>
 #include <string>
@@ -16,16 +21,24 @@ public:
     virtual ~Integrator() = default;
     virtual std::string name() const = 0;
     virtual int order() const = 0;
-    // Largest ω_max·dt that is stable for an undamped linear oscillator.
-    virtual double stability_limit() const = 0;
     // Advances `state` by dt. The ball moves with `ball_inverse_mass` (0 while it is held).
     virtual void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) = 0;
     // The state was changed from outside (velocities zeroed, ball released): drop cached forces.
     virtual void reset() {}
-    // Largest stable dt for this scene by the Gershgorin estimate (model/stability.hpp). Schemes
-    // that treat a term implicitly or subcycle it leave that term out.
-    virtual double dt_limit(const Scene& scene) const;
+
+    // One step of the scheme on one damped mode, as the matrix taking (x, v) to the next (x, v): the
+    // amplification matrix its stability condition comes from.
+    virtual Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const = 0;
+    // Largest dt for which every mode within the bounds is stable: the header's condition at the
+    // worst mode of the box [0, Ω²] × [0, Γ].
+    virtual double stable_dt(const ModeBounds& bounds) const = 0;
+    // stable_dt of the scene's bounds for a run of `duration` s: the largest dt the model accepts.
+    double dt_limit(const Scene& scene, double duration = kUnlimitedDuration) const;
 };
+
+// Smallest dt at which one mode's amplification matrix has a spectral radius above 1 (a geometric
+// scan up to dt_max, then bisection to 1e-9 relative); dt_max when none is found below it.
+double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, double dt_max);
 
 // Throws std::invalid_argument for an unknown name, listing the known ones.
 std::unique_ptr<Integrator> make_integrator(const std::string& name);

@@ -18,9 +18,10 @@ constexpr double kRunawayFactor = 100.0;
 }  // namespace
 
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
-    : model_(scene, run.threads), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt) {
+    : model_(scene, run.threads), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt),
+      duration_(run.duration) {
     if (!(dt_ > 0) || !std::isfinite(dt_)) throw std::invalid_argument("dt must be > 0");
-    if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, *integrator_);
+    if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, duration_, *integrator_);
     initial_energy_ = energy(scene, state_).total();
 }
 
@@ -56,35 +57,56 @@ void ModelEngine::remove_kinetic_energy() {
     integrator_->reset();
 }
 
+std::string ModelEngine::describe_node(int index) const {
+    const Scene& s = scene();
+    int t = 0;
+    while (t + 1 < static_cast<int>(s.trampolines.size()) && index >= s.node_offset(t + 1)) ++t;
+    const int local = index - s.node_offset(t), n = s.trampolines[t].n;
+    return s.describe_node(index) + " (ix " + std::to_string(local % n) + ", iy " + std::to_string(local / n) + ")";
+}
+
+void ModelEngine::fail(const std::string& what) const {
+    const ModeBounds bounds = mode_bounds(scene(), duration_);
+    std::ostringstream message;
+    message << "at t = " << state_.time << " s " << what << "; likely cause: dt = " << dt_
+            << " s is too large for the stiffest term (estimate " << integrator_->stable_dt(bounds) << " s, "
+            << bounds.describe() << ") or a contact deeper than the penalty can resolve";
+    throw SimulationError(message.str(), state_.time);
+}
+
 void ModelEngine::guard_against_blow_up() {
-    auto fail = [&](const std::string& what) {
-        const StabilityEstimate estimate = estimate_stability(scene());
-        std::ostringstream message;
-        message << "at t = " << state_.time << " s " << what << "; likely cause: dt = " << dt_
-                << " s is too large for the stiffest term (estimate " << integrator_->dt_limit(scene())
-                << " s from " << estimate.stiffest << ") or a contact deeper than the penalty can resolve";
-        throw SimulationError(message.str());
-    };
     if (!state_.ball_position.allFinite() || !state_.ball_velocity.allFinite()) fail("the ball has a non-finite state");
-    if (steps_ % kFiniteCheckInterval == 0) {
-        const auto& p = state_.position;
-        if (!p.all_finite()) {
-            for (int i = 0; i < p.size(); ++i)
-                if (!p.at(i).allFinite()) fail(scene().describe_node(i) + " has a non-finite position");
+    const Eigen::ArrayXd& inverse_mass = model_.inverse_mass();
+    if (steps_ % kFiniteCheckInterval == 0 && !(state_.position.all_finite() && state_.velocity.all_finite())) {
+        // Fixed nodes go non-finite too (their inverse mass 0 times an infinite force), so only a
+        // free node is named: the fastest at the last check, else the first non-finite one now.
+        std::ostringstream what;
+        if (fastest_free_ >= 0) {
+            what << describe_node(fastest_free_) << " diverged first (" << fastest_speed_ << " m/s at t = " << fastest_time_
+                 << " s, the fastest node then); the net is non-finite now";
+        } else {
+            int first = -1;
+            for (int i = 0; i < state_.position.size() && first < 0; ++i)
+                if (inverse_mass[i] > 0 && !(state_.position.at(i).allFinite() && state_.velocity.at(i).allFinite())) first = i;
+            what << (first >= 0 ? describe_node(first) : std::string("a node")) << " has a non-finite position";
         }
+        fail(what.str());
     }
     if (steps_ % kEnergyCheckInterval == 0) {
+        const auto& v = state_.velocity;
+        Eigen::Index fastest = 0;
+        const double speed2 = (v.x.square() + v.y.square() + v.z.square()).maxCoeff(&fastest);
+        if (speed2 > 0 && inverse_mass[fastest] > 0) {   // fixed nodes never move
+            fastest_free_ = static_cast<int>(fastest);
+            fastest_speed_ = std::sqrt(speed2);
+            fastest_time_ = state_.time;
+        }
         const double now = energy(scene(), state_).total();
         if (now - initial_energy_ > kRunawayFactor * (std::abs(initial_energy_) + 1.0)) {
-            const auto& v = state_.velocity;
-            int fastest = 0;
-            double speed2 = -1;
-            for (int i = 0; i < v.size(); ++i)
-                if (v.at(i).squaredNorm() > speed2) { speed2 = v.at(i).squaredNorm(); fastest = i; }
             std::ostringstream what;
             what << "the energy ran away (" << now << " J from " << initial_energy_ << " J), fastest "
-                 << scene().describe_node(fastest)
-                 << " at " << std::sqrt(speed2) << " m/s";
+                 << (fastest_free_ >= 0 ? describe_node(fastest_free_) : std::string("node unknown")) << " at "
+                 << fastest_speed_ << " m/s";
             fail(what.str());
         }
     }

@@ -1,6 +1,7 @@
 // Engine `model`: the hand-written spring–dashpot net and penalty ball, stepped by a named
-// integrator. Refuses an unstable dt before it starts and stops a run that goes non-finite or
-// gains energy without bound, naming the time, the node and the likely cause.
+// integrator. Refuses an unstable dt before it starts (StabilityRefusal) and stops a run that goes
+// non-finite or gains energy without bound (SimulationError), naming the time, the free node that
+// diverged first and the likely cause.
 #pragma once
 
 #include "core/engine.hpp"
@@ -12,14 +13,20 @@
 
 namespace tramp {
 
+// A run that blew up: the message says when, where and why; time() is the simulated time (s).
 class SimulationError : public std::runtime_error {
 public:
-    using std::runtime_error::runtime_error;
+    SimulationError(const std::string& message, double time) : std::runtime_error(message), time_(time) {}
+    double time() const { return time_; }
+
+private:
+    double time_;
 };
 
 class ModelEngine final : public Engine {
 public:
-    // Throws std::invalid_argument for a bad scene, an unknown integrator or an unstable dt.
+    // Throws std::invalid_argument for a bad scene or an unknown integrator, StabilityRefusal (an
+    // invalid_argument) for a dt above the estimate of a run of run.duration seconds.
     ModelEngine(const Scene& scene, const RunSettings& run);
 
     std::string name() const override { return "model"; }
@@ -39,6 +46,9 @@ public:
 private:
     bool ball_free_at(double time) const;
     void guard_against_blow_up();
+    [[noreturn]] void fail(const std::string& what) const;
+    // "node 24 of trampoline 0 (ix 3, iy 3)".
+    std::string describe_node(int index) const;
 
     ForceModel model_;
     std::unique_ptr<Integrator> integrator_;
@@ -46,7 +56,12 @@ private:
     double dt_;
     long steps_ = 0;
     bool released_ = false;
+    double duration_;
     double initial_energy_ = 0;
+    // The fastest free node at the last energy check: where a blow-up that goes non-finite before
+    // the next check started (every node is non-finite a few steps after the first).
+    int fastest_free_ = -1;
+    double fastest_speed_ = 0, fastest_time_ = 0;
 };
 
 }  // namespace tramp

@@ -5,34 +5,193 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <stdexcept>
+#include <vector>
 
 namespace tramp {
 
-StabilityEstimate estimate_stability(const Scene& scene) {
-    StabilityEstimate estimate;
-    const double contact_stiffness = scene.ball ? scene.ball->contact_stiffness : 0.0;
+namespace {
+
+// Free neighbours of the free node with the most of them: every free node has four links, and its
+// Gershgorin row counts each link once on the diagonal and once more towards a free neighbour.
+// Largest eigenvalue of the link Laplacian of an n×n grid's free nodes (boundary fixed):
+// 4 + 4·cos(π/(n − 1)), below the Gershgorin row sum 8 of a node with four free neighbours (4 for
+// n = 3, 6 for n = 4).
+double laplacian_max(int n) { return 4.0 + 4.0 * std::cos(3.14159265358979323846 / (n - 1)); }
+
+// Distance from a world point to the flat plate of `t` (the square of its nodes at t = 0).
+double distance_to_plate(const TrampolineSpec& t, const Vec3& point) {
+    const Vec3 local = t.to_local(point);
+    const double h = t.half_width();
+    const double du = std::max(0.0, std::abs(local.x()) - h), dv = std::max(0.0, std::abs(local.y()) - h);
+    return std::sqrt(du * du + dv * dv + local.z() * local.z());
+}
+
+// A lower bound on the distance between two flat plates: a 33 × 33 grid of points on the first,
+// each exact to the second, less half a grid cell's diagonal (distance is 1-Lipschitz).
+double distance_between_plates(const TrampolineSpec& a, const TrampolineSpec& b) {
+    constexpr int kSamples = 32;
+    const double h = a.half_width(), cell = 2 * h / kSamples;
+    double nearest = INFINITY;
+    for (int i = 0; i <= kSamples; ++i)
+        for (int j = 0; j <= kSamples; ++j)
+            nearest = std::min(nearest, distance_to_plate(b, a.to_world(-h + i * cell, -h + j * cell, 0)));
+    return std::max(0.0, nearest - cell * std::sqrt(0.5));
+}
+
+std::string number(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+}
+
+}  // namespace
+
+double node_excursion_bound(const TrampolineSpec& t, double gravity) {
+    if (!(t.stiffness > 0)) return INFINITY;
+    const double pi = 3.14159265358979323846;
+    const double free = static_cast<double>(t.n - 2) * (t.n - 2);
+    const double links = static_cast<double>(t.link_count());
+    const double sine = std::sin(pi / (2.0 * (t.n - 1)));
+    const double lambda_min = 8.0 * t.stiffness * sine * sine;
+    const double b = t.node_mass * std::abs(gravity) * std::sqrt(free);
+    const double s = t.spacing, rest = t.rest_length;
+    // a·|u|² − b·|u| − Q ≤ 0 with a = (1 − ε)·λmin/2: the largest root, for the best ε in (0, 1).
+    auto bound_for = [&](double epsilon) {
+        const double a = 0.5 * (1 - epsilon) * lambda_min;
+        const double root = epsilon > 0 ? std::sqrt(epsilon) * s - rest / std::sqrt(epsilon) : 0.0;
+        const double q = 0.5 * t.stiffness * links * root * root;
+        return (b + std::sqrt(b * b + 4 * a * q)) / (2 * a);
+    };
+    double best = rest == 0 ? bound_for(0.0) : INFINITY;
+    if (rest > 0) {
+        if (rest < s) best = bound_for(rest / s);
+        for (int i = 1; i < 400; ++i) best = std::min(best, bound_for(i / 400.0));
+    }
+    return 2.0 * best;
+}
+
+int nodes_within_radius(const TrampolineSpec& t, double radius) {
+    const double rho = radius / t.spacing;
+    const double all = static_cast<double>(t.n) * t.n;
+    // A large disk: every node's unit cell around it lies in the disk grown by half a diagonal.
+    if (rho > 12) return static_cast<int>(std::min(all, std::ceil(3.14159265358979323846 * std::pow(rho + std::sqrt(0.5), 2))));
+    // Exactly: a disk holding the most lattice points can be moved until two of them lie on its
+    // circle (or it holds at most one), so the circles of radius ρ through the origin and a point q
+    // within 2ρ cover every best placement.
+    const int reach = static_cast<int>(std::ceil(2 * rho)) + 1;
+    const double limit = rho * rho * (1 + 1e-12);
+    auto count_at = [&](double cx, double cy) {
+        int count = 0;
+        for (int i = static_cast<int>(std::floor(cx - rho)); i <= static_cast<int>(std::ceil(cx + rho)); ++i)
+            for (int j = static_cast<int>(std::floor(cy - rho)); j <= static_cast<int>(std::ceil(cy + rho)); ++j)
+                if ((i - cx) * (i - cx) + (j - cy) * (j - cy) <= limit) ++count;
+        return count;
+    };
+    int most = 1;
+    for (int qx = 0; qx <= reach; ++qx)
+        for (int qy = -reach; qy <= reach; ++qy) {
+            const double d2 = double(qx) * qx + double(qy) * qy;
+            if (d2 == 0 || d2 > 4 * rho * rho) continue;
+            const double along = std::sqrt(std::max(0.0, rho * rho / d2 - 0.25));   // from the midpoint, per unit |q|
+            for (double side : {-1.0, 1.0})
+                most = std::max(most, count_at(0.5 * qx - side * along * qy, 0.5 * qy + side * along * qx));
+        }
+    return static_cast<int>(std::min<double>(all, most));
+}
+
+bool ball_can_reach_a_net(const Scene& scene, double duration) {
+    if (!scene.ball) return false;
+    if (!std::isfinite(duration)) return true;
+    const BallSpec& ball = *scene.ball;
+    std::vector<double> reach;
+    for (const auto& t : scene.trampolines) reach.push_back(ball.radius + node_excursion_bound(t, scene.gravity));
+    const double flight = std::max(0.0, duration - ball.release_time);
+    // Speed is convex along a parabola: its largest value is at an end.
+    const Vec3 end_velocity = ball.velocity - Vec3(0, 0, scene.gravity * flight);
+    const double speed = std::max(ball.velocity.norm(), end_velocity.norm());
+    constexpr int kSamples = 4096;
+    const double step = flight / kSamples;
+    const double margin = 0.5 * speed * step;
+    for (int k = 0; k <= kSamples; ++k) {
+        const double tau = k * step;
+        const Vec3 p = ball.position + tau * ball.velocity - Vec3(0, 0, 0.5 * scene.gravity * tau * tau);
+        for (std::size_t t = 0; t < scene.trampolines.size(); ++t)
+            if (distance_to_plate(scene.trampolines[t], p) - margin <= reach[t]) return true;
+        if (flight == 0) break;
+    }
+    return false;
+}
+
+ModeBounds mode_bounds(const Scene& scene, double duration) {
+    ModeBounds b;
+    double lightest = INFINITY;
     for (std::size_t i = 0; i < scene.trampolines.size(); ++i) {
-        const auto& t = scene.trampolines[i];
-        const double link_norm = t.stiffness * std::max(1.0, std::abs(1.0 - t.rest_length / t.spacing));
-        const double omega = std::sqrt((8.0 * link_norm + 2.0 * contact_stiffness) / t.node_mass);
-        if (omega > estimate.omega_max) {
-            std::ostringstream why;
-            why << "links of " << t.stiffness << " N/m";
-            if (contact_stiffness > 0) why << " and contact_stiffness " << contact_stiffness << " N/m";
-            why << " on a " << t.node_mass << " kg node of trampoline " << i;
-            estimate = {omega, why.str()};
+        const TrampolineSpec& t = scene.trampolines[i];
+        lightest = std::min(lightest, t.node_mass);
+        const double rows = laplacian_max(t.n);
+        const double stretch = 1.0 - t.rest_length / t.spacing;
+        const double link_norm = t.stiffness * std::max(1.0, std::abs(stretch));
+        const double omega2 = rows * link_norm / t.node_mass;
+        const std::string net = " on " + number(t.node_mass) + " kg nodes of trampoline " + std::to_string(i);
+        if (omega2 > b.omega2_links) {
+            b.omega2_links = omega2;
+            b.links_from = "links of " + number(t.stiffness) + " N/m" +
+                           (t.rest_length > 0 ? " (rest length " + number(t.rest_length) + " m)" : std::string()) + net;
+        }
+        b.omega2_compression = std::max(b.omega2_compression, rows * t.stiffness * std::max(0.0, -stretch) / t.node_mass);
+        const double damping = rows * t.damping / t.node_mass;
+        if (damping > b.damping) {
+            b.damping = damping;
+            b.damping_from = "dashpots of " + number(t.damping) + " N*s/m" + net;
         }
     }
-    if (scene.ball && contact_stiffness > 0) {
-        const double omega = std::sqrt(2.0 * contact_stiffness / scene.ball->mass);
-        if (omega > estimate.omega_max) {
-            std::ostringstream why;
-            why << "contact_stiffness " << contact_stiffness << " N/m on the " << scene.ball->mass << " kg ball";
-            estimate = {omega, why.str()};
-        }
+    if (!scene.ball || !(scene.ball->contact_stiffness > 0)) {
+        b.contact_from = "no contact";
+        return b;
     }
-    return estimate;
+    const BallSpec& ball = *scene.ball;
+    b.contact_reachable = ball_can_reach_a_net(scene, duration);
+    if (!b.contact_reachable) {
+        b.contact_from = "no contact: the ball cannot reach a net within " + number(duration) + " s";
+        return b;
+    }
+    // Nodes in contact at once: those of one net within the radius, plus those of every net close
+    // enough for the ball to touch both.
+    const int nets = static_cast<int>(scene.trampolines.size());
+    std::vector<int> held(nets);
+    std::vector<double> excursion(nets);
+    for (int t = 0; t < nets; ++t) {
+        held[t] = nodes_within_radius(scene.trampolines[t], ball.radius);
+        excursion[t] = node_excursion_bound(scene.trampolines[t], scene.gravity);
+    }
+    for (int t = 0; t < nets; ++t) {
+        int together = held[t];
+        for (int u = 0; u < nets; ++u)
+            if (u != t && distance_between_plates(scene.trampolines[t], scene.trampolines[u]) <=
+                              2 * ball.radius + excursion[t] + excursion[u])
+                together += held[u];
+        b.contact_nodes = std::max(b.contact_nodes, together);
+    }
+    b.omega2_contact = ball.contact_stiffness * (1.0 / lightest + b.contact_nodes / ball.mass);
+    b.omega2_contact_pair = ball.contact_stiffness * (1.0 / lightest + 1.0 / ball.mass);
+    b.contact_from = "contact_stiffness " + number(ball.contact_stiffness) + " N/m, up to " +
+                     std::to_string(b.contact_nodes) + " nodes under the " + number(ball.mass) + " kg ball";
+    return b;
+}
+
+std::string ModeBounds::describe() const {
+    std::ostringstream s;
+    s << "omega_max = " << std::sqrt(omega2()) << " rad/s from " << (links_from.empty() ? "no links" : links_from) << "; "
+      << contact_from;
+    if (damping > 0) s << "; damping up to " << damping << " 1/s from " << damping_from;
+    return s.str();
+}
+
+double leapfrog_dt(double omega2, double damping, double bound) {
+    // The positive root of Ω²h² + 2Γh − bound, written without cancellation.
+    if (!(bound > 0)) return 0;
+    const double root = damping + std::sqrt(damping * damping + bound * omega2);
+    return root > 0 ? bound / root : INFINITY;
 }
 
 double suggested_dt(double dt_limit) {
@@ -43,18 +202,18 @@ double suggested_dt(double dt_limit) {
     return decade;
 }
 
-void require_stable_dt(const Scene& scene, double dt, const Integrator& integrator) {
+void require_stable_dt(const Scene& scene, double dt, double duration, const Integrator& integrator) {
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("dt must be > 0 (got " + std::to_string(dt) + ")");
-    const double limit = integrator.dt_limit(scene);
+    const ModeBounds bounds = mode_bounds(scene, duration);
+    const double limit = integrator.stable_dt(bounds);
     if (dt <= limit) return;
-    const StabilityEstimate estimate = estimate_stability(scene);
     std::ostringstream message;
-    message << "dt = " << dt << " s exceeds the stability estimate " << limit << " s of " << integrator.name()
-            << " (omega_max = " << estimate.omega_max << " rad/s from " << estimate.stiffest << ")";
+    message << "dt = " << dt << " s exceeds the stability estimate " << limit << " s of " << integrator.name() << " ("
+            << bounds.describe() << ")";
     // A stiffness near the double range overflows ω_max, and then no dt > 0 would do.
-    if (limit > 0) message << "; use dt <= " << suggested_dt(limit);
+    if (limit > 0 && std::isfinite(limit)) message << "; use dt <= " << suggested_dt(limit);
     else message << "; no dt > 0 is stable: lower that stiffness or raise the node mass";
-    throw std::invalid_argument(message.str());
+    throw StabilityRefusal(message.str());
 }
 
 }  // namespace tramp

@@ -36,6 +36,13 @@ void SymplecticEuler::RowUpdate::consume_row(State& state, int first, int count,
     kick_drift(*model, first, count, dt, fx, fy, fz, state);
 }
 
+Eigen::Matrix2d SymplecticEuler::amplification(const DampedMode& mode, double h) const {
+    const double w2 = mode.omega2(), damp = 1 - mode.two_gamma * h;
+    Eigen::Matrix2d a;
+    a << 1 - w2 * h * h, h * damp, -w2 * h, damp;
+    return a;
+}
+
 void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     Vec3 ball_force;
     const bool row_sweep = passes_ == Passes::row_sweep ||

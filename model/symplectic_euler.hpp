@@ -1,6 +1,14 @@
 // symplectic_euler — the seed's scheme (spec §2): every force from the state at t, then every free
 // velocity U += dt·F/m, then every position X += dt·U with the new velocity.
-// Order 1. Stable for ω_max·dt < 2 on an undamped oscillator.
+// Order 1.
+//
+// Stability, from the amplification matrix on a damped mode x'' + 2γ·x' + ω²·x = 0 (h = dt):
+//   v' = (1 − 2γh)·v − ω²h·x,  x' = x + h·v'   →   A = [[1 − ω²h², h(1 − 2γh)], [−ω²h, 1 − 2γh]],
+//   det A = 1 − 2γh, tr A = 2 − ω²h² − 2γh. Both eigenvalues lie in the unit disk (Jury) iff
+//   |det A| < 1 and |tr A| < 1 + det A, that is  ω²·h² + 2·(2γ)·h < 4  (ω·h < 2 without dashpots;
+//   2γ·h < 2 without springs). The condition grows with ω² and 2γ, so on the scene's box of modes
+//   the worst is its corner: dt < 4/(Γ + √(Γ² + 4Ω²)) (leapfrog_dt), with Ω² links and contact.
+//   Modes of negative stiffness (compressed links) grow in the continuous system too; no dt helps.
 //
 // Two ways to run the same arithmetic (the same bits): whole-net passes, ForceModel::evaluate then
 // one update loop per axis; or a row sweep (row_sweep.hpp) that updates each row as soon as its
@@ -24,9 +32,10 @@ public:
 
     std::string name() const override { return "symplectic_euler"; }
     int order() const override { return 1; }
-    double stability_limit() const override { return 2.0; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
     void reset() override { sweep_.forget_drift_bounds(); }
+    Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;
+    double stable_dt(const ModeBounds& bounds) const override { return leapfrog_dt(bounds.omega2(), bounds.damping); }
 
 private:
     struct RowUpdate final : RowForceConsumer {

@@ -14,6 +14,13 @@ void kick(const ForceModel& model, double ball_inverse_mass, const Forces& f, do
 
 }  // namespace
 
+Eigen::Matrix2d VelocityVerlet::amplification(const DampedMode& mode, double h) const {
+    const double w2 = mode.omega2(), damp = 1 - mode.two_gamma * h;
+    Eigen::Matrix2d a;
+    a << 1 - w2 * h * h, h * damp, -w2 * h, damp;
+    return a;
+}
+
 void VelocityVerlet::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     if (!forces_valid_) model.evaluate(state, forces_);
     kick(model, ball_inverse_mass, forces_, dt / 2, state);

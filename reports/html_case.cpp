@@ -67,7 +67,7 @@ std::string checks_table(const RunData& data, const std::string& name) {
         passed += k->passed();
     }
     return "<h3>Checks: " + std::to_string(passed) + " of " + std::to_string(checks.size()) + " passed</h3>\n" +
-           table(check_header(false), rows, classes, 4);
+           table(check_header(false), rows, classes, 5);
 }
 
 std::string figures(const RunData& data, const CaseData& c) {

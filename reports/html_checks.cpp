@@ -10,6 +10,7 @@ namespace tramp::reports::html {
 
 std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
     std::vector<std::string> row = {c.status, c.case_name, c.metric, c.reference, c.candidate,
+                                    c.reason.empty() ? "—" : c.reason,
                                     display_number(c.reference_value), display_number(c.candidate_value),
                                     display_number(c.difference), display_number(c.tolerance) + " " + c.kind,
                                     c.ratio() ? display_number(*c.ratio(), 3) : "—"};
@@ -19,7 +20,7 @@ std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
 
 std::vector<std::string> check_header(bool with_case) {
     std::vector<std::string> header = {"status",          "case",       "metric",    "reference",
-                                       "candidate",       "reference value", "candidate value", "difference",
+                                       "candidate",       "why missing", "reference value", "candidate value", "difference",
                                        "tolerance",       "difference / tolerance"};
     if (!with_case) header.erase(header.begin() + 1);
     return header;
@@ -42,7 +43,27 @@ std::string checks_section(const RunData& data) {
         }
     if (rows.empty())
         return s + "<p>Every check passed; each case's section below lists its checks with their values.</p>\n</section>\n";
-    return s + "<h3>Failed checks</h3>\n" + table(check_header(), rows, classes, 5) + "</section>\n";
+    return s + "<h3>Failed checks</h3>\n" + table(check_header(), rows, classes, 6) + "</section>\n";
+}
+
+std::string stability_section(const RunData& data) {
+    const auto rows = hard_case_rows(data);
+    if (rows.empty()) return "";
+    std::vector<std::vector<std::string>> cells;
+    std::vector<std::string> classes;
+    for (const auto& r : rows) {
+        cells.push_back({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
+                         r.margin ? "×" + display_number(*r.margin, 3) : "—",
+                         r.estimate_margin ? "×" + display_number(*r.estimate_margin, 3) : "—"});
+        classes.push_back(r.as_expected ? "pass" : "fail");
+    }
+    return "<section id=\"stability\">\n<h2>Stability on hard cases</h2>\n"
+           "<p>Every case tagged <code>hard</code>: what its checks in checks.csv expect, what the model did, its "
+           "largest energy gain, and the stability map's margins: the largest stable dt (tramp sweep, "
+           "stability_map.csv) and the estimate the model enforces, each over the case's dt.</p>\n" +
+           table({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}, cells,
+                 classes, 3) +
+           "</section>\n";
 }
 
 }  // namespace tramp::reports::html

@@ -53,6 +53,7 @@ td.num, th.num { text-align: right; font-variant-numeric: tabular-nums; white-sp
 tr.fail td { background: #fbe9df; }
 tr.pass td:first-child { color: #00664a; font-weight: bold; }
 tr.fail td:first-child { color: #8a3d00; font-weight: bold; }
+ul.failures { margin: 4px 0 10px; font-size: 13px; color: #8a3d00; }
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 2px 14px; margin: 6px 0 10px; font-size: 13px; }
 dl.facts dt { font-weight: bold; }
 dl.facts dd { margin: 0; }
@@ -73,6 +74,7 @@ std::string render_html(const RunData& data) {
     page += html::summary_section(data);
     page += html::contents_section(data);
     page += html::checks_section(data);
+    page += html::stability_section(data);
     for (std::size_t i = 0; i < data.cases.size(); ++i) page += html::case_section(data, i);
     page += html::studies_section(data);
     return page + "</body>\n</html>\n";

@@ -25,6 +25,7 @@ std::vector<std::string> check_header(bool with_case = true);
 std::string summary_section(const RunData& data);   // verdict, worst discrepancy, provenance
 std::string contents_section(const RunData& data);  // links to every section
 std::string checks_section(const RunData& data);    // chart and table of every check
+std::string stability_section(const RunData& data); // one row per hard case (empty without any)
 std::string case_section(const RunData& data, std::size_t index);
 std::string studies_section(const RunData& data);   // work precision, bench, stability (if any)
 

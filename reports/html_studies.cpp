@@ -2,6 +2,7 @@
 // when its table is in OUT.
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
+#include "reports/number_format.hpp"
 #include "reports/svg.hpp"
 
 #include <algorithm>
@@ -25,11 +26,41 @@ std::string studies_section(const RunData& data) {
         s += "<h3>Benchmark (bench.csv)</h3>\n<figure>\n" + bench_chart(data.bench) +
              "<figcaption>Node-steps per second against the number of nodes per net; flat lines scale "
              "linearly.</figcaption>\n</figure>\n";
-    if (!data.stability.empty())
+    if (!data.stability.empty()) {
         s += "<h3>Stability map (stability_map.csv)</h3>\n<figure>\n" + stability_chart(data.stability) +
              "<figcaption>Largest time step that stayed stable (solid) and the integrator's estimate "
              "(dashed) against the contact stiffness; the estimate should stay below the solid line.</figcaption>\n"
              "</figure>\n";
+        // Measured over estimate, per case and integrator: below 1 the estimate would be unsafe.
+        std::vector<std::string> cases, integrators;
+        for (const auto& p : data.stability) {
+            if (std::find(cases.begin(), cases.end(), p.case_name) == cases.end()) cases.push_back(p.case_name);
+            if (std::find(integrators.begin(), integrators.end(), p.integrator) == integrators.end())
+                integrators.push_back(p.integrator);
+        }
+        std::vector<std::string> header = {"case"};
+        header.insert(header.end(), integrators.begin(), integrators.end());
+        std::vector<std::vector<std::string>> rows;
+        std::vector<std::string> classes;
+        for (const auto& c : cases) {
+            std::vector<std::string> row = {c};
+            bool unsafe = false;
+            for (const auto& i : integrators) {
+                std::string cell = "—";
+                for (const auto& p : data.stability)
+                    if (p.case_name == c && p.integrator == i) {
+                        cell = (p.capped ? "≥ " : "") + display_number(p.ratio(), 3);
+                        unsafe = unsafe || p.ratio() < 1;
+                    }
+                row.push_back(cell);
+            }
+            rows.push_back(std::move(row));
+            classes.push_back(unsafe ? "fail" : "");
+        }
+        s += "<p>Largest stable dt over the estimate, per case and integrator (≥: still stable at the largest dt "
+             "tried). Above 1 the estimate is safe; the larger, the more conservative.</p>\n" +
+             table(header, rows, classes, 1);
+    }
     return s + "</section>\n";
 }
 

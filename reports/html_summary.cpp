@@ -22,6 +22,13 @@ std::string bullet_text(const RunData& data) {
 
 std::string summary_section(const RunData& data) {
     std::string s = "<section id=\"summary\">\n";
+    // Failed jobs first: every check that needed them failed for that reason.
+    if (!data.failures.empty()) {
+        s += "<div class=\"verdict fail\">" + std::to_string(data.failures.size()) +
+             (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + " (failures.csv)</div>\n<ul class=\"failures\">\n";
+        for (const auto& f : data.failures) s += "<li>" + xml_escape(failure_line(f)) + "</li>\n";
+        s += "</ul>\n";
+    }
     if (!data.checks) {
         s += "<div class=\"verdict none\">No checks in this output: it was written by <code>tramp run</code>; "
              "<code>tramp validate</code> judges the checks.</div>\n";
@@ -52,6 +59,7 @@ std::string summary_section(const RunData& data) {
 
 std::string contents_section(const RunData& data) {
     std::string s = "<nav>\n<h2>Contents</h2>\n<ul>\n<li><a href=\"#checks\">Checks</a></li>\n";
+    if (!hard_case_rows(data).empty()) s += "<li><a href=\"#stability\">Stability on hard cases</a></li>\n";
     for (std::size_t i = 0; i < data.cases.size(); ++i)
         s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escape(data.cases[i].name) + "</a></li>\n";
     if (!data.work_precision.empty() || !data.bench.empty() || !data.stability.empty())

@@ -45,6 +45,13 @@ std::string rule(std::size_t columns, std::size_t numeric_from) {
 
 std::string render_markdown(const RunData& data) {
     std::string md = "# trampoline-validate report\n\n";
+    // Failed jobs first: every check that needed them failed for that reason.
+    if (!data.failures.empty()) {
+        md += "❌ **" + std::to_string(data.failures.size()) +
+              (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + "** (failures.csv):\n\n";
+        for (const auto& f : data.failures) md += "- " + cell(failure_line(f)) + "\n";
+        md += "\n";
+    }
     if (data.checks) {
         const CheckTotals t = check_totals(*data.checks);
         md += std::string(t.failed == 0 ? "✅" : "❌") + " **" + std::to_string(t.passed) + " passed, " +
@@ -73,14 +80,25 @@ std::string render_markdown(const RunData& data) {
         if (failed.empty()) {
             md += "None.\n\n";
         } else {
-            md += row({"check", "status", "reference value", "candidate value", "difference", "tolerance", "difference / tolerance"});
-            md += rule(7, 2);
+            md += row({"check", "status", "reference value", "candidate value", "difference", "tolerance", "difference / tolerance",
+                       "why missing"});
+            md += rule(8, 2);
             for (const CheckOutcome* c : failed)
                 md += row({c->id(), c->status, display_number(c->reference_value), display_number(c->candidate_value),
                            display_number(c->difference), display_number(c->tolerance) + " " + c->kind,
-                           c->ratio() ? display_number(*c->ratio(), 3) : "—"});
+                           c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
             md += "\n";
         }
+    }
+
+    if (const auto hard = hard_case_rows(data); !hard.empty()) {
+        md += "## Stability on hard cases\n\n";
+        md += row({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}) + rule(6, 3);
+        for (const auto& r : hard)
+            md += row({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
+                       r.margin ? "×" + display_number(*r.margin, 3) : "—",
+                       r.estimate_margin ? "×" + display_number(*r.estimate_margin, 3) : "—"});
+        md += "\n";
     }
 
     md += "## Metrics by case\n\n";

@@ -1,4 +1,4 @@
-// run_info.csv, metrics.csv and checks.csv: the small tables at the top of a run's folder.
+// run_info.csv, metrics.csv, checks.csv and failures.csv: the small tables at the top of a run's folder.
 #include "reports/run_data.hpp"
 #include "reports/table_reader.hpp"
 
@@ -46,9 +46,18 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
         c.tolerance = t.number(i, "tolerance");
         c.kind = t.text(i, "kind");
         c.status = t.text(i, "status");
+        if (t.table().column("reason") >= 0) c.reason = t.text(i, "reason");
         checks.push_back(std::move(c));
     }
     return checks;
+}
+
+std::vector<FailureRecord> load_failures(const std::filesystem::path& path) {
+    const TableReader t(path, {"case", "engine", "stage", "time", "message"});
+    std::vector<FailureRecord> failures;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        failures.push_back({t.text(i, "case"), t.text(i, "engine"), t.text(i, "stage"), t.number(i, "time"), t.text(i, "message")});
+    return failures;
 }
 
 }  // namespace tramp::reports

@@ -42,6 +42,7 @@ RunData load_run(const fs::path& out) {
     data.metrics = load_metric_values(out / "metrics.csv");
     if (fs::exists(out / "run_info.csv")) data.info = load_run_info(out / "run_info.csv");
     if (fs::exists(out / "checks.csv")) data.checks = load_check_outcomes(out / "checks.csv");
+    if (fs::exists(out / "failures.csv")) data.failures = load_failures(out / "failures.csv");
     if (fs::exists(out / "cases" / "baseline.csv")) data.baseline = load_metric_values(out / "cases" / "baseline.csv");
     if (fs::exists(out / "work_precision.csv")) data.work_precision = load_work_precision(out / "work_precision.csv");
     if (fs::exists(out / "bench.csv")) data.bench = load_bench(out / "bench.csv");
@@ -58,6 +59,7 @@ RunData load_run(const fs::path& out) {
         if (seen.insert(name).second) names.push_back(name);
     };
     for (const auto& m : data.metrics) add(m.case_name);
+    for (const auto& f : data.failures) add(f.case_name);
     if (data.checks)
         for (const auto& c : *data.checks) add(c.case_name);
     // cases.csv order reads better than completion order; unknown names keep theirs, at the end.

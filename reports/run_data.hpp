@@ -26,6 +26,7 @@ struct CheckOutcome {
     double tolerance = 0;
     std::string kind;     // abs or rel
     std::string status;   // PASS, FAIL, MISSING
+    std::string reason;   // why a MISSING value is missing (empty in outputs older than the column)
     bool passed() const { return status == "PASS"; }
     // "seed_drop/rest_sag/exact/model", as the suite names a check.
     std::string id() const;
@@ -75,6 +76,17 @@ struct BenchPoint {
 struct StabilityPoint {
     std::string case_name, integrator;
     double contact_stiffness = 0, dt_estimate = 0, dt_largest_stable = 0;
+    double dt = 0;          // the case's own dt (s); 0 in maps older than the column
+    bool capped = false;    // still stable at the largest dt tried: dt_largest_stable is a lower bound
+    // dt_largest_stable / dt_estimate: above 1 the estimate is safe, and by how much it is loose.
+    double ratio() const { return dt_estimate > 0 ? dt_largest_stable / dt_estimate : 0; }
+};
+
+// One row of OUT/failures.csv: a stage of a job that produced no metrics, and why.
+struct FailureRecord {
+    std::string case_name, engine, stage;
+    double time = 0;   // s of simulated time; 0 when nothing ran
+    std::string message;
 };
 
 struct RunData {
@@ -82,6 +94,7 @@ struct RunData {
     std::map<std::string, std::string> info;        // OUT/run_info.csv
     std::vector<MetricValue> metrics;               // OUT/metrics.csv (required)
     std::optional<std::vector<CheckOutcome>> checks;   // OUT/checks.csv, written by validate only
+    std::vector<FailureRecord> failures;            // OUT/failures.csv (absent: none recorded)
     std::vector<MetricValue> baseline;              // OUT/cases/baseline.csv
     std::vector<CaseData> cases;                    // every case with a result, cases.csv order first
     std::vector<WorkPrecisionPoint> work_precision;
@@ -98,6 +111,7 @@ RunData load_run(const std::filesystem::path& out);
 std::map<std::string, std::string> load_run_info(const std::filesystem::path& path);
 std::vector<MetricValue> load_metric_values(const std::filesystem::path& path);
 std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path);
+std::vector<FailureRecord> load_failures(const std::filesystem::path& path);
 BallSeries load_ball(const std::filesystem::path& path);
 std::vector<SceneFrame> load_snapshots(const std::filesystem::path& path);
 std::vector<WorkPrecisionPoint> load_work_precision(const std::filesystem::path& path);

@@ -1,5 +1,7 @@
 #include "reports/summary.hpp"
 
+#include "reports/number_format.hpp"
+
 #include <algorithm>
 #include <cctype>
 
@@ -103,6 +105,82 @@ std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::strin
         for (const auto& c : *data.checks)
             if (c.case_name == case_name) found.push_back(&c);
     return found;
+}
+
+std::string failure_line(const FailureRecord& f) {
+    std::string line = f.case_name + " " + f.engine + ", ";
+    if (f.stage == "start")
+        line += f.message.find("exceeds the stability estimate") != std::string::npos ? "refused before the first step"
+                                                                                       : "could not start";
+    else
+        line += f.stage + " stage at t = " + display_number(f.time) + " s";
+    return line + ": " + f.message;
+}
+
+namespace {
+
+// What one check expects, in words.
+std::string expectation(const CheckOutcome& c) {
+    if (c.metric == "refused") return "refused before it starts";
+    const bool stated = !c.reference.empty() && (std::isdigit(static_cast<unsigned char>(c.reference[0])) ||
+                                                  c.reference[0] == '-' || c.reference[0] == '.');
+    const std::string tolerance = display_number(c.tolerance);
+    if (c.kind == "max")
+        return c.metric + " ≤ " + (stated && c.reference_value && *c.reference_value == 0 ? tolerance
+                                                                                       : c.reference + " + " + tolerance);
+    if (stated) return c.metric + " = " + c.reference + (c.tolerance > 0 ? " ± " + tolerance : "");
+    return c.metric + " within " + tolerance + (c.kind == "rel" ? " (rel)" : "") + " of " + c.reference;
+}
+
+std::optional<double> metric_of(const RunData& data, const std::string& case_name, const std::string& engine,
+                                const std::string& metric) {
+    for (const auto& m : data.metrics)
+        if (m.case_name == case_name && m.engine == engine && m.metric == metric) return m.value;
+    return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<HardCaseRow> hard_case_rows(const RunData& data) {
+    std::vector<HardCaseRow> rows;
+    for (const auto& c : data.cases) {
+        if (!c.spec || !c.spec->has_tag("hard")) continue;
+        HardCaseRow row;
+        row.case_name = c.name;
+        const auto checks = checks_of(data, c.name);
+        int passed = 0;
+        for (const CheckOutcome* k : checks) {
+            if (k->candidate != "model") continue;
+            row.expected += (row.expected.empty() ? "" : "; ") + expectation(*k);
+        }
+        for (const CheckOutcome* k : checks) passed += k->passed();
+        if (row.expected.empty()) row.expected = "—";
+        std::vector<const FailureRecord*> failed;
+        for (const auto& f : data.failures)
+            if (f.case_name == c.name) failed.push_back(&f);
+        const bool refused = metric_of(data, c.name, "model", "refused").value_or(0) == 1;
+        if (refused) {
+            row.happened = "refused: the dt is above the stability estimate";
+        } else if (!failed.empty()) {
+            row.happened = "failed: " + failure_line(*failed.front());
+        } else if (metric_of(data, c.name, "model", "steps")) {
+            row.happened = "ran " + display_number(c.spec->run.duration) + " s";
+            for (const char* m : {"passed_through", "max_contacts"})
+                if (const auto v = metric_of(data, c.name, "model", m)) row.happened += std::string(", ") + m + " " + display_number(*v);
+        } else {
+            row.happened = "no model run in this output";
+        }
+        row.happened += " (" + std::to_string(passed) + " of " + std::to_string(checks.size()) + " checks passed)";
+        row.as_expected = !checks.empty() && passed == static_cast<int>(checks.size()) && failed.empty();
+        row.energy_gain = metric_of(data, c.name, "model", "max_energy_gain");
+        for (const auto& p : data.stability)
+            if (p.case_name == c.name && p.integrator == c.spec->run.integrator && c.spec->run.dt > 0) {
+                row.margin = p.dt_largest_stable / c.spec->run.dt;
+                row.estimate_margin = p.dt_estimate / c.spec->run.dt;
+            }
+        rows.push_back(std::move(row));
+    }
+    return rows;
 }
 
 }  // namespace tramp::reports

@@ -39,4 +39,21 @@ std::vector<double> apex_values(const RunData& data, const std::string& case_nam
 // The checks of one case, in checks.csv order.
 std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::string& case_name);
 
+// "seed_rest model, dynamic stage at t = 1.536 s: …", or "… refused before the first step: …": how
+// the header names a failure.
+std::string failure_line(const FailureRecord& f);
+
+// One row of the stability section: a case tagged `hard`, what its checks expect of it, what
+// happened, its energy gain and how far its dt is from the largest stable dt of the stability map.
+struct HardCaseRow {
+    std::string case_name;
+    std::string expected;                   // from its checks: "passed_through = 1; max_energy_gain ≤ 0.2"
+    std::string happened;                   // "ran: …", "refused: …", "failed: …"
+    bool as_expected = false;               // every check of the case passed and nothing else failed
+    std::optional<double> energy_gain;      // max_energy_gain of the model
+    std::optional<double> margin;           // dt_largest_stable / dt, from stability_map.csv
+    std::optional<double> estimate_margin;  // dt_estimate / dt, from stability_map.csv
+};
+std::vector<HardCaseRow> hard_case_rows(const RunData& data);
+
 }  // namespace tramp::reports

@@ -14,6 +14,7 @@ add_library(tramp_suite
   sweep.cpp
   bench.cpp
   stability_map.cpp
+  validation.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,6 +3,7 @@
 #include "suite/csv.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -58,8 +59,20 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         if (!known) throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
-        require_one_of(table, reference, "reference", {"exact", "bullet", "model", "baseline"});
         c.reference = reference.text;
+        const bool figure = !reference.text.empty() &&
+                            (std::isdigit(static_cast<unsigned char>(reference.text[0])) || reference.text[0] == '-' ||
+                             reference.text[0] == '+' || reference.text[0] == '.');
+        if (figure) {
+            try {
+                c.stated = csv::parse_number(reference, table.file, "reference");
+            } catch (const csv::Error&) {
+                throw InputError(at(table.file, reference) + ": column 'reference': " + csv::quoted_for_message(reference.text) +
+                                 " is neither an engine (exact, bullet, model), baseline nor a finite number");
+            }
+        } else {
+            require_one_of(table, reference, "reference", {"exact", "bullet", "model", "baseline"});
+        }
         const csv::Cell& candidate = cell(table, row, "candidate");
         require_one_of(table, candidate, "candidate", {"exact", "bullet", "model"});
         c.candidate = candidate.text;
@@ -67,7 +80,9 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");
         if (c.tolerance < 0) throw InputError(at(table.file, tolerance) + ": column 'tolerance' must be >= 0");
         const csv::Cell& kind = cell(table, row, "kind");
-        require_one_of(table, kind, "kind", {"abs", "rel"});
+        require_one_of(table, kind, "kind", {"abs", "rel", "max"});
+        if (c.kind == "rel" && c.stated && *c.stated == 0)
+            throw InputError(at(table.file, reference) + ": a relative check needs a reference other than 0");
         c.kind = kind.text;
         if (!ids.insert(c.id()).second) throw InputError(at(table.file, name) + ": duplicate check " + c.id());
         checks.push_back(c);
@@ -106,18 +121,69 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
     }
 }
 
-std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name) {
+std::vector<std::string> engines_of(const CheckSpec& check) {
     std::vector<std::string> engines;
-    auto add = [&](const std::string& e) {
-        if (e != "baseline" && std::find(engines.begin(), engines.end(), e) == engines.end()) engines.push_back(e);
-    };
-    for (const auto& c : checks)
-        if (c.case_name == name) {
-            add(c.reference);
-            add(c.candidate);
-        }
+    if (check.reference != "baseline" && !check.stated) engines.push_back(check.reference);
+    if (std::find(engines.begin(), engines.end(), check.candidate) == engines.end()) engines.push_back(check.candidate);
     return engines;
 }
+
+std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name) {
+    std::vector<std::string> engines;
+    for (const auto& c : checks)
+        if (c.case_name == name)
+            for (const auto& e : engines_of(c))
+                if (std::find(engines.begin(), engines.end(), e) == engines.end()) engines.push_back(e);
+    return engines;
+}
+
+Stages stages_needed(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine) {
+    Stages stages{false, false, false};
+    for (const auto& c : checks) {
+        if (c.case_name != name) continue;
+        const auto engines = engines_of(c);
+        if (std::find(engines.begin(), engines.end(), engine) == engines.end()) continue;
+        const std::string stage = stage_of(c.metric);
+        stages.rest = stages.rest || stage == "rest";
+        stages.loaded = stages.loaded || stage == "loaded";
+        stages.dynamic = stages.dynamic || stage == "dynamic";
+    }
+    return stages;
+}
+
+bool refusal_expected(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine) {
+    return std::any_of(checks.begin(), checks.end(), [&](const CheckSpec& c) {
+        return c.case_name == name && c.metric == "refused" && c.candidate == engine;
+    });
+}
+
+namespace {
+
+// Why `engine` has no value of `metric` for the case: the failure of the stage that makes it, the
+// note that names it, or that the job did not produce it.
+std::string why_missing(const CheckSpec& check, const std::string& engine, const std::vector<EngineResult>& results) {
+    const std::string stage = stage_of(check.metric);
+    for (const auto& r : results) {
+        if (r.case_name != check.case_name || r.engine != engine) continue;
+        for (const auto& f : r.failures)
+            if (f.stage == "start" || f.stage == stage) {
+                std::ostringstream why;
+                why << engine << " " << (f.stage == "start" ? "did not start" : f.stage + " failed");
+                if (f.time > 0) why << " at t = " << f.time << " s";
+                why << ": " << f.message;
+                return why.str();
+            }
+        for (const auto& note : r.notes) {
+            const std::string names = note.substr(0, note.find(':'));
+            if ((", " + names + ",").find(", " + check.metric + ",") != std::string::npos) return engine + ": " + note;
+        }
+        if (check.metric == "refused") return engine + " accepted the case's dt (no refusal)";
+        return engine + " did not produce " + check.metric;
+    }
+    return "no " + engine + " run of " + check.case_name;
+}
+
+}  // namespace
 
 CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResult>& results, const Baseline& baseline) {
     CheckResult r;
@@ -127,19 +193,30 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
             if (result.case_name == check.case_name && result.engine == engine) return find_metric(result.metrics, check.metric);
         return std::nullopt;
     };
-    if (check.reference == "baseline") {
+    if (check.stated) {
+        r.reference_value = check.stated;
+    } else if (check.reference == "baseline") {
         const auto it = baseline.find({check.case_name, check.candidate, check.metric});
         if (it != baseline.end()) r.reference_value = it->second;
+        else r.reason = "no baseline value for " + check.candidate + " (bless one with --update-baseline)";
     } else {
         r.reference_value = value_of(check.reference);
+        if (!r.reference_value) r.reason = why_missing(check, check.reference, results);
     }
     r.candidate_value = value_of(check.candidate);
+    if (!r.candidate_value) r.reason = why_missing(check, check.candidate, results);
     if (!r.reference_value || !r.candidate_value) {
         r.status = "MISSING";
         return r;
     }
-    r.difference = std::abs(*r.candidate_value - *r.reference_value);
-    if (check.kind == "rel") r.difference /= std::abs(*r.reference_value);
+    const double signed_difference = *r.candidate_value - *r.reference_value;
+    if (check.kind == "max") {
+        // NaN stays NaN (and fails); below the reference counts as 0.
+        r.difference = signed_difference > 0 || std::isnan(signed_difference) ? signed_difference : 0.0;
+    } else {
+        r.difference = std::abs(signed_difference);
+        if (check.kind == "rel") r.difference /= std::abs(*r.reference_value);
+    }
     // NaN differences fail: the comparison is written so that only a number within tolerance passes.
     r.pass = r.difference <= check.tolerance;
     r.status = r.pass ? "PASS" : "FAIL";
@@ -152,9 +229,9 @@ void write_check_results(const std::filesystem::path& path, const std::vector<Ch
     for (const auto& r : results)
         rows.push_back({r.spec.case_name, r.spec.metric, r.spec.reference, r.spec.candidate, number(r.reference_value),
                         number(r.candidate_value), r.status == "MISSING" ? "" : csv::format_number(r.difference),
-                        csv::format_number(r.spec.tolerance), r.spec.kind, r.status});
+                        csv::format_number(r.spec.tolerance), r.spec.kind, r.status, r.reason});
     csv::write_file_atomic(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value", "difference",
-                                  "tolerance", "kind", "status"}, rows);
+                                  "tolerance", "kind", "status", "reason"}, rows);
 }
 
 std::string format_check_line(const CheckResult& r) {
@@ -164,6 +241,7 @@ std::string format_check_line(const CheckResult& r) {
          << r.spec.reference << " -> " << r.spec.candidate << "  reference " << number(r.reference_value) << "  candidate "
          << number(r.candidate_value) << "  difference " << (r.status == "MISSING" ? "missing" : csv::format_number(r.difference))
          << "  tolerance " << csv::format_number(r.spec.tolerance) << " (" << r.spec.kind << ")";
+    if (!r.reason.empty()) line << "  because " << r.reason;
     return line.str();
 }
 

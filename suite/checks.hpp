@@ -17,10 +17,13 @@ namespace tramp {
 struct CheckSpec {
     std::string case_name;
     std::string metric;
-    std::string reference;   // exact, bullet, model, baseline
+    std::string reference;   // exact, bullet, model, baseline, or a stated figure (a number)
+    std::optional<double> stated;   // the figure, when `reference` is one
     std::string candidate;   // the engine judged
     double tolerance = 0;
-    std::string kind;        // abs or rel
+    // abs: |candidate − reference| ≤ tolerance; rel: that over |reference|; max: candidate ≤
+    // reference + tolerance (a bound: "max_energy_gain at most 0 + 0.2").
+    std::string kind;
     int line = 0;            // in checks.csv
     // "seed_drop/rest_sag/exact/model": unique per row, usable as a test name.
     std::string id() const;
@@ -42,13 +45,24 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results);
 struct CheckResult {
     CheckSpec spec;
     std::optional<double> reference_value, candidate_value;
-    double difference = 0;   // |candidate − reference|, divided by |reference| for kind rel
+    // |candidate − reference|, divided by |reference| for kind rel; for kind max how far the
+    // candidate is above the reference (0 below it).
+    double difference = 0;
     bool pass = false;
     std::string status;      // PASS, FAIL, or MISSING (a value that was not produced fails)
+    std::string reason;      // for MISSING: why the value is not there (the job's failure, or a note)
 };
+
+// The engines a check reads: its reference (unless baseline or a stated figure) and candidate.
+std::vector<std::string> engines_of(const CheckSpec& check);
 
 // Engines that must run for these checks on case `name`.
 std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name);
+// The stages (runner.hpp) engine `engine` must run on case `name` for these checks.
+Stages stages_needed(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine);
+// Whether a check expects this job's refusal (metric `refused` of that engine): the refusal is
+// then the result the checks judge, not a failure.
+bool refusal_expected(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine);
 
 CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResult>& results, const Baseline& baseline);
 

@@ -83,4 +83,10 @@ Metric passage_metric(const Trajectory& trajectory) {
     return {"passed_through", 0.0};
 }
 
+Metric contact_extent_metric(const Trajectory& trajectory) {
+    int most = 0;
+    for (const Sample& s : trajectory) most = std::max(most, s.contacts);
+    return {"max_contacts", static_cast<double>(most)};
+}
+
 }  // namespace tramp

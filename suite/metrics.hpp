@@ -44,4 +44,8 @@ namespace tramp {
 // back. A ball deep in a sagging net stays in front of its cell and does not count.
 Metric passage_metric(const Trajectory& trajectory);
 
+// `max_contacts` for a run with a ball: the most nodes in contact at one sample. A contact that
+// stays local touches a few nodes around the impact however fine the net (hard_fine).
+Metric contact_extent_metric(const Trajectory& trajectory);
+
 }  // namespace tramp

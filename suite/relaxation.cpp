@@ -38,7 +38,10 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
         engine.step();
         const State& s = engine.state();
         result.max_speed = max_speed(s);
-        if (!std::isfinite(result.max_speed)) return result;
+        if (!std::isfinite(result.max_speed)) {
+            result.diverged = true;
+            return result;
+        }
         // Right after a reset the speed is dt·|F|/m: below the tolerance only at equilibrium.
         if (result.max_speed < speed_tolerance) {
             result.converged = true;

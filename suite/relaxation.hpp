@@ -14,6 +14,7 @@ struct RelaxationResult {
     long steps = 0;
     double max_speed = 0;   // m/s, after the last step
     bool ball_left_the_net = false;   // stopped: the ball was out of contact for 1 s
+    bool diverged = false;            // stopped: a speed went non-finite (the step is unstable)
 };
 
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);

@@ -11,9 +11,13 @@
 #include "suite/parallel.hpp"
 #include "suite/vtk_frames.hpp"
 
+#include "model/model_engine.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <mutex>
+#include <sstream>
 
 namespace tramp {
 
@@ -33,25 +37,68 @@ Sample sample_of(const Engine& engine) {
             energy(engine.scene(), s).total(), ball_behind_net(engine.scene(), s)};
 }
 
-void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
-    auto relaxed = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
-        auto engine = make_engine(engine_name, problem, c.run);
-        const RelaxationResult r = relax(*engine, relaxation_budget(problem));
-        if (r.ball_left_the_net) {
-            result.notes.push_back(std::string(what) + ": no resting state, the ball left the net during relaxation");
+// A stage that threw while it ran: a blow-up names its time.
+void record_exception(const std::string& stage, const std::exception& e, double time, EngineResult& result) {
+    const auto* blow_up = dynamic_cast<const SimulationError*>(&e);
+    result.failures.push_back({stage, blow_up ? blow_up->time() : time, e.what()});
+}
+
+// The engine for one stage; a failure at `start` (stated once for the job) when it cannot be built.
+std::unique_ptr<Engine> build_engine(const std::string& engine_name, const Scene& scene, const RunSettings& run,
+                                     const char* what, EngineResult& result) {
+    try {
+        return make_engine(engine_name, scene, run);
+    } catch (const StabilityRefusal& e) {
+        result.notes.push_back(std::string(what) + ": not computed: " + e.what());
+    } catch (const std::exception& e) {
+        result.failures.push_back({"start", 0.0, e.what()});
+    }
+    return nullptr;
+}
+
+bool failed_to_start(const EngineResult& result) {
+    return !result.failures.empty() && result.failures.front().stage == "start";
+}
+
+void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, const Stages& stages,
+                                  EngineResult& result) {
+    auto relaxed = [&](const Scene& problem, const std::string& stage, const char* what) -> std::optional<StaticMeasures> {
+        if (failed_to_start(result)) return std::nullopt;
+        auto engine = build_engine(engine_name, problem, c.run, what, result);
+        if (!engine) return std::nullopt;
+        try {
+            const RelaxationResult r = relax(*engine, relaxation_budget(problem));
+            const double time = engine->state().time;
+            if (r.diverged) {
+                std::ostringstream message;
+                message << "at t = " << time << " s the relaxation blew up (a speed went non-finite after " << r.steps
+                        << " steps)";
+                result.failures.push_back({stage, time, message.str()});
+                return std::nullopt;
+            }
+            if (r.ball_left_the_net) {
+                result.notes.push_back(std::string(what) + ": no resting state, the ball left the net during relaxation");
+                return std::nullopt;
+            }
+            if (!r.converged) {
+                std::ostringstream message;
+                message << "relaxation did not settle below 1e-9 m/s in " << r.steps << " steps (t = " << time
+                        << " s, last speed " << r.max_speed << " m/s)";
+                result.failures.push_back({stage, time, message.str()});
+                return std::nullopt;
+            }
+            return measure_static(problem, engine->state());
+        } catch (const std::exception& e) {
+            record_exception(stage, e, engine->state().time, result);
             return std::nullopt;
         }
-        if (!r.converged) {
-            result.notes.push_back(std::string(what) + ": relaxation did not settle below 1e-9 m/s in " +
-                                   std::to_string(r.steps) + " steps (last speed " + std::to_string(r.max_speed) + " m/s)");
-            return std::nullopt;
-        }
-        return measure_static(problem, engine->state());
     };
-    if (auto rest = relaxed(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    if (stages.rest)
+        if (auto rest = relaxed(rest_problem(c.scene), "rest", "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    if (!stages.loaded) return;
     std::string why;
     if (const auto loaded = loaded_problem(c.scene, &why)) {
-        if (auto m = relaxed(*loaded, "loaded_sag")) {
+        if (auto m = relaxed(*loaded, "loaded", "loaded_sag, ball_rest_z")) {
             result.metrics.push_back({"loaded_sag", m->sag});
             result.metrics.push_back({"ball_rest_z", m->ball_height});
         }
@@ -60,7 +107,7 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
     }
 }
 
-void static_metrics_exact(const CaseSpec& c, EngineResult& result) {
+void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult& result) {
     auto solved = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
         const EquilibriumResult r = solve_equilibrium(problem);
         if (!r.converged) {
@@ -69,7 +116,9 @@ void static_metrics_exact(const CaseSpec& c, EngineResult& result) {
         }
         return measure_static(problem, r.state);
     };
-    if (auto rest = solved(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    if (stages.rest)
+        if (auto rest = solved(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    if (!stages.loaded) return;
     std::string why;
     if (const auto loaded = loaded_problem(c.scene, &why)) {
         if (auto m = solved(*loaded, "loaded_sag")) {
@@ -85,7 +134,9 @@ void static_metrics_exact(const CaseSpec& c, EngineResult& result) {
 constexpr int kSnapshotNodeLimit = 20000;
 
 void dynamic_run(const CaseSpec& c, const std::string& engine_name, const RecordOptions& record, EngineResult& result) {
-    auto engine = make_engine(engine_name, c.scene, c.run);
+    if (failed_to_start(result)) return;
+    auto engine = build_engine(engine_name, c.scene, c.run, "dynamic metrics", result);
+    if (!engine) return;
     const long steps = std::lround(c.run.duration / c.run.dt);
     std::optional<FrameWriter> frames;
     if (record.frame_stride > 0) frames.emplace(record.out / c.name / engine_name / "frames", c.scene);
@@ -105,15 +156,28 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     result.trajectory.push_back(sample_of(*engine));
     record_state(0);
     const double start = thread_cpu_seconds();
-    for (long k = 1; k <= steps; ++k) {
-        engine->step();
-        result.trajectory.push_back(sample_of(*engine));
-        record_state(k);
+    try {
+        for (long k = 1; k <= steps; ++k) {
+            engine->step();
+            result.trajectory.push_back(sample_of(*engine));
+            record_state(k);
+        }
+    } catch (const std::exception& e) {
+        // The trajectory up to the last finite sample stays, to be looked at; no metric is made of it.
+        while (!result.trajectory.empty() && !(std::isfinite(result.trajectory.back().energy) &&
+                                                result.trajectory.back().position.allFinite()))
+            result.trajectory.pop_back();
+        if (frames) frames->finish();
+        record_exception("dynamic", e, engine->state().time, result);
+        return;
     }
     const double cpu = thread_cpu_seconds() - start - recording_seconds;
     if (frames) frames->finish();
     for (const Metric& m : dynamic_metrics(result.trajectory)) result.metrics.push_back(m);
-    if (c.scene.ball) result.metrics.push_back(passage_metric(result.trajectory));
+    if (c.scene.ball) {
+        result.metrics.push_back(passage_metric(result.trajectory));
+        result.metrics.push_back(contact_extent_metric(result.trajectory));
+    }
     result.metrics.push_back({"steps", static_cast<double>(steps)});
     result.metrics.push_back({"cpu_seconds", cpu});
 }
@@ -124,24 +188,49 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
     return forced.empty() ? c.engines : forced;
 }
 
+std::string stage_of(const std::string& metric) {
+    if (metric == "rest_sag") return "rest";
+    if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
+    if (metric == "refused") return "start";
+    return "dynamic";
+}
+
 void preflight(const CaseSpec& c, const std::string& engine) {
     if (engine != "model") return;
     const auto integrator = make_integrator(c.run.integrator);
     try {
-        require_stable_dt(c.scene, c.run.dt, *integrator);
+        require_stable_dt(c.scene, c.run.dt, c.run.duration, *integrator);
     } catch (const std::invalid_argument& e) {
         throw InputError("case '" + c.name + "': " + e.what());
     }
 }
 
-EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record) {
-    EngineResult result{c.name, engine, {}, {}, {}, {}};
+EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record, const Stages& stages) {
+    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false};
     if (engine == "exact") {
-        static_metrics_exact(c, result);
+        try {
+            static_metrics_exact(c, stages, result);
+        } catch (const std::exception& e) {
+            result.failures.push_back({"start", 0.0, e.what()});
+        }
         return result;
     }
-    static_metrics_by_relaxation(c, engine, result);
-    dynamic_run(c, engine, record, result);
+    // The model refuses a dt above its estimate before any stage runs: the job's one result.
+    if (engine == "model") {
+        try {
+            require_stable_dt(c.scene, c.run.dt, c.run.duration, *make_integrator(c.run.integrator));
+        } catch (const StabilityRefusal& e) {
+            result.refused = true;
+            result.metrics.push_back({"refused", 1.0});
+            result.failures.push_back({"start", 0.0, e.what()});
+            return result;
+        } catch (const std::exception& e) {
+            result.failures.push_back({"start", 0.0, e.what()});
+            return result;
+        }
+    }
+    static_metrics_by_relaxation(c, engine, stages, result);
+    if (stages.dynamic) dynamic_run(c, engine, record, result);
     return result;
 }
 
@@ -152,12 +241,34 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
     std::mutex lock;
     int done = 0;
     parallel_for(static_cast<int>(jobs.size()), threads, [&](int i) {
-        results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record);
+        results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record, jobs[i].stages);
         std::lock_guard guard(lock);
         ++done;
         if (progress) progress(done, static_cast<int>(jobs.size()), jobs[i]);
     });
     return results;
+}
+
+std::vector<FailureRow> failure_rows(const std::vector<EngineResult>& results) {
+    std::vector<FailureRow> rows;
+    for (const auto& r : results)
+        for (const auto& f : r.failures) rows.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
+    return rows;
+}
+
+std::string format_failure(const FailureRow& f) {
+    std::ostringstream line;
+    line << f.case_name << " " << f.engine << " " << f.stage;
+    if (f.time > 0) line << " at t = " << f.time << " s";
+    line << ": " << f.message;
+    return line.str();
+}
+
+void write_failures(const std::filesystem::path& out, const std::vector<FailureRow>& failures) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& f : failures) rows.push_back({f.case_name, f.engine, f.stage, csv::format_number(f.time), f.message});
+    std::filesystem::create_directories(out);
+    csv::write_file_atomic(out / "failures.csv", {"case", "engine", "stage", "time", "message"}, rows);
 }
 
 void prepare_output_folder(const std::filesystem::path& out) {
@@ -196,7 +307,12 @@ void write_snapshots(const std::filesystem::path& path, const std::vector<Snapsh
 
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
     for (const auto& r : results) {
-        if (r.trajectory.empty()) continue;
+        if (r.trajectory.empty()) {
+            // A job that failed before its run leaves no trajectory: an older run's must not stand in.
+            if (!r.failures.empty())
+                for (const char* name : {"ball.csv", "snapshots.csv"}) std::filesystem::remove(out / r.case_name / r.engine / name);
+            continue;
+        }
         // Every step is kept in memory for the metrics; the file holds at most one row per
         // millisecond of simulated time, enough to plot and small at dt = 1e-5.
         const double dt = r.trajectory.size() > 1 ? r.trajectory[1].time - r.trajectory[0].time : 1e-3;

@@ -1,5 +1,7 @@
 // Runs cases on engines and collects what `tramp run` writes (spec §6): metrics per case and
-// engine, and the ball trajectory of every dynamic run.
+// engine, and the ball trajectory of every dynamic run. A job that fails — a blow-up, a relaxation
+// that does not settle, an engine that throws or refuses its dt — is a result too: its stage's
+// metrics are missing and a Failure says why, and every other stage and job still runs.
 #pragma once
 
 #include "core/state.hpp"
@@ -21,13 +23,34 @@ struct Snapshot {
     Vec3 ball_position = Vec3::Zero();
 };
 
+// Why a stage of a job produced no metrics. Stages: `start` (the engine could not be built or
+// refused the case's dt: nothing ran), `rest` (rest_sag), `loaded` (loaded_sag, ball_rest_z),
+// `dynamic` (every other metric).
+struct Failure {
+    std::string stage;
+    double time = 0;        // simulated time when it happened (s); 0 when nothing ran
+    std::string message;    // one line
+};
+
 struct EngineResult {
     std::string case_name;
     std::string engine;
     Metrics metrics;
-    Trajectory trajectory;            // empty for `exact`
+    Trajectory trajectory;            // empty for `exact`; up to the failure when the run blew up
     std::vector<Snapshot> snapshots;  // at 0, ¼, ½, ¾ and the end of a dynamic run
-    std::vector<std::string> notes;   // metrics that could not be computed, and why
+    std::vector<std::string> notes;   // metrics that are not defined for this case, and why
+    std::vector<Failure> failures;    // stages that failed, in the order they ran
+    // The model's stability estimate refused the case's dt (the job's only metric is then
+    // `refused` = 1 and its failure is at stage `start`).
+    bool refused = false;
+};
+
+// The stage that produces a metric: rest, loaded or dynamic.
+std::string stage_of(const std::string& metric);
+
+// Which stages a job runs (validate runs only what its checks need).
+struct Stages {
+    bool rest = true, loaded = true, dynamic = true;
 };
 
 // What a dynamic run writes besides its result.
@@ -39,25 +62,39 @@ struct RecordOptions {
 // The engines a case runs: its `engines` column, or `forced` when not empty.
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced);
 
-// Refuses, before anything runs, what would fail at start: an unstable dt for the model.
+// Refuses, before anything runs, what would fail at start: an unstable dt for the model
+// (InputError with the case's name and the estimate; `tramp run` treats it as bad input).
 void preflight(const CaseSpec& c, const std::string& engine);
 
 // One case on one engine: static metrics (rest_sag, loaded_sag, ball_rest_z) and, for dynamic
-// engines, the run with its dynamic metrics, steps and cpu_seconds.
-// Throws SimulationError when a run blows up.
-EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record = {});
+// engines, the run with its dynamic metrics, steps and cpu_seconds — those of `stages`. Never
+// throws for what an engine does: failures are recorded in the result (see Failure).
+EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record = {},
+                        const Stages& stages = {});
 
 struct RunJob {
     const CaseSpec* spec;
     std::string engine;
+    Stages stages = {};
 };
 
 // Runs the jobs on up to `threads` threads; results keep the jobs' order. `progress` is called
-// after each job with (done, total, job) under a lock. The first error is rethrown after all
-// threads stop.
+// after each job with (done, total, job) under a lock.
 std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
                                    const std::function<void(int, int, const RunJob&)>& progress = {},
                                    const RecordOptions& record = {});
+
+// One row of OUT/failures.csv.
+struct FailureRow {
+    std::string case_name, engine, stage;
+    double time = 0;
+    std::string message;
+};
+std::vector<FailureRow> failure_rows(const std::vector<EngineResult>& results);
+// "seed_rest model dynamic at t = 1.536 s: …": how a failure is printed.
+std::string format_failure(const FailureRow& f);
+// OUT/failures.csv (case,engine,stage,time,message), header only when nothing failed.
+void write_failures(const std::filesystem::path& out, const std::vector<FailureRow>& failures);
 
 // Creates `out` and proves it writable before any work is done; InputError naming it otherwise.
 void prepare_output_folder(const std::filesystem::path& out);

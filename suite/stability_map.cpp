@@ -36,7 +36,7 @@ std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vec
         CaseSpec c = family;
         c.scene.ball->contact_stiffness = stiffness;
         for (const auto& name : integrators) {
-            const double estimate = make_integrator(name)->dt_limit(c.scene);
+            const double estimate = make_integrator(name)->dt_limit(c.scene, c.run.duration);
             c.run.integrator = name;
             // Bracket from the estimate (capped at 10 ms, beyond which the flight itself is coarse),
             // then bisect in log dt to 1%.

@@ -185,7 +185,7 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
     for (const auto& integrator : integrators) {
         for (double factor : factors) {
             const double dt = c.run.dt * factor;
-            if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene)) continue;  // refused
+            if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration)) continue;  // refused
             Run best;
             best.cpu_seconds = INFINITY;
             // Repeats tame the shared machine's noise: at least options.repeats, and more until
