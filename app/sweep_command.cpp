@@ -1,5 +1,7 @@
 // tramp sweep: speed against error — every integrator over a dt ladder against converged
-// references; writes OUT/work_precision.csv.
+// references (OUT/work_precision.csv) — and the stability map: the largest stable dt of every case
+// and integrator over the estimate, and of the seed drop against contact stiffness
+// (OUT/stability_map.csv).
 #include "app/commands.hpp"
 #include "model/integrator.hpp"
 #include "suite/case_table.hpp"
@@ -42,17 +44,30 @@ int sweep(const SweepCommandOptions& o) {
     std::vector<SweepPoint> points;
     for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
     write_work_precision(std::filesystem::path(o.out) / "work_precision.csv", points);
-    // The stability map's family: seed_drop started 0.2 m above the net, 0.6 s, when it is there.
+    // The stability map: every case (the named ones, else all of cases.csv) on every integrator,
+    // then the family: seed_drop started 0.2 m above the net, 0.6 s, when it is there.
+    std::vector<const CaseSpec*> mapped;
+    for (const auto& c : library.cases) mapped.push_back(&c);
+    auto map = case_stability_map(mapped, integrator_names(), o.jobs);
     for (const auto& c : library.cases)
-        if (c.name == "seed_drop") {
+        if (c.name == "seed_drop" && c.scene.ball) {
             CaseSpec family = c;
             family.name = "seed_drop_near";
             family.scene.ball->position.z() = family.scene.ball->radius + 0.2;
             family.run.duration = 0.6;
-            const auto map = stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7});
-            write_stability_map(std::filesystem::path(o.out) / "stability_map.csv", map);
-            std::cout << "wrote " << (std::filesystem::path(o.out) / "stability_map.csv").string() << "\n";
+            for (const auto& p : stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7})) map.push_back(p);
         }
+    write_stability_map(std::filesystem::path(o.out) / "stability_map.csv", map);
+    std::cout << "wrote " << (std::filesystem::path(o.out) / "stability_map.csv").string() << " (" << map.size()
+              << " points)\n";
+    for (const auto& integrator : integrator_names()) {
+        const StabilityPoint* loosest = nullptr;
+        for (const auto& p : map)
+            if (p.integrator == integrator && (!loosest || p.ratio() > loosest->ratio())) loosest = &p;
+        if (loosest)
+            std::cout << "  " << integrator << ": loosest largest stable dt / estimate " << (loosest->capped ? ">= " : "")
+                      << loosest->ratio() << " (" << loosest->case_name << ")\n";
+    }
     std::cout << "wrote " << (std::filesystem::path(o.out) / "work_precision.csv").string() << " (" << points.size()
               << " points, " << cases.size() << " cases)\n";
     return 0;

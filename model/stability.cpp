@@ -164,18 +164,29 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
         held[t] = nodes_within_radius(scene.trampolines[t], ball.radius);
         excursion[t] = node_excursion_bound(scene.trampolines[t], scene.gravity);
     }
+    // Plates whose bounding spheres are too far apart are not compared point by point; past 64
+    // nets every net is counted as touchable at once (conservative, and no quadratic cost).
+    auto near = [&](int t, int u) {
+        const TrampolineSpec &a = scene.trampolines[t], &c = scene.trampolines[u];
+        const double reach = 2 * ball.radius + excursion[t] + excursion[u];
+        const double apart = (a.translation - c.translation).norm() - std::sqrt(2.0) * (a.half_width() + c.half_width());
+        return !(apart > reach) && (nets > 64 || distance_between_plates(a, c) <= reach);
+    };
     for (int t = 0; t < nets; ++t) {
-        int together = held[t];
+        long together = held[t];
         for (int u = 0; u < nets; ++u)
-            if (u != t && distance_between_plates(scene.trampolines[t], scene.trampolines[u]) <=
-                              2 * ball.radius + excursion[t] + excursion[u])
-                together += held[u];
+            if (u != t && near(t, u)) together += held[u];
         b.contact_nodes = std::max(b.contact_nodes, together);
     }
-    b.omega2_contact = ball.contact_stiffness * (1.0 / lightest + b.contact_nodes / ball.mass);
-    b.omega2_contact_pair = ball.contact_stiffness * (1.0 / lightest + 1.0 / ball.mass);
-    b.contact_from = "contact_stiffness " + number(ball.contact_stiffness) + " N/m, up to " +
-                     std::to_string(b.contact_nodes) + " nodes under the " + number(ball.mass) + " kg ball";
+    // A ball held for the whole run does not move: its row of the system is gone, each node in
+    // contact is pressed against a fixed sphere (k_c/m).
+    const bool fixed = ball.release_time >= duration;
+    const double ball_inverse_mass = fixed ? 0.0 : 1.0 / ball.mass;
+    b.omega2_contact = ball.contact_stiffness * (1.0 / lightest + b.contact_nodes * ball_inverse_mass);
+    b.omega2_contact_pair = ball.contact_stiffness * (1.0 / lightest + ball_inverse_mass);
+    b.contact_from = "contact_stiffness " + number(ball.contact_stiffness) + " N/m, " +
+                     (fixed ? std::string("the ball held for the whole run")
+                           : "up to " + std::to_string(b.contact_nodes) + " nodes under the " + number(ball.mass) + " kg ball");
     return b;
 }
 

@@ -27,7 +27,7 @@
 //   springs is a real mode), added to the links by Weyl's inequality. N_c is the number of grid
 //   nodes a flat net holds within the ball's radius (13 for the seed ball on the seed net; the
 //   most any case touches at once is 9, hard_heavy_100), summed over nets the ball can touch at
-//   once. The transverse penalty tangent k_c·(r/d − 1) is left out: it matters only for contacts
+//   once. A ball held for the whole run has no row: k_c/m alone. The transverse penalty tangent k_c·(r/d − 1) is left out: it matters only for contacts
 //   deeper than half the radius, which the blow-up guard names as a likely cause.
 #pragma once
 
@@ -58,7 +58,7 @@ struct ModeBounds {
     double omega2_contact_pair = 0;  // rad²/s², k_c·(1/m_lightest node + 1/m_ball): one node on the ball
     double damping = 0;              // Γ (1/s), ≥ λmax(M⁻¹·C): the largest 2γ of any mode
     bool contact_reachable = false;
-    int contact_nodes = 0;           // N_c, nodes that may touch the ball at once
+    long contact_nodes = 0;          // N_c, nodes that may touch the ball at once
     std::string links_from, damping_from, contact_from;   // what sets each bound, for messages
     double omega2() const { return omega2_links + omega2_contact; }
     // "omega_max = … rad/s (links …; contact …), damping up to … 1/s (dashpots …)": one line.

@@ -81,9 +81,9 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         if (c.tolerance < 0) throw InputError(at(table.file, tolerance) + ": column 'tolerance' must be >= 0");
         const csv::Cell& kind = cell(table, row, "kind");
         require_one_of(table, kind, "kind", {"abs", "rel", "max"});
-        if (c.kind == "rel" && c.stated && *c.stated == 0)
-            throw InputError(at(table.file, reference) + ": a relative check needs a reference other than 0");
         c.kind = kind.text;
+        if (c.kind == "rel" && c.stated && *c.stated == 0)
+            throw InputError(at(table.file, reference) + ": column 'reference': a relative check needs a figure other than 0");
         if (!ids.insert(c.id()).second) throw InputError(at(table.file, name) + ": duplicate check " + c.id());
         checks.push_back(c);
     }

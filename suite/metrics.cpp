@@ -11,6 +11,13 @@ std::optional<double> find_metric(const Metrics& metrics, const std::string& nam
     return std::nullopt;
 }
 
+std::string stage_of(const std::string& metric) {
+    if (metric == "rest_sag") return "rest";
+    if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
+    if (metric == "refused") return "start";
+    return "dynamic";
+}
+
 std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight) {
     std::vector<Phase> raw;
     for (std::size_t i = 0; i < trajectory.size(); ++i) {

@@ -18,6 +18,10 @@ using Metrics = std::vector<Metric>;
 
 std::optional<double> find_metric(const Metrics& metrics, const std::string& name);
 
+// The stage of a job (suite/runner.hpp) that produces a metric: `rest` (rest_sag), `loaded`
+// (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
+std::string stage_of(const std::string& metric);
+
 // A contact or flight phase: samples [begin, end); `end` is the first sample of the next phase
 // or the trajectory's size when the phase is still open.
 struct Phase {

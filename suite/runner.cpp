@@ -188,13 +188,6 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
     return forced.empty() ? c.engines : forced;
 }
 
-std::string stage_of(const std::string& metric) {
-    if (metric == "rest_sag") return "rest";
-    if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
-    if (metric == "refused") return "start";
-    return "dynamic";
-}
-
 void preflight(const CaseSpec& c, const std::string& engine) {
     if (engine != "model") return;
     const auto integrator = make_integrator(c.run.integrator);

@@ -45,9 +45,6 @@ struct EngineResult {
     bool refused = false;
 };
 
-// The stage that produces a metric: rest, loaded or dynamic.
-std::string stage_of(const std::string& metric);
-
 // Which stages a job runs (validate runs only what its checks need).
 struct Stages {
     bool rest = true, loaded = true, dynamic = true;

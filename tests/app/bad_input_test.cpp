@@ -44,9 +44,11 @@ void PrintTo(const BadInputRow& r, std::ostream* os) { *os << r.name; }
 const std::string kHead = "case,scene,duration,";   // then one more column, at byte 21 of line 2
 const std::string kChecksHead = "case,metric,reference,candidate,tolerance,kind\n";
 const std::string kGoodCheck = "tiny_drop,rest_sag,exact,model,1e-8,abs\n";
-// contact_stiffness 1e6 on 0.1 kg nodes: the estimate is ω ≈ √((8·500 + 2·1e6)/0.1) ≈ 4.5e3 rad/s,
-// so symplectic Euler needs dt ≲ 2/ω ≈ 4.5e-4 s; 2e-3 s is 4.5× above it, far from the boundary.
-const std::string kStiffHead = "case,scene,ball_radius,contact_stiffness,dt,duration,engines\n";
+// contact_stiffness 1e6 on 0.1 kg nodes, the ball pressed 5 cm into the 3×3 net (a ball that cannot
+// reach the net within the run does not count): Ω² = 4·500/0.1 + 1e6·(1/0.1 + 2/1) = 1.2e7 and
+// Γ = 4·10/0.1 = 400 1/s, so symplectic Euler needs Ω²dt² + 2Γdt < 4, dt < 5.4e-4 s; 2e-3 s is 3.7×
+// above it, far from the boundary.
+const std::string kStiffHead = "case,scene,ball_radius,ball_z,contact_stiffness,dt,duration,engines\n";
 
 // Rows name only the fields that differ from the defaults above; GCC's -Wextra would flag every
 // field a designated initializer leaves to its default member initializer, which is the point here.
@@ -127,9 +129,9 @@ std::vector<BadInputRow> rows() {
         {.name = "out_folder_under_a_file", .out = OutFolder::under_file, .what = {"{out}"}},
         {.name = "out_folder_is_a_file", .out = OutFolder::is_file, .what = {"{out}"}},
         // A dt above the stability estimate (spec §5): refused with the estimate and a dt that works.
-        {.name = "unstable_dt_by_set", .cases = kStiffHead + "stiff,tiny,0.5,1e6,1e-4,0.01,model\n",
+        {.name = "unstable_dt_by_set", .cases = kStiffHead + "stiff,tiny,0.5,0.45,1e6,1e-4,0.01,model\n",
          .args = "--set dt=2e-3", .what = {"stiff", "stability estimate", "use dt <="}},
-        {.name = "unstable_dt_in_table", .cases = kStiffHead + "stiff,tiny,0.5,1e6,2e-3,0.01,model\n",
+        {.name = "unstable_dt_in_table", .cases = kStiffHead + "stiff,tiny,0.5,0.45,1e6,2e-3,0.01,model\n",
          .what = {"stiff", "stability estimate", "use dt <="}},
         // tramp validate with a malformed checks.csv.
         {.name = "checks_unknown_column",
@@ -161,6 +163,58 @@ std::vector<BadInputRow> rows() {
         {.name = "regression_line_break_in_checks_unknown_case",
          .checks = kChecksHead + "\"no\nsuch\",rest_sag,exact,model,1e-8,abs\n", .command = "validate",
          .file = "checks.csv", .at = ":2:1:", .what = {"unknown case"}},
+        // Issue 12, adversarially. --set values: each column's conversion and domain, by the flag.
+        {.name = "set_number_with_a_unit", .args = "--set dt=1e-3s", .what = {"--set dt=1e-3s", "not a number"}},
+        {.name = "set_hex_float", .args = "--set dt=0x1p-10", .what = {"--set dt=0x1p-10", "not a number"}},
+        {.name = "set_empty_value", .args = "--set dt=", .what = {"--set dt=", "KEY=VALUE"}},
+        {.name = "set_empty_key", .args = "--set =1e-3", .what = {"--set =1e-3", "KEY=VALUE"}},
+        {.name = "set_table_key", .args = "--set case=other", .what = {"--set case=other", "unknown key"}},
+        {.name = "set_n_not_whole", .args = "--set n=3.5", .what = {"--set n=3.5", "'n'"}},
+        {.name = "set_n_out_of_range", .args = "--set n=1e9", .what = {"--set n=1e9", "'n'"}},
+        {.name = "set_negative_spacing", .args = "--set spacing=-1", .what = {"--set spacing=-1", "spacing"}},
+        {.name = "set_infinite_contact_stiffness", .args = "--set contact_stiffness=inf",
+         .what = {"--set contact_stiffness=inf"}},
+        {.name = "set_unknown_engine", .args = "--set 'engines=model;warp'", .what = {"--set engines=model;warp", "warp"}},
+        {.name = "set_unknown_integrator_on_validate", .checks = kChecksHead + kGoodCheck, .command = "validate",
+         .args = "--set integrator=rk5", .what = {"--set integrator=rk5", "rk5"}},
+        // --shard K/N: whole numbers, 1 <= K <= N, nothing else.
+        {.name = "shard_zero", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard 0/1",
+         .what = {"--shard '0/1'", "K/N"}},
+        {.name = "shard_past_the_count", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard 3/2",
+         .what = {"--shard '3/2'", "K/N"}},
+        {.name = "shard_count_zero", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard 1/0",
+         .what = {"--shard '1/0'", "K/N"}},
+        {.name = "shard_not_numbers", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard a/b",
+         .what = {"--shard 'a/b'", "K/N"}},
+        {.name = "shard_three_parts", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard 1/2/3",
+         .what = {"--shard '1/2/3'", "K/N"}},
+        {.name = "shard_no_slash", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard 1",
+         .what = {"--shard '1'", "K/N"}},
+        {.name = "shard_signed", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard +1/2",
+         .what = {"--shard '+1/2'", "K/N"}},
+        {.name = "shard_overflowing", .checks = kChecksHead + kGoodCheck, .command = "validate",
+         .args = "--shard 99999999999/99999999999", .what = {"--shard '99999999999/99999999999'", "K/N"}},
+        {.name = "shard_with_space", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard ' 1/2'",
+         .what = {"--shard ' 1/2'", "K/N"}},
+        // Engine names: the flag's and the column's, exactly (no other case).
+        {.name = "engine_flag_unknown", .args = "--engine warp", .what = {"--engine", "warp"}},
+        {.name = "engine_flag_other_case", .args = "--engine Model", .what = {"--engine", "Model"}},
+        {.name = "engines_column_other_case", .cases = kHead + "engines\ntiny_drop,tiny,0.05,Model\n", .file = "cases.csv",
+         .at = ":2:21:", .what = {"unknown engine", "Model"}},
+        // checks.csv: a stated figure as reference, kind max.
+        {.name = "checks_stated_figure_overflows", .checks = kChecksHead + "tiny_drop,rest_sag,1e999,model,1e-8,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:20:", .what = {"reference", "1e999"}},
+        {.name = "checks_stated_figure_with_a_unit", .checks = kChecksHead + "tiny_drop,rest_sag,1.5m,model,1e-8,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:20:", .what = {"reference", "1.5m"}},
+        {.name = "checks_stated_figure_infinite", .checks = kChecksHead + "tiny_drop,rest_sag,-inf,model,1e-8,abs\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:20:", .what = {"reference", "-inf"}},
+        {.name = "checks_relative_to_a_stated_zero", .checks = kChecksHead + "tiny_drop,passed_through,0,model,0.1,rel\n",
+         .command = "validate", .file = "checks.csv", .at = ":2:26:", .what = {"relative", "0"}},
+        {.name = "checks_bound_with_negative_tolerance",
+         .checks = kChecksHead + "tiny_drop,max_energy_gain,0,model,-1,max\n", .command = "validate", .file = "checks.csv",
+         .at = ":2:35:", .what = {"tolerance"}},
+        {.name = "checks_kind_min", .checks = kChecksHead + "tiny_drop,max_energy_gain,0,model,1,min\n", .command = "validate",
+         .file = "checks.csv", .at = ":2:37:", .what = {"kind", "min", "max"}},
     };
 }
 #pragma GCC diagnostic pop

@@ -126,7 +126,8 @@ class CliUsage : public CliTest {};
 // contact_stiffness 1e6 on 0.1 kg nodes: ω ≈ √((8·500 + 2·1e6)/0.1) ≈ 4.5e3 rad/s, so symplectic
 // Euler needs dt below ≈ 4.5e-4 s; the table's 1e-4 is fine, --set dt=2e-3 is not.
 TEST_F(CliUsage, UnstableDtIsRefusedWithTheEstimateAndASuggestion) {
-    tables(kScenes, "case,scene,ball_radius,contact_stiffness,dt,duration,engines\nstiff,tiny,0.5,1e6,1e-4,0.01,model\n");
+    // The ball pressed into the net: a ball that cannot reach it within the run would not count.
+    tables(kScenes, "case,scene,ball_radius,ball_z,contact_stiffness,dt,duration,engines\nstiff,tiny,0.5,0.45,1e6,1e-4,0.01,model\n");
     const Outcome o = run("--set dt=2e-3");
     EXPECT_TRUE(bad_input(o, {"stability estimate"}));
     EXPECT_TRUE(out_is_clean());

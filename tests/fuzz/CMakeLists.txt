@@ -41,11 +41,15 @@ add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/suite/case_table.cpp"
   "${TRAMP_ROOT}/suite/checks.cpp"
   "${TRAMP_ROOT}/suite/metrics.cpp"
+  "${TRAMP_ROOT}/suite/validation.cpp"
+  "${TRAMP_ROOT}/reports/table_reader.cpp"
+  "${TRAMP_ROOT}/reports/result_tables.cpp"
+  "${TRAMP_ROOT}/reports/sweep_tables.cpp"
   ${TRAMP_MODEL_SOURCES})
 target_compile_options(tramp_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,${TRAMP_FUZZ_SANITIZERS})
 target_link_libraries(tramp_fuzz_core PUBLIC tramp_fuzz_options)
 
-foreach(target fuzz_csv fuzz_cases)
+foreach(target fuzz_csv fuzz_cases fuzz_outputs)
   add_executable(${target} ${target}.cpp)
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,${TRAMP_FUZZ_SANITIZERS} -Wall -Wextra)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,${TRAMP_FUZZ_SANITIZERS})

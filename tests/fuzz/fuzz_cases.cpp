@@ -1,7 +1,8 @@
-// fuzz_cases: the input is split at NUL bytes into up to five sections, written into a temp folder
+// fuzz_cases: the input is split at NUL bytes into up to six sections, written into a temp folder
 // and read by tramp::load_cases (and load_checks), as `tramp run` / `tramp validate` would:
 //
 //   scenes.csv \0 cases.csv \0 checks.csv \0 overrides (one KEY=VALUE a line) \0 case names (one a line)
+//   \0 --shard text
 //
 // A section that is not there is a file that is not there (an input without NUL has no cases.csv).
 // Expected rejections: tramp::InputError, tramp::csv::Error, std::invalid_argument, each with a
@@ -12,12 +13,14 @@
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/csv.hpp"
+#include "suite/validation.hpp"
 
 #include "fuzz_support.hpp"
 
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -93,10 +96,13 @@ void check_library(const tramp::CaseLibrary& library, const std::vector<std::str
         }
         // The preflight of `tramp run` (suite/runner.cpp): a dt above the estimate is bad input.
         try {
-            tramp::require_stable_dt(c.scene, c.run.dt, *integrator);
+            tramp::require_stable_dt(c.scene, c.run.dt, c.run.duration, *integrator);
         } catch (const std::invalid_argument& e) {
             tramp_fuzz::require_one_line(e.what(), "require_stable_dt std::invalid_argument");
         }
+        // The estimate is a dt: positive (or 0 when a stiffness overflows), never NaN.
+        const double limit = integrator->dt_limit(c.scene, c.run.duration);
+        if (!(limit >= 0)) bug("a stability estimate that is not a dt >= 0", c.name);
     }
 }
 
@@ -106,7 +112,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string input(reinterpret_cast<const char*>(data), size);
     std::vector<std::string> sections;
     std::size_t start = 0;
-    while (sections.size() < 4) {
+    while (sections.size() < 5) {
         const std::size_t nul = input.find('\0', start);
         if (nul == std::string::npos) break;
         sections.push_back(input.substr(start, nul - start));
@@ -122,6 +128,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::vector<std::string> override_lines = section(3) ? lines_of(*section(3)) : std::vector<std::string>{};
     const std::vector<std::string> selected = section(4) ? lines_of(*section(4)) : std::vector<std::string>{};
 
+    // `tramp validate --shard` reads its text before any table.
+    if (section(5)) {
+        try {
+            const tramp::Shard shard = tramp::parse_shard(*section(5));
+            if (shard.index < 1 || shard.index > shard.count) bug("a shard outside 1 <= K <= N accepted", *section(5));
+        } catch (const tramp::InputError& e) {
+            tramp_fuzz::require_one_line(e.what(), "parse_shard tramp::InputError");
+        } catch (const std::exception& e) {
+            bug("parse_shard threw something other than InputError", e.what());
+        }
+    }
     try {
         std::vector<tramp::Override> overrides;
         for (const auto& line : override_lines) overrides.push_back(tramp::parse_override(line));
@@ -129,10 +146,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         check_library(library, selected);
         if (section(2)) {
             const auto checks = tramp::load_checks(dir / "checks.csv", library);
+            const auto engines = tramp::known_engines();
             for (const auto& c : checks) {
                 if (!(c.tolerance >= 0)) bug("negative or NaN tolerance accepted", c.id());
-                if (c.kind != "abs" && c.kind != "rel") bug("unknown kind accepted", c.kind);
+                if (c.kind != "abs" && c.kind != "rel" && c.kind != "max") bug("unknown kind accepted", c.kind);
+                if (c.stated && !std::isfinite(*c.stated)) bug("a stated figure that is not finite", c.id());
+                if (c.stated && c.kind == "rel" && *c.stated == 0) bug("a relative check against a stated 0", c.id());
+                for (const auto& e : tramp::engines_of(c))
+                    if (std::find(engines.begin(), engines.end(), e) == engines.end()) bug("a check reads an unknown engine", e);
+                // Judged without any result: every check is missing a value, with a one-line reason.
+                const tramp::CheckResult r = tramp::evaluate_check(c, {}, {});
+                if (r.status != "MISSING" || r.pass) bug("a check passed without a value", c.id());
+                tramp_fuzz::require_one_line(r.reason, "CheckResult::reason");
             }
+            std::vector<const tramp::CaseSpec*> cases;
+            for (const auto& c : library.cases) cases.push_back(&c);
+            for (const auto& job : tramp::validation_jobs(cases, checks))
+                if (std::find(engines.begin(), engines.end(), job.engine) == engines.end()) bug("a job on an unknown engine", job.engine);
         }
     } catch (const tramp::InputError& e) {
         tramp_fuzz::require_one_line(e.what(), "tramp::InputError");

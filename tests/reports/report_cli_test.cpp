@@ -56,6 +56,36 @@ TEST(ReportCommand, MissingMetricsExitsTwoWithOneLineNamingTheFile) {
     EXPECT_FALSE(fs::exists(dir.path() / "report.html"));
 }
 
+// The tables issue 12 added to an output folder, malformed: exit 2, one line naming the file and
+// where in it, and no report written.
+TEST(ReportCommand, MalformedFailuresAndStabilityMapExitTwoNamingFileAndPlace) {
+    struct Bad {
+        std::string file, text, at;
+    };
+    const std::vector<Bad> tables = {
+        {"failures.csv", "case,engine,stage,message\nc,model,dynamic,boom\n", ":1:"},   // no time column
+        {"failures.csv", "case,engine,stage,time,message\nc,model,dynamic,soon,boom\n", ":2:17:"},
+        {"failures.csv", "case,engine,stage,time,message\nc,model,\"dyn\n", ":2:9:"},   // unterminated quote
+        {"stability_map.csv",
+         "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,capped\nc,rk4,1e5,1e-3,2e-3,2\n", ":2:21:"},
+        {"stability_map.csv", "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,dt\nc,rk4,1e5,1e-3,2e-3,x\n",
+         ":2:21:"},
+        {"checks.csv", "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status\n"
+                       "c,m,0,model,0,1,1,lots,max,FAIL\n", ":2:19:"},
+    };
+    for (const auto& bad : tables) {
+        TempFolder dir;
+        write_text(dir.path() / "metrics.csv", "case,engine,metric,value\nc,model,steps,3\n");
+        write_text(dir.path() / bad.file, bad.text);
+        const Outcome r = tramp("report --out '" + dir.path().string() + "'", dir.path());
+        EXPECT_EQ(r.status, 2) << bad.file << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+        EXPECT_NE(r.err.find((dir.path() / bad.file).string() + bad.at), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(dir.path() / "report.html")) << bad.file;
+        EXPECT_FALSE(fs::exists(dir.path() / "report.md")) << bad.file;
+    }
+}
+
 TEST(ReportCommand, UnknownOptionIsAUsageError) {
     TempFolder dir;
     EXPECT_EQ(tramp("report --cases x", dir.path()).status, 2);

@@ -1,85 +1,57 @@
-// The hard cases of cases/cases.csv (tag hard), each with the behaviour its description promises:
-// it runs with bounded energy, reports what it detected, or is refused before it starts.
-#include "model/stability.hpp"
+// The hard cases of cases/cases.csv (tag hard): their rows of cases/checks.csv, judged as `tramp
+// validate` judges them (energy bounded by a stated figure, passed_through, an expected refusal,
+// contact staying local), and what no row can say: where their dt sits against the estimate, and
+// the exact engine refusing the slack net's unstable arch.
 #include "model/integrator.hpp"
-#include "suite/case_table.hpp"
-#include "suite/runner.hpp"
+#include "tests/support/check_rows.hpp"
 
 #include <gtest/gtest.h>
 
 namespace tramp {
 namespace {
 
-const std::filesystem::path kCases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
+class HardCaseCheck : public ::testing::TestWithParam<CheckSpec> {};
 
-struct Expectation {
-    std::string case_name;
-    double passed_through;      // expected 0 or 1
-    double max_energy_gain;     // upper bound, with where it comes from in the comment of the row
-};
-
-// Bounds: ~3× the measured max_energy_gain (symplectic Euler's O(dt) wobble at impact), so a
-// change that doubles the scheme's error still passes and a blow-up (gain without bound) fails.
-const std::vector<Expectation> kExpectations = {
-    {"hard_heavy_10", 0, 1e-3},              // measured 1.9e-4: the net holds a 10 kg ball
-    {"hard_heavy_100", 0, 1e-3},             // measured 0: the zero-rest-length net holds even 100 kg
-    {"hard_stiff_1e6", 0, 2e-3},             // measured 4.1e-4 at dt just below the estimate
-    {"hard_stiff_1e7", 0, 4e-3},             // measured 1.1e-3
-    {"hard_fast", 0, 0.2},                   // measured 6.5%: the coarse contact at 50 m/s, reported
-    {"hard_small_ball", 1, 1e-3},            // slips through a cell untouched: detected
-    {"hard_boundary", 0, 2e-3},              // measured 3.6e-4
-    {"hard_grazing", 0, 1e-3},               // measured 0: glances off the steep net
-    {"hard_slack", 0, 1e-3},                 // measured 0: the slack net sags 1.7 m and holds
-    {"hard_fine", 0, 1e-6},                  // measured 1.3e-9
-    {"hard_release_oscillating", 0, 1e-3},   // measured 4.8e-5
-};
-
-class HardCase : public ::testing::TestWithParam<Expectation> {};
-
-TEST_P(HardCase, BehavesAsItsDescriptionSays) {
-    const Expectation& e = GetParam();
-    const CaseLibrary library = load_cases(kCases, {}, {e.case_name});
-    const CaseSpec& c = library.cases.front();
-    ASSERT_TRUE(c.has_tag("hard"));
-    preflight(c, "model");   // refused cases would throw here
-    const EngineResult r = run_engine(c, "model");
-    EXPECT_EQ(find_metric(r.metrics, "passed_through").value_or(-1), e.passed_through);
-    const auto gain = find_metric(r.metrics, "max_energy_gain");
-    ASSERT_TRUE(gain.has_value());
-    EXPECT_LT(*gain, e.max_energy_gain);
+TEST_P(HardCaseCheck, Holds) {
+    const CheckSpec& check = GetParam();
+    ASSERT_TRUE(test::case_library().find(check.case_name).has_tag("hard"));
+    const Verdict verdict = test::verdict_for(check.case_name);
+    for (const auto& r : verdict.outcomes)
+        if (r.spec.id() == check.id())
+            EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
 }
 
-INSTANTIATE_TEST_SUITE_P(Cases, HardCase, ::testing::ValuesIn(kExpectations),
-                         [](const auto& info) { return info.param.case_name; });
+INSTANTIATE_TEST_SUITE_P(Table, HardCaseCheck, ::testing::ValuesIn(test::check_rows(true)), test::check_test_name);
 
-TEST(HardCaseRefusal, StiffContactJustAboveTheEstimateIsRefusedBeforeItStarts) {
+// Every hard case has rows, and none of its jobs fails unless a row expects it (a refusal).
+TEST(HardCases, EveryHardCaseHasChecksAndNoUnexpectedFailure) {
+    const auto with_checks = test::cases_of(test::check_rows(true));
+    for (const auto& c : test::case_library().cases) {
+        if (!c.has_tag("hard")) continue;
+        EXPECT_NE(std::find(with_checks.begin(), with_checks.end(), c.name), with_checks.end())
+            << c.name << " has no row in cases/checks.csv";
+        for (const auto& f : test::verdict_for(c.name).failures) ADD_FAILURE() << format_failure(f);
+    }
+}
+
+TEST(HardCases, StiffContactSitsJustBelowTheEstimateAndItsRefusedTwinJustAbove) {
     for (const char* name : {"hard_stiff_1e6", "hard_stiff_1e7"}) {
-        CaseSpec c = load_cases(kCases, {}, {name}).cases.front();
-        const double limit = make_integrator(c.run.integrator)->dt_limit(c.scene);
-        ASSERT_LT(c.run.dt, limit) << name << " must sit just below its estimate";
-        EXPECT_GT(c.run.dt, 0.95 * limit) << name << " must sit just below its estimate";
-        c.run.dt = 1.02 * limit;
-        try {
-            preflight(c, "model");
-            FAIL() << name << " above the estimate was accepted";
-        } catch (const InputError& error) {
-            EXPECT_NE(std::string(error.what()).find("stability estimate"), std::string::npos) << error.what();
+        for (const std::string& which : {std::string(name), std::string(name) + "_refused"}) {
+            const CaseSpec& c = test::case_library().find(which);
+            const double ratio = c.run.dt / make_integrator(c.run.integrator)->dt_limit(c.scene, c.run.duration);
+            if (which == name) {
+                EXPECT_LT(ratio, 1.0) << which << " must run";
+                EXPECT_GT(ratio, 0.95) << which << " must sit just below its estimate";
+            } else {
+                EXPECT_GT(ratio, 1.0) << which << " must be refused";
+                EXPECT_LT(ratio, 1.05) << which << " must sit just above its estimate";
+            }
         }
     }
 }
 
-TEST(HardCaseLongRest, EnergyDriftIsReportedAndNeverAGainBeyondTheSchemeWobble) {
-    const CaseSpec c = load_cases(kCases, {}, {"hard_long_rest"}).cases.front();
-    const EngineResult model = run_engine(c, "model");
-    // 60 s of the bare damped net: the plain energy's symplectic-Euler wobble (5e-8, measured;
-    // see tests/model/energy_test.cpp) is all the "gain" there is; no drift builds up.
-    EXPECT_LT(find_metric(model.metrics, "max_energy_gain").value(), 1e-7);
-    const EngineResult exact = run_engine(c, "exact");
-    EXPECT_NEAR(find_metric(model.metrics, "rest_sag").value(), find_metric(exact.metrics, "rest_sag").value(), 1e-8);
-}
-
 TEST(HardCaseSlack, NewtonRefusesTheUnstableArchAndSaysSo) {
-    const CaseSpec c = load_cases(kCases, {}, {"hard_slack"}).cases.front();
+    const CaseSpec& c = test::case_library().find("hard_slack");
     const EngineResult exact = run_engine(c, "exact");
     EXPECT_FALSE(find_metric(exact.metrics, "rest_sag").has_value());
     ASSERT_FALSE(exact.notes.empty());

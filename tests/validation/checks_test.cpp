@@ -1,51 +1,35 @@
-// Every row of cases/checks.csv is its own test, so `ctest -L validation` names each check.
-#include "suite/case_table.hpp"
-#include "suite/checks.hpp"
-#include "suite/runner.hpp"
+// Every row of cases/checks.csv on an ordinary case is its own test, so `ctest -L validation`
+// names each check (the hard cases' rows run under `ctest -L stability`,
+// tests/stability/hard_cases_test.cpp), judged as `tramp validate` judges it.
+#include "tests/support/check_rows.hpp"
 
 #include <gtest/gtest.h>
 
-#include <map>
-
 namespace tramp {
 namespace {
-
-const std::filesystem::path kCases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
-
-const CaseLibrary& library() {
-    static const CaseLibrary cases = load_cases(kCases);
-    return cases;
-}
-
-std::vector<CheckSpec> all_checks() { return load_checks(kCases / "checks.csv", library()); }
-
-// ctest runs each check in its own process; within one, a case's engines run once.
-const std::vector<EngineResult>& results_for(const std::string& case_name) {
-    static std::map<std::string, std::vector<EngineResult>> cache;
-    auto found = cache.find(case_name);
-    if (found != cache.end()) return found->second;
-    const CaseSpec& spec = library().find(case_name);
-    std::vector<EngineResult> results;
-    for (const auto& engine : engines_needed(all_checks(), case_name)) results.push_back(run_engine(spec, engine));
-    return cache.emplace(case_name, std::move(results)).first->second;
-}
 
 class Check : public ::testing::TestWithParam<CheckSpec> {};
 
 TEST_P(Check, Holds) {
     const CheckSpec& check = GetParam();
-    const CheckResult r = evaluate_check(check, results_for(check.case_name), load_baseline(kCases / "baseline.csv"));
-    EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
+    const Verdict verdict = test::verdict_for(check.case_name);
+    for (const auto& r : verdict.outcomes)
+        if (r.spec.id() == check.id())
+            EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
 }
 
-std::string test_name(const ::testing::TestParamInfo<CheckSpec>& info) {
-    std::string name = info.param.id();
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name;
+INSTANTIATE_TEST_SUITE_P(Table, Check, ::testing::ValuesIn(test::check_rows(false)), test::check_test_name);
+
+// validate fails a case whose job failed even when no check reads the failed stage.
+class CaseJobs : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(CaseJobs, NoJobFails) {
+    const Verdict verdict = test::verdict_for(GetParam());
+    for (const auto& f : verdict.failures) ADD_FAILURE() << format_failure(f);
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, Check, ::testing::ValuesIn(all_checks()), test_name);
+INSTANTIATE_TEST_SUITE_P(Table, CaseJobs, ::testing::ValuesIn(test::cases_of(test::check_rows(false))),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace tramp

@@ -1,0 +1,89 @@
+// fuzz_outputs: the tables `tramp report` reads that issue 12 added or widened, from an output
+// folder that may come from anywhere (an archived or hand-edited run). The input is split at NUL
+// bytes into up to three sections, written into a temp folder and read by the report's loaders:
+//
+//   failures.csv \0 stability_map.csv \0 checks.csv
+//
+// Expected rejection: tramp::InputError with a one-line message naming the file. Anything else
+// (a crash, another exception, a sanitizer report, a hang) is a bug.
+#include "reports/run_data.hpp"
+#include "suite/case_table.hpp"
+
+#include "fuzz_support.hpp"
+
+#include <unistd.h>
+
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+using tramp_fuzz::bug;
+
+const fs::path& folder() {
+    static const fs::path dir = [] {
+        std::string pattern = (fs::temp_directory_path() / "tramp-fuzz-outputs-XXXXXX").string();
+        if (!::mkdtemp(pattern.data())) bug("cannot create a temp folder");
+        std::atexit([] {
+            std::error_code ignored;
+            fs::remove_all(folder(), ignored);
+        });
+        return fs::path(pattern);
+    }();
+    return dir;
+}
+
+void put(const fs::path& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.good()) bug("cannot write the fuzz input", path.string());
+}
+
+template <typename Load>
+void read(const fs::path& path, Load load) {
+    try {
+        load(path);
+    } catch (const tramp::InputError& e) {
+        tramp_fuzz::require_one_line(e.what(), "tramp::InputError");
+        if (std::string(e.what()).find(path.filename().string()) == std::string::npos)
+            bug("an InputError that does not name the file", e.what());
+    } catch (const std::exception& e) {
+        bug("unexpected exception type", e.what());
+    } catch (...) {
+        bug("a non-exception was thrown");
+    }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string input(reinterpret_cast<const char*>(data), size);
+    std::vector<std::string> sections;
+    std::size_t start = 0;
+    while (sections.size() < 2) {
+        const std::size_t nul = input.find('\0', start);
+        if (nul == std::string::npos) break;
+        sections.push_back(input.substr(start, nul - start));
+        start = nul + 1;
+    }
+    sections.push_back(input.substr(start));
+    const fs::path& dir = folder();
+    const char* names[] = {"failures.csv", "stability_map.csv", "checks.csv"};
+    for (std::size_t i = 0; i < sections.size(); ++i) put(dir / names[i], sections[i]);
+
+    read(dir / "failures.csv", [](const fs::path& p) { (void)tramp::reports::load_failures(p); });
+    if (sections.size() > 1)
+        read(dir / "stability_map.csv", [](const fs::path& p) {
+            for (const auto& point : tramp::reports::load_stability(p)) (void)point.ratio();
+        });
+    if (sections.size() > 2)
+        read(dir / "checks.csv", [](const fs::path& p) {
+            for (const auto& c : tramp::reports::load_check_outcomes(p)) (void)c.ratio(), (void)c.id();
+        });
+    return 0;
+}
