@@ -15,15 +15,23 @@ namespace {
 
 double spectral_radius(const Eigen::Matrix2d& a) { return a.eigenvalues().cwiseAbs().maxCoeff(); }
 
+ModeBounds bounds(double omega2_links, double omega2_contact, double omega2_contact_pair, double damping) {
+    ModeBounds b;
+    b.omega2_links = omega2_links;
+    b.omega2_contact = omega2_contact;
+    b.omega2_contact_pair = omega2_contact_pair;
+    b.damping = damping;
+    return b;
+}
+
 class IntegratorStability : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(IntegratorStability, TheStatedConditionIsTheAmplificationMatrixsAtTheWorstModeOfTheBox) {
     const auto integrator = make_integrator(GetParam());
     // The seed net's bounds with and without the contact, a dashpot-dominated net (hard_fine's
     // Γ·dt ≫ Ω·dt), a stiff one, and an undamped one.
-    for (const ModeBounds& b : {ModeBounds{37320, 0, 0, 0, 746}, ModeBounds{37320, 0, 2.4e6, 1.1e6, 746},
-                                ModeBounds{4.4e7, 0, 2.6e7, 1.2e7, 26665}, ModeBounds{4e6, 0, 0, 0, 50},
-                                ModeBounds{4e4, 0, 0, 0, 0}}) {
+    for (const ModeBounds& b : {bounds(37320, 0, 0, 746), bounds(37320, 2.4e6, 1.1e6, 746), bounds(4.4e7, 2.6e7, 1.2e7, 26665),
+                                bounds(4e6, 0, 0, 50), bounds(4e4, 0, 0, 0)}) {
         const double stated = integrator->stable_dt(b);
         ASSERT_GT(stated, 0);
         // No limit (implicit_euler without dashpots or contact): every mode is stable at 10 s.
@@ -102,12 +110,12 @@ TEST(IntegratorStabilityCondition, SymplecticEulerOnADampedModeIsOmegaSquaredDtS
     // The closed form of the header: ω = 100 rad/s, 2γ = 50 1/s → dt = 4/(50 + √(2500 + 4·1e4)).
     const auto se = make_integrator("symplectic_euler");
     const double dt = 4 / (50 + std::sqrt(2500 + 4e4));
-    EXPECT_NEAR(se->stable_dt(ModeBounds{1e4, 0, 0, 0, 50}), dt, 1e-15);
+    EXPECT_NEAR(se->stable_dt(bounds(1e4, 0, 0, 50)), dt, 1e-15);
     EXPECT_NEAR(1e4 * dt * dt + 2 * 50 * dt, 4, 1e-12);
     EXPECT_NEAR(first_unstable_dt(*se, {1e4, 0, 50}, 1.0), dt, 1e-9 * dt);
     // Without dashpots the familiar ω·dt < 2; rk4's imaginary-axis extent 2√2.
-    EXPECT_NEAR(se->stable_dt(ModeBounds{1e4, 0, 0, 0, 0}), 0.02, 1e-15);
-    EXPECT_NEAR(make_integrator("rk4")->stable_dt(ModeBounds{1e4, 0, 0, 0, 0}), 0.02 * std::sqrt(2.0), 1e-7);
+    EXPECT_NEAR(se->stable_dt(bounds(1e4, 0, 0, 0)), 0.02, 1e-15);
+    EXPECT_NEAR(make_integrator("rk4")->stable_dt(bounds(1e4, 0, 0, 0)), 0.02 * std::sqrt(2.0), 1e-7);
 }
 
 }  // namespace

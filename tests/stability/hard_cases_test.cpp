@@ -16,9 +16,11 @@ TEST_P(HardCaseCheck, Holds) {
     const CheckSpec& check = GetParam();
     ASSERT_TRUE(test::case_library().find(check.case_name).has_tag("hard"));
     const Verdict verdict = test::verdict_for(check.case_name);
-    for (const auto& r : verdict.outcomes)
-        if (r.spec.id() == check.id())
+    for (const auto& r : verdict.outcomes) {
+        if (r.spec.id() == check.id()) {
             EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
+        }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, HardCaseCheck, ::testing::ValuesIn(test::check_rows(true)), test::check_test_name);

@@ -13,9 +13,11 @@ class Check : public ::testing::TestWithParam<CheckSpec> {};
 TEST_P(Check, Holds) {
     const CheckSpec& check = GetParam();
     const Verdict verdict = test::verdict_for(check.case_name);
-    for (const auto& r : verdict.outcomes)
-        if (r.spec.id() == check.id())
+    for (const auto& r : verdict.outcomes) {
+        if (r.spec.id() == check.id()) {
             EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
+        }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Table, Check, ::testing::ValuesIn(test::check_rows(false)), test::check_test_name);
