@@ -52,10 +52,16 @@ int validate(const ValidateOptions& o) {
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
 
+    // A failed job has no metrics: blessing it would erase its case's baseline.
     if (o.update_baseline) {
-        bless(baseline, results);
-        write_baseline(baseline_path, baseline);
-        std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
+        if (const auto failed = unexpected_failures(results, checks); !failed.empty()) {
+            std::cout << "not updating " << baseline_path.string() << ": " << failed.size()
+                      << " job stage(s) failed (failures.csv)\n";
+        } else {
+            bless(baseline, results);
+            write_baseline(baseline_path, baseline);
+            std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
+        }
     }
 
     const Verdict verdict = judge(slice, checks, results, baseline);

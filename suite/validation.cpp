@@ -49,12 +49,18 @@ Verdict judge(const std::vector<const CaseSpec*>& cases, const std::vector<Check
         v.outcomes.push_back(evaluate_check(check, results, baseline));
         v.failed_checks += !v.outcomes.back().pass;
     }
+    v.failures = unexpected_failures(results, checks);
+    return v;
+}
+
+std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results, const std::vector<CheckSpec>& checks) {
+    std::vector<FailureRow> rows;
     for (const auto& r : results) {
         const bool expected = r.refused && refusal_expected(checks, r.case_name, r.engine);
         for (const auto& f : r.failures)
-            if (!(expected && f.stage == "start")) v.failures.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
+            if (!(expected && f.stage == "start")) rows.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
     }
-    return v;
+    return rows;
 }
 
 }  // namespace tramp

@@ -34,6 +34,9 @@ struct Verdict {
     bool passed() const { return failed_checks == 0 && failures.empty(); }
 };
 
+// The failures of `results` no check expects (a refusal a `refused` check reads is its result).
+std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results, const std::vector<CheckSpec>& checks);
+
 // Judges the checks of `cases` from `results`.
 Verdict judge(const std::vector<const CaseSpec*>& cases, const std::vector<CheckSpec>& checks,
               const std::vector<EngineResult>& results, const Baseline& baseline);

@@ -129,6 +129,55 @@ TEST(Report, StudiesAppearOnlyWhenTheirTablesExist) {
     EXPECT_FALSE(test::xml_error(r.html));
 }
 
+// Issue 12: failed jobs lead the page and the summary; every hard case has a row in the stability
+// section with its expectation, what happened, its energy gain and the stability map's margins.
+TEST(Report, FailuresComeFirstAndHardCasesHaveAStabilitySection) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    write_text(dir.path() / "cases" / "cases.csv",
+               "case,scene,ball_mass,ball_radius,ball_z,dt,duration,engines,tags,description\n"
+               "drop,net,1,0.5,2,0.001,1.5,model;bullet;exact,,A drop\n"
+               "still,net,0,,,0.001,0.2,model;exact,,The net alone\n"
+               "slips,net,1,0.1,2,0.001,1,model,hard;stability,A small ball\n"
+               "stiff_refused,net,1,0.5,0.45,0.01,1,model,hard,Refused\n");
+    write_text(dir.path() / "metrics.csv",
+               "case,engine,metric,value\ndrop,model,rest_sag,-0.0051\ndrop,model,steps,1500\n"
+               "slips,model,max_energy_gain,0.004\nslips,model,passed_through,1\nslips,model,steps,1000\n"
+               "stiff_refused,model,refused,1\n");
+    write_text(dir.path() / "checks.csv",
+               "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
+               "drop,rest_sag,exact,model,,-0.0051,,1e-08,abs,MISSING,exact did not start: boom\n"
+               "slips,passed_through,1,model,1,1,0,0,abs,PASS,\n"
+               "slips,max_energy_gain,0,model,0,0.004,0.004,0.01,max,PASS,\n"
+               "stiff_refused,refused,1,model,1,1,0,0,abs,PASS,\n");
+    write_text(dir.path() / "failures.csv",
+               "case,engine,stage,time,message\ndrop,exact,start,0,boom\ndrop,model,dynamic,1.536,the energy ran away\n");
+    write_text(dir.path() / "stability_map.csv",
+               "case,integrator,contact_stiffness,dt,dt_estimate,dt_largest_stable,capped\n"
+               "slips,symplectic_euler,1e5,0.001,0.0013,0.005,0\n");
+    const Rendered r = render(dir.path());
+    EXPECT_FALSE(test::xml_error(r.html));
+    // Both failures, in order, before the verdict; the blow-up with its time.
+    const auto blow_up = r.html.find("drop model, dynamic stage at t = 1.536 s: the energy ran away");
+    ASSERT_NE(blow_up, std::string::npos);
+    EXPECT_LT(r.html.find("drop exact, could not start: boom"), blow_up);
+    EXPECT_LT(blow_up, r.html.find("class=\"verdict fail\">3 passed"));
+    EXPECT_LT(r.md.find("drop model, dynamic stage at t = 1.536 s"), r.md.find("3 passed, 1 failed"));
+    EXPECT_NE(r.html.find("exact did not start: boom"), std::string::npos) << "the missing value's reason";
+    // The stability section: one row per hard case, in cases.csv order.
+    const auto section = r.html.find("<section id=\"stability\">");
+    ASSERT_NE(section, std::string::npos);
+    const std::string rows = r.html.substr(section, r.html.find("</section>", section) - section);
+    EXPECT_NE(rows.find("passed_through = 1; max_energy_gain ≤ 0.01"), std::string::npos) << rows;
+    EXPECT_NE(rows.find("ran 1 s, passed_through 1"), std::string::npos) << rows;
+    EXPECT_NE(rows.find("×5"), std::string::npos) << "largest stable dt / dt" << rows;
+    EXPECT_NE(rows.find("×1.3"), std::string::npos) << "estimate / dt" << rows;
+    EXPECT_NE(rows.find("refused: the dt is above the stability estimate"), std::string::npos) << rows;
+    EXPECT_LT(rows.find(">slips<"), rows.find(">stiff_refused<"));
+    EXPECT_EQ(rows.find(">drop<"), std::string::npos) << "only hard cases";
+    EXPECT_NE(r.md.find("## Stability on hard cases"), std::string::npos);
+}
+
 TEST(Report, MissingMetricsIsAnInputErrorNamingTheFile) {
     TempFolder dir;
     try {
