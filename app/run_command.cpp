@@ -3,6 +3,7 @@
 // job that fails while it runs is a result (failures.csv, exit 1), and the others still run.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
 
@@ -46,8 +47,7 @@ int run(const RunOptions& o) {
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
     write_failures(o.out, failures);
-    std::cout << "wrote " << (std::filesystem::path(o.out) / "metrics.csv").string() << " (" << results.size()
-              << " case-engine runs";
+    std::cout << "wrote " << output_path(o.out, {"metrics.csv"}).string() << " (" << results.size() << " case-engine runs";
     if (!failures.empty()) std::cout << "; " << failures.size() << " failed, see failures.csv";
     std::cout << ")\n";
     return failures.empty() ? 0 : 1;
@@ -60,7 +60,7 @@ Command add_run_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand("run", "simulate cases, write metrics.csv and ball.csv per case and engine");
     add_case_selection(*command, options->selection);
     command->add_option("--engine", options->engines, "engine to run instead of the case's engines column (repeatable)")
-        ->check(CLI::IsMember({"model", "bullet", "exact"}));
+        ->check(CLI::IsMember(known_engines()));
     command->add_option("--frames", options->frames, "also write every K-th step as VTK for ParaView (0: none)")
         ->check(CLI::NonNegativeNumber);
     command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);

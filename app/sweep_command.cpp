@@ -5,6 +5,7 @@
 #include "app/commands.hpp"
 #include "model/integrator.hpp"
 #include "suite/case_table.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
 #include "suite/runner.hpp"
 #include "suite/stability_map.hpp"
@@ -33,17 +34,19 @@ int sweep(const SweepCommandOptions& o) {
     for (const auto& c : library.cases)
         if (!o.selection.case_names.empty() || (c.has_tag("seed") && c.scene.ball)) cases.push_back(&c);
     prepare_output_folder(o.out);
+    // One converged truth per distinct physics, shared by the cases that have it (cached in OUT/converged).
+    const std::vector<CaseTruth> truths = case_truths(cases, output_path(o.out, {"converged"}), o.jobs);
     std::vector<std::vector<SweepPoint>> per_case(cases.size());
     std::mutex lock;
     int done = 0;
     parallel_for(static_cast<int>(cases.size()), o.jobs, [&](int i) {
-        per_case[i] = sweep_case(*cases[i], std::filesystem::path(o.out) / "converged", SweepOptions{});
+        per_case[i] = sweep_case(*cases[i], truths[static_cast<std::size_t>(i)], SweepOptions{});
         std::lock_guard guard(lock);
         report_progress(++done, static_cast<int>(cases.size()), cases[i]->name);
     });
     std::vector<SweepPoint> points;
     for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
-    write_work_precision(std::filesystem::path(o.out) / "work_precision.csv", points);
+    write_work_precision(output_path(o.out, {"work_precision.csv"}), points);
     // The stability map: every case (the named ones, else all of cases.csv) on every integrator,
     // then the family: seed_drop started 0.2 m above the net, 0.6 s, when it is there.
     std::vector<const CaseSpec*> mapped;
@@ -57,9 +60,8 @@ int sweep(const SweepCommandOptions& o) {
             family.run.duration = 0.6;
             for (const auto& p : stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7})) map.push_back(p);
         }
-    write_stability_map(std::filesystem::path(o.out) / "stability_map.csv", map);
-    std::cout << "wrote " << (std::filesystem::path(o.out) / "stability_map.csv").string() << " (" << map.size()
-              << " points)\n";
+    write_stability_map(output_path(o.out, {"stability_map.csv"}), map);
+    std::cout << "wrote " << output_path(o.out, {"stability_map.csv"}).string() << " (" << map.size() << " points)\n";
     for (const auto& integrator : integrator_names()) {
         const StabilityPoint* loosest = nullptr;
         for (const auto& p : map)
@@ -68,7 +70,7 @@ int sweep(const SweepCommandOptions& o) {
             std::cout << "  " << integrator << ": loosest largest stable dt / estimate " << (loosest->capped ? ">= " : "")
                       << loosest->ratio() << " (" << loosest->case_name << ")\n";
     }
-    std::cout << "wrote " << (std::filesystem::path(o.out) / "work_precision.csv").string() << " (" << points.size()
+    std::cout << "wrote " << output_path(o.out, {"work_precision.csv"}).string() << " (" << points.size()
               << " points, " << cases.size() << " cases)\n";
     return 0;
 }

@@ -1,12 +1,17 @@
-// tramp validate: runs what cases/checks.csv needs, prints one line per check, writes
-// OUT/checks.csv, OUT/failures.csv (and what `run` writes), exits 1 on any failed check or job.
-// A job that fails — a blow-up, a relaxation that does not settle, an engine that throws or
-// refuses its dt — is a result: the checks that needed it fail with its reason, the others run.
+// tramp validate: runs what cases/checks.csv needs and the converged truth, prints one line per
+// check, writes OUT/checks.csv, OUT/truth.csv and OUT/failures.csv (and what `run` writes), exits 1
+// on any check that did not pass (UNPREDICTABLE included) or any job that failed. A job that fails
+// — a blow-up, a relaxation that does not settle, an engine that throws or refuses its dt — is a
+// result: the checks that needed it fail with its reason, and every other job still runs.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
+#include "suite/horizon.hpp"
+#include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
+#include "suite/selection.hpp"
+#include "suite/truth.hpp"
 #include "suite/validation.hpp"
 
 #include <iostream>
@@ -34,15 +39,7 @@ int validate(const ValidateOptions& o) {
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
     const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
     Baseline baseline = load_baseline(baseline_path);
-
-    // The cases to validate: those named, else every case with a check; then this shard's slice,
-    // every N-th case in cases.csv order, so the slices stay fixed as results come and go.
-    std::vector<const CaseSpec*> selected;
-    for (const auto& name : o.selection.case_names) selected.push_back(&library.find(name));
-    if (selected.empty())
-        for (const auto& c : library.cases)
-            if (!engines_needed(checks, c.name).empty()) selected.push_back(&c);
-    const std::vector<const CaseSpec*> slice = shard_of(selected, shard);
+    const std::vector<const CaseSpec*> slice = select_cases(library, checks, o.selection.case_names, shard);
 
     prepare_output_folder(o.out);
     const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs,
@@ -51,6 +48,11 @@ int validate(const ValidateOptions& o) {
                                   });
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
+    const std::vector<CaseTruth> truths =
+        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs);
+    std::vector<EngineResult> judged = results;
+    for (const auto& t : truths) judged.push_back(converged_result(t));
 
     // A failed job has no metrics: blessing it would erase its case's baseline.
     if (o.update_baseline) {
@@ -58,24 +60,26 @@ int validate(const ValidateOptions& o) {
             std::cout << "not updating " << baseline_path.string() << ": " << failed.size()
                       << " job stage(s) failed (failures.csv)\n";
         } else {
-            bless(baseline, results);
+            bless(baseline, predictable_only(results, truths));   // never a metric past the horizon
             write_baseline(baseline_path, baseline);
             std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
         }
     }
 
-    const Verdict verdict = judge(slice, checks, results, baseline);
+    const Verdict verdict = judge(slice, checks, judged, baseline, truths);
     for (const auto& f : verdict.failures) std::cout << "FAILED  " << format_failure(f) << "\n";
     for (const auto& outcome : verdict.outcomes) std::cout << format_check_line(outcome) << "\n";
     write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
-    write_metrics(o.out, results);
+    write_metrics(o.out, judged);
+    write_truth_table(output_path(o.out, {"truth.csv"}), truths);
     write_failures(o.out, verdict.failures);
-    write_check_results(std::filesystem::path(o.out) / "checks.csv", verdict.outcomes);
-    std::cout << verdict.outcomes.size() - verdict.failed_checks << " passed, " << verdict.failed_checks << " failed";
+    write_check_results(output_path(o.out, {"checks.csv"}), verdict.outcomes);
+    const CheckTotals totals = tally(verdict.outcomes);
+    std::cout << format_totals(totals);
     if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
     std::cout << "\n";
-    return verdict.passed() ? 0 : 1;
+    return totals.all_passed() && verdict.failures.empty() ? 0 : 1;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-// Explicit stability estimate (spec §5), safe for every integrator, dashpots and rest length
-// included.
+// Explicit stability estimate (docs/integrators.md), safe for every integrator, dashpots and rest
+// length included.
 //
 // Linearised, a scene is M·ẍ + C·ẋ + K·x = 0 with M the masses, C the dashpots and K the springs'
 // tangent stiffness (links, and the penalty contact while the ball touches). Every integrator here
@@ -25,10 +25,11 @@
 //   springs k_c·(e_node/√m − e_ball/√m_b)(…)ᵀ ⊗ n̂n̂ᵀ, one per node in contact; Gershgorin on their Gram
 //   matrix gives λmax ≤ k_c·(1/m + N_c/m_b) for N_c nodes in contact at once (the ball held by N_c
 //   springs is a real mode), added to the links by Weyl's inequality. N_c is the number of grid
-//   nodes a flat net holds within the ball's radius (13 for the seed ball on the seed net; the
+//   nodes a flat net holds within the ball's radius (14 for the seed ball on the seed net; the
 //   most any case touches at once is 9, hard_heavy_100), summed over nets the ball can touch at
-//   once. A ball held for the whole run has no row: k_c/m alone. The transverse penalty tangent k_c·(r/d − 1) is left out: it matters only for contacts
-//   deeper than half the radius, which the blow-up guard names as a likely cause.
+//   once. A ball held for the whole run has no row: k_c/m alone. The transverse penalty tangent
+//   k_c·(r/d − 1) is left out: it matters only for contacts deeper than half the radius, which the
+//   blow-up guard names as a likely cause.
 #pragma once
 
 #include "core/scene.hpp"

@@ -26,7 +26,8 @@ std::vector<MetricValue> load_metric_values(const std::filesystem::path& path) {
     const TableReader t(path, {"case", "engine", "metric", "value"});
     std::vector<MetricValue> values;
     for (std::size_t i = 0; i < t.size(); ++i)
-        values.push_back({t.text(i, "case"), t.text(i, "engine"), t.text(i, "metric"), t.number(i, "value")});
+        values.push_back(
+            {t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "metric"), t.number(i, "value")});
     return values;
 }
 
@@ -36,7 +37,7 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
     std::vector<CheckOutcome> checks;
     for (std::size_t i = 0; i < t.size(); ++i) {
         CheckOutcome c;
-        c.case_name = t.text(i, "case");
+        c.case_name = t.name(i, "case", "case");
         c.metric = t.text(i, "metric");
         c.reference = t.text(i, "reference");
         c.candidate = t.text(i, "candidate");
@@ -56,8 +57,29 @@ std::vector<FailureRecord> load_failures(const std::filesystem::path& path) {
     const TableReader t(path, {"case", "engine", "stage", "time", "message"});
     std::vector<FailureRecord> failures;
     for (std::size_t i = 0; i < t.size(); ++i)
-        failures.push_back({t.text(i, "case"), t.text(i, "engine"), t.text(i, "stage"), t.number(i, "time"), t.text(i, "message")});
+        failures.push_back({t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "stage"), t.number(i, "time"),
+                            t.text(i, "message")});
     return failures;
+}
+
+std::vector<TruthRow> load_truth(const std::filesystem::path& path) {
+    const TableReader t(path, {"case", "metric", "value", "error_estimate", "observed_order", "predictable", "reason",
+                               "phase_begin", "horizon"});
+    std::vector<TruthRow> rows;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        TruthRow r;
+        r.case_name = t.name(i, "case", "case");
+        r.metric = t.text(i, "metric");
+        r.value = t.number(i, "value");
+        r.error_estimate = t.number(i, "error_estimate");
+        r.observed_order = t.optional_number(i, "observed_order");
+        r.predictable = t.integer(i, "predictable") == 1;
+        r.reason = t.text(i, "reason");
+        r.phase_begin = t.optional_number(i, "phase_begin");
+        r.horizon = t.number(i, "horizon");
+        rows.push_back(std::move(r));
+    }
+    return rows;
 }
 
 }  // namespace tramp::reports

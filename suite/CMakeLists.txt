@@ -1,5 +1,7 @@
 add_library(tramp_suite
   csv.cpp
+  names.cpp
+  output_paths.cpp
   case_table.cpp
   metrics.cpp
   relaxation.cpp
@@ -7,11 +9,15 @@ add_library(tramp_suite
   engine_factory.cpp
   runner.cpp
   checks.cpp
+  selection.cpp
   run_info.cpp
   vtk_frames.cpp
   parallel.cpp
   convergence.cpp
   sweep.cpp
+  truth_run.cpp
+  truth.cpp
+  horizon.cpp
   bench.cpp
   stability_map.cpp
   validation.cpp
@@ -21,4 +27,8 @@ target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURC
 if(TRAMP_WITH_BULLET)
   target_link_libraries(tramp_suite PUBLIC tramp_reference)
   target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_BULLET)
+endif()
+if(TRAMP_WITH_MUJOCO)
+  target_link_libraries(tramp_suite PUBLIC tramp_mujoco)
+  target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_MUJOCO)
 endif()

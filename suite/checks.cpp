@@ -68,13 +68,14 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
                 c.stated = csv::parse_number(reference, table.file, "reference");
             } catch (const csv::Error&) {
                 throw InputError(at(table.file, reference) + ": column 'reference': " + csv::quoted_for_message(reference.text) +
-                                 " is neither an engine (exact, bullet, model), baseline nor a finite number");
+                                 " is neither an engine, converged, baseline nor a finite number");
             }
         } else {
-            require_one_of(table, reference, "reference", {"exact", "bullet", "model", "baseline"});
+            require_one_of(table, reference, "reference",
+                           {"exact", "converged", "bullet", "bullet_native", "mujoco", "model", "baseline"});
         }
         const csv::Cell& candidate = cell(table, row, "candidate");
-        require_one_of(table, candidate, "candidate", {"exact", "bullet", "model"});
+        require_one_of(table, candidate, "candidate", {"exact", "bullet", "bullet_native", "mujoco", "model"});
         c.candidate = candidate.text;
         const csv::Cell& tolerance = cell(table, row, "tolerance");
         c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");
@@ -123,7 +124,7 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
 
 std::vector<std::string> engines_of(const CheckSpec& check) {
     std::vector<std::string> engines;
-    if (check.reference != "baseline" && !check.stated) engines.push_back(check.reference);
+    if (check.reference != "baseline" && check.reference != "converged" && !check.stated) engines.push_back(check.reference);
     if (std::find(engines.begin(), engines.end(), check.candidate) == engines.end()) engines.push_back(check.candidate);
     return engines;
 }
@@ -215,7 +216,8 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
         r.difference = signed_difference > 0 || std::isnan(signed_difference) ? signed_difference : 0.0;
     } else {
         r.difference = std::abs(signed_difference);
-        if (check.kind == "rel") r.difference /= std::abs(*r.reference_value);
+        // Relative to a reference of 0 only an equal candidate has a finite difference: 0, not 0/0.
+        if (check.kind == "rel" && r.difference != 0) r.difference /= std::abs(*r.reference_value);
     }
     // NaN differences fail: the comparison is written so that only a number within tolerance passes.
     r.pass = r.difference <= check.tolerance;
@@ -237,12 +239,31 @@ void write_check_results(const std::filesystem::path& path, const std::vector<Ch
 std::string format_check_line(const CheckResult& r) {
     std::ostringstream line;
     auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string("-"); };
-    line << (r.status == "PASS" ? "PASS" : "FAIL") << "  " << r.spec.case_name << "  " << r.spec.metric << "  "
+    line << (r.status == "PASS" || r.status == "UNPREDICTABLE" ? r.status : "FAIL") << "  " << r.spec.case_name << "  " << r.spec.metric << "  "
          << r.spec.reference << " -> " << r.spec.candidate << "  reference " << number(r.reference_value) << "  candidate "
          << number(r.candidate_value) << "  difference " << (r.status == "MISSING" ? "missing" : csv::format_number(r.difference))
          << "  tolerance " << csv::format_number(r.spec.tolerance) << " (" << r.spec.kind << ")";
-    if (!r.reason.empty()) line << "  because " << r.reason;
+    if (!r.reason.empty()) line << (r.status == "MISSING" ? "  because " : "  ") << r.reason;
     return line.str();
+}
+
+std::vector<RunJob> validation_jobs(const std::vector<const CaseSpec*>& cases, const std::vector<CheckSpec>& checks,
+                                    bool all_stages) {
+    std::vector<RunJob> jobs;
+    for (const CaseSpec* c : cases)
+        for (const auto& engine : engines_needed(checks, c->name))
+            jobs.push_back({c, engine, all_stages ? Stages{} : stages_needed(checks, c->name, engine)});
+    return jobs;
+}
+
+std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results, const std::vector<CheckSpec>& checks) {
+    std::vector<FailureRow> rows;
+    for (const auto& r : results) {
+        const bool expected = r.refused && refusal_expected(checks, r.case_name, r.engine);
+        for (const auto& f : r.failures)
+            if (!(expected && f.stage == "start")) rows.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
+    }
+    return rows;
 }
 
 }  // namespace tramp

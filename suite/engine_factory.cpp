@@ -4,6 +4,9 @@
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
 #endif
+#ifdef TRAMP_WITH_MUJOCO
+#include "mujoco/mujoco_engine.hpp"
+#endif
 
 #include <stdexcept>
 
@@ -17,12 +20,35 @@ bool bullet_available() {
 #endif
 }
 
+bool mujoco_available() {
+#ifdef TRAMP_WITH_MUJOCO
+    return true;
+#else
+    return false;
+#endif
+}
+
+std::string engine_refusal(const std::string& engine, const Scene& scene) {
+#ifdef TRAMP_WITH_MUJOCO
+    if (engine == "mujoco") return mujoco_refusal(scene);
+#endif
+    (void)engine, (void)scene;
+    return {};
+}
+
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
     if (engine == "model") return std::make_unique<ModelEngine>(scene, run);
 #ifdef TRAMP_WITH_BULLET
-    if (engine == "bullet") return make_bullet_engine(scene, run);
+    if (engine == "bullet") return make_bullet_engine(scene, run);  // the penalty ball
+    if (engine == "bullet_native") return make_bullet_native_engine(scene, run);  // Bullet's contact
 #else
-    if (engine == "bullet") throw std::invalid_argument("engine 'bullet' is not built (TRAMP_WITH_BULLET=OFF)");
+    if (engine == "bullet" || engine == "bullet_native")
+        throw std::invalid_argument("engine '" + engine + "' is not built (TRAMP_WITH_BULLET=OFF)");
+#endif
+#ifdef TRAMP_WITH_MUJOCO
+    if (engine == "mujoco") return make_mujoco_engine(scene, run);
+#else
+    if (engine == "mujoco") throw std::invalid_argument("engine 'mujoco' is not built (TRAMP_WITH_MUJOCO=OFF)");
 #endif
     throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
 }

@@ -1,8 +1,12 @@
 #include "suite/run_info.hpp"
 
 #include "suite/csv.hpp"
+#include "suite/output_paths.hpp"
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
+#endif
+#ifdef TRAMP_WITH_MUJOCO
+#include "mujoco/mujoco_engine.hpp"
 #endif
 
 #include <array>
@@ -43,20 +47,27 @@ RunInfo current_run_info(const std::string& command) {
 #else
     const std::string bullet = "none";
 #endif
-    return {command, utc_now(), git_describe(), bullet};
+#ifdef TRAMP_WITH_MUJOCO
+    const std::string mujoco = mujoco_version();
+#else
+    const std::string mujoco = "none";
+#endif
+    return {command, utc_now(), git_describe(), bullet, mujoco};
 }
 
 void write_run_info(const std::filesystem::path& out, const RunInfo& info, const std::filesystem::path& cases_dir) {
-    csv::write_file_atomic(out / "run_info.csv", {"key", "value"},
+    csv::write_file_atomic(output_path(out, {"run_info.csv"}), {"key", "value"},
                            {{"command", info.command},
                             {"date_utc", info.date_utc},
                             {"git_commit", info.git_commit},
-                            {"bullet_version", info.bullet_version}});
-    std::filesystem::create_directories(out / "cases");
+                            {"bullet_version", info.bullet_version},
+                            {"mujoco_version", info.mujoco_version}});
+    std::filesystem::create_directories(output_path(out, {"cases"}));
     for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "baseline.csv"}) {
         const auto source = cases_dir / table;
         if (!std::filesystem::exists(source)) continue;
-        std::filesystem::copy_file(source, out / "cases" / table, std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::copy_file(source, output_path(out, {"cases", table}),
+                                   std::filesystem::copy_options::overwrite_existing);
     }
 }
 

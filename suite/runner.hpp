@@ -1,4 +1,4 @@
-// Runs cases on engines and collects what `tramp run` writes (spec §6): metrics per case and
+// Runs cases on engines and collects what `tramp run` writes (docs/cli.md): metrics per case and
 // engine, and the ball trajectory of every dynamic run. A job that fails — a blow-up, a relaxation
 // that does not settle, an engine that throws or refuses its dt — is a result too: its stage's
 // metrics are missing and a Failure says why, and every other stage and job still runs.

@@ -1,4 +1,4 @@
-# libFuzzer targets for the input readers (spec §3 case tables). A project of its own, built by
+# libFuzzer targets for the input readers (docs/tables.md case tables). A project of its own, built by
 # tests/fuzz/run with clang++ into build/fuzz; it is deliberately not part of the main build
 # (tests/CMakeLists.txt does not add it): libFuzzer needs clang, and the main build uses g++.
 #
@@ -39,9 +39,11 @@ file(GLOB TRAMP_MODEL_SOURCES CONFIGURE_DEPENDS "${TRAMP_ROOT}/core/*.cpp" "${TR
 add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/suite/csv.cpp"
   "${TRAMP_ROOT}/suite/case_table.cpp"
+  "${TRAMP_ROOT}/suite/names.cpp"
+  "${TRAMP_ROOT}/suite/output_paths.cpp"
   "${TRAMP_ROOT}/suite/checks.cpp"
   "${TRAMP_ROOT}/suite/metrics.cpp"
-  "${TRAMP_ROOT}/suite/validation.cpp"
+  "${TRAMP_ROOT}/suite/selection.cpp"
   "${TRAMP_ROOT}/reports/table_reader.cpp"
   "${TRAMP_ROOT}/reports/result_tables.cpp"
   "${TRAMP_ROOT}/reports/sweep_tables.cpp"

@@ -5,4 +5,11 @@ tramp_add_test(suite_unit_tests LABEL unit
           bench_test.cpp
           convergence_test.cpp
           sweep_test.cpp
+          checks_test.cpp
+          parallel_test.cpp
+          selection_test.cpp
+          truth_test.cpp
+          horizon_test.cpp
+          names_test.cpp
+          output_paths_test.cpp
   LIBS tramp_suite)
