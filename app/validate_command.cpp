@@ -1,6 +1,8 @@
 // tramp validate: runs what cases/checks.csv needs and the converged truth, prints one line per
-// check, writes OUT/checks.csv and OUT/truth.csv (and what `run` writes), exits 1 on any check
-// that did not pass, UNPREDICTABLE included.
+// check, writes OUT/checks.csv, OUT/truth.csv and OUT/failures.csv (and what `run` writes), exits 1
+// on any check that did not pass (UNPREDICTABLE included) or any job that failed. A job that fails
+// — a blow-up, a relaxation that does not settle, an engine that throws or refuses its dt — is a
+// result: the checks that needed it fail with its reason, and every other job still runs.
 #include "app/commands.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
@@ -11,8 +13,8 @@
 #include "suite/runner.hpp"
 #include "suite/selection.hpp"
 #include "suite/truth.hpp"
+#include "suite/validation.hpp"
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -34,6 +36,7 @@ struct ValidateOptions {
 int validate(const ValidateOptions& o) {
     std::vector<Override> overrides;
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
+    const Shard shard = parse_shard(o.shard);
     std::filesystem::path cases_dir = o.selection.cases_dir;
     if (o.random > 0) {   // scenes nobody tuned, written as ordinary tables into OUT/random and validated
         if (!o.selection.case_names.empty() || !overrides.empty() || o.update_baseline)
@@ -43,20 +46,15 @@ int validate(const ValidateOptions& o) {
     }
     const CaseLibrary library = load_cases(cases_dir, overrides);
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
-
-    const std::vector<const CaseSpec*> slice =
-        select_cases(library, checks, o.selection.case_names, parse_shard(o.shard));
+    const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
+    Baseline baseline = load_baseline(baseline_path);
+    const std::vector<const CaseSpec*> slice = select_cases(library, checks, o.selection.case_names, shard);
 
     prepare_output_folder(o.out);
-    std::vector<RunJob> jobs;
-    for (const CaseSpec* c : slice)
-        for (const auto& engine : engines_needed(checks, c->name)) {
-            preflight(*c, engine);
-            jobs.push_back({c, engine});
-        }
-    const auto results = run_jobs(jobs, o.jobs, [](int done, int total, const RunJob& job) {
-        report_progress(done, total, job.spec->name + " " + job.engine);
-    });
+    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs,
+                                  [](int done, int total, const RunJob& job) {
+                                      report_progress(done, total, job.spec->name + " " + job.engine);
+                                  });
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
@@ -65,31 +63,33 @@ int validate(const ValidateOptions& o) {
     std::vector<EngineResult> judged = results;
     for (const auto& t : truths) judged.push_back(converged_result(t));
 
-    const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
-    Baseline baseline = load_baseline(baseline_path);
+    // A failed job has no metrics: blessing it would erase its case's baseline.
     if (o.update_baseline) {
-        bless(baseline, predictable_only(results, truths));   // never a metric past the horizon
-        write_baseline(baseline_path, baseline);
-        std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
+        if (const auto failed = unexpected_failures(results, checks); !failed.empty()) {
+            std::cout << "not updating " << baseline_path.string() << ": " << failed.size()
+                      << " job stage(s) failed (failures.csv)\n";
+        } else {
+            bless(baseline, predictable_only(results, truths));   // never a metric past the horizon
+            write_baseline(baseline_path, baseline);
+            std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
+        }
     }
 
-    std::vector<CheckResult> outcomes;
-    for (const auto& check : checks) {
-        const bool in_slice = std::any_of(slice.begin(), slice.end(), [&](const CaseSpec* c) { return c->name == check.case_name; });
-        if (!in_slice) continue;
-        outcomes.push_back(evaluate_check(check, judged, baseline));
-        apply_horizon(outcomes.back(), truths);
-        std::cout << format_check_line(outcomes.back()) << "\n";
-    }
+    const Verdict verdict = judge(slice, checks, judged, baseline, truths);
+    for (const auto& f : verdict.failures) std::cout << "FAILED  " << format_failure(f) << "\n";
+    for (const auto& outcome : verdict.outcomes) std::cout << format_check_line(outcome) << "\n";
     write_run_info(o.out, current_run_info(o.command_line), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, judged);
     write_truth_table(output_path(o.out, {"truth.csv"}), truths);
-    write_check_results(output_path(o.out, {"checks.csv"}), outcomes);
-    const CheckTotals totals = tally(outcomes);
-    std::cout << format_totals(totals) << "\n";
-    if (o.random > 0) std::cout << random_summary(outcomes, truths, o.seed);
-    return totals.all_passed() ? 0 : 1;
+    write_failures(o.out, verdict.failures);
+    write_check_results(output_path(o.out, {"checks.csv"}), verdict.outcomes);
+    const CheckTotals totals = tally(verdict.outcomes);
+    std::cout << format_totals(totals);
+    if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
+    std::cout << "\n";
+    if (o.random > 0) std::cout << random_summary(verdict.outcomes, truths, o.seed);
+    return totals.all_passed() && verdict.failures.empty() ? 0 : 1;
 }
 
 }  // namespace

@@ -45,4 +45,24 @@ std::string checks_section(const RunData& data) {
     return s + "<h3>Checks that did not pass</h3>\n" + table(check_header(), rows, classes, 5) + "</section>\n";
 }
 
+std::string stability_section(const RunData& data) {
+    const auto rows = hard_case_rows(data);
+    if (rows.empty()) return "";
+    std::vector<std::vector<std::string>> cells;
+    std::vector<std::string> classes;
+    for (const auto& r : rows) {
+        cells.push_back({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
+                         r.margin ? "×" + display_number(*r.margin, 3) : "—",
+                         r.estimate_margin ? "×" + display_number(*r.estimate_margin, 3) : "—"});
+        classes.push_back(r.as_expected ? "pass" : "fail");
+    }
+    return "<section id=\"stability\">\n<h2>Stability on hard cases</h2>\n"
+           "<p>Every case tagged <code>hard</code>: what its checks in checks.csv expect, what the model did, its "
+           "largest energy gain, and the stability map's margins: the largest stable dt (tramp sweep, "
+           "stability_map.csv) and the estimate the model enforces, each over the case's dt.</p>\n" +
+           table({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}, cells,
+                 classes, 3) +
+           "</section>\n";
+}
+
 }  // namespace tramp::reports::html

@@ -64,6 +64,13 @@ std::string truth_markdown(const RunData& data, const std::string& name) {
 
 std::string render_markdown(const RunData& data) {
     std::string md = "# trampoline-validate report\n\n";
+    // Failed jobs first: every check that needed them failed for that reason.
+    if (!data.failures.empty()) {
+        md += "❌ **" + std::to_string(data.failures.size()) +
+              (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + "** (failures.csv):\n\n";
+        for (const auto& f : data.failures) md += "- " + cell(failure_line(f)) + "\n";
+        md += "\n";
+    }
     if (data.checks) {
         const CheckTotals t = check_totals(*data.checks);
         md += std::string(t.all_passed() ? "✅" : "❌") + " **" + totals_line(t) + "**" +
@@ -103,6 +110,16 @@ std::string render_markdown(const RunData& data) {
                            c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
             md += "\n";
         }
+    }
+
+    if (const auto hard = hard_case_rows(data); !hard.empty()) {
+        md += "## Stability on hard cases\n\n";
+        md += row({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}) + rule(6, 3);
+        for (const auto& r : hard)
+            md += row({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
+                       r.margin ? "×" + display_number(*r.margin, 3) : "—",
+                       r.estimate_margin ? "×" + display_number(*r.estimate_margin, 3) : "—"});
+        md += "\n";
     }
 
     md += "## Metrics by case\n\n";

@@ -1,4 +1,4 @@
-// run_info.csv, metrics.csv and checks.csv: the small tables at the top of a run's folder.
+// run_info.csv, metrics.csv, checks.csv and failures.csv: the small tables at the top of a run's folder.
 #include "reports/run_data.hpp"
 #include "reports/table_reader.hpp"
 
@@ -51,6 +51,15 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
         checks.push_back(std::move(c));
     }
     return checks;
+}
+
+std::vector<FailureRecord> load_failures(const std::filesystem::path& path) {
+    const TableReader t(path, {"case", "engine", "stage", "time", "message"});
+    std::vector<FailureRecord> failures;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        failures.push_back({t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "stage"), t.number(i, "time"),
+                            t.text(i, "message")});
+    return failures;
 }
 
 std::vector<TruthRow> load_truth(const std::filesystem::path& path) {

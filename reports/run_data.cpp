@@ -59,6 +59,7 @@ RunData load_run(const fs::path& out) {
     data.metrics = load_metric_values(output_path(out, {"metrics.csv"}));
     if (const auto p = present({"run_info.csv"})) data.info = load_run_info(*p);
     if (const auto p = present({"checks.csv"})) data.checks = load_check_outcomes(*p);
+    if (const auto p = present({"failures.csv"})) data.failures = load_failures(*p);
     if (const auto p = present({"cases", "baseline.csv"})) data.baseline = load_metric_values(*p);
     if (const auto p = present({"truth.csv"})) data.truth = load_truth(*p);
     if (const auto p = present({"work_precision.csv"})) data.work_precision = load_work_precision(*p);
@@ -76,6 +77,7 @@ RunData load_run(const fs::path& out) {
         if (seen.insert(name).second) names.push_back(name);
     };
     for (const auto& m : data.metrics) add(m.case_name);
+    for (const auto& f : data.failures) add(f.case_name);
     if (data.checks)
         for (const auto& c : *data.checks) add(c.case_name);
     // cases.csv order reads better than completion order; unknown names keep theirs, at the end.

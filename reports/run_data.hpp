@@ -26,7 +26,9 @@ struct CheckOutcome {
     double tolerance = 0;
     std::string kind;     // abs or rel
     std::string status;   // PASS, FAIL, MISSING, UNPREDICTABLE
-    std::string reason;   // why it is UNPREDICTABLE (empty when checks.csv has no reason column)
+    // Why a MISSING value is missing, or why a check is UNPREDICTABLE (empty when checks.csv has no
+    // reason column).
+    std::string reason;
     bool passed() const { return status == "PASS"; }
     bool unpredictable() const { return status == "UNPREDICTABLE"; }
     // A check against baseline guards regressions; every other one validates (suite/horizon.hpp).
@@ -89,6 +91,17 @@ struct BenchPoint {
 struct StabilityPoint {
     std::string case_name, integrator;
     double contact_stiffness = 0, dt_estimate = 0, dt_largest_stable = 0;
+    double dt = 0;          // the case's own dt (s); 0 in maps older than the column
+    bool capped = false;    // still stable at the largest dt tried: dt_largest_stable is a lower bound
+    // dt_largest_stable / dt_estimate: above 1 the estimate is safe, and by how much it is loose.
+    double ratio() const { return dt_estimate > 0 ? dt_largest_stable / dt_estimate : 0; }
+};
+
+// One row of OUT/failures.csv: a stage of a job that produced no metrics, and why.
+struct FailureRecord {
+    std::string case_name, engine, stage;
+    double time = 0;   // s of simulated time; 0 when nothing ran
+    std::string message;
 };
 
 struct RunData {
@@ -96,6 +109,7 @@ struct RunData {
     std::map<std::string, std::string> info;        // OUT/run_info.csv
     std::vector<MetricValue> metrics;               // OUT/metrics.csv (required)
     std::optional<std::vector<CheckOutcome>> checks;   // OUT/checks.csv, written by validate only
+    std::vector<FailureRecord> failures;            // OUT/failures.csv (absent: none recorded)
     std::vector<MetricValue> baseline;              // OUT/cases/baseline.csv
     std::vector<TruthRow> truth;                    // OUT/truth.csv, written by validate
     std::vector<CaseData> cases;                    // every case with a result, cases.csv order first
@@ -114,6 +128,7 @@ std::map<std::string, std::string> load_run_info(const std::filesystem::path& pa
 std::vector<MetricValue> load_metric_values(const std::filesystem::path& path);
 std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path);
 std::vector<TruthRow> load_truth(const std::filesystem::path& path);
+std::vector<FailureRecord> load_failures(const std::filesystem::path& path);
 BallSeries load_ball(const std::filesystem::path& path);
 std::vector<SceneFrame> load_snapshots(const std::filesystem::path& path);
 std::vector<WorkPrecisionPoint> load_work_precision(const std::filesystem::path& path);

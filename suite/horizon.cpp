@@ -19,7 +19,8 @@ std::vector<const CaseSpec*> cases_needing_truth(const std::vector<const CaseSpe
     std::vector<const CaseSpec*> needed;
     for (const CaseSpec* c : slice)
         for (const auto& check : checks)
-            if (check.case_name == c->name && (is_dynamic_metric(check.metric) || check.reference == "converged")) {
+            if (check.case_name == c->name && !check.stated &&
+                (is_dynamic_metric(check.metric) || check.reference == "converged")) {
                 needed.push_back(c);
                 break;
             }
@@ -38,6 +39,7 @@ std::optional<std::string> unpredictable_reason(const std::vector<CaseTruth>& tr
 }
 
 void apply_horizon(CheckResult& result, const std::vector<CaseTruth>& truths) {
+    if (result.spec.stated) return;   // a stated figure judges the engine at its own dt, not the truth
     const auto reason = unpredictable_reason(truths, result.spec.case_name, result.spec.metric);
     if (!reason) return;
     result.status = "UNPREDICTABLE";

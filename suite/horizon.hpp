@@ -14,7 +14,9 @@
 namespace tramp {
 
 // The cases of `slice` that need a truth: those with a check on a dynamic metric
-// (is_dynamic_metric) or with `converged` as reference.
+// (is_dynamic_metric) or with `converged` as reference. A check against a stated figure (a hard
+// case's energy bound, its passed_through, an expected refusal) judges the engine at its own dt,
+// not against the truth: it needs none, and the horizon does not apply to it.
 std::vector<const CaseSpec*> cases_needing_truth(const std::vector<const CaseSpec*>& slice,
                                                  const std::vector<CheckSpec>& checks);
 

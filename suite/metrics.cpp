@@ -11,6 +11,13 @@ std::optional<double> find_metric(const Metrics& metrics, const std::string& nam
     return std::nullopt;
 }
 
+std::string stage_of(const std::string& metric) {
+    if (metric == "rest_sag") return "rest";
+    if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
+    if (metric == "refused") return "start";
+    return "dynamic";
+}
+
 std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight) {
     return contact_phases(
         trajectory.size(), [&](std::size_t i) { return trajectory[i].time; },
@@ -57,6 +64,12 @@ Metric passage_metric(const Trajectory& trajectory) {
     for (const Sample& s : trajectory)
         if (s.behind_net && s.contacts == 0) return {"passed_through", 1.0};
     return {"passed_through", 0.0};
+}
+
+Metric contact_extent_metric(const Trajectory& trajectory) {
+    int most = 0;
+    for (const Sample& s : trajectory) most = std::max(most, s.contacts);
+    return {"max_contacts", static_cast<double>(most)};
 }
 
 }  // namespace tramp

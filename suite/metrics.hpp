@@ -19,6 +19,10 @@ using Metrics = std::vector<Metric>;
 
 std::optional<double> find_metric(const Metrics& metrics, const std::string& name);
 
+// The stage of a job (suite/runner.hpp) that produces a metric: `rest` (rest_sag), `loaded`
+// (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
+std::string stage_of(const std::string& metric);
+
 // core/contact_phases.hpp's phases of a recorded trajectory.
 std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight = kMinFlight);
 
@@ -34,5 +38,9 @@ namespace tramp {
 // ball punching through, a small ball slipping between nodes) rather than being held or thrown
 // back. A ball deep in a sagging net stays in front of its cell and does not count.
 Metric passage_metric(const Trajectory& trajectory);
+
+// `max_contacts` for a run with a ball: the most nodes in contact at one sample. A contact that
+// stays local touches a few nodes around the impact however fine the net (hard_fine).
+Metric contact_extent_metric(const Trajectory& trajectory);
 
 }  // namespace tramp

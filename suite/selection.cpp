@@ -1,5 +1,7 @@
 #include "suite/selection.hpp"
 
+#include "suite/csv.hpp"
+
 #include <charconv>
 #include <string_view>
 
@@ -17,7 +19,7 @@ Shard parse_shard(const std::string& text) {
     const std::string_view all(text);
     if (slash == std::string::npos || !whole_number(all.substr(0, slash), s.index) ||
         !whole_number(all.substr(slash + 1), s.count) || s.count < 1 || s.index < 1 || s.index > s.count)
-        throw InputError("--shard " + text + ": expected K/N with 1 <= K <= N");
+        throw InputError("--shard " + csv::quoted_for_message(text) + ": expected K/N with 1 <= K <= N");
     return s;
 }
 

@@ -45,7 +45,19 @@ bool is_phase_family(const std::string& family) {
 int phase_number(const std::string& family, int k) { return family == "apex" ? 2 * k : 2 * k - 1; }
 
 double ladder_step(const Scene& scene) {
-    const double limit = make_integrator("rk4")->dt_limit(scene);
+    // Resolution: 2√2/ω_max over kLadderDivisor, ω_max the Gershgorin frequency of the links and
+    // the contact on a node, √((8·k·max(1, |1 − L0/a|) + 2·k_c)/m) (the stiffest mode, as rk4's
+    // undamped limit saw it before the estimate took in dashpots and the ball, issue 12; kept so
+    // every truth and its cache stay as they were). Stability: never above half of rk4's limit on
+    // the scene's damped modes (model/rk4.hpp), which a heavily damped net could otherwise exceed.
+    double omega2 = 0;
+    const double contact = scene.ball ? scene.ball->contact_stiffness : 0.0;
+    for (const auto& t : scene.trampolines)
+        omega2 = std::max(omega2, (8 * t.stiffness * std::max(1.0, std::abs(1 - t.rest_length / t.spacing)) + 2 * contact) /
+                                      t.node_mass);
+    if (scene.ball) omega2 = std::max(omega2, 2 * contact / scene.ball->mass);
+    const double resolution = omega2 > 0 ? 2 * std::sqrt(2.0) / std::sqrt(omega2) : 1e300;
+    const double limit = std::min(resolution, 0.5 * kLadderDivisor * make_integrator("rk4")->dt_limit(scene));
     return std::exp2(std::floor(std::log2(limit / kLadderDivisor)));
 }
 

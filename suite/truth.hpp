@@ -33,8 +33,9 @@ namespace tramp {
 // across every commit that leaves the physics alone, and nothing else can change a truth.
 inline constexpr int kTruthVersion = 1;
 
-// The ladder: h = the largest power of two at or below rk4's stability limit for the scene over
-// kLadderDivisor (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the stiffest mode), then
+// The ladder: h = the largest power of two at or below 2√2/ω_max over kLadderDivisor, ω_max the
+// stiffest mode's Gershgorin frequency (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the
+// stiffest mode), and at most half of rk4's damped-mode limit (model/stability.hpp), then
 // h/2 and h/4. Powers of two keep every grid time k·h exact.
 inline constexpr double kLadderDivisor = 16;
 // The nudge: the ball's start moved by this much along x, y and z (|δ| = 1.7e-9 m). Far below

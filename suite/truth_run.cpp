@@ -56,7 +56,7 @@ void require_finite(const Scene& scene, const State& s) {
     if (!s.ball_position.allFinite() || !s.ball_velocity.allFinite() || !s.position.all_finite() ||
         !s.velocity.all_finite()) {
         (void)scene;
-        throw SimulationError("truth run: the state went non-finite at t = " + std::to_string(s.time) + " s");
+        throw SimulationError("truth run: the state went non-finite at t = " + std::to_string(s.time) + " s", s.time);
     }
 }
 
