@@ -36,13 +36,13 @@ std::string checks_chart(const std::vector<CheckOutcome>& checks) {
         const CheckOutcome& c = checks[i];
         const double top = plot.top() + static_cast<double>(i) * row_h;
         const double mid = top + row_h / 2;
-        const std::string colour = c.passed() ? palette::pass : c.unpredictable() ? palette::grey : palette::fail;
+        const std::string colour = c.passed() ? palette::pass : fails_validation(c.status) ? palette::fail : palette::grey;
         svg.text({plot.left() - 8, mid + 4}, c.id(), {11, Anchor::end, false, "#222", 0});
         const auto r = c.ratio();
-        const std::string tip = c.id() + ": " + c.status + ", difference " + display_number(c.difference) + ", tolerance " +
-                                display_number(c.tolerance) + " (" + c.kind + ")";
-        if (c.unpredictable()) {
-            svg.text({plot.left() + 6, mid + 4}, "UNPREDICTABLE: " + c.reason, {11, Anchor::start, true, palette::grey, 0});
+        const std::string tip = c.id() + ": " + c.status_text() + ", difference " + display_number(c.difference) + ", tolerance " +
+                                display_number(c.tolerance) + " (" + c.kind_text() + ")";
+        if (c.unpredictable() || c.skipped()) {   // judged by nothing: the reason instead of a bar
+            svg.text({plot.left() + 6, mid + 4}, c.status_text() + ": " + c.reason, {11, Anchor::start, true, palette::grey, 0});
             continue;
         }
         if (!r) {
@@ -51,8 +51,8 @@ std::string checks_chart(const std::vector<CheckOutcome>& checks) {
         }
         const double end = *r <= x.lo ? plot.left() : *r >= x.hi ? plot.right() : plot.px(*r);
         svg.rect(plot.left(), top + 3, std::max(end - plot.left(), 2.0), row_h - 6, {}, {colour, 0.85}, tip);
-        std::string note = c.status + " " + display_number(*r, 3);
-        if (*r == 0) note = c.status + " (difference 0)";
+        std::string note = c.status_text() + " " + display_number(*r, 3);
+        if (*r == 0) note = c.status_text() + " (difference 0)";
         // The note goes right of the bar, or right of the tolerance line when it would cross it.
         double note_x = std::min(end, plot.right() - 80) + 5;
         const double note_w = 6.0 * static_cast<double>(note.size());

@@ -9,9 +9,9 @@
 namespace tramp::reports::html {
 
 std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
-    std::vector<std::string> row = {c.status, c.case_name, c.metric, c.reference, c.candidate,
+    std::vector<std::string> row = {c.status_text(), c.case_name, c.metric, c.reference, c.candidate,
                                     display_number(c.reference_value), display_number(c.candidate_value),
-                                    display_number(c.difference), display_number(c.tolerance) + " " + c.kind,
+                                    display_number(c.difference), display_number(c.tolerance) + " " + c.kind_text(),
                                     c.ratio() ? display_number(*c.ratio(), 3) : "—", c.reason.empty() ? "—" : c.reason};
     if (!with_case) row.erase(row.begin() + 1);
     return row;
@@ -38,7 +38,7 @@ std::string checks_section(const RunData& data) {
     for (const auto& c : *data.checks)
         if (!c.passed()) {
             rows.push_back(check_row(c));
-            classes.push_back(c.unpredictable() ? "unpredictable" : "fail");
+            classes.push_back(fails_validation(c.status) && !c.unpredictable() ? "fail" : "unpredictable");
         }
     if (rows.empty())
         return s + "<p>Every check passed; each case's section below lists its checks with their values.</p>\n</section>\n";

@@ -47,8 +47,8 @@ std::string summary_section(const RunData& data) {
         const CheckOutcome* worst = worst_check(*data.checks);
         s += fact("worst discrepancy",
                   worst ? worst->id() + ": difference " + display_number(worst->difference) + " against tolerance " +
-                              display_number(worst->tolerance) + " (" + worst->kind + "), " + display_number(*worst->ratio(), 3) +
-                              "× the tolerance, " + worst->status
+                              display_number(worst->tolerance) + " (" + worst->kind_text() + "), " + display_number(*worst->ratio(), 3) +
+                              "× the tolerance, " + worst->status_text()
                         : "none (no check produced a difference)");
     }
     s += fact("Bullet version and build", library_text(data, "bullet_version", "TRAMP_WITH_BULLET"));

@@ -79,8 +79,8 @@ std::string render_markdown(const RunData& data) {
         const CheckOutcome* worst = worst_check(*data.checks);
         if (worst)
             md += "Worst discrepancy: " + cell(worst->id()) + " — difference " + display_number(worst->difference) +
-                  " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind) + "), " +
-                  display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status) + ")\n\n";
+                  " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind_text()) + "), " +
+                  display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status_text()) + ")\n\n";
     } else {
         md += "No checks in this output (written by `tramp run`).\n\n";
     }
@@ -95,7 +95,7 @@ std::string render_markdown(const RunData& data) {
     if (data.checks) {
         std::vector<const CheckOutcome*> failed;
         for (const auto& c : *data.checks)
-            if (!c.passed()) failed.push_back(&c);
+            if (fails_validation(c.status)) failed.push_back(&c);
         md += "## Failed checks\n\n";
         if (failed.empty()) {
             md += "None.\n\n";
@@ -104,9 +104,9 @@ std::string render_markdown(const RunData& data) {
                        "difference / tolerance", "reason"});
             md += rule(9, 3);
             for (const CheckOutcome* c : failed)
-                md += row({c->id(), c->regression() ? "regression" : "validation", c->status,
+                md += row({c->id(), c->regression() ? "regression" : "validation", c->status_text(),
                            display_number(c->reference_value), display_number(c->candidate_value),
-                           display_number(c->difference), display_number(c->tolerance) + " " + c->kind,
+                           display_number(c->difference), display_number(c->tolerance) + " " + c->kind_text(),
                            c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
             md += "\n";
         }

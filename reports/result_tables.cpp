@@ -45,8 +45,8 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
         c.candidate_value = t.optional_number(i, "candidate_value");
         c.difference = t.optional_number(i, "difference");
         c.tolerance = t.number(i, "tolerance");
-        c.kind = t.text(i, "kind");
-        c.status = t.text(i, "status");
+        c.kind = t.word(i, "kind", parse_check_kind, "check kind (abs, rel, max)");
+        c.status = t.word(i, "status", parse_check_status, "check status (PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED)");
         if (t.table().column("reason") >= 0) c.reason = t.text(i, "reason");
         checks.push_back(std::move(c));
     }

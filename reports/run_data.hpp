@@ -5,6 +5,7 @@
 
 #include "core/scene.hpp"
 #include "suite/case_table.hpp"
+#include "suite/check_status.hpp"
 
 #include <filesystem>
 #include <map>
@@ -24,13 +25,16 @@ struct CheckOutcome {
     std::string case_name, metric, reference, candidate;
     std::optional<double> reference_value, candidate_value, difference;
     double tolerance = 0;
-    std::string kind;     // abs or rel
-    std::string status;   // PASS, FAIL, MISSING, UNPREDICTABLE
-    // Why a MISSING value is missing, or why a check is UNPREDICTABLE (empty when checks.csv has no
-    // reason column).
+    CheckKind kind = CheckKind::abs;
+    CheckStatus status = CheckStatus::missing;
+    // Why a MISSING value is missing, why a check is UNPREDICTABLE or SKIPPED (empty when
+    // checks.csv has no reason column).
     std::string reason;
-    bool passed() const { return status == "PASS"; }
-    bool unpredictable() const { return status == "UNPREDICTABLE"; }
+    bool passed() const { return status == CheckStatus::pass; }
+    bool unpredictable() const { return status == CheckStatus::unpredictable; }
+    bool skipped() const { return status == CheckStatus::skipped; }
+    std::string status_text() const { return std::string(status_name(status)); }
+    std::string kind_text() const { return std::string(kind_name(kind)); }
     // A check against baseline guards regressions; every other one validates (suite/horizon.hpp).
     bool regression() const { return reference == "baseline"; }
     // "seed_drop/rest_sag/exact/model", as the suite names a check.

@@ -12,26 +12,19 @@ namespace tramp::reports {
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
     CheckTotals t;
     for (const auto& c : checks) {
-        CheckTotals::Kind& kind = c.regression() ? t.regression : t.validation;
-        if (c.passed())
-            ++t.passed, ++kind.passed;
-        else if (c.unpredictable())
-            ++t.unpredictable, ++kind.unpredictable;
-        else
-            ++t.failed, ++kind.failed;
-        if (c.status == "MISSING") ++t.missing;
+        CheckTally& kind = c.regression() ? t.by_kind.regression : t.by_kind.validation;
+        switch (c.status) {
+            case CheckStatus::pass: ++t.passed, ++kind.passed; break;
+            case CheckStatus::unpredictable: ++t.unpredictable, ++kind.unpredictable; break;
+            case CheckStatus::skipped: ++t.skipped, ++kind.skipped; break;
+            case CheckStatus::missing: ++t.missing, ++t.failed, ++kind.failed; break;
+            case CheckStatus::fail: ++t.failed, ++kind.failed; break;
+        }
     }
     return t;
 }
 
-std::string totals_line(const CheckTotals& totals) {
-    auto part = [](const char* name, const CheckTotals::Kind& k) {
-        std::string s = std::string(name) + ": " + std::to_string(k.passed) + " passed, " + std::to_string(k.failed) + " failed";
-        if (k.unpredictable) s += ", " + std::to_string(k.unpredictable) + " unpredictable";
-        return s;
-    };
-    return part("validation", totals.validation) + "; " + part("regression", totals.regression);
-}
+std::string totals_line(const CheckTotals& totals) { return format_totals(totals.by_kind); }
 
 std::vector<const TruthRow*> truth_of(const RunData& data, const std::string& case_name) {
     std::vector<const TruthRow*> rows;
@@ -180,11 +173,11 @@ std::string expectation(const CheckOutcome& c) {
     const bool stated = !c.reference.empty() && (std::isdigit(static_cast<unsigned char>(c.reference[0])) ||
                                                   c.reference[0] == '-' || c.reference[0] == '.');
     const std::string tolerance = display_number(c.tolerance);
-    if (c.kind == "max")
+    if (c.kind == CheckKind::max)
         return c.metric + " ≤ " + (stated && c.reference_value && *c.reference_value == 0 ? tolerance
                                                                                        : c.reference + " + " + tolerance);
     if (stated) return c.metric + " = " + c.reference + (c.tolerance > 0 ? " ± " + tolerance : "");
-    return c.metric + " within " + tolerance + (c.kind == "rel" ? " (rel)" : "") + " of " + c.reference;
+    return c.metric + " within " + tolerance + (c.kind == CheckKind::rel ? " (rel)" : "") + " of " + c.reference;
 }
 
 std::optional<double> metric_of(const RunData& data, const std::string& case_name, const std::string& engine,

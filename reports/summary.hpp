@@ -3,6 +3,7 @@
 #pragma once
 
 #include "reports/run_data.hpp"
+#include "suite/horizon.hpp"
 
 #include <map>
 #include <optional>
@@ -17,16 +18,13 @@ struct CheckTotals {
     int failed = 0;          // FAIL and MISSING: a value that was not produced fails its check
     int missing = 0;         // of those, MISSING
     int unpredictable = 0;   // UNPREDICTABLE: past the horizon, neither passed nor failed
-    // The same, for validation checks (against exact, converged or an engine) and regression
-    // checks (against baseline) apart.
-    struct Kind {
-        int passed = 0, failed = 0, unpredictable = 0;
-    } validation, regression;
+    int skipped = 0;         // SKIPPED: an engine that cannot run the case, neither passed nor failed
+    // The same, validation and regression apart, as tramp validate counts them.
+    tramp::CheckTotals by_kind;
     bool all_passed() const { return failed == 0 && unpredictable == 0; }
 };
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
-// "validation: 40 passed, 0 failed; regression: 52 passed, 0 failed", with ", U unpredictable"
-// after a kind that has any: the line tramp validate prints.
+// The line tramp validate prints (tramp::format_totals).
 std::string totals_line(const CheckTotals& totals);
 
 // The truth rows of one case (OUT/truth.csv), and its horizon: the start of its first

@@ -22,6 +22,11 @@ const csv::Cell& TableReader::cell(std::size_t row, const std::string& column) c
     return table_.rows.at(row).cells.at(static_cast<std::size_t>(table_.column(column)));
 }
 
+void TableReader::throw_not_a(const csv::Cell& c, const std::string& column, std::string_view what) const {
+    throw InputError(table_.file + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": column '" + column +
+                     "': " + csv::quoted_for_message(c.text) + " is not a " + std::string(what));
+}
+
 const std::string& TableReader::text(std::size_t row, const std::string& column) const { return cell(row, column).text; }
 
 const std::string& TableReader::name(std::size_t row, const std::string& column, std::string_view kind) const {

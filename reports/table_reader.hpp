@@ -29,9 +29,18 @@ public:
     // An empty cell is no value (checks.csv leaves a value that was not produced empty).
     std::optional<double> optional_number(std::size_t row, const std::string& column) const;
     long integer(std::size_t row, const std::string& column) const;
+    // A word of a closed set (a check's status or kind): `parse` (text → optional value) decides,
+    // else InputError "<file>:<line>:<column>: column '<column>': '<text>' is not a <what>".
+    template <typename Parse>
+    auto word(std::size_t row, const std::string& column, Parse parse, std::string_view what) const {
+        const csv::Cell& c = cell(row, column);
+        if (auto value = parse(c.text)) return *value;
+        throw_not_a(c, column, what);
+    }
 
 private:
     const csv::Cell& cell(std::size_t row, const std::string& column) const;
+    [[noreturn]] void throw_not_a(const csv::Cell& c, const std::string& column, std::string_view what) const;
     csv::Table table_;
 };
 

@@ -8,6 +8,7 @@ add_library(tramp_suite
   static_problem.cpp
   engine_factory.cpp
   runner.cpp
+  check_status.cpp
   checks.cpp
   selection.cpp
   run_info.cpp

@@ -82,8 +82,8 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         if (c.tolerance < 0) throw InputError(at(table.file, tolerance) + ": column 'tolerance' must be >= 0");
         const csv::Cell& kind = cell(table, row, "kind");
         require_one_of(table, kind, "kind", {"abs", "rel", "max"});
-        c.kind = kind.text;
-        if (c.kind == "rel" && c.stated && *c.stated == 0)
+        c.kind = *parse_check_kind(kind.text);
+        if (c.kind == CheckKind::rel && c.stated && *c.stated == 0)
             throw InputError(at(table.file, reference) + ": column 'reference': a relative check needs a figure other than 0");
         if (!ids.insert(c.id()).second) throw InputError(at(table.file, name) + ": duplicate check " + c.id());
         checks.push_back(c);
@@ -184,15 +184,24 @@ std::string why_missing(const CheckSpec& check, const std::string& engine, const
     return "no " + engine + " run of " + check.case_name;
 }
 
+const EngineResult* job_of(const std::vector<EngineResult>& results, const std::string& case_name,
+                           const std::string& engine) {
+    for (const auto& result : results)
+        if (result.case_name == case_name && result.engine == engine) return &result;
+    return nullptr;
+}
+
+// A difference exists only where both values do.
+bool has_difference(const CheckResult& r) { return r.status != CheckStatus::missing && r.status != CheckStatus::skipped; }
+
 }  // namespace
 
 CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResult>& results, const Baseline& baseline) {
     CheckResult r;
     r.spec = check;
     auto value_of = [&](const std::string& engine) -> std::optional<double> {
-        for (const auto& result : results)
-            if (result.case_name == check.case_name && result.engine == engine) return find_metric(result.metrics, check.metric);
-        return std::nullopt;
+        const EngineResult* job = job_of(results, check.case_name, engine);
+        return job ? find_metric(job->metrics, check.metric) : std::nullopt;
     };
     if (check.stated) {
         r.reference_value = check.stated;
@@ -206,22 +215,28 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
     }
     r.candidate_value = value_of(check.candidate);
     if (!r.candidate_value) r.reason = why_missing(check, check.candidate, results);
+    // An engine that cannot represent the case judges nothing and is judged by nothing.
+    for (const std::string& engine : engines_of(check))
+        if (const EngineResult* job = job_of(results, check.case_name, engine); job && !job->unsupported.empty()) {
+            r.status = CheckStatus::skipped;
+            r.reason = engine + " cannot run this case: " + job->unsupported;
+            return r;
+        }
     if (!r.reference_value || !r.candidate_value) {
-        r.status = "MISSING";
+        r.status = CheckStatus::missing;
         return r;
     }
     const double signed_difference = *r.candidate_value - *r.reference_value;
-    if (check.kind == "max") {
+    if (check.kind == CheckKind::max) {
         // NaN stays NaN (and fails); below the reference counts as 0.
         r.difference = signed_difference > 0 || std::isnan(signed_difference) ? signed_difference : 0.0;
     } else {
         r.difference = std::abs(signed_difference);
         // Relative to a reference of 0 only an equal candidate has a finite difference: 0, not 0/0.
-        if (check.kind == "rel" && r.difference != 0) r.difference /= std::abs(*r.reference_value);
+        if (check.kind == CheckKind::rel && r.difference != 0) r.difference /= std::abs(*r.reference_value);
     }
     // NaN differences fail: the comparison is written so that only a number within tolerance passes.
-    r.pass = r.difference <= check.tolerance;
-    r.status = r.pass ? "PASS" : "FAIL";
+    r.status = r.difference <= check.tolerance ? CheckStatus::pass : CheckStatus::fail;
     return r;
 }
 
@@ -230,8 +245,9 @@ void write_check_results(const std::filesystem::path& path, const std::vector<Ch
     auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string(); };
     for (const auto& r : results)
         rows.push_back({r.spec.case_name, r.spec.metric, r.spec.reference, r.spec.candidate, number(r.reference_value),
-                        number(r.candidate_value), r.status == "MISSING" ? "" : csv::format_number(r.difference),
-                        csv::format_number(r.spec.tolerance), r.spec.kind, r.status, r.reason});
+                        number(r.candidate_value), has_difference(r) ? csv::format_number(r.difference) : "",
+                        csv::format_number(r.spec.tolerance), std::string(kind_name(r.spec.kind)),
+                        std::string(status_name(r.status)), r.reason});
     csv::write_file_atomic(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value", "difference",
                                   "tolerance", "kind", "status", "reason"}, rows);
 }
@@ -239,11 +255,13 @@ void write_check_results(const std::filesystem::path& path, const std::vector<Ch
 std::string format_check_line(const CheckResult& r) {
     std::ostringstream line;
     auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string("-"); };
-    line << (r.status == "PASS" || r.status == "UNPREDICTABLE" ? r.status : "FAIL") << "  " << r.spec.case_name << "  " << r.spec.metric << "  "
-         << r.spec.reference << " -> " << r.spec.candidate << "  reference " << number(r.reference_value) << "  candidate "
-         << number(r.candidate_value) << "  difference " << (r.status == "MISSING" ? "missing" : csv::format_number(r.difference))
-         << "  tolerance " << csv::format_number(r.spec.tolerance) << " (" << r.spec.kind << ")";
-    if (!r.reason.empty()) line << (r.status == "MISSING" ? "  because " : "  ") << r.reason;
+    // A missing value fails like any other: the line says FAIL and why.
+    line << status_name(r.status == CheckStatus::missing ? CheckStatus::fail : r.status) << "  " << r.spec.case_name
+         << "  " << r.spec.metric << "  " << r.spec.reference << " -> " << r.spec.candidate << "  reference "
+         << number(r.reference_value) << "  candidate " << number(r.candidate_value) << "  difference "
+         << (has_difference(r) ? csv::format_number(r.difference) : "missing") << "  tolerance "
+         << csv::format_number(r.spec.tolerance) << " (" << kind_name(r.spec.kind) << ")";
+    if (!r.reason.empty()) line << (r.status == CheckStatus::missing ? "  because " : "  ") << r.reason;
     return line.str();
 }
 

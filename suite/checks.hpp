@@ -3,6 +3,7 @@
 #pragma once
 
 #include "suite/case_table.hpp"
+#include "suite/check_status.hpp"
 #include "suite/runner.hpp"
 
 #include <filesystem>
@@ -21,9 +22,7 @@ struct CheckSpec {
     std::string reference;
     std::string candidate;   // the engine judged
     double tolerance = 0;
-    // abs: |candidate − reference| ≤ tolerance; rel: that over |reference|; max: candidate ≤
-    // reference + tolerance (a bound: "max_energy_gain at most 0 + 0.2").
-    std::string kind;
+    CheckKind kind = CheckKind::abs;
     int line = 0;            // in checks.csv
     std::optional<double> stated;   // the figure, when `reference` is one
     // "seed_drop/rest_sag/exact/model": unique per row, usable as a test name.
@@ -49,12 +48,11 @@ struct CheckResult {
     // |candidate − reference|, divided by |reference| for kind rel; for kind max how far the
     // candidate is above the reference (0 below it).
     double difference = 0;
-    bool pass = false;
-    std::string status;      // PASS, FAIL, MISSING (a value that was not produced fails), or
-                             // UNPREDICTABLE (suite/horizon.hpp: beyond the horizon, never passes)
+    CheckStatus status = CheckStatus::missing;
     // Why: for MISSING, why the value is not there (the job's failure, or a note); for
-    // UNPREDICTABLE, why the truth cannot vouch for it.
+    // UNPREDICTABLE, why the truth cannot vouch for it; for SKIPPED, why the engine cannot run the case.
     std::string reason;
+    bool passed() const { return status == CheckStatus::pass; }
 };
 
 // The engines a check reads: its reference (unless baseline, converged or a stated figure) and

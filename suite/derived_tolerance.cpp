@@ -91,7 +91,7 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         const auto a = find_metric(f1, m.name), b = find_metric(f2, m.name), q = find_metric(f4, m.name);
         const bool integer = m.name.rfind("touch_", 0) == 0 || m.name == "passed_through";
         const bool relative = !integer && m.name != "max_energy_gain";
-        d.kind = relative ? "rel" : "abs";
+        d.kind = relative ? CheckKind::rel : CheckKind::abs;
         if (!d.value || !a || !b || !q) {
             d.why = "not produced at " + std::string(!d.value ? "dt" : !a ? "its step" : !b ? "its step/2" : "its step/4");
             result.rows.push_back(std::move(d));

@@ -14,6 +14,7 @@
 #pragma once
 
 #include "suite/case_table.hpp"
+#include "suite/check_status.hpp"
 #include "suite/truth.hpp"
 
 #include <optional>
@@ -28,7 +29,7 @@ inline constexpr double kUnresolvedFraction = 0.1;
 struct DerivedTolerance {
     std::string metric;
     std::optional<double> tolerance;   // none: no check, `why` says why
-    std::string kind;                  // abs or rel
+    CheckKind kind = CheckKind::abs;   // abs or rel
     double truth = 0, truth_error = 0;
     std::optional<double> value;       // the engine's at the case's dt
     std::optional<double> distance;    // |value − truth|, relative for kind rel

@@ -42,8 +42,7 @@ void apply_horizon(CheckResult& result, const std::vector<CaseTruth>& truths) {
     if (result.spec.stated) return;   // a stated figure judges the engine at its own dt, not the truth
     const auto reason = unpredictable_reason(truths, result.spec.case_name, result.spec.metric);
     if (!reason) return;
-    result.status = "UNPREDICTABLE";
-    result.pass = false;
+    result.status = CheckStatus::unpredictable;
     result.reason = *reason;
 }
 
@@ -69,12 +68,13 @@ CheckTotals tally(const std::vector<CheckResult>& results) {
     CheckTotals t;
     for (const auto& r : results) {
         CheckTally& kind = is_regression(r.spec) ? t.regression : t.validation;
-        if (r.status == "UNPREDICTABLE")
-            ++kind.unpredictable;
-        else if (r.pass)
-            ++kind.passed;
-        else
-            ++kind.failed;
+        switch (r.status) {
+            case CheckStatus::pass: ++kind.passed; break;
+            case CheckStatus::skipped: ++kind.skipped; break;
+            case CheckStatus::unpredictable: ++kind.unpredictable; break;
+            case CheckStatus::fail:
+            case CheckStatus::missing: ++kind.failed; break;
+        }
     }
     return t;
 }
@@ -84,6 +84,7 @@ std::string format_totals(const CheckTotals& totals) {
         std::string s =
             std::string(name) + ": " + std::to_string(k.passed) + " passed, " + std::to_string(k.failed) + " failed";
         if (k.unpredictable) s += ", " + std::to_string(k.unpredictable) + " unpredictable";
+        if (k.skipped) s += ", " + std::to_string(k.skipped) + " skipped";
         return s;
     };
     return part("validation", totals.validation) + "; " + part("regression", totals.regression);

@@ -38,7 +38,7 @@ std::vector<EngineResult> predictable_only(const std::vector<EngineResult>& resu
 bool is_regression(const CheckSpec& check);
 
 struct CheckTally {
-    int passed = 0, failed = 0, unpredictable = 0;  // failed: FAIL and MISSING
+    int passed = 0, failed = 0, unpredictable = 0, skipped = 0;  // failed: FAIL and MISSING
 };
 struct CheckTotals {
     CheckTally validation, regression;
@@ -46,7 +46,7 @@ struct CheckTotals {
 };
 CheckTotals tally(const std::vector<CheckResult>& results);
 // "validation: 40 passed, 0 failed; regression: 52 passed, 0 failed", with ", U unpredictable"
-// after a kind's counts when it has any.
+// and ", S skipped" after a kind's counts when it has any.
 std::string format_totals(const CheckTotals& totals);
 
 }  // namespace tramp

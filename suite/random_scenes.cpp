@@ -173,7 +173,7 @@ std::filesystem::path write_random_tables(const std::filesystem::path& out, cons
                 checks << "# " << name << " " << job.engine << " " << d.metric << ": no check: " << d.why << "\n";
                 continue;
             }
-            checks << csv::format_row({name, d.metric, "converged", job.engine, n(*d.tolerance), d.kind});
+            checks << csv::format_row({name, d.metric, "converged", job.engine, n(*d.tolerance), std::string(kind_name(d.kind))});
         }
     }
     csv::write_text_atomic(output_path(folder, {"checks.csv"}), checks.str());
@@ -194,17 +194,18 @@ std::string random_summary(const std::vector<CheckResult>& results, const std::v
     // The largest distance to the truth per engine and metric family, and how much of its tolerance.
     struct Worst {
         double difference = -1, tolerance = 0;
-        std::string check, kind;
+        std::string check;
+        CheckKind kind = CheckKind::abs;
     };
     std::map<std::pair<std::string, std::string>, Worst> worst;
     for (const auto& r : results) {
-        if (r.spec.reference != "converged" || r.status == "MISSING" || r.status == "UNPREDICTABLE") continue;
+        if (r.spec.reference != "converged" || (r.status != CheckStatus::pass && r.status != CheckStatus::fail)) continue;
         const std::string family = family_of(r.spec.metric);
         Worst& w = worst[{r.spec.candidate, family}];
         if (r.difference > w.difference) w = {r.difference, r.spec.tolerance, r.spec.id(), r.spec.kind};
     }
     for (const auto& [key, w] : worst)
-        s << "largest " << key.first << " " << key.second << ": " << csv::format_number(w.difference) << " (" << w.kind
+        s << "largest " << key.first << " " << key.second << ": " << csv::format_number(w.difference) << " (" << kind_name(w.kind)
           << "), " << csv::format_number(w.tolerance > 0 ? w.difference / w.tolerance : 0) << " of its tolerance, "
           << w.check << "\n";
     return s.str();

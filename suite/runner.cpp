@@ -190,6 +190,8 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
 }
 
 void preflight(const CaseSpec& c, const std::string& engine) {
+    if (const std::string why = engine_refusal(engine, c.scene); !why.empty())
+        throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     if (engine != "model") return;
     const auto integrator = make_integrator(c.run.integrator);
     try {
@@ -200,7 +202,8 @@ void preflight(const CaseSpec& c, const std::string& engine) {
 }
 
 EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record, const Stages& stages) {
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false};
+    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene)};
+    if (!result.unsupported.empty()) return result;
     if (engine == "exact") {
         try {
             static_metrics_exact(c, stages, result);

@@ -43,6 +43,9 @@ struct EngineResult {
     // The model's stability estimate refused the case's dt (the job's only metric is then
     // `refused` = 1 and its failure is at stage `start`).
     bool refused = false;
+    // Why the engine cannot represent the case at all (engine_refusal: MuJoCo's size limits),
+    // decided before anything runs. Not a failure of what is judged: its checks are SKIPPED.
+    std::string unsupported;
 };
 
 // Which stages a job runs (validate runs only what its checks need).
@@ -59,8 +62,9 @@ struct RecordOptions {
 // The engines a case runs: its `engines` column, or `forced` when not empty.
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced);
 
-// Refuses, before anything runs, what would fail at start: an unstable dt for the model
-// (InputError with the case's name and the estimate; `tramp run` treats it as bad input).
+// Refuses, before anything runs, what would fail at start: an unstable dt for the model, a scene
+// the engine cannot represent (InputError with the case's name and the reason; `tramp run` treats
+// it as bad input).
 void preflight(const CaseSpec& c, const std::string& engine);
 
 // One case on one engine: static metrics (rest_sag, loaded_sag, ball_rest_z) and, for dynamic

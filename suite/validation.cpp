@@ -14,7 +14,7 @@ Verdict judge(const std::vector<const CaseSpec*>& cases, const std::vector<Check
         if (!in_cases) continue;
         v.outcomes.push_back(evaluate_check(check, results, baseline));
         apply_horizon(v.outcomes.back(), truths);
-        v.failed_checks += !v.outcomes.back().pass;
+        v.failed_checks += fails_validation(v.outcomes.back().status);
     }
     v.failures = unexpected_failures(results, checks);
     return v;

@@ -1,4 +1,8 @@
 # The `tramp` command line, run as a child process (docs/cli.md).
-tramp_add_test(app_tests LABEL unit SOURCES cli_test.cpp bad_input_test.cpp failures_test.cpp LIBS tramp_suite)
+set(app_test_sources cli_test.cpp bad_input_test.cpp failures_test.cpp)
+if(TRAMP_WITH_MUJOCO)
+  list(APPEND app_test_sources skipped_test.cpp)   # a scene MuJoCo refuses: its checks are SKIPPED
+endif()
+tramp_add_test(app_tests LABEL unit SOURCES ${app_test_sources} LIBS tramp_suite)
 add_dependencies(app_tests tramp)
 target_compile_definitions(app_tests PRIVATE TRAMP_EXE="$<TARGET_FILE:tramp>")

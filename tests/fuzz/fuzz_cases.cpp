@@ -204,14 +204,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             const auto engines = tramp::known_engines();
             for (const auto& c : checks) {
                 if (!(c.tolerance >= 0)) bug("negative or NaN tolerance accepted", c.id());
-                if (c.kind != "abs" && c.kind != "rel" && c.kind != "max") bug("unknown kind accepted", c.kind);
                 if (c.stated && !std::isfinite(*c.stated)) bug("a stated figure that is not finite", c.id());
-                if (c.stated && c.kind == "rel" && *c.stated == 0) bug("a relative check against a stated 0", c.id());
+                if (c.stated && c.kind == CheckKind::rel && *c.stated == 0) bug("a relative check against a stated 0", c.id());
                 for (const auto& e : tramp::engines_of(c))
                     if (std::find(engines.begin(), engines.end(), e) == engines.end()) bug("a check reads an unknown engine", e);
                 // Judged without any result: every check is missing a value, with a one-line reason.
                 const tramp::CheckResult r = tramp::evaluate_check(c, {}, {});
-                if (r.status != "MISSING" || r.pass) bug("a check passed without a value", c.id());
+                if (r.status != CheckStatus::missing || r.passed()) bug("a check passed without a value", c.id());
                 tramp_fuzz::require_one_line(r.reason, "CheckResult::reason");
             }
             std::vector<const tramp::CaseSpec*> cases;

@@ -86,9 +86,9 @@ RunData sample_data() {
                  {"other", "model", "apex_1", 5}};
     d.baseline = {{"c", "model", "apex_1", 1.1}};
     std::vector<CheckOutcome> checks(3);
-    checks[0] = {"c", "apex_1", "bullet", "model", 1.0, 1.1, 0.1, 0.2, "rel", "PASS", ""};
-    checks[1] = {"c", "rest_sag", "exact", "model", -0.0051, -0.005, 1e-4, 1e-5, "abs", "FAIL", ""};
-    checks[2] = {"c", "apex_2", "baseline", "model", std::nullopt, 0.9, std::nullopt, 1e-9, "rel", "MISSING", ""};
+    checks[0] = {"c", "apex_1", "bullet", "model", 1.0, 1.1, 0.1, 0.2, CheckKind::rel, CheckStatus::pass, ""};
+    checks[1] = {"c", "rest_sag", "exact", "model", -0.0051, -0.005, 1e-4, 1e-5, CheckKind::abs, CheckStatus::fail, ""};
+    checks[2] = {"c", "apex_2", "baseline", "model", std::nullopt, 0.9, std::nullopt, 1e-9, CheckKind::rel, CheckStatus::missing, ""};
     d.checks = checks;
     return d;
 }

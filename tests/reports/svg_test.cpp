@@ -160,7 +160,7 @@ TEST(Charts, SceneChartWithoutSnapshotsDrawsTheFlatScene) {
 
 TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
     std::vector<CheckOutcome> checks;
-    auto add = [&](const std::string& metric, std::optional<double> difference, double tolerance, const std::string& status) {
+    auto add = [&](const std::string& metric, std::optional<double> difference, double tolerance, CheckStatus status) {
         CheckOutcome c;
         c.case_name = kHostile;
         c.metric = metric;
@@ -168,15 +168,15 @@ TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
         c.candidate = "model";
         c.difference = difference;
         c.tolerance = tolerance;
-        c.kind = "abs";
+        c.kind = CheckKind::abs;
         c.status = status;
         checks.push_back(c);
     };
-    add("small", 1e-12, 1e-6, "PASS");
-    add("zero", 0.0, 1e-9, "PASS");
-    add("over", 3.0, 1.0, "FAIL");
-    add("zero_tolerance", 1.0, 0.0, "FAIL");   // infinitely over
-    add("missing", std::nullopt, 1.0, "MISSING");
+    add("small", 1e-12, 1e-6, CheckStatus::pass);
+    add("zero", 0.0, 1e-9, CheckStatus::pass);
+    add("over", 3.0, 1.0, CheckStatus::fail);
+    add("zero_tolerance", 1.0, 0.0, CheckStatus::fail);   // infinitely over
+    add("missing", std::nullopt, 1.0, CheckStatus::missing);
     const std::string doc = checks_chart(checks);
     EXPECT_TRUE(well_formed(doc));
     for (const auto& c : checks) EXPECT_NE(doc.find(xml_escape(c.id())), std::string::npos) << c.id();

@@ -18,7 +18,7 @@ TEST_P(HardCaseCheck, Holds) {
     const Verdict verdict = test::verdict_for(check.case_name);
     for (const auto& r : verdict.outcomes) {
         if (r.spec.id() == check.id()) {
-            EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
+            EXPECT_TRUE(r.passed()) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
         }
     }
 }

@@ -9,60 +9,84 @@
 namespace tramp {
 namespace {
 
-CheckSpec check(const std::string& kind, double tolerance) {
+CheckSpec check(CheckKind kind, double tolerance) {
     // Built in one aggregate: member-wise string assignment trips GCC 12's -Wrestrict false positive.
-    return CheckSpec{"a", "apex_1", "exact", "model", tolerance, kind};
+    return CheckSpec{"a", "apex_1", "exact", "model", tolerance, kind, 0, std::nullopt};
+}
+
+EngineResult result(const std::string& engine, Metrics metrics) {
+    EngineResult r;
+    r.case_name = "a";
+    r.engine = engine;
+    r.metrics = std::move(metrics);
+    return r;
 }
 
 std::vector<EngineResult> results(double reference, double candidate) {
-    return {{"a", "exact", {{"apex_1", reference}}, {}, {}, {}}, {"a", "model", {{"apex_1", candidate}}, {}, {}, {}}};
+    return {result("exact", {{"apex_1", reference}}), result("model", {{"apex_1", candidate}})};
 }
 
 TEST(EvaluateCheck, RelativeDifferenceIsOverTheReferenceMagnitude) {
-    const CheckResult r = evaluate_check(check("rel", 0.01), results(-2.0, -2.03), {});
+    const CheckResult r = evaluate_check(check(CheckKind::rel, 0.01), results(-2.0, -2.03), {});
     EXPECT_NEAR(r.difference, 0.015, 1e-15);
-    EXPECT_FALSE(r.pass);
-    EXPECT_EQ(r.status, "FAIL");
+    EXPECT_FALSE(r.passed());
+    EXPECT_EQ(r.status, CheckStatus::fail);
 }
 
 TEST(EvaluateCheck, RelativeToAZeroReferenceOnlyAnEqualCandidatePasses) {
-    const CheckResult equal = evaluate_check(check("rel", 1e-9), results(0.0, 0.0), {});
-    EXPECT_TRUE(equal.pass);
+    const CheckResult equal = evaluate_check(check(CheckKind::rel, 1e-9), results(0.0, 0.0), {});
+    EXPECT_TRUE(equal.passed());
     EXPECT_EQ(equal.difference, 0.0);
-    const CheckResult tiny = evaluate_check(check("rel", 1e-9), results(0.0, 1e-300), {});
-    EXPECT_FALSE(tiny.pass);
+    const CheckResult tiny = evaluate_check(check(CheckKind::rel, 1e-9), results(0.0, 1e-300), {});
+    EXPECT_FALSE(tiny.passed());
     EXPECT_TRUE(std::isinf(tiny.difference));
 }
 
 TEST(EvaluateCheck, NanNeverPasses) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_FALSE(evaluate_check(check("abs", 1e300), results(1.0, nan), {}).pass);
-    EXPECT_FALSE(evaluate_check(check("abs", 1e300), results(nan, 1.0), {}).pass);
-    EXPECT_FALSE(evaluate_check(check("rel", 1e300), results(nan, nan), {}).pass);
+    EXPECT_FALSE(evaluate_check(check(CheckKind::abs, 1e300), results(1.0, nan), {}).passed());
+    EXPECT_FALSE(evaluate_check(check(CheckKind::abs, 1e300), results(nan, 1.0), {}).passed());
+    EXPECT_FALSE(evaluate_check(check(CheckKind::rel, 1e300), results(nan, nan), {}).passed());
 }
 
 TEST(EvaluateCheck, AValueThatWasNotProducedIsMissingAndFails) {
     auto only_reference = results(1.0, 1.0);
     only_reference[1].metrics.clear();
-    const CheckResult r = evaluate_check(check("abs", 1.0), only_reference, {});
-    EXPECT_EQ(r.status, "MISSING");
-    EXPECT_FALSE(r.pass);
+    const CheckResult r = evaluate_check(check(CheckKind::abs, 1.0), only_reference, {});
+    EXPECT_EQ(r.status, CheckStatus::missing);
+    EXPECT_FALSE(r.passed());
     EXPECT_FALSE(r.candidate_value.has_value());
 }
 
+// An engine that cannot represent the case (EngineResult::unsupported, from engine_refusal) judges
+// nothing and fails nothing: a check that reads it, as candidate or as reference, is SKIPPED with
+// the engine's own reason, even where the other value exists.
+TEST(EvaluateCheck, AnEngineThatCannotRunTheCaseSkipsEveryCheckThatReadsIt) {
+    for (const std::size_t refused : {std::size_t{0}, std::size_t{1}}) {
+        auto r = results(1.0, 1.0);
+        r[refused].metrics.clear();
+        r[refused].unsupported = "too many bodies";
+        const CheckResult c = evaluate_check(check(CheckKind::abs, 1.0), r, {});
+        EXPECT_EQ(c.status, CheckStatus::skipped);
+        EXPECT_EQ(c.reason, r[refused].engine + " cannot run this case: too many bodies");
+        EXPECT_FALSE(c.passed());
+        EXPECT_EQ(format_check_line(c).rfind("SKIPPED  a  apex_1  exact -> model", 0), 0u) << format_check_line(c);
+    }
+}
+
 TEST(EvaluateCheck, BaselineReferenceIsTheBlessedValueOfTheCandidate) {
-    CheckSpec c = check("abs", 1e-12);
+    CheckSpec c = check(CheckKind::abs, 1e-12);
     c.reference = "baseline";
     const Baseline blessed = {{{"a", "model", "apex_1"}, 5.0}};
-    EXPECT_TRUE(evaluate_check(c, results(0.0, 5.0), blessed).pass);
-    EXPECT_FALSE(evaluate_check(c, results(0.0, 5.0 + 1e-9), blessed).pass);
-    EXPECT_EQ(evaluate_check(c, results(0.0, 5.0), {}).status, "MISSING");   // nothing blessed yet
+    EXPECT_TRUE(evaluate_check(c, results(0.0, 5.0), blessed).passed());
+    EXPECT_FALSE(evaluate_check(c, results(0.0, 5.0 + 1e-9), blessed).passed());
+    EXPECT_EQ(evaluate_check(c, results(0.0, 5.0), {}).status, CheckStatus::missing);   // nothing blessed yet
 }
 
 TEST(Bless, ReplacesTheRunsMetricsDropsStaleOnesAndNeverCpuSeconds) {
     Baseline baseline = {{{"a", "model", "apex_2"}, 1.0},     // no longer produced: dropped
                          {{"b", "model", "apex_1"}, 7.0}};    // another case: kept
-    bless(baseline, {{"a", "model", {{"apex_1", 2.0}, {"cpu_seconds", 0.5}}, {}, {}, {}}});
+    bless(baseline, {result("model", {{"apex_1", 2.0}, {"cpu_seconds", 0.5}})});
     EXPECT_EQ(baseline.size(), 2u);
     EXPECT_EQ(baseline.at({"a", "model", "apex_1"}), 2.0);
     EXPECT_EQ(baseline.at({"b", "model", "apex_1"}), 7.0);

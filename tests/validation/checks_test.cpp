@@ -72,7 +72,7 @@ TEST_P(Check, Holds) {
     const CheckSpec& check = GetParam();
     CheckResult r = evaluate_check(check, results_for(check.case_name), load_baseline(kCases / "baseline.csv"));
     apply_horizon(r, truth_for(check.case_name));  // a check past the horizon fails as UNPREDICTABLE
-    EXPECT_TRUE(r.pass) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
+    EXPECT_TRUE(r.passed()) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
 }
 
 std::string test_name(const ::testing::TestParamInfo<CheckSpec>& info) {

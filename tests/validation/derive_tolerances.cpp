@@ -87,11 +87,11 @@ int main_(int argc, char** argv) {
             const bool holds = d.distance && *d.distance <= *d.tolerance;
             if (as_csv)
                 std::printf("%s%s,%s,converged,%s,%s,%s\n", holds ? "" : "# fails: ", c.c_str(), d.metric.c_str(),
-                            job.engine.c_str(), text(*d.tolerance).c_str(), d.kind.c_str());
+                            job.engine.c_str(), text(*d.tolerance).c_str(), kind_name(d.kind).data());
             else
                 std::printf("%s %s %s: truth %.9g ± %.2g, dt %.9g, %s, tolerance %s %s, distance %.2g (%.2f of it)\n",
                             c.c_str(), job.engine.c_str(), d.metric.c_str(), d.truth, d.truth_error, *d.value,
-                            d.figures.empty() ? "integer" : d.figures.c_str(), text(*d.tolerance).c_str(), d.kind.c_str(),
+                            d.figures.empty() ? "integer" : d.figures.c_str(), text(*d.tolerance).c_str(), kind_name(d.kind).data(),
                             *d.distance, *d.tolerance > 0 ? *d.distance / *d.tolerance : (*d.distance == 0 ? 0.0 : 1e300));
         }
     }

@@ -23,7 +23,7 @@ TEST(BaselineGuard, FivePercentStifferLinksFailTheBaselineChecks) {
     for (const auto& check : checks) {
         if (check.case_name != "seed_drop" || check.reference != "baseline") continue;
         ++baseline_checks;
-        failed += !evaluate_check(check, results, baseline).pass;
+        failed += !evaluate_check(check, results, baseline).passed();
     }
     ASSERT_GT(baseline_checks, 3);
     EXPECT_GT(failed, baseline_checks / 2);
