@@ -60,69 +60,70 @@ std::string truth_markdown(const RunData& data, const std::string& name) {
     return md + "\n";
 }
 
-}  // namespace
+// Failed jobs first: every check that needed them failed for that reason.
+std::string failures_headline(const RunData& data) {
+    if (data.failures.empty()) return "";
+    std::string md = "❌ **" + std::to_string(data.failures.size()) +
+                     (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + "** (failures.csv):\n\n";
+    for (const auto& f : data.failures) md += "- " + cell(failure_line(f)) + "\n";
+    return md + "\n";
+}
 
-std::string render_markdown(const RunData& data) {
-    std::string md = "# trampoline-validate report\n\n";
-    // Failed jobs first: every check that needed them failed for that reason.
-    if (!data.failures.empty()) {
-        md += "❌ **" + std::to_string(data.failures.size()) +
-              (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + "** (failures.csv):\n\n";
-        for (const auto& f : data.failures) md += "- " + cell(failure_line(f)) + "\n";
-        md += "\n";
-    }
-    if (data.checks) {
-        const CheckTotals t = check_totals(*data.checks);
-        md += std::string(t.all_passed() ? "✅" : "❌") + " **" + totals_line(t) + "**" +
-              (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
-              std::to_string(data.checks->size()) + " checks\n\n";
-        const CheckOutcome* worst = worst_check(*data.checks);
-        if (worst)
-            md += "Worst discrepancy: " + cell(worst->id()) + " — difference " + display_number(worst->difference) +
-                  " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind_text()) + "), " +
-                  display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status_text()) + ")\n\n";
-    } else {
-        md += "No checks in this output (written by `tramp run`).\n\n";
-    }
+std::string totals_headline(const RunData& data) {
+    if (!data.checks) return "No checks in this output (written by `tramp run`).\n\n";
+    const CheckTotals t = check_totals(*data.checks);
+    std::string md = std::string(t.all_passed() ? "✅" : "❌") + " **" + totals_line(t) + "**" +
+                     (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
+                     std::to_string(data.checks->size()) + " checks\n\n";
+    if (const CheckOutcome* worst = worst_check(*data.checks))
+        md += "Worst discrepancy: " + cell(worst->id()) + " — difference " + display_number(worst->difference) +
+              " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind_text()) + "), " +
+              display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status_text()) + ")\n\n";
+    return md;
+}
+
+std::string versions_line(const RunData& data) {
     // bullet_version names itself ("Bullet 3.24 (float64)"), or is "none" for a build without it.
     const std::string bullet = data.info_value("bullet_version");
     const std::string mujoco = data.info_value("mujoco_version");   // likewise "MuJoCo 2.2.2"
-    md += (bullet == "none" ? std::string("built without Bullet") : cell(bullet)) + " · " +
-          (mujoco.empty() ? std::string() : (mujoco == "none" ? std::string("built without MuJoCo") : cell(mujoco)) + " · ") +
-          cell(data.info_value("date_utc")) + " · commit " +
-          cell(data.info_value("git_commit")) + " · " + std::to_string(data.cases.size()) + " cases\n\n";
+    return (bullet == "none" ? std::string("built without Bullet") : cell(bullet)) + " · " +
+           (mujoco.empty() ? std::string() : (mujoco == "none" ? std::string("built without MuJoCo") : cell(mujoco)) + " · ") +
+           cell(data.info_value("date_utc")) + " · commit " + cell(data.info_value("git_commit")) + " · " +
+           std::to_string(data.cases.size()) + " cases\n\n";
+}
 
-    if (data.checks) {
-        std::vector<const CheckOutcome*> failed;
-        for (const auto& c : *data.checks)
-            if (fails_validation(c.status)) failed.push_back(&c);
-        md += "## Failed checks\n\n";
-        if (failed.empty()) {
-            md += "None.\n\n";
-        } else {
-            md += row({"check", "kind", "status", "reference value", "candidate value", "difference", "tolerance",
-                       "difference / tolerance", "reason"});
-            md += rule(9, 3);
-            for (const CheckOutcome* c : failed)
-                md += row({c->id(), c->regression() ? "regression" : "validation", c->status_text(),
-                           display_number(c->reference_value), display_number(c->candidate_value),
-                           display_number(c->difference), display_number(c->tolerance) + " " + c->kind_text(),
-                           c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
-            md += "\n";
-        }
-    }
+std::string failed_checks_section(const RunData& data) {
+    if (!data.checks) return "";
+    std::vector<const CheckOutcome*> failed;
+    for (const auto& c : *data.checks)
+        if (fails_validation(c.status)) failed.push_back(&c);
+    std::string md = "## Failed checks\n\n";
+    if (failed.empty()) return md + "None.\n\n";
+    md += row({"check", "kind", "status", "reference value", "candidate value", "difference", "tolerance",
+               "difference / tolerance", "reason"});
+    md += rule(9, 3);
+    for (const CheckOutcome* c : failed)
+        md += row({c->id(), c->regression() ? "regression" : "validation", c->status_text(),
+                   display_number(c->reference_value), display_number(c->candidate_value), display_number(c->difference),
+                   display_number(c->tolerance) + " " + c->kind_text(), c->ratio() ? display_number(*c->ratio(), 3) : "—",
+                   c->reason.empty() ? "—" : c->reason});
+    return md + "\n";
+}
 
-    if (const auto hard = hard_case_rows(data); !hard.empty()) {
-        md += "## Stability on hard cases\n\n";
-        md += row({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}) + rule(6, 3);
-        for (const auto& r : hard)
-            md += row({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
-                       r.margin ? "×" + display_number(*r.margin, 3) : "—",
-                       r.estimate_margin ? "×" + display_number(*r.estimate_margin, 3) : "—"});
-        md += "\n";
-    }
+std::string stability_section(const RunData& data) {
+    const auto hard = hard_case_rows(data);
+    if (hard.empty()) return "";
+    std::string md = "## Stability on hard cases\n\n";
+    md += row({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}) + rule(6, 3);
+    for (const auto& r : hard)
+        md += row({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
+                   r.margin ? "×" + display_number(*r.margin, 3) : "—",
+                   r.estimate_margin ? "×" + display_number(*r.estimate_margin, 3) : "—"});
+    return md + "\n";
+}
 
-    md += "## Metrics by case\n\n";
+std::string metrics_section(const RunData& data) {
+    std::string md = "## Metrics by case\n\n";
     for (const auto& c : data.cases) {
         const MetricTable t = metric_table(data, c.name, false);
         md += "### " + cell(c.name) + "\n\n";
@@ -141,8 +142,15 @@ std::string render_markdown(const RunData& data) {
         }
         md += "\n";
     }
-    md += "Charts and every check: report.html in the same folder.\n";
     return md;
+}
+
+}  // namespace
+
+std::string render_markdown(const RunData& data) {
+    return "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) + versions_line(data) +
+           failed_checks_section(data) + stability_section(data) + metrics_section(data) +
+           "Charts and every check: report.html in the same folder.\n";
 }
 
 }  // namespace tramp::reports

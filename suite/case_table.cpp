@@ -245,15 +245,69 @@ const CaseSpec& CaseLibrary::find(const std::string& name) const {
     throw InputError("unknown case " + csv::quoted_for_message(name) + " in " + (folder / "cases.csv").string());
 }
 
-CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Override>& overrides,
-                       const std::vector<std::string>& selected) {
-    std::vector<Override> scene_overrides, case_overrides;
+namespace {
+
+struct SplitOverrides {
+    std::vector<Override> scene, case_row;
+};
+
+// `--set` keys go to the table that has the column; a key neither has is bad input naming the flag.
+SplitOverrides split_overrides(const std::vector<Override>& overrides) {
+    SplitOverrides split;
     for (const auto& o : overrides) {
-        if (find_column(scene_columns(), o.key)) scene_overrides.push_back(o);
-        else if (find_column(case_columns(), o.key)) case_overrides.push_back(o);
+        if (find_column(scene_columns(), o.key)) split.scene.push_back(o);
+        else if (find_column(case_columns(), o.key)) split.case_row.push_back(o);
         else throw InputError("--set " + o.key + "=" + o.value + ": unknown key " + csv::quoted_for_message(o.key));
     }
-    const auto scenes = read_scenes(folder / "scenes.csv", scene_overrides);
+    return split;
+}
+
+// One row of cases.csv on its scene's trampolines, every column checked: an InputError names the
+// cell (or the --set flag) that is wrong.
+CaseSpec case_of_row(const csv::Table& table, const csv::Row& row, const csv::Cell& name, const csv::Cell& scene_cell,
+                     const std::vector<std::pair<TrampolineSpec, csv::Row>>& scene_rows,
+                     const std::vector<Override>& case_overrides) {
+    CaseDraft draft;
+    draft.spec.name = name.text;
+    draft.spec.scene_name = scene_cell.text;
+    for (const auto& [trampoline, scene_row] : scene_rows) draft.spec.scene.trampolines.push_back(trampoline);
+    fill(draft, table, row, case_columns(), case_overrides);
+    auto fail = [&](const std::string& column, const std::string& what) {
+        throw InputError(cell_position(table, row, column, case_overrides) + ": case " + csv::quoted_for_message(name.text) + ": " + what);
+    };
+    if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
+    if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;
+    for (const auto& engine : draft.spec.engines) {
+        if (!is_engine(engine))
+            fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: " + engine_list() + ")");
+    }
+    // Each engine writes OUT/<case>/<engine>/: one run of it per case.
+    for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
+        if (std::find(draft.spec.engines.begin(), e, *e) != e)
+            fail("engines", "engine " + csv::quoted_for_message(*e) + " is listed twice");
+    const RunSettings& run = draft.spec.run;
+    if (!(run.dt > 0)) fail("dt", "dt must be > 0");
+    if (!(run.duration > 0)) fail("duration", "duration must be > 0");
+    const auto integrators = integrator_names();
+    if (std::find(integrators.begin(), integrators.end(), run.integrator) == integrators.end()) {
+        std::string known;
+        for (const auto& i : integrators) known += (known.empty() ? "" : ", ") + i;
+        fail("integrator", "unknown integrator " + csv::quoted_for_message(run.integrator) + " (known: " + known + ")");
+    }
+    try {
+        validate_scene(draft.spec.scene);
+    } catch (const InvalidParameter& e) {
+        fail(e.parameter(), e.what());
+    }
+    return std::move(draft.spec);
+}
+
+}  // namespace
+
+CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Override>& overrides,
+                       const std::vector<std::string>& selected) {
+    const SplitOverrides split = split_overrides(overrides);
+    const auto scenes = read_scenes(folder / "scenes.csv", split.scene);
     const csv::Table table = csv::read_file(folder / "cases.csv");
     check_header(table, case_columns(), {"case", "scene"});
 
@@ -271,40 +325,7 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         const auto scene = scenes.find(scene_cell.text);
         if (scene == scenes.end())
             throw InputError(position(table.file, scene_cell) + ": unknown scene " + csv::quoted_for_message(scene_cell.text) + "");
-
-        CaseDraft draft;
-        draft.spec.name = name.text;
-        draft.spec.scene_name = scene_cell.text;
-        for (const auto& [trampoline, scene_row] : scene->second) draft.spec.scene.trampolines.push_back(trampoline);
-        fill(draft, table, row, case_columns(), case_overrides);
-        auto fail = [&](const std::string& column, const std::string& what) {
-            throw InputError(cell_position(table, row, column, case_overrides) + ": case " + csv::quoted_for_message(name.text) + ": " + what);
-        };
-        if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
-        if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;
-        for (const auto& engine : draft.spec.engines) {
-            if (!is_engine(engine))
-                fail("engines", "unknown engine " + csv::quoted_for_message(engine) + " (known: " + engine_list() + ")");
-        }
-        // Each engine writes OUT/<case>/<engine>/: one run of it per case.
-        for (auto e = draft.spec.engines.begin(); e != draft.spec.engines.end(); ++e)
-            if (std::find(draft.spec.engines.begin(), e, *e) != e)
-                fail("engines", "engine " + csv::quoted_for_message(*e) + " is listed twice");
-        const RunSettings& run = draft.spec.run;
-        if (!(run.dt > 0)) fail("dt", "dt must be > 0");
-        if (!(run.duration > 0)) fail("duration", "duration must be > 0");
-        const auto integrators = integrator_names();
-        if (std::find(integrators.begin(), integrators.end(), run.integrator) == integrators.end()) {
-            std::string known;
-            for (const auto& i : integrators) known += (known.empty() ? "" : ", ") + i;
-            fail("integrator", "unknown integrator " + csv::quoted_for_message(run.integrator) + " (known: " + known + ")");
-        }
-        try {
-            validate_scene(draft.spec.scene);
-        } catch (const InvalidParameter& e) {
-            fail(e.parameter(), e.what());
-        }
-        library.cases.push_back(std::move(draft.spec));
+        library.cases.push_back(case_of_row(table, row, name, scene_cell, scene->second, split.case_row));
     }
     for (const auto& name : selected)
         if (!seen.count(name)) throw InputError("unknown case " + csv::quoted_for_message(name) + " in " + table.file);
