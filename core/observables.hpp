@@ -31,6 +31,16 @@ struct Energy {
 
 Energy energy(const Scene& scene, const State& state);
 
+// Runaway, not dynamics: a total energy gain above 100 times the energy scale (|E(0)| + 1 J). No
+// stable step on these scenes gains more than a fraction of E(0) (max_energy_gain is bounded by
+// 0.2 on the hard cases), while a blow-up grows by orders of magnitude within a few steps, so the
+// factor only decides how early it is caught. Engine `model` stops a run on it, relaxation too.
+constexpr bool energy_ran_away(double initial_energy_J, double energy_J) {
+    constexpr double kRunawayFactor = 100.0;
+    const double scale = initial_energy_J < 0 ? -initial_energy_J + 1.0 : initial_energy_J + 1.0;
+    return energy_J - initial_energy_J > kRunawayFactor * scale;
+}
+
 // Displacement of every node of trampoline t along its plate normal, from its flat position (m).
 Eigen::ArrayXd normal_displacement(const Scene& scene, const State& state, int trampoline);
 

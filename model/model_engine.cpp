@@ -15,8 +15,6 @@ namespace {
 // within a few steps, so looking every 16 steps (energy every 256) still stops it early.
 constexpr long kFiniteCheckInterval = 16;
 constexpr long kEnergyCheckInterval = 256;
-// An energy gain of this many times the energy scale is runaway, not dynamics.
-constexpr double kRunawayFactor = 100.0;
 }  // namespace
 
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
@@ -103,7 +101,7 @@ void ModelEngine::guard_against_blow_up() {
             fastest_time_ = state_.time;
         }
         const double now = energy(scene(), state_).total();
-        if (now - initial_energy_ > kRunawayFactor * (std::abs(initial_energy_) + 1.0)) {
+        if (energy_ran_away(initial_energy_, now)) {
             std::ostringstream what;
             what << "the energy ran away (" << now << " J from " << initial_energy_ << " J), fastest "
                  << (fastest_free_ >= 0 ? describe_node(fastest_free_) : std::string("node unknown")) << " at "

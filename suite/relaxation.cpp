@@ -1,5 +1,7 @@
 #include "suite/relaxation.hpp"
 
+#include "core/observables.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,6 +33,7 @@ double max_speed(const State& s) {
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
     engine.release_ball_now();
     RelaxationResult result;
+    const double initial_energy = energy(engine.scene(), engine.state()).total();
     double previous_energy = 0;
     bool just_reset = true;
     long steps_without_contact = 0;
@@ -38,7 +41,9 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
         engine.step();
         const State& s = engine.state();
         result.max_speed = max_speed(s);
-        if (!std::isfinite(result.max_speed)) {
+        // Every 256 steps, as engine `model` looks: a blow-up grows by orders of magnitude in that many.
+        if (!std::isfinite(result.max_speed) ||
+            (result.steps % 256 == 0 && energy_ran_away(initial_energy, energy(engine.scene(), s).total()))) {
             result.diverged = true;
             return result;
         }

@@ -2,7 +2,8 @@
 // horizontal links and hardly damp vertical motion, so relaxation adds kinetic damping — every
 // velocity is zeroed whenever the total kinetic energy stops rising (the state passed an energy
 // minimum along its path) — which changes no equilibrium. Converged when, after an ordinary step,
-// the largest node and ball speed is below the tolerance.
+// the largest node and ball speed is below the tolerance. Stops early when the engine diverges:
+// an unstable Bullet or MuJoCo step would otherwise run the whole budget (2e6 steps, minutes).
 #pragma once
 
 #include "core/engine.hpp"
@@ -14,7 +15,10 @@ struct RelaxationResult {
     long steps = 0;
     double max_speed = 0;   // m/s, after the last step
     bool ball_left_the_net = false;   // stopped: the ball was out of contact for 1 s
-    bool diverged = false;            // stopped: a speed went non-finite (the step is unstable)
+    // stopped: a speed went non-finite or the energy ran away (energy_ran_away), checked every
+    // 256 steps: the step is unstable. Kinetic damping only removes energy, so a stable engine's
+    // total never rises far above its start.
+    bool diverged = false;
 };
 
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);

@@ -72,8 +72,8 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             const double time = engine->state().time;
             if (r.diverged) {
                 std::ostringstream message;
-                message << "at t = " << time << " s the relaxation blew up (a speed went non-finite after " << r.steps
-                        << " steps)";
+                message << "at t = " << time << " s the relaxation blew up (a speed went non-finite or the energy ran away after "
+                        << r.steps << " steps)";
                 result.failures.push_back({stage, time, message.str()});
                 return std::nullopt;
             }

@@ -14,4 +14,5 @@ tramp_add_test(suite_unit_tests LABEL unit
           random_scenes_test.cpp
           names_test.cpp
           output_paths_test.cpp
+          relaxation_test.cpp
   LIBS tramp_suite)
