@@ -38,11 +38,13 @@ int validate(const ValidateOptions& o) {
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
     const Shard shard = parse_shard(o.shard);
     std::filesystem::path cases_dir = o.selection.cases_dir;
+    RandomValidation random;
     if (o.random > 0) {   // scenes nobody tuned, written as ordinary tables into OUT/random and validated
         if (!o.selection.case_names.empty() || !overrides.empty() || o.update_baseline)
             throw InputError("--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
         prepare_output_folder(o.out);
-        cases_dir = write_random_tables(o.out, {o.random, o.seed, o.jobs});
+        random = write_random_tables(o.out, {o.random, o.seed, o.jobs});
+        cases_dir = random.folder;
     }
     const CaseLibrary library = load_cases(cases_dir, overrides);
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
@@ -88,7 +90,7 @@ int validate(const ValidateOptions& o) {
     std::cout << format_totals(totals);
     if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
     std::cout << "\n";
-    if (o.random > 0) std::cout << random_summary(verdict.outcomes, truths, o.seed);
+    if (o.random > 0) std::cout << random_summary(verdict.outcomes, truths, o.seed, random.limits);
     return totals.all_passed() && verdict.failures.empty() ? 0 : 1;
 }
 

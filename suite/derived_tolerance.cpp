@@ -99,6 +99,10 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         }
         d.distance = std::abs(*d.value - m.value);
         if (relative && m.value != 0) *d.distance /= std::abs(m.value);
+        if (!integer) {
+            d.limit = *q + (*q - *b) / (std::exp2(p) - 1);
+            d.limit_distance = std::abs(*d.limit - m.value) / (relative && m.value != 0 ? std::abs(m.value) : 1.0);
+        }
         if (integer) {   // equal or not
             d.tolerance = 0;
             result.rows.push_back(std::move(d));

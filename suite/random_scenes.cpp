@@ -133,7 +133,7 @@ RandomTables draw_random_tables(int count, std::uint64_t seed) {
     return {scenes.str(), cases.str()};
 }
 
-std::filesystem::path write_random_tables(const std::filesystem::path& out, const RandomOptions& options) {
+RandomValidation write_random_tables(const std::filesystem::path& out, const RandomOptions& options) {
     const std::filesystem::path folder = output_path(out, {"random"});
     std::filesystem::create_directories(folder);
     const RandomTables tables = draw_random_tables(options.count, options.seed);
@@ -177,11 +177,31 @@ std::filesystem::path write_random_tables(const std::filesystem::path& out, cons
         }
     }
     csv::write_text_atomic(output_path(folder, {"checks.csv"}), checks.str());
-    return folder;
+
+    RandomValidation validation{folder, {}};
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& job : jobs)
+        for (const DerivedTolerance& d : job.result.rows) {
+            if (!d.limit) continue;
+            validation.limits.push_back({cases[job.index]->name, job.engine, d.metric, d.kind, d.truth, d.truth_error,
+                                         *d.limit, *d.limit_distance});
+            const EngineLimit& l = validation.limits.back();
+            rows.push_back({l.case_name, l.engine, l.metric, std::string(kind_name(l.kind)), n(l.truth), n(l.truth_error),
+                            n(l.limit), n(l.distance)});
+        }
+    csv::write_file_atomic(output_path(folder, {"limits.csv"}),
+                           {"case", "engine", "metric", "kind", "truth", "truth_error", "limit", "distance"}, rows);
+    return validation;
+}
+
+const EngineLimit* law_reference(const std::vector<EngineLimit>& limits, const EngineLimit& l) {
+    for (const auto& m : limits)
+        if (m.engine == "model" && m.case_name == l.case_name && m.metric == l.metric) return &m;
+    return nullptr;
 }
 
 std::string random_summary(const std::vector<CheckResult>& results, const std::vector<CaseTruth>& truths,
-                           std::uint64_t seed) {
+                           std::uint64_t seed, const std::vector<EngineLimit>& limits) {
     std::ostringstream s;
     int metrics = 0, unpredictable = 0;
     for (const auto& t : truths)
@@ -208,6 +228,28 @@ std::string random_summary(const std::vector<CheckResult>& results, const std::v
         s << "largest " << key.first << " " << key.second << ": " << csv::format_number(w.difference) << " (" << kind_name(w.kind)
           << "), " << csv::format_number(w.tolerance > 0 ? w.difference / w.tolerance : 0) << " of its tolerance, "
           << w.check << "\n";
+    // Where each engine converges, per family, against the truth and against where the model
+    // converges on the same ladder: the second is the law difference, whatever the dt.
+    for (const bool against_model : {false, true}) {
+        std::map<std::pair<std::string, std::string>, std::vector<std::pair<double, const EngineLimit*>>> by_family;
+        for (const auto& l : limits) {
+            double distance = l.distance;
+            if (against_model) {
+                const EngineLimit* model = law_reference(limits, l);
+                if (l.engine == "model" || !model) continue;
+                distance = std::abs(l.limit - model->limit) / (l.kind == CheckKind::rel ? std::abs(l.truth) : 1.0);
+            }
+            by_family[{l.engine, family_of(l.metric)}].push_back({distance, &l});
+        }
+        for (auto& [key, family] : by_family) {
+            std::sort(family.begin(), family.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+            const auto& [largest, where] = family.back();
+            s << "converged " << key.first << " " << key.second << (against_model ? " against converged model: " : " against the truth: ")
+              << "largest " << csv::format_number(largest) << " (" << kind_name(where->kind) << "), median "
+              << csv::format_number(family[family.size() / 2].first) << " of " << family.size() << ", "
+              << where->case_name << "/" << where->metric << "\n";
+        }
+    }
     return s.str();
 }
 

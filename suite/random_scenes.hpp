@@ -46,14 +46,34 @@ struct RandomTables {
 };
 RandomTables draw_random_tables(int count, std::uint64_t seed);
 
-// Draws the scenes into OUT/random/, computes their truth (cached in OUT/converged), derives every
-// engine's tolerances (model; bullet and mujoco when built) and writes OUT/random/checks.csv.
-// Returns OUT/random.
-std::filesystem::path write_random_tables(const std::filesystem::path& out, const RandomOptions& options);
+// Where one engine converges on one drawn scene (DerivedTolerance::limit) beside the truth: the
+// test that every judge integrates the same physics, whatever its dt. Against the truth it still
+// carries what the engine's ladder has not resolved (a contact event at first order); against
+// where the model converges on the same ladder (law_reference) only the law difference is left.
+struct EngineLimit {
+    std::string case_name, engine, metric;
+    CheckKind kind = CheckKind::abs;
+    double truth = 0, truth_error = 0, limit = 0;
+    double distance = 0;   // |limit − truth|, over |truth| for kind rel
+};
 
-// The closing note of a random validation: the seed, how many metrics were unpredictable, and the
-// largest distance to the truth per engine and metric family, with its case.
+// The model's limit on the same case and metric, or nullptr.
+const EngineLimit* law_reference(const std::vector<EngineLimit>& limits, const EngineLimit& l);
+
+struct RandomValidation {
+    std::filesystem::path folder;       // OUT/random
+    std::vector<EngineLimit> limits;    // also in OUT/random/limits.csv
+};
+
+// Draws the scenes into OUT/random/, computes their truth (cached in OUT/converged), derives every
+// engine's tolerances (model; bullet and mujoco when built) and writes OUT/random/checks.csv and
+// OUT/random/limits.csv (case,engine,metric,kind,truth,truth_error,limit,distance).
+RandomValidation write_random_tables(const std::filesystem::path& out, const RandomOptions& options);
+
+// The closing note of a random validation: the seed, how many metrics were unpredictable, the
+// largest distance to the truth per engine and metric family, with its case, and per engine and
+// family the largest and median distance of where the engine converges to the truth.
 std::string random_summary(const std::vector<CheckResult>& results, const std::vector<CaseTruth>& truths,
-                           std::uint64_t seed);
+                           std::uint64_t seed, const std::vector<EngineLimit>& limits = {});
 
 }  // namespace tramp
