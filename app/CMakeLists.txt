@@ -1,6 +1,7 @@
 add_executable(tramp
   main.cpp
   case_selection.cpp
+  numeric_flag.cpp
   run_command.cpp
   validate_command.cpp
   sweep_command.cpp

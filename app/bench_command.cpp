@@ -17,6 +17,7 @@ Command add_bench_command(CLI::App& app) {
     command->add_option("--out", *out, "output folder")->capture_default_str();
     return {command, [out] {
                 prepare_output_folder(*out);
+                std::printf("cost: wall time of the engine's steps alone (integration; nothing is observed), best of 5\n");
                 std::printf("%-13s %-17s %4s %7s %7s %8s %10s %16s\n", "engine", "integrator", "n", "threads", "contact",
                             "steps", "seconds", "node-steps/s");
                 const auto rows = run_bench(BenchOptions{}, [](const BenchRow& r) {

@@ -2,6 +2,7 @@
 // trajectories. A dt the stability estimate refuses is bad input (exit 2, before anything runs); a
 // job that fails while it runs is a result (failures.csv, exit 1), and the others still run.
 #include "app/commands.hpp"
+#include "app/numeric_flag.hpp"
 #include "suite/case_table.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
@@ -62,8 +63,8 @@ Command add_run_command(CLI::App& app) {
     command->add_option("--engine", options->engines, "engine to run instead of the case's engines column (repeatable)")
         ->check(CLI::IsMember(known_engines()));
     command->add_option("--frames", options->frames, "also write every K-th step as VTK for ParaView (0: none)")
-        ->check(CLI::NonNegativeNumber);
-    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);
+        ->check(whole_number_from(0));
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(whole_number_from(1));
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     return {command, [options, command] {
                 options->command_line = "tramp run " + join_arguments(*command);

@@ -3,6 +3,7 @@
 // and integrator over the estimate, and of the seed drop against contact stiffness
 // (OUT/stability_map.csv).
 #include "app/commands.hpp"
+#include "app/numeric_flag.hpp"
 #include "model/integrator.hpp"
 #include "suite/case_table.hpp"
 #include "suite/output_paths.hpp"
@@ -71,7 +72,7 @@ int sweep(const SweepCommandOptions& o) {
                       << loosest->ratio() << " (" << loosest->case_name << ")\n";
     }
     std::cout << "wrote " << output_path(o.out, {"work_precision.csv"}).string() << " (" << points.size()
-              << " points, " << cases.size() << " cases)\n";
+              << " points, " << cases.size() << " cases; cost cpu_seconds = integration alone, observe_seconds beside it)\n";
     return 0;
 }
 
@@ -81,7 +82,7 @@ Command add_sweep_command(CLI::App& app) {
     auto options = std::make_shared<SweepCommandOptions>();
     CLI::App* command = app.add_subcommand("sweep", "integrators × dt ladder against converged references: work_precision.csv");
     add_case_selection(*command, options->selection);
-    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber)->capture_default_str();
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(whole_number_from(1))->capture_default_str();
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     return {command, [options] { return sweep(*options); }};
 }

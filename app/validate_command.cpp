@@ -4,6 +4,7 @@
 // — a blow-up, a relaxation that does not settle, an engine that throws or refuses its dt — is a
 // result: the checks that needed it fail with its reason, and every other job still runs.
 #include "app/commands.hpp"
+#include "app/numeric_flag.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
@@ -98,13 +99,15 @@ Command add_validate_command(CLI::App& app) {
     auto options = std::make_shared<ValidateOptions>();
     CLI::App* command = app.add_subcommand("validate", "run what cases/checks.csv needs and judge every check");
     add_case_selection(*command, options->selection);
-    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(CLI::PositiveNumber);
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(whole_number_from(1));
     command->add_option("--shard", options->shard, "take every N-th case starting at the K-th (K/N, 1 <= K <= N)");
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     command->add_flag("--update-baseline", options->update_baseline, "rewrite cases/baseline.csv from this run");
     command->add_option("--random", options->random, "validate N scenes drawn at random against the converged truth")
-        ->check(CLI::PositiveNumber);
-    command->add_option("--seed", options->seed, "seed of --random")->capture_default_str();
+        ->check(whole_number_from(1));
+    command->add_option("--seed", options->seed, "seed of --random")
+        ->check(whole_number_from<std::uint64_t>(0))
+        ->capture_default_str();
     return {command, [options, command] {
                 options->command_line = "tramp validate " + join_arguments(*command);
                 return validate(*options);

@@ -1,4 +1,5 @@
-// Work-precision: how much accuracy each engine and integrator buys per CPU second.
+// Work-precision: how much accuracy each engine and integrator buys per CPU second of integration
+// (cpu_seconds: the steps alone, the observation apart).
 #include "reports/charts.hpp"
 #include "reports/loglog.hpp"
 #include "reports/palette.hpp"
@@ -31,7 +32,7 @@ std::string work_precision_chart(const std::string& case_name, const std::vector
         const int dash = index_of(metrics, l.key.substr(split + std::string(" · ").size()));
         lines.push_back({l, {palette::series(colour), 1.8, dash_pattern(dash), 1}, true});
     }
-    return loglog_chart("Work–precision — " + case_name, "CPU time (s)", "relative error |value − reference| / |reference|",
+    return loglog_chart("Work–precision — " + case_name, "integration CPU time (s)", "relative error |value − reference| / |reference|",
                         lines);
 }
 

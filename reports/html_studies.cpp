@@ -19,12 +19,14 @@ std::string studies_section(const RunData& data) {
             if (std::find(cases.begin(), cases.end(), p.case_name) == cases.end()) cases.push_back(p.case_name);
         for (const auto& c : cases)
             s += "<figure>\n" + work_precision_chart(c, data.work_precision) +
-                 "<figcaption>Relative error against the converged reference versus CPU time for case " + xml_escape(c) +
+                 "<figcaption>Relative error against the converged reference versus the CPU time of the integration "
+                 "alone (cpu_seconds; observing the run is not counted) for case " + xml_escape(c) +
                  "; lower left is better.</figcaption>\n</figure>\n";
     }
     if (!data.bench.empty())
         s += "<h3>Benchmark (bench.csv)</h3>\n<figure>\n" + bench_chart(data.bench) +
-             "<figcaption>Node-steps per second against the number of nodes per net; flat lines scale "
+             "<figcaption>Node-steps per second of the steps alone (integration, nothing observed) against the number of "
+             "nodes per net; flat lines scale "
              "linearly.</figcaption>\n</figure>\n";
     if (!data.stability.empty()) {
         s += "<h3>Stability map (stability_map.csv)</h3>\n<figure>\n" + stability_chart(data.stability) +

@@ -7,6 +7,7 @@ add_library(tramp_suite
   relaxation.cpp
   static_problem.cpp
   engine_factory.cpp
+  loop_cost.cpp
   runner.cpp
   checks.cpp
   selection.cpp

@@ -118,7 +118,7 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
         for (auto it = baseline.begin(); it != baseline.end();)
             it = (std::get<0>(it->first) == r.case_name && std::get<1>(it->first) == r.engine) ? baseline.erase(it) : std::next(it);
         for (const auto& m : r.metrics)
-            if (m.name != "cpu_seconds") baseline[{r.case_name, r.engine, m.name}] = m.value;
+            if (!is_machine_cost(m.name)) baseline[{r.case_name, r.engine, m.name}] = m.value;
     }
 }
 

@@ -40,7 +40,7 @@ using Baseline = std::map<BaselineKey, double>;
 // A missing file is an empty baseline (nothing blessed yet); a malformed one is an InputError.
 Baseline load_baseline(const std::filesystem::path& path);
 void write_baseline(const std::filesystem::path& path, const Baseline& baseline);
-// Every metric of `results` except cpu_seconds, which no machine reproduces.
+// Every metric of `results` except the machine costs (is_machine_cost: cpu_seconds, observe_seconds).
 void bless(Baseline& baseline, const std::vector<EngineResult>& results);
 
 struct CheckResult {

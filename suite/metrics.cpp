@@ -11,6 +11,8 @@ std::optional<double> find_metric(const Metrics& metrics, const std::string& nam
     return std::nullopt;
 }
 
+bool is_machine_cost(const std::string& metric) { return metric == "cpu_seconds" || metric == "observe_seconds"; }
+
 std::string stage_of(const std::string& metric) {
     if (metric == "rest_sag") return "rest";
     if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";

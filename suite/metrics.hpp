@@ -19,6 +19,11 @@ using Metrics = std::vector<Metric>;
 
 std::optional<double> find_metric(const Metrics& metrics, const std::string& name);
 
+// The cost metrics `cpu_seconds` and `observe_seconds` (suite/loop_cost.hpp): CPU time on the
+// machine and under the load that ran the job, which no other run reproduces, so they are never
+// blessed into the baseline. The one place that says which metrics are costs.
+bool is_machine_cost(const std::string& metric);
+
 // The stage of a job (suite/runner.hpp) that produces a metric: `rest` (rest_sag), `loaded`
 // (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
 std::string stage_of(const std::string& metric);

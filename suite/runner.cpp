@@ -5,9 +5,9 @@
 #include "suite/relaxation.hpp"
 #include "model/stability.hpp"
 #include "suite/static_problem.hpp"
-#include "suite/cpu_time.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
+#include "suite/loop_cost.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
 #include "suite/vtk_frames.hpp"
@@ -142,25 +142,29 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     std::optional<FrameWriter> frames;
     if (record.frame_stride > 0) frames.emplace(output_path(record.out, {c.name, engine_name, "frames"}), c.scene);
     const bool snapshots = c.scene.total_nodes() <= kSnapshotNodeLimit;
-    // cpu_seconds counts the steps and the observables every engine needs, not the pictures.
-    double recording_seconds = 0;
+    // cpu_seconds is the integration alone, observe_seconds the observables the metrics need;
+    // the pictures are neither (suite/loop_cost.hpp).
+    LoopCost cost;
     auto record_state = [&](long k) {
         const bool frame = frames && k % record.frame_stride == 0;
         const bool snapshot = snapshots && (k == 0 || (k * 4) / steps != ((k - 1) * 4) / steps);
         if (!frame && !snapshot) return;
-        const double start = thread_cpu_seconds();
+        cost.pause();
         if (frame) frames->write(engine->state());
         if (snapshot) result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
-        recording_seconds += thread_cpu_seconds() - start;
+        cost.resume();
     };
     result.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
     result.trajectory.push_back(sample_of(*engine));
+    cost.start();
     record_state(0);
-    const double start = thread_cpu_seconds();
     try {
         for (long k = 1; k <= steps; ++k) {
+            cost.begin_step(k);
             engine->step();
+            cost.end_part(LoopPart::integration);
             result.trajectory.push_back(sample_of(*engine));
+            cost.end_part(LoopPart::observation);
             record_state(k);
         }
     } catch (const std::exception& e) {
@@ -172,7 +176,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         record_exception("dynamic", e, engine->state().time, result);
         return;
     }
-    const double cpu = thread_cpu_seconds() - start - recording_seconds;
+    cost.stop();
     if (frames) frames->finish();
     for (const Metric& m : dynamic_metrics(result.trajectory)) result.metrics.push_back(m);
     if (c.scene.ball) {
@@ -180,7 +184,8 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         result.metrics.push_back(contact_extent_metric(result.trajectory));
     }
     result.metrics.push_back({"steps", static_cast<double>(steps)});
-    result.metrics.push_back({"cpu_seconds", cpu});
+    result.metrics.push_back({"cpu_seconds", cost.seconds(LoopPart::integration)});
+    result.metrics.push_back({"observe_seconds", cost.seconds(LoopPart::observation)});
 }
 
 }  // namespace

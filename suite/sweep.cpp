@@ -2,7 +2,7 @@
 
 #include "model/integrator.hpp"
 #include "suite/convergence.hpp"
-#include "suite/cpu_time.hpp"
+#include "suite/loop_cost.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
 #include "suite/metrics.hpp"
@@ -23,11 +23,12 @@ const std::vector<std::string> kMetrics = {"apex_1", "contact_duration_1"};
 
 struct Run {
     Trajectory trajectory;
-    double cpu_seconds = 0;
+    double cpu_seconds = 0;       // integration alone (suite/loop_cost.hpp)
+    double observe_seconds = 0;   // the observables the metrics below need
 };
 
-// The case at another dt and integrator, observed as the metrics need (no energy: it is not
-// part of what an integrator costs).
+// The case at another dt and integrator, observed as the metrics need (no energy: no metric of
+// the sweep reads it).
 Run simulate(const CaseSpec& c, const std::string& engine, const std::string& integrator, double dt) {
     RunSettings settings = c.run;
     settings.dt = dt;
@@ -42,12 +43,18 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
         run.trajectory.push_back({s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline, 0});
     };
     observe();
-    const double start = thread_cpu_seconds();
-    for (long k = 0; k < steps; ++k) {
+    LoopCost cost;
+    cost.start();
+    for (long k = 1; k <= steps; ++k) {
+        cost.begin_step(k);
         e->step();
+        cost.end_part(LoopPart::integration);
         observe();
+        cost.end_part(LoopPart::observation);
     }
-    run.cpu_seconds = thread_cpu_seconds() - start;
+    cost.stop();
+    run.cpu_seconds = cost.seconds(LoopPart::integration);
+    run.observe_seconds = cost.seconds(LoopPart::observation);
     return run;
 }
 
@@ -100,30 +107,37 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
             const double dt = c.run.dt * factor;
             if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration)) continue;  // refused
             Run best;
-            best.cpu_seconds = INFINITY;
+            best.cpu_seconds = best.observe_seconds = INFINITY;
             // Repeats tame the shared machine's noise: at least options.repeats, and more until
             // they add up to min_repeat_seconds (a quarter second), so a run of a few milliseconds gets tens of tries
             // (min of 3 put seed_drop's contact_substep at 2.8x symplectic_euler's CPU in one
-            // sweep; min of 30, 1.6x). A run of a second or more is its own average.
+            // sweep; min of 30, 1.6x). A run of a second or more is its own average. Integration
+            // and observation are each the least over the repeats (every repeat is the same run).
             double spent = 0;
             for (int r = 0; r < kMaxRepeats && (r == 0 || best.cpu_seconds < 1.0) &&
                             (r < options.repeats || spent < options.min_repeat_seconds);
                  ++r) {
                 Run run = simulate(c, engine, integrator, dt);
-                spent += run.cpu_seconds;
-                if (run.cpu_seconds < best.cpu_seconds) best = std::move(run);
+                spent += run.cpu_seconds + run.observe_seconds;
+                best.observe_seconds = std::min(best.observe_seconds, run.observe_seconds);
+                if (run.cpu_seconds < best.cpu_seconds) {
+                    const double observe = best.observe_seconds;
+                    best = std::move(run);
+                    best.observe_seconds = observe;
+                }
             }
             const Metrics m = dynamic_metrics(best.trajectory);
             for (const auto& [name, e] : ref.metrics) {
                 const auto value = find_metric(m, name);
                 if (!value) continue;
                 points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, name, *value,
-                                  std::abs(*value - e.value) / std::abs(e.value), e.value, e.error_estimate});
+                                  std::abs(*value - e.value) / std::abs(e.value), e.value, e.error_estimate,
+                                  best.observe_seconds});
             }
             const auto stride = static_cast<std::size_t>(std::llround(ref.grid_dt / dt));
             const double rms = grid_rms(ref, best.trajectory, stride);
             points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, "trajectory_rms", rms, rms / z_scale, 0,
-                              ref.z_error / z_scale});
+                              ref.z_error / z_scale, best.observe_seconds});
         }
     }
 }
@@ -148,9 +162,9 @@ void write_work_precision(const std::filesystem::path& path, const std::vector<S
     for (const auto& p : points)
         rows.push_back({p.case_name, p.engine, p.integrator, csv::format_number(p.dt), csv::format_number(p.cpu_seconds),
                         p.metric, csv::format_number(p.error), csv::format_number(p.value), csv::format_number(p.reference),
-                        csv::format_number(p.reference_error)});
+                        csv::format_number(p.reference_error), csv::format_number(p.observe_seconds)});
     csv::write_file_atomic(path, {"case", "engine", "integrator", "dt", "cpu_seconds", "metric", "error", "value",
-                                  "reference", "reference_error"}, rows);
+                                  "reference", "reference_error", "observe_seconds"}, rows);
 }
 
 }  // namespace tramp

@@ -1,5 +1,5 @@
 // Speed against error (issue 5): every integrator over a dt ladder, each run's error against a
-// converged reference, and the CPU time it cost. The reference of every engine is the case's
+// converged reference, and the CPU time its integration cost (observation apart). The reference of every engine is the case's
 // converged truth (suite/truth.hpp: rk4 with the contact kinks located, Richardson over a ladder
 // set by the physics, the one `tramp validate` judges against): Bullet's penalty ball is the
 // model's physics.
@@ -27,11 +27,13 @@ struct SweepOptions {
 
 struct SweepPoint {
     std::string case_name, engine, integrator;
-    double dt = 0, cpu_seconds = 0;
+    double dt = 0;
+    double cpu_seconds = 0;    // integration alone, the least over the repeats (suite/loop_cost.hpp)
     std::string metric;        // apex_1, contact_duration_1, trajectory_rms
     double value = 0;          // for trajectory_rms: the RMS difference itself (m)
     double error = 0;          // relative to the reference
     double reference = 0, reference_error = 0;   // converged value and its error estimate
+    double observe_seconds = 0;   // observing the run for these metrics, the least over the repeats
 };
 
 // Runs the sweep for one case against its truth (case_truths).

@@ -281,6 +281,21 @@ std::vector<BadInputRow> rows() {
          .args = "--shard 99999999999/99999999999", .what = {"--shard '99999999999/99999999999'", "K/N"}},
         {.name = "shard_with_space", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--shard ' 1/2'",
          .what = {"--shard ' 1/2'", "K/N"}},
+        // Numeric flags (app/numeric_flag.hpp): the flag and its range in words, whatever is wrong
+        // with the text — below the range, past the type, not a whole number, signed.
+        {.name = "jobs_zero", .args = "-j 0", .what = {"--jobs", "must be a whole number from 1 to 2147483647", "'0'"}},
+        {.name = "jobs_past_int", .args = "-j 99999999999", .what = {"--jobs", "from 1 to 2147483647", "'99999999999'"}},
+        {.name = "jobs_not_a_number_on_sweep", .command = "sweep", .args = "-j two",
+         .what = {"--jobs", "from 1 to 2147483647", "'two'"}},
+        {.name = "jobs_zero_on_validate", .checks = kChecksHead + kGoodCheck, .command = "validate", .args = "--jobs 0",
+         .what = {"--jobs", "from 1 to 2147483647"}},
+        {.name = "frames_negative", .args = "--frames -1", .what = {"--frames", "from 0 to 2147483647", "'-1'"}},
+        {.name = "frames_in_exponent_form", .args = "--frames 1e3", .what = {"--frames", "a whole number", "'1e3'"}},
+        {.name = "random_zero", .command = "validate", .args = "--random 0", .what = {"--random", "from 1 to 2147483647"}},
+        {.name = "seed_negative", .command = "validate", .args = "--random 1 --seed -3",
+         .what = {"--seed", "from 0 to 18446744073709551615", "'-3'"}},
+        {.name = "seed_past_64_bits", .command = "validate", .args = "--random 1 --seed 18446744073709551616",
+         .what = {"--seed", "from 0 to 18446744073709551615"}},
         // Engine names: the flag's and the column's, exactly (no other case).
         {.name = "engine_flag_unknown", .args = "--engine warp", .what = {"--engine", "warp"}},
         {.name = "engine_flag_other_case", .args = "--engine Model", .what = {"--engine", "Model"}},

@@ -5,6 +5,7 @@ tramp_add_test(suite_unit_tests LABEL unit
           bench_test.cpp
           convergence_test.cpp
           sweep_test.cpp
+          loop_cost_test.cpp
           checks_test.cpp
           parallel_test.cpp
           selection_test.cpp

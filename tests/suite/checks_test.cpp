@@ -59,14 +59,15 @@ TEST(EvaluateCheck, BaselineReferenceIsTheBlessedValueOfTheCandidate) {
     EXPECT_EQ(evaluate_check(c, results(0.0, 5.0), {}).status, "MISSING");   // nothing blessed yet
 }
 
-TEST(Bless, ReplacesTheRunsMetricsDropsStaleOnesAndNeverCpuSeconds) {
+TEST(Bless, ReplacesTheRunsMetricsDropsStaleOnesAndNeverAMachineCost) {
     Baseline baseline = {{{"a", "model", "apex_2"}, 1.0},     // no longer produced: dropped
                          {{"b", "model", "apex_1"}, 7.0}};    // another case: kept
-    bless(baseline, {{"a", "model", {{"apex_1", 2.0}, {"cpu_seconds", 0.5}}, {}, {}, {}}});
+    bless(baseline, {{"a", "model", {{"apex_1", 2.0}, {"cpu_seconds", 0.5}, {"observe_seconds", 0.2}}, {}, {}, {}}});
     EXPECT_EQ(baseline.size(), 2u);
     EXPECT_EQ(baseline.at({"a", "model", "apex_1"}), 2.0);
     EXPECT_EQ(baseline.at({"b", "model", "apex_1"}), 7.0);
     EXPECT_FALSE(baseline.count({"a", "model", "cpu_seconds"}));
+    EXPECT_FALSE(baseline.count({"a", "model", "observe_seconds"}));
 }
 
 }  // namespace
