@@ -13,7 +13,7 @@ CLI::Validator whole_number(unsigned long long minimum, unsigned long long maxim
             if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return refusal;
             unsigned long long value = 0;
             const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
-            if (error != std::errc() || end != text.data() + text.size()) return refusal;   // past 2^64 − 1
+            if (error != std::errc() || end != text.data() + text.size()) return refusal;  // past 2^64 − 1
             if (value < minimum || value > maximum) return refusal;
             return {};
         },

@@ -48,7 +48,8 @@ void LoopCost::close_sample() {
     if (!sampling_) return;
     sampling_ = false;
     const double step_total = static_cast<double>(step_ticks_[0] + step_ticks_[1] + step_ticks_[2]);
-    const double mean_step = static_cast<double>(mark_ - loop_start_ticks_ - paused_ticks_) / static_cast<double>(step_);
+    const double mean_step =
+        static_cast<double>(mark_ - loop_start_ticks_ - paused_ticks_) / static_cast<double>(step_);
     if (step_total > kInterruptedFactor * mean_step) return;
     for (std::size_t p = 0; p < ticks_.size(); ++p) ticks_[p] += static_cast<double>(step_ticks_[p]);
     ++samples_;
@@ -79,7 +80,7 @@ void LoopCost::pause() {
 void LoopCost::resume() {
     const std::uint64_t now = ticks();
     paused_ticks_ += now - paused_at_;
-    if (sampling_) mark_ = now;   // the paused interval belongs to no part
+    if (sampling_) mark_ = now;  // the paused interval belongs to no part
     cpu_start_ = thread_cpu_seconds();
 }
 
@@ -90,7 +91,7 @@ void LoopCost::stop() {
 
 double LoopCost::seconds(LoopPart part) const {
     const double all = ticks_[0] + ticks_[1] + ticks_[2];
-    if (!(all > 0)) return part == LoopPart::integration ? cpu_total_ : 0.0;   // nothing measurable: all stepping
+    if (!(all > 0)) return part == LoopPart::integration ? cpu_total_ : 0.0;  // nothing measurable: all stepping
     return cpu_total_ * ticks_[static_cast<std::size_t>(part)] / all;
 }
 

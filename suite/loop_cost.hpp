@@ -53,12 +53,12 @@ private:
     double cpu_start_ = 0, cpu_total_ = 0;
     std::uint64_t loop_start_ticks_ = 0;
     std::uint64_t paused_at_ = 0, paused_ticks_ = 0;
-    std::uint64_t read_cost_ = 0;         // ticks one counter read adds to an interval
+    std::uint64_t read_cost_ = 0;  // ticks one counter read adds to an interval
     bool sampling_ = false;
     long step_ = 0;
-    std::uint64_t mark_ = 0;              // counter at the end of the previous part of this step
+    std::uint64_t mark_ = 0;  // counter at the end of the previous part of this step
     std::array<std::uint64_t, 3> step_ticks_{};
-    std::array<double, 3> ticks_{};       // summed over the kept samples
+    std::array<double, 3> ticks_{};  // summed over the kept samples
     long samples_ = 0;
 };
 

@@ -17,7 +17,7 @@ double burn(int units) {
 }
 
 constexpr int kSteps = 3000;
-constexpr int kStepUnits = 10;   // ~1 µs of work, a few seed steps
+constexpr int kStepUnits = 10;  // ~1 µs of work, a few seed steps
 
 TEST(LoopCost, SplitsTheLoopInTheProportionOfEachPartsWork) {
     LoopCost cost;
@@ -34,7 +34,7 @@ TEST(LoopCost, SplitsTheLoopInTheProportionOfEachPartsWork) {
     const double cpu = thread_cpu_seconds() - cpu_start;
     const double integration = cost.seconds(LoopPart::integration);
     const double observation = cost.seconds(LoopPart::observation);
-    EXPECT_GT(cost.samples(), kSteps / LoopCost::kSampleStride / 2);   // few samples dropped as interrupted
+    EXPECT_GT(cost.samples(), kSteps / LoopCost::kSampleStride / 2);  // few samples dropped as interrupted
     EXPECT_EQ(cost.seconds(LoopPart::recording), 0.0);
     // The split shares out the loop's own CPU time (the second clock read adds a little).
     EXPECT_NEAR(integration + observation, cpu, 0.05 * cpu);
@@ -50,7 +50,7 @@ TEST(LoopCost, APausedWriteCountsInNoPart) {
         cost.begin_step(k);
         burn(kStepUnits);
         cost.end_part(LoopPart::integration);
-        if (k % 100 == 0) {   // a frame: 100× a step's work, every 100 steps
+        if (k % 100 == 0) {  // a frame: 100× a step's work, every 100 steps
             cost.pause();
             burn(100 * kStepUnits);
             cost.resume();
