@@ -55,7 +55,8 @@ int validate(const ValidateOptions& o) {
     const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs,
                                   [](int done, int total, const RunJob& job) {
                                       report_progress(done, total, job.spec->name + " " + job.engine);
-                                  });
+                                  },
+                                  {0, o.out});   // ball.csv as the runs go
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     // The converged truth (cached in OUT/converged) joins the results as engine `converged`.

@@ -8,6 +8,7 @@ add_library(tramp_suite
   static_problem.cpp
   engine_factory.cpp
   loop_cost.cpp
+  ball_csv.cpp
   runner.cpp
   checks.cpp
   selection.cpp

@@ -5,6 +5,7 @@
 #include "suite/relaxation.hpp"
 #include "model/stability.hpp"
 #include "suite/static_problem.hpp"
+#include "suite/ball_csv.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
 #include "suite/loop_cost.hpp"
@@ -31,11 +32,14 @@ long relaxation_budget(const Scene& problem) {
     return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
 }
 
+// What the metrics need of the state after a step. The passage test counts only a ball that
+// touches no node, so it is not made while one does (docs/metrics.md, passed_through).
 Sample sample_of(const Engine& engine) {
     const State& s = engine.state();
     const ContactCount contacts = engine.contacts();
+    const bool behind = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
     return {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline,
-            energy(engine.scene(), s).total(), ball_behind_net(engine.scene(), s)};
+            energy(engine.scene(), s).total(), behind};
 }
 
 // A stage that threw while it ran: a blow-up names its time.
@@ -142,8 +146,8 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     std::optional<FrameWriter> frames;
     if (record.frame_stride > 0) frames.emplace(output_path(record.out, {c.name, engine_name, "frames"}), c.scene);
     const bool snapshots = c.scene.total_nodes() <= kSnapshotNodeLimit;
-    // cpu_seconds is the integration alone, observe_seconds the observables the metrics need;
-    // the pictures are neither (suite/loop_cost.hpp).
+    // cpu_seconds is the integration alone, observe_seconds the observables and the metrics made
+    // of them as the run goes; ball.csv rows and the pictures are neither (suite/loop_cost.hpp).
     LoopCost cost;
     auto record_state = [&](long k) {
         const bool frame = frames && k % record.frame_stride == 0;
@@ -154,34 +158,44 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         if (snapshot) result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
         cost.resume();
     };
-    result.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
-    result.trajectory.push_back(sample_of(*engine));
+    // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
+    // as the samples come.
+    MetricsAccumulator metrics;
+    std::optional<BallCsvWriter> ball_csv;
+    if (!record.out.empty())
+        ball_csv.emplace(output_path(record.out, {c.name, engine_name, "ball.csv"}), ball_csv_stride(c.run.dt));
+    auto take = [&](const Sample& s) {
+        metrics.add(s);
+        cost.end_part(LoopPart::observation);
+        if (ball_csv) ball_csv->add(s);
+        ++result.samples;
+        cost.end_part(LoopPart::recording);
+    };
     cost.start();
+    take(sample_of(*engine));
     record_state(0);
     try {
         for (long k = 1; k <= steps; ++k) {
             cost.begin_step(k);
             engine->step();
             cost.end_part(LoopPart::integration);
-            result.trajectory.push_back(sample_of(*engine));
-            cost.end_part(LoopPart::observation);
+            take(sample_of(*engine));
             record_state(k);
         }
     } catch (const std::exception& e) {
-        // The trajectory up to the last finite sample stays, to be looked at; no metric is made of it.
-        while (!result.trajectory.empty() && !(std::isfinite(result.trajectory.back().energy) &&
-                                                result.trajectory.back().position.allFinite()))
-            result.trajectory.pop_back();
+        // ball.csv up to the last finite sample stays, to be looked at; no metric is made of the run.
         if (frames) frames->finish();
+        if (ball_csv) ball_csv->commit();
         record_exception("dynamic", e, engine->state().time, result);
         return;
     }
     cost.stop();
     if (frames) frames->finish();
-    for (const Metric& m : dynamic_metrics(result.trajectory)) result.metrics.push_back(m);
+    if (ball_csv) ball_csv->commit();
+    for (const Metric& m : metrics.finish()) result.metrics.push_back(m);
     if (c.scene.ball) {
-        result.metrics.push_back(passage_metric(result.trajectory));
-        result.metrics.push_back(contact_extent_metric(result.trajectory));
+        result.metrics.push_back(metrics.passage());
+        result.metrics.push_back(metrics.contact_extent());
     }
     result.metrics.push_back({"steps", static_cast<double>(steps)});
     result.metrics.push_back({"cpu_seconds", cost.seconds(LoopPart::integration)});
@@ -307,29 +321,15 @@ void write_snapshots(const std::filesystem::path& path, const std::vector<Snapsh
 
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
     for (const auto& r : results) {
-        if (r.trajectory.empty()) {
+        if (r.samples == 0) {
             // A job that failed before its run leaves no trajectory: an older run's must not stand in.
             if (!r.failures.empty())
                 for (const char* name : {"ball.csv", "snapshots.csv"})
                     std::filesystem::remove(output_path(out, {r.case_name, r.engine, name}));
             continue;
         }
-        // Every step is kept in memory for the metrics; the file holds at most one row per
-        // millisecond of simulated time, enough to plot and small at dt = 1e-5.
-        const double dt = r.trajectory.size() > 1 ? r.trajectory[1].time - r.trajectory[0].time : 1e-3;
-        const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(1e-3 / dt)));
-        std::vector<std::vector<std::string>> rows;
-        for (std::size_t i = 0; i < r.trajectory.size(); ++i) {
-            if (i % stride != 0 && i + 1 != r.trajectory.size()) continue;
-            const Sample& s = r.trajectory[i];
-            rows.push_back({csv::format_number(s.time), csv::format_number(s.position.x()), csv::format_number(s.position.y()),
-                            csv::format_number(s.position.z()), csv::format_number(s.velocity.x()),
-                            csv::format_number(s.velocity.y()), csv::format_number(s.velocity.z()),
-                            std::to_string(s.contacts), csv::format_number(s.energy)});
-        }
+        // ball.csv was written during the run (suite/ball_csv.hpp).
         std::filesystem::create_directories(output_path(out, {r.case_name, r.engine}));
-        csv::write_file_atomic(output_path(out, {r.case_name, r.engine, "ball.csv"}),
-                               {"t", "x", "y", "z", "vx", "vy", "vz", "contacts", "energy"}, rows);
         write_snapshots(output_path(out, {r.case_name, r.engine, "snapshots.csv"}), r.snapshots);
     }
 }

@@ -36,7 +36,8 @@ struct EngineResult {
     std::string case_name;
     std::string engine;
     Metrics metrics;
-    Trajectory trajectory;            // empty for `exact`; up to the failure when the run blew up
+    long samples = 0;                 // samples the dynamic run observed (0: none ran); its ball.csv is
+                                      // written during the run when RecordOptions::out is set
     std::vector<Snapshot> snapshots;  // at 0, ¼, ½, ¾ and the end of a dynamic run
     std::vector<std::string> notes;   // metrics that are not defined for this case, and why
     std::vector<Failure> failures;    // stages that failed, in the order they ran
@@ -50,10 +51,10 @@ struct Stages {
     bool rest = true, loaded = true, dynamic = true;
 };
 
-// What a dynamic run writes besides its result.
+// What a dynamic run writes besides its result, as it goes.
 struct RecordOptions {
     int frame_stride = 0;              // every K-th step as VTK (0: none)
-    std::filesystem::path out;         // frames go to OUT/<case>/<engine>/frames/
+    std::filesystem::path out;         // OUT/<case>/<engine>/ball.csv and frames/; empty: neither
 };
 
 // The engines a case runs: its `engines` column, or `forced` when not empty.
@@ -96,7 +97,8 @@ void write_failures(const std::filesystem::path& out, const std::vector<FailureR
 // Creates `out` and proves it writable before any work is done; InputError naming it otherwise.
 void prepare_output_folder(const std::filesystem::path& out);
 
-// OUT/metrics.csv and OUT/<case>/<engine>/ball.csv (and snapshots.csv), each written atomically.
+// OUT/metrics.csv and OUT/<case>/<engine>/snapshots.csv (ball.csv is written by the run itself),
+// each written atomically; a job that failed before its run removes an older run's files.
 void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results);
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results);
 
