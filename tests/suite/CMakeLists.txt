@@ -6,6 +6,7 @@ tramp_add_test(suite_unit_tests LABEL unit
           convergence_test.cpp
           sweep_test.cpp
           loop_cost_test.cpp
+          streaming_metrics_test.cpp
           checks_test.cpp
           parallel_test.cpp
           selection_test.cpp
