@@ -7,6 +7,8 @@ add_library(tramp_suite
   relaxation.cpp
   static_problem.cpp
   engine_factory.cpp
+  loop_cost.cpp
+  ball_csv.cpp
   runner.cpp
   check_status.cpp
   checks.cpp
