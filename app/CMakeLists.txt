@@ -6,6 +6,7 @@ add_executable(tramp
   sweep_command.cpp
   bench_command.cpp
   report_command.cpp
+  merge_command.cpp
 )
 target_link_libraries(tramp PRIVATE tramp_suite tramp_reports CLI11::CLI11)
 target_compile_definitions(tramp PRIVATE TRAMP_DEFAULT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -22,7 +22,9 @@ std::string join_arguments(const CLI::App& command) {
             text += (text.empty() ? "" : " ") + name;
             continue;
         }
-        for (const auto& value : option->results()) text += (text.empty() ? "" : " ") + name + " " + value;
+        // A positional argument (merge's folders) is typed without a name.
+        const std::string prefix = option->nonpositional() ? name + " " : "";
+        for (const auto& value : option->results()) text += (text.empty() ? "" : " ") + prefix + value;
     }
     return text;
 }

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
         tramp::app::add_sweep_command(app),
         tramp::app::add_bench_command(app),
         tramp::app::add_report_command(app),
+        tramp::app::add_merge_command(app),
     };
     try {
         app.parse(argc, argv);

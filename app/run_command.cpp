@@ -43,7 +43,7 @@ int run(const RunOptions& o) {
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     const std::vector<FailureRow> failures = failure_rows(results);
     for (const auto& f : failures) std::cerr << "tramp: FAILED " << format_failure(f) << "\n";
-    write_run_info(o.out, current_run_info(o.command_line), o.selection.cases_dir);
+    write_run_info(o.out, current_run_info(o.command_line, overrides), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
     write_failures(o.out, failures);

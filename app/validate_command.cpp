@@ -7,6 +7,7 @@
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
+#include "suite/junit.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/random_scenes.hpp"
 #include "suite/run_info.hpp"
@@ -78,12 +79,13 @@ int validate(const ValidateOptions& o) {
     const Verdict verdict = judge(slice, checks, judged, baseline, truths);
     for (const auto& f : verdict.failures) std::cout << "FAILED  " << format_failure(f) << "\n";
     for (const auto& outcome : verdict.outcomes) std::cout << format_check_line(outcome) << "\n";
-    write_run_info(o.out, current_run_info(o.command_line), cases_dir);
+    write_run_info(o.out, current_run_info(o.command_line, overrides), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, judged);
     write_truth_table(output_path(o.out, {"truth.csv"}), truths);
     write_failures(o.out, verdict.failures);
     write_check_results(output_path(o.out, {"checks.csv"}), verdict.outcomes);
+    write_junit(o.out);   // from the files just written, as `tramp merge` does
     const CheckTotals totals = tally(verdict.outcomes);
     std::cout << format_totals(totals);
     if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";

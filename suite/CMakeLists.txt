@@ -23,6 +23,8 @@ add_library(tramp_suite
   bench.cpp
   stability_map.cpp
   validation.cpp
+  junit.cpp
+  merge.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

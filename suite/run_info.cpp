@@ -2,6 +2,7 @@
 
 #include "suite/csv.hpp"
 #include "suite/output_paths.hpp"
+#include "suite/text_hash.hpp"
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
 #endif
@@ -13,6 +14,8 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
+#include <sstream>
 
 namespace tramp {
 
@@ -41,7 +44,7 @@ std::string utc_now() {
 
 }  // namespace
 
-RunInfo current_run_info(const std::string& command) {
+RunInfo current_run_info(const std::string& command, const std::vector<Override>& overrides) {
 #ifdef TRAMP_WITH_BULLET
     const std::string bullet = bullet_version();
 #else
@@ -52,7 +55,30 @@ RunInfo current_run_info(const std::string& command) {
 #else
     const std::string mujoco = "none";
 #endif
-    return {command, utc_now(), git_describe(), bullet, mujoco};
+    return {command, utc_now(), git_describe(), bullet, mujoco, overrides_text(overrides)};
+}
+
+std::string overrides_text(const std::vector<Override>& overrides) {
+    std::map<std::string, std::string> last;
+    for (const auto& o : overrides) last[o.key] = o.value;
+    std::string text;
+    for (const auto& [key, value] : last) text += (text.empty() ? "" : ";") + key + "=" + value;
+    return text;
+}
+
+std::string case_tables_hash(const std::filesystem::path& cases_dir) {
+    std::string all;
+    for (const char* table : kCaseTableFiles) {
+        const auto path = cases_dir / table;
+        if (!std::filesystem::exists(path)) continue;
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream content;
+        content << in.rdbuf();
+        if (!in && !in.eof()) throw InputError(path.string() + ": cannot read");
+        // Name and length first, so no two different sets of tables concatenate to the same text.
+        all += std::string(table) + '\0' + std::to_string(content.str().size()) + '\0' + content.str();
+    }
+    return hash_text(all);
 }
 
 void write_run_info(const std::filesystem::path& out, const RunInfo& info, const std::filesystem::path& cases_dir) {
@@ -61,9 +87,11 @@ void write_run_info(const std::filesystem::path& out, const RunInfo& info, const
                             {"date_utc", info.date_utc},
                             {"git_commit", info.git_commit},
                             {"bullet_version", info.bullet_version},
-                            {"mujoco_version", info.mujoco_version}});
+                            {"mujoco_version", info.mujoco_version},
+                            {"case_tables", case_tables_hash(cases_dir)},
+                            {"overrides", info.overrides}});
     std::filesystem::create_directories(output_path(out, {"cases"}));
-    for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "baseline.csv"}) {
+    for (const char* table : kCaseTableFiles) {
         const auto source = cases_dir / table;
         if (!std::filesystem::exists(source)) continue;
         std::filesystem::copy_file(source, output_path(out, {"cases", table}),

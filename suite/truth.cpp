@@ -6,6 +6,7 @@
 #include "suite/metrics.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/parallel.hpp"
+#include "suite/text_hash.hpp"
 #include "suite/truth_run.hpp"
 
 #include <algorithm>
@@ -59,18 +60,6 @@ double ladder_step(const Scene& scene) {
     const double resolution = omega2 > 0 ? 2 * std::sqrt(2.0) / std::sqrt(omega2) : 1e300;
     const double limit = std::min(resolution, 0.5 * kLadderDivisor * make_integrator("rk4")->dt_limit(scene));
     return std::exp2(std::floor(std::log2(limit / kLadderDivisor)));
-}
-
-std::string hash_text(const std::string& text) {
-    std::uint64_t h = 14695981039346656037ull;  // FNV-1a, 64 bits
-    for (unsigned char c : text) {
-        h ^= c;
-        h *= 1099511628211ull;
-    }
-    static const char* digits = "0123456789abcdef";
-    std::string out(16, '0');
-    for (int i = 15; i >= 0; --i, h >>= 4) out[static_cast<std::size_t>(i)] = digits[h & 15];
-    return out;
 }
 
 std::string number(double v) { return csv::format_number(v); }

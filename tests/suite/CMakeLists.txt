@@ -14,3 +14,8 @@ tramp_add_test(suite_unit_tests LABEL unit
           names_test.cpp
           output_paths_test.cpp
   LIBS tramp_suite)
+
+# junit.xml parsed and validated by a real XML parser: libxml2 (libxml2-dev, .ci/packages.txt),
+# for this test only; tramp itself writes the XML with no library.
+find_package(LibXml2 REQUIRED)
+tramp_add_test(suite_junit_tests LABEL unit SOURCES junit_test.cpp LIBS tramp_suite LibXml2::LibXml2)
