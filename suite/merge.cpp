@@ -24,7 +24,13 @@ namespace {
 // what makes a folder a run's; the others are there or not depending on the command.
 constexpr const char* kRowTables[] = {"metrics.csv", "failures.csv", "checks.csv", "truth.csv"};
 
-std::string quoted(const fs::path& p) { return csv::quoted_for_message(p.string()); }
+// A folder in a message, whole: what tells shard folders apart is often their tail, which
+// csv::quoted_for_message would cut. Control characters still may not break the line.
+std::string quoted(const fs::path& p) {
+    std::string text = "'";
+    for (const char c : p.string()) text += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+    return text + "'";
+}
 
 std::string read_bytes(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
