@@ -7,6 +7,7 @@ add_executable(tramp
   bench_command.cpp
   report_command.cpp
   merge_command.cpp
+  progress.cpp
 )
 target_link_libraries(tramp PRIVATE tramp_suite tramp_reports CLI11::CLI11)
 target_compile_definitions(tramp PRIVATE TRAMP_DEFAULT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

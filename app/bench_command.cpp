@@ -1,6 +1,7 @@
 // tramp bench: node-steps per second of the model and both Bullet engines, printed and written to
 // bench.csv.
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "suite/bench.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/runner.hpp"
@@ -19,11 +20,16 @@ Command add_bench_command(CLI::App& app) {
                 prepare_output_folder(*out);
                 std::printf("%-13s %-17s %4s %7s %7s %8s %10s %16s\n", "engine", "integrator", "n", "threads", "contact",
                             "steps", "seconds", "node-steps/s");
-                const auto rows = run_bench(BenchOptions{}, [](const BenchRow& r) {
-                    std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(), r.integrator.c_str(), r.n,
-                                r.threads, r.contact, r.steps, r.seconds, r.node_steps_per_second());
-                    std::fflush(stdout);
+                ProgressLine progress;
+                BenchOptions options;
+                options.progress = &progress;
+                const auto rows = run_bench(options, [&progress](const BenchRow& r) {
+                    progress.above([&r] {
+                        std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(), r.integrator.c_str(),
+                                    r.n, r.threads, r.contact, r.steps, r.seconds, r.node_steps_per_second());
+                    });
                 });
+                progress.finish();
                 write_bench(output_path(*out, {"bench.csv"}), rows);
                 std::printf("\n");
                 for (const auto& summary : bench_summary(rows)) std::printf("%s\n", summary.c_str());

@@ -1,9 +1,5 @@
 #include "app/commands.hpp"
 
-#include <unistd.h>
-
-#include <cstdio>
-
 namespace tramp::app {
 
 void add_case_selection(CLI::App& command, CaseSelection& selection) {
@@ -27,13 +23,6 @@ std::string join_arguments(const CLI::App& command) {
         for (const auto& value : option->results()) text += (text.empty() ? "" : " ") + prefix + value;
     }
     return text;
-}
-
-void report_progress(int done, int total, const std::string& what) {
-    if (!isatty(STDERR_FILENO)) return;
-    std::fprintf(stderr, "\r\033[K[%d/%d] %s", done, total, what.c_str());
-    if (done == total) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
 }
 
 }  // namespace tramp::app

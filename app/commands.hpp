@@ -36,7 +36,4 @@ Command add_merge_command(CLI::App& app);
 // The parsed options of a subcommand, as they would be typed again.
 std::string join_arguments(const CLI::App& command);
 
-// A one-line progress report on stderr, only when stderr is a terminal.
-void report_progress(int done, int total, const std::string& what);
-
 }  // namespace tramp::app

@@ -2,6 +2,7 @@
 // trajectories. A dt the stability estimate refuses is bad input (exit 2, before anything runs); a
 // job that fails while it runs is a result (failures.csv, exit 1), and the others still run.
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "suite/case_table.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
@@ -35,10 +36,9 @@ int run(const RunOptions& o) {
             preflight(c, engine);
             jobs.push_back({&c, engine});
         }
-    const auto results = run_jobs(
-        jobs, o.jobs,
-        [](int done, int total, const RunJob& job) { report_progress(done, total, job.spec->name + " " + job.engine); },
-        {o.frames, o.out});
+    ProgressLine progress;
+    const auto results = run_jobs(jobs, o.jobs, {}, {o.frames, o.out}, &progress);
+    progress.finish();
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     const std::vector<FailureRow> failures = failure_rows(results);

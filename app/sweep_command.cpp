@@ -3,6 +3,7 @@
 // and integrator over the estimate, and of the seed drop against contact stiffness
 // (OUT/stability_map.csv).
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "model/integrator.hpp"
 #include "suite/case_table.hpp"
 #include "suite/output_paths.hpp"
@@ -13,7 +14,6 @@
 
 #include <iostream>
 #include <memory>
-#include <mutex>
 
 namespace tramp::app {
 
@@ -35,14 +35,13 @@ int sweep(const SweepCommandOptions& o) {
         if (!o.selection.case_names.empty() || (c.has_tag("seed") && c.scene.ball)) cases.push_back(&c);
     prepare_output_folder(o.out);
     // One converged truth per distinct physics, shared by the cases that have it (cached in OUT/converged).
-    const std::vector<CaseTruth> truths = case_truths(cases, output_path(o.out, {"converged"}), o.jobs);
+    ProgressLine progress;
+    const std::vector<CaseTruth> truths = case_truths(cases, output_path(o.out, {"converged"}), o.jobs, &progress);
     std::vector<std::vector<SweepPoint>> per_case(cases.size());
-    std::mutex lock;
-    int done = 0;
+    progress.expect(static_cast<int>(cases.size()));
     parallel_for(static_cast<int>(cases.size()), o.jobs, [&](int i) {
+        const ProgressJob shown(&progress, cases[i]->name + " sweep");
         per_case[i] = sweep_case(*cases[i], truths[static_cast<std::size_t>(i)], SweepOptions{});
-        std::lock_guard guard(lock);
-        report_progress(++done, static_cast<int>(cases.size()), cases[i]->name);
     });
     std::vector<SweepPoint> points;
     for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
@@ -51,15 +50,17 @@ int sweep(const SweepCommandOptions& o) {
     // then the family: seed_drop started 0.2 m above the net, 0.6 s, when it is there.
     std::vector<const CaseSpec*> mapped;
     for (const auto& c : library.cases) mapped.push_back(&c);
-    auto map = case_stability_map(mapped, integrator_names(), o.jobs);
+    auto map = case_stability_map(mapped, integrator_names(), o.jobs, &progress);
     for (const auto& c : library.cases)
         if (c.name == "seed_drop" && c.scene.ball) {
             CaseSpec family = c;
             family.name = "seed_drop_near";
             family.scene.ball->position.z() = family.scene.ball->radius + 0.2;
             family.run.duration = 0.6;
-            for (const auto& p : stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7})) map.push_back(p);
+            for (const auto& p : stability_map(family, integrator_names(), {1e4, 1e5, 1e6, 1e7}, &progress))
+                map.push_back(p);
         }
+    progress.finish();
     write_stability_map(output_path(o.out, {"stability_map.csv"}), map);
     std::cout << "wrote " << output_path(o.out, {"stability_map.csv"}).string() << " (" << map.size() << " points)\n";
     for (const auto& integrator : integrator_names()) {

@@ -4,6 +4,7 @@
 // — a blow-up, a relaxation that does not settle, an engine that throws or refuses its dt — is a
 // result: the checks that needed it fail with its reason, and every other job still runs.
 #include "app/commands.hpp"
+#include "app/progress.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
@@ -39,11 +40,12 @@ int validate(const ValidateOptions& o) {
     for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
     const Shard shard = parse_shard(o.shard);
     std::filesystem::path cases_dir = o.selection.cases_dir;
+    ProgressLine progress;   // the jobs, then the truth runs not cached (and before them --random's)
     if (o.random > 0) {   // scenes nobody tuned, written as ordinary tables into OUT/random and validated
         if (!o.selection.case_names.empty() || !overrides.empty() || o.update_baseline)
             throw InputError("--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
         prepare_output_folder(o.out);
-        cases_dir = write_random_tables(o.out, {o.random, o.seed, o.jobs});
+        cases_dir = write_random_tables(o.out, {o.random, o.seed, o.jobs, &progress});
     }
     const CaseLibrary library = load_cases(cases_dir, overrides);
     const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
@@ -52,15 +54,13 @@ int validate(const ValidateOptions& o) {
     const std::vector<const CaseSpec*> slice = select_cases(library, checks, o.selection.case_names, shard);
 
     prepare_output_folder(o.out);
-    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs,
-                                  [](int done, int total, const RunJob& job) {
-                                      report_progress(done, total, job.spec->name + " " + job.engine);
-                                  });
-    for (const auto& r : results)
-        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs, {}, {}, &progress);
     // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
     const std::vector<CaseTruth> truths =
-        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs);
+        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs, &progress);
+    progress.finish();
+    for (const auto& r : results)
+        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     std::vector<EngineResult> judged = results;
     for (const auto& t : truths) judged.push_back(converged_result(t));
 

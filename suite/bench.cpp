@@ -65,8 +65,15 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         }
         // Repeats go round every configuration of this size in turn, so that a slow spell of the
         // shared machine falls on all of them and the ratios between them hold.
+        expect_jobs(o.progress, o.repeats * static_cast<int>(size_rows.size()));
         for (int r = 0; r < o.repeats; ++r)
-            for (auto& row : size_rows) measure_once(row, o);
+            for (auto& row : size_rows) {
+                const ProgressJob shown(o.progress, "n = " + std::to_string(n) + " " + row.engine +
+                                                        (row.threads > 1 ? " 2 threads" : "") +
+                                                        (row.contact ? " contact" : "") + " repeat " +
+                                                        std::to_string(r + 1));
+                measure_once(row, o);
+            }
         for (auto& row : size_rows) {
             if (on_row) on_row(row);
             rows.push_back(std::move(row));

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/scene.hpp"
+#include "suite/progress.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -34,6 +35,7 @@ struct BenchOptions {
     int repeats = 5;                  // best of: the machine is shared, noise only slows a run
     bool with_bullet = true;
     bool with_mujoco = true;
+    Progress* progress = nullptr;     // told of every measurement (a row's repeat)
 };
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});

@@ -143,7 +143,8 @@ std::filesystem::path write_random_tables(const std::filesystem::path& out, cons
     const CaseLibrary library = load_cases(folder);
     std::vector<const CaseSpec*> cases;
     for (const auto& c : library.cases) cases.push_back(&c);
-    const std::vector<CaseTruth> truths = case_truths(cases, output_path(out, {"converged"}), options.threads);
+    const std::vector<CaseTruth> truths =
+        case_truths(cases, output_path(out, {"converged"}), options.threads, options.progress);
 
     struct Job {
         std::size_t index;
@@ -153,8 +154,10 @@ std::filesystem::path write_random_tables(const std::filesystem::path& out, cons
     std::vector<Job> jobs;
     for (std::size_t i = 0; i < cases.size(); ++i)
         for (const auto& e : cases[i]->engines) jobs.push_back({i, e, {}});
+    expect_jobs(options.progress, static_cast<int>(jobs.size()));
     parallel_for(static_cast<int>(jobs.size()), options.threads, [&](int j) {
         Job& job = jobs[static_cast<std::size_t>(j)];
+        const ProgressJob shown(options.progress, cases[job.index]->name + " " + job.engine + " tolerances");
         job.result = derive_tolerances(*cases[job.index], job.engine, truths[job.index]);
     });
     std::ostringstream checks;

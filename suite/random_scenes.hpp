@@ -38,6 +38,7 @@ struct RandomOptions {
     int count = 20;
     std::uint64_t seed = 1;
     int threads = 1;
+    Progress* progress = nullptr;   // told of each truth run and tolerance derivation
 };
 
 // The drawn tables as text: scenes.csv and cases.csv (deterministic for a seed).

@@ -230,12 +230,16 @@ EngineResult run_engine(const CaseSpec& c, const std::string& engine, const Reco
 
 std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
                                    const std::function<void(int, int, const RunJob&)>& progress,
-                                   const RecordOptions& record) {
+                                   const RecordOptions& record, Progress* shown) {
     std::vector<EngineResult> results(jobs.size());
     std::mutex lock;
     int done = 0;
+    expect_jobs(shown, static_cast<int>(jobs.size()));
     parallel_for(static_cast<int>(jobs.size()), threads, [&](int i) {
-        results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record, jobs[i].stages);
+        {
+            const ProgressJob job(shown, jobs[i].spec->name + " " + jobs[i].engine);
+            results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record, jobs[i].stages);
+        }
         std::lock_guard guard(lock);
         ++done;
         if (progress) progress(done, static_cast<int>(jobs.size()), jobs[i]);

@@ -7,6 +7,7 @@
 #include "core/state.hpp"
 #include "suite/case_table.hpp"
 #include "suite/metrics.hpp"
+#include "suite/progress.hpp"
 #include "suite/trajectory.hpp"
 
 #include <filesystem>
@@ -76,10 +77,11 @@ struct RunJob {
 };
 
 // Runs the jobs on up to `threads` threads; results keep the jobs' order. `progress` is called
-// after each job with (done, total, job) under a lock.
+// after each job with (done, total, job) under a lock; `shown`, when given, is told of every job
+// ("<case> <engine>") as it starts and finishes.
 std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
                                    const std::function<void(int, int, const RunJob&)>& progress = {},
-                                   const RecordOptions& record = {});
+                                   const RecordOptions& record = {}, Progress* shown = nullptr);
 
 // One row of OUT/failures.csv.
 struct FailureRow {

@@ -69,22 +69,29 @@ double stability_duration(const CaseSpec& c, double node_steps) {
 }
 
 std::vector<StabilityPoint> case_stability_map(const std::vector<const CaseSpec*>& cases,
-                                               const std::vector<std::string>& integrators, int threads) {
+                                               const std::vector<std::string>& integrators, int threads,
+                                               Progress* progress) {
     std::vector<StabilityPoint> points(cases.size() * integrators.size());
+    expect_jobs(progress, static_cast<int>(points.size()));
     parallel_for(static_cast<int>(points.size()), threads, [&](int i) {
         const CaseSpec& c = *cases[i / integrators.size()];
+        const ProgressJob shown(progress, c.name + " " + integrators[i % integrators.size()] + " stability");
         points[i] = measure_stability(c, integrators[i % integrators.size()], stability_duration(c));
     });
     return points;
 }
 
 std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
-                                          const std::vector<double>& contact_stiffnesses) {
+                                          const std::vector<double>& contact_stiffnesses, Progress* progress) {
     std::vector<StabilityPoint> points;
+    expect_jobs(progress, static_cast<int>(contact_stiffnesses.size() * integrators.size()));
     for (double stiffness : contact_stiffnesses) {
         CaseSpec c = family;
         c.scene.ball->contact_stiffness = stiffness;
-        for (const auto& name : integrators) points.push_back(measure_stability(c, name, c.run.duration));
+        for (const auto& name : integrators) {
+            const ProgressJob shown(progress, family.name + " " + name + " k_c " + csv::format_number(stiffness));
+            points.push_back(measure_stability(c, name, c.run.duration));
+        }
     }
     return points;
 }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "suite/case_table.hpp"
+#include "suite/progress.hpp"
 
 #include <filesystem>
 #include <string>
@@ -36,13 +37,15 @@ StabilityPoint measure_stability(const CaseSpec& c, const std::string& integrato
 // at the estimate's dt: then the case's own duration.
 double stability_duration(const CaseSpec& c, double node_steps = 2e9);
 
-// Every case × integrator, each over stability_duration, on up to `threads` threads.
+// Every case × integrator, each over stability_duration, on up to `threads` threads; `progress`,
+// when given, is told of each ("<case> <integrator> stability").
 std::vector<StabilityPoint> case_stability_map(const std::vector<const CaseSpec*>& cases,
-                                               const std::vector<std::string>& integrators, int threads);
+                                               const std::vector<std::string>& integrators, int threads,
+                                               Progress* progress = nullptr);
 
 // The family against contact stiffness (its own duration).
 std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
-                                          const std::vector<double>& contact_stiffnesses);
+                                          const std::vector<double>& contact_stiffnesses, Progress* progress = nullptr);
 
 // case,integrator,contact_stiffness,dt,duration,dt_estimate,dt_largest_stable,ratio,capped
 void write_stability_map(const std::filesystem::path& path, const std::vector<StabilityPoint>& points);

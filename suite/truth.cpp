@@ -472,7 +472,7 @@ std::string truth_fingerprint(const CaseSpec& c) {
 }
 
 std::vector<CaseTruth> case_truths(const std::vector<const CaseSpec*>& cases, const std::filesystem::path& cache_dir,
-                                   int threads) {
+                                   int threads, Progress* progress) {
     // One truth per fingerprint: the first case that has it stands for the others.
     std::vector<std::string> keys;
     std::map<std::string, const CaseSpec*> representative;
@@ -509,9 +509,11 @@ std::vector<CaseTruth> case_truths(const std::vector<const CaseSpec*>& cases, co
     for (int run : {2, 3, 1, 0})
         for (auto& p : pending) jobs.push_back({p.get(), run});
     std::mutex lock;
+    expect_jobs(progress, static_cast<int>(jobs.size()));
     parallel_for(static_cast<int>(jobs.size()), threads, [&](int i) {
         Pending& p = *jobs[static_cast<std::size_t>(i)].truth;
         const int run = jobs[static_cast<std::size_t>(i)].run;
+        const ProgressJob shown(progress, p.spec->name + " truth " + kRunLabels[static_cast<std::size_t>(run)]);
         TruthRunSettings settings;
         settings.h = run == 0 ? p.h : run == 1 ? p.h / 2 : p.h / 4;
         if (run == 3) settings.ball_offset = Vec3(kNudge, kNudge, kNudge);

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "suite/case_table.hpp"
+#include "suite/progress.hpp"
 #include "suite/runner.hpp"
 
 #include <array>
@@ -104,8 +105,9 @@ std::string truth_fingerprint(const CaseSpec& c);
 // The truths of `cases`, one per distinct fingerprint computed on up to `threads` threads (the
 // runs of all of them share the threads), each read from `cache_dir` when cached there and
 // written there when computed. Results keep the order of `cases`.
+// `progress`, when given, is told of every truth run ("<case> truth h/4") as it starts and ends.
 std::vector<CaseTruth> case_truths(const std::vector<const CaseSpec*>& cases, const std::filesystem::path& cache_dir,
-                                   int threads);
+                                   int threads, Progress* progress = nullptr);
 
 // The truth as engine `converged`, for metrics.csv and as the reference of checks.
 EngineResult converged_result(const CaseTruth& truth);
