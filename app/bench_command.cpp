@@ -25,8 +25,9 @@ Command add_bench_command(CLI::App& app) {
                 options.progress = &progress;
                 const auto rows = run_bench(options, [&progress](const BenchRow& r) {
                     progress.above([&r] {
-                        std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(), r.integrator.c_str(),
-                                    r.n, r.threads, r.contact, r.steps, r.seconds, r.node_steps_per_second());
+                        std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(),
+                                    r.integrator.c_str(), r.n, r.threads, r.contact, r.steps, r.seconds,
+                                    r.node_steps_per_second());
                     });
                 });
                 progress.finish();

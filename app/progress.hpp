@@ -21,7 +21,7 @@ public:
     // `terminal`: whether stderr is one (isatty), unless a test says otherwise.
     ProgressLine();
     explicit ProgressLine(bool terminal, std::FILE* stream = stderr);
-    ~ProgressLine() override;   // finish()
+    ~ProgressLine() override;  // finish()
     ProgressLine(const ProgressLine&) = delete;
     ProgressLine& operator=(const ProgressLine&) = delete;
 
@@ -36,7 +36,7 @@ public:
 
 private:
     double elapsed() const;
-    void draw();   // under lock_
+    void draw();  // under lock_
 
     bool terminal_;
     std::FILE* stream_;
@@ -46,7 +46,7 @@ private:
     std::vector<std::string> running_;
     bool drawn_ = false, finished_ = false;
     std::condition_variable ticked_;
-    std::thread ticker_;   // terminal only: redraws every second so the seconds move during a long job
+    std::thread ticker_;  // terminal only: redraws every second so the seconds move during a long job
 };
 
 }  // namespace tramp::app

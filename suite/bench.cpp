@@ -68,10 +68,10 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         expect_jobs(o.progress, o.repeats * static_cast<int>(size_rows.size()));
         for (int r = 0; r < o.repeats; ++r)
             for (auto& row : size_rows) {
-                const ProgressJob shown(o.progress, "n = " + std::to_string(n) + " " + row.engine +
-                                                        (row.threads > 1 ? " 2 threads" : "") +
-                                                        (row.contact ? " contact" : "") + " repeat " +
-                                                        std::to_string(r + 1));
+                const ProgressJob shown(o.progress,
+                                        "n = " + std::to_string(n) + " " + row.engine +
+                                            (row.threads > 1 ? " 2 threads" : "") + (row.contact ? " contact" : "") +
+                                            " repeat " + std::to_string(r + 1));
                 measure_once(row, o);
             }
         for (auto& row : size_rows) {

@@ -23,8 +23,8 @@ struct Rows {
 };
 
 struct JobFailure {
-    std::string engine, line;   // line: "<case> <engine> <stage> at t = <t> s: <message>"
-    bool carried = false;       // shown as the <error> of a MISSING check
+    std::string engine, line;  // line: "<case> <engine> <stage> at t = <t> s: <message>"
+    bool carried = false;  // shown as the <error> of a MISSING check
 };
 
 // Engines a check reads: what is neither baseline, converged nor a stated figure (a number).
@@ -36,7 +36,7 @@ std::string value_or_dash(const std::string& v) { return v.empty() ? "-" : v; }
 
 struct Case {
     std::string name;
-    std::vector<std::string> testcases;   // rendered <testcase> elements
+    std::vector<std::string> testcases;  // rendered <testcase> elements
     int failures = 0, errors = 0, skipped = 0;
     std::vector<JobFailure> jobs;
 };
@@ -49,18 +49,36 @@ std::string xml_escaped(std::string_view text) {
     for (const char ch : text) {
         const auto c = static_cast<unsigned char>(ch);
         switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&apos;"; break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&apos;";
+                break;
             // Kept as references so an attribute value keeps its line breaks and tabs.
-            case '\n': out += "&#10;"; break;
-            case '\r': out += "&#13;"; break;
-            case '\t': out += "&#9;"; break;
+            case '\n':
+                out += "&#10;";
+                break;
+            case '\r':
+                out += "&#13;";
+                break;
+            case '\t':
+                out += "&#9;";
+                break;
             default:
-                if (c < 0x20 || c == 0x7f) out += "\xEF\xBF\xBD";   // not allowed in XML 1.0, not even as &#N;
-                else out += ch;
+                if (c < 0x20 || c == 0x7f)
+                    out += "\xEF\xBF\xBD";  // not allowed in XML 1.0, not even as &#N;
+                else
+                    out += ch;
         }
     }
     return out;
@@ -94,9 +112,9 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
         t << "    <testcase name=\"" << xml_escaped(c.at(row, "metric") + " " + reference + "\u2192" + candidate)
           << "\" classname=\"" << xml_escaped(k.name) << "\" time=\"0\"";
         const std::string values = "reference " + value_or_dash(c.at(row, "reference_value")) + ", candidate " +
-                                   value_or_dash(c.at(row, "candidate_value")) + ", difference " +
-                                   (status == "MISSING" ? std::string("missing") : value_or_dash(c.at(row, "difference"))) +
-                                   ", tolerance " + c.at(row, "tolerance") + " (" + c.at(row, "kind") + ")";
+            value_or_dash(c.at(row, "candidate_value")) + ", difference " +
+            (status == "MISSING" ? std::string("missing") : value_or_dash(c.at(row, "difference"))) + ", tolerance " +
+            c.at(row, "tolerance") + " (" + c.at(row, "kind") + ")";
         if (status == "PASS") {
             t << "/>\n";
         } else if (status == "FAIL") {
@@ -122,7 +140,7 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
                 for (const auto& j : jobs) t << "job failed: " << xml_escaped(j) << "&#10;";
                 t << xml_escaped(values) << "</error>\n    </testcase>\n";
             }
-        } else {   // UNPREDICTABLE: judged by no one, which a CI reporter shows as skipped
+        } else {  // UNPREDICTABLE: judged by no one, which a CI reporter shows as skipped
             ++k.skipped;
             t << ">\n      <skipped message=\"" << xml_escaped(status + ": " + reason) << "\"/>\n    </testcase>\n";
         }
@@ -137,8 +155,8 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
     }
     std::ostringstream x;
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-      << "<testsuites name=\"tramp validate\" tests=\"" << tests << "\" failures=\"" << failed << "\" errors=\"" << errors
-      << "\" time=\"0\">\n";   // the common schema (Jenkins junit-10.xsd) has no skipped here
+      << "<testsuites name=\"tramp validate\" tests=\"" << tests << "\" failures=\"" << failed << "\" errors=\""
+      << errors << "\" time=\"0\">\n";  // the common schema (Jenkins junit-10.xsd) has no skipped here
     for (const auto& k : cases) {
         x << "  <testsuite name=\"" << xml_escaped(k.name) << "\" tests=\"" << k.testcases.size() << "\" failures=\""
           << k.failures << "\" errors=\"" << k.errors << "\" skipped=\"" << k.skipped << "\" time=\"0\">\n";

@@ -42,9 +42,9 @@ std::string read_bytes(const fs::path& path) {
 
 struct Folder {
     fs::path dir;
-    std::map<std::string, std::string> info;   // run_info.csv
+    std::map<std::string, std::string> info;  // run_info.csv
     std::map<std::string, csv::Table> tables;  // those of kRowTables present
-    std::vector<std::string> cases;            // every case any of its tables names, first seen first
+    std::vector<std::string> cases;  // every case any of its tables names, first seen first
 };
 
 Folder read_folder(const fs::path& dir) {
@@ -52,11 +52,13 @@ Folder read_folder(const fs::path& dir) {
     Folder f{dir, {}, {}, {}};
     for (const char* required : {"run_info.csv", "metrics.csv"})
         if (!fs::exists(dir / required))
-            throw InputError("merge: " + quoted(dir) + " has no " + required + " (not the output of tramp run or validate)");
+            throw InputError("merge: " + quoted(dir) + " has no " + required +
+                             " (not the output of tramp run or validate)");
     try {
         const csv::Table info = csv::read_file(dir / "run_info.csv");
         const int key = info.column("key"), value = info.column("value");
-        if (key < 0 || value < 0) throw InputError((dir / "run_info.csv").string() + ":1:1: expected columns key,value");
+        if (key < 0 || value < 0)
+            throw InputError((dir / "run_info.csv").string() + ":1:1: expected columns key,value");
         for (const auto& row : info.rows) f.info[row.cells[key].text] = row.cells[value].text;
         for (const char* name : kRowTables)
             if (fs::exists(dir / name)) f.tables.emplace(name, csv::read_file(dir / name));
@@ -110,8 +112,8 @@ void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) 
         for (const auto& c : f.cases) {
             const auto [it, fresh] = owner.emplace(c, &f);
             if (!fresh)
-                throw InputError("merge: case " + csv::quoted_for_message(c) + " is in both " + quoted(it->second->dir) +
-                                 " and " + quoted(f.dir));
+                throw InputError("merge: case " + csv::quoted_for_message(c) + " is in both " +
+                                 quoted(it->second->dir) + " and " + quoted(f.dir));
         }
     }
 }
@@ -198,16 +200,19 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
     std::map<std::string, std::string> info = first.info;
     info["command"] = command;
     for (const auto& f : folders)
-        if (f.info.count("date_utc") && f.info.at("date_utc") > info["date_utc"]) info["date_utc"] = f.info.at("date_utc");
+        if (f.info.count("date_utc") && f.info.at("date_utc") > info["date_utc"])
+            info["date_utc"] = f.info.at("date_utc");
     std::string parts;
-    for (const auto& f : folders) parts += (parts.empty() ? "" : " | ") + (f.info.count("command") ? f.info.at("command") : "");
+    for (const auto& f : folders)
+        parts += (parts.empty() ? "" : " | ") + (f.info.count("command") ? f.info.at("command") : "");
     info["merged_commands"] = parts;
     std::vector<std::vector<std::string>> rows;
     for (const char* key : {"command", "date_utc", "git_commit", "bullet_version", "mujoco_version", "case_tables",
                             "overrides", "merged_commands"})
         if (info.count(key)) rows.push_back({key, info.at(key)});
     for (const auto& [key, value] : info)
-        if (std::none_of(rows.begin(), rows.end(), [&](const auto& r) { return r[0] == key; })) rows.push_back({key, value});
+        if (std::none_of(rows.begin(), rows.end(), [&](const auto& r) { return r[0] == key; }))
+            rows.push_back({key, value});
     csv::write_file_atomic(output_path(out, {"run_info.csv"}), {"key", "value"}, rows);
 
     if (first.tables.count("checks.csv")) write_junit(out);

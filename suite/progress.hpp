@@ -11,8 +11,8 @@ namespace tramp {
 class Progress {
 public:
     virtual ~Progress() = default;
-    virtual void expect(int jobs) = 0;                  // `jobs` more jobs will start and finish
-    virtual void started(const std::string& job) = 0;   // e.g. "seed_drop model", "seed_drop truth h/4"
+    virtual void expect(int jobs) = 0;  // `jobs` more jobs will start and finish
+    virtual void started(const std::string& job) = 0;  // e.g. "seed_drop model", "seed_drop truth h/4"
     virtual void finished(const std::string& job) = 0;
 };
 

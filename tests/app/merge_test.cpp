@@ -184,8 +184,9 @@ TEST_F(Merge, RefusesDifferentOverrides) {
     tiny_tables();
     ASSERT_EQ(run_tiny(dir_ / "a", "tiny_drop").status, 0);
     ASSERT_EQ(run_tiny(dir_ / "b", "tiny_drop_2", "--set ball_z=6").status, 0);
-    EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"),
-                        {"differ in overrides", "'' against 'ball_z=6'", (dir_ / "a").string(), (dir_ / "b").string()}));
+    EXPECT_TRUE(
+        refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"),
+                {"differ in overrides", "'' against 'ball_z=6'", (dir_ / "a").string(), (dir_ / "b").string()}));
 }
 
 TEST_F(Merge, RefusesDifferentCaseTables) {
@@ -220,9 +221,11 @@ TEST_F(Merge, RefusesWhatIsNotARunOrAMixOfRunAndValidate) {
     EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "empty"}, dir_ / "merged"), {"has no run_info.csv", "empty"}));
     EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "nowhere"}, dir_ / "merged"), {"is not a folder", "nowhere"}));
     // A validate folder beside a run folder: the merge would hold checks of some cases only.
-    write(dir_ / "tiny" / "checks.csv", "case,metric,reference,candidate,tolerance,kind\ntiny_drop_2,steps,40,model,0,abs\n");
-    ASSERT_EQ(run_tiny(dir_ / "a", "tiny_drop").status, 0);   // the same tables as b
-    ASSERT_EQ(tramp("validate --cases '" + (dir_ / "tiny").string() + "' --out '" + (dir_ / "b").string() + "'").status, 0);
+    write(dir_ / "tiny" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\ntiny_drop_2,steps,40,model,0,abs\n");
+    ASSERT_EQ(run_tiny(dir_ / "a", "tiny_drop").status, 0);  // the same tables as b
+    ASSERT_EQ(tramp("validate --cases '" + (dir_ / "tiny").string() + "' --out '" + (dir_ / "b").string() + "'").status,
+              0);
     EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"), {"has checks.csv and", "has none"}));
 }
 

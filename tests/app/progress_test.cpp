@@ -13,7 +13,8 @@ class Progress : public CliTest {
 protected:
     void SetUp() override {
         CliTest::SetUp();
-        tables("scene,n\nsmall,5\n", "case,scene,ball_radius,ball_z,duration,engines\ndrop,small,0.8,2,1.2,model;exact\n");
+        tables("scene,n\nsmall,5\n",
+               "case,scene,ball_radius,ball_z,duration,engines\ndrop,small,0.8,2,1.2,model;exact\n");
         write(dir_ / "cases" / "checks.csv",
               "case,metric,reference,candidate,tolerance,kind\n"
               "drop,rest_sag,exact,model,1e-6,abs\ndrop,apex_1,converged,model,0.05,rel\n");
@@ -26,7 +27,8 @@ protected:
 TEST_F(Progress, OffATerminalEachFinishedJobIsOneLine) {
     const Outcome o = tramp(validate_args(out_));
     ASSERT_EQ(o.status, 0) << o.out << o.err;
-    const std::regex line(R"(tramp: \[(\d+)/(\d+)\] \d+\.\d s (drop model|drop exact|drop truth (h|h/2|h/4|the nudged run)))");
+    const std::regex line(
+        R"(tramp: \[(\d+)/(\d+)\] \d+\.\d s (drop model|drop exact|drop truth (h|h/2|h/4|the nudged run)))");
     int jobs = 0;
     for (const auto& l : lines_of(o.err)) {
         std::smatch m;
@@ -48,7 +50,8 @@ TEST_F(Progress, OnATerminalOneLineIsRedrawnAndStdoutIsUnchanged) {
     ASSERT_EQ(plain.status, 0) << plain.err;
     // script(1) runs tramp on a pseudo-terminal; tramp's stdout goes to a file, its stderr to the terminal.
     const fs::path stdout_file = dir_ / "tty_stdout.txt";
-    const std::string inner = std::string("'") + TRAMP_EXE + "' " + validate_args(out_) + " >'" + stdout_file.string() + "'";
+    const std::string inner =
+        std::string("'") + TRAMP_EXE + "' " + validate_args(out_) + " >'" + stdout_file.string() + "'";
     const Outcome o = ::tramp::test::run_command("script -qec \"" + inner + "\" /dev/null", dir_);
     ASSERT_EQ(o.status, 0) << o.err;
     EXPECT_NE(o.out.find("\r\033[K[6/6] "), std::string::npos) << "the last redraw: " << o.out;

@@ -65,7 +65,8 @@ TEST(Junit, AFailureNoCheckCarriesIsInItsSuite) {
     const JunitDocument doc(xml);
     ASSERT_TRUE(doc.ok()) << doc.error() << "\n" << xml;
     EXPECT_EQ(doc.number("count(//testcase)"), 1);
-    EXPECT_EQ(doc.text("//testsuite[@name='drop']/system-err"), "FAILED  drop model rest at t = 3 s: relaxation did not settle\n");
+    EXPECT_EQ(doc.text("//testsuite[@name='drop']/system-err"),
+              "FAILED  drop model rest at t = 3 s: relaxation did not settle\n");
     EXPECT_EQ(doc.number("count(//testsuite[@name='lone']/testcase)"), 0);
     EXPECT_EQ(doc.text("//testsuite[@name='lone']/system-err"), "FAILED  lone mujoco start: scene too large\n");
 }
@@ -79,16 +80,19 @@ TEST(Junit, EveryTextIsEscaped) {
                                    std::string("line one\nline <two>") + "\"\n");
     const JunitDocument doc(xml);
     ASSERT_TRUE(doc.ok()) << doc.error() << "\n" << xml;
-    EXPECT_EQ(doc.text("//failure"), "reference 1, candidate 2, difference 1, tolerance 0.1 (abs)\n"
-                                     "a <b> & \"c\" 'd' ]]> &amp; \xEF\xBF\xBD end");
-    EXPECT_EQ(doc.text("//skipped/@message"), "UNPREDICTABLE: line one\nline <two>") << "line break kept in an attribute";
+    EXPECT_EQ(doc.text("//failure"),
+              "reference 1, candidate 2, difference 1, tolerance 0.1 (abs)\n"
+              "a <b> & \"c\" 'd' ]]> &amp; \xEF\xBF\xBD end");
+    EXPECT_EQ(doc.text("//skipped/@message"), "UNPREDICTABLE: line one\nline <two>")
+        << "line break kept in an attribute";
 }
 
 // The reader itself: a testcase without a name, or a testsuite without its counts, is what a CI
 // reporter would reject, and so does the schema; a bare '&' is not XML at all.
 TEST(Junit, TheReaderRefusesWhatCiCannotRead) {
     EXPECT_FALSE(JunitDocument("<testsuites><testsuite name=\"a\" tests=\"1\" failures=\"0\" errors=\"0\">"
-                               "<testcase classname=\"a\"/></testsuite></testsuites>").ok());
+                               "<testcase classname=\"a\"/></testsuite></testsuites>")
+                     .ok());
     EXPECT_FALSE(JunitDocument("<testsuites><testsuite name=\"a\"/></testsuites>").ok());
     EXPECT_FALSE(JunitDocument("<testsuites name=\"a & b\"/>").ok());
     EXPECT_TRUE(JunitDocument("<testsuites name=\"a &amp; b\"/>").ok());
