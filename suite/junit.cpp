@@ -1,6 +1,7 @@
 #include "suite/junit.hpp"
 
 #include "suite/case_table.hpp"
+#include "suite/check_status.hpp"
 #include "suite/output_paths.hpp"
 
 #include <map>
@@ -107,22 +108,30 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
     for (const auto& row : checks.rows) {
         Case& k = case_of(c.at(row, "case"));
         const std::string reference = c.at(row, "reference"), candidate = c.at(row, "candidate");
-        const std::string status = c.at(row, "status"), reason = c.at(row, "reason");
+        const std::string status_text = c.at(row, "status"), reason = c.at(row, "reason");
+        const auto parsed = parse_check_status(status_text);
+        if (!parsed) {
+            const int column = checks.column("status");
+            throw csv::Error(checks.file, row.line, column < 0 ? 1 : row.cells[static_cast<std::size_t>(column)].column,
+                             "status " + csv::quoted_for_message(status_text) +
+                                 " is not PASS, FAIL, MISSING, UNPREDICTABLE or SKIPPED");
+        }
+        const CheckStatus status = *parsed;
         std::ostringstream t;
         t << "    <testcase name=\"" << xml_escaped(c.at(row, "metric") + " " + reference + "\u2192" + candidate)
           << "\" classname=\"" << xml_escaped(k.name) << "\" time=\"0\"";
         const std::string values = "reference " + value_or_dash(c.at(row, "reference_value")) + ", candidate " +
             value_or_dash(c.at(row, "candidate_value")) + ", difference " +
-            (status == "MISSING" ? std::string("missing") : value_or_dash(c.at(row, "difference"))) + ", tolerance " +
-            c.at(row, "tolerance") + " (" + c.at(row, "kind") + ")";
-        if (status == "PASS") {
+            (status == CheckStatus::missing ? std::string("missing") : value_or_dash(c.at(row, "difference"))) +
+            ", tolerance " + c.at(row, "tolerance") + " (" + c.at(row, "kind") + ")";
+        if (status == CheckStatus::pass) {
             t << "/>\n";
-        } else if (status == "FAIL") {
+        } else if (status == CheckStatus::fail) {
             ++k.failures;
             t << ">\n      <failure type=\"FAIL\" message=\"" << xml_escaped(values) << "\">" << xml_escaped(values);
             if (!reason.empty()) t << "&#10;" << xml_escaped(reason);
             t << "</failure>\n    </testcase>\n";
-        } else if (status == "MISSING") {
+        } else if (status == CheckStatus::missing) {
             std::vector<std::string> jobs;
             for (auto& j : k.jobs)
                 if (reads_engine(reference, j.engine) || reads_engine(candidate, j.engine)) {
@@ -140,9 +149,10 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
                 for (const auto& j : jobs) t << "job failed: " << xml_escaped(j) << "&#10;";
                 t << xml_escaped(values) << "</error>\n    </testcase>\n";
             }
-        } else {  // UNPREDICTABLE: judged by no one, which a CI reporter shows as skipped
+        } else {  // UNPREDICTABLE, SKIPPED: judged by no one, which a CI reporter shows as skipped
             ++k.skipped;
-            t << ">\n      <skipped message=\"" << xml_escaped(status + ": " + reason) << "\"/>\n    </testcase>\n";
+            t << ">\n      <skipped message=\"" << xml_escaped(status_text + ": " + reason)
+              << "\"/>\n    </testcase>\n";
         }
         k.testcases.push_back(t.str());
     }

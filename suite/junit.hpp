@@ -18,10 +18,11 @@ namespace tramp {
 //   FAIL           <failure> with both values, the difference and the tolerance
 //   MISSING        <error> naming the job failure (failures.csv) of an engine the check reads,
 //                  or <failure> with the reason when no job failed (a metric not defined)
-//   UNPREDICTABLE  <skipped message="reason"/>, and any other status likewise
+//   UNPREDICTABLE, SKIPPED  <skipped message="<status>: <reason>"/>
 // A job failure no MISSING check carries is in its case's <system-err> (a testsuite of its own,
 // without testcases, when its case has no check). Every text is XML-escaped; characters XML 1.0
 // cannot hold (control characters) become U+FFFD.
+// A status none of these is a csv::Error at its cell.
 std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>& failures);
 
 // Reads OUT/checks.csv and OUT/failures.csv (when present) and writes OUT/junit.xml atomically.

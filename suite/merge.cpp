@@ -118,6 +118,19 @@ void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) 
     }
 }
 
+// A checks.csv that junit.xml cannot be made of (a status no check has) is bad input too, found
+// before anything is written.
+void refuse_bad_checks(const Folder& f) {
+    const auto checks = f.tables.find("checks.csv");
+    if (checks == f.tables.end()) return;
+    const auto failures = f.tables.find("failures.csv");
+    try {
+        junit_xml(checks->second, failures == f.tables.end() ? std::nullopt : std::optional(failures->second));
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+}
+
 // A case's place in the merged rows: its row in cases.csv (the tables are the same in every
 // folder), so a merged table reads in the order one run over all the cases would give.
 std::map<std::string, int> case_order(const fs::path& cases_csv) {
@@ -182,6 +195,7 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
     std::vector<Folder> folders;
     for (const auto& dir : inputs) folders.push_back(read_folder(dir));
     refuse_mismatches(folders, out);
+    for (const auto& f : folders) refuse_bad_checks(f);
     const Folder& first = folders.front();
     const auto order = case_order(first.dir / "cases" / "cases.csv");
 

@@ -229,6 +229,19 @@ TEST_F(Merge, RefusesWhatIsNotARunOrAMixOfRunAndValidate) {
     EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"), {"has checks.csv and", "has none"}));
 }
 
+TEST_F(Merge, RefusesAChecksTableItCannotReport) {
+    tiny_tables();
+    write(dir_ / "tiny" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\n"
+          "tiny_drop,steps,50,model,0,abs\ntiny_drop_2,steps,40,model,0,abs\n");
+    const std::string validate = "validate --cases '" + (dir_ / "tiny").string() + "' --out '";
+    ASSERT_EQ(tramp(validate + (dir_ / "a").string() + "' --shard 1/2").status, 0);
+    ASSERT_EQ(tramp(validate + (dir_ / "b").string() + "' --shard 2/2").status, 0);
+    replace_in(dir_ / "b" / "checks.csv", ",PASS,", ",PASSED,");
+    EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"),
+                        {(dir_ / "b" / "checks.csv").string() + ":2:", "status 'PASSED'"}));
+}
+
 TEST_F(Merge, RefusesToMergeIntoOneOfItsFolders) {
     tiny_tables();
     ASSERT_EQ(run_tiny(dir_ / "a", "tiny_drop").status, 0);

@@ -27,22 +27,23 @@ TEST(Junit, EveryStatusHasItsElement) {
         "drop,rest_sag,exact,model,-0.2,-0.3,0.1,1e-6,abs,FAIL,\n"
         "drop,apex_2,baseline,model,2,1.9,0.05,1e-9,rel,UNPREDICTABLE,no apex_2 in any converged run\n"
         "wide,apex_1,converged,bullet,1.5,,,0.01,rel,MISSING,bullet dynamic failed: it blew up\n"
-        "wide,ball_rest_z,exact,model,,,,1e-6,abs,MISSING,ball_rest_z: not defined: the ball falls through\n",
+        "wide,ball_rest_z,exact,model,,,,1e-6,abs,MISSING,ball_rest_z: not defined: the ball falls through\n"
+        "wide,apex_1,converged,mujoco,1.5,,,0.01,rel,SKIPPED,mujoco cannot run this case: too large\n",
         "wide,bullet,dynamic,0.25,it blew up\n");
     const JunitDocument doc(xml);
     ASSERT_TRUE(doc.ok()) << doc.error() << "\n" << xml;
     EXPECT_EQ(doc.number("count(/testsuites/testsuite)"), 2);
-    EXPECT_EQ(doc.number("count(//testcase)"), 5);
+    EXPECT_EQ(doc.number("count(//testcase)"), 6);
     EXPECT_EQ(doc.number("count(//testcase[not(*)])"), 1) << "one PASS";
     EXPECT_EQ(doc.number("count(//failure)"), 2) << "the FAIL and the MISSING without a job failure";
     EXPECT_EQ(doc.number("count(//error)"), 1) << "the MISSING whose engine failed";
-    EXPECT_EQ(doc.number("count(//skipped)"), 1);
+    EXPECT_EQ(doc.number("count(//skipped)"), 2) << "UNPREDICTABLE and SKIPPED";
     // The counts on the elements agree with what they hold.
-    EXPECT_EQ(doc.number("sum(//testsuite/@tests)"), 5);
+    EXPECT_EQ(doc.number("sum(//testsuite/@tests)"), 6);
     EXPECT_EQ(doc.number("sum(//testsuite/@failures)"), 2);
     EXPECT_EQ(doc.number("sum(//testsuite/@errors)"), 1);
-    EXPECT_EQ(doc.number("sum(//testsuite/@skipped)"), 1);
-    EXPECT_EQ(doc.number("/testsuites/@tests"), 5);
+    EXPECT_EQ(doc.number("sum(//testsuite/@skipped)"), 2);
+    EXPECT_EQ(doc.number("/testsuites/@tests"), 6);
     EXPECT_EQ(doc.number("/testsuites/@failures"), 2);
 
     EXPECT_EQ(doc.text("//testsuite[1]/@name"), "drop");
@@ -51,6 +52,8 @@ TEST(Junit, EveryStatusHasItsElement) {
     EXPECT_EQ(doc.text("//testsuite[1]/testcase[2]/failure/@message"),
               "reference -0.2, candidate -0.3, difference 0.1, tolerance 1e-6 (abs)");
     EXPECT_EQ(doc.text("//skipped/@message"), "UNPREDICTABLE: no apex_2 in any converged run");
+    EXPECT_EQ(doc.text("//testsuite[2]/testcase[3]/skipped/@message"),
+              "SKIPPED: mujoco cannot run this case: too large");
     EXPECT_NE(doc.text("//error").find("job failed: wide bullet dynamic at t = 0.25 s: it blew up"), std::string::npos)
         << doc.text("//error");
     EXPECT_NE(doc.text("//testsuite[2]/testcase[2]/failure/@message").find("missing: ball_rest_z: not defined"),
@@ -96,6 +99,15 @@ TEST(Junit, TheReaderRefusesWhatCiCannotRead) {
     EXPECT_FALSE(JunitDocument("<testsuites><testsuite name=\"a\"/></testsuites>").ok());
     EXPECT_FALSE(JunitDocument("<testsuites name=\"a & b\"/>").ok());
     EXPECT_TRUE(JunitDocument("<testsuites name=\"a &amp; b\"/>").ok());
+}
+
+TEST(Junit, AnUnknownStatusIsAnErrorAtItsCell) {
+    try {
+        xml_of("drop,apex_1,converged,model,1,1,0,0.1,abs,PASSED,\n");
+        FAIL() << "no error";
+    } catch (const csv::Error& e) {
+        EXPECT_STREQ(e.what(), "checks.csv:2:43: status 'PASSED' is not PASS, FAIL, MISSING, UNPREDICTABLE or SKIPPED");
+    }
 }
 
 TEST(Junit, NoChecksIsAnEmptyValidDocument) {
