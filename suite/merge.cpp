@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <tuple>
 
 namespace tramp {
 
@@ -131,44 +132,81 @@ void refuse_bad_checks(const Folder& f) {
     }
 }
 
-// A case's place in the merged rows: its row in cases.csv (the tables are the same in every
-// folder), so a merged table reads in the order one run over all the cases would give.
-std::map<std::string, int> case_order(const fs::path& cases_csv) {
-    std::map<std::string, int> order;
-    if (!fs::exists(cases_csv)) return order;
-    try {
-        const csv::Table t = csv::read_file(cases_csv);
-        const int column = t.column("case");
-        if (column < 0) return order;
-        for (const auto& row : t.rows) order.emplace(row.cells[column].text, static_cast<int>(order.size()));
-    } catch (const csv::Error& e) {
-        throw InputError(e.what());
+// Where a row goes in the merged table: the order one run over all the cases writes. Rows of a
+// case follow its row in cases.csv (the tables are the same in every folder); metrics.csv's
+// `converged` rows (validate appends the truths after the jobs) come after all others; checks.csv
+// rows follow their check's row in cases/checks.csv (the order validate judges them in).
+class RowOrder {
+public:
+    explicit RowOrder(const fs::path& tables) {
+        for (const auto& row : rows_of(tables / "cases.csv", {"case"}))
+            cases_.emplace(row[0], static_cast<int>(cases_.size()));
+        for (const auto& row : rows_of(tables / "checks.csv", {"case", "metric", "reference", "candidate"}))
+            checks_.emplace(row, static_cast<int>(checks_.size()));
     }
-    return order;
-}
 
-// All rows of one table, every folder's, ordered by case (a case's rows keep their order).
+    // (group, place, case): smaller first; rows with the same key keep their folder's order.
+    std::tuple<int, int, std::string> key(const std::string& table, const csv::Table& t, const csv::Row& row) const {
+        const std::string case_name = cell(t, row, "case");
+        int place = INT_MAX;
+        if (table == "checks.csv") {
+            if (const auto it = checks_.find(
+                    {case_name, cell(t, row, "metric"), cell(t, row, "reference"), cell(t, row, "candidate")});
+                it != checks_.end())
+                place = it->second;
+        } else if (const auto it = cases_.find(case_name); it != cases_.end()) {
+            place = it->second;
+        }
+        const int group = table == "metrics.csv" && cell(t, row, "engine") == "converged" ? 1 : 0;
+        return {group, place, case_name};
+    }
+
+private:
+    static std::string cell(const csv::Table& t, const csv::Row& row, std::string_view column) {
+        const int i = t.column(column);
+        return i < 0 ? std::string() : row.cells[static_cast<std::size_t>(i)].text;
+    }
+    // The named columns of every row of a table, none when the file or a column is not there.
+    static std::vector<std::vector<std::string>> rows_of(const fs::path& path,
+                                                         const std::vector<std::string>& columns) {
+        std::vector<std::vector<std::string>> rows;
+        if (!fs::exists(path)) return rows;
+        try {
+            const csv::Table t = csv::read_file(path);
+            for (const auto& c : columns)
+                if (t.column(c) < 0) return rows;
+            for (const auto& row : t.rows) {
+                std::vector<std::string> cells;
+                for (const auto& c : columns) cells.push_back(cell(t, row, c));
+                rows.push_back(std::move(cells));
+            }
+        } catch (const csv::Error& e) {
+            throw InputError(e.what());
+        }
+        return rows;
+    }
+
+    std::map<std::string, int> cases_;
+    std::map<std::vector<std::string>, int> checks_;
+};
+
+// All rows of one table, every folder's, in RowOrder.
 std::vector<std::vector<std::string>> merged_rows(const std::vector<Folder>& folders, const std::string& name,
-                                                  const std::map<std::string, int>& order) {
+                                                  const RowOrder& order) {
     struct Keyed {
-        int rank;
-        std::string case_name;
+        std::tuple<int, int, std::string> key;
         std::vector<std::string> cells;
     };
     std::vector<Keyed> rows;
     for (const auto& f : folders) {
         const csv::Table& t = f.tables.at(name);
-        const int column = t.column("case");
         for (const auto& row : t.rows) {
-            Keyed k{INT_MAX, row.cells[column].text, {}};
-            if (const auto it = order.find(k.case_name); it != order.end()) k.rank = it->second;
+            Keyed k{order.key(name, t, row), {}};
             for (const auto& cell : row.cells) k.cells.push_back(cell.text);
             rows.push_back(std::move(k));
         }
     }
-    std::stable_sort(rows.begin(), rows.end(), [](const Keyed& a, const Keyed& b) {
-        return a.rank != b.rank ? a.rank < b.rank : a.case_name < b.case_name;
-    });
+    std::stable_sort(rows.begin(), rows.end(), [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
     std::vector<std::vector<std::string>> cells;
     for (auto& r : rows) cells.push_back(std::move(r.cells));
     return cells;
@@ -197,7 +235,7 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
     refuse_mismatches(folders, out);
     for (const auto& f : folders) refuse_bad_checks(f);
     const Folder& first = folders.front();
-    const auto order = case_order(first.dir / "cases" / "cases.csv");
+    const RowOrder order(first.dir / "cases");
 
     prepare_output_folder(out);
     for (const auto& f : folders)

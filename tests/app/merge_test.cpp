@@ -17,7 +17,6 @@ using namespace tramp_cli;
 // and its converged truths on 2 cores): every status a check can have — PASS; FAIL (a tolerance of
 // 1e-12 no discretised run meets); UNPREDICTABLE (an apex_3 no converged run has); MISSING
 // because the job failed (drop_d's dt is above the stability estimate, a failure at start).
-// Rows in case order, so one validation lists its checks in the order a merge sorts them to.
 const std::string kMergeScenes = "scene,n\nsmall,5\n";
 const std::string kMergeCases =
     "case,scene,ball_radius,ball_z,dt,duration,engines\n"
@@ -28,19 +27,18 @@ const std::string kMergeCases =
 const std::string kMergeChecks =
     "case,metric,reference,candidate,tolerance,kind\n"
     "drop_a,rest_sag,exact,model,1e-6,abs\n"
+    "drop_c,apex_3,converged,model,0.05,rel\n"
     "drop_a,apex_1,converged,model,0.05,rel\n"
     "drop_b,apex_1,converged,model,1e-12,rel\n"
     "drop_b,touch_1,converged,model,1e-12,abs\n"
     "drop_c,contact_duration_1,converged,model,0.05,rel\n"
-    "drop_c,apex_3,converged,model,0.05,rel\n"
     "drop_d,apex_1,converged,model,0.05,rel\n";
 
-// The file's lines after the header, sorted; cpu_seconds left out (no two runs measure the same).
-std::vector<std::string> sorted_rows(const fs::path& path) {
+// The file's lines, cpu_seconds' values masked (no two runs measure the same).
+std::vector<std::string> rows_of(const fs::path& path) {
     auto lines = lines_of(read_text(path));
-    if (!lines.empty()) lines.erase(lines.begin());
-    std::erase_if(lines, [](const std::string& l) { return l.find(",cpu_seconds,") != std::string::npos; });
-    std::sort(lines.begin(), lines.end());
+    for (auto& l : lines)
+        if (const auto at = l.find(",cpu_seconds,"); at != std::string::npos) l = l.substr(0, at) + ",cpu_seconds,#";
     return lines;
 }
 
@@ -116,11 +114,9 @@ TEST_F(Merge, ThreeShardsMergeToTheUnshardedRun) {
     ASSERT_EQ(o.status, 0) << o.out << o.err;
     EXPECT_NE(o.out.find("merged 3 folder(s) into"), std::string::npos) << o.out;
 
-    for (const char* table : {"metrics.csv", "checks.csv", "failures.csv", "truth.csv"}) {
-        EXPECT_EQ(lines_of(read_text(merged / table))[0], lines_of(read_text(whole / table))[0]) << table;
-        EXPECT_EQ(sorted_rows(merged / table), sorted_rows(whole / table)) << table;
-    }
-    // The checks keep the order of one run (case order), so junit.xml is the same file.
+    // Row for row in the same order, so checks.csv (and junit.xml, made of it) is the same file.
+    for (const char* table : {"metrics.csv", "checks.csv", "failures.csv", "truth.csv"})
+        EXPECT_EQ(rows_of(merged / table), rows_of(whole / table)) << table;
     EXPECT_EQ(read_text(merged / "checks.csv"), read_text(whole / "checks.csv"));
     EXPECT_EQ(read_text(merged / "junit.xml"), read_text(whole / "junit.xml"));
     const auto files = case_files(merged);
