@@ -14,6 +14,7 @@ tramp_add_test(suite_unit_tests LABEL unit
           random_scenes_test.cpp
           names_test.cpp
           output_paths_test.cpp
+          relaxation_test.cpp
   LIBS tramp_suite)
 
 # junit.xml parsed and validated by a real XML parser: libxml2 (libxml2-dev, .ci/packages.txt),
