@@ -3,6 +3,7 @@
 // job that fails while it runs is a result (failures.csv, exit 1), and the others still run.
 #include "app/commands.hpp"
 #include "app/numeric_flag.hpp"
+#include "app/progress.hpp"
 #include "suite/case_table.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
@@ -36,15 +37,14 @@ int run(const RunOptions& o) {
             preflight(c, engine);
             jobs.push_back({&c, engine});
         }
-    const auto results = run_jobs(
-        jobs, o.jobs,
-        [](int done, int total, const RunJob& job) { report_progress(done, total, job.spec->name + " " + job.engine); },
-        {o.frames, o.out});
+    ProgressLine progress;
+    const auto results = run_jobs(jobs, o.jobs, {}, {o.frames, o.out}, &progress);
+    progress.finish();
     for (const auto& r : results)
         for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     const std::vector<FailureRow> failures = failure_rows(results);
     for (const auto& f : failures) std::cerr << "tramp: FAILED " << format_failure(f) << "\n";
-    write_run_info(o.out, current_run_info(o.command_line), o.selection.cases_dir);
+    write_run_info(o.out, current_run_info(o.command_line, overrides), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
     write_failures(o.out, failures);

@@ -5,9 +5,11 @@
 // result: the checks that needed it fail with its reason, and every other job still runs.
 #include "app/commands.hpp"
 #include "app/numeric_flag.hpp"
+#include "app/progress.hpp"
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
+#include "suite/junit.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/random_scenes.hpp"
 #include "suite/run_info.hpp"
@@ -40,11 +42,12 @@ int validate(const ValidateOptions& o) {
     const Shard shard = parse_shard(o.shard);
     std::filesystem::path cases_dir = o.selection.cases_dir;
     RandomValidation random;
+    ProgressLine progress;   // the jobs, then the truth runs not cached (and before them --random's)
     if (o.random > 0) {   // scenes nobody tuned, written as ordinary tables into OUT/random and validated
         if (!o.selection.case_names.empty() || !overrides.empty() || o.update_baseline)
             throw InputError("--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
         prepare_output_folder(o.out);
-        random = write_random_tables(o.out, {o.random, o.seed, o.jobs});
+        random = write_random_tables(o.out, {o.random, o.seed, o.jobs, &progress});
         cases_dir = random.folder;
     }
     const CaseLibrary library = load_cases(cases_dir, overrides);
@@ -54,16 +57,14 @@ int validate(const ValidateOptions& o) {
     const std::vector<const CaseSpec*> slice = select_cases(library, checks, o.selection.case_names, shard);
 
     prepare_output_folder(o.out);
-    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs,
-                                  [](int done, int total, const RunJob& job) {
-                                      report_progress(done, total, job.spec->name + " " + job.engine);
-                                  },
-                                  {0, o.out});   // ball.csv as the runs go
-    for (const auto& r : results)
-        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+    // ball.csv as the runs go
+    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs, {}, {0, o.out}, &progress);
     // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
     const std::vector<CaseTruth> truths =
-        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs);
+        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs, &progress);
+    progress.finish();
+    for (const auto& r : results)
+        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     std::vector<EngineResult> judged = results;
     for (const auto& t : truths) judged.push_back(converged_result(t));
 
@@ -82,12 +83,13 @@ int validate(const ValidateOptions& o) {
     const Verdict verdict = judge(slice, checks, judged, baseline, truths);
     for (const auto& f : verdict.failures) std::cout << "FAILED  " << format_failure(f) << "\n";
     for (const auto& outcome : verdict.outcomes) std::cout << format_check_line(outcome) << "\n";
-    write_run_info(o.out, current_run_info(o.command_line), cases_dir);
+    write_run_info(o.out, current_run_info(o.command_line, overrides), cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, judged);
     write_truth_table(output_path(o.out, {"truth.csv"}), truths);
     write_failures(o.out, verdict.failures);
     write_check_results(output_path(o.out, {"checks.csv"}), verdict.outcomes);
+    write_junit(o.out);   // from the files just written, as `tramp merge` does
     const CheckTotals totals = tally(verdict.outcomes);
     std::cout << format_totals(totals);
     if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";

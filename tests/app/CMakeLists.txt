@@ -1,8 +1,10 @@
-# The `tramp` command line, run as a child process (docs/cli.md).
-set(app_test_sources cli_test.cpp bad_input_test.cpp failures_test.cpp)
+# The `tramp` command line, run as a child process (docs/cli.md). libxml2 reads junit.xml back
+# (tests/support/junit_reader.hpp).
+find_package(LibXml2 REQUIRED)
+set(app_test_sources cli_test.cpp bad_input_test.cpp failures_test.cpp merge_test.cpp progress_test.cpp)
 if(TRAMP_WITH_MUJOCO)
   list(APPEND app_test_sources skipped_test.cpp)   # a scene MuJoCo refuses: its checks are SKIPPED
 endif()
-tramp_add_test(app_tests LABEL unit SOURCES ${app_test_sources} LIBS tramp_suite)
+tramp_add_test(app_tests LABEL unit SOURCES ${app_test_sources} LIBS tramp_suite LibXml2::LibXml2)
 add_dependencies(app_tests tramp)
 target_compile_definitions(app_tests PRIVATE TRAMP_EXE="$<TARGET_FILE:tramp>")
