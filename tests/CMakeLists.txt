@@ -35,3 +35,9 @@ add_subdirectory(reports)
 add_subdirectory(validation)
 add_subdirectory(stability)
 add_subdirectory(bench)
+
+# One style for all files (.clang-format), checked by the clang-format Debian 12 ships (14: another
+# major version formats some constructs differently, so the check names the version it trusts).
+find_program(TRAMP_CLANG_FORMAT NAMES clang-format-14 clang-format REQUIRED)
+add_test(NAME Format.EveryFileMatchesClangFormat COMMAND ${PROJECT_SOURCE_DIR}/tests/format/check ${TRAMP_CLANG_FORMAT})
+set_tests_properties(Format.EveryFileMatchesClangFormat PROPERTIES LABELS unit)

@@ -3,6 +3,7 @@
 // refused with one line naming them and what differs, nothing written.
 #include "cli_helpers.hpp"
 
+#include "suite/metrics.hpp"
 #include "tests/support/junit_reader.hpp"
 
 #include <algorithm>
@@ -34,11 +35,16 @@ const std::string kMergeChecks =
     "drop_c,contact_duration_1,converged,model,0.05,rel\n"
     "drop_d,apex_1,converged,model,0.05,rel\n";
 
-// The file's lines, cpu_seconds' values masked (no two runs measure the same).
+// The file's lines, the machine costs' values masked (no two runs measure the same; metrics.csv
+// rows are case,engine,metric,value).
 std::vector<std::string> rows_of(const fs::path& path) {
     auto lines = lines_of(read_text(path));
-    for (auto& l : lines)
-        if (const auto at = l.find(",cpu_seconds,"); at != std::string::npos) l = l.substr(0, at) + ",cpu_seconds,#";
+    for (auto& l : lines) {
+        const auto value = l.rfind(',');
+        const auto metric = value == std::string::npos ? value : l.rfind(',', value - 1);
+        if (metric != std::string::npos && tramp::is_machine_cost(l.substr(metric + 1, value - metric - 1)))
+            l = l.substr(0, value) + ",#";
+    }
     return lines;
 }
 
