@@ -6,7 +6,8 @@ void add_case_selection(CLI::App& command, CaseSelection& selection) {
     selection.cases_dir = TRAMP_DEFAULT_CASES_DIR;
     command.add_option("--cases", selection.cases_dir, "folder with scenes.csv and cases.csv")->capture_default_str();
     command.add_option("--case", selection.case_names, "run only this case (repeatable)");
-    command.add_option("--set", selection.overrides, "override a cases.csv or scenes.csv column, KEY=VALUE (repeatable)");
+    command.add_option("--set", selection.overrides,
+                       "override a cases.csv or scenes.csv column, KEY=VALUE (repeatable)");
 }
 
 std::string join_arguments(const CLI::App& command) {

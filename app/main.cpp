@@ -10,12 +10,8 @@ int main(int argc, char** argv) {
     CLI::App app{"trampoline-validate: the spring–dashpot trampoline model against Bullet and exact answers"};
     app.require_subcommand(1);
     const std::vector<tramp::app::Command> commands = {
-        tramp::app::add_run_command(app),
-        tramp::app::add_validate_command(app),
-        tramp::app::add_sweep_command(app),
-        tramp::app::add_bench_command(app),
-        tramp::app::add_report_command(app),
-        tramp::app::add_merge_command(app),
+        tramp::app::add_run_command(app),   tramp::app::add_validate_command(app), tramp::app::add_sweep_command(app),
+        tramp::app::add_bench_command(app), tramp::app::add_report_command(app),   tramp::app::add_merge_command(app),
     };
     try {
         app.parse(argc, argv);

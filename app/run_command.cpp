@@ -41,14 +41,16 @@ int run(const RunOptions& o) {
     const auto results = run_jobs(jobs, o.jobs, {}, {o.frames, o.out}, &progress);
     progress.finish();
     for (const auto& r : results)
-        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+        for (const auto& note : r.notes)
+            std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     const std::vector<FailureRow> failures = failure_rows(results);
     for (const auto& f : failures) std::cerr << "tramp: FAILED " << format_failure(f) << "\n";
     write_run_info(o.out, current_run_info(o.command_line, overrides), o.selection.cases_dir);
     write_trajectories(o.out, results);
     write_metrics(o.out, results);
     write_failures(o.out, failures);
-    std::cout << "wrote " << output_path(o.out, {"metrics.csv"}).string() << " (" << results.size() << " case-engine runs";
+    std::cout << "wrote " << output_path(o.out, {"metrics.csv"}).string() << " (" << results.size()
+              << " case-engine runs";
     if (!failures.empty()) std::cout << "; " << failures.size() << " failed, see failures.csv";
     std::cout << ")\n";
     return failures.empty() ? 0 : 1;

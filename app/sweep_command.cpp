@@ -69,11 +69,11 @@ int sweep(const SweepCommandOptions& o) {
         for (const auto& p : map)
             if (p.integrator == integrator && (!loosest || p.ratio() > loosest->ratio())) loosest = &p;
         if (loosest)
-            std::cout << "  " << integrator << ": loosest largest stable dt / estimate " << (loosest->capped ? ">= " : "")
-                      << loosest->ratio() << " (" << loosest->case_name << ")\n";
+            std::cout << "  " << integrator << ": loosest largest stable dt / estimate "
+                      << (loosest->capped ? ">= " : "") << loosest->ratio() << " (" << loosest->case_name << ")\n";
     }
-    std::cout << "wrote " << output_path(o.out, {"work_precision.csv"}).string() << " (" << points.size()
-              << " points, " << cases.size() << " cases; cost cpu_seconds = integration alone, observe_seconds beside it)\n";
+    std::cout << "wrote " << output_path(o.out, {"work_precision.csv"}).string() << " (" << points.size() << " points, "
+              << cases.size() << " cases; cost cpu_seconds = integration alone, observe_seconds beside it)\n";
     return 0;
 }
 
@@ -81,9 +81,12 @@ int sweep(const SweepCommandOptions& o) {
 
 Command add_sweep_command(CLI::App& app) {
     auto options = std::make_shared<SweepCommandOptions>();
-    CLI::App* command = app.add_subcommand("sweep", "integrators × dt ladder against converged references: work_precision.csv");
+    CLI::App* command =
+        app.add_subcommand("sweep", "integrators × dt ladder against converged references: work_precision.csv");
     add_case_selection(*command, options->selection);
-    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(whole_number_from(1))->capture_default_str();
+    command->add_option("-j,--jobs", options->jobs, "cases run in parallel")
+        ->check(whole_number_from(1))
+        ->capture_default_str();
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     return {command, [options] { return sweep(*options); }};
 }

@@ -31,7 +31,7 @@ struct ValidateOptions {
     std::string shard;
     std::string out = "out";
     bool update_baseline = false;
-    int random = 0;           // --random N: N scenes drawn by suite/random_scenes.hpp instead of the tables
+    int random = 0;  // --random N: N scenes drawn by suite/random_scenes.hpp instead of the tables
     std::uint64_t seed = 1;
     std::string command_line;
 };
@@ -42,10 +42,11 @@ int validate(const ValidateOptions& o) {
     const Shard shard = parse_shard(o.shard);
     std::filesystem::path cases_dir = o.selection.cases_dir;
     RandomValidation random;
-    ProgressLine progress;   // the jobs, then the truth runs not cached (and before them --random's)
-    if (o.random > 0) {   // scenes nobody tuned, written as ordinary tables into OUT/random and validated
+    ProgressLine progress;  // the jobs, then the truth runs not cached (and before them --random's)
+    if (o.random > 0) {  // scenes nobody tuned, written as ordinary tables into OUT/random and validated
         if (!o.selection.case_names.empty() || !overrides.empty() || o.update_baseline)
-            throw InputError("--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
+            throw InputError(
+                "--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
         prepare_output_folder(o.out);
         random = write_random_tables(o.out, {o.random, o.seed, o.jobs, &progress});
         cases_dir = random.folder;
@@ -64,7 +65,8 @@ int validate(const ValidateOptions& o) {
         case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs, &progress);
     progress.finish();
     for (const auto& r : results)
-        for (const auto& note : r.notes) std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
+        for (const auto& note : r.notes)
+            std::cerr << "tramp: " << r.case_name << " " << r.engine << ": " << note << "\n";
     std::vector<EngineResult> judged = results;
     for (const auto& t : truths) judged.push_back(converged_result(t));
 
@@ -74,7 +76,7 @@ int validate(const ValidateOptions& o) {
             std::cout << "not updating " << baseline_path.string() << ": " << failed.size()
                       << " job stage(s) failed (failures.csv)\n";
         } else {
-            bless(baseline, predictable_only(results, truths));   // never a metric past the horizon
+            bless(baseline, predictable_only(results, truths));  // never a metric past the horizon
             write_baseline(baseline_path, baseline);
             std::cout << "updated " << baseline_path.string() << " (" << baseline.size() << " values)\n";
         }
@@ -89,10 +91,11 @@ int validate(const ValidateOptions& o) {
     write_truth_table(output_path(o.out, {"truth.csv"}), truths);
     write_failures(o.out, verdict.failures);
     write_check_results(output_path(o.out, {"checks.csv"}), verdict.outcomes);
-    write_junit(o.out);   // from the files just written, as `tramp merge` does
+    write_junit(o.out);  // from the files just written, as `tramp merge` does
     const CheckTotals totals = tally(verdict.outcomes);
     std::cout << format_totals(totals);
-    if (!verdict.failures.empty()) std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
+    if (!verdict.failures.empty())
+        std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
     std::cout << "\n";
     if (o.random > 0) std::cout << random_summary(verdict.outcomes, truths, o.seed, random.limits);
     return totals.all_passed() && verdict.failures.empty() ? 0 : 1;

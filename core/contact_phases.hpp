@@ -12,7 +12,7 @@
 
 namespace tramp {
 
-inline constexpr double kMinFlight = 0.05;   // s
+inline constexpr double kMinFlight = 0.05;  // s
 
 // Samples [begin, end): `end` is the first sample of the next phase, or the sample count when the
 // phase is still open at the last sample.
@@ -27,9 +27,9 @@ struct Phase {
 class PhaseTracker {
 public:
     enum class Start {
-        nothing,        // the sample continues the phase it is in (or comes before the first contact)
+        nothing,  // the sample continues the phase it is in (or comes before the first contact)
         contact_phase,  // the first sample of a new contact phase (the first contact, or one after a real flight)
-        flight,         // the first sample of a flight (it may yet turn out chatter and join the contact)
+        flight,  // the first sample of a flight (it may yet turn out chatter and join the contact)
     };
 
     explicit PhaseTracker(double min_flight = kMinFlight) : min_flight_(min_flight) {}
@@ -45,10 +45,10 @@ private:
     bool is_chatter(double flight_duration) const { return flight_duration < min_flight_ * (1 - 1e-9); }
 
     double min_flight_;
-    std::size_t count_ = 0;        // samples added
-    bool started_ = false;         // a first contact was seen
-    bool in_contact_ = false;      // the last sample was a contact sample
-    Phase contact_{true, 0, 0, false};   // the contact phase in progress, or the last one (pending while in flight)
+    std::size_t count_ = 0;  // samples added
+    bool started_ = false;  // a first contact was seen
+    bool in_contact_ = false;  // the last sample was a contact sample
+    Phase contact_{true, 0, 0, false};  // the contact phase in progress, or the last one (pending while in flight)
     std::size_t flight_begin_ = 0;
     double flight_begin_time_ = 0;
 };
@@ -56,7 +56,7 @@ private:
 inline PhaseTracker::Start PhaseTracker::add(double time, bool in_contact, std::vector<Phase>& final) {
     const std::size_t i = count_++;
     if (!started_) {
-        if (!in_contact) return Start::nothing;   // before the first contact
+        if (!in_contact) return Start::nothing;  // before the first contact
         started_ = in_contact_ = true;
         contact_.begin = i;
         return Start::contact_phase;
@@ -69,7 +69,7 @@ inline PhaseTracker::Start PhaseTracker::add(double time, bool in_contact, std::
         return Start::flight;
     }
     // Back in contact: the flight [flight_begin_, i) is closed with its duration known.
-    if (is_chatter(time - flight_begin_time_)) return Start::nothing;   // it joins the contact phase
+    if (is_chatter(time - flight_begin_time_)) return Start::nothing;  // it joins the contact phase
     contact_.end = flight_begin_;
     final.push_back(contact_);
     final.push_back({false, flight_begin_, i, false});

@@ -11,15 +11,15 @@ namespace tramp {
 
 struct EngineName {
     std::string_view name;
-    bool dynamic;   // steps a scene in time (every engine but `exact`, which solves statics)
+    bool dynamic;  // steps a scene in time (every engine but `exact`, which solves statics)
 };
 
 inline constexpr std::array<EngineName, 5> kEngines = {{
-    {"model", true},          // the hand-written net (model/)
-    {"bullet", true},         // Bullet with the penalty ball (reference/)
+    {"model", true},  // the hand-written net (model/)
+    {"bullet", true},  // Bullet with the penalty ball (reference/)
     {"bullet_native", true},  // Bullet's own constraint contact, a contact-law study (reference/)
-    {"mujoco", true},         // MuJoCo 2.2.2 (mujoco/)
-    {"exact", false},         // static equilibria by Newton (exact/)
+    {"mujoco", true},  // MuJoCo 2.2.2 (mujoco/)
+    {"exact", false},  // static equilibria by Newton (exact/)
 }};
 
 // Position in kEngines, or kEngines.size() for a name that is not an engine.

@@ -8,8 +8,8 @@
 namespace tramp {
 
 struct ContactCount {
-    int nodes = 0;               // nodes of any trampoline with |X − C| ≤ ball_radius
-    int first_trampoline = -1;   // lowest trampoline index with a node in contact, −1 if none
+    int nodes = 0;  // nodes of any trampoline with |X − C| ≤ ball_radius
+    int first_trampoline = -1;  // lowest trampoline index with a node in contact, −1 if none
 };
 
 // Brute force over every node: the reference definition (the model's own contact term finds the
@@ -22,10 +22,10 @@ ContactCount count_contacts(const Scene& scene, const State& state);
 bool ball_behind_net(const Scene& scene, const State& state);
 
 struct Energy {
-    double kinetic = 0;        // nodes and ball (J)
+    double kinetic = 0;  // nodes and ball (J)
     double gravitational = 0;  // free nodes and ball, m·g·z with z = 0 as reference (J)
-    double spring = 0;         // ½·k·(L − L0)² over every link (J)
-    double penalty = 0;        // ½·k_c·(r − |X − C|)² over nodes in contact (J)
+    double spring = 0;  // ½·k·(L − L0)² over every link (J)
+    double penalty = 0;  // ½·k_c·(r − |X − C|)² over nodes in contact (J)
     double total() const { return kinetic + gravitational + spring + penalty; }
 };
 

@@ -36,7 +36,9 @@ std::string Scene::describe_node(int global_index) const {
 
 InvalidParameter::InvalidParameter(std::string parameter, std::string rule, int trampoline)
     : std::invalid_argument(trampoline < 0 ? rule : rule + " (trampoline " + std::to_string(trampoline) + ")"),
-      parameter_(std::move(parameter)), rule_(std::move(rule)), trampoline_(trampoline) {}
+      parameter_(std::move(parameter)),
+      rule_(std::move(rule)),
+      trampoline_(trampoline) {}
 
 namespace {
 

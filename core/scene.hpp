@@ -15,13 +15,13 @@ using Vec3 = Eigen::Vector3d;
 
 // One square n×n spring–dashpot net, fixed on its boundary, rotated about x and translated.
 struct TrampolineSpec {
-    int n = 7;                     // nodes per side (≥ 3)
-    double spacing = 1.0;          // distance between neighbouring nodes at t = 0 (m)
-    double node_mass = 0.1;        // kg
-    double stiffness = 500.0;      // link stiffness (N/m)
-    double damping = 10.0;         // link dashpot along the link (N·s/m)
-    double rest_length = 0.0;      // link rest length (m)
-    double theta_x = 0.0;          // right-hand rotation about x (rad)
+    int n = 7;  // nodes per side (≥ 3)
+    double spacing = 1.0;  // distance between neighbouring nodes at t = 0 (m)
+    double node_mass = 0.1;  // kg
+    double stiffness = 500.0;  // link stiffness (N/m)
+    double damping = 10.0;  // link dashpot along the link (N·s/m)
+    double rest_length = 0.0;  // link rest length (m)
+    double theta_x = 0.0;  // right-hand rotation about x (rad)
     Vec3 translation = Vec3::Zero();  // world position of the plate centre (m)
 
     int node_count() const { return n * n; }
@@ -41,12 +41,12 @@ struct TrampolineSpec {
 
 // Frictionless point-mass ball with a radius, pushed out of nodes by a penalty spring.
 struct BallSpec {
-    double mass = 1.0;                     // kg (> 0; a case with ball_mass 0 has no ball)
-    double radius = 2.0;                   // m
-    Vec3 position = Vec3(0, 0, 7);         // centre at t = 0 (m)
-    Vec3 velocity = Vec3::Zero();          // velocity at release (m/s)
-    double release_time = 0.0;             // held fixed before this time (s)
-    double contact_stiffness = 1e5;        // penalty stiffness (N/m)
+    double mass = 1.0;  // kg (> 0; a case with ball_mass 0 has no ball)
+    double radius = 2.0;  // m
+    Vec3 position = Vec3(0, 0, 7);  // centre at t = 0 (m)
+    Vec3 velocity = Vec3::Zero();  // velocity at release (m/s)
+    double release_time = 0.0;  // held fixed before this time (s)
+    double contact_stiffness = 1e5;  // penalty stiffness (N/m)
 };
 
 struct Scene {
@@ -63,8 +63,8 @@ struct Scene {
 
 // How a run is stepped: shared by every dynamic engine.
 struct RunSettings {
-    double dt = 1e-3;          // s
-    double duration = 3.0;     // s
+    double dt = 1e-3;  // s
+    double duration = 3.0;  // s
     std::string integrator = "symplectic_euler";
     // Off only to measure where a scheme really goes unstable (stability maps, tests of the
     // blow-up guard); every user-facing run keeps the estimate enforced.
@@ -81,8 +81,8 @@ class InvalidParameter : public std::invalid_argument {
 public:
     InvalidParameter(std::string parameter, std::string rule, int trampoline = -1);
     const std::string& parameter() const { return parameter_; }
-    const std::string& rule() const { return rule_; }   // "spacing must be > 0"
-    int trampoline() const { return trampoline_; }      // −1 for a parameter of the case
+    const std::string& rule() const { return rule_; }  // "spacing must be > 0"
+    int trampoline() const { return trampoline_; }  // −1 for a parameter of the case
 
 private:
     std::string parameter_, rule_;

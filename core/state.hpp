@@ -10,10 +10,22 @@ namespace tramp {
 
 struct NodeArrays {
     Eigen::ArrayXd x, y, z;
-    void resize(int count) { x.resize(count); y.resize(count); z.resize(count); }
-    void set_zero() { x.setZero(); y.setZero(); z.setZero(); }
+    void resize(int count) {
+        x.resize(count);
+        y.resize(count);
+        z.resize(count);
+    }
+    void set_zero() {
+        x.setZero();
+        y.setZero();
+        z.setZero();
+    }
     Vec3 at(int i) const { return Vec3(x[i], y[i], z[i]); }
-    void set(int i, const Vec3& v) { x[i] = v.x(); y[i] = v.y(); z[i] = v.z(); }
+    void set(int i, const Vec3& v) {
+        x[i] = v.x();
+        y[i] = v.y();
+        z[i] = v.z();
+    }
     int size() const { return static_cast<int>(x.size()); }
     // No NaN or infinity in any component; a vectorised pass (Eigen's allFinite is element by
     // element, and the engine's blow-up guard calls this on every net every 16 steps).
@@ -21,9 +33,9 @@ struct NodeArrays {
 };
 
 struct State {
-    double time = 0.0;            // s
-    NodeArrays position;          // m
-    NodeArrays velocity;          // m/s
+    double time = 0.0;  // s
+    NodeArrays position;  // m
+    NodeArrays velocity;  // m/s
     Vec3 ball_position = Vec3::Zero();
     Vec3 ball_velocity = Vec3::Zero();
 };

@@ -18,7 +18,7 @@ using Triplets = std::vector<Eigen::Triplet<double>>;
 
 // Maps every free node and the ball to a block of three unknowns; fixed nodes have none.
 struct Unknowns {
-    std::vector<int> block_of_node;   // −1 for fixed nodes
+    std::vector<int> block_of_node;  // −1 for fixed nodes
     int ball_block = -1;
     int blocks = 0;
 };
@@ -79,7 +79,7 @@ private:
         const Vec3 d = s.position.at(b) - s.position.at(a);
         const double length = d.norm();
         if (length == 0) return;
-        const Vec3 f = t.stiffness * (length - t.rest_length) * d / length;   // f_a = k·(L − L0)·d̂
+        const Vec3 f = t.stiffness * (length - t.rest_length) * d / length;  // f_a = k·(L − L0)·d̂
         add_pair(u_.block_of_node[a], u_.block_of_node[b], f, link_tangent(d, t.stiffness, t.rest_length), r, k);
     }
 
@@ -95,7 +95,8 @@ private:
             const Vec3 push = ball.contact_stiffness * (ball.radius - distance) * e;
             // ∂push/∂d = k_c·[(r/D − 1)·I − (r/D)·e·eᵀ]; the force on the ball is −push.
             const double ratio = ball.radius / distance;
-            const Matrix3 j = ball.contact_stiffness * ((ratio - 1.0) * Matrix3::Identity() - ratio * e * e.transpose());
+            const Matrix3 j =
+                ball.contact_stiffness * ((ratio - 1.0) * Matrix3::Identity() - ratio * e * e.transpose());
             add_pair(u_.ball_block, u_.block_of_node[i], -push, -j, r, k);
         }
     }
@@ -177,7 +178,8 @@ EquilibriumResult newton(const Scene& scene, const State& start, const Equilibri
         if (result.residual < options.residual_tolerance) {
             k.setFromTriplets(triplets.begin(), triplets.end());
             result.converged = stable(k);
-            if (!result.converged) result.failure = "the equilibrium found is unstable (tangent stiffness not positive definite)";
+            if (!result.converged)
+                result.failure = "the equilibrium found is unstable (tangent stiffness not positive definite)";
             return result;
         }
         k.setFromTriplets(triplets.begin(), triplets.end());
@@ -197,7 +199,8 @@ EquilibriumResult newton(const Scene& scene, const State& start, const Equilibri
             trial_r = system.residual(trial, nullptr);
             if (trial_r.norm() < norm) break;
             if (halving == 40) {
-                result.failure = "the line search found no step that lowers the residual (" + std::to_string(result.residual) + " N)";
+                result.failure = "the line search found no step that lowers the residual (" +
+                    std::to_string(result.residual) + " N)";
                 return result;
             }
             step *= 0.5;

@@ -14,13 +14,13 @@ namespace tramp {
 struct EquilibriumResult {
     bool converged = false;
     int iterations = 0;
-    double residual = 0;   // largest force component left on any unknown (N)
-    State state;           // positions at the solution (velocities zero)
-    std::string failure;   // why it did not converge
+    double residual = 0;  // largest force component left on any unknown (N)
+    State state;  // positions at the solution (velocities zero)
+    std::string failure;  // why it did not converge
 };
 
 struct EquilibriumOptions {
-    double residual_tolerance = 1e-10;   // N, docs/metrics.md
+    double residual_tolerance = 1e-10;  // N, docs/metrics.md
     int max_iterations = 200;
 };
 

@@ -19,8 +19,8 @@ Eigen::Matrix2d ContactSubstep::amplification(const DampedMode& mode, double dt)
 
 double ContactSubstep::stable_dt(const ModeBounds& bounds) const {
     const double sliver = bounds.omega2_contact > 0
-                              ? kContactResolution * kContactResolution * bounds.omega2_contact / bounds.omega2_contact_pair
-                              : 0.0;
+        ? kContactResolution * kContactResolution * bounds.omega2_contact / bounds.omega2_contact_pair
+        : 0.0;
     return leapfrog_dt(bounds.omega2_links, bounds.damping, 4.0 - sliver);
 }
 

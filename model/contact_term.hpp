@@ -15,8 +15,8 @@
 namespace tramp {
 
 struct ContactTally {
-    int contact_nodes = 0;        // nodes with |X − C| ≤ ball_radius
-    int first_trampoline = -1;    // lowest trampoline index among them, −1 if none
+    int contact_nodes = 0;  // nodes with |X − C| ≤ ball_radius
+    int first_trampoline = -1;  // lowest trampoline index among them, −1 if none
 };
 
 // The push on each node in contact, in the order the search visits them (trampoline, row,
@@ -24,12 +24,15 @@ struct ContactTally {
 // ContactTerm::accumulate and comes out the same bits.
 struct ContactPush {
     int node;
-    Vec3 push;   // N, on the node; the ball takes −push
+    Vec3 push;  // N, on the node; the ball takes −push
 };
 struct ContactPushes {
     std::vector<ContactPush> pushes;
     ContactTally tally;
-    void clear() { pushes.clear(); tally = {}; }
+    void clear() {
+        pushes.clear();
+        tally = {};
+    }
 };
 
 // Grid index ranges [ix_begin, ix_end) × [iy_begin, iy_end) that may hold nodes in contact.
@@ -68,8 +71,8 @@ private:
     std::vector<TrampolineSpec> trampolines_;
     std::vector<int> offsets_;
     std::vector<PlateFrame> frames_;
-    double radius_;              // m
-    double contact_stiffness_;   // N/m
+    double radius_;  // m
+    double contact_stiffness_;  // N/m
 };
 
 }  // namespace tramp

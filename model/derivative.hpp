@@ -9,8 +9,8 @@
 namespace tramp {
 
 struct Derivative {
-    NodeArrays position_rate;       // m/s
-    NodeArrays velocity_rate;       // m/s²
+    NodeArrays position_rate;  // m/s
+    NodeArrays velocity_rate;  // m/s²
     Vec3 ball_position_rate = Vec3::Zero();
     Vec3 ball_velocity_rate = Vec3::Zero();
 };

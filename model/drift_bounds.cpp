@@ -76,24 +76,33 @@ void fold_row(int count, const double* __restrict x, const double* __restrict y,
 }  // namespace
 
 PlateFrame::PlateFrame(const TrampolineSpec& t)
-    : n(t.n), spacing(t.spacing), half_width(t.half_width()), cos_theta(std::cos(t.theta_x)),
-      sin_theta(std::sin(t.theta_x)), rotated(t.theta_x != 0.0), translation(t.translation) {
+    : n(t.n),
+      spacing(t.spacing),
+      half_width(t.half_width()),
+      cos_theta(std::cos(t.theta_x)),
+      sin_theta(std::sin(t.theta_x)),
+      rotated(t.theta_x != 0.0),
+      translation(t.translation) {
     flat_x.resize(n);
     // TrampolineSpec::to_world's x: the rotation about x leaves u as it is.
     for (int ix = 0; ix < n; ++ix) flat_x[ix] = t.local_u(ix) + t.translation.x();
 }
 
 void fold_row_drift(const PlateFrame& f, int iy, const State& s, int row, DriftBounds& bounds, bool in_plane) {
-    const double v_rest = iy * f.spacing - f.half_width;   // TrampolineSpec::local_v
+    const double v_rest = iy * f.spacing - f.half_width;  // TrampolineSpec::local_v
     const double *x = s.position.x.data() + row, *y = s.position.y.data() + row, *z = s.position.z.data() + row;
     const double c = f.cos_theta, sn = f.sin_theta, ty = f.translation.y(), tz = f.translation.z();
     const double* fx = f.flat_x.data();
     if (in_plane) {
-        if (f.rotated) fold_row<true, true>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
-        else fold_row<true, false>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+        if (f.rotated)
+            fold_row<true, true>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+        else
+            fold_row<true, false>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
     } else {
-        if (f.rotated) fold_row<false, true>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
-        else fold_row<false, false>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+        if (f.rotated)
+            fold_row<false, true>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
+        else
+            fold_row<false, false>(f.n, x, y, z, fx, v_rest, c, sn, ty, tz, bounds);
     }
 }
 

@@ -11,8 +11,8 @@
 namespace tramp {
 
 struct DriftBounds {
-    double in_plane_u = 0, in_plane_v = 0;   // largest |Δu|, |Δv| (m), if has_in_plane
-    double normal_min = 0, normal_max = 0;   // range of w (m)
+    double in_plane_u = 0, in_plane_v = 0;  // largest |Δu|, |Δv| (m), if has_in_plane
+    double normal_min = 0, normal_max = 0;  // range of w (m)
     // A ball far from the plate's slab needs only the normal range to be ruled out; the in-plane
     // part, three times the work, is then not folded.
     bool has_in_plane = true;
@@ -22,11 +22,11 @@ struct DriftBounds {
 // What a row fold needs of a trampoline, worked out once per model (ContactTerm keeps one per net).
 struct PlateFrame {
     int n = 0;
-    double spacing = 0, half_width = 0;   // m
+    double spacing = 0, half_width = 0;  // m
     double cos_theta = 1, sin_theta = 0;
-    bool rotated = false;                 // theta_x ≠ 0
+    bool rotated = false;  // theta_x ≠ 0
     Vec3 translation = Vec3::Zero();
-    std::vector<double> flat_x;           // flat world x of each column (m)
+    std::vector<double> flat_x;  // flat world x of each column (m)
     explicit PlateFrame(const TrampolineSpec& t);
 };
 

@@ -18,7 +18,7 @@ template <bool ZeroRestLength>
 inline double tension_per_length(double dx, double dy, double dz, double du, double dv, double dw, double k, double c,
                                  double rest_length) {
     const double length2 = dx * dx + dy * dy + dz * dz;
-    const double stretch_rate = dx * du + dy * dv + dz * dw;   // L·dL/dt
+    const double stretch_rate = dx * du + dy * dv + dz * dw;  // L·dL/dt
     if constexpr (ZeroRestLength) {
         // Coincident ends have no direction; the floor keeps 1/L² finite there, where d = 0
         // makes the force 0 anyway. A max, not a branch, so the loops vectorise.

@@ -68,7 +68,7 @@ void ForceModel::add_term(std::unique_ptr<ForceTerm> term) {
 }
 
 void ForceModel::evaluate(const State& state, Forces& forces) const {
-    forces.node.x = base_.node.x;   // no reallocation once sized
+    forces.node.x = base_.node.x;  // no reallocation once sized
     forces.node.y = base_.node.y;
     forces.node.z = base_.node.z;
     forces.ball = base_.ball;

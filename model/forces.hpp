@@ -30,12 +30,17 @@ struct LinkScratch {
 // threads may evaluate one model at once, each into its own Forces.
 struct Forces {
     NodeArrays node;
-    std::vector<LinkScratch> link_scratch;   // per trampoline, sized by its link term on first use
+    std::vector<LinkScratch> link_scratch;  // per trampoline, sized by its link term on first use
     Vec3 ball = Vec3::Zero();
-    int contact_nodes = 0;          // nodes with |X − C| ≤ ball_radius at this state
-    int first_trampoline = -1;      // lowest trampoline index among them, −1 if none
+    int contact_nodes = 0;  // nodes with |X − C| ≤ ball_radius at this state
+    int first_trampoline = -1;  // lowest trampoline index among them, −1 if none
     void resize(int nodes) { node.resize(nodes); }
-    void clear() { node.set_zero(); ball.setZero(); contact_nodes = 0; first_trampoline = -1; }
+    void clear() {
+        node.set_zero();
+        ball.setZero();
+        contact_nodes = 0;
+        first_trampoline = -1;
+    }
 };
 
 class ForceTerm {
@@ -95,11 +100,11 @@ private:
     Eigen::ArrayXd inverse_mass_;
     double ball_inverse_mass_ = 0;
     int threads_ = 1;
-    std::vector<std::unique_ptr<ForceTerm>> terms_;   // state-dependent terms, in order
+    std::vector<std::unique_ptr<ForceTerm>> terms_;  // state-dependent terms, in order
     std::vector<std::string> constant_term_names_;
-    Forces base_;                                     // sum of the constant terms
+    Forces base_;  // sum of the constant terms
     bool base_is_zero_[3] = {true, true, true};
-    std::vector<const class LinkTerm*> links_of_;     // one per trampoline
+    std::vector<const class LinkTerm*> links_of_;  // one per trampoline
     const class ContactTerm* contact_ = nullptr;
     std::vector<std::string> unknown_to_row_sweep_;
 

@@ -13,8 +13,8 @@ public:
     bool is_constant() const override { return true; }
 
 private:
-    Eigen::ArrayXd node_weight_;   // m·g on free nodes, 0 on fixed ones (N)
-    double ball_weight_ = 0;       // N
+    Eigen::ArrayXd node_weight_;  // m·g on free nodes, 0 on fixed ones (N)
+    double ball_weight_ = 0;  // N
 };
 
 }  // namespace tramp

@@ -14,9 +14,9 @@ using Sparse = Eigen::SparseMatrix<double>;
 struct ImplicitEuler::Net {
     TrampolineSpec spec;
     int offset = 0;
-    std::vector<int> free_nodes;     // node index within the trampoline
-    std::vector<int> unknown;        // node → row of its free node, −1 when fixed
-    Eigen::SimplicialLLT<Sparse> scalar;   // m·I + dt²·k·Laplacian, rest length 0 only
+    std::vector<int> free_nodes;  // node index within the trampoline
+    std::vector<int> unknown;  // node → row of its free node, −1 when fixed
+    Eigen::SimplicialLLT<Sparse> scalar;  // m·I + dt²·k·Laplacian, rest length 0 only
 };
 
 ImplicitEuler::ImplicitEuler() = default;
@@ -132,8 +132,10 @@ void ImplicitEuler::step(const ForceModel& model, double ball_inverse_mass, Stat
     // Every force from the state at t; the springs' part is then taken implicitly per net.
     model.evaluate(state, forces_);
     for (const auto& net : nets_) {
-        if (net->spec.rest_length == 0) solve_linear_springs(*net, state, dt);
-        else solve_tangent_springs(*net, state, dt);
+        if (net->spec.rest_length == 0)
+            solve_linear_springs(*net, state, dt);
+        else
+            solve_tangent_springs(*net, state, dt);
     }
     // Positions with the new velocities; the ball explicitly, as in symplectic Euler.
     state.position.x += dt * state.velocity.x;

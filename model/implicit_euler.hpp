@@ -41,7 +41,7 @@ public:
     }
 
 private:
-    struct Net;   // one trampoline's free nodes and its factorisation
+    struct Net;  // one trampoline's free nodes and its factorisation
     void prepare(const ForceModel& model, double dt);
     // The new free velocities of one net: one scalar factor for all three axes (rest length 0),
     // or a 3×3-block system at the current link directions (rest length > 0).

@@ -12,7 +12,9 @@
 
 namespace tramp {
 
-double Integrator::dt_limit(const Scene& scene, double duration) const { return stable_dt(mode_bounds(scene, duration)); }
+double Integrator::dt_limit(const Scene& scene, double duration) const {
+    return stable_dt(mode_bounds(scene, duration));
+}
 
 double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, double dt_max) {
     // Round-off puts |λ| = 1 (an undamped mode, the ω → 0 end) at 1 ± 1e-15.
@@ -38,11 +40,15 @@ struct IntegratorEntry {
 };
 
 template <class Scheme>
-std::unique_ptr<Integrator> make_scheme() { return std::make_unique<Scheme>(); }
+std::unique_ptr<Integrator> make_scheme() {
+    return std::make_unique<Scheme>();
+}
 
 constexpr IntegratorEntry kIntegrators[] = {
-    {"symplectic_euler", make_scheme<SymplecticEuler>}, {"velocity_verlet", make_scheme<VelocityVerlet>},
-    {"rk4", make_scheme<Rk4>}, {"implicit_euler", make_scheme<ImplicitEuler>},
+    {"symplectic_euler", make_scheme<SymplecticEuler>},
+    {"velocity_verlet", make_scheme<VelocityVerlet>},
+    {"rk4", make_scheme<Rk4>},
+    {"implicit_euler", make_scheme<ImplicitEuler>},
     {"contact_substep", make_scheme<ContactSubstep>},
 };
 

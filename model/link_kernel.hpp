@@ -12,8 +12,8 @@ namespace tramp {
 // end it ran out and reloaded pointers from the stack every iteration).
 template <bool ZeroRestLength>
 inline void link_forces_of(const double* __restrict x, const double* __restrict y, const double* __restrict z,
-                           const double* __restrict u, const double* __restrict v, const double* __restrict w,
-                           int span, int count, double k, double c, double rest_length, double* __restrict fx,
+                           const double* __restrict u, const double* __restrict v, const double* __restrict w, int span,
+                           int count, double k, double c, double rest_length, double* __restrict fx,
                            double* __restrict fy, double* __restrict fz) {
     for (int i = 0; i < count; ++i) {
         const int j = i + span;
@@ -31,8 +31,10 @@ inline void link_forces(const State& s, int first, int span, int count, double k
                         double* fx, double* fy, double* fz) {
     const double *x = s.position.x.data() + first, *y = s.position.y.data() + first, *z = s.position.z.data() + first;
     const double *u = s.velocity.x.data() + first, *v = s.velocity.y.data() + first, *w = s.velocity.z.data() + first;
-    if (rest_length == 0.0) link_forces_of<true>(x, y, z, u, v, w, span, count, k, c, rest_length, fx, fy, fz);
-    else link_forces_of<false>(x, y, z, u, v, w, span, count, k, c, rest_length, fx, fy, fz);
+    if (rest_length == 0.0)
+        link_forces_of<true>(x, y, z, u, v, w, span, count, k, c, rest_length, fx, fy, fz);
+    else
+        link_forces_of<false>(x, y, z, u, v, w, span, count, k, c, rest_length, fx, fy, fz);
 }
 
 }  // namespace tramp

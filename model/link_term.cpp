@@ -20,8 +20,13 @@ void scatter(int nodes, int n, const double* __restrict horizontal, const double
 }  // namespace
 
 LinkTerm::LinkTerm(const TrampolineSpec& t, int trampoline_index, int node_offset, int threads)
-    : trampoline_(trampoline_index), offset_(node_offset), n_(t.n), threads_(threads), stiffness_(t.stiffness),
-      damping_(t.damping), rest_length_(t.rest_length) {}
+    : trampoline_(trampoline_index),
+      offset_(node_offset),
+      n_(t.n),
+      threads_(threads),
+      stiffness_(t.stiffness),
+      damping_(t.damping),
+      rest_length_(t.rest_length) {}
 
 namespace {
 
@@ -57,21 +62,21 @@ void LinkTerm::accumulate(const State& state, Forces& forces) const {
     // Entering the OpenMP runtime costs microseconds even with if(false), longer than a whole step
     // of a small net: one thread runs the same slices without it.
     auto link_slice = [&](int k) {
-            // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are
-            // not links and are zeroed below, which is cheaper than breaking the loop at row ends.
-            const auto [h_begin, h_end] = slice(nodes - 1, k);
-            link_forces(state, offset_ + h_begin, 1, h_end - h_begin, stiffness_, damping_,
-                        rest_length_, hx + h_begin, hy + h_begin, hz + h_begin);
-            for (int i = h_begin + (n - 1 - h_begin % n); i < h_end; i += n) hx[i] = hy[i] = hz[i] = 0.0;
-            const auto [v_begin, v_end] = slice(nodes - n, k);
-            link_forces(state, offset_ + v_begin, n, v_end - v_begin, stiffness_, damping_,
-                        rest_length_, vx + v_begin, vy + v_begin, vz + v_begin);
+        // One loop over i → i+1 for every i; the wrap-around pairs (ix = n−1 → next row) are
+        // not links and are zeroed below, which is cheaper than breaking the loop at row ends.
+        const auto [h_begin, h_end] = slice(nodes - 1, k);
+        link_forces(state, offset_ + h_begin, 1, h_end - h_begin, stiffness_, damping_, rest_length_, hx + h_begin,
+                    hy + h_begin, hz + h_begin);
+        for (int i = h_begin + (n - 1 - h_begin % n); i < h_end; i += n) hx[i] = hy[i] = hz[i] = 0.0;
+        const auto [v_begin, v_end] = slice(nodes - n, k);
+        link_forces(state, offset_ + v_begin, n, v_end - v_begin, stiffness_, damping_, rest_length_, vx + v_begin,
+                    vy + v_begin, vz + v_begin);
     };
     auto scatter_slice = [&](int k) {
-            const auto [begin, end] = slice(nodes, k);
-            scatter(end - begin, n, hx + begin, vx + begin, forces.node.x.data() + offset_ + begin);
-            scatter(end - begin, n, hy + begin, vy + begin, forces.node.y.data() + offset_ + begin);
-            scatter(end - begin, n, hz + begin, vz + begin, forces.node.z.data() + offset_ + begin);
+        const auto [begin, end] = slice(nodes, k);
+        scatter(end - begin, n, hx + begin, vx + begin, forces.node.x.data() + offset_ + begin);
+        scatter(end - begin, n, hy + begin, vy + begin, forces.node.y.data() + offset_ + begin);
+        scatter(end - begin, n, hz + begin, vz + begin, forces.node.z.data() + offset_ + begin);
     };
     if (threads == 1) {
         link_slice(0);

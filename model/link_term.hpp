@@ -19,13 +19,13 @@ public:
     double rest_length() const { return rest_length_; }
 
 private:
-    int trampoline_;   // index into Forces::link_scratch
+    int trampoline_;  // index into Forces::link_scratch
     int offset_;
     int n_;
     int threads_;
-    double stiffness_;     // N/m
-    double damping_;       // N·s/m
-    double rest_length_;   // m
+    double stiffness_;  // N/m
+    double damping_;  // N·s/m
+    double rest_length_;  // m
 };
 
 }  // namespace tramp

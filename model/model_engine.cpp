@@ -18,7 +18,10 @@ constexpr long kEnergyCheckInterval = 256;
 }  // namespace
 
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
-    : model_(scene, run.threads), integrator_(make_integrator(run.integrator)), state_(initial_state(scene)), dt_(run.dt),
+    : model_(scene, run.threads),
+      integrator_(make_integrator(run.integrator)),
+      state_(initial_state(scene)),
+      dt_(run.dt),
       duration_(run.duration) {
     if (!(dt_ > 0) || !std::isfinite(dt_)) throw std::invalid_argument("dt must be > 0");
     if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, duration_, *integrator_);
@@ -81,12 +84,13 @@ void ModelEngine::guard_against_blow_up() {
         // free node is named: the fastest at the last check, else the first non-finite one now.
         std::ostringstream what;
         if (fastest_free_ >= 0) {
-            what << describe_node(fastest_free_) << " diverged first (" << fastest_speed_ << " m/s at t = " << fastest_time_
-                 << " s, the fastest node then); the net is non-finite now";
+            what << describe_node(fastest_free_) << " diverged first (" << fastest_speed_
+                 << " m/s at t = " << fastest_time_ << " s, the fastest node then); the net is non-finite now";
         } else {
             int first = -1;
             for (int i = 0; i < state_.position.size() && first < 0; ++i)
-                if (inverse_mass[i] > 0 && !(state_.position.at(i).allFinite() && state_.velocity.at(i).allFinite())) first = i;
+                if (inverse_mass[i] > 0 && !(state_.position.at(i).allFinite() && state_.velocity.at(i).allFinite()))
+                    first = i;
             what << (first >= 0 ? describe_node(first) : std::string("a node")) << " has a non-finite position";
         }
         fail(what.str());
@@ -95,7 +99,7 @@ void ModelEngine::guard_against_blow_up() {
         const auto& v = state_.velocity;
         Eigen::Index fastest = 0;
         const double speed2 = (v.x.square() + v.y.square() + v.z.square()).maxCoeff(&fastest);
-        if (speed2 > 0 && inverse_mass[fastest] > 0) {   // fixed nodes never move
+        if (speed2 > 0 && inverse_mass[fastest] > 0) {  // fixed nodes never move
             fastest_free_ = static_cast<int>(fastest);
             fastest_speed_ = std::sqrt(speed2);
             fastest_time_ = state_.time;

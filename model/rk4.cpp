@@ -8,12 +8,14 @@ namespace tramp {
 
 namespace {
 
-std::complex<double> rk4_factor(std::complex<double> z) { return 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6 + z / 24.0))); }
+std::complex<double> rk4_factor(std::complex<double> z) {
+    return 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6 + z / 24.0)));
+}
 
 // |R| ≤ 1 on the boundary of h·S (upper half; R has real coefficients, so the lower half mirrors it).
 bool stable_on_box(double h, double omega, double damping) {
     constexpr int kPoints = 2000;
-    constexpr double kSlack = 1e-12;   // |R(iy)| rounds to 1 ± 1e-16 near y = 0
+    constexpr double kSlack = 1e-12;  // |R(iy)| rounds to 1 ± 1e-16 near y = 0
     auto fine = [&](std::complex<double> lambda) { return std::abs(rk4_factor(h * lambda)) <= 1 + kSlack; };
     const double half = 0.5 * damping;
     // Imaginary axis 0 … iΩ.
@@ -80,8 +82,10 @@ void Rk4::step(const ForceModel& model, double ball_inverse_mass, State& state, 
     combine(state.velocity.x, k1_.velocity_rate.x, k2_.velocity_rate.x, k3_.velocity_rate.x, k4_.velocity_rate.x);
     combine(state.velocity.y, k1_.velocity_rate.y, k2_.velocity_rate.y, k3_.velocity_rate.y, k4_.velocity_rate.y);
     combine(state.velocity.z, k1_.velocity_rate.z, k2_.velocity_rate.z, k3_.velocity_rate.z, k4_.velocity_rate.z);
-    state.ball_position += w * (k1_.ball_position_rate + 2 * k2_.ball_position_rate + 2 * k3_.ball_position_rate + k4_.ball_position_rate);
-    state.ball_velocity += w * (k1_.ball_velocity_rate + 2 * k2_.ball_velocity_rate + 2 * k3_.ball_velocity_rate + k4_.ball_velocity_rate);
+    state.ball_position +=
+        w * (k1_.ball_position_rate + 2 * k2_.ball_position_rate + 2 * k3_.ball_position_rate + k4_.ball_position_rate);
+    state.ball_velocity +=
+        w * (k1_.ball_velocity_rate + 2 * k2_.ball_velocity_rate + 2 * k3_.ball_velocity_rate + k4_.ball_velocity_rate);
     state.time += dt;
 }
 

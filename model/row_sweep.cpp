@@ -24,9 +24,9 @@ void row_force(int n, const double* __restrict base, const double* __restrict h,
 }  // namespace
 
 void RowSweep::RowBuffers::size_for(int n) {
-    if (static_cast<int>(force[0].size()) == n) return;   // the zero pads are never written
+    if (static_cast<int>(force[0].size()) == n) return;  // the zero pads are never written
     for (int axis = 0; axis < 3; ++axis) {
-        horizontal[axis].assign(n + 1, 0.0);   // [0] is the zero in front, [n] the zero at the end
+        horizontal[axis].assign(n + 1, 0.0);  // [0] is the zero in front, [n] the zero at the end
         vertical_a[axis].resize(n);
         vertical_b[axis].resize(n);
         force[axis].resize(n);
@@ -38,8 +38,10 @@ void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer
         throw std::logic_error("row sweep: force term '" + model.terms_unknown_to_row_sweep().front() +
                                "' is not one it evaluates (links, contact, constant); use whole-net passes");
     const bool contact = model.contact() != nullptr;
-    if (contact) find_contacts(model, state);
-    else pushes_.clear();
+    if (contact)
+        find_contacts(model, state);
+    else
+        pushes_.clear();
     // Summed in the search's order, as ContactTerm::accumulate does.
     ball_force_ = model.base_force().ball;
     for (const ContactPush& p : pushes_.pushes) ball_force_ -= p.push;
@@ -83,7 +85,7 @@ void RowSweep::sweep_trampoline(const ForceModel& model, int t, State& state, co
     const Scene& scene = model.scene();
     const bool contact = model.contact() != nullptr;
     const int n = scene.trampolines[t].n;
-    if (static_cast<int>(zeros_.size()) < n) zeros_.assign(n, 0.0);   // read only
+    if (static_cast<int>(zeros_.size()) < n) zeros_.assign(n, 0.0);  // read only
     const double* const none[3] = {zeros_.data(), zeros_.data(), zeros_.data()};
     const int threads = std::min(model.threads_for(n * n), n);
     if (static_cast<int>(buffers_.size()) < threads) buffers_.resize(threads);
@@ -121,8 +123,8 @@ void RowSweep::sweep_trampoline(const ForceModel& model, int t, State& state, co
             const double *below_first[3], *above_last[3];
             boundary(k, none, below_first);
             boundary(k + 1, none, above_last);
-            sweep_rows(model, t, state, consumer, first_row(k), first_row(k + 1), below_first, above_last,
-                       buffers_[k], slice_bounds_[k]);
+            sweep_rows(model, t, state, consumer, first_row(k), first_row(k + 1), below_first, above_last, buffers_[k],
+                       slice_bounds_[k]);
         }
     }
     if (contact) {
@@ -146,46 +148,49 @@ void RowSweep::sweep_rows(const ForceModel& model, int trampoline, State& state,
     const int n = spec.n;
     const int offset = model.scene().node_offset(trampoline);
     const LinkTerm* links = model.links_of(trampoline);
-    const ContactTerm* contact = model.contact();   // without a ball nothing needs the bounds
+    const ContactTerm* contact = model.contact();  // without a ball nothing needs the bounds
 
     const NodeArrays& base_force = model.base_force().node;
     const double* const base_of[3] = {base_force.x.data(), base_force.y.data(), base_force.z.data()};
-    const double* base[3];   // this trampoline's base force, nullptr where it is zero throughout
+    const double* base[3];  // this trampoline's base force, nullptr where it is zero throughout
     double *horizontal[3], *force[3];
     const double* below[3];
     double* above[3];
     for (int axis = 0; axis < 3; ++axis) {
         base[axis] = model.base_is_zero(axis) ? nullptr : base_of[axis] + offset;
-        horizontal[axis] = buffers.horizontal[axis].data() + 1;   // horizontal[−1] = 0 = horizontal[n − 1]
+        horizontal[axis] = buffers.horizontal[axis].data() + 1;  // horizontal[−1] = 0 = horizontal[n − 1]
         force[axis] = buffers.force[axis].data();
         below[axis] = below_first[axis];
         above[axis] = buffers.vertical_a[axis].data();
     }
     // Pushes are in node order; this slice's start with the first at or after its first row.
     const auto& pushes = pushes_.pushes;
-    std::size_t next_push = static_cast<std::size_t>(
-        std::lower_bound(pushes.begin(), pushes.end(), offset + iy_begin * n,
-                         [](const ContactPush& p, int node) { return p.node < node; }) -
-        pushes.begin());
+    std::size_t next_push =
+        static_cast<std::size_t>(std::lower_bound(pushes.begin(), pushes.end(), offset + iy_begin * n,
+                                                  [](const ContactPush& p, int node) { return p.node < node; }) -
+                                 pushes.begin());
 
     for (int iy = iy_begin; iy < iy_end; ++iy) {
         const int row = offset + iy * n;
         const double* up[3] = {above[0], above[1], above[2]};
         if (links) {
-            link_forces(state, row, 1, n - 1, links->stiffness(), links->damping(),
-                        links->rest_length(), horizontal[0], horizontal[1], horizontal[2]);
+            link_forces(state, row, 1, n - 1, links->stiffness(), links->damping(), links->rest_length(), horizontal[0],
+                        horizontal[1], horizontal[2]);
             if (iy + 1 == iy_end) {
-                for (int axis = 0; axis < 3; ++axis) up[axis] = above_last[axis];   // computed before the sweep
+                for (int axis = 0; axis < 3; ++axis) up[axis] = above_last[axis];  // computed before the sweep
             } else {
-                link_forces(state, row, n, n, links->stiffness(), links->damping(),
-                            links->rest_length(), above[0], above[1], above[2]);
+                link_forces(state, row, n, n, links->stiffness(), links->damping(), links->rest_length(), above[0],
+                            above[1], above[2]);
             }
         }
         for (int axis = 0; axis < 3; ++axis) {
             const double* row_base = base[axis] ? base[axis] + iy * n : nullptr;
-            if (links) row_force(n, row_base, horizontal[axis], up[axis], below[axis], force[axis]);
-            else if (row_base) std::copy(row_base, row_base + n, force[axis]);
-            else std::fill(force[axis], force[axis] + n, 0.0);
+            if (links)
+                row_force(n, row_base, horizontal[axis], up[axis], below[axis], force[axis]);
+            else if (row_base)
+                std::copy(row_base, row_base + n, force[axis]);
+            else
+                std::fill(force[axis], force[axis] + n, 0.0);
         }
         // then contact, as ForceModel::evaluate adds it last.
         for (; next_push < pushes.size() && pushes[next_push].node < row + n; ++next_push) {
@@ -201,7 +206,7 @@ void RowSweep::sweep_rows(const ForceModel& model, int trampoline, State& state,
         for (int axis = 0; axis < 3; ++axis) {
             below[axis] = above[axis];
             above[axis] = above[axis] == buffers.vertical_a[axis].data() ? buffers.vertical_b[axis].data()
-                                                                          : buffers.vertical_a[axis].data();
+                                                                         : buffers.vertical_a[axis].data();
         }
     }
 }

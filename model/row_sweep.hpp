@@ -43,7 +43,7 @@ public:
     // not rebuild (ForceModel::row_sweep_covers_every_term).
     void run(const ForceModel& model, State& state, const RowForceConsumer& consumer);
     // Of the last run, at the state it started from.
-    const Vec3& ball_force() const { return ball_force_; }         // N
+    const Vec3& ball_force() const { return ball_force_; }  // N
     const ContactTally& contacts() const { return pushes_.tally; }
     // A node moved other than through this sweep's consumer (or may have).
     void forget_drift_bounds() { bounds_state_ = nullptr; }
@@ -66,15 +66,15 @@ private:
                     int iy_begin, int iy_end, const double* const below_first[3], const double* const above_last[3],
                     RowBuffers& buffers, DriftBounds& bounds) const;
 
-    std::vector<RowBuffers> buffers_;                    // per thread
-    std::vector<std::vector<double>> slice_links_;       // per slice boundary and axis
-    std::vector<double> zeros_;                          // links below the bottom row, above the top
+    std::vector<RowBuffers> buffers_;  // per thread
+    std::vector<std::vector<double>> slice_links_;  // per slice boundary and axis
+    std::vector<double> zeros_;  // links below the bottom row, above the top
     ContactPushes pushes_;
     Vec3 ball_force_ = Vec3::Zero();
-    std::vector<DriftBounds> bounds_, next_bounds_;      // per trampoline
-    std::vector<char> fold_in_plane_;                    // per trampoline, for next_bounds_
-    std::vector<DriftBounds> slice_bounds_;              // per thread, for one trampoline
-    const State* bounds_state_ = nullptr;                // the state bounds_ describe
+    std::vector<DriftBounds> bounds_, next_bounds_;  // per trampoline
+    std::vector<char> fold_in_plane_;  // per trampoline, for next_bounds_
+    std::vector<DriftBounds> slice_bounds_;  // per thread, for one trampoline
+    const State* bounds_state_ = nullptr;  // the state bounds_ describe
     const ForceModel* bounds_model_ = nullptr;
 };
 

@@ -74,7 +74,8 @@ int nodes_within_radius(const TrampolineSpec& t, double radius) {
     const double rho = radius / t.spacing;
     const double all = static_cast<double>(t.n) * t.n;
     // A large disk: every node's unit cell around it lies in the disk grown by half a diagonal.
-    if (rho > 12) return static_cast<int>(std::min(all, std::ceil(3.14159265358979323846 * std::pow(rho + std::sqrt(0.5), 2))));
+    if (rho > 12)
+        return static_cast<int>(std::min(all, std::ceil(3.14159265358979323846 * std::pow(rho + std::sqrt(0.5), 2))));
     // Exactly: a disk holding the most lattice points can be moved until two of them lie on its
     // circle (or it holds at most one), so the circles of radius ρ through the origin and a point q
     // within 2ρ cover every best placement.
@@ -92,7 +93,7 @@ int nodes_within_radius(const TrampolineSpec& t, double radius) {
         for (int qy = -reach; qy <= reach; ++qy) {
             const double d2 = double(qx) * qx + double(qy) * qy;
             if (d2 == 0 || d2 > 4 * rho * rho) continue;
-            const double along = std::sqrt(std::max(0.0, rho * rho / d2 - 0.25));   // from the midpoint, per unit |q|
+            const double along = std::sqrt(std::max(0.0, rho * rho / d2 - 0.25));  // from the midpoint, per unit |q|
             for (double side : {-1.0, 1.0})
                 most = std::max(most, count_at(0.5 * qx - side * along * qy, 0.5 * qy + side * along * qx));
         }
@@ -136,9 +137,10 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
         if (omega2 > b.omega2_links) {
             b.omega2_links = omega2;
             b.links_from = "links of " + number(t.stiffness) + " N/m" +
-                           (t.rest_length > 0 ? " (rest length " + number(t.rest_length) + " m)" : std::string()) + net;
+                (t.rest_length > 0 ? " (rest length " + number(t.rest_length) + " m)" : std::string()) + net;
         }
-        b.omega2_compression = std::max(b.omega2_compression, rows * t.stiffness * std::max(0.0, -stretch) / t.node_mass);
+        b.omega2_compression =
+            std::max(b.omega2_compression, rows * t.stiffness * std::max(0.0, -stretch) / t.node_mass);
         const double damping = rows * t.damping / t.node_mass;
         if (damping > b.damping) {
             b.damping = damping;
@@ -169,7 +171,8 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
     auto near = [&](int t, int u) {
         const TrampolineSpec &a = scene.trampolines[t], &c = scene.trampolines[u];
         const double reach = 2 * ball.radius + excursion[t] + excursion[u];
-        const double apart = (a.translation - c.translation).norm() - std::sqrt(2.0) * (a.half_width() + c.half_width());
+        const double apart =
+            (a.translation - c.translation).norm() - std::sqrt(2.0) * (a.half_width() + c.half_width());
         return !(apart > reach) && (nets > 64 || distance_between_plates(a, c) <= reach);
     };
     for (int t = 0; t < nets; ++t) {
@@ -185,15 +188,15 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
     b.omega2_contact = ball.contact_stiffness * (1.0 / lightest + b.contact_nodes * ball_inverse_mass);
     b.omega2_contact_pair = ball.contact_stiffness * (1.0 / lightest + ball_inverse_mass);
     b.contact_from = "contact_stiffness " + number(ball.contact_stiffness) + " N/m, " +
-                     (fixed ? std::string("the ball held for the whole run")
-                           : "up to " + std::to_string(b.contact_nodes) + " nodes under the " + number(ball.mass) + " kg ball");
+        (fixed ? std::string("the ball held for the whole run")
+               : "up to " + std::to_string(b.contact_nodes) + " nodes under the " + number(ball.mass) + " kg ball");
     return b;
 }
 
 std::string ModeBounds::describe() const {
     std::ostringstream s;
-    s << "omega_max = " << std::sqrt(omega2()) << " rad/s from " << (links_from.empty() ? "no links" : links_from) << "; "
-      << contact_from;
+    s << "omega_max = " << std::sqrt(omega2()) << " rad/s from " << (links_from.empty() ? "no links" : links_from)
+      << "; " << contact_from;
     if (damping > 0) s << "; damping up to " << damping << " 1/s from " << damping_from;
     return s.str();
 }
@@ -222,8 +225,10 @@ void require_stable_dt(const Scene& scene, double dt, double duration, const Int
     message << "dt = " << dt << " s exceeds the stability estimate " << limit << " s of " << integrator.name() << " ("
             << bounds.describe() << ")";
     // A stiffness near the double range overflows ω_max, and then no dt > 0 would do.
-    if (limit > 0 && std::isfinite(limit)) message << "; use dt <= " << suggested_dt(limit);
-    else message << "; no dt > 0 is stable: lower that stiffness or raise the node mass";
+    if (limit > 0 && std::isfinite(limit))
+        message << "; use dt <= " << suggested_dt(limit);
+    else
+        message << "; no dt > 0 is stable: lower that stiffness or raise the node mass";
     throw StabilityRefusal(message.str());
 }
 

@@ -45,22 +45,22 @@ inline constexpr double kUnlimitedDuration = std::numeric_limits<double>::infini
 // One damped mode x'' + 2γ·x' + ω²·x = 0 as an integrator sees it: ω² split into the links' part
 // (implicit_euler treats it implicitly) and the contact's part (explicit in every scheme).
 struct DampedMode {
-    double omega2_links = 0;     // rad²/s²
-    double omega2_contact = 0;   // rad²/s²
-    double two_gamma = 0;        // 1/s
+    double omega2_links = 0;  // rad²/s²
+    double omega2_contact = 0;  // rad²/s²
+    double two_gamma = 0;  // 1/s
     double omega2() const { return omega2_links + omega2_contact; }
 };
 
 // Upper bounds on the modes of a scene's linearisation (see the top of this file).
 struct ModeBounds {
-    double omega2_links = 0;         // rad²/s², ≥ λmax(M⁻¹·K_links)
-    double omega2_compression = 0;   // rad²/s², ≥ |λmin| of the links' negative (compressed) tangent
-    double omega2_contact = 0;       // rad²/s², ≥ λmax(M⁻¹·K_contact); 0 when the ball cannot reach a net
+    double omega2_links = 0;  // rad²/s², ≥ λmax(M⁻¹·K_links)
+    double omega2_compression = 0;  // rad²/s², ≥ |λmin| of the links' negative (compressed) tangent
+    double omega2_contact = 0;  // rad²/s², ≥ λmax(M⁻¹·K_contact); 0 when the ball cannot reach a net
     double omega2_contact_pair = 0;  // rad²/s², k_c·(1/m_lightest node + 1/m_ball): one node on the ball
-    double damping = 0;              // Γ (1/s), ≥ λmax(M⁻¹·C): the largest 2γ of any mode
+    double damping = 0;  // Γ (1/s), ≥ λmax(M⁻¹·C): the largest 2γ of any mode
     bool contact_reachable = false;
-    long contact_nodes = 0;          // N_c, nodes that may touch the ball at once
-    std::string links_from, damping_from, contact_from;   // what sets each bound, for messages
+    long contact_nodes = 0;  // N_c, nodes that may touch the ball at once
+    std::string links_from, damping_from, contact_from;  // what sets each bound, for messages
     double omega2() const { return omega2_links + omega2_contact; }
     // "omega_max = … rad/s (links …; contact …), damping up to … 1/s (dashpots …)": one line.
     std::string describe() const;

@@ -48,8 +48,7 @@ void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, St
     // Automatic passes honour a term the sweep does not know by taking the whole-net passes;
     // asking for the sweep by name with such a term is refused by the sweep itself.
     const bool row_sweep = passes_ == Passes::row_sweep ||
-                           (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes &&
-                            model.row_sweep_covers_every_term());
+        (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes && model.row_sweep_covers_every_term());
     if (row_sweep) {
         RowUpdate update;
         update.model = &model;

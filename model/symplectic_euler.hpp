@@ -27,7 +27,7 @@ namespace tramp {
 class SymplecticEuler final : public Integrator {
 public:
     enum class Passes { automatic, whole_net, row_sweep };
-    static constexpr int kRowSweepNodes = 3000;   // automatic: the sweep from this many nodes
+    static constexpr int kRowSweepNodes = 3000;  // automatic: the sweep from this many nodes
     explicit SymplecticEuler(Passes passes = Passes::automatic) : passes_(passes) {}
 
     std::string name() const override { return "symplectic_euler"; }
@@ -40,13 +40,13 @@ public:
 private:
     struct RowUpdate final : RowForceConsumer {
         const ForceModel* model = nullptr;
-        double dt = 0;   // s
+        double dt = 0;  // s
         void consume_row(State& state, int first_node, int count, const double* fx, const double* fy,
                          const double* fz) const override;
     };
     Passes passes_;
     RowSweep sweep_;
-    Forces forces_;   // of the whole-net passes
+    Forces forces_;  // of the whole-net passes
 };
 
 }  // namespace tramp

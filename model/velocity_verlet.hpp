@@ -29,7 +29,7 @@ public:
 
 private:
     Forces forces_;
-    bool forces_valid_ = false;   // `forces_` belong to the state as this scheme left it
+    bool forces_valid_ = false;  // `forces_` belong to the state as this scheme left it
 };
 
 }  // namespace tramp

@@ -17,19 +17,21 @@ Ball::Ball(const BallSpec& spec, double shape_radius, std::optional<CollisionFil
     btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape_.get(), kNoSpin);
     info.m_startWorldTransform.setIdentity();
     info.m_startWorldTransform.setOrigin(to_bt(spec.position));
-    info.m_friction = 0;           // frictionless contact (the net's kDF is 0 as well)
+    info.m_friction = 0;  // frictionless contact (the net's kDF is 0 as well)
     info.m_rollingFriction = 0;
     info.m_spinningFriction = 0;
-    info.m_restitution = 0;        // unused by node contact; stated so nobody expects a bounce
-    info.m_linearDamping = 0;      // no air drag in docs/physics.md
+    info.m_restitution = 0;  // unused by node contact; stated so nobody expects a bounce
+    info.m_linearDamping = 0;  // no air drag in docs/physics.md
     info.m_angularDamping = 0;
     body_ = std::make_unique<btRigidBody>(info);
     body_->setActivationState(DISABLE_DEACTIVATION);
 }
 
 void Ball::add_to(btDeformableMultiBodyDynamicsWorld& world) {
-    if (filter_) world.addRigidBody(body_.get(), filter_->group, filter_->mask);
-    else world.addRigidBody(body_.get());  // Bullet's default filter for a static or dynamic body
+    if (filter_)
+        world.addRigidBody(body_.get(), filter_->group, filter_->mask);
+    else
+        world.addRigidBody(body_.get());  // Bullet's default filter for a static or dynamic body
 }
 
 void Ball::release(btDeformableMultiBodyDynamicsWorld& world) {

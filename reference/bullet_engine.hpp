@@ -91,9 +91,9 @@ std::string bullet_version();
 // concatenated over trampolines in scene order; links of one trampoline in Bullet's link order,
 // nodes in State's layout.
 struct BulletIntrospection {
-    std::vector<double> link_rest_length;    // m
-    std::vector<double> node_inverse_mass;   // 1/kg, 0 for fixed nodes
-    bool ball_is_dynamic = false;            // false while held (a static body) or absent
+    std::vector<double> link_rest_length;  // m
+    std::vector<double> node_inverse_mass;  // 1/kg, 0 for fixed nodes
+    bool ball_is_dynamic = false;  // false while held (a static body) or absent
     // The deformable solver's force list: Bullet's btDeformableLagrangianForceType of each.
     std::vector<int> force_types;
     // Bullet's own node–rigid contacts found in the last step, over every net (`bullet`: always 0).

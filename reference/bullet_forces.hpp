@@ -55,7 +55,7 @@ public:
     void addScaledExplicitForce(btScalar scale, TVStack& force) override;
     btDeformableLagrangianForceType getForceType() override { return kPenaltyForceType; }
 
-    long calls() const { return calls_; }                          // addScaledExplicitForce calls
+    long calls() const { return calls_; }  // addScaledExplicitForce calls
     int pushed_nodes() const { return static_cast<int>(pushes_.size()); }  // free nodes in contact
 
 private:
@@ -64,7 +64,7 @@ private:
         btVector3 force;  // N, on the node
     };
     const btRigidBody& ball_;
-    double radius_;             // m
+    double radius_;  // m
     double contact_stiffness_;  // N/m
     std::vector<Push> pushes_;  // free nodes in contact at the start of this step
     long calls_ = 0;

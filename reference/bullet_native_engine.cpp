@@ -104,9 +104,9 @@ private:
                     const double distance = (state_.position.at(i) - state_.ball_position).norm();
                     if (distance >= limit) continue;
                     std::ostringstream what;
-                    what << "engine bullet_native: at t = " << state_.time << " s the ball's centre is "
-                         << distance << " m from fixed " << scene_.describe_node(i) << ", inside its radius "
-                         << radius << " m by more than " << fixed_node_depth_ * 100
+                    what << "engine bullet_native: at t = " << state_.time << " s the ball's centre is " << distance
+                         << " m from fixed " << scene_.describe_node(i) << ", inside its radius " << radius
+                         << " m by more than " << fixed_node_depth_ * 100
                          << "%: Bullet's node contact ignores fixed nodes, so the ball is passing "
                             "through the boundary (a failure of this engine; engine bullet pushes it back)";
                     throw std::runtime_error(what.str());

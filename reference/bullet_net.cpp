@@ -19,8 +19,7 @@ std::unique_ptr<btSoftBody> make_net(btSoftBodyWorldInfo& world_info, const Tram
             position[id] = to_bt(spec.flat_position(ix, iy));
             mass[id] = spec.is_boundary(ix, iy) ? 0.0 : spec.node_mass;
         }
-    auto net = std::make_unique<btSoftBody>(&world_info, spec.node_count(), position.data(),
-                                            mass.data());
+    auto net = std::make_unique<btSoftBody>(&world_info, spec.node_count(), position.data(), mass.data());
 
     // Each link once: id–id+1 (ix < n−1) and id–id+n (iy < n−1).
     for (int iy = 0; iy < n; ++iy)
@@ -48,7 +47,7 @@ void pin_link_rest_length(btSoftBody& net, double rest_length) {
     net.updateConstants();  // what the first step would do; afterwards we own m_rl
     for (int i = 0; i < net.m_links.size(); ++i) {
         btSoftBody::Link& link = net.m_links[i];
-        link.m_rl = rest_length;                // m
+        link.m_rl = rest_length;  // m
         link.m_c1 = rest_length * rest_length;  // Bullet caches m_rl² alongside
     }
     // Clearing the flag also skips initializeFaceTree(); the net has no faces, so nothing is lost.

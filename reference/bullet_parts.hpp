@@ -85,11 +85,11 @@ private:
 // How World builds the scene; each engine fills it.
 struct WorldOptions {
     double collision_margin = 1e-3;  // soft-body margin (m)
-    double ball_shape_radius = 0;    // the sphere's radius in Bullet (m)
+    double ball_shape_radius = 0;  // the sphere's radius in Bullet (m)
     // Bullet's node–rigid contact between nets and ball. false: nets and ball are put in disjoint
     // collision groups (nets 1/1, ball 2/2), so the broadphase never pairs them.
     bool bullet_contact = true;
-    double sdf_voxel_size = 1e-3;    // only read with bullet_contact
+    double sdf_voxel_size = 1e-3;  // only read with bullet_contact
     // btDeformableMassSpringForce gets the case's damping (Bullet's implicit damper) or 0.
     bool bullet_link_damping = true;
 };

@@ -102,8 +102,7 @@ private:
 
 }  // namespace
 
-std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const RunSettings& run,
-                                           const BulletSettings& settings) {
+std::unique_ptr<Engine> make_bullet_engine(const Scene& scene, const RunSettings& run, const BulletSettings& settings) {
     return std::make_unique<BulletPenaltyEngine>(scene, run, settings);
 }
 

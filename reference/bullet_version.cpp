@@ -8,8 +8,8 @@ namespace tramp {
 std::string bullet_version() {
     const int version = btGetVersion();  // e.g. 324
     const int minor = version % 100;
-    return "Bullet " + std::to_string(version / 100) + "." + (minor < 10 ? "0" : "") +
-           std::to_string(minor) + " (float" + std::to_string(8 * sizeof(btScalar)) + ")";
+    return "Bullet " + std::to_string(version / 100) + "." + (minor < 10 ? "0" : "") + std::to_string(minor) +
+        " (float" + std::to_string(8 * sizeof(btScalar)) + ")";
 }
 
 }  // namespace tramp

@@ -24,8 +24,8 @@ constexpr CollisionFilter kBallFilter{2, 2};
 
 World::World(const Scene& scene, const WorldOptions& options) {
     constraint_solver_.setDeformableSolver(&deformable_solver_);
-    world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(
-        &dispatcher_, &broadphase_, &constraint_solver_, &collision_config_, &deformable_solver_);
+    world_ = std::make_unique<btDeformableMultiBodyDynamicsWorld>(&dispatcher_, &broadphase_, &constraint_solver_,
+                                                                  &collision_config_, &deformable_solver_);
     // Explicit scheme (Bullet's default, stated here because it matters): elastic, gravity and
     // our own explicit forces from the state at t, link damping (if any in
     // btDeformableMassSpringForce) implicit, then positions with the new velocity.
@@ -33,7 +33,7 @@ World::World(const Scene& scene, const WorldOptions& options) {
     world_->setImplicit(false);
 
     const btVector3 gravity(0, 0, -scene.gravity);  // m/s²
-    world_->setGravity(gravity);                      // the ball (and the deformable solver)
+    world_->setGravity(gravity);  // the ball (and the deformable solver)
     btSoftBodyWorldInfo& info = world_->getWorldInfo();
     info.m_gravity = gravity;
     if (options.bullet_contact) {
@@ -51,8 +51,10 @@ World::World(const Scene& scene, const WorldOptions& options) {
     for (const TrampolineSpec& spec : scene.trampolines) {
         nets_.push_back(make_net(info, spec, options.collision_margin));
         btSoftBody* net = nets_.back().get();
-        if (options.bullet_contact) world_->addSoftBody(net);
-        else world_->addSoftBody(net, kNetFilter.group, kNetFilter.mask);
+        if (options.bullet_contact)
+            world_->addSoftBody(net);
+        else
+            world_->addSoftBody(net, kNetFilter.group, kNetFilter.mask);
         // One gravity force shared by every net: world->addForce finds it by its type and adds
         // the net to it (all nets feel the same g, so merging is what we want here).
         world_->addForce(net, gravity_force.get());
@@ -64,14 +66,12 @@ World::World(const Scene& scene, const WorldOptions& options) {
         // Not world->addForce: it merges forces of the same type, so every trampoline after the
         // first would get the first one's stiffness and damping. Registered directly.
         const double damping = options.bullet_link_damping ? spec.damping : 0.0;
-        link_forces_.push_back(
-            add_force(std::make_unique<btDeformableMassSpringForce>(spec.stiffness, damping, true),
-                      static_cast<int>(t)));
+        link_forces_.push_back(add_force(std::make_unique<btDeformableMassSpringForce>(spec.stiffness, damping, true),
+                                         static_cast<int>(t)));
     }
     if (scene.ball) {
         ball_ = std::make_unique<Ball>(*scene.ball, options.ball_shape_radius,
-                                       options.bullet_contact ? std::nullopt
-                                                              : std::optional(kBallFilter));
+                                       options.bullet_contact ? std::nullopt : std::optional(kBallFilter));
         ball_->add_to(*world_);
     }
 }

@@ -32,11 +32,13 @@ void measure_once(BenchRow& row, const BenchOptions& o) {
     run.dt = o.dt;
     run.integrator = row.integrator;
     run.threads = row.threads;
-    auto e = make_engine(row.engine, bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above), run);
-    for (int k = 0; k < 5; ++k) e->step();   // warm caches and Bullet's lazy set-up
+    auto e =
+        make_engine(row.engine, bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above), run);
+    for (int k = 0; k < 5; ++k) e->step();  // warm caches and Bullet's lazy set-up
     const auto start = std::chrono::steady_clock::now();
     for (long k = 0; k < row.steps; ++k) e->step();
-    row.seconds = std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    row.seconds =
+        std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
 }  // namespace
@@ -47,14 +49,14 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         std::vector<BenchRow> size_rows;
         auto add = [&](const std::string& engine, const std::string& integrator, int threads, int contact) {
             const double work = engine == "model" ? o.model_node_steps : o.reference_node_steps;
-            size_rows.push_back(
-                {engine, integrator, n, threads, contact, std::max(10L, std::lround(work / (double(n) * n))), INFINITY});
+            size_rows.push_back({engine, integrator, n, threads, contact,
+                                 std::max(10L, std::lround(work / (double(n) * n))), INFINITY});
         };
         for (int contact : {0, 1}) {
             add("model", "symplectic_euler", 1, contact);
             if (n >= 301) add("model", "symplectic_euler", 2, contact);
             if (o.with_bullet && bullet_available()) {
-                add("bullet", "deformable", 1, contact);         // the penalty ball
+                add("bullet", "deformable", 1, contact);  // the penalty ball
                 add("bullet_native", "deformable", 1, contact);  // Bullet's own contact
             }
             // MuJoCo 2.2.2 cannot hold n ≥ 75, nor the 71-node net under a ball that touches
@@ -84,7 +86,8 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
 
 namespace {
 
-const BenchRow* find_row(const std::vector<BenchRow>& rows, const std::string& engine, int n, int threads, int contact) {
+const BenchRow* find_row(const std::vector<BenchRow>& rows, const std::string& engine, int n, int threads,
+                         int contact) {
     for (const auto& r : rows)
         if (r.engine == engine && r.n == n && r.threads == threads && r.contact == contact) return &r;
     return nullptr;
@@ -101,8 +104,8 @@ std::string line(const char* format, auto... values) {
 std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
     std::vector<std::string> lines;
     if (const BenchRow* r = find_row(rows, "model", 101, 1, 0))
-        lines.push_back(line("model at n = 101 without contact: %.3g node-steps/s (target >= 2.5e8)",
-                             r->node_steps_per_second()));
+        lines.push_back(
+            line("model at n = 101 without contact: %.3g node-steps/s (target >= 2.5e8)", r->node_steps_per_second()));
     std::vector<int> sizes;
     for (const auto& r : rows)
         if (std::find(sizes.begin(), sizes.end(), r.n) == sizes.end()) sizes.push_back(r.n);
@@ -114,20 +117,20 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
         if (model && bullet)
             lines.push_back(line("n = %d: model/Bullet per node-step %.0fx without contact (target >= 100x)%s", n,
                                  model->node_steps_per_second() / bullet->node_steps_per_second(),
-                                 model_contact && bullet_contact
-                                     ? line(", %.0fx in contact", model_contact->node_steps_per_second() /
-                                                                      bullet_contact->node_steps_per_second())
-                                           .c_str()
-                                     : ""));
+                                 model_contact && bullet_contact ? line(", %.0fx in contact",
+                                                                        model_contact->node_steps_per_second() /
+                                                                            bullet_contact->node_steps_per_second())
+                                                                       .c_str()
+                                                                 : ""));
         if (model && model_contact)
-            lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)", n,
-                                 model_contact->seconds / model->seconds));
+            lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)",
+                                 n, model_contact->seconds / model->seconds));
         for (const char* engine : {"bullet", "bullet_native", "mujoco"})
             if (const BenchRow* alone = find_row(rows, engine, n, 1, 0)) {
                 const BenchRow* contact = find_row(rows, engine, n, 1, 1);
-                lines.push_back(line("n = %d: %s %.3g node-steps/s without contact%s", n, engine,
-                                     alone->node_steps_per_second(),
-                                     contact ? line(", %.3g in contact", contact->node_steps_per_second()).c_str() : ""));
+                lines.push_back(
+                    line("n = %d: %s %.3g node-steps/s without contact%s", n, engine, alone->node_steps_per_second(),
+                         contact ? line(", %.3g in contact", contact->node_steps_per_second()).c_str() : ""));
             }
         for (int contact : {0, 1})
             if (const BenchRow* two = find_row(rows, "model", n, 2, contact))
@@ -141,10 +144,11 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
 void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
     std::vector<std::vector<std::string>> out;
     for (const auto& r : rows)
-        out.push_back({r.engine, r.integrator, std::to_string(r.n), std::to_string(r.threads), std::to_string(r.contact),
-                       std::to_string(r.steps), csv::format_number(r.seconds), csv::format_number(r.node_steps_per_second())});
-    csv::write_file_atomic(path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"},
-                           out);
+        out.push_back({r.engine, r.integrator, std::to_string(r.n), std::to_string(r.threads),
+                       std::to_string(r.contact), std::to_string(r.steps), csv::format_number(r.seconds),
+                       csv::format_number(r.node_steps_per_second())});
+    csv::write_file_atomic(
+        path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"}, out);
 }
 
 }  // namespace tramp

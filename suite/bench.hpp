@@ -16,26 +16,26 @@ namespace tramp {
 
 // The benchmark scene: one n×n net keeping the seed's 6 m square (spacing 6/(n − 1)), the ball,
 // if any, held (released far in the future) so every measured step sees the same situation.
-enum class BenchBall { none, above, in_contact };   // above: 5 m over the net; in_contact: pressed 5 cm in
+enum class BenchBall { none, above, in_contact };  // above: 5 m over the net; in_contact: pressed 5 cm in
 Scene bench_scene(int n, BenchBall ball);
 
 struct BenchRow {
     std::string engine, integrator;
     int n = 0, threads = 1, contact = 0;
     long steps = 0;
-    double seconds = 0;   // wall time of the steps, best of repeats
+    double seconds = 0;  // wall time of the steps, best of repeats
     double node_steps_per_second() const { return seconds > 0 ? double(n) * n * steps / seconds : 0; }
 };
 
 struct BenchOptions {
     std::vector<int> sizes = {7, 31, 71, 101, 301};
-    double dt = 1e-4;                 // s, stable for every size and both engines
-    double model_node_steps = 1e8;    // work per model measurement (about 0.5 s)
-    double reference_node_steps = 3e6;   // per Bullet or MuJoCo engine: ~100× slower per node-step
-    int repeats = 5;                  // best of: the machine is shared, noise only slows a run
+    double dt = 1e-4;  // s, stable for every size and both engines
+    double model_node_steps = 1e8;  // work per model measurement (about 0.5 s)
+    double reference_node_steps = 3e6;  // per Bullet or MuJoCo engine: ~100× slower per node-step
+    int repeats = 5;  // best of: the machine is shared, noise only slows a run
     bool with_bullet = true;
     bool with_mujoco = true;
-    Progress* progress = nullptr;     // told of every measurement (a row's repeat)
+    Progress* progress = nullptr;  // told of every measurement (a row's repeat)
 };
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});

@@ -28,7 +28,7 @@ struct Column {
 // Where a value came from, for messages: a cell of a file, or an override.
 struct Source {
     std::string text;
-    std::string where;   // "file:line:column" or "--set key=value"
+    std::string where;  // "file:line:column" or "--set key=value"
     csv::Cell cell;
     std::string file;
     std::string column;
@@ -149,7 +149,8 @@ std::string cell_position(const csv::Table& table, const csv::Row& row, const st
 
 const csv::Cell& key_cell(const csv::Table& table, const csv::Row& row, const std::string& key) {
     const csv::Cell& cell = row.cells[table.column(key)];
-    if (cell.text.empty()) throw InputError(position(table.file, cell) + ": column " + csv::quoted_for_message(key) + " is required");
+    if (cell.text.empty())
+        throw InputError(position(table.file, cell) + ": column " + csv::quoted_for_message(key) + " is required");
     return cell;
 }
 
@@ -179,7 +180,9 @@ void fill(Target& target, const csv::Table& table, const csv::Row& row, const st
             // Checked before the conversion to int, which would overflow far outside the range.
             const double v = to_number(source);
             if (v != std::floor(v) || v < 3 || v > 10001)
-                fail_at(source, "column 'n': " + csv::quoted_for_message(source.text) + " must be a whole number from 3 to 10001");
+                fail_at(
+                    source,
+                    "column 'n': " + csv::quoted_for_message(source.text) + " must be a whole number from 3 to 10001");
         }
         column.apply(target, source.text, [&] { return to_number(source); });
     }
@@ -190,7 +193,7 @@ std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> read_sce
     const csv::Table table = csv::read_file(path);
     check_header(table, scene_columns(), {"scene"});
     std::map<std::string, std::vector<std::pair<TrampolineSpec, csv::Row>>> scenes;
-    UniqueNames names("scene", /*repeats_allowed=*/true);   // one row per trampoline
+    UniqueNames names("scene", /*repeats_allowed=*/true);  // one row per trampoline
     for (const auto& row : table.rows) {
         const csv::Cell& name = key_cell(table, row, "scene");
         require_name(name, table.file, "scene");
@@ -255,9 +258,12 @@ struct SplitOverrides {
 SplitOverrides split_overrides(const std::vector<Override>& overrides) {
     SplitOverrides split;
     for (const auto& o : overrides) {
-        if (find_column(scene_columns(), o.key)) split.scene.push_back(o);
-        else if (find_column(case_columns(), o.key)) split.case_row.push_back(o);
-        else throw InputError("--set " + o.key + "=" + o.value + ": unknown key " + csv::quoted_for_message(o.key));
+        if (find_column(scene_columns(), o.key))
+            split.scene.push_back(o);
+        else if (find_column(case_columns(), o.key))
+            split.case_row.push_back(o);
+        else
+            throw InputError("--set " + o.key + "=" + o.value + ": unknown key " + csv::quoted_for_message(o.key));
     }
     return split;
 }
@@ -273,7 +279,8 @@ CaseSpec case_of_row(const csv::Table& table, const csv::Row& row, const csv::Ce
     for (const auto& [trampoline, scene_row] : scene_rows) draft.spec.scene.trampolines.push_back(trampoline);
     fill(draft, table, row, case_columns(), case_overrides);
     auto fail = [&](const std::string& column, const std::string& what) {
-        throw InputError(cell_position(table, row, column, case_overrides) + ": case " + csv::quoted_for_message(name.text) + ": " + what);
+        throw InputError(cell_position(table, row, column, case_overrides) + ": case " +
+                         csv::quoted_for_message(name.text) + ": " + what);
     };
     if (draft.ball.mass < 0) fail("ball_mass", "ball_mass must be >= 0 (0 means no ball)");
     if (draft.ball.mass > 0) draft.spec.scene.ball = draft.ball;
@@ -320,11 +327,13 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         check_case_name(table, name, case_names);
         seen.insert(name.text);
         const csv::Cell& scene_cell = key_cell(table, row, "scene");
-        const bool wanted = selected.empty() || std::find(selected.begin(), selected.end(), name.text) != selected.end();
+        const bool wanted =
+            selected.empty() || std::find(selected.begin(), selected.end(), name.text) != selected.end();
         if (!wanted) continue;
         const auto scene = scenes.find(scene_cell.text);
         if (scene == scenes.end())
-            throw InputError(position(table.file, scene_cell) + ": unknown scene " + csv::quoted_for_message(scene_cell.text) + "");
+            throw InputError(position(table.file, scene_cell) + ": unknown scene " +
+                             csv::quoted_for_message(scene_cell.text) + "");
         library.cases.push_back(case_of_row(table, row, name, scene_cell, scene->second, split.case_row));
     }
     for (const auto& name : selected)

@@ -24,7 +24,7 @@ struct CaseSpec {
     std::string scene_name;
     Scene scene;
     RunSettings run;
-    std::vector<std::string> engines;   // model, bullet, bullet_native, mujoco, exact
+    std::vector<std::string> engines;  // model, bullet, bullet_native, mujoco, exact
     std::vector<std::string> tags;
     std::string description;
     bool has_tag(const std::string& tag) const;
@@ -40,8 +40,8 @@ Override parse_override(const std::string& text);
 
 struct CaseLibrary {
     std::filesystem::path folder;
-    std::vector<CaseSpec> cases;   // in cases.csv order
-    const CaseSpec& find(const std::string& name) const;   // throws InputError
+    std::vector<CaseSpec> cases;  // in cases.csv order
+    const CaseSpec& find(const std::string& name) const;  // throws InputError
 };
 
 std::vector<std::string> known_engines();

@@ -10,9 +10,9 @@ namespace tramp {
 enum class CheckStatus {
     pass,
     fail,
-    missing,         // a value that was not produced (the job's failure says why): fails
-    unpredictable,   // past the predictable horizon (suite/horizon.hpp): never passes, never blessed
-    skipped,         // an engine that cannot represent the case (engine_refusal): neither judged nor failed
+    missing,  // a value that was not produced (the job's failure says why): fails
+    unpredictable,  // past the predictable horizon (suite/horizon.hpp): never passes, never blessed
+    skipped,  // an engine that cannot represent the case (engine_refusal): neither judged nor failed
 };
 
 // How checks.csv and checks lines spell it: PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED.

@@ -23,12 +23,14 @@ void require_columns(const csv::Table& table, const std::vector<std::string>& co
             throw InputError(at(table.file, cell) + ": unknown column " + csv::quoted_for_message(cell.text) + "");
     for (const auto& name : columns)
         if (table.column(name) < 0)
-            throw InputError(table.file + ":" + std::to_string(table.header.front().line) + ":1: missing required column " + csv::quoted_for_message(name) + "");
+            throw InputError(table.file + ":" + std::to_string(table.header.front().line) +
+                             ":1: missing required column " + csv::quoted_for_message(name) + "");
 }
 
 const csv::Cell& cell(const csv::Table& table, const csv::Row& row, const std::string& column) {
     const csv::Cell& c = row.cells[table.column(column)];
-    if (c.text.empty()) throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + " is required");
+    if (c.text.empty())
+        throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + " is required");
     return c;
 }
 
@@ -37,7 +39,8 @@ void require_one_of(const csv::Table& table, const csv::Cell& c, const std::stri
     if (std::find(allowed.begin(), allowed.end(), c.text) != allowed.end()) return;
     std::string list;
     for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-    throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + ": " + csv::quoted_for_message(c.text) + " is not one of " + list);
+    throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + ": " +
+                     csv::quoted_for_message(c.text) + " is not one of " + list);
 }
 
 }  // namespace
@@ -56,18 +59,20 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         c.case_name = name.text;
         bool known = false;
         for (const auto& spec : library.cases) known = known || spec.name == c.case_name;
-        if (!known) throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
+        if (!known)
+            throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
         c.reference = reference.text;
         const bool figure = !reference.text.empty() &&
-                            (std::isdigit(static_cast<unsigned char>(reference.text[0])) || reference.text[0] == '-' ||
-                             reference.text[0] == '+' || reference.text[0] == '.');
+            (std::isdigit(static_cast<unsigned char>(reference.text[0])) || reference.text[0] == '-' ||
+             reference.text[0] == '+' || reference.text[0] == '.');
         if (figure) {
             try {
                 c.stated = csv::parse_number(reference, table.file, "reference");
             } catch (const csv::Error&) {
-                throw InputError(at(table.file, reference) + ": column 'reference': " + csv::quoted_for_message(reference.text) +
+                throw InputError(at(table.file, reference) +
+                                 ": column 'reference': " + csv::quoted_for_message(reference.text) +
                                  " is neither an engine, converged, baseline nor a finite number");
             }
         } else {
@@ -84,7 +89,8 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         require_one_of(table, kind, "kind", {"abs", "rel", "max"});
         c.kind = *parse_check_kind(kind.text);
         if (c.kind == CheckKind::rel && c.stated && *c.stated == 0)
-            throw InputError(at(table.file, reference) + ": column 'reference': a relative check needs a figure other than 0");
+            throw InputError(at(table.file, reference) +
+                             ": column 'reference': a relative check needs a figure other than 0");
         if (!ids.insert(c.id()).second) throw InputError(at(table.file, name) + ": duplicate check " + c.id());
         checks.push_back(c);
     }
@@ -97,7 +103,8 @@ Baseline load_baseline(const std::filesystem::path& path) {
     const csv::Table table = csv::read_file(path);
     require_columns(table, {"case", "engine", "metric", "value"});
     for (const auto& row : table.rows) {
-        const BaselineKey key{cell(table, row, "case").text, cell(table, row, "engine").text, cell(table, row, "metric").text};
+        const BaselineKey key{cell(table, row, "case").text, cell(table, row, "engine").text,
+                              cell(table, row, "metric").text};
         const csv::Cell& value = cell(table, row, "value");
         if (!baseline.emplace(key, csv::parse_number(value, table.file, "value")).second)
             throw InputError(at(table.file, value) + ": duplicate baseline row");
@@ -116,7 +123,8 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
     for (const auto& r : results) {
         // The run defines the case's metrics anew: drop what it no longer produces.
         for (auto it = baseline.begin(); it != baseline.end();)
-            it = (std::get<0>(it->first) == r.case_name && std::get<1>(it->first) == r.engine) ? baseline.erase(it) : std::next(it);
+            it = (std::get<0>(it->first) == r.case_name && std::get<1>(it->first) == r.engine) ? baseline.erase(it)
+                                                                                               : std::next(it);
         for (const auto& m : r.metrics)
             if (!is_machine_cost(m.name)) baseline[{r.case_name, r.engine, m.name}] = m.value;
     }
@@ -124,7 +132,8 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
 
 std::vector<std::string> engines_of(const CheckSpec& check) {
     std::vector<std::string> engines;
-    if (check.reference != "baseline" && check.reference != "converged" && !check.stated) engines.push_back(check.reference);
+    if (check.reference != "baseline" && check.reference != "converged" && !check.stated)
+        engines.push_back(check.reference);
     if (std::find(engines.begin(), engines.end(), check.candidate) == engines.end()) engines.push_back(check.candidate);
     return engines;
 }
@@ -192,7 +201,9 @@ const EngineResult* job_of(const std::vector<EngineResult>& results, const std::
 }
 
 // A difference exists only where both values do.
-bool has_difference(const CheckResult& r) { return r.status != CheckStatus::missing && r.status != CheckStatus::skipped; }
+bool has_difference(const CheckResult& r) {
+    return r.status != CheckStatus::missing && r.status != CheckStatus::skipped;
+}
 
 }  // namespace
 
@@ -207,8 +218,10 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
         r.reference_value = check.stated;
     } else if (check.reference == "baseline") {
         const auto it = baseline.find({check.case_name, check.candidate, check.metric});
-        if (it != baseline.end()) r.reference_value = it->second;
-        else r.reason = "no baseline value for " + check.candidate + " (bless one with --update-baseline)";
+        if (it != baseline.end())
+            r.reference_value = it->second;
+        else
+            r.reason = "no baseline value for " + check.candidate + " (bless one with --update-baseline)";
     } else {
         r.reference_value = value_of(check.reference);
         if (!r.reference_value) r.reason = why_missing(check, check.reference, results);
@@ -248,8 +261,10 @@ void write_check_results(const std::filesystem::path& path, const std::vector<Ch
                         number(r.candidate_value), has_difference(r) ? csv::format_number(r.difference) : "",
                         csv::format_number(r.spec.tolerance), std::string(kind_name(r.spec.kind)),
                         std::string(status_name(r.status)), r.reason});
-    csv::write_file_atomic(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value", "difference",
-                                  "tolerance", "kind", "status", "reason"}, rows);
+    csv::write_file_atomic(path,
+                           {"case", "metric", "reference", "candidate", "reference_value", "candidate_value",
+                            "difference", "tolerance", "kind", "status", "reason"},
+                           rows);
 }
 
 std::string format_check_line(const CheckResult& r) {
@@ -274,7 +289,8 @@ std::vector<RunJob> validation_jobs(const std::vector<const CaseSpec*>& cases, c
     return jobs;
 }
 
-std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results, const std::vector<CheckSpec>& checks) {
+std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results,
+                                            const std::vector<CheckSpec>& checks) {
     std::vector<FailureRow> rows;
     for (const auto& r : results) {
         const bool expected = r.refused && refusal_expected(checks, r.case_name, r.engine);

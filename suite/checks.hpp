@@ -20,11 +20,11 @@ struct CheckSpec {
     std::string metric;
     // exact, converged, bullet, bullet_native, mujoco, model, baseline, or a stated figure (a number)
     std::string reference;
-    std::string candidate;   // the engine judged
+    std::string candidate;  // the engine judged
     double tolerance = 0;
     CheckKind kind = CheckKind::abs;
-    int line = 0;            // in checks.csv
-    std::optional<double> stated;   // the figure, when `reference` is one
+    int line = 0;  // in checks.csv
+    std::optional<double> stated;  // the figure, when `reference` is one
     // "seed_drop/rest_sag/exact/model": unique per row, usable as a test name.
     std::string id() const;
 };
@@ -33,7 +33,7 @@ struct CheckSpec {
 // field valid, else InputError with file, line and column.
 std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const CaseLibrary& library);
 
-using BaselineKey = std::tuple<std::string, std::string, std::string>;   // case, engine, metric
+using BaselineKey = std::tuple<std::string, std::string, std::string>;  // case, engine, metric
 using Baseline = std::map<BaselineKey, double>;
 
 // A missing file is an empty baseline (nothing blessed yet); a malformed one is an InputError.
@@ -79,6 +79,7 @@ std::vector<RunJob> validation_jobs(const std::vector<const CaseSpec*>& cases, c
                                     bool all_stages = false);
 
 // The failures of `results` no check expects (a refusal a `refused` check reads is its result).
-std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results, const std::vector<CheckSpec>& checks);
+std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& results,
+                                            const std::vector<CheckSpec>& checks);
 
 }  // namespace tramp

@@ -11,9 +11,9 @@
 namespace tramp {
 
 struct Extrapolation {
-    double value = 0;            // the reference
-    double error_estimate = 0;   // absolute, of `value`
-    std::optional<double> observed_order;   // empty when convergence is not monotone
+    double value = 0;  // the reference
+    double error_estimate = 0;  // absolute, of `value`
+    std::optional<double> observed_order;  // empty when convergence is not monotone
 };
 
 // Values at dt (coarse), dt/2 (medium), dt/4 (fine).

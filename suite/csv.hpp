@@ -18,38 +18,38 @@ namespace tramp::csv {
 // leading UTF-8 byte order mark is not counted). With line 0 (the file could not be read at all)
 // the message is "<file>: <what>".
 class Error : public std::runtime_error {
- public:
-  Error(const std::string& file, int line, int column, const std::string& what);
-  const std::string& file() const { return file_; }
-  int line() const { return line_; }
-  int column() const { return column_; }
+public:
+    Error(const std::string& file, int line, int column, const std::string& what);
+    const std::string& file() const { return file_; }
+    int line() const { return line_; }
+    int column() const { return column_; }
 
- private:
-  std::string file_;
-  int line_;
-  int column_;
+private:
+    std::string file_;
+    int line_;
+    int column_;
 };
 
 // One field, with the position where it starts (for a quoted field: its opening quote).
 struct Cell {
-  std::string text;
-  int line;
-  int column;
+    std::string text;
+    int line;
+    int column;
 };
 
 // One data record; `line` is where it starts (a quoted field may carry it over several lines).
 struct Row {
-  int line;
-  std::vector<Cell> cells;
+    int line;
+    std::vector<Cell> cells;
 };
 
 struct Table {
-  std::string file;          // name used in messages
-  std::vector<Cell> header;  // header row cells (with positions)
-  std::vector<Row> rows;     // data rows, comments and blank lines removed
+    std::string file;  // name used in messages
+    std::vector<Cell> header;  // header row cells (with positions)
+    std::vector<Row> rows;  // data rows, comments and blank lines removed
 
-  // Index of the header column called `name`, or -1.
-  int column(std::string_view name) const;
+    // Index of the header column called `name`, or -1.
+    int column(std::string_view name) const;
 };
 
 // Reader rules: an optional UTF-8 BOM is dropped; the text must be valid UTF-8; LF and CRLF end

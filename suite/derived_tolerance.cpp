@@ -93,7 +93,11 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         const bool relative = !integer && m.name != "max_energy_gain";
         d.kind = relative ? CheckKind::rel : CheckKind::abs;
         if (!d.value || !a || !b || !q) {
-            d.why = "not produced at " + std::string(!d.value ? "dt" : !a ? "its step" : !b ? "its step/2" : "its step/4");
+            d.why = "not produced at " +
+                std::string(!d.value ? "dt"
+                                : !a ? "its step"
+                                : !b ? "its step/2"
+                                     : "its step/4");
             result.rows.push_back(std::move(d));
             continue;
         }
@@ -103,7 +107,7 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
             d.limit = *q + (*q - *b) / (std::exp2(p) - 1);
             d.limit_distance = std::abs(*d.limit - m.value) / (relative && m.value != 0 ? std::abs(m.value) : 1.0);
         }
-        if (integer) {   // equal or not
+        if (integer) {  // equal or not
             d.tolerance = 0;
             result.rows.push_back(std::move(d));
             continue;
@@ -112,17 +116,17 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         const double c1 = *b - *a, c2 = *q - *b;
         const double estimate = std::max(std::max(std::abs(c1), std::abs(c2)) * factor, duration ? c.run.dt : 0.0);
         d.figures = "ladder " + text(*a, 9) + " " + text(*b, 9) + " " + text(*q, 9) + " at step " + text(step) +
-                    ", p " + std::to_string(p) + ", E " + text(estimate);
+            ", p " + std::to_string(p) + ", E " + text(estimate);
         const bool sampled = duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * step;
         if (!sampled && !(std::abs(c2) <= 2 * std::abs(c1))) {
             d.why = "not converging at dt: " + text(*a, 6) + ", " + text(*b, 6) + ", " + text(*q, 6) +
-                    " at its step, /2, /4 (truth " + text(m.value, 6) + ")";
+                " at its step, /2, /4 (truth " + text(m.value, 6) + ")";
             result.rows.push_back(std::move(d));
             continue;
         }
         if (relative && estimate > kUnresolvedFraction * std::abs(m.value)) {
-            d.why = "estimated error " + text(estimate / std::abs(m.value), 2) + " of the value at dt (" + text(*d.value, 6) +
-                    ", at dt/2 " + text(*b, 6) + ", truth " + text(m.value, 6) + ")";
+            d.why = "estimated error " + text(estimate / std::abs(m.value), 2) + " of the value at dt (" +
+                text(*d.value, 6) + ", at dt/2 " + text(*b, 6) + ", truth " + text(m.value, 6) + ")";
             result.rows.push_back(std::move(d));
             continue;
         }

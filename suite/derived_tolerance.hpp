@@ -28,23 +28,23 @@ inline constexpr double kUnresolvedFraction = 0.1;
 
 struct DerivedTolerance {
     std::string metric;
-    std::optional<double> tolerance;   // none: no check, `why` says why
-    CheckKind kind = CheckKind::abs;   // abs or rel
+    std::optional<double> tolerance;  // none: no check, `why` says why
+    CheckKind kind = CheckKind::abs;  // abs or rel
     double truth = 0, truth_error = 0;
-    std::optional<double> value;       // the engine's at the case's dt
-    std::optional<double> distance;    // |value − truth|, relative for kind rel
+    std::optional<double> value;  // the engine's at the case's dt
+    std::optional<double> distance;  // |value − truth|, relative for kind rel
     // Where the engine itself converges: Richardson's extrapolation of its step/2 and step/4 runs
     // with its order p, f₄ + (f₄ − f₂)/(2^p − 1); none for an integer metric or a missing run.
     // Its distance to the truth (relative for kind rel) is the law difference, free of dt.
     std::optional<double> limit, limit_distance;
-    std::string why;                   // for an omitted metric: one line
-    std::string figures;               // the ladder, order, E (for the tool's printout)
+    std::string why;  // for an omitted metric: one line
+    std::string figures;  // the ladder, order, E (for the tool's printout)
 };
 
 struct EngineTolerances {
     std::string engine;
-    std::string refused;   // the engine cannot run the case (its reason); no rows then
-    std::vector<DerivedTolerance> rows;   // one per predictable metric of the truth
+    std::string refused;  // the engine cannot run the case (its reason); no rows then
+    std::vector<DerivedTolerance> rows;  // one per predictable metric of the truth
 };
 
 // Runs `engine` on `c` at dt (the judged run) and its own ladder, and derives the tolerance of

@@ -39,7 +39,7 @@ std::optional<std::string> unpredictable_reason(const std::vector<CaseTruth>& tr
 }
 
 void apply_horizon(CheckResult& result, const std::vector<CaseTruth>& truths) {
-    if (result.spec.stated) return;   // a stated figure judges the engine at its own dt, not the truth
+    if (result.spec.stated) return;  // a stated figure judges the engine at its own dt, not the truth
     const auto reason = unpredictable_reason(truths, result.spec.case_name, result.spec.metric);
     if (!reason) return;
     result.status = CheckStatus::unpredictable;
@@ -69,11 +69,19 @@ CheckTotals tally(const std::vector<CheckResult>& results) {
     for (const auto& r : results) {
         CheckTally& kind = is_regression(r.spec) ? t.regression : t.validation;
         switch (r.status) {
-            case CheckStatus::pass: ++kind.passed; break;
-            case CheckStatus::skipped: ++kind.skipped; break;
-            case CheckStatus::unpredictable: ++kind.unpredictable; break;
+            case CheckStatus::pass:
+                ++kind.passed;
+                break;
+            case CheckStatus::skipped:
+                ++kind.skipped;
+                break;
+            case CheckStatus::unpredictable:
+                ++kind.unpredictable;
+                break;
             case CheckStatus::fail:
-            case CheckStatus::missing: ++kind.failed; break;
+            case CheckStatus::missing:
+                ++kind.failed;
+                break;
         }
     }
     return t;

@@ -32,7 +32,8 @@ void MetricsAccumulator::take(const Phase& p) {
         phase_metrics_.push_back({"touch_" + std::to_string(contacts_), double(touch_)});
         // A closed contact phase ends at the first sample of the real flight after it.
         if (!p.open)
-            phase_metrics_.push_back({"contact_duration_" + std::to_string(contacts_), flight_begin_time_ - contact_begin_time_});
+            phase_metrics_.push_back(
+                {"contact_duration_" + std::to_string(contacts_), flight_begin_time_ - contact_begin_time_});
         return;
     }
     // An open flight counts only once the ball is already descending: its apex is behind it.
@@ -46,14 +47,15 @@ void MetricsAccumulator::add(const Sample& s) {
         initial_energy_ = s.energy;
         energy_gain_ = -INFINITY;
     }
-    if (initial_energy_ != 0) energy_gain_ = std::max(energy_gain_, (s.energy - initial_energy_) / std::abs(initial_energy_));
+    if (initial_energy_ != 0)
+        energy_gain_ = std::max(energy_gain_, (s.energy - initial_energy_) / std::abs(initial_energy_));
     if (s.behind_net && s.contacts == 0) passed_through_ = true;
     most_contacts_ = std::max(most_contacts_, s.contacts);
     last_vz_ = s.velocity.z();
 
     final_.clear();
     const PhaseTracker::Start start = tracker_.add(s.time, s.contacts > 0, final_);
-    for (const Phase& p : final_) take(p);   // before this sample starts anything: it is not theirs
+    for (const Phase& p : final_) take(p);  // before this sample starts anything: it is not theirs
     switch (start) {
         case PhaseTracker::Start::contact_phase:
             contact_begin_time_ = s.time;
@@ -61,10 +63,10 @@ void MetricsAccumulator::add(const Sample& s) {
             break;
         case PhaseTracker::Start::flight:
             flight_begin_time_ = s.time;
-            flight_top_ = std::max(-double(INFINITY), s.position.z());   // as a max from −∞: a NaN z stays out
+            flight_top_ = std::max(-double(INFINITY), s.position.z());  // as a max from −∞: a NaN z stays out
             break;
         case PhaseTracker::Start::nothing:
-            flight_top_ = std::max(flight_top_, s.position.z());   // harmless outside a flight: reset at its start
+            flight_top_ = std::max(flight_top_, s.position.z());  // harmless outside a flight: reset at its start
             break;
     }
 }
@@ -92,7 +94,9 @@ MetricsAccumulator accumulated(const Trajectory& trajectory, double min_flight =
 
 }  // namespace
 
-Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) { return accumulated(trajectory, min_flight).finish(); }
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) {
+    return accumulated(trajectory, min_flight).finish();
+}
 
 Metric passage_metric(const Trajectory& trajectory) { return accumulated(trajectory).passage(); }
 

@@ -45,12 +45,12 @@ private:
     void take(const Phase& p);
 
     PhaseTracker tracker_;
-    std::vector<Phase> final_;                 // phases made final by the last sample (at most 2)
+    std::vector<Phase> final_;  // phases made final by the last sample (at most 2)
     Metrics phase_metrics_;
     int contacts_ = 0, flights_ = 0;
-    double contact_begin_time_ = 0, flight_begin_time_ = 0;   // s
-    int touch_ = -1;                           // first_trampoline at the contact phase's first sample
-    double flight_top_ = 0;                    // highest z since the flight began (m)
+    double contact_begin_time_ = 0, flight_begin_time_ = 0;  // s
+    int touch_ = -1;  // first_trampoline at the contact phase's first sample
+    double flight_top_ = 0;  // highest z since the flight began (m)
     bool any_sample_ = false;
     double initial_energy_ = 0, energy_gain_ = 0;
     double last_vz_ = 0;

@@ -23,7 +23,7 @@ namespace {
 class Random {
 public:
     explicit Random(std::uint64_t seed) : state_(seed) {}
-    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }            // [0, 1)
+    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }  // [0, 1)
     double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
     double log_uniform(double lo, double hi) { return lo * std::pow(hi / lo, uniform()); }
     int integer(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }  // [lo, hi]
@@ -108,8 +108,8 @@ RandomTables draw_random_tables(int count, std::uint64_t seed) {
     std::ostringstream scenes, cases;
     scenes << "# Drawn by tramp validate --random " << count << " --seed " << seed
            << " (suite/random_scenes.hpp): one scene per case.\n"
-           << csv::format_row({"scene", "n", "spacing", "node_mass", "stiffness", "damping", "rest_length", "theta_x", "x",
-                               "y", "z"});
+           << csv::format_row({"scene", "n", "spacing", "node_mass", "stiffness", "damping", "rest_length", "theta_x",
+                               "x", "y", "z"});
     cases << csv::format_row({"case", "scene", "ball_mass", "ball_radius", "ball_x", "ball_y", "ball_z", "ball_vx",
                               "ball_vy", "ball_vz", "contact_stiffness", "dt", "duration", "integrator", "engines",
                               "tags", "description"});
@@ -124,11 +124,11 @@ RandomTables draw_random_tables(int count, std::uint64_t seed) {
                                        n(t.damping), n(t.rest_length), n(t.theta_x), n(t.translation.x()),
                                        n(t.translation.y()), n(t.translation.z())});
         const BallSpec& b = *d.scene.ball;
-        cases << csv::format_row({name, name, n(b.mass), n(b.radius), n(b.position.x()), n(b.position.y()),
-                                  n(b.position.z()), n(b.velocity.x()), n(b.velocity.y()), n(b.velocity.z()),
-                                  n(b.contact_stiffness), n(d.dt), "2", "symplectic_euler", engines, "random",
-                                  std::to_string(d.scene.trampolines.size()) + " nets, drawn with seed " +
-                                      std::to_string(seed)});
+        cases << csv::format_row(
+            {name, name, n(b.mass), n(b.radius), n(b.position.x()), n(b.position.y()), n(b.position.z()),
+             n(b.velocity.x()), n(b.velocity.y()), n(b.velocity.z()), n(b.contact_stiffness), n(d.dt), "2",
+             "symplectic_euler", engines, "random",
+             std::to_string(d.scene.trampolines.size()) + " nets, drawn with seed " + std::to_string(seed)});
     }
     return {scenes.str(), cases.str()};
 }
@@ -176,7 +176,8 @@ RandomValidation write_random_tables(const std::filesystem::path& out, const Ran
                 checks << "# " << name << " " << job.engine << " " << d.metric << ": no check: " << d.why << "\n";
                 continue;
             }
-            checks << csv::format_row({name, d.metric, "converged", job.engine, n(*d.tolerance), std::string(kind_name(d.kind))});
+            checks << csv::format_row(
+                {name, d.metric, "converged", job.engine, n(*d.tolerance), std::string(kind_name(d.kind))});
         }
     }
     csv::write_text_atomic(output_path(folder, {"checks.csv"}), checks.str());
@@ -189,8 +190,8 @@ RandomValidation write_random_tables(const std::filesystem::path& out, const Ran
             validation.limits.push_back({cases[job.index]->name, job.engine, d.metric, d.kind, d.truth, d.truth_error,
                                          *d.limit, *d.limit_distance});
             const EngineLimit& l = validation.limits.back();
-            rows.push_back({l.case_name, l.engine, l.metric, std::string(kind_name(l.kind)), n(l.truth), n(l.truth_error),
-                            n(l.limit), n(l.distance)});
+            rows.push_back({l.case_name, l.engine, l.metric, std::string(kind_name(l.kind)), n(l.truth),
+                            n(l.truth_error), n(l.limit), n(l.distance)});
         }
     csv::write_file_atomic(output_path(folder, {"limits.csv"}),
                            {"case", "engine", "metric", "kind", "truth", "truth_error", "limit", "distance"}, rows);
@@ -222,15 +223,16 @@ std::string random_summary(const std::vector<CheckResult>& results, const std::v
     };
     std::map<std::pair<std::string, std::string>, Worst> worst;
     for (const auto& r : results) {
-        if (r.spec.reference != "converged" || (r.status != CheckStatus::pass && r.status != CheckStatus::fail)) continue;
+        if (r.spec.reference != "converged" || (r.status != CheckStatus::pass && r.status != CheckStatus::fail))
+            continue;
         const std::string family = family_of(r.spec.metric);
         Worst& w = worst[{r.spec.candidate, family}];
         if (r.difference > w.difference) w = {r.difference, r.spec.tolerance, r.spec.id(), r.spec.kind};
     }
     for (const auto& [key, w] : worst)
-        s << "largest " << key.first << " " << key.second << ": " << csv::format_number(w.difference) << " (" << kind_name(w.kind)
-          << "), " << csv::format_number(w.tolerance > 0 ? w.difference / w.tolerance : 0) << " of its tolerance, "
-          << w.check << "\n";
+        s << "largest " << key.first << " " << key.second << ": " << csv::format_number(w.difference) << " ("
+          << kind_name(w.kind) << "), " << csv::format_number(w.tolerance > 0 ? w.difference / w.tolerance : 0)
+          << " of its tolerance, " << w.check << "\n";
     // Where each engine converges, per family, against the truth and against where the model
     // converges on the same ladder: the second is the law difference, whatever the dt.
     for (const bool against_model : {false, true}) {
@@ -247,8 +249,9 @@ std::string random_summary(const std::vector<CheckResult>& results, const std::v
         for (auto& [key, family] : by_family) {
             std::sort(family.begin(), family.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
             const auto& [largest, where] = family.back();
-            s << "converged " << key.first << " " << key.second << (against_model ? " against converged model: " : " against the truth: ")
-              << "largest " << csv::format_number(largest) << " (" << kind_name(where->kind) << "), median "
+            s << "converged " << key.first << " " << key.second
+              << (against_model ? " against converged model: " : " against the truth: ") << "largest "
+              << csv::format_number(largest) << " (" << kind_name(where->kind) << "), median "
               << csv::format_number(family[family.size() / 2].first) << " of " << family.size() << ", "
               << where->case_name << "/" << where->metric << "\n";
         }

@@ -38,7 +38,7 @@ struct RandomOptions {
     int count = 20;
     std::uint64_t seed = 1;
     int threads = 1;
-    Progress* progress = nullptr;   // told of each truth run and tolerance derivation
+    Progress* progress = nullptr;  // told of each truth run and tolerance derivation
 };
 
 // The drawn tables as text: scenes.csv and cases.csv (deterministic for a seed).
@@ -55,15 +55,15 @@ struct EngineLimit {
     std::string case_name, engine, metric;
     CheckKind kind = CheckKind::abs;
     double truth = 0, truth_error = 0, limit = 0;
-    double distance = 0;   // |limit − truth|, over |truth| for kind rel
+    double distance = 0;  // |limit − truth|, over |truth| for kind rel
 };
 
 // The model's limit on the same case and metric, or nullptr.
 const EngineLimit* law_reference(const std::vector<EngineLimit>& limits, const EngineLimit& l);
 
 struct RandomValidation {
-    std::filesystem::path folder;       // OUT/random
-    std::vector<EngineLimit> limits;    // also in OUT/random/limits.csv
+    std::filesystem::path folder;  // OUT/random
+    std::vector<EngineLimit> limits;  // also in OUT/random/limits.csv
 };
 
 // Draws the scenes into OUT/random/, computes their truth (cached in OUT/converged), derives every

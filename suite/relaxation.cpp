@@ -15,8 +15,9 @@ double kinetic_energy(const Scene& scene, const State& s) {
     for (const auto& t : scene.trampolines) {
         const int nodes = t.node_count();
         energy += 0.5 * t.node_mass *
-                  (s.velocity.x.segment(offset, nodes).square() + s.velocity.y.segment(offset, nodes).square() +
-                   s.velocity.z.segment(offset, nodes).square()).sum();
+            (s.velocity.x.segment(offset, nodes).square() + s.velocity.y.segment(offset, nodes).square() +
+             s.velocity.z.segment(offset, nodes).square())
+                .sum();
         offset += nodes;
     }
     if (scene.ball) energy += 0.5 * scene.ball->mass * s.ball_velocity.squaredNorm();

@@ -13,8 +13,8 @@ namespace tramp {
 struct RelaxationResult {
     bool converged = false;
     long steps = 0;
-    double max_speed = 0;   // m/s, after the last step
-    bool ball_left_the_net = false;   // stopped: the ball was out of contact for 1 s
+    double max_speed = 0;  // m/s, after the last step
+    bool ball_left_the_net = false;  // stopped: the ball was out of contact for 1 s
     // stopped: a speed went non-finite or the energy ran away (energy_ran_away), checked every
     // 256 steps: the step is unstable. Kinetic damping only removes energy, so a stable engine's
     // total never rises far above its start.

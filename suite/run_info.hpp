@@ -15,12 +15,12 @@
 namespace tramp {
 
 struct RunInfo {
-    std::string command;          // the tramp command line
-    std::string date_utc;         // ISO 8601
-    std::string git_commit;       // of the source tree, "unknown" when git cannot tell
-    std::string bullet_version;   // "none" when built without Bullet
-    std::string mujoco_version;   // "none" when built without MuJoCo
-    std::string overrides;        // the --set values in effect (overrides_text), empty for none
+    std::string command;  // the tramp command line
+    std::string date_utc;  // ISO 8601
+    std::string git_commit;  // of the source tree, "unknown" when git cannot tell
+    std::string bullet_version;  // "none" when built without Bullet
+    std::string mujoco_version;  // "none" when built without MuJoCo
+    std::string overrides;  // the --set values in effect (overrides_text), empty for none
 };
 
 RunInfo current_run_info(const std::string& command, const std::vector<Override>& overrides = {});

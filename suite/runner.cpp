@@ -38,8 +38,9 @@ Sample sample_of(const Engine& engine) {
     const State& s = engine.state();
     const ContactCount contacts = engine.contacts();
     const bool behind = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
-    return {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline,
-            energy(engine.scene(), s).total(), behind};
+    return {s.time,         s.ball_position,           s.ball_velocity,
+            contacts.nodes, contacts.first_trampoline, energy(engine.scene(), s).total(),
+            behind};
 }
 
 // A stage that threw while it ran: a blow-up names its time.
@@ -67,7 +68,8 @@ bool failed_to_start(const EngineResult& result) {
 
 void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, const Stages& stages,
                                   EngineResult& result) {
-    auto relaxed = [&](const Scene& problem, const std::string& stage, const char* what) -> std::optional<StaticMeasures> {
+    auto relaxed = [&](const Scene& problem, const std::string& stage,
+                       const char* what) -> std::optional<StaticMeasures> {
         if (failed_to_start(result)) return std::nullopt;
         auto engine = build_engine(engine_name, problem, c.run, what, result);
         if (!engine) return std::nullopt;
@@ -76,13 +78,15 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             const double time = engine->state().time;
             if (r.diverged) {
                 std::ostringstream message;
-                message << "at t = " << time << " s the relaxation blew up (a speed went non-finite or the energy ran away after "
-                        << r.steps << " steps)";
+                message << "at t = " << time
+                        << " s the relaxation blew up (a speed went non-finite or the energy ran away after " << r.steps
+                        << " steps)";
                 result.failures.push_back({stage, time, message.str()});
                 return std::nullopt;
             }
             if (r.ball_left_the_net) {
-                result.notes.push_back(std::string(what) + ": no resting state, the ball left the net during relaxation");
+                result.notes.push_back(std::string(what) +
+                                       ": no resting state, the ball left the net during relaxation");
                 return std::nullopt;
             }
             if (!r.converged) {
@@ -99,7 +103,8 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
         }
     };
     if (stages.rest)
-        if (auto rest = relaxed(rest_problem(c.scene), "rest", "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+        if (auto rest = relaxed(rest_problem(c.scene), "rest", "rest_sag"))
+            result.metrics.push_back({"rest_sag", rest->sag});
     if (!stages.loaded) return;
     std::string why;
     if (const auto loaded = loaded_problem(c.scene, &why)) {
@@ -155,7 +160,8 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         if (!frame && !snapshot) return;
         cost.pause();
         if (frame) frames->write(engine->state());
-        if (snapshot) result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
+        if (snapshot)
+            result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
         cost.resume();
     };
     // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
@@ -220,7 +226,8 @@ void preflight(const CaseSpec& c, const std::string& engine) {
     }
 }
 
-EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record, const Stages& stages) {
+EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record,
+                        const Stages& stages) {
     EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene)};
     if (!result.unsupported.empty()) return result;
     if (engine == "exact") {
@@ -286,7 +293,8 @@ std::string format_failure(const FailureRow& f) {
 
 void write_failures(const std::filesystem::path& out, const std::vector<FailureRow>& failures) {
     std::vector<std::vector<std::string>> rows;
-    for (const auto& f : failures) rows.push_back({f.case_name, f.engine, f.stage, csv::format_number(f.time), f.message});
+    for (const auto& f : failures)
+        rows.push_back({f.case_name, f.engine, f.stage, csv::format_number(f.time), f.message});
     std::filesystem::create_directories(out);
     csv::write_file_atomic(output_path(out, {"failures.csv"}), {"case", "engine", "stage", "time", "message"}, rows);
 }

@@ -29,19 +29,19 @@ struct Snapshot {
 // `dynamic` (every other metric).
 struct Failure {
     std::string stage;
-    double time = 0;        // simulated time when it happened (s); 0 when nothing ran
-    std::string message;    // one line
+    double time = 0;  // simulated time when it happened (s); 0 when nothing ran
+    std::string message;  // one line
 };
 
 struct EngineResult {
     std::string case_name;
     std::string engine;
     Metrics metrics;
-    long samples = 0;                 // samples the dynamic run observed (0: none ran); its ball.csv is
-                                      // written during the run when RecordOptions::out is set
+    long samples = 0;  // samples the dynamic run observed (0: none ran); its ball.csv is
+        // written during the run when RecordOptions::out is set
     std::vector<Snapshot> snapshots;  // at 0, ¼, ½, ¾ and the end of a dynamic run
-    std::vector<std::string> notes;   // metrics that are not defined for this case, and why
-    std::vector<Failure> failures;    // stages that failed, in the order they ran
+    std::vector<std::string> notes;  // metrics that are not defined for this case, and why
+    std::vector<Failure> failures;  // stages that failed, in the order they ran
     // The model's stability estimate refused the case's dt (the job's only metric is then
     // `refused` = 1 and its failure is at stage `start`).
     bool refused = false;
@@ -57,8 +57,8 @@ struct Stages {
 
 // What a dynamic run writes besides its result, as it goes.
 struct RecordOptions {
-    int frame_stride = 0;              // every K-th step as VTK (0: none)
-    std::filesystem::path out;         // OUT/<case>/<engine>/ball.csv and frames/; empty: neither
+    int frame_stride = 0;  // every K-th step as VTK (0: none)
+    std::filesystem::path out;  // OUT/<case>/<engine>/ball.csv and frames/; empty: neither
 };
 
 // The engines a case runs: its `engines` column, or `forced` when not empty.

@@ -13,7 +13,7 @@ namespace tramp {
 // Shard K of N: every N-th selected case starting at the K-th, in cases.csv order, so the slices
 // stay fixed as results come and go and together hold every case exactly once.
 struct Shard {
-    int index = 1, count = 1;   // 1 ≤ index ≤ count
+    int index = 1, count = 1;  // 1 ≤ index ≤ count
 };
 
 // "K/N" with 1 ≤ K ≤ N; empty text is the whole (1/1). InputError naming --shard otherwise.

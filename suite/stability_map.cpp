@@ -13,14 +13,14 @@ namespace tramp {
 bool runs_stably(const CaseSpec& c, double dt) {
     RunSettings run = c.run;
     run.dt = dt;
-    run.enforce_stability_estimate = false;   // the point is to look past the estimate
+    run.enforce_stability_estimate = false;  // the point is to look past the estimate
     try {
         ModelEngine engine(c.scene, run);
         const double e0 = energy(c.scene, engine.state()).total();
         const long steps = std::lround(c.run.duration / dt);
         for (long k = 1; k <= steps; ++k) {
             engine.step();
-            if (k % 16 != 0 && k != steps) continue;   // a blow-up grows by orders within 16 steps
+            if (k % 16 != 0 && k != steps) continue;  // a blow-up grows by orders within 16 steps
             const double e = energy(c.scene, engine.state()).total();
             if (!std::isfinite(e) || e > e0 + 0.1 * std::abs(e0)) return false;
         }
@@ -34,7 +34,8 @@ StabilityPoint measure_stability(const CaseSpec& spec, const std::string& integr
     CaseSpec c = spec;
     c.run.integrator = integrator;
     c.run.duration = duration;
-    StabilityPoint p{spec.name, integrator, spec.scene.ball ? spec.scene.ball->contact_stiffness : 0.0, spec.run.dt, duration};
+    StabilityPoint p{spec.name, integrator, spec.scene.ball ? spec.scene.ball->contact_stiffness : 0.0, spec.run.dt,
+                     duration};
     p.dt_estimate = make_integrator(integrator)->dt_limit(c.scene, duration);
     // No estimate (implicit_euler without dashpots or contact): start from the case's dt.
     const double start = std::isfinite(p.dt_estimate) ? p.dt_estimate : spec.run.dt;
@@ -103,8 +104,8 @@ void write_stability_map(const std::filesystem::path& path, const std::vector<St
                         csv::format_number(p.duration), csv::format_number(p.dt_estimate),
                         csv::format_number(p.dt_largest_stable), csv::format_number(p.ratio()), p.capped ? "1" : "0"});
     csv::write_file_atomic(path,
-                           {"case", "integrator", "contact_stiffness", "dt", "duration", "dt_estimate", "dt_largest_stable",
-                            "ratio", "capped"},
+                           {"case", "integrator", "contact_stiffness", "dt", "duration", "dt_estimate",
+                            "dt_largest_stable", "ratio", "capped"},
                            rows);
 }
 

@@ -15,12 +15,12 @@ namespace tramp {
 
 struct StabilityPoint {
     std::string case_name, integrator;
-    double contact_stiffness = 0;   // N/m (0 without a ball)
-    double dt = 0;                  // s, the case's own dt
-    double duration = 0;            // s, of every trial run
-    double dt_estimate = 0;         // s, what the model refuses above (for a run of `duration`)
-    double dt_largest_stable = 0;   // s, by bisection to 1%
-    bool capped = false;            // still stable at the largest dt tried: a lower bound
+    double contact_stiffness = 0;  // N/m (0 without a ball)
+    double dt = 0;  // s, the case's own dt
+    double duration = 0;  // s, of every trial run
+    double dt_estimate = 0;  // s, what the model refuses above (for a run of `duration`)
+    double dt_largest_stable = 0;  // s, by bisection to 1%
+    bool capped = false;  // still stable at the largest dt tried: a lower bound
     double ratio() const { return dt_estimate > 0 ? dt_largest_stable / dt_estimate : 0; }
 };
 

@@ -20,8 +20,8 @@ Scene rest_problem(const Scene& scene);
 std::optional<Scene> loaded_problem(const Scene& scene, std::string* why = nullptr);
 
 struct StaticMeasures {
-    double sag = 0;           // smallest node displacement along the plate normal (m, negative = down)
-    double ball_height = 0;   // ball centre along the normal from the plate centre (m)
+    double sag = 0;  // smallest node displacement along the plate normal (m, negative = down)
+    double ball_height = 0;  // ball centre along the normal from the plate centre (m)
 };
 
 StaticMeasures measure_static(const Scene& problem, const State& equilibrium);

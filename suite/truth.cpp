@@ -54,8 +54,9 @@ double ladder_step(const Scene& scene) {
     double omega2 = 0;
     const double contact = scene.ball ? scene.ball->contact_stiffness : 0.0;
     for (const auto& t : scene.trampolines)
-        omega2 = std::max(omega2, (8 * t.stiffness * std::max(1.0, std::abs(1 - t.rest_length / t.spacing)) + 2 * contact) /
-                                      t.node_mass);
+        omega2 = std::max(
+            omega2,
+            (8 * t.stiffness * std::max(1.0, std::abs(1 - t.rest_length / t.spacing)) + 2 * contact) / t.node_mass);
     if (scene.ball) omega2 = std::max(omega2, 2 * contact / scene.ball->mass);
     const double resolution = omega2 > 0 ? 2 * std::sqrt(2.0) / std::sqrt(omega2) : 1e300;
     const double limit = std::min(resolution, 0.5 * kLadderDivisor * make_integrator("rk4")->dt_limit(scene));

@@ -15,9 +15,9 @@
 namespace tramp {
 
 struct Verdict {
-    std::vector<CheckResult> outcomes;   // the checks of the cases, in checks.csv order
-    std::vector<FailureRow> failures;    // failed jobs; a refusal a check expects is left out
-    int failed_checks = 0;               // not passed: FAIL, MISSING and UNPREDICTABLE
+    std::vector<CheckResult> outcomes;  // the checks of the cases, in checks.csv order
+    std::vector<FailureRow> failures;  // failed jobs; a refusal a check expects is left out
+    int failed_checks = 0;  // not passed: FAIL, MISSING and UNPREDICTABLE
     bool passed() const { return failed_checks == 0 && failures.empty(); }
 };
 

@@ -12,7 +12,8 @@ namespace {
 
 std::string header(const std::string& title, double time) {
     std::ostringstream s;
-    s << "# vtk DataFile Version 3.0\n" << title << " t=" << csv::format_number(time) << " s\nASCII\nDATASET POLYDATA\n";
+    s << "# vtk DataFile Version 3.0\n"
+      << title << " t=" << csv::format_number(time) << " s\nASCII\nDATASET POLYDATA\n";
     return s.str();
 }
 
@@ -23,7 +24,8 @@ std::string nets_polydata(const Scene& scene, const NodeArrays& p, double time) 
     s << header("trampoline nets", time);
     s << "POINTS " << p.size() << " double\n";
     for (int i = 0; i < p.size(); ++i)
-        s << csv::format_number(p.x[i]) << ' ' << csv::format_number(p.y[i]) << ' ' << csv::format_number(p.z[i]) << '\n';
+        s << csv::format_number(p.x[i]) << ' ' << csv::format_number(p.y[i]) << ' ' << csv::format_number(p.z[i])
+          << '\n';
     int links = 0;
     for (const auto& t : scene.trampolines) links += t.link_count();
     s << "LINES " << links << ' ' << 3 * links << '\n';
@@ -46,8 +48,10 @@ std::string nets_polydata(const Scene& scene, const NodeArrays& p, double time) 
 std::string ball_polydata(const Vec3& c, double radius, double time) {
     std::ostringstream s;
     s << header("ball", time);
-    s << "POINTS 1 double\n" << csv::format_number(c.x()) << ' ' << csv::format_number(c.y()) << ' ' << csv::format_number(c.z()) << '\n';
-    s << "VERTICES 1 2\n1 0\nPOINT_DATA 1\nSCALARS radius double 1\nLOOKUP_TABLE default\n" << csv::format_number(radius) << '\n';
+    s << "POINTS 1 double\n"
+      << csv::format_number(c.x()) << ' ' << csv::format_number(c.y()) << ' ' << csv::format_number(c.z()) << '\n';
+    s << "VERTICES 1 2\n1 0\nPOINT_DATA 1\nSCALARS radius double 1\nLOOKUP_TABLE default\n"
+      << csv::format_number(radius) << '\n';
     return s.str();
 }
 

@@ -72,7 +72,7 @@ protected:
     }
     ::testing::AssertionResult no_temp_files() const { return no_temp_files(out_); }
 
-    ::tramp::test::TempFolder folder_;   // removed with the fixture
+    ::tramp::test::TempFolder folder_;  // removed with the fixture
     fs::path dir_, out_;
 };
 

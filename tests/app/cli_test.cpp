@@ -69,7 +69,8 @@ TEST_F(CliValidate, AnUnpredictableCheckFailsValidationAndIsNotBlessed) {
     EXPECT_NE(read_text(out_ / "metrics.csv").find("fine,converged,apex_1,"), std::string::npos);
     const auto truth = lines_of(read_text(out_ / "truth.csv"));
     ASSERT_FALSE(truth.empty());
-    EXPECT_TRUE(truth[0].starts_with("case,metric,value,error_estimate,observed_order,predictable,reason,")) << truth[0];
+    EXPECT_TRUE(truth[0].starts_with("case,metric,value,error_estimate,observed_order,predictable,reason,"))
+        << truth[0];
     EXPECT_NE(read_text(out_ / "checks.csv").find(",UNPREDICTABLE,no apex_2 in any converged run"), std::string::npos);
     // Without the row, validation passes, and the cached truth is reused.
     write(dir_ / "cases" / "checks.csv",
@@ -95,7 +96,8 @@ TEST_F(CliRun, UncomputableLoadedSagIsExplained) {
     for (const std::string engine : {"model", "exact"}) {
         bool noted = false;
         for (const auto& line : lines_of(o.err))
-            noted |= line.find("tiny_drop " + engine) != std::string::npos && line.find("loaded_sag") != std::string::npos;
+            noted |=
+                line.find("tiny_drop " + engine) != std::string::npos && line.find("loaded_sag") != std::string::npos;
         EXPECT_TRUE(noted) << "no note on " << engine << "'s missing loaded_sag; stderr: \"" << o.err << "\"";
     }
 }
@@ -132,9 +134,9 @@ TEST_F(CliRun, FramesWritesEveryKthStepWithItsTime) {
 struct BadTable {
     std::string name;
     std::string scenes, cases;
-    std::string file;       // scenes.csv or cases.csv
-    std::string location;   // ":line:column:" (or ": " for a file that cannot be read)
-    std::string what;       // another piece the message must contain
+    std::string file;  // scenes.csv or cases.csv
+    std::string location;  // ":line:column:" (or ": " for a file that cannot be read)
+    std::string what;  // another piece the message must contain
 };
 
 void PrintTo(const BadTable& b, std::ostream* os) { *os << b.name; }
@@ -151,8 +153,8 @@ const std::vector<BadTable> kBadTables = {
     {"duplicate_case", kScenes, "case,scene,duration\ntiny_drop,tiny,0.05\ntiny_drop,tiny,0.05\n", "cases.csv",
      ":3:1:", "tiny_drop"},
     {"unknown_scene", kScenes, "case,scene,duration\ntiny_drop,huge,0.05\n", "cases.csv", ":2:11:", "huge"},
-    {"negative_ball_mass", kScenes, kCaseHead + "ball_mass\ntiny_drop,tiny,0.05,-1\n", "cases.csv", ":2:21:",
-     "ball_mass"},
+    {"negative_ball_mass", kScenes, kCaseHead + "ball_mass\ntiny_drop,tiny,0.05,-1\n", "cases.csv",
+     ":2:21:", "ball_mass"},
     {"node_mass_zero", "scene,n,node_mass\ntiny,3,0\n", kCases, "scenes.csv", ":2:8:", "node_mass"},
     {"node_mass_negative", "scene,n,node_mass\ntiny,3,-0.1\n", kCases, "scenes.csv", ":2:8:", "node_mass"},
     {"n_below_three", "scene,n\ntiny,2\n", kCases, "scenes.csv", ":2:6:", "n"},
@@ -160,10 +162,9 @@ const std::vector<BadTable> kBadTables = {
     {"dt_zero", kScenes, kCaseHead + "dt\ntiny_drop,tiny,0.05,0\n", "cases.csv", ":2:21:", "dt"},
     {"dt_negative", kScenes, kCaseHead + "dt\ntiny_drop,tiny,0.05,-1e-3\n", "cases.csv", ":2:21:", "dt"},
     {"duration_zero", kScenes, "case,scene,duration\ntiny_drop,tiny,0\n", "cases.csv", ":2:16:", "duration"},
-    {"unknown_engine", kScenes, kCaseHead + "engines\ntiny_drop,tiny,0.05,model;warp\n", "cases.csv", ":2:21:",
-     "warp"},
-    {"unknown_integrator", kScenes, kCaseHead + "integrator\ntiny_drop,tiny,0.05,rk99\n", "cases.csv", ":2:21:",
-     "rk99"},
+    {"unknown_engine", kScenes, kCaseHead + "engines\ntiny_drop,tiny,0.05,model;warp\n", "cases.csv", ":2:21:", "warp"},
+    {"unknown_integrator", kScenes, kCaseHead + "integrator\ntiny_drop,tiny,0.05,rk99\n", "cases.csv",
+     ":2:21:", "rk99"},
     {"empty_case_cell", kScenes, "case,scene,duration\n,tiny,0.05\n", "cases.csv", ":2:1:", "case"},
     {"empty_scene_cell", kScenes, "case,scene,duration\ntiny_drop,,0.05\n", "cases.csv", ":2:11:", "scene"},
     {"missing_scenes_file", "", kCases, "scenes.csv", ": ", "cannot open"},
@@ -194,7 +195,9 @@ class CliUsage : public CliTest {};
 // Euler needs dt below ≈ 4.5e-4 s; the table's 1e-4 is fine, --set dt=2e-3 is not.
 TEST_F(CliUsage, UnstableDtIsRefusedWithTheEstimateAndASuggestion) {
     // The ball pressed into the net: a ball that cannot reach it within the run would not count.
-    tables(kScenes, "case,scene,ball_radius,ball_z,contact_stiffness,dt,duration,engines\nstiff,tiny,0.5,0.45,1e6,1e-4,0.01,model\n");
+    tables(kScenes,
+           "case,scene,ball_radius,ball_z,contact_stiffness,dt,duration,engines\nstiff,tiny,0.5,0.45,1e6,1e-4,0.01,"
+           "model\n");
     const Outcome o = run("--set dt=2e-3");
     EXPECT_TRUE(bad_input(o, {"stability estimate"}));
     EXPECT_TRUE(out_is_clean());

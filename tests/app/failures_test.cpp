@@ -30,7 +30,8 @@ protected:
 };
 
 TEST_F(Failures, ARefusedJobFailsItsChecksWithTheReasonAndTheOthersStillRun) {
-    const Outcome o = validate(kChecksHead + "tiny_drop,rest_sag,exact,model,1e-8,abs\nstiff,rest_sag,exact,model,1e-8,abs\n");
+    const Outcome o =
+        validate(kChecksHead + "tiny_drop,rest_sag,exact,model,1e-8,abs\nstiff,rest_sag,exact,model,1e-8,abs\n");
     EXPECT_EQ(o.status, 1) << o.out << o.err;
     EXPECT_NE(o.out.find("FAILED  stiff model start"), std::string::npos) << o.out;
 
@@ -44,8 +45,9 @@ TEST_F(Failures, ARefusedJobFailsItsChecksWithTheReasonAndTheOthersStillRun) {
     bool tiny_passed = false, stiff_missing = false;
     for (const auto& line : lines_of(checks)) {
         tiny_passed |= line.starts_with("tiny_drop,rest_sag,exact,model,") && line.find(",PASS") != std::string::npos;
-        stiff_missing |= line.starts_with("stiff,rest_sag,exact,model,") && line.find(",MISSING,") != std::string::npos &&
-                         line.find("exceeds the stability estimate") != std::string::npos;
+        stiff_missing |= line.starts_with("stiff,rest_sag,exact,model,") &&
+            line.find(",MISSING,") != std::string::npos &&
+            line.find("exceeds the stability estimate") != std::string::npos;
     }
     EXPECT_TRUE(tiny_passed) << checks;
     EXPECT_TRUE(stiff_missing) << checks;

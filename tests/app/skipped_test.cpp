@@ -18,7 +18,8 @@ class Skipped : public CliTest {};
 
 TEST_F(Skipped, ValidateSkipsTheChecksOfAnEngineThatCannotBuildTheScene) {
     tables(kBigScene, kBigCase);
-    write(dir_ / "cases" / "checks.csv", "case,metric,reference,candidate,tolerance,kind\nbig_drop,max_energy_gain,0,mujoco,0.2,max\n");
+    write(dir_ / "cases" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\nbig_drop,max_energy_gain,0,mujoco,0.2,max\n");
     const Outcome o = tramp("validate --cases '" + cases_dir() + "' --out '" + out_.string() + "'");
     EXPECT_EQ(o.status, 0) << o.out << o.err;
     EXPECT_NE(o.out.find("SKIPPED  big_drop  max_energy_gain  0 -> mujoco"), std::string::npos) << o.out;
@@ -26,7 +27,8 @@ TEST_F(Skipped, ValidateSkipsTheChecksOfAnEngineThatCannotBuildTheScene) {
 
     const auto checks = lines_of(read_text(out_ / "checks.csv"));
     ASSERT_EQ(checks.size(), 2u);
-    EXPECT_NE(checks[1].find(",SKIPPED,\"mujoco cannot run this case: MuJoCo 2.2.2 cannot build this scene"), std::string::npos)
+    EXPECT_NE(checks[1].find(",SKIPPED,\"mujoco cannot run this case: MuJoCo 2.2.2 cannot build this scene"),
+              std::string::npos)
         << checks[1];
     EXPECT_NE(checks[1].find("2 GB"), std::string::npos) << checks[1];
     // Not a failure of anything judged: failures.csv has its header only.

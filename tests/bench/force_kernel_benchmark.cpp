@@ -12,9 +12,12 @@ namespace {
 
 BenchBall ball_of(benchmark::State& bench) {
     switch (bench.range(1)) {
-        case 0: return BenchBall::none;
-        case 1: return BenchBall::in_contact;
-        default: return BenchBall::above;
+        case 0:
+            return BenchBall::none;
+        case 1:
+            return BenchBall::in_contact;
+        default:
+            return BenchBall::above;
     }
 }
 
@@ -28,7 +31,8 @@ void ForceEvaluation(benchmark::State& bench) {
         model.evaluate(state, forces);
         benchmark::DoNotOptimize(forces.node.z.data());
     }
-    bench.counters["node_evaluations/s"] = benchmark::Counter(double(s.total_nodes()), benchmark::Counter::kIsIterationInvariantRate);
+    bench.counters["node_evaluations/s"] =
+        benchmark::Counter(double(s.total_nodes()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void SymplecticEulerStep(benchmark::State& bench) {
@@ -37,7 +41,8 @@ void SymplecticEulerStep(benchmark::State& bench) {
     run.dt = 1e-4;
     ModelEngine engine(s, run);
     for (auto _ : bench) engine.step();
-    bench.counters["node_steps/s"] = benchmark::Counter(double(s.total_nodes()), benchmark::Counter::kIsIterationInvariantRate);
+    bench.counters["node_steps/s"] =
+        benchmark::Counter(double(s.total_nodes()), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 BENCHMARK(ForceEvaluation)->ArgsProduct({{7, 31, 101, 301}, {0, 1, 2}});

@@ -41,7 +41,7 @@ TEST(ContactPhases, AFlightShorterThanMinFlightIsChatter) {
     const auto phases = phases_of(contact_flight_contact(3), 1.0, 3.5);
     ASSERT_EQ(phases.size(), 2u);
     EXPECT_TRUE(phases[0].contact);
-    EXPECT_EQ(phases[0].end, 9u);   // one phase across the chatter
+    EXPECT_EQ(phases[0].end, 9u);  // one phase across the chatter
 }
 
 TEST(ContactPhases, AFlightOfExactlyMinFlightInRoundedTimesIsAFlight) {

@@ -14,7 +14,7 @@ TEST(NodeArrays, AllFiniteFindsAnyNanOrInfinityInEveryAxisAndPosition) {
     NodeArrays arrays;
     arrays.resize(11);
     arrays.set_zero();
-    arrays.x[3] = 1e308;   // huge but finite
+    arrays.x[3] = 1e308;  // huge but finite
     arrays.y[9] = -1e-320;  // subnormal
     EXPECT_TRUE(arrays.all_finite());
     for (int axis = 0; axis < 3; ++axis)

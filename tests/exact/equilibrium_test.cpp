@@ -51,7 +51,8 @@ TEST(Equilibrium, LoadedBallRestsInTheCellItStartsOver) {
     EXPECT_GT(c.x(), 0.0);
     EXPECT_LT(c.x(), 0.5);
     EXPECT_NEAR(c.x(), c.y(), 1e-9);
-    EXPECT_LT(measure_static(problem, r.state).sag, measure_static(rest_problem(problem), solve_equilibrium(rest_problem(problem)).state).sag);
+    EXPECT_LT(measure_static(problem, r.state).sag,
+              measure_static(rest_problem(problem), solve_equilibrium(rest_problem(problem)).state).sag);
 }
 
 TEST(Equilibrium, NoLoadedProblemWithoutABallOrOnATiltedNet) {

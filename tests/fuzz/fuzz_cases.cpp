@@ -85,14 +85,13 @@ bool inside(const fs::path& path, const fs::path& out) {
 // Every path a run, validate or sweep of case `c` on `engine` writes under OUT (suite/runner.cpp,
 // suite/vtk_frames.cpp, suite/sweep.cpp), must be inside OUT: joined naively, and by output_path.
 void check_output_paths(const tramp::CaseSpec& c, const std::string& engine) {
-    const fs::path out = folder() / "out";   // never created: the paths are only looked at
-    const std::vector<std::vector<std::string>> written = {
-        {c.name, engine, "ball.csv"},
-        {c.name, engine, "snapshots.csv"},
-        {c.name, engine, "frames", "nets_000000.vtk"},
-        {c.name, engine, "frames", "ball.vtk.series"},
-        {"converged", c.name, engine + ".csv"},
-        {"converged", c.name, engine + "_z.csv"}};
+    const fs::path out = folder() / "out";  // never created: the paths are only looked at
+    const std::vector<std::vector<std::string>> written = {{c.name, engine, "ball.csv"},
+                                                           {c.name, engine, "snapshots.csv"},
+                                                           {c.name, engine, "frames", "nets_000000.vtk"},
+                                                           {c.name, engine, "frames", "ball.vtk.series"},
+                                                           {"converged", c.name, engine + ".csv"},
+                                                           {"converged", c.name, engine + "_z.csv"}};
     for (const auto& parts : written) {
         fs::path naive = out;
         for (const auto& part : parts) naive /= part;
@@ -205,9 +204,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             for (const auto& c : checks) {
                 if (!(c.tolerance >= 0)) bug("negative or NaN tolerance accepted", c.id());
                 if (c.stated && !std::isfinite(*c.stated)) bug("a stated figure that is not finite", c.id());
-                if (c.stated && c.kind == CheckKind::rel && *c.stated == 0) bug("a relative check against a stated 0", c.id());
+                if (c.stated && c.kind == CheckKind::rel && *c.stated == 0)
+                    bug("a relative check against a stated 0", c.id());
                 for (const auto& e : tramp::engines_of(c))
-                    if (std::find(engines.begin(), engines.end(), e) == engines.end()) bug("a check reads an unknown engine", e);
+                    if (std::find(engines.begin(), engines.end(), e) == engines.end())
+                        bug("a check reads an unknown engine", e);
                 // Judged without any result: every check is missing a value, with a one-line reason.
                 const tramp::CheckResult r = tramp::evaluate_check(c, {}, {});
                 if (r.status != CheckStatus::missing || r.passed()) bug("a check passed without a value", c.id());
@@ -216,7 +217,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             std::vector<const tramp::CaseSpec*> cases;
             for (const auto& c : library.cases) cases.push_back(&c);
             for (const auto& job : tramp::validation_jobs(cases, checks))
-                if (std::find(engines.begin(), engines.end(), job.engine) == engines.end()) bug("a job on an unknown engine", job.engine);
+                if (std::find(engines.begin(), engines.end(), job.engine) == engines.end())
+                    bug("a job on an unknown engine", job.engine);
         }
     } catch (const tramp::InputError& e) {
         tramp_fuzz::require_one_line(e.what(), "tramp::InputError");

@@ -41,7 +41,8 @@ void check_positions(const tramp::csv::Table& table) {
     }
     if (table.header.empty() && !table.rows.empty()) bug("rows without a header");
     for (std::size_t i = 0; i < table.header.size(); ++i)
-        if (table.column(table.header[i].text) != static_cast<int>(i)) bug("column() misses a header name", table.header[i].text);
+        if (table.column(table.header[i].text) != static_cast<int>(i))
+            bug("column() misses a header name", table.header[i].text);
 }
 
 void check_numbers(const tramp::csv::Table& table) {
@@ -77,7 +78,8 @@ void check_round_trip(const tramp::csv::Table& table) {
     if (texts(back.header) != texts(table.header)) bug("header changed in a format_row round trip", text);
     if (back.rows.size() != table.rows.size()) bug("row count changed in a format_row round trip", text);
     for (std::size_t i = 0; i < table.rows.size(); ++i)
-        if (texts(back.rows[i].cells) != texts(table.rows[i].cells)) bug("row changed in a format_row round trip", text);
+        if (texts(back.rows[i].cells) != texts(table.rows[i].cells))
+            bug("row changed in a format_row round trip", text);
 }
 
 }  // namespace

@@ -33,9 +33,9 @@ double staggered_energy(const Scene& s, const ForceModel& model, const State& st
 }
 
 struct EnergyRun {
-    double max_plain_gain = -INFINITY;       // max (E − E0)/E0
-    double max_staggered_gain = -INFINITY;   // the same for the staggered energy
-    double max_deviation_first_half = 0, max_deviation_second_half = 0;   // |E − E0|/E0
+    double max_plain_gain = -INFINITY;  // max (E − E0)/E0
+    double max_staggered_gain = -INFINITY;  // the same for the staggered energy
+    double max_deviation_first_half = 0, max_deviation_second_half = 0;  // |E − E0|/E0
 };
 
 EnergyRun run_energy(const Scene& s, double dt, double duration) {
@@ -49,7 +49,8 @@ EnergyRun run_energy(const Scene& s, double dt, double duration) {
         engine.step();
         const double e = energy(s, engine.state()).total();
         run.max_plain_gain = std::max(run.max_plain_gain, (e - e0) / e0);
-        run.max_staggered_gain = std::max(run.max_staggered_gain, (staggered_energy(s, model, engine.state(), dt) - s0) / s0);
+        run.max_staggered_gain =
+            std::max(run.max_staggered_gain, (staggered_energy(s, model, engine.state(), dt) - s0) / s0);
         double& half = k <= steps / 2 ? run.max_deviation_first_half : run.max_deviation_second_half;
         half = std::max(half, std::abs(e - e0) / e0);
     }
@@ -63,7 +64,7 @@ TEST(Energy, UndampedContactFreeNetKeepsItsEnergyBounded) {
     s.trampolines[0].damping = 0;
     const EnergyRun run = run_energy(s, 1e-3, 20.0);
     EXPECT_LT(run.max_deviation_second_half, 1.5 * run.max_deviation_first_half);
-    EXPECT_LT(run.max_deviation_second_half, 1e-6);   // measured 5e-8 at dt = 1e-3 (O(ω·dt))
+    EXPECT_LT(run.max_deviation_second_half, 1e-6);  // measured 5e-8 at dt = 1e-3 (O(ω·dt))
 }
 
 TEST(Energy, DampedSceneNeverGainsEnergyAboveRoundOff) {

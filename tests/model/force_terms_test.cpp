@@ -28,7 +28,7 @@ public:
     }
 
 private:
-    double coefficient_;   // N·s/m
+    double coefficient_;  // N·s/m
 };
 
 // A net big enough that SymplecticEuler's automatic choice is the row sweep (kRowSweepNodes).
@@ -47,7 +47,7 @@ TEST(ForceTerms, AnAddedTermIsEvaluated) {
     Forces a, b;
     plain.evaluate(state, a);
     dragged.evaluate(state, b);
-    const int node = 3 + 7 * 3;   // a free node with a random velocity
+    const int node = 3 + 7 * 3;  // a free node with a random velocity
     // The drag is added to a sum of link forces of about 10 N, so the difference of the two sums
     // carries that sum's round-off (~1e-15 N), far below 1e-12 N and far below the 0.04 N drag.
     EXPECT_NEAR(b.node.z[node] - a.node.z[node], -0.5 * state.velocity.z[node], 1e-12);
@@ -64,7 +64,7 @@ TEST(ForceTerms, RowSweepRefusesATermItDoesNotRebuild) {
     const State before = state;
     SymplecticEuler forced_sweep(SymplecticEuler::Passes::row_sweep);
     EXPECT_THROW(forced_sweep.step(model, model.ball_inverse_mass(), state, 1e-4), std::logic_error);
-    EXPECT_TRUE((state.position.z == before.position.z).all());   // refused before moving anything
+    EXPECT_TRUE((state.position.z == before.position.z).all());  // refused before moving anything
 }
 
 TEST(ForceTerms, AutomaticPassesHonourATermTheSweepDoesNotKnow) {
@@ -104,7 +104,7 @@ TEST(ForceTerms, TwoThreadsEvaluatingOneModelEachGetTheOneThreadForces) {
         first.join();
         second.join();
         same = (got_a.node.z == expected_a.node.z).all() && (got_b.node.z == expected_b.node.z).all() &&
-               (got_a.node.x == expected_a.node.x).all() && (got_b.node.x == expected_b.node.x).all();
+            (got_a.node.x == expected_a.node.x).all() && (got_b.node.x == expected_b.node.x).all();
     }
     EXPECT_TRUE(same);
 }

@@ -47,7 +47,7 @@ TEST(Forces, OneLinkTensionIsSpringPlusDashpotAlongTheLink) {
     for (int neighbour : {1, 3, 5, 7}) {
         const Vec3 d = state.position.at(neighbour) - centre;  // towards the fixed neighbour
         const double length = d.norm();
-        const double rate = d.dot(-velocity) / length;            // dL/dt, the neighbour is at rest
+        const double rate = d.dot(-velocity) / length;  // dL/dt, the neighbour is at rest
         expected += (t.stiffness * (length - t.rest_length) + t.damping * rate) * d / length;
     }
     const ForceModel model(s);
@@ -67,7 +67,7 @@ TEST(Forces, ContactPushesNodesOutAndCountsTheRadiusItself) {
     BallSpec ball;
     ball.radius = 1.0;
     ball.contact_stiffness = 1000;
-    ball.position = Vec3(0, 0, 0.6);   // centre node 0.6 below the centre: 0.4 deep
+    ball.position = Vec3(0, 0, 0.6);  // centre node 0.6 below the centre: 0.4 deep
     s.ball = ball;
     const ForceModel model(s);
     State state = initial_state(s);

@@ -71,9 +71,9 @@ TEST(Geometry, OnlyNeighbourLinksPullAtTheFlatStart) {
     const double pull = t.stiffness * t.spacing;
     auto local_force = [&](int id) { return t.to_local(f.node.at(id) + t.translation); };
     EXPECT_TRUE(local_force(0).isApprox(Vec3(pull, pull, 0), 1e-12));
-    EXPECT_TRUE(local_force(3).isApprox(Vec3(0, pull, 0), 1e-12));     // bottom edge, ix = 3
+    EXPECT_TRUE(local_force(3).isApprox(Vec3(0, pull, 0), 1e-12));  // bottom edge, ix = 3
     EXPECT_TRUE(local_force(48).isApprox(Vec3(-pull, -pull, 0), 1e-12));
-    EXPECT_LT(local_force(24).norm(), 1e-12);                             // centre
+    EXPECT_LT(local_force(24).norm(), 1e-12);  // centre
     EXPECT_TRUE(local_force(6 + 7 * 3).isApprox(Vec3(-pull, 0, 0), 1e-12));  // right edge, iy = 3
 }
 

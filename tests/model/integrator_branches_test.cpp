@@ -43,7 +43,7 @@ TEST(ImplicitEulerRestLength, StepSolvesTheLinearisedBackwardEulerSystem) {
     };
     const Vec3 x0 = state.position.at(centre);
     Eigen::Matrix3d k;
-    const double h = 1e-6;   // m: central differences err by O(h²·F''') ≈ 1e-10 here
+    const double h = 1e-6;  // m: central differences err by O(h²·F''') ≈ 1e-10 here
     for (int axis = 0; axis < 3; ++axis) {
         const Vec3 e = h * Vec3::Unit(axis);
         k.col(axis) = -(force_at(x0 + e) - force_at(x0 - e)) / (2 * h);
@@ -72,7 +72,7 @@ TEST(ContactSubstep, InReachOfContactOneStepIsSubstepsVelocityVerletSteps) {
     const ForceModel model(s);
     const double dt = 1e-3;
     const int count = ContactSubstep::substeps(s, dt);
-    ASSERT_GT(count, 1);   // seed: ω_c·dt ≈ 1.05 → 11 substeps of ω_c·dt ≤ 0.1
+    ASSERT_GT(count, 1);  // seed: ω_c·dt ≈ 1.05 → 11 substeps of ω_c·dt ≤ 0.1
     State substepped = pressed_ball(s), by_hand = substepped;
     Forces f;
     model.count_contacts(substepped, f);
@@ -89,7 +89,7 @@ TEST(ContactSubstep, InReachOfContactOneStepIsSubstepsVelocityVerletSteps) {
 TEST(ContactSubstep, FarFromEveryNodeOneStepIsOneVelocityVerletStep) {
     const Scene s = test::seed_scene(true);
     const ForceModel model(s);
-    State far = initial_state(s), by_hand = far;   // ball 5 m above the net, at rest
+    State far = initial_state(s), by_hand = far;  // ball 5 m above the net, at rest
     ContactSubstep scheme;
     VelocityVerlet verlet;
     scheme.step(model, model.ball_inverse_mass(), far, 1e-3);

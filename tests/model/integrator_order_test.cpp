@@ -17,8 +17,8 @@ struct LinearNet {
     Scene scene;
     std::vector<int> free_nodes;
     Eigen::VectorXd equilibrium;
-    Eigen::VectorXd frequencies;   // rad/s
-    Eigen::MatrixXd modes;         // orthonormal columns
+    Eigen::VectorXd frequencies;  // rad/s
+    Eigen::MatrixXd modes;  // orthonormal columns
 
     Eigen::VectorXd exact(double t) const {
         const Eigen::VectorXd amplitude = modes.transpose() * equilibrium;
@@ -43,7 +43,7 @@ LinearNet linear_net() {
     for (int a = 0; a < free; ++a) {
         const int id = net.free_nodes[a];
         for (int neighbour : {id - 1, id + 1, id - t.n, id + t.n}) {
-            k(a, a) += t.stiffness;   // every free node has four links
+            k(a, a) += t.stiffness;  // every free node has four links
             if (index[neighbour] >= 0) k(a, index[neighbour]) -= t.stiffness;
         }
     }

@@ -30,8 +30,8 @@ TEST_P(IntegratorStability, TheStatedConditionIsTheAmplificationMatrixsAtTheWors
     const auto integrator = make_integrator(GetParam());
     // The seed net's bounds with and without the contact, a dashpot-dominated net (hard_fine's
     // Γ·dt ≫ Ω·dt), a stiff one, and an undamped one.
-    for (const ModeBounds& b : {bounds(37320, 0, 0, 746), bounds(37320, 2.4e6, 1.1e6, 746), bounds(4.4e7, 2.6e7, 1.2e7, 26665),
-                                bounds(4e6, 0, 0, 50), bounds(4e4, 0, 0, 0)}) {
+    for (const ModeBounds& b : {bounds(37320, 0, 0, 746), bounds(37320, 2.4e6, 1.1e6, 746),
+                                bounds(4.4e7, 2.6e7, 1.2e7, 26665), bounds(4e6, 0, 0, 50), bounds(4e4, 0, 0, 0)}) {
         const double stated = integrator->stable_dt(b);
         ASSERT_GT(stated, 0);
         // No limit (implicit_euler without dashpots or contact): every mode is stable at 10 s.
@@ -43,7 +43,8 @@ TEST_P(IntegratorStability, TheStatedConditionIsTheAmplificationMatrixsAtTheWors
         for (int i = 0; i <= kGrid; ++i)
             for (int l = 0; l <= kGrid; ++l)
                 for (int j = 0; j <= kGrid; ++j) {
-                    const DampedMode mode{b.omega2_links * i / kGrid, b.omega2_contact * l / kGrid, b.damping * j / kGrid};
+                    const DampedMode mode{b.omega2_links * i / kGrid, b.omega2_contact * l / kGrid,
+                                          b.damping * j / kGrid};
                     EXPECT_LE(spectral_radius(integrator->amplification(mode, limit)), 1 + 1e-9)
                         << GetParam() << " mode (" << mode.omega2_links << " + " << mode.omega2_contact << ", "
                         << mode.two_gamma << ")";
@@ -82,18 +83,21 @@ TEST_P(IntegratorStability, ItsStepFollowsItsAmplificationMatrix) {
         run.integrator = GetParam();
         run.enforce_stability_estimate = false;
         ModelEngine engine(s, run);
-        State& state = const_cast<State&>(engine.state());   // the engine owns it; nothing is cached yet
-        if (implicit) state.velocity.x[4] = 1e-3;
-        else state.position.x[4] = 1e-6;
+        State& state = const_cast<State&>(engine.state());  // the engine owns it; nothing is cached yet
+        if (implicit)
+            state.velocity.x[4] = 1e-3;
+        else
+            state.position.x[4] = 1e-6;
         auto size = [&] {
             const State& now = engine.state();
-            return implicit ? std::abs(now.velocity.x[4]) : std::abs(now.position.x[4]) + std::abs(now.velocity.x[4]) * dt;
+            return implicit ? std::abs(now.velocity.x[4])
+                            : std::abs(now.position.x[4]) + std::abs(now.velocity.x[4]) * dt;
         };
         const double start = size();
         try {
             for (int step = 0; step < 4000; ++step) engine.step();
         } catch (const SimulationError&) {
-            return double(INFINITY);   // grew until the guard stopped it
+            return double(INFINITY);  // grew until the guard stopped it
         }
         return size() / start;
     };

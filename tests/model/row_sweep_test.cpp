@@ -17,7 +17,7 @@ namespace {
 
 Scene mixed_scene() {
     Scene s;
-    TrampolineSpec pressed;   // the ball is pushed into this one
+    TrampolineSpec pressed;  // the ball is pushed into this one
     pressed.n = 11;
     pressed.spacing = 0.5;
     TrampolineSpec tilted;
@@ -25,13 +25,13 @@ Scene mixed_scene() {
     tilted.theta_x = 0.6;
     tilted.rest_length = 0.8;
     tilted.translation = Vec3(0, 1.5, -2);
-    TrampolineSpec slack;     // no link force at all: gravity and contact only
+    TrampolineSpec slack;  // no link force at all: gravity and contact only
     slack.n = 4;
     slack.stiffness = 0;
     slack.damping = 0;
     slack.translation = Vec3(0.3, -0.2, -0.5);
     s.trampolines = {pressed, tilted, slack};
-    BallSpec ball;   // falls onto the first net at 1 m/s from 1 cm above it
+    BallSpec ball;  // falls onto the first net at 1 m/s from 1 cm above it
     ball.radius = 1.2;
     ball.position = Vec3(0.1, -0.05, 1.21);
     ball.velocity = Vec3(0, 0, -1);
@@ -41,9 +41,10 @@ Scene mixed_scene() {
 
 // Copies of every delivered row, without changing the state.
 struct RowRecorder final : RowForceConsumer {
-    mutable NodeArrays force;   // one thread: the net is far below the threaded size
+    mutable NodeArrays force;  // one thread: the net is far below the threaded size
     mutable std::vector<int> first_nodes;
-    void consume_row(State&, int first, int count, const double* fx, const double* fy, const double* fz) const override {
+    void consume_row(State&, int first, int count, const double* fx, const double* fy,
+                     const double* fz) const override {
         first_nodes.push_back(first);
         for (int i = 0; i < count; ++i) force.set(first + i, Vec3(fx[i], fy[i], fz[i]));
     }
@@ -61,7 +62,7 @@ TEST(RowSweep, DeliversEvaluateRowByRowInNodeOrder) {
     state.ball_position = s.ball->position - Vec3(0, 0, 0.3);
     Forces expected;
     model.evaluate(state, expected);
-    ASSERT_GT(expected.contact_nodes, 3);   // the comparison does cover contact
+    ASSERT_GT(expected.contact_nodes, 3);  // the comparison does cover contact
 
     RowSweep sweep;
     RowRecorder recorder;
@@ -134,7 +135,7 @@ TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
         s.ball->velocity = Vec3(0, 0, -speed);
         const ForceModel model(s);
         State fused = initial_state(s);
-        const int dragged = 9 + 11 * 5;   // flat at (2, 0, 0)
+        const int dragged = 9 + 11 * 5;  // flat at (2, 0, 0)
         fused.position.set(dragged, Vec3(0.4, -0.05, 0));
         fused.ball_velocity = s.ball->velocity;
         State reference = fused;
@@ -149,12 +150,12 @@ TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
             steps_in_contact += contacts.contact_nodes > 0;
             ASSERT_TRUE(fused.ball_velocity == reference.ball_velocity) << "speed " << speed << ", step " << k;
         }
-        EXPECT_EQ(steps_in_contact, 1) << "speed " << speed;   // the loop ran until the first contact
-        scheme->step(model, model.ball_inverse_mass(), fused, 1e-3);   // the step that sees it
+        EXPECT_EQ(steps_in_contact, 1) << "speed " << speed;  // the loop ran until the first contact
+        scheme->step(model, model.ball_inverse_mass(), fused, 1e-3);  // the step that sees it
         reference_step(model, model.ball_inverse_mass(), reference, 1e-3);
         EXPECT_TRUE(fused.ball_velocity == reference.ball_velocity) << "speed " << speed;
         expect_same_arrays(fused.velocity, reference.velocity, "velocity");
-        if (speed > 100) {   // arrived within one step: the dragged node is the one it lands on
+        if (speed > 100) {  // arrived within one step: the dragged node is the one it lands on
             Forces found;
             model.count_contacts(reference, found);
             EXPECT_GT(found.contact_nodes, 0);
@@ -166,13 +167,13 @@ TEST(RowSweep, ANodeMovedFromOutsideIsFoundAfterReset) {
     // The sweep keeps drift bounds of the positions it left; a node moved by anyone else makes
     // them wrong until reset() drops them. Without them the window could miss this node.
     Scene s = test::seed_scene(true);
-    s.ball->release_time = 1e9;   // held 7 m up: the flat net is far out of reach
+    s.ball->release_time = 1e9;  // held 7 m up: the flat net is far out of reach
     const ForceModel model(s);
     State state = initial_state(s);
     auto scheme = std::make_unique<SymplecticEuler>(Passes::row_sweep);
     scheme->step(model, 0.0, state, 1e-3);
     const int centre = 3 + 7 * 3;
-    state.position.set(centre, s.ball->position + Vec3(0, 0, -1.5));   // inside the ball
+    state.position.set(centre, s.ball->position + Vec3(0, 0, -1.5));  // inside the ball
     scheme->reset();
     State reference = state;
     scheme->step(model, 0.0, state, 1e-3);
@@ -188,7 +189,7 @@ TEST(RowSweep, OneAndTwoThreadsGiveTheSameNet) {
     Scene s = test::seed_scene(true);
     s.trampolines[0].n = 151;
     s.trampolines[0].spacing = 6.0 / 150;
-    s.ball->position = Vec3(0.01, 0.02, s.ball->radius - 0.05);   // held, pressed in 5 cm
+    s.ball->position = Vec3(0.01, 0.02, s.ball->radius - 0.05);  // held, pressed in 5 cm
     s.ball->release_time = 1e9;
     RunSettings one = test::run_with_dt(1e-4), two = one;
     two.threads = 2;

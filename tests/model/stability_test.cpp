@@ -28,7 +28,8 @@ TEST(Stability, BoundsOfTheSeedNetAreTheLaplacianOfItsLinksAndDashpots) {
 TEST(Stability, TheLinkBoundIsTheLargestEigenvalueOfTheFreeNodesLaplacian) {
     // For n = 3 one free node has four fixed neighbours (4·k/m); for n = 4 each of the four free
     // nodes has two free ones (the 2 × 2 Laplacian's largest eigenvalue is 6).
-    for (const auto& [n, expected] : std::vector<std::pair<int, double>>{{3, 4.0}, {4, 6.0}, {5, 4 + 4 * std::cos(kPi / 4)}}) {
+    for (const auto& [n, expected] :
+         std::vector<std::pair<int, double>>{{3, 4.0}, {4, 6.0}, {5, 4 + 4 * std::cos(kPi / 4)}}) {
         Scene s = test::seed_scene(false);
         s.trampolines[0].n = n;
         EXPECT_NEAR(mode_bounds(s).omega2_links, 500 * expected / 0.1, 1e-9) << n;
@@ -37,11 +38,11 @@ TEST(Stability, TheLinkBoundIsTheLargestEigenvalueOfTheFreeNodesLaplacian) {
 
 TEST(Stability, RestLengthAboveTheSpacingAddsACompressedTangent) {
     Scene s = test::seed_scene(false);
-    s.trampolines[0].rest_length = 1.2;   // |1 − L0/L| = 0.2 at the flat length: ‖K_link‖ stays k
+    s.trampolines[0].rest_length = 1.2;  // |1 − L0/L| = 0.2 at the flat length: ‖K_link‖ stays k
     const ModeBounds b = mode_bounds(s);
     EXPECT_NEAR(b.omega2_links, 500 * (4 + 4 * std::cos(kPi / 6)) / 0.1, 1e-9);
     EXPECT_NEAR(b.omega2_compression, 0.2 * 500 * (4 + 4 * std::cos(kPi / 6)) / 0.1, 1e-9);
-    s.trampolines[0].rest_length = 3.0;   // |1 − 3| = 2: the transverse tangent dominates
+    s.trampolines[0].rest_length = 3.0;  // |1 − 3| = 2: the transverse tangent dominates
     EXPECT_NEAR(mode_bounds(s).omega2_links, 2 * 500 * (4 + 4 * std::cos(kPi / 6)) / 0.1, 1e-9);
 }
 
@@ -63,15 +64,15 @@ int brute_force_count(double rho) {
 }
 
 TEST(Stability, NodesUnderTheBallAreTheMostLatticePointsOfADisk) {
-    TrampolineSpec t;   // 7 × 7 at 1 m
+    TrampolineSpec t;  // 7 × 7 at 1 m
     EXPECT_EQ(nodes_within_radius(t, 0.3), 1);
     EXPECT_EQ(nodes_within_radius(t, 1.0), 5);
-    EXPECT_EQ(nodes_within_radius(t, 2.0), 14);   // 14, not the 13 around a node: centre (0.34, 0.11)
+    EXPECT_EQ(nodes_within_radius(t, 2.0), 14);  // 14, not the 13 around a node: centre (0.34, 0.11)
     // The exact count is at least what any sampled centre finds (a brute force on a finer grid of
     // centres may miss the best one, never exceed it).
     for (double rho : {0.5, 0.71, 1.3, 1.5, 2.2, 2.9, 3.3})
         EXPECT_GE(nodes_within_radius(t, rho), std::min(49, brute_force_count(rho))) << rho;
-    t.n = 3;   // nine nodes in all
+    t.n = 3;  // nine nodes in all
     EXPECT_EQ(nodes_within_radius(t, 5.0), 9);
 }
 
@@ -86,7 +87,7 @@ TEST(Stability, WithABallTheContactAddsTheBallHeldByEveryNodeUnderIt) {
 
 TEST(Stability, ABallThatCannotReachANetWithinTheRunDoesNotShrinkDt) {
     Scene s = test::seed_scene(true);
-    s.ball->position.z() = 1000;   // falls 44 m in 3 s
+    s.ball->position.z() = 1000;  // falls 44 m in 3 s
     s.ball->contact_stiffness = 1e9;
     const auto integrator = make_integrator("symplectic_euler");
     EXPECT_FALSE(ball_can_reach_a_net(s, 3.0));
@@ -107,7 +108,7 @@ TEST(Stability, ABallThatCannotReachANetWithinTheRunDoesNotShrinkDt) {
     s = test::seed_scene(true);
     s.ball->position.x() = 3 + 2 + 3;
     EXPECT_FALSE(ball_can_reach_a_net(s, 10.0));
-    s.ball->position.x() = 3 + 2 - 0.1;   // overlaps the edge's column
+    s.ball->position.x() = 3 + 2 - 0.1;  // overlaps the edge's column
     EXPECT_TRUE(ball_can_reach_a_net(s, 10.0));
 }
 
@@ -123,7 +124,8 @@ TEST(Stability, TheExcursionBoundHoldsTheNetsOwnMotion) {
         double largest = 0;
         for (int k = 0; k < 3000; ++k) {
             engine.step();
-            for (int i = 0; i < flat.size(); ++i) largest = std::max(largest, (engine.state().position.at(i) - flat.at(i)).norm());
+            for (int i = 0; i < flat.size(); ++i)
+                largest = std::max(largest, (engine.state().position.at(i) - flat.at(i)).norm());
         }
         EXPECT_GE(bound, largest) << rest_length;
         EXPECT_LT(bound, 50.0) << rest_length;
@@ -215,7 +217,7 @@ TEST(Stability, ABlowUpNamesTheTimeAndTheFreeNodeThatDivergedFirst) {
     s.trampolines[2].stiffness = 800;
     for (double factor : {3.0, 40.0}) {
         RunSettings run = test::run_with_dt(factor * make_integrator("symplectic_euler")->dt_limit(s));
-        run.enforce_stability_estimate = false;   // let it run to see the guard catch it
+        run.enforce_stability_estimate = false;  // let it run to see the guard catch it
         ModelEngine engine(s, run);
         try {
             for (int k = 0; k < 100000; ++k) engine.step();

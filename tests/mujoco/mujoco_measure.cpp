@@ -20,7 +20,7 @@
 namespace tramp {
 namespace {
 
-using test::seed_scene;   // the seed net and ball (tests/support/test_scenes.hpp)
+using test::seed_scene;  // the seed net and ball (tests/support/test_scenes.hpp)
 
 double cpu_now() { return double(std::clock()) / CLOCKS_PER_SEC; }
 

@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
-using test::seed_scene;   // the seed net and ball (tests/support/test_scenes.hpp)
+using test::seed_scene;  // the seed net and ball (tests/support/test_scenes.hpp)
 
 double largest_node_speed(const State& state) {
     double speed = 0;
@@ -161,8 +161,7 @@ TEST_P(BothEngines, EachTrampolineKeepsItsOwnStiffnessAndDamping) {
     double largest_difference = 0;
     for (int i = 0; i < stiff.node_count(); ++i)
         largest_difference = std::max(
-            largest_difference,
-            (together->state().position.at(offset + i) - single->state().position.at(i)).norm());
+            largest_difference, (together->state().position.at(offset + i) - single->state().position.at(i)).norm());
     EXPECT_LT(largest_difference, 1e-9);
     // And the stiff net sags less than the soft one (a merged force would make them equal).
     const double soft_sag = -normal_displacement(both, together->state(), 0).minCoeff();
@@ -348,9 +347,9 @@ TEST(BulletPenalty, ForceRegisteredOnceOnEveryNetWithItsOwnType) {
     const double m = second.node_mass;
     for (int i = 0; i < pressed.total_nodes(); ++i) {
         const Vec3 contact = with_contact->state().velocity.at(i) - without->state().velocity.at(i);
-        const Vec3 expected = i == centre ? Vec3(run.dt / m * penalty_on_node(s0.position.at(i), pressed.ball->position,
-                                                                               pressed.ball->radius,
-                                                                               pressed.ball->contact_stiffness))
+        const Vec3 expected = i == centre ? Vec3(run.dt / m *
+                                                 penalty_on_node(s0.position.at(i), pressed.ball->position,
+                                                                 pressed.ball->radius, pressed.ball->contact_stiffness))
                                           : Vec3::Zero();
         ASSERT_LE((contact - expected).norm(), 1e-13) << pressed.describe_node(i) << ": " << contact.transpose();
     }
@@ -396,7 +395,8 @@ TEST(BulletPenalty, FixedNodesPushTheBallAndNeverMove) {
     const RunSettings run;
     auto engine = make_bullet_engine(corner, run);
     engine->step();
-    const Vec3 push = -penalty_on_node(node, corner.ball->position, corner.ball->radius, corner.ball->contact_stiffness);
+    const Vec3 push =
+        -penalty_on_node(node, corner.ball->position, corner.ball->radius, corner.ball->contact_stiffness);
     const Vec3 v = run.dt * (push / corner.ball->mass - Vec3(0.0, 0.0, corner.gravity));
     EXPECT_LE((engine->state().ball_velocity - v).norm(), 1e-13) << engine->state().ball_velocity.transpose();
     EXPECT_EQ(engine->state().position.at(0), node);
@@ -451,7 +451,7 @@ TEST(BulletPenalty, BulletsOwnContactIsOff) {
     }
     EXPECT_LT(engine->state().ball_position.z(), -3.0);  // through the net (free fall: −4.0 m)
     EXPECT_GT(native_contacts, 0);
-    EXPECT_GT(native->state().ball_position.z(), 1.0);   // caught
+    EXPECT_GT(native->state().ball_position.z(), 1.0);  // caught
 }
 
 // The penalty drop of docs/physics.md keeps a centred ball on the axis: the field's tilted normals of

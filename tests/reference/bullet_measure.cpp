@@ -26,7 +26,7 @@
 namespace tramp {
 namespace {
 
-using test::seed_scene;   // the seed net and ball (tests/support/test_scenes.hpp)
+using test::seed_scene;  // the seed net and ball (tests/support/test_scenes.hpp)
 
 // The drop "a new user would try" of issue 11: nothing in it was tuned to any engine.
 Scene other_drop() {
@@ -85,8 +85,8 @@ Bounce bounce(const EngineMaker& make, const Scene& scene, double dt, double dur
     auto record = [&] {
         const State& s = engine->state();
         const ContactCount c = engine->contacts();
-        trajectory.push_back({s.time, s.ball_position, s.ball_velocity, c.nodes, c.first_trampoline,
-                              energy(scene, s).total(), false});
+        trajectory.push_back(
+            {s.time, s.ball_position, s.ball_velocity, c.nodes, c.first_trampoline, energy(scene, s).total(), false});
     };
     record();
     const long steps = std::lround(duration / dt);
@@ -108,8 +108,10 @@ Bounce bounce(const EngineMaker& make, const Scene& scene, double dt, double dur
 // (docs/engines.md, issue 11).
 void bounce_table(const char* title, const Scene& scene, double duration, const std::vector<double>& dts,
                   double converged) {
-    std::printf("\n%s\n| engine | dt (s) | apex_1 (m) | apex_1 vs %.5f | contact_duration_1 (s) | CPU (s) |\n"
-                "| --- | --- | --- | --- | --- | --- |\n", title, converged);
+    std::printf(
+        "\n%s\n| engine | dt (s) | apex_1 (m) | apex_1 vs %.5f | contact_duration_1 (s) | CPU (s) |\n"
+        "| --- | --- | --- | --- | --- | --- |\n",
+        title, converged);
     for (const NamedEngine& e : all_engines()) {
         std::vector<Bounce> rows;
         for (double dt : dts) {
@@ -121,8 +123,8 @@ void bounce_table(const char* title, const Scene& scene, double duration, const 
         }
         const std::size_t n = rows.size();
         const Extrapolation apex = richardson(rows[n - 3].apex_1, rows[n - 2].apex_1, rows[n - 1].apex_1);
-        const Extrapolation duration_1 = richardson(rows[n - 3].contact_duration_1, rows[n - 2].contact_duration_1,
-                                                    rows[n - 1].contact_duration_1);
+        const Extrapolation duration_1 =
+            richardson(rows[n - 3].contact_duration_1, rows[n - 2].contact_duration_1, rows[n - 1].contact_duration_1);
         char order[64] = "not monotone: the finest";
         if (apex.observed_order) std::snprintf(order, sizeof order, "observed order %.2g", *apex.observed_order);
         std::printf("| %s | → 0 (Richardson, %s) | %.5f ± %.1g | %+.3f%% | %.4f ± %.1g | |\n", e.label, order,
@@ -144,8 +146,10 @@ TEST(BulletMeasure, BounceStudy) {
 TEST(BulletMeasure, UntunedScenes) {
     std::mt19937 random(11);
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
-    std::printf("| n | spacing | node_mass | k | c | rest | theta_x | ball m, r, k_c | model apex_1 | bullet apex_1 | rel. diff | model cd_1 | bullet cd_1 |\n"
-                "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
+    std::printf(
+        "| n | spacing | node_mass | k | c | rest | theta_x | ball m, r, k_c | model apex_1 | bullet apex_1 | rel. "
+        "diff | model cd_1 | bullet cd_1 |\n"
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |\n");
     for (int i = 0; i < 8; ++i) {
         TrampolineSpec t;
         t.n = 5 + static_cast<int>(uniform(0, 8));
@@ -161,14 +165,16 @@ TEST(BulletMeasure, UntunedScenes) {
         b.mass = uniform(0.3, 2);
         b.radius = uniform(0.8, 2) * t.spacing;
         b.contact_stiffness = uniform(2e4, 1e5);
-        b.position = t.to_world(uniform(-0.3, 0.3) * t.spacing, uniform(-0.3, 0.3) * t.spacing, b.radius + uniform(1, 4));
+        b.position =
+            t.to_world(uniform(-0.3, 0.3) * t.spacing, uniform(-0.3, 0.3) * t.spacing, b.radius + uniform(1, 4));
         scene.ball = b;
         const Bounce model = bounce(all_engines()[0].make, scene, 1e-4, 2.0);
         const Bounce penalty = bounce(all_engines()[1].make, scene, 1e-4, 2.0);
-        std::printf("| %d | %.3f | %.3f | %.0f | %.1f | %.3f | %.3f | %.2f, %.2f, %.0f | %.6f | %.6f | %.1e | %.4f | %.4f |\n", t.n,
-                    t.spacing, t.node_mass, t.stiffness, t.damping, t.rest_length, t.theta_x, b.mass, b.radius,
-                    b.contact_stiffness, model.apex_1, penalty.apex_1, std::abs(penalty.apex_1 / model.apex_1 - 1),
-                    model.contact_duration_1, penalty.contact_duration_1);
+        std::printf(
+            "| %d | %.3f | %.3f | %.0f | %.1f | %.3f | %.3f | %.2f, %.2f, %.0f | %.6f | %.6f | %.1e | %.4f | %.4f |\n",
+            t.n, t.spacing, t.node_mass, t.stiffness, t.damping, t.rest_length, t.theta_x, b.mass, b.radius,
+            b.contact_stiffness, model.apex_1, penalty.apex_1, std::abs(penalty.apex_1 / model.apex_1 - 1),
+            model.contact_duration_1, penalty.contact_duration_1);
         std::fflush(stdout);
     }
 }
@@ -183,8 +189,9 @@ TEST(BulletMeasure, FixedNodeDepth) {
         {"bullet", [](const Scene& s, const RunSettings& r) { return make_bullet_engine(s, r); }},
         {"bullet_native", [lax](const Scene& s, const RunSettings& r) { return make_bullet_native_engine(s, r, lax); }},
     };
-    std::printf("| case | engine | deepest fixed node (fraction of radius) | at t (s) | deepest free node | at t (s) |\n"
-                "| --- | --- | --- | --- | --- | --- |\n");
+    std::printf(
+        "| case | engine | deepest fixed node (fraction of radius) | at t (s) | deepest free node | at t (s) |\n"
+        "| --- | --- | --- | --- | --- | --- |\n");
     for (const char* name : {"seed_drop", "seed_drop_fine", "seed_offcentre", "seed_four", "hard_boundary",
                              "hard_grazing", "hard_fast", "hard_heavy_10"}) {
         const CaseSpec& c = project_case(name);
@@ -207,7 +214,8 @@ TEST(BulletMeasure, FixedNodeDepth) {
                         }
                 }
             }
-            std::printf("| %s | %s | %.4g | %.3f | %.4g | %.3f |\n", name, label, fixed_depth, fixed_t, free_depth, free_t);
+            std::printf("| %s | %s | %.4g | %.3f | %.4g | %.3f |\n", name, label, fixed_depth, fixed_t, free_depth,
+                        free_t);
             std::fflush(stdout);
         }
     }
@@ -216,8 +224,8 @@ TEST(BulletMeasure, FixedNodeDepth) {
 struct DropResult {
     double lateral_kick = 0;  // horizontal ball speed when the first contact phase ends (m/s)
     double apex_1 = -std::numeric_limits<double>::infinity();  // highest z in the first flight (m)
-    double lowest = std::numeric_limits<double>::infinity();   // lowest ball z (m)
-    double drift = 0;         // horizontal distance from the centre at t = 3 s (m)
+    double lowest = std::numeric_limits<double>::infinity();  // lowest ball z (m)
+    double drift = 0;  // horizontal distance from the centre at t = 3 s (m)
     double cpu_seconds = 0;
 };
 
@@ -247,13 +255,15 @@ DropResult seed_drop(const BulletNativeSettings& settings) {
 }
 
 TEST(BulletMeasure, SdfVoxelSize) {
-    std::printf("bullet_native seed drop: voxel (m), lateral kick (m/s), apex_1 (m), lowest z (m), drift at 3 s (m), CPU (s)\n");
+    std::printf(
+        "bullet_native seed drop: voxel (m), lateral kick (m/s), apex_1 (m), lowest z (m), drift at 3 s (m), CPU "
+        "(s)\n");
     for (double voxel : {0.25, 0.05, 0.01, 0.005, 0.002, 0.001, 0.0005}) {
         BulletNativeSettings settings;
         settings.sdf_voxel_size = voxel;
         const DropResult r = seed_drop(settings);
-        std::printf("%g, %.4g, %.5f, %.5f, %.4g, %.3f\n", voxel, r.lateral_kick, r.apex_1, r.lowest,
-                    r.drift, r.cpu_seconds);
+        std::printf("%g, %.4g, %.5f, %.5f, %.4g, %.3f\n", voxel, r.lateral_kick, r.apex_1, r.lowest, r.drift,
+                    r.cpu_seconds);
     }
     // A dense net (41×41 at 0.1 m) under the ball: ~1600 nodes inside the sphere's bounding box
     // query the field every step, so here the voxel size costs.

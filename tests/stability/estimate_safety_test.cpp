@@ -23,7 +23,8 @@ constexpr double kNodeStepBudget = 2e9;
 // a 7 × 7 net, 90 s over 60 s): 5 s of it.
 bool refactors(const CaseSpec& c) {
     return c.run.integrator == "implicit_euler" &&
-           std::any_of(c.scene.trampolines.begin(), c.scene.trampolines.end(), [](const TrampolineSpec& t) { return t.rest_length > 0; });
+        std::any_of(c.scene.trampolines.begin(), c.scene.trampolines.end(),
+                    [](const TrampolineSpec& t) { return t.rest_length > 0; });
 }
 
 double safe_duration(const CaseSpec& c, double own_duration, double dt) {
@@ -40,7 +41,8 @@ TEST_P(EstimateSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTheEs
         c.run.integrator = name;
         const double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
         c.run.duration = safe_duration(c, own_duration, dt);
-        EXPECT_TRUE(runs_stably(c, dt)) << c.name << " " << name << " at dt = " << dt << " s over " << c.run.duration << " s";
+        EXPECT_TRUE(runs_stably(c, dt)) << c.name << " " << name << " at dt = " << dt << " s over " << c.run.duration
+                                        << " s";
     }
 }
 
@@ -82,7 +84,8 @@ CaseSpec random_case(std::uint32_t seed) {
     BallSpec ball;
     ball.mass = log_uniform(0.2, 20);
     ball.radius = uniform(0.6, 2) * target.spacing;
-    ball.position = target.translation + Vec3(uniform(-1, 1) * target.half_width(), uniform(-0.5, 0.5), ball.radius + uniform(0.5, 5));
+    ball.position = target.translation +
+        Vec3(uniform(-1, 1) * target.half_width(), uniform(-0.5, 0.5), ball.radius + uniform(0.5, 5));
     ball.velocity = Vec3(uniform(-5, 5), uniform(-5, 5), uniform(-5, 5));
     ball.contact_stiffness = log_uniform(1e3, 1e6);
     c.scene.ball = ball;

@@ -12,7 +12,8 @@ namespace tramp {
 namespace {
 
 bool has_line(const std::vector<std::string>& lines, const std::string& text) {
-    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.find(text) != std::string::npos; });
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.find(text) != std::string::npos; });
 }
 
 TEST(Bench, SummaryDividesTheMatchingRows) {
@@ -22,9 +23,9 @@ TEST(Bench, SummaryDividesTheMatchingRows) {
         return r;
     };
     const std::vector<BenchRow> rows = {
-        row("model", 101, 1, 0, 1.0),  row("model", 101, 1, 1, 1.25), row("bullet", 101, 1, 0, 100.0),
-        row("bullet", 101, 1, 1, 50.0), row("model", 301, 1, 0, 2.0),  row("model", 301, 2, 0, 1.0),
-        row("model", 301, 1, 1, 2.1),  row("bullet_native", 101, 1, 0, 200.0), row("bullet_native", 101, 1, 1, 400.0),
+        row("model", 101, 1, 0, 1.0),   row("model", 101, 1, 1, 1.25),          row("bullet", 101, 1, 0, 100.0),
+        row("bullet", 101, 1, 1, 50.0), row("model", 301, 1, 0, 2.0),           row("model", 301, 2, 0, 1.0),
+        row("model", 301, 1, 1, 2.1),   row("bullet_native", 101, 1, 0, 200.0), row("bullet_native", 101, 1, 1, 400.0),
     };
     const auto lines = bench_summary(rows);
     EXPECT_TRUE(has_line(lines, "n = 101 without contact: 1.02e+07 node-steps/s")) << lines[0];
@@ -37,14 +38,14 @@ TEST(Bench, SummaryDividesTheMatchingRows) {
     EXPECT_TRUE(has_line(lines, "n = 101: a model step in contact costs 1.250x"));
     EXPECT_TRUE(has_line(lines, "n = 301: a model step in contact costs 1.050x"));
     EXPECT_TRUE(has_line(lines, "n = 301, contact 0: 2 threads run 2.00x as fast as 1"));
-    EXPECT_FALSE(has_line(lines, "n = 301, contact 1: 2 threads"));   // no such pair of rows
+    EXPECT_FALSE(has_line(lines, "n = 301, contact 1: 2 threads"));  // no such pair of rows
     EXPECT_FALSE(has_line(lines, "n = 301: model/Bullet"));
 }
 
 TEST(Bench, MeasuresEveryEngineAndWritesTheTable) {
     BenchOptions options;
     options.sizes = {7};
-    options.model_node_steps = 5e4;   // a few ms: this checks the loop, not the speed
+    options.model_node_steps = 5e4;  // a few ms: this checks the loop, not the speed
     options.reference_node_steps = 5e3;
     options.repeats = 1;
     const auto rows = run_bench(options);

@@ -20,12 +20,12 @@ using tramp::InputError;
 using tramp::Override;
 
 // Every column of docs/tables.md, in the order of the spec's tables.
-const std::vector<std::string> kSceneColumns = {"scene",  "n",           "spacing", "node_mass", "stiffness", "damping",
-                                                "rest_length", "theta_x", "x",       "y",         "z"};
+const std::vector<std::string> kSceneColumns = {
+    "scene", "n", "spacing", "node_mass", "stiffness", "damping", "rest_length", "theta_x", "x", "y", "z"};
 const std::vector<std::string> kCaseColumns = {
-    "case",     "scene",       "ball_mass",         "ball_radius", "ball_x", "ball_y",   "ball_z",
-    "ball_vx",  "ball_vy",     "ball_vz",           "release_time", "contact_stiffness", "gravity", "dt",
-    "duration", "integrator",  "engines",           "tags",        "description"};
+    "case",    "scene",   "ball_mass",    "ball_radius",       "ball_x",  "ball_y", "ball_z",   "ball_vx",
+    "ball_vy", "ball_vz", "release_time", "contact_stiffness", "gravity", "dt",     "duration", "integrator",
+    "engines", "tags",    "description"};
 
 std::string join(const std::vector<std::string>& fields) {
     std::string line;
@@ -39,8 +39,8 @@ protected:
     void SetUp() override {
         static std::atomic<int> counter{0};
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        dir_ = fs::temp_directory_path() / ("tramp-case-table-" + std::to_string(::getpid()) + "-" +
-                                            std::to_string(counter++) + "-" + info->name());
+        dir_ = fs::temp_directory_path() /
+            ("tramp-case-table-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + info->name());
         fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
@@ -168,14 +168,15 @@ class CaseTableScenes : public CaseTableTest {};
 
 // Four rows of one scene, interleaved with another scene's row, give four trampolines in row order.
 TEST_F(CaseTableScenes, FourRowsGiveFourTrampolinesInRowOrder) {
-    tables("scene,n,stiffness,theta_x,x,y,z\n"
-           "four,3,100,0.1,0,6,0\n"
-           "four,4,200,0.2,0,-6,4\n"
-           "other,5,999,0,0,0,0\n"
-           "# a comment between the rows changes nothing\n"
-           "four,5,300,-0.3,1,-6,-15\n"
-           "four,6,400,0.4,2,6,-15\n",
-           "case,scene\nq,four\nr,other\n");
+    tables(
+        "scene,n,stiffness,theta_x,x,y,z\n"
+        "four,3,100,0.1,0,6,0\n"
+        "four,4,200,0.2,0,-6,4\n"
+        "other,5,999,0,0,0,0\n"
+        "# a comment between the rows changes nothing\n"
+        "four,5,300,-0.3,1,-6,-15\n"
+        "four,6,400,0.4,2,6,-15\n",
+        "case,scene\nq,four\nr,other\n");
     const CaseLibrary library = load();
     const tramp::CaseSpec& q = library.find("q");
     ASSERT_EQ(q.scene.trampolines.size(), 4u);
@@ -300,10 +301,11 @@ TEST_F(CaseTableOverrides, NonNumericOverrideNamesTheParameter) {
 // parameter". A value out of its domain that came from --set must name "--set KEY=VALUE"; the
 // cell of cases.csv/scenes.csv holds a valid value (or does not exist), so pointing there misleads.
 TEST_F(CaseTableOverrides, OutOfDomainOverrideNamesTheParameter) {
-    tables("scene,n,node_mass\ns,3,0.1\n", "case,scene,ball_mass,dt,duration,engines,integrator\na,s,1,0.001,3,model,\n");
-    const std::vector<Override> bad = {{"dt", "0"},         {"dt", "-1e-3"},         {"duration", "0"},
-                                       {"ball_mass", "-1"}, {"engines", "warp"},     {"integrator", "rk99"},
-                                       {"node_mass", "0"},  {"stiffness", "-5"},     {"ball_radius", "0"}};
+    tables("scene,n,node_mass\ns,3,0.1\n",
+           "case,scene,ball_mass,dt,duration,engines,integrator\na,s,1,0.001,3,model,\n");
+    const std::vector<Override> bad = {{"dt", "0"},         {"dt", "-1e-3"},     {"duration", "0"},
+                                       {"ball_mass", "-1"}, {"engines", "warp"}, {"integrator", "rk99"},
+                                       {"node_mass", "0"},  {"stiffness", "-5"}, {"ball_radius", "0"}};
     for (const Override& o : bad) {
         const std::string parameter = "--set " + o.key + "=" + o.value;
         SCOPED_TRACE(parameter);

@@ -8,8 +8,8 @@ namespace tramp {
 namespace {
 
 TEST(CheckStatus, EveryStatusReadsBackFromItsName) {
-    for (CheckStatus s : {CheckStatus::pass, CheckStatus::fail, CheckStatus::missing, CheckStatus::unpredictable,
-                          CheckStatus::skipped})
+    for (CheckStatus s :
+         {CheckStatus::pass, CheckStatus::fail, CheckStatus::missing, CheckStatus::unpredictable, CheckStatus::skipped})
         EXPECT_EQ(parse_check_status(status_name(s)), s) << status_name(s);
     EXPECT_EQ(status_name(CheckStatus::skipped), "SKIPPED");
     EXPECT_FALSE(parse_check_status("pass")) << "the words are upper case, as checks.csv writes them";

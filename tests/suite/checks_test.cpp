@@ -80,12 +80,12 @@ TEST(EvaluateCheck, BaselineReferenceIsTheBlessedValueOfTheCandidate) {
     const Baseline blessed = {{{"a", "model", "apex_1"}, 5.0}};
     EXPECT_TRUE(evaluate_check(c, results(0.0, 5.0), blessed).passed());
     EXPECT_FALSE(evaluate_check(c, results(0.0, 5.0 + 1e-9), blessed).passed());
-    EXPECT_EQ(evaluate_check(c, results(0.0, 5.0), {}).status, CheckStatus::missing);   // nothing blessed yet
+    EXPECT_EQ(evaluate_check(c, results(0.0, 5.0), {}).status, CheckStatus::missing);  // nothing blessed yet
 }
 
 TEST(Bless, ReplacesTheRunsMetricsDropsStaleOnesAndNeverAMachineCost) {
-    Baseline baseline = {{{"a", "model", "apex_2"}, 1.0},     // no longer produced: dropped
-                         {{"b", "model", "apex_1"}, 7.0}};    // another case: kept
+    Baseline baseline = {{{"a", "model", "apex_2"}, 1.0},  // no longer produced: dropped
+                         {{"b", "model", "apex_1"}, 7.0}};  // another case: kept
     bless(baseline, {result("model", {{"apex_1", 2.0}, {"cpu_seconds", 0.5}, {"observe_seconds", 0.2}})});
     EXPECT_EQ(baseline.size(), 2u);
     EXPECT_EQ(baseline.at({"a", "model", "apex_1"}), 2.0);

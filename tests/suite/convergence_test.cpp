@@ -17,7 +17,7 @@ TEST(Richardson, SecondOrderSequenceGivesItsLimitOrderAndGci) {
     EXPECT_NEAR(e.value, 5.0, 1e-12);
     // GCI = 1.25·|f₁ − f₂|/(2ᵖ − 1) = 1.25·0.9/3.
     EXPECT_NEAR(e.error_estimate, 0.375, 1e-12);
-    EXPECT_GE(e.error_estimate, std::abs(5.3 - e.value));   // it does bound the finest value's error
+    EXPECT_GE(e.error_estimate, std::abs(5.3 - e.value));  // it does bound the finest value's error
 }
 
 TEST(Richardson, FirstOrderSequenceFromAbove) {

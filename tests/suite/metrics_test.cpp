@@ -89,8 +89,9 @@ TEST(Metrics, ContactFlightContact) {
     EXPECT_TRUE(phase_is(phases[3], false, 480, 500, true));
 
     const Metrics m = tramp::dynamic_metrics(t);
-    EXPECT_EQ(names(m), (std::set<std::string>{"apex_1", "contact_duration_1", "contact_duration_2", "max_energy_gain",
-                                               "touch_1", "touch_2"}));
+    EXPECT_EQ(names(m),
+              (std::set<std::string>{"apex_1", "contact_duration_1", "contact_duration_2", "max_energy_gain", "touch_1",
+                                     "touch_2"}));
     EXPECT_EQ(metric(m, "apex_1"), 3.25) << "the top sample's z, exactly";
     // A contact phase lasts from its first sample to the first sample of the next phase.
     EXPECT_EQ(metric(m, "contact_duration_1"), t[100].time - t[0].time);
@@ -209,7 +210,8 @@ TEST(Metrics, OpenContactHasTouchButNoDuration) {
     ASSERT_EQ(phases.size(), 3u);
     EXPECT_TRUE(phase_is(phases[2], true, 300, 350, true));
     const Metrics m = tramp::dynamic_metrics(r.trajectory);
-    EXPECT_EQ(names(m), (std::set<std::string>{"apex_1", "contact_duration_1", "max_energy_gain", "touch_1", "touch_2"}));
+    EXPECT_EQ(names(m),
+              (std::set<std::string>{"apex_1", "contact_duration_1", "max_energy_gain", "touch_1", "touch_2"}));
     EXPECT_EQ(metric(m, "touch_2"), 1);
 }
 

@@ -26,7 +26,7 @@ TEST(RandomScenes, EveryDrawnCaseIsPhysicalAndStable) {
     const RandomTables t = draw_random_tables(40, 1);
     test::write_text(dir.path() / "scenes.csv", t.scenes);
     test::write_text(dir.path() / "cases.csv", t.cases);
-    const CaseLibrary library = load_cases(dir.path());   // every cell in its domain, every scene valid
+    const CaseLibrary library = load_cases(dir.path());  // every cell in its domain, every scene valid
     ASSERT_EQ(library.cases.size(), 40u);
     int with[4] = {0, 0, 0, 0};
     for (const auto& c : library.cases) {
@@ -37,7 +37,8 @@ TEST(RandomScenes, EveryDrawnCaseIsPhysicalAndStable) {
         EXPECT_LE(c.run.dt, 0.5 * make_integrator("symplectic_euler")->dt_limit(c.scene) * (1 + 1e-12)) << c.name;
         double previous_far_edge = -INFINITY;
         for (const auto& net : c.scene.trampolines) {
-            EXPECT_GT(b.radius * b.radius, net.spacing * net.spacing / 2) << c.name << ": the ball slips through a cell";
+            EXPECT_GT(b.radius * b.radius, net.spacing * net.spacing / 2)
+                << c.name << ": the ball slips through a cell";
             EXPECT_LE(b.mass * c.scene.gravity, 0.2 * net.stiffness * net.spacing) << c.name << ": too heavy";
             EXPECT_GE(net.rest_length, 0);
             EXPECT_LT(net.rest_length, net.spacing) << c.name << ": the net is not in tension";

@@ -33,18 +33,18 @@ TEST(Selection, ShardsPartitionTheCasesInTableOrder) {
     const CaseLibrary library = load_cases(kCases, {});
     const auto checks = load_checks(kCases / "checks.csv", library);
     const auto whole = select_cases(library, checks, {}, {});
-    ASSERT_GE(whole.size(), 4u);   // enough cases for three non-empty shards
+    ASSERT_GE(whole.size(), 4u);  // enough cases for three non-empty shards
     for (int count : {2, 3}) {
         std::multiset<const CaseSpec*> joined;
         for (int k = 1; k <= count; ++k) {
             const auto slice = select_cases(library, checks, {}, {k, count});
             EXPECT_FALSE(slice.empty());
             for (std::size_t i = 0; i < slice.size(); ++i) {
-                EXPECT_EQ(slice[i], whole[(k - 1) + i * count]);   // every count-th from the k-th
+                EXPECT_EQ(slice[i], whole[(k - 1) + i * count]);  // every count-th from the k-th
                 joined.insert(slice[i]);
             }
         }
-        EXPECT_EQ(joined, std::multiset<const CaseSpec*>(whole.begin(), whole.end()));   // each once
+        EXPECT_EQ(joined, std::multiset<const CaseSpec*>(whole.begin(), whole.end()));  // each once
     }
 }
 

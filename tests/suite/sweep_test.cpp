@@ -18,7 +18,7 @@ CaseSpec seed_drop() {
     c.scene.trampolines = {TrampolineSpec{}};
     c.scene.ball = BallSpec{};
     c.run.dt = 1e-3;
-    c.run.duration = 3.0;   // past the first apex after the bounce (about 2.1 s)
+    c.run.duration = 3.0;  // past the first apex after the bounce (about 2.1 s)
     c.engines = {"model"};
     return c;
 }
@@ -50,9 +50,9 @@ TEST(Sweep, SeedDropPointsConvergeAgainstACachedReference) {
                 // No discretised run lands exactly on the extrapolated reference: an error of 0
                 // would mean a run was compared with itself.
                 EXPECT_GT(p->error, 0.0);
-                if (std::string(metric) != "trajectory_rms") {   // error is relative to the reference
+                if (std::string(metric) != "trajectory_rms") {  // error is relative to the reference
                     EXPECT_NEAR(p->error, std::abs(p->value - p->reference) / std::abs(p->reference), 1e-12);
-                } else {   // the RMS difference over one height scale of the reference, the same for all
+                } else {  // the RMS difference over one height scale of the reference, the same for all
                     const SweepPoint* first = point(points, "symplectic_euler", 1e-3, "trajectory_rms");
                     EXPECT_NEAR(p->value / p->error, first->value / first->error, 1e-12 * first->value / first->error);
                 }

@@ -11,7 +11,7 @@
 namespace tramp::test {
 
 struct Outcome {
-    int status = -1;   // exit status, or -1 when the process did not exit normally
+    int status = -1;  // exit status, or -1 when the process did not exit normally
     std::string out, err;
 };
 

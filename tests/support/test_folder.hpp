@@ -39,7 +39,7 @@ public:
         for (char& c : name)
             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
         path_ = fs::temp_directory_path() /
-                ("tramp-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
+            ("tramp-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + "-" + name);
         fs::remove_all(path_);
         fs::create_directories(path_);
     }

@@ -103,7 +103,8 @@ std::vector<std::string> ordinary_cases() {
     return names;
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, CaseJobs, ::testing::ValuesIn(ordinary_cases()), [](const auto& info) { return info.param; });
+INSTANTIATE_TEST_SUITE_P(Table, CaseJobs, ::testing::ValuesIn(ordinary_cases()),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace tramp

@@ -52,9 +52,9 @@ int main_(int argc, char** argv) {
     const std::vector<CheckSpec> checks = load_checks(kValidationCases / "checks.csv", library);
     std::vector<const CaseSpec*> cases;
     for (const auto& c : library.cases) {
-        const bool named = names.empty() ? std::any_of(checks.begin(), checks.end(),
-                                                       [&](const CheckSpec& k) { return k.case_name == c.name; })
-                                         : std::find(names.begin(), names.end(), c.name) != names.end();
+        const bool named = names.empty()
+            ? std::any_of(checks.begin(), checks.end(), [&](const CheckSpec& k) { return k.case_name == c.name; })
+            : std::find(names.begin(), names.end(), c.name) != names.end();
         if (named && c.scene.ball) cases.push_back(&c);
     }
     const std::vector<CaseTruth> truths = case_truths(cases, output_path(kValidationRun, {"converged"}), 2);
@@ -81,7 +81,8 @@ int main_(int argc, char** argv) {
         }
         for (const DerivedTolerance& d : job.result.rows) {
             if (!d.tolerance) {
-                std::printf("# %s %s %s: omitted, %s\n", c.c_str(), job.engine.c_str(), d.metric.c_str(), d.why.c_str());
+                std::printf("# %s %s %s: omitted, %s\n", c.c_str(), job.engine.c_str(), d.metric.c_str(),
+                            d.why.c_str());
                 continue;
             }
             const bool holds = d.distance && *d.distance <= *d.tolerance;
@@ -91,8 +92,9 @@ int main_(int argc, char** argv) {
             else
                 std::printf("%s %s %s: truth %.9g ± %.2g, dt %.9g, %s, tolerance %s %s, distance %.2g (%.2f of it)\n",
                             c.c_str(), job.engine.c_str(), d.metric.c_str(), d.truth, d.truth_error, *d.value,
-                            d.figures.empty() ? "integer" : d.figures.c_str(), text(*d.tolerance).c_str(), kind_name(d.kind).data(),
-                            *d.distance, *d.tolerance > 0 ? *d.distance / *d.tolerance : (*d.distance == 0 ? 0.0 : 1e300));
+                            d.figures.empty() ? "integer" : d.figures.c_str(), text(*d.tolerance).c_str(),
+                            kind_name(d.kind).data(), *d.distance,
+                            *d.tolerance > 0 ? *d.distance / *d.tolerance : (*d.distance == 0 ? 0.0 : 1e300));
         }
     }
     return 0;

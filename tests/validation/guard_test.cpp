@@ -32,12 +32,12 @@ TEST(BaselineGuard, FivePercentStifferLinksFailTheBaselineChecks) {
 TEST(BaselineGuard, ValidateExitsOneWithTheChange) {
     const auto out = std::filesystem::temp_directory_path() / "tramp_guard_test";
     const std::string command = std::string(TRAMP_EXE) + " validate --case seed_drop --set stiffness=525 --out " +
-                                out.string() + " > " + (out.string() + ".log") + " 2>&1";
+        out.string() + " > " + (out.string() + ".log") + " 2>&1";
     const int status = std::system(command.c_str());
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 1);
-    const int unchanged = std::system((std::string(TRAMP_EXE) + " validate --case seed_drop --out " + out.string() +
-                                       " > /dev/null 2>&1").c_str());
+    const int unchanged = std::system(
+        (std::string(TRAMP_EXE) + " validate --case seed_drop --out " + out.string() + " > /dev/null 2>&1").c_str());
     EXPECT_EQ(WEXITSTATUS(unchanged), 0);
 }
 

@@ -26,7 +26,8 @@ int main() {
         prepare_output_folder(kValidationRun);
         std::vector<EngineResult> results = run_jobs(jobs, 2);
         write_failures(kValidationRun, unexpected_failures(results, checks));
-        const auto truths = case_truths(cases_needing_truth(checked, checks), output_path(kValidationRun, {"converged"}), 2);
+        const auto truths =
+            case_truths(cases_needing_truth(checked, checks), output_path(kValidationRun, {"converged"}), 2);
         for (const auto& t : truths) results.push_back(converged_result(t));
         write_metrics(kValidationRun, results);
         write_truth_table(output_path(kValidationRun, {"truth.csv"}), truths);
