@@ -40,19 +40,7 @@ namespace {
 namespace fs = std::filesystem;
 using tramp_fuzz::bug;
 
-// One folder per fuzzer process, reused for every input and removed at exit.
-const fs::path& folder() {
-    static const fs::path dir = [] {
-        std::string pattern = (fs::temp_directory_path() / "tramp-fuzz-cases-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) bug("cannot create a temp folder");
-        std::atexit([] {
-            std::error_code ignored;
-            fs::remove_all(folder(), ignored);
-        });
-        return fs::path(pattern);
-    }();
-    return dir;
-}
+const fs::path& folder() { return tramp_fuzz::scratch_folder("tramp-fuzz-cases"); }
 
 void put(const fs::path& path, const std::string* text) {
     std::error_code ignored;
@@ -204,14 +192,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             for (const auto& c : checks) {
                 if (!(c.tolerance >= 0)) bug("negative or NaN tolerance accepted", c.id());
                 if (c.stated && !std::isfinite(*c.stated)) bug("a stated figure that is not finite", c.id());
-                if (c.stated && c.kind == CheckKind::rel && *c.stated == 0)
+                if (c.stated && c.kind == tramp::CheckKind::rel && *c.stated == 0)
                     bug("a relative check against a stated 0", c.id());
                 for (const auto& e : tramp::engines_of(c))
                     if (std::find(engines.begin(), engines.end(), e) == engines.end())
                         bug("a check reads an unknown engine", e);
                 // Judged without any result: every check is missing a value, with a one-line reason.
                 const tramp::CheckResult r = tramp::evaluate_check(c, {}, {});
-                if (r.status != CheckStatus::missing || r.passed()) bug("a check passed without a value", c.id());
+                if (r.status != tramp::CheckStatus::missing || r.passed()) bug("a check passed without a value", c.id());
                 tramp_fuzz::require_one_line(r.reason, "CheckResult::reason");
             }
             std::vector<const tramp::CaseSpec*> cases;

@@ -25,18 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using tramp_fuzz::bug;
 
-const fs::path& folder() {
-    static const fs::path dir = [] {
-        std::string pattern = (fs::temp_directory_path() / "tramp-fuzz-outputs-XXXXXX").string();
-        if (!::mkdtemp(pattern.data())) bug("cannot create a temp folder");
-        std::atexit([] {
-            std::error_code ignored;
-            fs::remove_all(folder(), ignored);
-        });
-        return fs::path(pattern);
-    }();
-    return dir;
-}
+const fs::path& folder() { return tramp_fuzz::scratch_folder("tramp-fuzz-outputs"); }
 
 void put(const fs::path& path, const std::string& text) {
     std::ofstream out(path, std::ios::binary | std::ios::trunc);

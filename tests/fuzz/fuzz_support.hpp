@@ -2,8 +2,11 @@
 // input as a crash-* artifact and tests/fuzz/run fails.
 #pragma once
 
+#include <stdlib.h>  // mkdtemp
+
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -32,6 +35,21 @@ inline void require_one_line(std::string_view message, std::string_view kind) {
     if (message.empty()) bug(std::string(kind) + " with an empty message");
     if (strict() && message.find_first_of("\r\n") != std::string_view::npos)
         bug(std::string(kind) + " message is not one line", message);
+}
+
+// One scratch folder per fuzzer process, reused for every input and removed at exit; `prefix`
+// names it in the temp directory (the first call's counts).
+inline const std::filesystem::path& scratch_folder(const char* prefix) {
+    static const std::filesystem::path dir = [prefix] {
+        std::string pattern = (std::filesystem::temp_directory_path() / (std::string(prefix) + "-XXXXXX")).string();
+        if (!::mkdtemp(pattern.data())) bug("cannot create a temp folder");
+        std::atexit([] {
+            std::error_code ignored;
+            std::filesystem::remove_all(scratch_folder(""), ignored);
+        });
+        return std::filesystem::path(pattern);
+    }();
+    return dir;
 }
 
 }  // namespace tramp_fuzz
