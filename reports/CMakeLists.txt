@@ -13,10 +13,12 @@ add_library(tramp_reports
   run_data.cpp
   phases.cpp
   summary.cpp
+  check_groups.cpp
   chart_height.cpp
   chart_scene.cpp
   chart_checks.cpp
   chart_work_precision.cpp
+  chart_engine_comparison.cpp
   chart_bench.cpp
   chart_stability.cpp
   html_page.cpp

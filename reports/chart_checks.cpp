@@ -1,4 +1,4 @@
-// Every check's difference against its tolerance: one bar per check on a log scale.
+// The grouped checks' difference against their tolerance: one bar per line on a log scale.
 #include "reports/charts.hpp"
 #include "reports/number_format.hpp"
 #include "reports/palette.hpp"
@@ -10,12 +10,12 @@
 
 namespace tramp::reports {
 
-std::string checks_chart(const std::vector<CheckOutcome>& checks) {
+std::string checks_chart(const std::vector<CheckLine>& lines) {
     // The axis spans the finite positive ratios and always includes 1 (the tolerance) with a
     // decade of room on each side; zero differences sit at its left end.
     double lo = std::numeric_limits<double>::infinity(), hi = 10;
-    for (const auto& c : checks) {
-        const auto r = c.ratio();
+    for (const auto& line : lines) {
+        const auto r = line.check->ratio();
         if (r && std::isfinite(*r) && *r > 0) lo = std::min(lo, *r), hi = std::max(hi, *r);
     }
     lo = std::min(std::isfinite(lo) ? lo : 0.1, 0.1);
@@ -23,8 +23,10 @@ std::string checks_chart(const std::vector<CheckOutcome>& checks) {
     // their labels still give the true ratio.
     lo = std::max(lo, 1e-10);
     hi = std::min(hi, 1e6);
-    const double row_h = 18, label_w = 400;
-    const double rows = static_cast<double>(std::max<std::size_t>(checks.size(), 1));
+    const double row_h = 18, label_w = 470;
+    std::size_t headings = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) headings += i == 0 || lines[i].regression != lines[i - 1].regression;
+    const double rows = static_cast<double>(std::max<std::size_t>(lines.size() + headings, 1));
     Svg svg(1060, 28 + rows * row_h + 8 + 46, "checks: difference / tolerance");
     Ticks y;
     y.lo = 0, y.hi = rows, y.major = {0, rows};
@@ -32,14 +34,21 @@ std::string checks_chart(const std::vector<CheckOutcome>& checks) {
     svg.text({10, 18}, "Checks — difference against tolerance", {13, Anchor::start, true, "#222", 0});
     plot.frame(false);
     const Ticks x = log_ticks(lo, hi);
-    for (std::size_t i = 0; i < checks.size(); ++i) {
-        const CheckOutcome& c = checks[i];
-        const double top = plot.top() + static_cast<double>(i) * row_h;
+    // A heading row above the validation lines and one above the regression lines.
+    std::size_t row = 0;
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+        if (i == 0 || lines[i].regression != lines[i - 1].regression) {
+            const double y = plot.top() + static_cast<double>(row++) * row_h + row_h / 2 + 4;
+            svg.text({plot.left() - 8, y}, lines[i].regression ? "Regression (against baseline)" : "Validation (exact, converged, another engine)",
+                     {12, Anchor::end, true, "#222", 0});
+        }
+        const CheckOutcome& c = *lines[i].check;
+        const double top = plot.top() + static_cast<double>(row++) * row_h;
         const double mid = top + row_h / 2;
         const std::string colour = c.passed() ? palette::pass : fails_validation(c.status) ? palette::fail : palette::grey;
-        svg.text({plot.left() - 8, mid + 4}, c.id(), {11, Anchor::end, false, "#222", 0});
+        svg.text({plot.left() - 8, mid + 4}, lines[i].label(), {11, Anchor::end, false, "#222", 0});
         const auto r = c.ratio();
-        const std::string tip = c.id() + ": " + c.status_text() + ", difference " + display_number(c.difference) + ", tolerance " +
+        const std::string tip = lines[i].label() + ": " + c.status_text() + ", difference " + display_number(c.difference) + ", tolerance " +
                                 display_number(c.tolerance) + " (" + c.kind_text() + ")";
         if (c.unpredictable() || c.skipped()) {   // judged by nothing: the reason instead of a bar
             svg.text({plot.left() + 6, mid + 4}, c.status_text() + ": " + c.reason, {11, Anchor::start, true, palette::grey, 0});

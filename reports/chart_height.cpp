@@ -11,8 +11,35 @@
 
 namespace tramp::reports {
 
+namespace {
+
+// Where apex_k is reached: at the first engine's mark of apex_k (the engines peak within a few
+// samples of each other, and truth.csv holds no apex time), else where its flight begins.
+std::optional<double> apex_time(const ConvergedApex& a, const std::vector<std::vector<ApexMark>>& marks) {
+    for (const auto& engine_marks : marks)
+        for (const ApexMark& m : engine_marks)
+            if (m.k == a.k) return m.t;
+    return a.flight_begin;
+}
+
+// A black bar across the apex with its error bar: ±error_estimate, with caps; at this scale the
+// error is often thinner than a pixel, which is the point (the tooltip gives it).
+void draw_converged_apex(Svg& svg, const Plot& plot, const ConvergedApex& a, double t) {
+    const Point p = plot.at(t, a.value);
+    const double up = plot.at(t, a.value + a.error_estimate).y, down = plot.at(t, a.value - a.error_estimate).y;
+    const std::string tip = "converged apex_" + std::to_string(a.k) + " = " + display_number(a.value) + " ± " +
+                            display_number(a.error_estimate) + " m (truth.csv)";
+    const Stroke bar{palette::black, 1.6, "", 1};
+    svg.line({p.x, up}, {p.x, down}, bar, tip);
+    svg.line({p.x - 4, up}, {p.x + 4, up}, bar);
+    svg.line({p.x - 4, down}, {p.x + 4, down}, bar);
+    svg.line({p.x - 11, p.y}, {p.x + 11, p.y}, {palette::black, 2.4, "", 1}, tip);
+}
+
+}  // namespace
+
 std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
-                         std::optional<double> horizon) {
+                         std::optional<double> horizon, const std::vector<ConvergedApex>& converged) {
     double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, z_lo = t_lo, z_hi = -t_lo;
     for (const auto& s : series) {
         for (std::size_t i = 0; i < s.ball->t.size(); ++i) {
@@ -23,6 +50,8 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
         for (const double a : s.apexes)
             if (std::isfinite(a)) z_lo = std::min(z_lo, a), z_hi = std::max(z_hi, a);
     }
+    for (const auto& a : converged)
+        if (std::isfinite(a.value)) z_lo = std::min(z_lo, a.value), z_hi = std::max(z_hi, a.value);
     Svg svg(1060, 340, "ball height of " + case_name);
     Plot plot(svg, linear_axis(t_lo, t_hi, "time t (s)", 8), linear_axis(z_lo, z_hi, "ball centre height z (m)"), 170);
     plot.title("Ball height — " + case_name);
@@ -56,10 +85,12 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
         legend.push_back({s.engine, stroke, "", {}});
         legend.push_back({s.engine + " in contact", {}, "", {colour, 0.14}});
     }
+    std::vector<std::vector<ApexMark>> marks;
+    for (const auto& s : series) marks.push_back(locate_apexes(*s.ball, s.apexes));
     for (std::size_t i = 0; i < series.size(); ++i) {
         const auto& s = series[i];
         const std::string colour = palette::engine(s.engine);
-        for (const ApexMark& m : locate_apexes(*s.ball, s.apexes)) {
+        for (const ApexMark& m : marks[i]) {
             const Point p = plot.at(m.t, m.z);
             svg.circle(p, 4.5, {"white", 1.2, "", 1}, {colour, 1},
                        s.engine + " apex_" + std::to_string(m.k) + " = " + display_number(m.z) + " m at t ≈ " +
@@ -70,6 +101,14 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
         }
         if (!s.apexes.empty()) legend.push_back({s.engine + " apex_k", {}, colour, {}});
     }
+    // On top of the engines' marks: the truth they are judged by.
+    bool any_converged = false;
+    for (const auto& a : converged)
+        if (const auto t = apex_time(a, marks); t && std::isfinite(*t) && std::isfinite(a.value)) {
+            draw_converged_apex(svg, plot, a, *t);
+            any_converged = true;
+        }
+    if (any_converged) legend.push_back({"converged apex ± error", {palette::black, 2.4, "", 1}, "", {}});
     if (beyond) legend.push_back({"past the horizon", {}, "", {palette::grey, 0.22}});
     plot.legend(legend);
     return svg.str();

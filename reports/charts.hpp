@@ -2,6 +2,7 @@
 // take the tables as read from OUT and draw nothing they would have to simulate.
 #pragma once
 
+#include "reports/check_groups.hpp"
 #include "reports/run_data.hpp"
 
 #include <optional>
@@ -17,22 +18,37 @@ struct HeightSeries {
     std::vector<double> apexes;
 };
 
-// Ball height z(t), engines overlaid, contact phases (contacts > 0) shaded, apexes marked; from
-// `horizon` on (truth.csv: the start of the first unpredictable phase) the chart is hatched grey:
-// what the engines show there is not a fact of the physics.
+// A predictable apex_k of the converged truth (truth.csv): the answer the engines are judged by.
+struct ConvergedApex {
+    int k = 0;
+    double value = 0, error_estimate = 0;   // m
+    std::optional<double> flight_begin;     // s, phase_begin: where its flight starts
+};
+
+// Ball height z(t), engines overlaid each in its colour, contact phases (contacts > 0) shaded,
+// apexes marked, the converged apexes in black with their error bars; from `horizon` on
+// (truth.csv: the start of the first unpredictable phase) the chart is hatched grey: what the
+// engines show there is not a fact of the physics.
 std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
-                         std::optional<double> horizon = std::nullopt);
+                         std::optional<double> horizon = std::nullopt, const std::vector<ConvergedApex>& converged = {});
 
 // The nets and the ball seen from +x, slightly above, at each snapshot moment (one row of small
 // multiples per engine); the flat scene at t = 0 when no snapshots were written.
 std::string scene_chart(const CaseData& c);
 
-// One bar per check: difference / tolerance on a log scale, a line at 1, PASS green, FAIL red.
-std::string checks_chart(const std::vector<CheckOutcome>& checks);
+// One bar per line of the grouped checks (validation, then regression, each under a heading):
+// difference / tolerance on a log scale, a line at 1, PASS green, FAIL red.
+std::string checks_chart(const std::vector<CheckLine>& lines);
 
 // Relative error against CPU time, log-log, one line per engine, integrator and metric, for the
 // points of one case.
 std::string work_precision_chart(const std::string& case_name, const std::vector<WorkPrecisionPoint>& points);
+
+// For one metric of one case, one line per engine and integrator (its dt ladder): the CPU time
+// of the integration per simulated second against the relative error versus the converged
+// value, log-log, engines in their colours and each integrator in its own dash.
+std::string engine_comparison_chart(const std::string& case_name, const std::string& metric,
+                                    const std::vector<WorkPrecisionPoint>& points, double simulated_seconds);
 
 // Node-steps per second against nodes per net (n²), log-log, one line per engine, integrator,
 // threads and contact.

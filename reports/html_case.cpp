@@ -100,6 +100,19 @@ std::string truth_section(const RunData& data, const std::string& name) {
     return s;
 }
 
+// The predictable apex_k of the case's converged truth; past the horizon there is no truth to draw.
+std::vector<ConvergedApex> converged_apexes(const RunData& data, const std::string& name) {
+    std::vector<ConvergedApex> apexes;
+    const std::string prefix = "apex_";
+    for (const TruthRow* r : truth_of(data, name)) {
+        if (!r->predictable || r->metric.rfind(prefix, 0) != 0) continue;
+        const std::string k = r->metric.substr(prefix.size());
+        if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos || k.size() > 6) continue;
+        apexes.push_back({std::stoi(k), r->value, r->error_estimate, r->phase_begin});
+    }
+    return apexes;
+}
+
 std::string figures(const RunData& data, const CaseData& c) {
     std::string s;
     // The height chart only for a case with a ball: without one, ball.csv holds zeros.
@@ -108,10 +121,11 @@ std::string figures(const RunData& data, const CaseData& c) {
     for (const auto& run : c.runs)
         if (!run.ball.empty()) series.push_back({run.engine, &run.ball, apex_values(data, c.name, run.engine)});
     if (has_ball && !series.empty())
-        s += "<figure>\n" + height_chart(c.name, series, horizon_of(data, c.name)) +
+        s += "<figure>\n" + height_chart(c.name, series, horizon_of(data, c.name), converged_apexes(data, c.name)) +
              "<figcaption>Ball centre height against time; shaded over each contact phase (contacts &gt; 0 in ball.csv, "
              "flights shorter than 0.05 s joined, as docs/metrics.md defines the phases); dots mark apex_k from "
-             "metrics.csv (hover for values). Grey from the predictable horizon on (truth.csv), where the converged "
+             "metrics.csv (hover for values), black bars the converged apex_k of truth.csv with its error bar "
+             "(± error estimate, usually thinner than the bar). Grey from the predictable horizon on (truth.csv), where the converged "
              "path depends on a 1e-9 m change of the start: no metric there is judged.</figcaption>\n</figure>\n";
     if (c.spec || !c.runs.empty())
         s += "<figure>\n" + scene_chart(c) +

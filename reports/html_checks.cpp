@@ -1,5 +1,5 @@
-// The checks section of report.html: one bar per check (which names every check), then the
-// failed ones in a table; each case's section lists its own checks in full.
+// The checks section of report.html: the grouped checks (validation first, then regression
+// collapsed per case) as bars and as a table; each case's section lists its own checks in full.
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
 #include "reports/number_format.hpp"
@@ -29,20 +29,22 @@ std::string checks_section(const RunData& data) {
     std::string s = "<section id=\"checks\">\n<h2>Checks</h2>\n";
     if (!data.checks) return s + "<p>This output has no checks.csv (run <code>tramp validate</code>).</p>\n</section>\n";
     if (data.checks->empty()) return s + "<p>checks.csv lists no checks.</p>\n</section>\n";
-    s += "<figure>\n" + checks_chart(*data.checks) +
-         "<figcaption>Each check's difference divided by its tolerance, on a log scale: a check passes to the left of "
-         "the dashed line at 1. A relative check (rel) divides the difference by the reference's magnitude first. "
+    const std::vector<CheckLine> lines = grouped_checks(*data.checks);
+    s += "<figure>\n" + checks_chart(lines) +
+         "<figcaption>Validation checks (against exact, converged or another engine) first: per case its worst "
+         "check and every other one that did not pass. Then regression checks (against baseline): one line per case "
+         "standing for all its passing ones (the worst of them drawn), and every one that did not pass by itself. "
+         "Each bar is the difference divided by the tolerance, on a log scale: a check passes to the left of the "
+         "dashed line at 1. A relative check (rel) divides the difference by the reference's magnitude first. "
          "Differences of exactly 0 sit at the left edge.</figcaption>\n</figure>\n";
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> classes;
-    for (const auto& c : *data.checks)
-        if (!c.passed()) {
-            rows.push_back(check_row(c));
-            classes.push_back(fails_validation(c.status) && !c.unpredictable() ? "fail" : "unpredictable");
-        }
-    if (rows.empty())
-        return s + "<p>Every check passed; each case's section below lists its checks with their values.</p>\n</section>\n";
-    return s + "<h3>Checks that did not pass</h3>\n" + table(check_header(), rows, classes, 5) + "</section>\n";
+    for (const auto& line : lines) {
+        rows.push_back(check_line_cells(line));
+        const CheckOutcome& c = *line.check;
+        classes.push_back(c.passed() ? "pass" : fails_validation(c.status) && !c.unpredictable() ? "fail" : "unpredictable");
+    }
+    return s + "<h3>Checks by kind</h3>\n" + table(check_line_header(), rows, classes, 3) + "</section>\n";
 }
 
 std::string stability_section(const RunData& data) {

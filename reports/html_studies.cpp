@@ -9,10 +9,42 @@
 
 namespace tramp::reports::html {
 
+namespace {
+
+// The seed drop when the sweep ran it (the case the issue asks engines be compared on), else the
+// first case swept; with its duration from the case tables, to turn CPU time into a rate.
+std::string engine_comparison(const RunData& data) {
+    std::string name;
+    for (const auto& p : data.work_precision)
+        if (name.empty() || p.case_name == "seed_drop") name = p.case_name;
+    double duration = 0;
+    for (const auto& c : data.cases)
+        if (c.name == name && c.spec) duration = c.spec->run.duration;
+    if (!(duration > 0)) return "";
+    std::vector<std::string> engines;
+    for (const auto& p : data.work_precision)
+        if (p.case_name == name && std::find(engines.begin(), engines.end(), p.engine) == engines.end())
+            engines.push_back(p.engine);
+    std::string joined;
+    for (const auto& e : engines) joined += (joined.empty() ? "" : ", ") + e;
+    std::string s = "<h3 id=\"engine-comparison\">Engines compared (work_precision.csv)</h3>\n";
+    for (const char* metric : {"apex_1", "contact_duration_1"})
+        s += "<figure>\n" + engine_comparison_chart(name, metric, data.work_precision, duration) +
+             "<figcaption>After Erez, Tassa and Todorov (ICRA 2015): for each engine and integrator over its dt ladder, "
+             "the CPU time of the integration per simulated second (" + xml_escape(name) + " lasts " +
+             xml_escape(display_number(duration)) + " s) against the relative error of " + metric +
+             " versus the converged value; lower left is better. Engines swept: " + xml_escape(joined) +
+             ".</figcaption>\n</figure>\n";
+    return s;
+}
+
+}  // namespace
+
 std::string studies_section(const RunData& data) {
     if (data.work_precision.empty() && data.bench.empty() && data.stability.empty()) return "";
     std::string s = "<section id=\"studies\">\n<h2>Studies</h2>\n";
     if (!data.work_precision.empty()) {
+        s += engine_comparison(data);
         s += "<h3>Work–precision (work_precision.csv)</h3>\n";
         std::vector<std::string> cases;
         for (const auto& p : data.work_precision)

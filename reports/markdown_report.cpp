@@ -1,5 +1,6 @@
 // report.md: the few lines a CI job summary or a pull request comment needs — the totals, the
 // worst discrepancy, the failed checks, and every case's metrics side by side.
+#include "reports/check_groups.hpp"
 #include "reports/number_format.hpp"
 #include "reports/report.hpp"
 #include "reports/summary.hpp"
@@ -92,6 +93,14 @@ std::string versions_line(const RunData& data) {
            std::to_string(data.cases.size()) + " cases\n\n";
 }
 
+// Validation first, regression collapsed per case: a few lines per case however many checks.
+std::string grouped_checks_section(const RunData& data) {
+    if (!data.checks || data.checks->empty()) return "";
+    std::string md = "## Checks by kind\n\n" + row(check_line_header()) + rule(check_line_header().size(), 3);
+    for (const auto& line : grouped_checks(*data.checks)) md += row(check_line_cells(line));
+    return md + "\n";
+}
+
 std::string failed_checks_section(const RunData& data) {
     if (!data.checks) return "";
     std::vector<const CheckOutcome*> failed;
@@ -149,7 +158,7 @@ std::string metrics_section(const RunData& data) {
 
 std::string render_markdown(const RunData& data) {
     return "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) + versions_line(data) +
-           failed_checks_section(data) + stability_section(data) + metrics_section(data) +
+           grouped_checks_section(data) + failed_checks_section(data) + stability_section(data) + metrics_section(data) +
            "Charts and every check: report.html in the same folder.\n";
 }
 

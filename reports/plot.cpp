@@ -80,8 +80,9 @@ void Plot::legend(const std::vector<LegendEntry>& entries) {
 namespace tramp::reports {
 
 const char* dash_pattern(int i) {
-    static const char* const patterns[] = {"", "7 4", "2 3", "9 3 2 3"};
-    return patterns[((i % 4) + 4) % 4];
+    // Six, so each integrator of the engine comparison (five of the model's, Bullet's) has its own.
+    static const char* const patterns[] = {"", "7 4", "2 3", "9 3 2 3", "1 2", "12 3 2 3 2 3"};
+    return patterns[((i % 6) + 6) % 6];
 }
 
 std::vector<Point> thin_points(const std::vector<Point>& points) {

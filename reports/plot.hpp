@@ -60,7 +60,8 @@ private:
 
 namespace tramp::reports {
 
-// Dash patterns that tell lines of one colour apart: solid, dashed, dotted, dash-dot.
+// Dash patterns that tell lines of one colour apart: solid, dashed, dotted, dash-dot, fine dots,
+// dash-dot-dot.
 const char* dash_pattern(int i);
 
 // Thins a long polyline for drawing: per pixel column it keeps the first, lowest, highest and

@@ -8,6 +8,7 @@
 #include "suite/metrics.hpp"
 #include "suite/truth.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -150,6 +151,9 @@ std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, co
     sweep_engine(c, "model", options.integrators, options.dt_factors, options, ref, points);
     if (options.with_bullet && bullet_available())
         sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options, ref, points);
+    const bool mujoco_case = std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
+    if (mujoco_case && mujoco_available())
+        sweep_engine(c, "mujoco", options.mujoco_integrators, options.mujoco_dt_factors, options, ref, points);
     return points;
 }
 

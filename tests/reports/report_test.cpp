@@ -54,8 +54,12 @@ TEST(Report, NamesEveryCaseAndEveryCheck) {
         EXPECT_NE(r.html.find("Case " + std::string(name) + "<"), std::string::npos) << name;
         EXPECT_NE(r.md.find("### " + std::string(name)), std::string::npos) << name;
     }
-    for (const char* id : {"drop/rest_sag/exact/model", "drop/apex_1/bullet/model", "still/rest_sag/baseline/model"})
+    // The grouped checks name the worst and every one that did not pass; each case's own table
+    // lists every check, the passing ones too.
+    for (const char* id : {"drop/apex_1/bullet/model", "still/rest_sag/baseline/model"})
         EXPECT_NE(r.html.find(id), std::string::npos) << id;
+    const auto drop = r.html.find("Case drop<");
+    EXPECT_NE(r.html.find("<td>PASS</td><td>rest_sag</td><td>exact</td><td>model</td>", drop), std::string::npos);
 }
 
 TEST(Report, EscapesMarkupInACaseDescription) {
@@ -243,6 +247,76 @@ TEST(Report, FailuresComeFirstAndHardCasesHaveAStabilitySection) {
     EXPECT_LT(rows.find(">slips<"), rows.find(">stiff_refused<"));
     EXPECT_EQ(rows.find(">drop<"), std::string::npos) << "only hard cases";
     EXPECT_NE(r.md.find("## Stability on hard cases"), std::string::npos);
+}
+
+// Issue 14 part 4: regression checks collapse per case unless one failed, the converged apexes
+// are drawn, and the engines are compared on one chart per metric.
+TEST(Report, ChecksGroupedByKindConvergedApexesAndEngineComparison) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    write_truth(dir.path());
+    std::string checks =
+        "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
+        "drop,apex_1,converged,model,1.5,1.52,0.0133333333333333,0.02,rel,PASS,\n"
+        "drop,rest_sag,baseline,model,-0.0051,-0.0052,1e-04,1e-09,abs,FAIL,\n";
+    for (int i = 0; i < 30; ++i)
+        checks += "drop,m" + std::to_string(i) + ",baseline,model,1,1,0,1e-09,rel,PASS,\n";
+    write_text(dir.path() / "checks.csv", checks);
+    write_text(dir.path() / "work_precision.csv",
+               "case,engine,integrator,dt,cpu_seconds,metric,error\n"
+               "drop,model,rk4,0.001,0.01,apex_1,0.001\ndrop,model,rk4,0.0005,0.02,apex_1,0.0001\n"
+               "drop,bullet,deformable,0.001,0.05,apex_1,0.01\ndrop,mujoco,rk4,0.001,0.03,apex_1,0.002\n"
+               "drop,model,rk4,0.001,0.01,contact_duration_1,0.003\n");
+    const Rendered r = render(dir.path());
+    EXPECT_FALSE(test::xml_error(r.html)) << *test::xml_error(r.html);
+    const auto section = r.html.find("<section id=\"checks\">");
+    ASSERT_NE(section, std::string::npos);
+    const std::string grouped = r.html.substr(section, r.html.find("</section>", section) - section);
+    EXPECT_NE(grouped.find("drop: 30 baseline checks passed, worst m0/baseline/model"), std::string::npos);
+    EXPECT_NE(grouped.find("drop/rest_sag/baseline/model"), std::string::npos) << "the failed one by itself";
+    EXPECT_EQ(grouped.find("drop/m7/baseline/model"), std::string::npos) << "a passing regression check listed alone";
+    EXPECT_LT(grouped.find("drop/apex_1/converged/model"), grouped.find("baseline checks passed")) << "validation first";
+    EXPECT_NE(r.md.find("## Checks by kind"), std::string::npos);
+    EXPECT_NE(r.md.find("| regression | PASS | drop: 30 baseline checks passed, worst m0/baseline/model |"), std::string::npos)
+        << r.md;
+    EXPECT_NE(r.md.find("| regression | FAIL | drop/rest_sag/baseline/model |"), std::string::npos);
+    EXPECT_EQ(r.md.find("drop/m7/baseline/model"), std::string::npos);
+    // truth.csv: apex_1 predictable at 1.5 ± 1e-08; apex_2 unpredictable, not drawn.
+    EXPECT_NE(r.html.find("converged apex_1 = 1.5 ± 1e-08 m"), std::string::npos);
+    EXPECT_EQ(r.html.find("converged apex_2"), std::string::npos);
+    EXPECT_NE(r.html.find("Engines compared — apex_1 of drop"), std::string::npos);
+    EXPECT_NE(r.html.find("Engines compared — contact_duration_1 of drop"), std::string::npos);
+    EXPECT_NE(r.html.find("Engines swept: model, bullet, mujoco"), std::string::npos);
+}
+
+// The Markdown goes into a CI job summary, which GitHub cuts at 1 MiB and our workflow budgets at
+// 64 KB: a run the size of the default cases (21 cases, about 300 checks, five engines) must fit.
+TEST(Report, MarkdownOfADefaultSizedRunFitsAJobSummary) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    const std::vector<std::string> engines = {"model", "bullet", "bullet_native", "mujoco", "exact"};
+    std::string cases = "case,scene,ball_mass,ball_radius,ball_z,duration,engines,description\n";
+    std::string metrics = "case,engine,metric,value\n", truth =
+        "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon\n";
+    std::string checks = "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n";
+    for (int c = 0; c < 25; ++c) {
+        const std::string name = "case_number_" + std::to_string(c);
+        cases += name + ",net,1,0.5,2,1.5,model;bullet;bullet_native;mujoco;exact,A case with a longish description\n";
+        for (const auto& e : engines)
+            for (int m = 0; m < 14; ++m) metrics += name + "," + e + ",metric_" + std::to_string(m) + ",1.23456789\n";
+        for (int m = 0; m < 8; ++m)
+            truth += name + ",apex_" + std::to_string(m + 1) + ",1.2345678,1e-08,4.1,1,extrapolated,0.45,0.9\n";
+        for (int k = 0; k < 20; ++k)
+            checks += name + ",metric_" + std::to_string(k % 14) + "," + (k < 12 ? "baseline" : "converged") +
+                      ",model,1.2345678,1.2345679,1e-07,0.001,rel," + (k == 3 || k == 15 ? "FAIL" : "PASS") + ",\n";
+    }
+    write_text(dir.path() / "cases" / "cases.csv", cases);
+    write_text(dir.path() / "metrics.csv", metrics);
+    write_text(dir.path() / "truth.csv", truth);
+    write_text(dir.path() / "checks.csv", checks);
+    const Rendered r = render(dir.path());
+    EXPECT_LT(r.md.size(), 64u * 1024) << "report.md is " << r.md.size() << " bytes";
+    EXPECT_NE(r.md.find("case_number_24: 11 baseline checks passed"), std::string::npos);
 }
 
 TEST(Report, MissingMetricsIsAnInputErrorNamingTheFile) {

@@ -1,6 +1,8 @@
 // The SVG writer and every chart: escaping, number output, and well-formed XML for ordinary,
 // hostile (<&>" in names) and degenerate (empty, zero, non-finite) input.
 #include "reports/charts.hpp"
+#include "reports/check_groups.hpp"
+#include "reports/palette.hpp"
 #include "reports/svg.hpp"
 #include "xml_check.hpp"
 
@@ -8,6 +10,8 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace tramp::reports {
 namespace {
@@ -177,11 +181,88 @@ TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
     add("over", 3.0, 1.0, CheckStatus::fail);
     add("zero_tolerance", 1.0, 0.0, CheckStatus::fail);   // infinitely over
     add("missing", std::nullopt, 1.0, CheckStatus::missing);
-    const std::string doc = checks_chart(checks);
+    const std::string doc = checks_chart(grouped_checks(checks));
     EXPECT_TRUE(well_formed(doc));
-    for (const auto& c : checks) EXPECT_NE(doc.find(xml_escape(c.id())), std::string::npos) << c.id();
+    // The worst validation check names the case's group; the others that did not pass are listed
+    // by themselves, the passing ones not.
+    EXPECT_NE(doc.find(xml_escape(kHostile + ": worst of 5 validation checks: zero_tolerance/exact/model")), std::string::npos);
+    for (const auto& c : checks)
+        EXPECT_EQ(doc.find(xml_escape(c.id())) != std::string::npos, !c.passed() && c.metric != "zero_tolerance") << c.id();
     EXPECT_NE(doc.find("tolerance"), std::string::npos);
     EXPECT_NE(doc.find("MISSING"), std::string::npos);
+    EXPECT_NE(doc.find("Validation (exact, converged, another engine)"), std::string::npos);
+    EXPECT_EQ(doc.find("Regression (against baseline)"), std::string::npos) << "no regression checks, no heading";
+}
+
+CheckOutcome check(const std::string& case_name, const std::string& metric, const std::string& reference, double difference,
+                   CheckStatus status) {
+    CheckOutcome c;
+    c.case_name = case_name, c.metric = metric, c.reference = reference, c.candidate = "model";
+    c.difference = difference, c.tolerance = 1, c.status = status;
+    return c;
+}
+
+TEST(CheckGroups, ValidationFirstWorstPerCaseRegressionCollapsedUnlessFailed) {
+    const std::vector<CheckOutcome> checks = {
+        check("a", "r1", "baseline", 0, CheckStatus::pass),        check("a", "v1", "exact", 0.1, CheckStatus::pass),
+        check("a", "r2", "baseline", 0.5, CheckStatus::pass),      check("a", "r3", "baseline", 2, CheckStatus::fail),
+        check("a", "v2", "converged", 0.3, CheckStatus::pass),     check("a", "r4", "baseline", 0, CheckStatus::pass),
+        check("b", "r1", "baseline", 0, CheckStatus::pass),        check("b", "r2", "baseline", 0, CheckStatus::pass),
+        check("b", "v1", "bullet", 3, CheckStatus::fail),          check("b", "v2", "bullet", 0.2, CheckStatus::pass),
+        check("b", "v3", "exact", 1.5, CheckStatus::fail)};
+    const std::vector<CheckLine> lines = grouped_checks(checks);
+    std::vector<std::string> labels;
+    for (const auto& l : lines) labels.push_back(l.label());
+    const std::vector<std::string> expected = {
+        "a: worst of 2 validation checks: v2/converged/model",   // a's worst validation check
+        "b: worst of 3 validation checks: v1/bullet/model",      // b's worst, a failure
+        "b/v3/exact/model",                                      // b's other failure, by itself
+        "a: 3 baseline checks passed, worst r2/baseline/model",  // a's passing regression checks: one line
+        "a/r3/baseline/model",                                   // a's failed regression check, by itself
+        "b: 2 baseline checks passed, worst r1/baseline/model"};
+    EXPECT_EQ(labels, expected);
+    EXPECT_FALSE(lines[0].regression);
+    EXPECT_TRUE(lines[3].regression);
+    EXPECT_EQ(lines[3].count, 3);
+    EXPECT_EQ(lines[4].check->status, CheckStatus::fail);
+    EXPECT_EQ(lines[4].count, 1);
+}
+
+TEST(Charts, HeightChartDrawsTheConvergedApexesWithErrorBars) {
+    const BallSeries model = bounce(), bullet = bounce();
+    const std::string doc = height_chart("drop", {{"model", &model, {1.14}}, {"bullet", &bullet, {1.1}}}, std::nullopt,
+                                         {{1, 1.12, 0.01, 0.3}, {2, 0.9, 0.02, std::nullopt}});
+    EXPECT_TRUE(well_formed(doc));
+    EXPECT_NE(doc.find("converged apex_1 = 1.12 ± 0.01 m"), std::string::npos);
+    // apex_2 has no engine mark and no flight start: there is nowhere to put it.
+    EXPECT_EQ(doc.find("converged apex_2"), std::string::npos);
+    EXPECT_NE(doc.find("converged apex ± error"), std::string::npos) << "legend";
+    // Every engine in its own colour.
+    EXPECT_NE(doc.find(palette::engine("model")), std::string::npos);
+    EXPECT_NE(doc.find(palette::engine("bullet")), std::string::npos);
+    EXPECT_EQ(height_chart("drop", {{"model", &model, {1.14}}}).find("converged apex"), std::string::npos);
+}
+
+TEST(Charts, EngineComparisonHasOneSeriesPerEngineAndIntegrator) {
+    std::vector<WorkPrecisionPoint> wp;
+    for (const auto& [engine, integrator] : std::vector<std::pair<std::string, std::string>>{
+             {"model", "symplectic_euler"}, {"model", "rk4"}, {"bullet", "deformable"}, {"mujoco", "rk4"}})
+        for (const double dt : {1e-3, 5e-4}) {
+            wp.push_back({"seed_drop", engine, integrator, "apex_1", dt, 1e-3 / dt * 0.01, dt * 10});
+            wp.push_back({"seed_drop", engine, integrator, "contact_duration_1", dt, 1e-3 / dt * 0.01, dt * 20});
+            wp.push_back({"other", engine, integrator, "apex_1", dt, 1, 1});
+        }
+    const std::string doc = engine_comparison_chart("seed_drop", "apex_1", wp, 3);
+    EXPECT_TRUE(well_formed(doc));
+    EXPECT_NE(doc.find("Engines compared — apex_1 of seed_drop"), std::string::npos);
+    EXPECT_NE(doc.find("CPU time per simulated second"), std::string::npos);
+    std::size_t polylines = 0;
+    for (auto at = doc.find("<polyline"); at != std::string::npos; at = doc.find("<polyline", at + 1)) ++polylines;
+    EXPECT_EQ(polylines, 4u) << "one line per engine and integrator, nothing of the other case or metric";
+    for (const char* key : {"model symplectic_euler", "model rk4", "bullet deformable", "mujoco rk4"})
+        EXPECT_NE(doc.find(key), std::string::npos) << key;
+    EXPECT_NE(doc.find(palette::engine("mujoco")), std::string::npos);
+    EXPECT_TRUE(well_formed(engine_comparison_chart("seed_drop", "apex_1", {}, 3)));
 }
 
 TEST(Charts, StudyChartsAreWellFormedForDataAndForNothing) {

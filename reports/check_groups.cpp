@@ -1,0 +1,80 @@
+#include "reports/check_groups.hpp"
+
+#include "reports/number_format.hpp"
+
+#include <algorithm>
+
+namespace tramp::reports {
+
+namespace {
+
+// Larger is worse; a check without a ratio (missing, unpredictable, skipped) ranks below any
+// judged one here, since it is listed by itself when it did not pass anyway.
+double badness(const CheckOutcome& c) {
+    const auto r = c.ratio();
+    return r && !c.unpredictable() && !c.skipped() ? *r : -1;
+}
+
+const CheckOutcome* worst_of(const std::vector<const CheckOutcome*>& checks) {
+    const CheckOutcome* worst = nullptr;
+    for (const CheckOutcome* c : checks)
+        if (!worst || badness(*c) > badness(*worst)) worst = c;
+    return worst;
+}
+
+void add_validation(const std::vector<const CheckOutcome*>& checks, std::vector<CheckLine>& lines) {
+    if (checks.empty()) return;
+    const CheckOutcome* worst = worst_of(checks);
+    lines.push_back({worst, false, static_cast<int>(checks.size())});
+    for (const CheckOutcome* c : checks)
+        if (c != worst && !c->passed()) lines.push_back({c, false, 1});
+}
+
+void add_regression(const std::vector<const CheckOutcome*>& checks, std::vector<CheckLine>& lines) {
+    std::vector<const CheckOutcome*> passed;
+    for (const CheckOutcome* c : checks)
+        if (c->passed()) passed.push_back(c);
+    // A single passing check is shown as itself: a line saying "1 passed" would hide its name.
+    if (!passed.empty()) lines.push_back({worst_of(passed), true, static_cast<int>(passed.size())});
+    for (const CheckOutcome* c : checks)
+        if (!c->passed()) lines.push_back({c, true, 1});
+}
+
+}  // namespace
+
+std::string CheckLine::label() const {
+    if (!collapsed()) return check->id();
+    const std::string what = std::to_string(count) + (regression ? " baseline checks" : " validation checks");
+    const std::string shown = check->metric + "/" + check->reference + "/" + check->candidate;
+    return check->case_name + ": " + (regression ? what + " passed, worst " : "worst of " + what + ": ") + shown;
+}
+
+std::vector<CheckLine> grouped_checks(const std::vector<CheckOutcome>& checks) {
+    std::vector<std::string> cases;
+    for (const auto& c : checks)
+        if (std::find(cases.begin(), cases.end(), c.case_name) == cases.end()) cases.push_back(c.case_name);
+    std::vector<CheckLine> validation, regression;
+    for (const auto& name : cases) {
+        std::vector<const CheckOutcome*> v, r;
+        for (const auto& c : checks)
+            if (c.case_name == name) (c.regression() ? r : v).push_back(&c);
+        add_validation(v, validation);
+        add_regression(r, regression);
+    }
+    validation.insert(validation.end(), regression.begin(), regression.end());
+    return validation;
+}
+
+std::vector<std::string> check_line_header() {
+    return {"kind", "status", "check", "reference value", "candidate value", "difference", "tolerance",
+            "difference / tolerance", "reason"};
+}
+
+std::vector<std::string> check_line_cells(const CheckLine& line) {
+    const CheckOutcome& c = *line.check;
+    return {line.regression ? "regression" : "validation", c.status_text(), line.label(), display_number(c.reference_value),
+            display_number(c.candidate_value), display_number(c.difference), display_number(c.tolerance) + " " + c.kind_text(),
+            c.ratio() ? display_number(*c.ratio(), 3) : "—", c.reason.empty() ? "—" : c.reason};
+}
+
+}  // namespace tramp::reports
