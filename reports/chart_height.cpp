@@ -13,13 +13,16 @@ namespace tramp::reports {
 
 namespace {
 
-// Where apex_k is reached: at the first engine's mark of apex_k (the engines peak within a few
-// samples of each other, and truth.csv holds no apex time), else where its flight begins.
+// Where apex_k is reached: truth.csv holds no apex time, so at the mark of the engine whose
+// apex_k is nearest the converged value (its flight is the most like the true one), else where
+// the flight begins.
 std::optional<double> apex_time(const ConvergedApex& a, const std::vector<std::vector<ApexMark>>& marks) {
+    std::optional<double> t;
+    double nearest = INFINITY;
     for (const auto& engine_marks : marks)
         for (const ApexMark& m : engine_marks)
-            if (m.k == a.k) return m.t;
-    return a.flight_begin;
+            if (m.k == a.k && std::abs(m.z - a.value) < nearest) nearest = std::abs(m.z - a.value), t = m.t;
+    return t ? t : a.flight_begin;
 }
 
 // A black bar across the apex with its error bar: ±error_estimate, with caps; at this scale the
