@@ -28,12 +28,19 @@ TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
     const auto error = xml_error(html);
     EXPECT_FALSE(error) << *error;
 
-    // Every check that validate judged, by its id, and every case, by its heading.
+    // Every check that validate judged: as a row of its case's table, and by its id in the
+    // grouped checks when it did not pass (a passing one may stand in its case's worst line);
+    // every case by its heading.
     const csv::Table checks = csv::read_file(out / "checks.csv");
     ASSERT_EQ(checks.rows.size(), 4u);
+    const int status = checks.column("status");
     for (const auto& row : checks.rows) {
         const std::string id = row.cells[0].text + "/" + row.cells[1].text + "/" + row.cells[2].text + "/" + row.cells[3].text;
-        EXPECT_NE(html.find(id), std::string::npos) << id;
+        const std::string& verdict = row.cells[static_cast<std::size_t>(status)].text;
+        if (verdict != "PASS") EXPECT_NE(html.find(id), std::string::npos) << id;
+        const std::string cells = "<td>" + verdict + "</td><td>" + row.cells[1].text + "</td><td>" + row.cells[2].text +
+                                  "</td><td>" + row.cells[3].text + "</td>";
+        EXPECT_NE(html.find(cells, html.find("Case " + row.cells[0].text + "<")), std::string::npos) << id;
     }
     for (const char* name : {"bounce", "net_alone"}) {
         EXPECT_NE(html.find("Case " + std::string(name) + "<"), std::string::npos) << name;
