@@ -68,14 +68,29 @@ TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
     Outcome r;
     ASSERT_NO_FATAL_FAILURE(validate_and_report_small_cases(dir.path(), r));
     const fs::path out = dir.path() / "out";
+    // A sweep's table (written by hand: a real sweep takes minutes), so the engine comparison
+    // is rendered too.
+    write_text(out / "work_precision.csv",
+               "case,engine,integrator,dt,cpu_seconds,metric,error\n"
+               "bounce,model,symplectic_euler,0.002,0.01,apex_1,0.05\nbounce,model,symplectic_euler,0.001,0.02,apex_1,0.02\n"
+               "bounce,bullet,deformable,0.002,0.05,apex_1,0.08\nbounce,bullet,deformable,0.001,0.1,apex_1,0.03\n"
+               "bounce,mujoco,rk4,0.002,0.03,apex_1,0.01\nbounce,mujoco,rk4,0.001,0.06,apex_1,0.002\n"
+               "bounce,model,symplectic_euler,0.001,0.02,contact_duration_1,0.01\n");
+    const Outcome again = tramp("report --out '" + out.string() + "'", dir.path());
+    ASSERT_EQ(again.status, 0) << again.err;
 
     // Three pages: an empty one (calibrates the measures on this machine), the report, and the
     // report's charts alone on white, so the charts are judged apart from the page's text.
     write_text(dir.path() / "blank.html", "<!DOCTYPE html><html><body></body></html>\n");
     std::string charts = "<!DOCTYPE html><html><head><meta charset=\"utf-8\"/></head><body style=\"margin:0\">\n";
     const auto svgs = svg_documents(read_text(out / "report.html"));
-    ASSERT_GE(svgs.size(), 3u) << "checks chart, a height chart and scene pictures expected";
-    for (const auto& svg : svgs) charts += svg;
+    ASSERT_GE(svgs.size(), 6u) << "checks chart, a height chart, scene pictures, two engine comparisons expected";
+    int comparisons = 0;
+    for (const auto& svg : svgs) {
+        charts += svg;
+        comparisons += svg.find("Engines compared — ") != std::string::npos;
+    }
+    EXPECT_EQ(comparisons, 2) << "apex_1 and contact_duration_1";
     write_text(dir.path() / "charts.html", charts + "</body></html>\n");
 
     ASSERT_TRUE(screenshot(dir.path() / "blank.html", dir.path() / "blank.png", dir.path()));
