@@ -3,6 +3,7 @@
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
 #include "reports/number_format.hpp"
+#include "reports/summary.hpp"
 #include "reports/svg.hpp"
 
 #include <algorithm>
@@ -11,16 +12,11 @@ namespace tramp::reports::html {
 
 namespace {
 
-// The seed drop when the sweep ran it (the case the issue asks engines be compared on), else the
-// first case swept; with its duration from the case tables, to turn CPU time into a rate.
 std::string engine_comparison(const RunData& data) {
-    std::string name;
-    for (const auto& p : data.work_precision)
-        if (name.empty() || p.case_name == "seed_drop") name = p.case_name;
-    double duration = 0;
-    for (const auto& c : data.cases)
-        if (c.name == name && c.spec) duration = c.spec->run.duration;
-    if (!(duration > 0)) return "";
+    const auto chosen = comparison_case(data);
+    if (!chosen) return "";
+    const std::string& name = chosen->name;
+    const double duration = chosen->duration;
     std::vector<std::string> engines;
     for (const auto& p : data.work_precision)
         if (p.case_name == name && std::find(engines.begin(), engines.end(), p.engine) == engines.end())

@@ -5,6 +5,11 @@
 #include "reports/report.hpp"
 #include "reports/summary.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
 namespace tramp::reports {
 
 namespace {
@@ -93,12 +98,28 @@ std::string versions_line(const RunData& data) {
            std::to_string(data.cases.size()) + " cases\n\n";
 }
 
+// A broken commit can fail every check: the summary lists this many rows of a table, the page all.
+constexpr std::size_t kMaxRows = 60;
+
+std::string more_rows(std::size_t rows) {
+    return rows > kMaxRows ? "\n… and " + std::to_string(rows - kMaxRows) + " more in report.html.\n" : std::string();
+}
+
 // Validation first, regression collapsed per case: a few lines per case however many checks.
 std::string grouped_checks_section(const RunData& data) {
     if (!data.checks || data.checks->empty()) return "";
     std::string md = "## Checks by kind\n\n" + row(check_line_header()) + rule(check_line_header().size(), 3);
-    for (const auto& line : grouped_checks(*data.checks)) md += row(check_line_cells(line));
-    return md + "\n";
+    // Every case keeps its collapsed lines (two at most); the checks that did not pass, listed
+    // one by one, are what a broken commit multiplies.
+    std::size_t alone = 0, left_out = 0;
+    for (const auto& line : grouped_checks(*data.checks)) {
+        if (!line.collapsed() && !line.check->passed() && alone++ >= kMaxRows) {
+            ++left_out;
+            continue;
+        }
+        md += row(check_line_cells(line));
+    }
+    return md + (left_out ? "\n… and " + std::to_string(left_out) + " more that did not pass in report.html.\n" : "") + "\n";
 }
 
 std::string failed_checks_section(const RunData& data) {
@@ -111,12 +132,14 @@ std::string failed_checks_section(const RunData& data) {
     md += row({"check", "kind", "status", "reference value", "candidate value", "difference", "tolerance",
                "difference / tolerance", "reason"});
     md += rule(9, 3);
-    for (const CheckOutcome* c : failed)
+    for (std::size_t i = 0; i < std::min(failed.size(), kMaxRows); ++i) {
+        const CheckOutcome* c = failed[i];
         md += row({c->id(), c->regression() ? "regression" : "validation", c->status_text(),
                    display_number(c->reference_value), display_number(c->candidate_value), display_number(c->difference),
                    display_number(c->tolerance) + " " + c->kind_text(), c->ratio() ? display_number(*c->ratio(), 3) : "—",
                    c->reason.empty() ? "—" : c->reason});
-    return md + "\n";
+    }
+    return md + more_rows(failed.size()) + "\n";
 }
 
 std::string stability_section(const RunData& data) {
@@ -131,12 +154,43 @@ std::string stability_section(const RunData& data) {
     return md + "\n";
 }
 
-std::string metrics_section(const RunData& data) {
+// The engine comparison in numbers (the charts are in report.html): per engine and integrator
+// its finest dt, what it cost per simulated second and how far it came from the converged value.
+std::string engine_comparison_section(const RunData& data) {
+    const auto chosen = comparison_case(data);
+    if (!chosen) return "";
+    std::vector<std::pair<std::string, std::string>> schemes;
+    for (const auto& p : data.work_precision)
+        if (p.case_name == chosen->name && std::find(schemes.begin(), schemes.end(), std::pair{p.engine, p.integrator}) == schemes.end())
+            schemes.emplace_back(p.engine, p.integrator);
+    std::string md = "## Engines compared on " + cell(chosen->name) + "\n\nAt each engine's and integrator's finest dt of "
+                     "work_precision.csv: integration CPU time per simulated second, and the relative error against "
+                     "the converged value.\n\n";
+    md += row({"engine", "integrator", "dt", "CPU s / simulated s", "apex_1 error", "contact_duration_1 error"}) + rule(6, 2);
+    for (const auto& [engine, integrator] : schemes) {
+        double dt = INFINITY, cpu = 0;
+        std::map<std::string, double> error;
+        for (const auto& p : data.work_precision)
+            if (p.case_name == chosen->name && p.engine == engine && p.integrator == integrator && p.dt <= dt) {
+                if (p.dt < dt) error.clear();
+                dt = p.dt, cpu = p.cpu_seconds, error[p.metric] = p.error;
+            }
+        auto shown = [&](const char* m) { return error.count(m) ? display_number(error[m], 3) : std::string("—"); };
+        md += row({engine, integrator, display_number(dt), display_number(cpu / chosen->duration, 3), shown("apex_1"),
+                   shown("contact_duration_1")});
+    }
+    return md + "\n";
+}
+
+// Per case its truth, and its metrics side by side unless `with_metric_tables` is false (the
+// budget below).
+std::string metrics_section(const RunData& data, bool with_metric_tables) {
     std::string md = "## Metrics by case\n\n";
     for (const auto& c : data.cases) {
         const MetricTable t = metric_table(data, c.name, false);
         md += "### " + cell(c.name) + "\n\n";
         md += truth_markdown(data, c.name);
+        if (!with_metric_tables) continue;
         if (t.metrics.empty()) {
             md += "No metrics.\n\n";
             continue;
@@ -156,10 +210,20 @@ std::string metrics_section(const RunData& data) {
 
 }  // namespace
 
+// A GitHub job summary takes at most 1 MiB per step and is meant to be read at a glance; the
+// project's budget is 64 KB (issue 14). The metric tables are the bulk and are all in report.html.
+constexpr std::size_t kMarkdownBudget = 60 * 1024;
+
 std::string render_markdown(const RunData& data) {
-    return "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) + versions_line(data) +
-           grouped_checks_section(data) + failed_checks_section(data) + stability_section(data) + metrics_section(data) +
-           "Charts and every check: report.html in the same folder.\n";
+    const std::string head = "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) +
+                             versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) +
+                             stability_section(data) + engine_comparison_section(data);
+    const std::string tail = "Charts and every check: report.html in the same folder.\n";
+    const std::string full = metrics_section(data, true);
+    if (head.size() + full.size() + tail.size() <= kMarkdownBudget) return head + full + tail;
+    return head + metrics_section(data, false) +
+           "The metric tables of every case are left out here to keep this summary under 64 KB; report.html has "
+           "them.\n\n" + tail;
 }
 
 }  // namespace tramp::reports

@@ -231,4 +231,13 @@ std::vector<HardCaseRow> hard_case_rows(const RunData& data) {
     return rows;
 }
 
+std::optional<ComparisonCase> comparison_case(const RunData& data) {
+    std::string name;
+    for (const auto& p : data.work_precision)
+        if (name.empty() || p.case_name == "seed_drop") name = p.case_name;
+    for (const auto& c : data.cases)
+        if (c.name == name && c.spec && c.spec->run.duration > 0) return ComparisonCase{name, c.spec->run.duration};
+    return std::nullopt;
+}
+
 }  // namespace tramp::reports

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <iostream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -287,6 +288,10 @@ TEST(Report, ChecksGroupedByKindConvergedApexesAndEngineComparison) {
     EXPECT_NE(r.html.find("Engines compared — apex_1 of drop"), std::string::npos);
     EXPECT_NE(r.html.find("Engines compared — contact_duration_1 of drop"), std::string::npos);
     EXPECT_NE(r.html.find("Engines swept: model, bullet, mujoco"), std::string::npos);
+    // The same comparison in numbers in the Markdown, at each scheme's finest dt (drop lasts 1.5 s).
+    EXPECT_NE(r.md.find("## Engines compared on drop"), std::string::npos);
+    EXPECT_NE(r.md.find("| model | rk4 | 0.0005 | 0.0133 | 0.0001 | — |"), std::string::npos) << r.md;
+    EXPECT_NE(r.md.find("| mujoco | rk4 | 0.001 | 0.02 | 0.002 | — |"), std::string::npos) << r.md;
 }
 
 // The Markdown goes into a CI job summary, which GitHub cuts at 1 MiB and our workflow budgets at
@@ -315,8 +320,17 @@ TEST(Report, MarkdownOfADefaultSizedRunFitsAJobSummary) {
     write_text(dir.path() / "truth.csv", truth);
     write_text(dir.path() / "checks.csv", checks);
     const Rendered r = render(dir.path());
+    std::cout << "report.md of 25 cases, 500 checks: " << r.md.size() << " bytes\n";
     EXPECT_LT(r.md.size(), 64u * 1024) << "report.md is " << r.md.size() << " bytes";
     EXPECT_NE(r.md.find("case_number_24: 11 baseline checks passed"), std::string::npos);
+    // A commit that breaks every check still fits: long lists are cut, the page has them all.
+    std::string failing = checks;
+    for (auto at = failing.find(",PASS,"); at != std::string::npos; at = failing.find(",PASS,", at)) failing.replace(at, 6, ",FAIL,");
+    write_text(dir.path() / "checks.csv", failing);
+    const Rendered broken = render(dir.path());
+    EXPECT_LT(broken.md.size(), 64u * 1024) << "report.md is " << broken.md.size() << " bytes";
+    EXPECT_NE(broken.md.find("more in report.html"), std::string::npos);
+    EXPECT_NE(broken.html.find("case_number_24/metric_13/converged/model"), std::string::npos);
 }
 
 TEST(Report, MissingMetricsIsAnInputErrorNamingTheFile) {
