@@ -151,8 +151,11 @@ std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, co
     sweep_engine(c, "model", options.integrators, options.dt_factors, options, ref, points);
     if (options.with_bullet && bullet_available())
         sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options, ref, points);
-    const bool mujoco_case = std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
-    if (mujoco_case && mujoco_available())
+    // Named in mujoco_cases and run by MuJoCo in cases.csv (its `engines` column): the sweep adds
+    // no engine a case does not already take.
+    const bool named = std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
+    const bool listed = std::find(c.engines.begin(), c.engines.end(), "mujoco") != c.engines.end();
+    if (named && listed && mujoco_available())
         sweep_engine(c, "mujoco", options.mujoco_integrators, options.mujoco_dt_factors, options, ref, points);
     return points;
 }

@@ -23,8 +23,9 @@ struct SweepOptions {
                                 // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50
     double min_repeat_seconds = 0.25;
     bool with_bullet = true;
-    // MuJoCo with both of its integrators, on these cases only: the engine comparison of the
-    // report needs the seed drop, and MuJoCo at the finer cases' dt would add minutes.
+    // MuJoCo with both of its integrators, on these cases only (and only where cases.csv has it
+    // among the case's engines): the engine comparison of the report needs the seed drop, and
+    // MuJoCo at the finer cases' dt would add minutes.
     std::vector<std::string> mujoco_integrators = {"symplectic_euler", "rk4"};
     std::vector<double> mujoco_dt_factors = {2, 1, 0.5, 0.25};
     std::vector<std::string> mujoco_cases = {"seed_drop"};
