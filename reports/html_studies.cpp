@@ -3,16 +3,44 @@
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
 #include "reports/number_format.hpp"
+#include "reports/summary.hpp"
 #include "reports/svg.hpp"
 
 #include <algorithm>
 
 namespace tramp::reports::html {
 
+namespace {
+
+std::string engine_comparison(const RunData& data) {
+    const auto chosen = comparison_case(data);
+    if (!chosen) return "";
+    const std::string& name = chosen->name;
+    const double duration = chosen->duration;
+    std::vector<std::string> engines;
+    for (const auto& p : data.work_precision)
+        if (p.case_name == name && std::find(engines.begin(), engines.end(), p.engine) == engines.end())
+            engines.push_back(p.engine);
+    std::string joined;
+    for (const auto& e : engines) joined += (joined.empty() ? "" : ", ") + e;
+    std::string s = "<h3 id=\"engine-comparison\">Engines compared (work_precision.csv)</h3>\n";
+    for (const char* metric : {"apex_1", "contact_duration_1"})
+        s += "<figure>\n" + engine_comparison_chart(name, metric, data.work_precision, duration) +
+             "<figcaption>After Erez, Tassa and Todorov (ICRA 2015): for each engine and integrator over its dt ladder, "
+             "the CPU time of the integration per simulated second (" + xml_escape(name) + " lasts " +
+             xml_escape(display_number(duration)) + " s) against the relative error of " + metric +
+             " versus the converged value; lower left is better. Engines swept: " + xml_escape(joined) +
+             ".</figcaption>\n</figure>\n";
+    return s;
+}
+
+}  // namespace
+
 std::string studies_section(const RunData& data) {
     if (data.work_precision.empty() && data.bench.empty() && data.stability.empty()) return "";
     std::string s = "<section id=\"studies\">\n<h2>Studies</h2>\n";
     if (!data.work_precision.empty()) {
+        s += engine_comparison(data);
         s += "<h3>Work–precision (work_precision.csv)</h3>\n";
         std::vector<std::string> cases;
         for (const auto& p : data.work_precision)
