@@ -5,6 +5,7 @@
 #include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
 #include "suite/case_table.hpp"
+#include "suite/output_budget.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/run_info.hpp"
 #include "suite/runner.hpp"
@@ -37,6 +38,7 @@ int run(const RunOptions& o) {
             preflight(c, engine);
             jobs.push_back({&c, engine});
         }
+    require_room_for(o.out, estimated_output_bytes(jobs, o.frames), jobs.size());
     ProgressLine progress;
     const auto results = run_jobs(jobs, o.jobs, {}, {o.frames, o.out}, &progress);
     progress.finish();
@@ -53,6 +55,14 @@ int run(const RunOptions& o) {
               << " case-engine runs";
     if (!failures.empty()) std::cout << "; " << failures.size() << " failed, see failures.csv";
     std::cout << ")\n";
+    // The two costs apart (docs/metrics.md): the integration alone, and observing it for the metrics.
+    for (const auto& r : results) {
+        const auto integration = find_metric(r.metrics, "cpu_seconds");
+        const auto observation = find_metric(r.metrics, "observe_seconds");
+        if (integration && observation)
+            std::cout << "  " << r.case_name << " " << r.engine << ": integration " << *integration
+                      << " s CPU, observation " << *observation << " s\n";
+    }
     return failures.empty() ? 0 : 1;
 }
 

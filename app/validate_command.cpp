@@ -9,6 +9,7 @@
 #include "suite/case_table.hpp"
 #include "suite/checks.hpp"
 #include "suite/horizon.hpp"
+#include "suite/output_budget.hpp"
 #include "suite/junit.hpp"
 #include "suite/output_paths.hpp"
 #include "suite/random_scenes.hpp"
@@ -58,8 +59,10 @@ int validate(const ValidateOptions& o) {
     const std::vector<const CaseSpec*> slice = select_cases(library, checks, o.selection.case_names, shard);
 
     prepare_output_folder(o.out);
+    const std::vector<RunJob> jobs = validation_jobs(slice, checks, o.update_baseline);
+    require_room_for(o.out, estimated_output_bytes(jobs, 0), jobs.size());
     // ball.csv as the runs go
-    const auto results = run_jobs(validation_jobs(slice, checks, o.update_baseline), o.jobs, {}, {0, o.out}, &progress);
+    const auto results = run_jobs(jobs, o.jobs, {}, {0, o.out}, &progress);
     // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
     const std::vector<CaseTruth> truths =
         case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs, &progress);

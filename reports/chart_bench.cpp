@@ -19,10 +19,11 @@ std::string bench_chart(const std::vector<BenchPoint>& points) {
     for (const auto& p : points) {
         const std::string scheme = p.engine + " " + p.integrator;
         const std::string variant = std::to_string(p.threads) + (p.threads == 1 ? " thread" : " threads") +
-                                    (p.contact ? ", contact" : ", no contact");
+            (p.contact ? ", contact" : ", no contact");
         const std::string key = scheme + " · " + variant;
         const std::size_t before = data.size();
-        line_for(data, key).points.push_back({static_cast<double>(p.n) * static_cast<double>(p.n), p.node_steps_per_second});
+        line_for(data, key).points.push_back(
+            {static_cast<double>(p.n) * static_cast<double>(p.n), p.node_steps_per_second});
         if (data.size() != before) styles.push_back({index_of(schemes, scheme), index_of(variants, variant)});
     }
     sort_along_x(data);

@@ -30,7 +30,8 @@ std::string checks_chart(const std::vector<CheckLine>& lines) {
     Svg svg(1060, 28 + rows * row_h + 8 + 46, "checks: difference / tolerance");
     Ticks y;
     y.lo = 0, y.hi = rows, y.major = {0, rows};
-    Plot plot(svg, log_axis(lo, hi, "difference / tolerance (log scale; the check fails above 1)"), {y, ""}, 0, label_w);
+    Plot plot(svg, log_axis(lo, hi, "difference / tolerance (log scale; the check fails above 1)"), {y, ""}, 0,
+              label_w);
     svg.text({10, 18}, "Checks — difference against tolerance", {13, Anchor::start, true, "#222", 0});
     plot.frame(false);
     const Ticks x = log_ticks(lo, hi);
@@ -39,23 +40,29 @@ std::string checks_chart(const std::vector<CheckLine>& lines) {
     for (std::size_t i = 0; i < lines.size(); ++i) {
         if (i == 0 || lines[i].regression != lines[i - 1].regression) {
             const double y = plot.top() + static_cast<double>(row++) * row_h + row_h / 2 + 4;
-            svg.text({plot.left() - 8, y}, lines[i].regression ? "Regression (against baseline)" : "Validation (exact, converged, another engine)",
-                     {12, Anchor::end, true, "#222", 0});
+            svg.text(
+                {plot.left() - 8, y},
+                lines[i].regression ? "Regression (against baseline)" : "Validation (exact, converged, another engine)",
+                {12, Anchor::end, true, "#222", 0});
         }
         const CheckOutcome& c = *lines[i].check;
         const double top = plot.top() + static_cast<double>(row++) * row_h;
         const double mid = top + row_h / 2;
-        const std::string colour = c.passed() ? palette::pass : fails_validation(c.status) ? palette::fail : palette::grey;
+        const std::string colour = c.passed() ? palette::pass
+            : fails_validation(c.status)      ? palette::fail
+                                              : palette::grey;
         svg.text({plot.left() - 8, mid + 4}, lines[i].label(), {11, Anchor::end, false, "#222", 0});
         const auto r = c.ratio();
-        const std::string tip = lines[i].label() + ": " + c.status_text() + ", difference " + display_number(c.difference) + ", tolerance " +
-                                display_number(c.tolerance) + " (" + c.kind_text() + ")";
-        if (c.unpredictable() || c.skipped()) {   // judged by nothing: the reason instead of a bar
-            svg.text({plot.left() + 6, mid + 4}, c.status_text() + ": " + c.reason, {11, Anchor::start, true, palette::grey, 0});
+        const std::string tip = lines[i].label() + ": " + c.status_text() + ", difference " +
+            display_number(c.difference) + ", tolerance " + display_number(c.tolerance) + " (" + c.kind_text() + ")";
+        if (c.unpredictable() || c.skipped()) {  // judged by nothing: the reason instead of a bar
+            svg.text({plot.left() + 6, mid + 4}, c.status_text() + ": " + c.reason,
+                     {11, Anchor::start, true, palette::grey, 0});
             continue;
         }
         if (!r) {
-            svg.text({plot.left() + 6, mid + 4}, "MISSING: no value to compare", {11, Anchor::start, true, palette::fail, 0});
+            svg.text({plot.left() + 6, mid + 4}, "MISSING: no value to compare",
+                     {11, Anchor::start, true, palette::fail, 0});
             continue;
         }
         const double end = *r <= x.lo ? plot.left() : *r >= x.hi ? plot.right() : plot.px(*r);

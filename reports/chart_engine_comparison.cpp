@@ -29,8 +29,9 @@ std::string engine_comparison_chart(const std::string& case_name, const std::str
         const auto dash = std::find(integrators.begin(), integrators.end(), integrator) - integrators.begin();
         lines.push_back({l, {palette::engine(engine), 1.8, dash_pattern(static_cast<int>(dash)), 1}, true});
     }
-    return loglog_chart("Engines compared — " + metric + " of " + case_name, "integration CPU time per simulated second (s/s)",
-                        "relative error against the converged value", lines);
+    return loglog_chart("Engines compared — " + metric + " of " + case_name,
+                        "integration CPU time per simulated second (s/s)", "relative error against the converged value",
+                        lines);
 }
 
 }  // namespace tramp::reports

@@ -31,7 +31,7 @@ void draw_converged_apex(Svg& svg, const Plot& plot, const ConvergedApex& a, dou
     const Point p = plot.at(t, a.value);
     const double up = plot.at(t, a.value + a.error_estimate).y, down = plot.at(t, a.value - a.error_estimate).y;
     const std::string tip = "converged apex_" + std::to_string(a.k) + " = " + display_number(a.value) + " ± " +
-                            display_number(a.error_estimate) + " m (truth.csv)";
+        display_number(a.error_estimate) + " m (truth.csv)";
     const Stroke bar{palette::black, 1.6, "", 1};
     svg.line({p.x, up}, {p.x, down}, bar, tip);
     svg.line({p.x - 4, up}, {p.x + 4, up}, bar);
@@ -64,9 +64,10 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
     for (const auto& s : series) {
         const std::string colour = palette::engine(s.engine);
         for (const Interval& run : contact_phases(*s.ball))
-            svg.rect(plot.px(run.begin), plot.top(), plot.px(run.end) - plot.px(run.begin), plot.bottom() - plot.top(), {},
-                     {colour, 0.14},
-                     s.engine + " contact phase " + display_number(run.begin, 4) + "–" + display_number(run.end, 4) + " s");
+            svg.rect(
+                plot.px(run.begin), plot.top(), plot.px(run.end) - plot.px(run.begin), plot.bottom() - plot.top(), {},
+                {colour, 0.14},
+                s.engine + " contact phase " + display_number(run.begin, 4) + "–" + display_number(run.end, 4) + " s");
     }
     const bool beyond = horizon && std::isfinite(*horizon) && *horizon < t_hi;
     if (beyond) {

@@ -57,7 +57,8 @@ std::vector<std::vector<Panel>> collect_panels(const CaseData& c, const std::opt
         if (run.frames.empty()) continue;
         rows.emplace_back();
         for (const auto& f : run.frames)
-            rows.back().push_back({run.engine + " · t = " + display_number(f.time, 4) + " s", run.engine, &f.nodes, f.ball});
+            rows.back().push_back(
+                {run.engine + " · t = " + display_number(f.time, 4) + " s", run.engine, &f.nodes, f.ball});
     }
     if (rows.empty() && scene) {
         const NodeArrays positions = flat_positions(*scene);
@@ -70,9 +71,9 @@ std::vector<std::vector<Panel>> collect_panels(const CaseData& c, const std::opt
 
 // Where one panel's picture sits in the page, at the one scale every panel shares.
 struct PanelView {
-    Box box;               // the projected region with room for a whole ball
-    double ox = 0, oy = 0; // page position of box's top-left corner
-    double scale = 0;      // page units per metre
+    Box box;  // the projected region with room for a whole ball
+    double ox = 0, oy = 0;  // page position of box's top-left corner
+    double scale = 0;  // page units per metre
     Point to_svg(const Vec3& world) const {
         const Point q = project(world);
         return Point{ox + (q.x - box.u_lo) * scale, oy + (box.v_hi - q.y) * scale};
@@ -118,7 +119,9 @@ void draw_ball(Svg& svg, const Panel& p, double radius, const Box& region, const
     const Point tip{view.ox + (edge.x - view.box.u_lo) * view.scale, view.oy + (view.box.v_hi - edge.y) * view.scale};
     const double dx = q.x - edge.x, dy = -(q.y - edge.y), len = std::hypot(dx, dy);
     const double ux = dx / len, uy = dy / len;
-    svg.polygon({tip, {tip.x - 15 * ux - 6 * uy, tip.y - 15 * uy + 6 * ux}, {tip.x - 15 * ux + 6 * uy, tip.y - 15 * uy - 6 * ux}},
+    svg.polygon({tip,
+                 {tip.x - 15 * ux - 6 * uy, tip.y - 15 * uy + 6 * ux},
+                 {tip.x - 15 * ux + 6 * uy, tip.y - 15 * uy - 6 * ux}},
                 {colour, 1, "", 1}, {colour, 1});
     const bool right_half = tip.x > x0 + panel_w / 2;
     // On a white box, so the label stays legible over a net.
@@ -162,7 +165,8 @@ std::string scene_chart(const CaseData& c) {
     for (const auto& row : rows) columns = std::max(columns, row.size());
     const double width = 1060, gap = 12, title_h = 18;
     const double panel_w = (width - gap * static_cast<double>(columns + 1)) / static_cast<double>(columns);
-    const double span_u = std::max(view.box.u_hi - view.box.u_lo, 1e-9), span_v = std::max(view.box.v_hi - view.box.v_lo, 1e-9);
+    const double span_u = std::max(view.box.u_hi - view.box.u_lo, 1e-9),
+                 span_v = std::max(view.box.v_hi - view.box.v_lo, 1e-9);
     view.scale = std::min((panel_w - 8) / span_u, 320.0 / span_v);
     const double panel_h = span_v * view.scale + 8;
     const double height = static_cast<double>(rows.size()) * (panel_h + title_h + gap) + gap + 26;

@@ -32,8 +32,8 @@ std::string work_precision_chart(const std::string& case_name, const std::vector
         const int dash = index_of(metrics, l.key.substr(split + std::string(" · ").size()));
         lines.push_back({l, {palette::series(colour), 1.8, dash_pattern(dash), 1}, true});
     }
-    return loglog_chart("Work–precision — " + case_name, "integration CPU time (s)", "relative error |value − reference| / |reference|",
-                        lines);
+    return loglog_chart("Work–precision — " + case_name, "integration CPU time (s)",
+                        "relative error |value − reference| / |reference|", lines);
 }
 
 }  // namespace tramp::reports

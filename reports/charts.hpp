@@ -21,8 +21,8 @@ struct HeightSeries {
 // A predictable apex_k of the converged truth (truth.csv): the answer the engines are judged by.
 struct ConvergedApex {
     int k = 0;
-    double value = 0, error_estimate = 0;   // m
-    std::optional<double> flight_begin;     // s, phase_begin: where its flight starts
+    double value = 0, error_estimate = 0;  // m
+    std::optional<double> flight_begin;  // s, phase_begin: where its flight starts
 };
 
 // Ball height z(t), engines overlaid each in its colour, contact phases (contacts > 0) shaded,
@@ -30,7 +30,8 @@ struct ConvergedApex {
 // (truth.csv: the start of the first unpredictable phase) the chart is hatched grey: what the
 // engines show there is not a fact of the physics.
 std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
-                         std::optional<double> horizon = std::nullopt, const std::vector<ConvergedApex>& converged = {});
+                         std::optional<double> horizon = std::nullopt,
+                         const std::vector<ConvergedApex>& converged = {});
 
 // The nets and the ball seen from +x, slightly above, at each snapshot moment (one row of small
 // multiples per engine); the flat scene at t = 0 when no snapshots were written.

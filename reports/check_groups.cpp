@@ -66,15 +66,28 @@ std::vector<CheckLine> grouped_checks(const std::vector<CheckOutcome>& checks) {
 }
 
 std::vector<std::string> check_line_header() {
-    return {"kind", "status", "check", "reference value", "candidate value", "difference", "tolerance",
-            "difference / tolerance", "reason"};
+    return {"kind",
+            "status",
+            "check",
+            "reference value",
+            "candidate value",
+            "difference",
+            "tolerance",
+            "difference / tolerance",
+            "reason"};
 }
 
 std::vector<std::string> check_line_cells(const CheckLine& line) {
     const CheckOutcome& c = *line.check;
-    return {line.regression ? "regression" : "validation", c.status_text(), line.label(), display_number(c.reference_value),
-            display_number(c.candidate_value), display_number(c.difference), display_number(c.tolerance) + " " + c.kind_text(),
-            c.ratio() ? display_number(*c.ratio(), 3) : "—", c.reason.empty() ? "—" : c.reason};
+    return {line.regression ? "regression" : "validation",
+            c.status_text(),
+            line.label(),
+            display_number(c.reference_value),
+            display_number(c.candidate_value),
+            display_number(c.difference),
+            display_number(c.tolerance) + " " + c.kind_text(),
+            c.ratio() ? display_number(*c.ratio(), 3) : "—",
+            c.reason.empty() ? "—" : c.reason};
 }
 
 }  // namespace tramp::reports

@@ -15,7 +15,7 @@ namespace tramp::reports {
 struct CheckLine {
     const CheckOutcome* check = nullptr;
     bool regression = false;
-    int count = 1;           // checks this line stands for; > 1 only for a collapsed line
+    int count = 1;  // checks this line stands for; > 1 only for a collapsed line
     bool collapsed() const { return count > 1; }
     // "seed_drop/apex_1/converged/model", or for a collapsed line "seed_drop: 10 baseline checks
     // passed, worst apex_1/baseline/model" and "seed_drop: worst of 42 validation checks: …".

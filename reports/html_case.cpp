@@ -21,24 +21,27 @@ std::string facts(const CaseSpec& spec) {
     std::string nets;
     for (const auto& t : scene.trampolines)
         nets += (nets.empty() ? "" : "; ") + std::to_string(t.n) + "×" + std::to_string(t.n) + ", spacing " +
-                display_number(t.spacing) + " m, theta_x " + display_number(t.theta_x) + " rad, centre (" +
-                display_number(t.translation.x()) + ", " + display_number(t.translation.y()) + ", " +
-                display_number(t.translation.z()) + ") m";
+            display_number(t.spacing) + " m, theta_x " + display_number(t.theta_x) + " rad, centre (" +
+            display_number(t.translation.x()) + ", " + display_number(t.translation.y()) + ", " +
+            display_number(t.translation.z()) + ") m";
     std::string ball = "none";
     if (scene.ball)
         ball = display_number(scene.ball->mass) + " kg, radius " + display_number(scene.ball->radius) + " m, from (" +
-               display_number(scene.ball->position.x()) + ", " + display_number(scene.ball->position.y()) + ", " +
-               display_number(scene.ball->position.z()) + ") m, contact stiffness " +
-               display_number(scene.ball->contact_stiffness) + " N/m";
+            display_number(scene.ball->position.x()) + ", " + display_number(scene.ball->position.y()) + ", " +
+            display_number(scene.ball->position.z()) + ") m, contact stiffness " +
+            display_number(scene.ball->contact_stiffness) + " N/m";
     auto fact = [](const std::string& k, const std::string& v) {
         return "<dt>" + xml_escape(k) + "</dt><dd>" + xml_escape(v) + "</dd>\n";
     };
-    return "<dl class=\"facts\">\n" + fact("scene", spec.scene_name + " (" + std::to_string(scene.trampolines.size()) +
-                                                       (scene.trampolines.size() == 1 ? " trampoline)" : " trampolines)")) +
-           fact("nets", nets) + fact("ball", ball) +
-           fact("run", "dt " + display_number(spec.run.dt) + " s, duration " + display_number(spec.run.duration) + " s, " +
-                           spec.run.integrator + ", gravity " + display_number(scene.gravity) + " m/s²") +
-           fact("engines", joined(spec.engines)) + fact("tags", joined(spec.tags)) + "</dl>\n";
+    return "<dl class=\"facts\">\n" +
+        fact("scene",
+             spec.scene_name + " (" + std::to_string(scene.trampolines.size()) +
+                 (scene.trampolines.size() == 1 ? " trampoline)" : " trampolines)")) +
+        fact("nets", nets) + fact("ball", ball) +
+        fact("run",
+             "dt " + display_number(spec.run.dt) + " s, duration " + display_number(spec.run.duration) + " s, " +
+                 spec.run.integrator + ", gravity " + display_number(scene.gravity) + " m/s²") +
+        fact("engines", joined(spec.engines)) + fact("tags", joined(spec.tags)) + "</dl>\n";
 }
 
 std::string metrics_table(const RunData& data, const std::string& name) {
@@ -67,7 +70,7 @@ std::string checks_table(const RunData& data, const std::string& name) {
         passed += k->passed();
     }
     return "<h3>Checks: " + std::to_string(passed) + " of " + std::to_string(checks.size()) + " passed</h3>\n" +
-           table(check_header(false), rows, classes, 4);
+        table(check_header(false), rows, classes, 4);
 }
 
 // The converged truth (truth.csv) and every engine's distance to it, with the horizon.
@@ -77,7 +80,7 @@ std::string truth_section(const RunData& data, const std::string& name) {
     if (rows_of_case.empty()) return "";
     std::string s = "<h3>Converged truth</h3>\n<p>";
     s += t.horizon ? "Predictable horizon: t = " + xml_escape(display_number(*t.horizon, 4)) +
-                         " s. Metrics of that phase and later are not facts of the physics and are not judged."
+            " s. Metrics of that phase and later are not facts of the physics and are not judged."
                    : std::string("Every dynamic metric is predictable.");
     s += " rk4 with every contact kink located, Richardson-extrapolated over h, h/2, h/4; distance: relative for "
          "apex_k and contact_duration_k, absolute otherwise.</p>\n";
@@ -94,9 +97,8 @@ std::string truth_section(const RunData& data, const std::string& name) {
     for (const TruthRow* r : rows_of_case)
         if (!r->predictable) unpredictable.push_back({r->metric, display_number(r->value), r->reason});
     if (!unpredictable.empty())
-        s += "<details><summary>" + std::to_string(unpredictable.size()) +
-             " unpredictable metrics</summary>\n" + table({"metric", "value at h/4", "why"}, unpredictable, {}, 1) +
-             "</details>\n";
+        s += "<details><summary>" + std::to_string(unpredictable.size()) + " unpredictable metrics</summary>\n" +
+            table({"metric", "value at h/4", "why"}, unpredictable, {}, 1) + "</details>\n";
     return s;
 }
 
@@ -122,15 +124,16 @@ std::string figures(const RunData& data, const CaseData& c) {
         if (!run.ball.empty()) series.push_back({run.engine, &run.ball, apex_values(data, c.name, run.engine)});
     if (has_ball && !series.empty())
         s += "<figure>\n" + height_chart(c.name, series, horizon_of(data, c.name), converged_apexes(data, c.name)) +
-             "<figcaption>Ball centre height against time; shaded over each contact phase (contacts &gt; 0 in ball.csv, "
-             "flights shorter than 0.05 s joined, as docs/metrics.md defines the phases); dots mark apex_k from "
-             "metrics.csv (hover for values), black bars the converged apex_k of truth.csv with its error bar "
-             "(± error estimate, usually thinner than the bar). Grey from the predictable horizon on (truth.csv), where the converged "
-             "path depends on a 1e-9 m change of the start: no metric there is judged.</figcaption>\n</figure>\n";
+            "<figcaption>Ball centre height against time; shaded over each contact phase (contacts &gt; 0 in ball.csv, "
+            "flights shorter than 0.05 s joined, as docs/metrics.md defines the phases); dots mark apex_k from "
+            "metrics.csv (hover for values), black bars the converged apex_k of truth.csv with its error bar "
+            "(± error estimate, usually thinner than the bar). Grey from the predictable horizon on (truth.csv), where "
+            "the converged "
+            "path depends on a 1e-9 m change of the start: no metric there is judged.</figcaption>\n</figure>\n";
     if (c.spec || !c.runs.empty())
         s += "<figure>\n" + scene_chart(c) +
-             "<figcaption>The nets and the ball at the snapshot moments (0, ¼, ½, ¾ and the end of the run), drawn to "
-             "scale.</figcaption>\n</figure>\n";
+            "<figcaption>The nets and the ball at the snapshot moments (0, ¼, ½, ¾ and the end of the run), drawn to "
+            "scale.</figcaption>\n</figure>\n";
     return s;
 }
 

@@ -9,40 +9,53 @@
 namespace tramp::reports::html {
 
 std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
-    std::vector<std::string> row = {c.status_text(), c.case_name, c.metric, c.reference, c.candidate,
-                                    display_number(c.reference_value), display_number(c.candidate_value),
-                                    display_number(c.difference), display_number(c.tolerance) + " " + c.kind_text(),
-                                    c.ratio() ? display_number(*c.ratio(), 3) : "—", c.reason.empty() ? "—" : c.reason};
+    std::vector<std::string> row = {c.status_text(),
+                                    c.case_name,
+                                    c.metric,
+                                    c.reference,
+                                    c.candidate,
+                                    display_number(c.reference_value),
+                                    display_number(c.candidate_value),
+                                    display_number(c.difference),
+                                    display_number(c.tolerance) + " " + c.kind_text(),
+                                    c.ratio() ? display_number(*c.ratio(), 3) : "—",
+                                    c.reason.empty() ? "—" : c.reason};
     if (!with_case) row.erase(row.begin() + 1);
     return row;
 }
 
 std::vector<std::string> check_header(bool with_case) {
-    std::vector<std::string> header = {"status",          "case",       "metric",    "reference",
-                                       "candidate",       "reference value", "candidate value", "difference",
-                                       "tolerance",       "difference / tolerance", "reason"};
+    std::vector<std::string> header = {"status",          "case",
+                                       "metric",          "reference",
+                                       "candidate",       "reference value",
+                                       "candidate value", "difference",
+                                       "tolerance",       "difference / tolerance",
+                                       "reason"};
     if (!with_case) header.erase(header.begin() + 1);
     return header;
 }
 
 std::string checks_section(const RunData& data) {
     std::string s = "<section id=\"checks\">\n<h2>Checks</h2>\n";
-    if (!data.checks) return s + "<p>This output has no checks.csv (run <code>tramp validate</code>).</p>\n</section>\n";
+    if (!data.checks)
+        return s + "<p>This output has no checks.csv (run <code>tramp validate</code>).</p>\n</section>\n";
     if (data.checks->empty()) return s + "<p>checks.csv lists no checks.</p>\n</section>\n";
     const std::vector<CheckLine> lines = grouped_checks(*data.checks);
     s += "<figure>\n" + checks_chart(lines) +
-         "<figcaption>Validation checks (against exact, converged or another engine) first: per case its worst "
-         "check and every other one that did not pass. Then regression checks (against baseline): one line per case "
-         "standing for all its passing ones (the worst of them drawn), and every one that did not pass by itself. "
-         "Each bar is the difference divided by the tolerance, on a log scale: a check passes to the left of the "
-         "dashed line at 1. A relative check (rel) divides the difference by the reference's magnitude first. "
-         "Differences of exactly 0 sit at the left edge.</figcaption>\n</figure>\n";
+        "<figcaption>Validation checks (against exact, converged or another engine) first: per case its worst "
+        "check and every other one that did not pass. Then regression checks (against baseline): one line per case "
+        "standing for all its passing ones (the worst of them drawn), and every one that did not pass by itself. "
+        "Each bar is the difference divided by the tolerance, on a log scale: a check passes to the left of the "
+        "dashed line at 1. A relative check (rel) divides the difference by the reference's magnitude first. "
+        "Differences of exactly 0 sit at the left edge.</figcaption>\n</figure>\n";
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> classes;
     for (const auto& line : lines) {
         rows.push_back(check_line_cells(line));
         const CheckOutcome& c = *line.check;
-        classes.push_back(c.passed() ? "pass" : fails_validation(c.status) && !c.unpredictable() ? "fail" : "unpredictable");
+        classes.push_back(c.passed()                                             ? "pass"
+                              : fails_validation(c.status) && !c.unpredictable() ? "fail"
+                                                                                 : "unpredictable");
     }
     return s + "<h3>Checks by kind</h3>\n" + table(check_line_header(), rows, classes, 3) + "</section>\n";
 }
@@ -62,9 +75,9 @@ std::string stability_section(const RunData& data) {
            "<p>Every case tagged <code>hard</code>: what its checks in checks.csv expect, what the model did, its "
            "largest energy gain, and the stability map's margins: the largest stable dt (tramp sweep, "
            "stability_map.csv) and the estimate the model enforces, each over the case's dt.</p>\n" +
-           table({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}, cells,
-                 classes, 3) +
-           "</section>\n";
+        table({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}, cells,
+              classes, 3) +
+        "</section>\n";
 }
 
 }  // namespace tramp::reports::html

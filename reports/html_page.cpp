@@ -69,10 +69,11 @@ code { font-size: 12px; background: #f3f3f3; padding: 0 3px; }
 }  // namespace
 
 std::string render_html(const RunData& data) {
-    std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
-                       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n"
-                       "<title>trampoline-validate report</title>\n<style>" +
-                       std::string(kStyle) + "</style>\n</head>\n<body>\n<h1>trampoline-validate report</h1>\n";
+    std::string page =
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\"/>\n"
+        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n"
+        "<title>trampoline-validate report</title>\n<style>" +
+        std::string(kStyle) + "</style>\n</head>\n<body>\n<h1>trampoline-validate report</h1>\n";
     page += html::summary_section(data);
     page += html::contents_section(data);
     page += html::checks_section(data);

@@ -22,11 +22,11 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
 std::vector<std::string> check_row(const CheckOutcome& c, bool with_case = true);
 std::vector<std::string> check_header(bool with_case = true);
 
-std::string summary_section(const RunData& data);   // verdict, worst discrepancy, provenance
+std::string summary_section(const RunData& data);  // verdict, worst discrepancy, provenance
 std::string contents_section(const RunData& data);  // links to every section
-std::string checks_section(const RunData& data);    // chart and table of every check
-std::string stability_section(const RunData& data); // one row per hard case (empty without any)
+std::string checks_section(const RunData& data);  // chart and table of every check
+std::string stability_section(const RunData& data);  // one row per hard case (empty without any)
 std::string case_section(const RunData& data, std::size_t index);
-std::string studies_section(const RunData& data);   // work precision, bench, stability (if any)
+std::string studies_section(const RunData& data);  // work precision, bench, stability (if any)
 
 }  // namespace tramp::reports::html

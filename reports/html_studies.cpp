@@ -26,11 +26,11 @@ std::string engine_comparison(const RunData& data) {
     std::string s = "<h3 id=\"engine-comparison\">Engines compared (work_precision.csv)</h3>\n";
     for (const char* metric : {"apex_1", "contact_duration_1"})
         s += "<figure>\n" + engine_comparison_chart(name, metric, data.work_precision, duration) +
-             "<figcaption>After Erez, Tassa and Todorov (ICRA 2015): for each engine and integrator over its dt ladder, "
-             "the CPU time of the integration per simulated second (" + xml_escape(name) + " lasts " +
-             xml_escape(display_number(duration)) + " s) against the relative error of " + metric +
-             " versus the converged value; lower left is better. Engines swept: " + xml_escape(joined) +
-             ".</figcaption>\n</figure>\n";
+            "<figcaption>After Erez, Tassa and Todorov (ICRA 2015): for each engine and integrator over its dt ladder, "
+            "the CPU time of the integration per simulated second (" +
+            xml_escape(name) + " lasts " + xml_escape(display_number(duration)) + " s) against the relative error of " +
+            metric + " versus the converged value; lower left is better. Engines swept: " + xml_escape(joined) +
+            ".</figcaption>\n</figure>\n";
     return s;
 }
 
@@ -47,20 +47,21 @@ std::string studies_section(const RunData& data) {
             if (std::find(cases.begin(), cases.end(), p.case_name) == cases.end()) cases.push_back(p.case_name);
         for (const auto& c : cases)
             s += "<figure>\n" + work_precision_chart(c, data.work_precision) +
-                 "<figcaption>Relative error against the converged reference versus the CPU time of the integration "
-                 "alone (cpu_seconds; observing the run is not counted) for case " + xml_escape(c) +
-                 "; lower left is better.</figcaption>\n</figure>\n";
+                "<figcaption>Relative error against the converged reference versus the CPU time of the integration "
+                "alone (cpu_seconds; observing the run is not counted) for case " +
+                xml_escape(c) + "; lower left is better.</figcaption>\n</figure>\n";
     }
     if (!data.bench.empty())
         s += "<h3>Benchmark (bench.csv)</h3>\n<figure>\n" + bench_chart(data.bench) +
-             "<figcaption>Node-steps per second of the steps alone (integration, nothing observed) against the number of "
-             "nodes per net; flat lines scale "
-             "linearly.</figcaption>\n</figure>\n";
+            "<figcaption>Node-steps per second of the steps alone (integration, nothing observed) against the number "
+            "of "
+            "nodes per net; flat lines scale "
+            "linearly.</figcaption>\n</figure>\n";
     if (!data.stability.empty()) {
         s += "<h3>Stability map (stability_map.csv)</h3>\n<figure>\n" + stability_chart(data.stability) +
-             "<figcaption>Largest time step that stayed stable (solid) and the integrator's estimate "
-             "(dashed) against the contact stiffness; the estimate should stay below the solid line.</figcaption>\n"
-             "</figure>\n";
+            "<figcaption>Largest time step that stayed stable (solid) and the integrator's estimate "
+            "(dashed) against the contact stiffness; the estimate should stay below the solid line.</figcaption>\n"
+            "</figure>\n";
         // Measured over estimate, per case and integrator: below 1 the estimate would be unsafe.
         std::vector<std::string> cases, integrators;
         for (const auto& p : data.stability) {
@@ -89,7 +90,7 @@ std::string studies_section(const RunData& data) {
         }
         s += "<p>Largest stable dt over the estimate, per case and integrator (≥: still stable at the largest dt "
              "tried). Above 1 the estimate is safe; the larger, the more conservative.</p>\n" +
-             table(header, rows, classes, 1);
+            table(header, rows, classes, 1);
     }
     return s + "</section>\n";
 }

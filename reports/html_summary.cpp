@@ -28,7 +28,8 @@ std::string summary_section(const RunData& data) {
     // Failed jobs first: every check that needed them failed for that reason.
     if (!data.failures.empty()) {
         s += "<div class=\"verdict fail\">" + std::to_string(data.failures.size()) +
-             (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + " (failures.csv)</div>\n<ul class=\"failures\">\n";
+            (data.failures.size() == 1 ? " job stage failed" : " job stages failed") +
+            " (failures.csv)</div>\n<ul class=\"failures\">\n";
         for (const auto& f : data.failures) s += "<li>" + xml_escape(failure_line(f)) + "</li>\n";
         s += "</ul>\n";
     }
@@ -40,15 +41,16 @@ std::string summary_section(const RunData& data) {
         std::string text = totals_line(t);
         if (t.missing > 0) text += " (" + std::to_string(t.missing) + " missing a value)";
         text += " — " + std::to_string(data.checks->size()) + " checks";
-        s += std::string("<div class=\"verdict ") + (t.all_passed() ? "pass" : "fail") + "\">" + xml_escape(text) + "</div>\n";
+        s += std::string("<div class=\"verdict ") + (t.all_passed() ? "pass" : "fail") + "\">" + xml_escape(text) +
+            "</div>\n";
     }
     s += "<dl class=\"facts\">\n";
     if (data.checks) {
         const CheckOutcome* worst = worst_check(*data.checks);
         s += fact("worst discrepancy",
                   worst ? worst->id() + ": difference " + display_number(worst->difference) + " against tolerance " +
-                              display_number(worst->tolerance) + " (" + worst->kind_text() + "), " + display_number(*worst->ratio(), 3) +
-                              "× the tolerance, " + worst->status_text()
+                          display_number(worst->tolerance) + " (" + worst->kind_text() + "), " +
+                          display_number(*worst->ratio(), 3) + "× the tolerance, " + worst->status_text()
                         : "none (no check produced a difference)");
     }
     s += fact("Bullet version and build", library_text(data, "bullet_version", "TRAMP_WITH_BULLET"));
@@ -57,7 +59,8 @@ std::string summary_section(const RunData& data) {
     s += fact("git commit", data.info_value("git_commit"));
     s += fact("command", data.info_value("command"));
     s += fact("output folder", data.out.string());
-    s += fact("cases", std::to_string(data.cases.size()) + ", " + std::to_string(data.metrics.size()) + " metric values");
+    s += fact("cases",
+              std::to_string(data.cases.size()) + ", " + std::to_string(data.metrics.size()) + " metric values");
     return s + "</dl>\n</section>\n";
 }
 
@@ -65,7 +68,8 @@ std::string contents_section(const RunData& data) {
     std::string s = "<nav>\n<h2>Contents</h2>\n<ul>\n<li><a href=\"#checks\">Checks</a></li>\n";
     if (!hard_case_rows(data).empty()) s += "<li><a href=\"#stability\">Stability on hard cases</a></li>\n";
     for (std::size_t i = 0; i < data.cases.size(); ++i)
-        s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escape(data.cases[i].name) + "</a></li>\n";
+        s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escape(data.cases[i].name) +
+            "</a></li>\n";
     if (!data.work_precision.empty() || !data.bench.empty() || !data.stability.empty())
         s += "<li><a href=\"#studies\">Studies</a></li>\n";
     return s + "</ul>\n</nav>\n";

@@ -17,7 +17,8 @@ std::string loglog_chart(const std::string& title, const std::string& x_label, c
                 ++hidden;
                 continue;
             }
-            x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x), y_lo = std::min(y_lo, p.y), y_hi = std::max(y_hi, p.y);
+            x_lo = std::min(x_lo, p.x), x_hi = std::max(x_hi, p.x), y_lo = std::min(y_lo, p.y),
+            y_hi = std::max(y_hi, p.y);
         }
     // Tall enough for the legend: one 18 px row per line beside the plot.
     Svg svg(1060, std::max(400.0, 28 + 18.0 * static_cast<double>(lines.size()) + 60), title);

@@ -19,12 +19,24 @@ std::string cell(const std::string& text) {
     std::string out;
     for (const char c : text) {
         switch (c) {
-            case '|': out += "\\|"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '&': out += "&amp;"; break;
-            case '\n': case '\r': out += ' '; break;
-            default: out += c;
+            case '|':
+                out += "\\|";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '\n':
+            case '\r':
+                out += ' ';
+                break;
+            default:
+                out += c;
         }
     }
     return out;
@@ -53,8 +65,8 @@ std::string truth_markdown(const RunData& data, const std::string& name) {
     if (t.rows.empty()) return "";
     std::string md = "Distance of each engine to the converged truth. ";
     md += t.horizon ? "Predictable horizon: t = " + display_number(*t.horizon, 4) +
-                                     " s; the metrics of later phases are not judged.\n\n"
-                               : std::string("Every dynamic metric is predictable.\n\n");
+            " s; the metrics of later phases are not judged.\n\n"
+                    : std::string("Every dynamic metric is predictable.\n\n");
     std::vector<std::string> header = {"metric", "converged", "± error"};
     for (const auto& e : t.engines) header.push_back(e + " distance");
     md += row(header) + rule(header.size(), 1);
@@ -70,7 +82,7 @@ std::string truth_markdown(const RunData& data, const std::string& name) {
 std::string failures_headline(const RunData& data) {
     if (data.failures.empty()) return "";
     std::string md = "❌ **" + std::to_string(data.failures.size()) +
-                     (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + "** (failures.csv):\n\n";
+        (data.failures.size() == 1 ? " job stage failed" : " job stages failed") + "** (failures.csv):\n\n";
     for (const auto& f : data.failures) md += "- " + cell(failure_line(f)) + "\n";
     return md + "\n";
 }
@@ -79,23 +91,24 @@ std::string totals_headline(const RunData& data) {
     if (!data.checks) return "No checks in this output (written by `tramp run`).\n\n";
     const CheckTotals t = check_totals(*data.checks);
     std::string md = std::string(t.all_passed() ? "✅" : "❌") + " **" + totals_line(t) + "**" +
-                     (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
-                     std::to_string(data.checks->size()) + " checks\n\n";
+        (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
+        std::to_string(data.checks->size()) + " checks\n\n";
     if (const CheckOutcome* worst = worst_check(*data.checks))
         md += "Worst discrepancy: " + cell(worst->id()) + " — difference " + display_number(worst->difference) +
-              " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind_text()) + "), " +
-              display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status_text()) + ")\n\n";
+            " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind_text()) + "), " +
+            display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status_text()) + ")\n\n";
     return md;
 }
 
 std::string versions_line(const RunData& data) {
     // bullet_version names itself ("Bullet 3.24 (float64)"), or is "none" for a build without it.
     const std::string bullet = data.info_value("bullet_version");
-    const std::string mujoco = data.info_value("mujoco_version");   // likewise "MuJoCo 2.2.2"
+    const std::string mujoco = data.info_value("mujoco_version");  // likewise "MuJoCo 2.2.2"
     return (bullet == "none" ? std::string("built without Bullet") : cell(bullet)) + " · " +
-           (mujoco.empty() ? std::string() : (mujoco == "none" ? std::string("built without MuJoCo") : cell(mujoco)) + " · ") +
-           cell(data.info_value("date_utc")) + " · commit " + cell(data.info_value("git_commit")) + " · " +
-           std::to_string(data.cases.size()) + " cases\n\n";
+        (mujoco.empty() ? std::string()
+                        : (mujoco == "none" ? std::string("built without MuJoCo") : cell(mujoco)) + " · ") +
+        cell(data.info_value("date_utc")) + " · commit " + cell(data.info_value("git_commit")) + " · " +
+        std::to_string(data.cases.size()) + " cases\n\n";
 }
 
 // A broken commit can fail every check: the summary lists this many rows of a table, the page all.
@@ -119,7 +132,8 @@ std::string grouped_checks_section(const RunData& data) {
         }
         md += row(check_line_cells(line));
     }
-    return md + (left_out ? "\n… and " + std::to_string(left_out) + " more that did not pass in report.html.\n" : "") + "\n";
+    return md + (left_out ? "\n… and " + std::to_string(left_out) + " more that did not pass in report.html.\n" : "") +
+        "\n";
 }
 
 std::string failed_checks_section(const RunData& data) {
@@ -135,9 +149,9 @@ std::string failed_checks_section(const RunData& data) {
     for (std::size_t i = 0; i < std::min(failed.size(), kMaxRows); ++i) {
         const CheckOutcome* c = failed[i];
         md += row({c->id(), c->regression() ? "regression" : "validation", c->status_text(),
-                   display_number(c->reference_value), display_number(c->candidate_value), display_number(c->difference),
-                   display_number(c->tolerance) + " " + c->kind_text(), c->ratio() ? display_number(*c->ratio(), 3) : "—",
-                   c->reason.empty() ? "—" : c->reason});
+                   display_number(c->reference_value), display_number(c->candidate_value),
+                   display_number(c->difference), display_number(c->tolerance) + " " + c->kind_text(),
+                   c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
     }
     return md + more_rows(failed.size()) + "\n";
 }
@@ -146,7 +160,8 @@ std::string stability_section(const RunData& data) {
     const auto hard = hard_case_rows(data);
     if (hard.empty()) return "";
     std::string md = "## Stability on hard cases\n\n";
-    md += row({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}) + rule(6, 3);
+    md += row({"case", "expected", "happened", "max_energy_gain", "largest stable dt / dt", "estimate / dt"}) +
+        rule(6, 3);
     for (const auto& r : hard)
         md += row({r.case_name, r.expected, r.happened, display_number(r.energy_gain, 3),
                    r.margin ? "×" + display_number(*r.margin, 3) : "—",
@@ -161,12 +176,15 @@ std::string engine_comparison_section(const RunData& data) {
     if (!chosen) return "";
     std::vector<std::pair<std::string, std::string>> schemes;
     for (const auto& p : data.work_precision)
-        if (p.case_name == chosen->name && std::find(schemes.begin(), schemes.end(), std::pair{p.engine, p.integrator}) == schemes.end())
+        if (p.case_name == chosen->name &&
+            std::find(schemes.begin(), schemes.end(), std::pair{p.engine, p.integrator}) == schemes.end())
             schemes.emplace_back(p.engine, p.integrator);
-    std::string md = "## Engines compared on " + cell(chosen->name) + "\n\nAt each engine's and integrator's finest dt of "
-                     "work_precision.csv: integration CPU time per simulated second, and the relative error against "
-                     "the converged value.\n\n";
-    md += row({"engine", "integrator", "dt", "CPU s / simulated s", "apex_1 error", "contact_duration_1 error"}) + rule(6, 2);
+    std::string md = "## Engines compared on " + cell(chosen->name) +
+        "\n\nAt each engine's and integrator's finest dt of "
+        "work_precision.csv: integration CPU time per simulated second, and the relative error against "
+        "the converged value.\n\n";
+    md += row({"engine", "integrator", "dt", "CPU s / simulated s", "apex_1 error", "contact_duration_1 error"}) +
+        rule(6, 2);
     for (const auto& [engine, integrator] : schemes) {
         double dt = INFINITY, cpu = 0;
         std::map<std::string, double> error;
@@ -216,14 +234,15 @@ constexpr std::size_t kMarkdownBudget = 60 * 1024;
 
 std::string render_markdown(const RunData& data) {
     const std::string head = "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) +
-                             versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) +
-                             stability_section(data) + engine_comparison_section(data);
+        versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) + stability_section(data) +
+        engine_comparison_section(data);
     const std::string tail = "Charts and every check: report.html in the same folder.\n";
     const std::string full = metrics_section(data, true);
     if (head.size() + full.size() + tail.size() <= kMarkdownBudget) return head + full + tail;
     return head + metrics_section(data, false) +
-           "The metric tables of every case are left out here to keep this summary under 64 KB; report.html has "
-           "them.\n\n" + tail;
+        "The metric tables of every case are left out here to keep this summary under 64 KB; report.html has "
+        "them.\n\n" +
+        tail;
 }
 
 }  // namespace tramp::reports

@@ -21,7 +21,8 @@ inline constexpr const char* grey = "#777777";
 
 // The i-th series colour, cycling; yellow comes last because it is faint on white.
 inline const char* series(int i) {
-    static const char* const order[] = {blue, vermillion, bluish_green, reddish_purple, orange, sky_blue, black, yellow};
+    static const char* const order[] = {blue,   vermillion, bluish_green, reddish_purple,
+                                        orange, sky_blue,   black,        yellow};
     return order[((i % 8) + 8) % 8];
 }
 

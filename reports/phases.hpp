@@ -11,7 +11,7 @@
 namespace tramp::reports {
 
 struct Interval {
-    double begin = 0, end = 0;   // s
+    double begin = 0, end = 0;  // s
 };
 
 // Maximal runs of samples with contacts > 0. A run lasts from its first sample to the next
@@ -23,9 +23,9 @@ std::vector<Interval> contact_runs(const BallSeries& ball);
 std::vector<Interval> contact_phases(const BallSeries& ball, double min_flight = kMinFlight);
 
 struct ApexMark {
-    int k = 0;        // apex_k
-    double t = 0;     // s, where the trajectory peaks in the k-th flight phase
-    double z = 0;     // m, the metric's value
+    int k = 0;  // apex_k
+    double t = 0;  // s, where the trajectory peaks in the k-th flight phase
+    double z = 0;  // m, the metric's value
 };
 
 // One mark per value of apex_1, apex_2, … (in that order): at the highest sample of the k-th

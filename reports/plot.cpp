@@ -28,7 +28,12 @@ const TextStyle tick_text{11, Anchor::middle, false, "#333", 0};
 }  // namespace
 
 Plot::Plot(Svg& svg, Axis x, Axis y, double legend_width, double left, double top)
-    : svg_(svg), x_(std::move(x)), y_(std::move(y)), left_(left), right_(svg.width() - 16 - legend_width), top_(top),
+    : svg_(svg),
+      x_(std::move(x)),
+      y_(std::move(y)),
+      left_(left),
+      right_(svg.width() - 16 - legend_width),
+      top_(top),
       bottom_(svg.height() - 46) {}
 
 double Plot::px(double x) const { return left_ + fraction(x_.ticks, x) * (right_ - left_); }

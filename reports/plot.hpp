@@ -12,7 +12,7 @@ namespace tramp::reports {
 
 struct Axis {
     Ticks ticks;
-    std::string label;   // quantity and unit, e.g. "time t (s)"
+    std::string label;  // quantity and unit, e.g. "time t (s)"
 };
 
 // Linear axis over the data range [lo, hi] (padded to round ticks).
@@ -22,9 +22,9 @@ Axis log_axis(double lo, double hi, std::string label);
 
 struct LegendEntry {
     std::string label;
-    Stroke stroke;              // the line as drawn in the chart
-    std::string marker;         // fill colour of a round marker, empty for none
-    Fill swatch;                // a filled box instead of a line (shaded areas), when its colour is set
+    Stroke stroke;  // the line as drawn in the chart
+    std::string marker;  // fill colour of a round marker, empty for none
+    Fill swatch;  // a filled box instead of a line (shaded areas), when its colour is set
 };
 
 class Plot {
@@ -33,7 +33,7 @@ public:
     // right for the legend when `legend_width` > 0.
     Plot(Svg& svg, Axis x, Axis y, double legend_width = 0, double left = 70, double top = 28);
 
-    double px(double x) const;    // data → document coordinates; log axes map log10
+    double px(double x) const;  // data → document coordinates; log axes map log10
     double py(double y) const;
     Point at(double x, double y) const { return {px(x), py(y)}; }
     double left() const { return left_; }

@@ -32,8 +32,9 @@ std::vector<MetricValue> load_metric_values(const std::filesystem::path& path) {
 }
 
 std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path) {
-    const TableReader t(path, {"case", "metric", "reference", "candidate", "reference_value", "candidate_value",
-                               "difference", "tolerance", "kind", "status"});
+    const TableReader t(path,
+                        {"case", "metric", "reference", "candidate", "reference_value", "candidate_value", "difference",
+                         "tolerance", "kind", "status"});
     std::vector<CheckOutcome> checks;
     for (std::size_t i = 0; i < t.size(); ++i) {
         CheckOutcome c;
@@ -46,7 +47,8 @@ std::vector<CheckOutcome> load_check_outcomes(const std::filesystem::path& path)
         c.difference = t.optional_number(i, "difference");
         c.tolerance = t.number(i, "tolerance");
         c.kind = t.word(i, "kind", parse_check_kind, "check kind (abs, rel, max)");
-        c.status = t.word(i, "status", parse_check_status, "check status (PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED)");
+        c.status =
+            t.word(i, "status", parse_check_status, "check status (PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED)");
         if (t.table().column("reason") >= 0) c.reason = t.text(i, "reason");
         checks.push_back(std::move(c));
     }
@@ -57,14 +59,15 @@ std::vector<FailureRecord> load_failures(const std::filesystem::path& path) {
     const TableReader t(path, {"case", "engine", "stage", "time", "message"});
     std::vector<FailureRecord> failures;
     for (std::size_t i = 0; i < t.size(); ++i)
-        failures.push_back({t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "stage"), t.number(i, "time"),
-                            t.text(i, "message")});
+        failures.push_back({t.name(i, "case", "case"), t.name(i, "engine", "engine"), t.text(i, "stage"),
+                            t.number(i, "time"), t.text(i, "message")});
     return failures;
 }
 
 std::vector<TruthRow> load_truth(const std::filesystem::path& path) {
-    const TableReader t(path, {"case", "metric", "value", "error_estimate", "observed_order", "predictable", "reason",
-                               "phase_begin", "horizon"});
+    const TableReader t(path,
+                        {"case", "metric", "value", "error_estimate", "observed_order", "predictable", "reason",
+                         "phase_begin", "horizon"});
     std::vector<TruthRow> rows;
     for (std::size_t i = 0; i < t.size(); ++i) {
         TruthRow r;

@@ -62,13 +62,13 @@ struct SceneFrame {
 struct EngineRun {
     std::string engine;
     BallSeries ball;
-    std::vector<SceneFrame> frames;   // empty when snapshots.csv is absent (very large nets)
+    std::vector<SceneFrame> frames;  // empty when snapshots.csv is absent (very large nets)
 };
 
 struct CaseData {
     std::string name;
-    std::optional<CaseSpec> spec;   // from OUT/cases, when the tables were copied there
-    std::vector<EngineRun> runs;    // dynamic runs found on disk: model, bullet, bullet_native, then others
+    std::optional<CaseSpec> spec;  // from OUT/cases, when the tables were copied there
+    std::vector<EngineRun> runs;  // dynamic runs found on disk: model, bullet, bullet_native, then others
 };
 
 // One row of OUT/truth.csv: the converged truth of a dynamic metric and whether it is predictable.
@@ -78,7 +78,7 @@ struct TruthRow {
     std::optional<double> observed_order, phase_begin;
     bool predictable = false;
     std::string reason;
-    double horizon = 0;   // start of the case's first unpredictable phase (s); its duration if none
+    double horizon = 0;  // start of the case's first unpredictable phase (s); its duration if none
 };
 
 struct WorkPrecisionPoint {
@@ -95,8 +95,8 @@ struct BenchPoint {
 struct StabilityPoint {
     std::string case_name, integrator;
     double contact_stiffness = 0, dt_estimate = 0, dt_largest_stable = 0;
-    double dt = 0;          // the case's own dt (s); 0 in maps older than the column
-    bool capped = false;    // still stable at the largest dt tried: dt_largest_stable is a lower bound
+    double dt = 0;  // the case's own dt (s); 0 in maps older than the column
+    bool capped = false;  // still stable at the largest dt tried: dt_largest_stable is a lower bound
     // dt_largest_stable / dt_estimate: above 1 the estimate is safe, and by how much it is loose.
     double ratio() const { return dt_estimate > 0 ? dt_largest_stable / dt_estimate : 0; }
 };
@@ -104,19 +104,19 @@ struct StabilityPoint {
 // One row of OUT/failures.csv: a stage of a job that produced no metrics, and why.
 struct FailureRecord {
     std::string case_name, engine, stage;
-    double time = 0;   // s of simulated time; 0 when nothing ran
+    double time = 0;  // s of simulated time; 0 when nothing ran
     std::string message;
 };
 
 struct RunData {
     std::filesystem::path out;
-    std::map<std::string, std::string> info;        // OUT/run_info.csv
-    std::vector<MetricValue> metrics;               // OUT/metrics.csv (required)
-    std::optional<std::vector<CheckOutcome>> checks;   // OUT/checks.csv, written by validate only
-    std::vector<FailureRecord> failures;            // OUT/failures.csv (absent: none recorded)
-    std::vector<MetricValue> baseline;              // OUT/cases/baseline.csv
-    std::vector<TruthRow> truth;                    // OUT/truth.csv, written by validate
-    std::vector<CaseData> cases;                    // every case with a result, cases.csv order first
+    std::map<std::string, std::string> info;  // OUT/run_info.csv
+    std::vector<MetricValue> metrics;  // OUT/metrics.csv (required)
+    std::optional<std::vector<CheckOutcome>> checks;  // OUT/checks.csv, written by validate only
+    std::vector<FailureRecord> failures;  // OUT/failures.csv (absent: none recorded)
+    std::vector<MetricValue> baseline;  // OUT/cases/baseline.csv
+    std::vector<TruthRow> truth;  // OUT/truth.csv, written by validate
+    std::vector<CaseData> cases;  // every case with a result, cases.csv order first
     std::vector<WorkPrecisionPoint> work_precision;
     std::vector<BenchPoint> bench;
     std::vector<StabilityPoint> stability;

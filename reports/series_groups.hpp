@@ -12,7 +12,7 @@ namespace tramp::reports {
 
 struct DataLine {
     std::string key;
-    std::vector<Point> points;   // data coordinates
+    std::vector<Point> points;  // data coordinates
 };
 
 inline DataLine& line_for(std::vector<DataLine>& lines, const std::string& key) {

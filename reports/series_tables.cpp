@@ -29,9 +29,11 @@ std::vector<SceneFrame> load_snapshots(const std::filesystem::path& path) {
             frames.push_back({time, {}, Vec3(t.number(i, "ball_x"), t.number(i, "ball_y"), t.number(i, "ball_z"))});
         }
         const long node = t.integer(i, "node");
-        if (node < 0 || node > 100'000'000) throw InputError(path.string() + ": node index " + std::to_string(node) + " out of range");
+        if (node < 0 || node > 100'000'000)
+            throw InputError(path.string() + ": node index " + std::to_string(node) + " out of range");
         auto& nodes = frames.back().nodes;
-        if (static_cast<std::size_t>(node) >= nodes.size()) nodes.resize(static_cast<std::size_t>(node) + 1, Vec3::Zero());
+        if (static_cast<std::size_t>(node) >= nodes.size())
+            nodes.resize(static_cast<std::size_t>(node) + 1, Vec3::Zero());
         nodes[static_cast<std::size_t>(node)] = Vec3(t.number(i, "x"), t.number(i, "y"), t.number(i, "z"));
     }
     return frames;

@@ -14,11 +14,21 @@ CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
     for (const auto& c : checks) {
         CheckTally& kind = c.regression() ? t.by_kind.regression : t.by_kind.validation;
         switch (c.status) {
-            case CheckStatus::pass: ++t.passed, ++kind.passed; break;
-            case CheckStatus::unpredictable: ++t.unpredictable, ++kind.unpredictable; break;
-            case CheckStatus::skipped: ++t.skipped, ++kind.skipped; break;
-            case CheckStatus::missing: ++t.missing, ++t.failed, ++kind.failed; break;
-            case CheckStatus::fail: ++t.failed, ++kind.failed; break;
+            case CheckStatus::pass:
+                ++t.passed, ++kind.passed;
+                break;
+            case CheckStatus::unpredictable:
+                ++t.unpredictable, ++kind.unpredictable;
+                break;
+            case CheckStatus::skipped:
+                ++t.skipped, ++kind.skipped;
+                break;
+            case CheckStatus::missing:
+                ++t.missing, ++t.failed, ++kind.failed;
+                break;
+            case CheckStatus::fail:
+                ++t.failed, ++kind.failed;
+                break;
         }
     }
     return t;
@@ -37,7 +47,7 @@ std::optional<double> horizon_of(const RunData& data, const std::string& case_na
     const auto rows = truth_of(data, case_name);
     const bool all = std::all_of(rows.begin(), rows.end(), [](const TruthRow* r) { return r->predictable; });
     if (rows.empty() || all) return std::nullopt;
-    return rows.front()->horizon;   // the same on every row of a case
+    return rows.front()->horizon;  // the same on every row of a case
 }
 
 const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks) {
@@ -159,7 +169,7 @@ std::string failure_line(const FailureRecord& f) {
     std::string line = f.case_name + " " + f.engine + ", ";
     if (f.stage == "start")
         line += f.message.find("exceeds the stability estimate") != std::string::npos ? "refused before the first step"
-                                                                                       : "could not start";
+                                                                                      : "could not start";
     else
         line += f.stage + " stage at t = " + display_number(f.time) + " s";
     return line + ": " + f.message;
@@ -170,12 +180,12 @@ namespace {
 // What one check expects, in words.
 std::string expectation(const CheckOutcome& c) {
     if (c.metric == "refused") return "refused before it starts";
-    const bool stated = !c.reference.empty() && (std::isdigit(static_cast<unsigned char>(c.reference[0])) ||
-                                                  c.reference[0] == '-' || c.reference[0] == '.');
+    const bool stated = !c.reference.empty() &&
+        (std::isdigit(static_cast<unsigned char>(c.reference[0])) || c.reference[0] == '-' || c.reference[0] == '.');
     const std::string tolerance = display_number(c.tolerance);
     if (c.kind == CheckKind::max)
-        return c.metric + " ≤ " + (stated && c.reference_value && *c.reference_value == 0 ? tolerance
-                                                                                       : c.reference + " + " + tolerance);
+        return c.metric + " ≤ " +
+            (stated && c.reference_value && *c.reference_value == 0 ? tolerance : c.reference + " + " + tolerance);
     if (stated) return c.metric + " = " + c.reference + (c.tolerance > 0 ? " ± " + tolerance : "");
     return c.metric + " within " + tolerance + (c.kind == CheckKind::rel ? " (rel)" : "") + " of " + c.reference;
 }
@@ -214,7 +224,8 @@ std::vector<HardCaseRow> hard_case_rows(const RunData& data) {
         } else if (metric_of(data, c.name, "model", "steps")) {
             row.happened = "ran " + display_number(c.spec->run.duration) + " s";
             for (const char* m : {"passed_through", "max_contacts"})
-                if (const auto v = metric_of(data, c.name, "model", m)) row.happened += std::string(", ") + m + " " + display_number(*v);
+                if (const auto v = metric_of(data, c.name, "model", m))
+                    row.happened += std::string(", ") + m + " " + display_number(*v);
         } else {
             row.happened = "no model run in this output";
         }

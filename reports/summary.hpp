@@ -15,10 +15,10 @@ namespace tramp::reports {
 
 struct CheckTotals {
     int passed = 0;
-    int failed = 0;          // FAIL and MISSING: a value that was not produced fails its check
-    int missing = 0;         // of those, MISSING
-    int unpredictable = 0;   // UNPREDICTABLE: past the horizon, neither passed nor failed
-    int skipped = 0;         // SKIPPED: an engine that cannot run the case, neither passed nor failed
+    int failed = 0;  // FAIL and MISSING: a value that was not produced fails its check
+    int missing = 0;  // of those, MISSING
+    int unpredictable = 0;  // UNPREDICTABLE: past the horizon, neither passed nor failed
+    int skipped = 0;  // SKIPPED: an engine that cannot run the case, neither passed nor failed
     // The same, validation and regression apart, as tramp validate counts them.
     tramp::CheckTotals by_kind;
     bool all_passed() const { return failed == 0 && unpredictable == 0; }
@@ -40,7 +40,7 @@ struct TruthTable {
         std::string metric;
         double value = 0, error_estimate = 0;
         bool relative = false;
-        std::vector<std::optional<double>> distances;   // one per engine
+        std::vector<std::optional<double>> distances;  // one per engine
     };
     std::vector<std::string> engines;
     std::vector<Row> rows;
@@ -58,7 +58,7 @@ const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks);
 struct MetricTable {
     std::vector<std::string> metrics;
     std::vector<std::string> columns;
-    std::map<std::pair<std::string, std::string>, double> values;   // (metric, column)
+    std::map<std::pair<std::string, std::string>, double> values;  // (metric, column)
     std::optional<double> value(const std::string& metric, const std::string& column) const;
 };
 MetricTable metric_table(const RunData& data, const std::string& case_name, bool with_baseline);
@@ -77,11 +77,11 @@ std::string failure_line(const FailureRecord& f);
 // happened, its energy gain and how far its dt is from the largest stable dt of the stability map.
 struct HardCaseRow {
     std::string case_name;
-    std::string expected;                   // from its checks: "passed_through = 1; max_energy_gain ≤ 0.2"
-    std::string happened;                   // "ran: …", "refused: …", "failed: …"
-    bool as_expected = false;               // every check of the case passed and nothing else failed
-    std::optional<double> energy_gain;      // max_energy_gain of the model
-    std::optional<double> margin;           // dt_largest_stable / dt, from stability_map.csv
+    std::string expected;  // from its checks: "passed_through = 1; max_energy_gain ≤ 0.2"
+    std::string happened;  // "ran: …", "refused: …", "failed: …"
+    bool as_expected = false;  // every check of the case passed and nothing else failed
+    std::optional<double> energy_gain;  // max_energy_gain of the model
+    std::optional<double> margin;  // dt_largest_stable / dt, from stability_map.csv
     std::optional<double> estimate_margin;  // dt_estimate / dt, from stability_map.csv
 };
 std::vector<HardCaseRow> hard_case_rows(const RunData& data);
@@ -91,7 +91,7 @@ std::vector<HardCaseRow> hard_case_rows(const RunData& data);
 // time into CPU time per simulated second. None without a sweep or without the case's tables.
 struct ComparisonCase {
     std::string name;
-    double duration = 0;   // s
+    double duration = 0;  // s
 };
 std::optional<ComparisonCase> comparison_case(const RunData& data);
 

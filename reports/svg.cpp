@@ -11,11 +11,21 @@ std::string xml_escape(std::string_view text) {
     out.reserve(text.size());
     for (const char c : text) {
         switch (c) {
-            case '&': out += "&amp;"; break;
-            case '<': out += "&lt;"; break;
-            case '>': out += "&gt;"; break;
-            case '"': out += "&quot;"; break;
-            case '\'': out += "&#39;"; break;
+            case '&':
+                out += "&amp;";
+                break;
+            case '<':
+                out += "&lt;";
+                break;
+            case '>':
+                out += "&gt;";
+                break;
+            case '"':
+                out += "&quot;";
+                break;
+            case '\'':
+                out += "&#39;";
+                break;
             default:
                 if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
                 out += c;
@@ -106,12 +116,15 @@ void Svg::polyline(const std::vector<Point>& points, const Stroke& stroke) {
 void Svg::polygon(const std::vector<Point>& points, const Stroke& stroke, const Fill& fill) {
     for (const Point& p : points)
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
-    element("<polygon points=\"" + points_attribute(points) + "\"" + fill_attributes(fill) + stroke_attributes(stroke), {});
+    element("<polygon points=\"" + points_attribute(points) + "\"" + fill_attributes(fill) + stroke_attributes(stroke),
+            {});
 }
 
-void Svg::rect(double x, double y, double w, double h, const Stroke& stroke, const Fill& fill, std::string_view tooltip) {
+void Svg::rect(double x, double y, double w, double h, const Stroke& stroke, const Fill& fill,
+               std::string_view tooltip) {
     element("<rect x=\"" + svg_number(x) + "\" y=\"" + svg_number(y) + "\" width=\"" + svg_number(std::max(0.0, w)) +
-                "\" height=\"" + svg_number(std::max(0.0, h)) + "\"" + fill_attributes(fill) + stroke_attributes(stroke),
+                "\" height=\"" + svg_number(std::max(0.0, h)) + "\"" + fill_attributes(fill) +
+                stroke_attributes(stroke),
             tooltip);
 }
 
@@ -124,19 +137,21 @@ void Svg::circle(Point centre, double radius, const Stroke& stroke, const Fill& 
 void Svg::text(Point at, std::string_view content, const TextStyle& style) {
     static const char* const anchors[] = {"start", "middle", "end"};
     std::string open = "<text x=\"" + svg_number(at.x) + "\" y=\"" + svg_number(at.y) + "\" font-size=\"" +
-                       svg_number(style.size) + "\" fill=\"" + xml_escape(style.colour) + "\"";
-    if (style.anchor != Anchor::start) open += std::string(" text-anchor=\"") + anchors[static_cast<int>(style.anchor)] + "\"";
+        svg_number(style.size) + "\" fill=\"" + xml_escape(style.colour) + "\"";
+    if (style.anchor != Anchor::start)
+        open += std::string(" text-anchor=\"") + anchors[static_cast<int>(style.anchor)] + "\"";
     if (style.bold) open += " font-weight=\"bold\"";
     if (style.rotate != 0)
-        open += " transform=\"rotate(" + svg_number(style.rotate) + " " + svg_number(at.x) + " " + svg_number(at.y) + ")\"";
+        open +=
+            " transform=\"rotate(" + svg_number(style.rotate) + " " + svg_number(at.x) + " " + svg_number(at.y) + ")\"";
     body_ += open + ">" + xml_escape(content) + "</text>\n";
 }
 
 std::string Svg::str() const {
     const std::string w = svg_number(width_), h = svg_number(height_);
     // Width and height in px keep the chart at its designed size; the viewBox lets CSS shrink it.
-    return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " +
-           h + "\" font-family=\"DejaVu Sans, Verdana, sans-serif\" role=\"img\">\n" + body_ + "</svg>\n";
+    return "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w +
+        " " + h + "\" font-family=\"DejaVu Sans, Verdana, sans-serif\" role=\"img\">\n" + body_ + "</svg>\n";
 }
 
 }  // namespace tramp::reports

@@ -24,7 +24,7 @@ struct Point {
 struct Stroke {
     std::string colour = "none";
     double width = 1;
-    std::string dash;        // SVG stroke-dasharray, empty for solid
+    std::string dash;  // SVG stroke-dasharray, empty for solid
     double opacity = 1;
 };
 
@@ -40,7 +40,7 @@ struct TextStyle {
     Anchor anchor = Anchor::start;
     bool bold = false;
     std::string colour = "#222";
-    double rotate = 0;       // degrees about the anchor point, e.g. −90 for a y-axis label
+    double rotate = 0;  // degrees about the anchor point, e.g. −90 for a y-axis label
 };
 
 class Svg {

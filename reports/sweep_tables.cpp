@@ -16,7 +16,8 @@ std::vector<WorkPrecisionPoint> load_work_precision(const std::filesystem::path&
 }
 
 std::vector<BenchPoint> load_bench(const std::filesystem::path& path) {
-    const TableReader t(path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"});
+    const TableReader t(
+        path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"});
     std::vector<BenchPoint> points;
     for (std::size_t i = 0; i < t.size(); ++i)
         points.push_back({t.text(i, "engine"), t.text(i, "integrator"), t.integer(i, "n"), t.integer(i, "threads"),
@@ -30,13 +31,14 @@ std::vector<StabilityPoint> load_stability(const std::filesystem::path& path) {
     std::vector<StabilityPoint> points;
     const bool with_dt = t.table().column("dt") >= 0, with_capped = t.table().column("capped") >= 0;
     for (std::size_t i = 0; i < t.size(); ++i) {
-        StabilityPoint p{t.text(i, "case"), t.text(i, "integrator"), t.number(i, "contact_stiffness"), t.number(i, "dt_estimate"),
-                         t.number(i, "dt_largest_stable")};
+        StabilityPoint p{t.text(i, "case"), t.text(i, "integrator"), t.number(i, "contact_stiffness"),
+                         t.number(i, "dt_estimate"), t.number(i, "dt_largest_stable")};
         if (with_dt) p.dt = t.number(i, "dt");
         if (with_capped) {
             const csv::Cell& capped = t.table().rows[i].cells[static_cast<std::size_t>(t.table().column("capped"))];
             if (capped.text != "0" && capped.text != "1")
-                throw InputError(t.table().file + ":" + std::to_string(capped.line) + ":" + std::to_string(capped.column) +
+                throw InputError(t.table().file + ":" + std::to_string(capped.line) + ":" +
+                                 std::to_string(capped.column) +
                                  ": column 'capped': " + csv::quoted_for_message(capped.text) + " is not 0 or 1");
             p.capped = capped.text == "1";
         }

@@ -8,7 +8,8 @@
 namespace tramp::reports {
 
 TableReader::TableReader(const std::filesystem::path& path, const std::vector<std::string>& required) {
-    if (!std::filesystem::exists(path)) throw InputError(path.string() + ": no such file (run `tramp run` or `tramp validate` first)");
+    if (!std::filesystem::exists(path))
+        throw InputError(path.string() + ": no such file (run `tramp run` or `tramp validate` first)");
     try {
         table_ = csv::read_file(path);
     } catch (const csv::Error& e) {
@@ -23,11 +24,13 @@ const csv::Cell& TableReader::cell(std::size_t row, const std::string& column) c
 }
 
 void TableReader::throw_not_a(const csv::Cell& c, const std::string& column, std::string_view what) const {
-    throw InputError(table_.file + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": column '" + column +
-                     "': " + csv::quoted_for_message(c.text) + " is not a " + std::string(what));
+    throw InputError(table_.file + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) + ": column '" +
+                     column + "': " + csv::quoted_for_message(c.text) + " is not a " + std::string(what));
 }
 
-const std::string& TableReader::text(std::size_t row, const std::string& column) const { return cell(row, column).text; }
+const std::string& TableReader::text(std::size_t row, const std::string& column) const {
+    return cell(row, column).text;
+}
 
 const std::string& TableReader::name(std::size_t row, const std::string& column, std::string_view kind) const {
     const csv::Cell& c = cell(row, column);

@@ -87,7 +87,7 @@ std::string tick_label(double value, const Ticks& ticks) {
         if (k == 1) return "10";
         return "10" + superscript(k);
     }
-    if (value == 0) value = 0;   // no "-0.0"
+    if (value == 0) value = 0;  // no "-0.0"
     char text[48];
     const double magnitude = std::max(std::abs(ticks.lo), std::abs(ticks.hi));
     if (magnitude >= 1e6 || ticks.step < 1e-4) {

@@ -10,10 +10,10 @@
 namespace tramp::reports {
 
 struct Ticks {
-    double lo = 0, hi = 1;             // the axis range: first and last major tick
-    std::vector<double> major;         // labelled, ascending, lo and hi included
-    std::vector<double> minor;         // unlabelled (log axes only)
-    double step = 1;                   // linear: distance between major ticks; log: decades between them
+    double lo = 0, hi = 1;  // the axis range: first and last major tick
+    std::vector<double> major;  // labelled, ascending, lo and hi included
+    std::vector<double> minor;  // unlabelled (log axes only)
+    double step = 1;  // linear: distance between major ticks; log: decades between them
     bool log = false;
 };
 

@@ -1,6 +1,7 @@
 add_library(tramp_suite
   csv.cpp
   names.cpp
+  output_budget.cpp
   output_paths.cpp
   case_table.cpp
   metrics.cpp

@@ -18,14 +18,14 @@ namespace tramp {
 
 namespace {
 
-constexpr int kMaxRepeats = 50;   // of one sweep point (SweepOptions::repeats)
+constexpr int kMaxRepeats = 50;  // of one sweep point (SweepOptions::repeats)
 
 const std::vector<std::string> kMetrics = {"apex_1", "contact_duration_1"};
 
 struct Run {
     Trajectory trajectory;
-    double cpu_seconds = 0;       // integration alone (suite/loop_cost.hpp)
-    double observe_seconds = 0;   // the observables the metrics below need
+    double cpu_seconds = 0;  // integration alone (suite/loop_cost.hpp)
+    double observe_seconds = 0;  // the observables the metrics below need
 };
 
 // The case at another dt and integrator, observed as the metrics need (no energy: no metric of
@@ -41,7 +41,8 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
     auto observe = [&] {
         const ContactCount contacts = e->contacts();
         const State& s = e->state();
-        run.trajectory.push_back({s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline, 0});
+        run.trajectory.push_back(
+            {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline, 0});
     };
     observe();
     LoopCost cost;
@@ -63,10 +64,10 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
 // contact_duration_1, and its ball height for the trajectory error.
 struct Reference {
     std::map<std::string, Extrapolation> metrics;
-    double grid_dt = 0;        // trajectories are compared at multiples of this (s)
-    double window_end = 0;     // up to the second touch: later paths may part chaotically (s)
-    const CaseTruth* truth = nullptr;   // z(t) of its finest run
-    double z_error = 0;        // RMS change of z between its two finest runs (m)
+    double grid_dt = 0;  // trajectories are compared at multiples of this (s)
+    double window_end = 0;  // up to the second touch: later paths may part chaotically (s)
+    const CaseTruth* truth = nullptr;  // z(t) of its finest run
+    double z_error = 0;  // RMS change of z between its two finest runs (m)
 };
 
 Reference reference_of(const CaseSpec& c, const CaseTruth& truth) {
@@ -85,7 +86,8 @@ Reference reference_of(const CaseSpec& c, const CaseTruth& truth) {
 double grid_rms(const Reference& ref, const Trajectory& b, std::size_t stride) {
     double sum = 0;
     std::size_t count = 0;
-    for (std::size_t j = 0; j * stride < b.size() && static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12; ++j) {
+    for (std::size_t j = 0; j * stride < b.size() && static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12;
+         ++j) {
         const double d = b[j * stride].position.z() - ref.truth->z_at(static_cast<double>(j) * ref.grid_dt);
         sum += d * d;
         ++count;
@@ -106,7 +108,8 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
     for (const auto& integrator : integrators) {
         for (double factor : factors) {
             const double dt = c.run.dt * factor;
-            if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration)) continue;  // refused
+            if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration))
+                continue;  // refused
             Run best;
             best.cpu_seconds = best.observe_seconds = INFINITY;
             // Repeats tame the shared machine's noise: at least options.repeats, and more until
@@ -116,7 +119,7 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
             // and observation are each the least over the repeats (every repeat is the same run).
             double spent = 0;
             for (int r = 0; r < kMaxRepeats && (r == 0 || best.cpu_seconds < 1.0) &&
-                            (r < options.repeats || spent < options.min_repeat_seconds);
+                 (r < options.repeats || spent < options.min_repeat_seconds);
                  ++r) {
                 Run run = simulate(c, engine, integrator, dt);
                 spent += run.cpu_seconds + run.observe_seconds;
@@ -153,25 +156,30 @@ std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, co
         sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options, ref, points);
     // Named in mujoco_cases and run by MuJoCo in cases.csv (its `engines` column): the sweep adds
     // no engine a case does not already take.
-    const bool named = std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
+    const bool named =
+        std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
     const bool listed = std::find(c.engines.begin(), c.engines.end(), "mujoco") != c.engines.end();
     if (named && listed && mujoco_available())
         sweep_engine(c, "mujoco", options.mujoco_integrators, options.mujoco_dt_factors, options, ref, points);
     return points;
 }
 
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir, const SweepOptions& options) {
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
+                                   const SweepOptions& options) {
     return sweep_case(c, case_truths({&c}, cache_dir, 1).front(), options);
 }
 
 void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points) {
     std::vector<std::vector<std::string>> rows;
     for (const auto& p : points)
-        rows.push_back({p.case_name, p.engine, p.integrator, csv::format_number(p.dt), csv::format_number(p.cpu_seconds),
-                        p.metric, csv::format_number(p.error), csv::format_number(p.value), csv::format_number(p.reference),
+        rows.push_back({p.case_name, p.engine, p.integrator, csv::format_number(p.dt),
+                        csv::format_number(p.cpu_seconds), p.metric, csv::format_number(p.error),
+                        csv::format_number(p.value), csv::format_number(p.reference),
                         csv::format_number(p.reference_error), csv::format_number(p.observe_seconds)});
-    csv::write_file_atomic(path, {"case", "engine", "integrator", "dt", "cpu_seconds", "metric", "error", "value",
-                                  "reference", "reference_error", "observe_seconds"}, rows);
+    csv::write_file_atomic(path,
+                           {"case", "engine", "integrator", "dt", "cpu_seconds", "metric", "error", "value",
+                            "reference", "reference_error", "observe_seconds"},
+                           rows);
 }
 
 }  // namespace tramp

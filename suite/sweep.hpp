@@ -17,10 +17,10 @@ namespace tramp {
 
 struct SweepOptions {
     std::vector<std::string> integrators = integrator_names();
-    std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};   // × the case's dt
+    std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};  // × the case's dt
     std::vector<double> bullet_dt_factors = {2, 1, 0.5, 0.25};
-    int repeats = 3;            // CPU time is the minimum over at least this many repeats (runs under
-                                // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50
+    int repeats = 3;  // CPU time is the minimum over at least this many repeats (runs under
+        // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50
     double min_repeat_seconds = 0.25;
     bool with_bullet = true;
     // MuJoCo with both of its integrators, on these cases only (and only where cases.csv has it
@@ -34,19 +34,20 @@ struct SweepOptions {
 struct SweepPoint {
     std::string case_name, engine, integrator;
     double dt = 0;
-    double cpu_seconds = 0;    // integration alone, the least over the repeats (suite/loop_cost.hpp)
-    std::string metric;        // apex_1, contact_duration_1, trajectory_rms
-    double value = 0;          // for trajectory_rms: the RMS difference itself (m)
-    double error = 0;          // relative to the reference
-    double reference = 0, reference_error = 0;   // converged value and its error estimate
-    double observe_seconds = 0;   // observing the run for these metrics, the least over the repeats
+    double cpu_seconds = 0;  // integration alone, the least over the repeats (suite/loop_cost.hpp)
+    std::string metric;  // apex_1, contact_duration_1, trajectory_rms
+    double value = 0;  // for trajectory_rms: the RMS difference itself (m)
+    double error = 0;  // relative to the reference
+    double reference = 0, reference_error = 0;  // converged value and its error estimate
+    double observe_seconds = 0;  // observing the run for these metrics, the least over the repeats
 };
 
 // Runs the sweep for one case against its truth (case_truths).
 std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options);
 // The same, the truth read from `cache_dir` (tramp sweep: output_path(OUT, {"converged"})), or
 // computed and cached there.
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir, const SweepOptions& options);
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
+                                   const SweepOptions& options);
 
 void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points);
 

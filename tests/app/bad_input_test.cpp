@@ -157,6 +157,10 @@ std::vector<BadInputRow> rows() {
          .at = ":2:21:",
          .what = {"ball_z", "1e999"}},
         {.name = "nan_by_set", .args = "--set dt=nan", .what = {"--set dt=nan"}},
+        // 1e15 s at dt 1e-3: 1e18 ball.csv rows, far past any disk (suite/output_budget.hpp).
+        {.name = "output_larger_than_the_disk",
+         .args = "--set duration=1e15",
+         .what = {"{out}: the runs would write about", "GB free there; shorten duration"}},
         // Values out of their domain.
         {.name = "node_mass_zero",
          .scenes = "scene,n,node_mass\ntiny,3,0\n",

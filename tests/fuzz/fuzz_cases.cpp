@@ -199,7 +199,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                         bug("a check reads an unknown engine", e);
                 // Judged without any result: every check is missing a value, with a one-line reason.
                 const tramp::CheckResult r = tramp::evaluate_check(c, {}, {});
-                if (r.status != tramp::CheckStatus::missing || r.passed()) bug("a check passed without a value", c.id());
+                if (r.status != tramp::CheckStatus::missing || r.passed())
+                    bug("a check passed without a value", c.id());
                 tramp_fuzz::require_one_line(r.reason, "CheckResult::reason");
             }
             std::vector<const tramp::CaseSpec*> cases;

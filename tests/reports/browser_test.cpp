@@ -25,11 +25,12 @@ bool installed(const std::string& program, const fs::path& scratch) {
 // Headless Chromium with a fresh profile and nothing that reaches the network.
 ::testing::AssertionResult screenshot(const fs::path& html, const fs::path& png, const fs::path& scratch) {
     const fs::path profile = scratch / ("profile-" + png.stem().string());
-    const Outcome o = run_command("timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-                                  "--no-first-run --disable-component-update --disable-sync --user-data-dir='" +
-                                      profile.string() + "' --screenshot='" + png.string() +
-                                      "' --window-size=1200,2000 'file://" + html.string() + "'",
-                                  scratch);
+    const Outcome o = run_command(
+        "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
+        "--no-first-run --disable-component-update --disable-sync --user-data-dir='" +
+            profile.string() + "' --screenshot='" + png.string() + "' --window-size=1200,2000 'file://" +
+            html.string() + "'",
+        scratch);
     if (o.status != 0 || !fs::exists(png))
         return ::testing::AssertionFailure() << "chromium exit " << o.status << ", no " << png << ": " << o.err;
     return ::testing::AssertionSuccess();
@@ -37,13 +38,14 @@ bool installed(const std::string& program, const fs::path& scratch) {
 
 struct PictureStats {
     int width = 0, height = 0;
-    double deviation = 0;   // standard deviation of all samples, 0…1
-    double coloured = 0;    // fraction of pixels with HSB saturation above 40 %
+    double deviation = 0;  // standard deviation of all samples, 0…1
+    double coloured = 0;  // fraction of pixels with HSB saturation above 40 %
 };
 
 PictureStats measure(const fs::path& png, const fs::path& scratch) {
     PictureStats s;
-    const Outcome a = run_command("convert '" + png.string() + "' -format '%w %h %[fx:standard_deviation]' info:", scratch);
+    const Outcome a =
+        run_command("convert '" + png.string() + "' -format '%w %h %[fx:standard_deviation]' info:", scratch);
     EXPECT_EQ(a.status, 0) << a.err;
     std::istringstream in(a.out);
     std::string deviation;
@@ -51,9 +53,10 @@ PictureStats measure(const fs::path& png, const fs::path& scratch) {
     // ImageMagick 6 prints "-nan" for a picture of one colour: no deviation at all.
     s.deviation = std::strtod(deviation.c_str(), nullptr);
     if (!std::isfinite(s.deviation)) s.deviation = 0;
-    const Outcome b = run_command("convert '" + png.string() +
-                                      "' -colorspace HSB -channel G -separate +channel -threshold 40% -format '%[fx:mean]' info:",
-                                  scratch);
+    const Outcome b =
+        run_command("convert '" + png.string() +
+                        "' -colorspace HSB -channel G -separate +channel -threshold 40% -format '%[fx:mean]' info:",
+                    scratch);
     EXPECT_EQ(b.status, 0) << b.err;
     s.coloured = std::strtod(b.out.c_str(), nullptr);
     if (!std::isfinite(s.coloured)) s.coloured = 0;
@@ -62,20 +65,23 @@ PictureStats measure(const fs::path& png, const fs::path& scratch) {
 
 TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
     TempFolder dir;
-    ASSERT_TRUE(installed("chromium", dir.path())) << "chromium is not installed (apt-get install chromium; see .ci/packages.txt)";
-    ASSERT_TRUE(installed("convert", dir.path())) << "ImageMagick's convert is not installed (apt-get install imagemagick)";
+    ASSERT_TRUE(installed("chromium", dir.path()))
+        << "chromium is not installed (apt-get install chromium; see .ci/packages.txt)";
+    ASSERT_TRUE(installed("convert", dir.path()))
+        << "ImageMagick's convert is not installed (apt-get install imagemagick)";
 
     Outcome r;
     ASSERT_NO_FATAL_FAILURE(validate_and_report_small_cases(dir.path(), r));
     const fs::path out = dir.path() / "out";
     // A sweep's table (written by hand: a real sweep takes minutes), so the engine comparison
     // is rendered too.
-    write_text(out / "work_precision.csv",
-               "case,engine,integrator,dt,cpu_seconds,metric,error\n"
-               "bounce,model,symplectic_euler,0.002,0.01,apex_1,0.05\nbounce,model,symplectic_euler,0.001,0.02,apex_1,0.02\n"
-               "bounce,bullet,deformable,0.002,0.05,apex_1,0.08\nbounce,bullet,deformable,0.001,0.1,apex_1,0.03\n"
-               "bounce,mujoco,rk4,0.002,0.03,apex_1,0.01\nbounce,mujoco,rk4,0.001,0.06,apex_1,0.002\n"
-               "bounce,model,symplectic_euler,0.001,0.02,contact_duration_1,0.01\n");
+    write_text(
+        out / "work_precision.csv",
+        "case,engine,integrator,dt,cpu_seconds,metric,error\n"
+        "bounce,model,symplectic_euler,0.002,0.01,apex_1,0.05\nbounce,model,symplectic_euler,0.001,0.02,apex_1,0.02\n"
+        "bounce,bullet,deformable,0.002,0.05,apex_1,0.08\nbounce,bullet,deformable,0.001,0.1,apex_1,0.03\n"
+        "bounce,mujoco,rk4,0.002,0.03,apex_1,0.01\nbounce,mujoco,rk4,0.001,0.06,apex_1,0.002\n"
+        "bounce,model,symplectic_euler,0.001,0.02,contact_duration_1,0.01\n");
     const Outcome again = tramp("report --out '" + out.string() + "'", dir.path());
     ASSERT_EQ(again.status, 0) << again.err;
 
@@ -99,8 +105,8 @@ TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
     const PictureStats blank = measure(dir.path() / "blank.png", dir.path());
     const PictureStats page = measure(dir.path() / "report.png", dir.path());
     const PictureStats drawn = measure(dir.path() / "charts.png", dir.path());
-    std::cout << "deviation: blank " << blank.deviation << ", report " << page.deviation << ", charts " << drawn.deviation
-              << "; coloured fraction: charts " << drawn.coloured << "\n";
+    std::cout << "deviation: blank " << blank.deviation << ", report " << page.deviation << ", charts "
+              << drawn.deviation << "; coloured fraction: charts " << drawn.coloured << "\n";
 
     EXPECT_EQ(page.width, 1200);
     EXPECT_EQ(page.height, 2000);

@@ -38,7 +38,7 @@ TEST(Phases, ContactRunsAndChatterJoinedIntoPhases) {
     const auto runs = contact_runs(b);
     ASSERT_EQ(runs.size(), 3u);
     EXPECT_NEAR(runs[0].begin, 0.100, 1e-9);
-    EXPECT_NEAR(runs[0].end, 0.150, 1e-9);   // up to the first sample without contact
+    EXPECT_NEAR(runs[0].end, 0.150, 1e-9);  // up to the first sample without contact
     const auto phases = contact_phases(b, 0.05);
     ASSERT_EQ(phases.size(), 2u);
     EXPECT_NEAR(phases[0].begin, 0.100, 1e-9);
@@ -55,13 +55,14 @@ TEST(Phases, ApexesSitAtTheHighestPointOfEachFlight) {
     const auto marks = locate_apexes(b, {1.99, 1.98});
     ASSERT_EQ(marks.size(), 2u);
     EXPECT_EQ(marks[0].k, 1);
-    EXPECT_NEAR(marks[0].t, 0.5, 2e-3);   // the first flight after the first contact began
-    EXPECT_DOUBLE_EQ(marks[0].z, 1.99);    // drawn at the metric's value
+    EXPECT_NEAR(marks[0].t, 0.5, 2e-3);  // the first flight after the first contact began
+    EXPECT_DOUBLE_EQ(marks[0].z, 1.99);  // drawn at the metric's value
     EXPECT_NEAR(marks[1].t, 1.0, 2e-3);
 }
 
 TEST(Phases, ApexBeyondTheRecordedFlightsFallsBackToTheClosestHeight) {
-    const BallSeries b = series(1000, [](double) { return false; }, [](double t) { return 3 - t; });
+    const BallSeries b = series(
+        1000, [](double) { return false; }, [](double t) { return 3 - t; });
     const auto marks = locate_apexes(b, {2.5});
     ASSERT_EQ(marks.size(), 1u);
     EXPECT_NEAR(marks[0].t, 0.5, 1e-9);
@@ -81,14 +82,16 @@ TEST(ThinPoints, KeepsExtremesOfEveryPixelColumnInOrder) {
 
 RunData sample_data() {
     RunData d;
-    d.metrics = {{"c", "bullet", "apex_1", 1.0}, {"c", "model", "apex_10", 0.1}, {"c", "model", "apex_2", 0.9},
-                 {"c", "model", "rest_sag", -0.005}, {"c", "model", "apex_1", 1.1}, {"c", "exact", "rest_sag", -0.0051},
+    d.metrics = {{"c", "bullet", "apex_1", 1.0}, {"c", "model", "apex_10", 0.1},
+                 {"c", "model", "apex_2", 0.9},  {"c", "model", "rest_sag", -0.005},
+                 {"c", "model", "apex_1", 1.1},  {"c", "exact", "rest_sag", -0.0051},
                  {"other", "model", "apex_1", 5}};
     d.baseline = {{"c", "model", "apex_1", 1.1}};
     std::vector<CheckOutcome> checks(3);
     checks[0] = {"c", "apex_1", "bullet", "model", 1.0, 1.1, 0.1, 0.2, CheckKind::rel, CheckStatus::pass, ""};
     checks[1] = {"c", "rest_sag", "exact", "model", -0.0051, -0.005, 1e-4, 1e-5, CheckKind::abs, CheckStatus::fail, ""};
-    checks[2] = {"c", "apex_2", "baseline", "model", std::nullopt, 0.9, std::nullopt, 1e-9, CheckKind::rel, CheckStatus::missing, ""};
+    checks[2] = {"c",  "apex_2",       "baseline",           "model", std::nullopt, 0.9, std::nullopt,
+                 1e-9, CheckKind::rel, CheckStatus::missing, ""};
     d.checks = checks;
     return d;
 }
@@ -124,17 +127,17 @@ TEST(Summary, MetricTableInNaturalOrderWithEnginesModelBulletExact) {
 TEST(Summary, MetricTableOrdersEnginesAsTheEngineList) {
     RunData d;
     d.metrics = {{"c", "mujoco", "apex_1", 4}, {"c", "exact", "rest_sag", -1}, {"c", "bullet_native", "apex_1", 3},
-                 {"c", "bullet", "apex_1", 2}, {"c", "model", "apex_1", 1}, {"c", "other", "apex_1", 5}};
+                 {"c", "bullet", "apex_1", 2}, {"c", "model", "apex_1", 1},    {"c", "other", "apex_1", 5}};
     EXPECT_EQ(metric_table(d, "c", false).columns,
               (std::vector<std::string>{"model", "bullet", "bullet_native", "mujoco", "exact", "other"}));
 }
 
 // Every engine keeps one colour everywhere, and no two known engines (nor an unknown one) share it.
 TEST(Palette, EveryKnownEngineHasItsOwnColour) {
-    const std::vector<std::string> colours = {palette::engine("model"), palette::engine("bullet"),
+    const std::vector<std::string> colours = {palette::engine("model"),         palette::engine("bullet"),
                                               palette::engine("bullet_native"), palette::engine("mujoco"),
-                                              palette::engine("exact"),
-                                              palette::engine("baseline"), palette::engine("something else")};
+                                              palette::engine("exact"),         palette::engine("baseline"),
+                                              palette::engine("something else")};
     for (std::size_t i = 0; i < colours.size(); ++i)
         for (std::size_t j = i + 1; j < colours.size(); ++j) EXPECT_NE(colours[i], colours[j]) << i << " " << j;
 }

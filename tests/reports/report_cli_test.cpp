@@ -35,11 +35,14 @@ TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
     ASSERT_EQ(checks.rows.size(), 4u);
     const int status = checks.column("status");
     for (const auto& row : checks.rows) {
-        const std::string id = row.cells[0].text + "/" + row.cells[1].text + "/" + row.cells[2].text + "/" + row.cells[3].text;
+        const std::string id =
+            row.cells[0].text + "/" + row.cells[1].text + "/" + row.cells[2].text + "/" + row.cells[3].text;
         const std::string& verdict = row.cells[static_cast<std::size_t>(status)].text;
-        if (verdict != "PASS") EXPECT_NE(html.find(id), std::string::npos) << id;
+        if (verdict != "PASS") {
+            EXPECT_NE(html.find(id), std::string::npos) << id;
+        }
         const std::string cells = "<td>" + verdict + "</td><td>" + row.cells[1].text + "</td><td>" + row.cells[2].text +
-                                  "</td><td>" + row.cells[3].text + "</td>";
+            "</td><td>" + row.cells[3].text + "</td>";
         EXPECT_NE(html.find(cells, html.find("Case " + row.cells[0].text + "<")), std::string::npos) << id;
     }
     for (const char* name : {"bounce", "net_alone"}) {
@@ -72,15 +75,17 @@ TEST(ReportCommand, MalformedFailuresAndStabilityMapExitTwoNamingFileAndPlace) {
         std::string file, text, at;
     };
     const std::vector<Bad> tables = {
-        {"failures.csv", "case,engine,stage,message\nc,model,dynamic,boom\n", ":1:"},   // no time column
+        {"failures.csv", "case,engine,stage,message\nc,model,dynamic,boom\n", ":1:"},  // no time column
         {"failures.csv", "case,engine,stage,time,message\nc,model,dynamic,soon,boom\n", ":2:17:"},
-        {"failures.csv", "case,engine,stage,time,message\nc,model,\"dyn\n", ":2:9:"},   // unterminated quote
+        {"failures.csv", "case,engine,stage,time,message\nc,model,\"dyn\n", ":2:9:"},  // unterminated quote
         {"stability_map.csv",
          "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,capped\nc,rk4,1e5,1e-3,2e-3,2\n", ":2:21:"},
-        {"stability_map.csv", "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,dt\nc,rk4,1e5,1e-3,2e-3,x\n",
-         ":2:21:"},
-        {"checks.csv", "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status\n"
-                       "c,m,0,model,0,1,1,lots,max,FAIL\n", ":2:19:"},
+        {"stability_map.csv",
+         "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,dt\nc,rk4,1e5,1e-3,2e-3,x\n", ":2:21:"},
+        {"checks.csv",
+         "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status\n"
+         "c,m,0,model,0,1,1,lots,max,FAIL\n",
+         ":2:19:"},
     };
     for (const auto& bad : tables) {
         TempFolder dir;

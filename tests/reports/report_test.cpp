@@ -40,7 +40,8 @@ TEST(Report, RunsOfACaseInEngineOrder) {
     for (const char* engine : {"zeta", "bullet_native", "mujoco"})
         write_text(dir.path() / "drop" / engine / "ball.csv", test::bounce_csv(0.5));
     const RunData data = load_run(dir.path());
-    const auto found = std::find_if(data.cases.begin(), data.cases.end(), [](const auto& c) { return c.name == "drop"; });
+    const auto found =
+        std::find_if(data.cases.begin(), data.cases.end(), [](const auto& c) { return c.name == "drop"; });
     ASSERT_NE(found, data.cases.end());
     std::vector<std::string> engines;
     for (const auto& run : found->runs) engines.push_back(run.engine);
@@ -116,7 +117,8 @@ TEST(Report, MarkdownHasTotalsFailedChecksAndMetricTables) {
     const Rendered r = render(dir.path());
     EXPECT_NE(r.md.find("validation: 1 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos);
     EXPECT_NE(r.md.find("Worst discrepancy: drop/apex_1/bullet/model"), std::string::npos);
-    const std::string failed = r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
+    const std::string failed =
+        r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
     EXPECT_NE(failed.find("| drop/apex_1/bullet/model | validation | FAIL |"), std::string::npos) << failed;
     EXPECT_NE(failed.find("| still/rest_sag/baseline/model | regression | MISSING |"), std::string::npos) << failed;
     EXPECT_EQ(failed.find("drop/rest_sag/exact/model"), std::string::npos) << "a passed check is listed as failed";
@@ -132,10 +134,11 @@ void write_truth(const std::filesystem::path& out) {
                "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon\n"
                "drop,apex_1,1.5,1e-08,4.1,1,extrapolated,0.45,0.9\n"
                "drop,apex_2,1.2,0.01,,0,the 1e-9 m nudge moves it by 0.01,0.9,0.9\n");
-    write_text(out / "checks.csv",
-               "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
-               "drop,apex_1,converged,model,1.5,1.52,0.0133333333333333,0.02,rel,PASS,\n"
-               "drop,apex_2,baseline,model,1.1,1.1,0,1e-09,rel,UNPREDICTABLE,the 1e-9 m nudge moves it by 0.01\n");
+    write_text(
+        out / "checks.csv",
+        "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
+        "drop,apex_1,converged,model,1.5,1.52,0.0133333333333333,0.02,rel,PASS,\n"
+        "drop,apex_2,baseline,model,1.1,1.1,0,1e-09,rel,UNPREDICTABLE,the 1e-9 m nudge moves it by 0.01\n");
 }
 
 TEST(Report, UnpredictableChecksAreCountedApartWithTheirReason) {
@@ -147,7 +150,8 @@ TEST(Report, UnpredictableChecksAreCountedApartWithTheirReason) {
     EXPECT_NE(r.html.find(line), std::string::npos);
     EXPECT_NE(r.md.find(line), std::string::npos);
     EXPECT_NE(r.md.find("❌"), std::string::npos) << "an unpredictable check is no pass";
-    const std::string failed = r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
+    const std::string failed =
+        r.md.substr(r.md.find("## Failed checks"), r.md.find("## Metrics") - r.md.find("## Failed checks"));
     EXPECT_NE(failed.find("| drop/apex_2/baseline/model | regression | UNPREDICTABLE |"), std::string::npos) << failed;
     EXPECT_NE(failed.find("the 1e-9 m nudge moves it by 0.01"), std::string::npos) << failed;
     // The worst discrepancy is a judged check, never the unpredictable one.
@@ -187,7 +191,8 @@ TEST(Report, StudiesAppearOnlyWhenTheirTablesExist) {
     EXPECT_EQ(render(dir.path()).html.find("id=\"studies\""), std::string::npos);
     write_text(dir.path() / "work_precision.csv",
                "case,engine,integrator,dt,cpu_seconds,metric,error,reference\n"
-               "drop,model,symplectic_euler,0.001,0.01,apex_1,0.08,1.5\ndrop,model,symplectic_euler,0.0005,0.02,apex_1,0.04,1.5\n");
+               "drop,model,symplectic_euler,0.001,0.01,apex_1,0.08,1.5\ndrop,model,symplectic_euler,0.0005,0.02,apex_1,"
+               "0.04,1.5\n");
     write_text(dir.path() / "bench.csv",
                "engine,integrator,n,threads,contact,steps,seconds,node_steps_per_second\n"
                "model,symplectic_euler,7,1,0,100,0.001,4.9e6\nmodel,symplectic_euler,31,1,0,100,0.02,4.8e6\n");
@@ -216,14 +221,16 @@ TEST(Report, FailuresComeFirstAndHardCasesHaveAStabilitySection) {
                "case,engine,metric,value\ndrop,model,rest_sag,-0.0051\ndrop,model,steps,1500\n"
                "slips,model,max_energy_gain,0.004\nslips,model,passed_through,1\nslips,model,steps,1000\n"
                "stiff_refused,model,refused,1\n");
-    write_text(dir.path() / "checks.csv",
-               "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
-               "drop,rest_sag,exact,model,,-0.0051,,1e-08,abs,MISSING,exact did not start: boom\n"
-               "slips,passed_through,1,model,1,1,0,0,abs,PASS,\n"
-               "slips,max_energy_gain,0,model,0,0.004,0.004,0.01,max,PASS,\n"
-               "stiff_refused,refused,1,model,1,1,0,0,abs,PASS,\n");
-    write_text(dir.path() / "failures.csv",
-               "case,engine,stage,time,message\ndrop,exact,start,0,boom\ndrop,model,dynamic,1.536,the energy ran away\n");
+    write_text(
+        dir.path() / "checks.csv",
+        "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
+        "drop,rest_sag,exact,model,,-0.0051,,1e-08,abs,MISSING,exact did not start: boom\n"
+        "slips,passed_through,1,model,1,1,0,0,abs,PASS,\n"
+        "slips,max_energy_gain,0,model,0,0.004,0.004,0.01,max,PASS,\n"
+        "stiff_refused,refused,1,model,1,1,0,0,abs,PASS,\n");
+    write_text(
+        dir.path() / "failures.csv",
+        "case,engine,stage,time,message\ndrop,exact,start,0,boom\ndrop,model,dynamic,1.536,the energy ran away\n");
     write_text(dir.path() / "stability_map.csv",
                "case,integrator,contact_stiffness,dt,dt_estimate,dt_largest_stable,capped\n"
                "slips,symplectic_euler,1e5,0.001,0.0013,0.005,0\n");
@@ -260,8 +267,7 @@ TEST(Report, ChecksGroupedByKindConvergedApexesAndEngineComparison) {
         "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n"
         "drop,apex_1,converged,model,1.5,1.52,0.0133333333333333,0.02,rel,PASS,\n"
         "drop,rest_sag,baseline,model,-0.0051,-0.0052,1e-04,1e-09,abs,FAIL,\n";
-    for (int i = 0; i < 30; ++i)
-        checks += "drop,m" + std::to_string(i) + ",baseline,model,1,1,0,1e-09,rel,PASS,\n";
+    for (int i = 0; i < 30; ++i) checks += "drop,m" + std::to_string(i) + ",baseline,model,1,1,0,1e-09,rel,PASS,\n";
     write_text(dir.path() / "checks.csv", checks);
     write_text(dir.path() / "work_precision.csv",
                "case,engine,integrator,dt,cpu_seconds,metric,error\n"
@@ -276,9 +282,11 @@ TEST(Report, ChecksGroupedByKindConvergedApexesAndEngineComparison) {
     EXPECT_NE(grouped.find("drop: 30 baseline checks passed, worst m0/baseline/model"), std::string::npos);
     EXPECT_NE(grouped.find("drop/rest_sag/baseline/model"), std::string::npos) << "the failed one by itself";
     EXPECT_EQ(grouped.find("drop/m7/baseline/model"), std::string::npos) << "a passing regression check listed alone";
-    EXPECT_LT(grouped.find("drop/apex_1/converged/model"), grouped.find("baseline checks passed")) << "validation first";
+    EXPECT_LT(grouped.find("drop/apex_1/converged/model"), grouped.find("baseline checks passed"))
+        << "validation first";
     EXPECT_NE(r.md.find("## Checks by kind"), std::string::npos);
-    EXPECT_NE(r.md.find("| regression | PASS | drop: 30 baseline checks passed, worst m0/baseline/model |"), std::string::npos)
+    EXPECT_NE(r.md.find("| regression | PASS | drop: 30 baseline checks passed, worst m0/baseline/model |"),
+              std::string::npos)
         << r.md;
     EXPECT_NE(r.md.find("| regression | FAIL | drop/rest_sag/baseline/model |"), std::string::npos);
     EXPECT_EQ(r.md.find("drop/m7/baseline/model"), std::string::npos);
@@ -301,9 +309,10 @@ TEST(Report, MarkdownOfADefaultSizedRunFitsAJobSummary) {
     test::write_sample_out(dir.path());
     const std::vector<std::string> engines = {"model", "bullet", "bullet_native", "mujoco", "exact"};
     std::string cases = "case,scene,ball_mass,ball_radius,ball_z,duration,engines,description\n";
-    std::string metrics = "case,engine,metric,value\n", truth =
-        "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon\n";
-    std::string checks = "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n";
+    std::string metrics = "case,engine,metric,value\n",
+                truth = "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon\n";
+    std::string checks =
+        "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n";
     for (int c = 0; c < 25; ++c) {
         const std::string name = "case_number_" + std::to_string(c);
         cases += name + ",net,1,0.5,2,1.5,model;bullet;bullet_native;mujoco;exact,A case with a longish description\n";
@@ -313,7 +322,7 @@ TEST(Report, MarkdownOfADefaultSizedRunFitsAJobSummary) {
             truth += name + ",apex_" + std::to_string(m + 1) + ",1.2345678,1e-08,4.1,1,extrapolated,0.45,0.9\n";
         for (int k = 0; k < 20; ++k)
             checks += name + ",metric_" + std::to_string(k % 14) + "," + (k < 12 ? "baseline" : "converged") +
-                      ",model,1.2345678,1.2345679,1e-07,0.001,rel," + (k == 3 || k == 15 ? "FAIL" : "PASS") + ",\n";
+                ",model,1.2345678,1.2345679,1e-07,0.001,rel," + (k == 3 || k == 15 ? "FAIL" : "PASS") + ",\n";
     }
     write_text(dir.path() / "cases" / "cases.csv", cases);
     write_text(dir.path() / "metrics.csv", metrics);
@@ -325,7 +334,8 @@ TEST(Report, MarkdownOfADefaultSizedRunFitsAJobSummary) {
     EXPECT_NE(r.md.find("case_number_24: 11 baseline checks passed"), std::string::npos);
     // A commit that breaks every check still fits: long lists are cut, the page has them all.
     std::string failing = checks;
-    for (auto at = failing.find(",PASS,"); at != std::string::npos; at = failing.find(",PASS,", at)) failing.replace(at, 6, ",FAIL,");
+    for (auto at = failing.find(",PASS,"); at != std::string::npos; at = failing.find(",PASS,", at))
+        failing.replace(at, 6, ",FAIL,");
     write_text(dir.path() / "checks.csv", failing);
     const Rendered broken = render(dir.path());
     EXPECT_LT(broken.md.size(), 64u * 1024) << "report.md is " << broken.md.size() << " bytes";
@@ -373,8 +383,9 @@ TEST(Report, ACaseNameThatIsNotAnIdentifierIsAnInputErrorAtItsCell) {
     const std::vector<std::pair<std::string, std::string>> tables = {
         {"metrics.csv", "case,engine,metric,value\ndrop,model,steps,1\n../../etc,model,steps,1\n"},
         {"metrics.csv", "case,engine,metric,value\ndrop,model,steps,1\n/etc,model,steps,1\n"},
-        {"checks.csv", "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status\n"
-                       "drop,rest_sag,exact,model,1,1,0,0.001,abs,PASS\n../../etc,rest_sag,exact,model,1,1,0,0.001,abs,PASS\n"},
+        {"checks.csv",
+         "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status\n"
+         "drop,rest_sag,exact,model,1,1,0,0.001,abs,PASS\n../../etc,rest_sag,exact,model,1,1,0,0.001,abs,PASS\n"},
         {"metrics.csv", "case,engine,metric,value\ndrop,model,steps,1\ndrop,../x,steps,1\n"},
     };
     for (const auto& [table, text] : tables) {

@@ -23,12 +23,12 @@ inline std::string bounce_csv(double restitution) {
         const double t = i * 1e-3;
         const double s = t - t0;
         z = z0 + v * s - 0.5 * g * s * s;
-        if (z < 0.4) {   // bounce: restart the parabola upwards
+        if (z < 0.4) {  // bounce: restart the parabola upwards
             const double impact = std::sqrt(std::max(0.0, v * v + 2 * g * (z0 - 0.4)));
             z0 = 0.4, v = restitution * impact, t0 = t, z = 0.4;
         }
         int contacts = z < 0.5 ? 3 : 0;
-        if (i == 555) contacts = 0;   // chatter: a 1 ms gap inside the first contact
+        if (i == 555) contacts = 0;  // chatter: a 1 ms gap inside the first contact
         csv += std::to_string(t) + ",0,0," + std::to_string(z) + ",0,0,0," + std::to_string(contacts) + ",10\n";
     }
     return csv;
@@ -40,8 +40,8 @@ inline std::string snapshots_csv() {
     for (const double t : {0.0, 1.5})
         for (int id = 0; id < 25; ++id) {
             const double u = (id % 5) * 0.5 - 1, v = (id / 5) * 0.5 - 1;
-            csv += std::to_string(t) + "," + std::to_string(id) + "," + std::to_string(u) + "," + std::to_string(v) + "," +
-                   (t > 0 && id == 12 ? "-0.1" : "0") + ",0,0," + (t > 0 ? "0.6" : "2") + "\n";
+            csv += std::to_string(t) + "," + std::to_string(id) + "," + std::to_string(u) + "," + std::to_string(v) +
+                "," + (t > 0 && id == 12 ? "-0.1" : "0") + ",0,0," + (t > 0 ? "0.6" : "2") + "\n";
         }
     return csv;
 }

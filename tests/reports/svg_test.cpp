@@ -19,7 +19,8 @@ namespace {
 using test::xml_error;
 
 ::testing::AssertionResult well_formed(const std::string& xml) {
-    if (const auto error = xml_error(xml)) return ::testing::AssertionFailure() << *error << "\n" << xml.substr(0, 2000);
+    if (const auto error = xml_error(xml))
+        return ::testing::AssertionFailure() << *error << "\n" << xml.substr(0, 2000);
     return ::testing::AssertionSuccess();
 }
 
@@ -29,21 +30,23 @@ TEST(XmlChecker, AcceptsWellFormedAndRejectsEachKindOfMistake) {
     // The checker is the tests' only parser, so it must itself catch what it claims to.
     EXPECT_FALSE(xml_error("<a x=\"1\"><b/>t &amp; &#38; &#x26;</a>"));
     EXPECT_FALSE(xml_error("<!DOCTYPE html>\n<html><!-- c < & --><p>x</p></html>"));
-    EXPECT_TRUE(xml_error("<a><b></a></b>"));          // crossed
-    EXPECT_TRUE(xml_error("<a><b></b>"));              // unclosed
-    EXPECT_TRUE(xml_error("<a x=1></a>"));             // unquoted
-    EXPECT_TRUE(xml_error("<a x=\"1\" x=\"2\"></a>")); // duplicate attribute
-    EXPECT_TRUE(xml_error("<a>1 & 2</a>"));            // bare &
-    EXPECT_TRUE(xml_error("<a>1 < 2</a>"));            // bare <
-    EXPECT_TRUE(xml_error("<a x=\"<\"></a>"));         // < in attribute
-    EXPECT_TRUE(xml_error("<a></a><b></b>"));          // two roots
-    EXPECT_TRUE(xml_error("text"));                    // no root
+    EXPECT_TRUE(xml_error("<a><b></a></b>"));  // crossed
+    EXPECT_TRUE(xml_error("<a><b></b>"));  // unclosed
+    EXPECT_TRUE(xml_error("<a x=1></a>"));  // unquoted
+    EXPECT_TRUE(xml_error("<a x=\"1\" x=\"2\"></a>"));  // duplicate attribute
+    EXPECT_TRUE(xml_error("<a>1 & 2</a>"));  // bare &
+    EXPECT_TRUE(xml_error("<a>1 < 2</a>"));  // bare <
+    EXPECT_TRUE(xml_error("<a x=\"<\"></a>"));  // < in attribute
+    EXPECT_TRUE(xml_error("<a></a><b></b>"));  // two roots
+    EXPECT_TRUE(xml_error("text"));  // no root
 }
 
 TEST(XmlEscape, EscapesMarkupCharactersAndDropsControlCharacters) {
     EXPECT_EQ(xml_escape("<&>\"'"), "&lt;&amp;&gt;&quot;&#39;");
     EXPECT_EQ(xml_escape("plain text, 1.5 m/s²"), "plain text, 1.5 m/s²");
-    EXPECT_EQ(xml_escape(std::string("a\x01" "b\tc\n")), "ab\tc\n");
+    EXPECT_EQ(xml_escape(std::string("a\x01"
+                                     "b\tc\n")),
+              "ab\tc\n");
 }
 
 TEST(SvgNumber, TwoDecimalsAtMostWithoutTrailingZeros) {
@@ -179,23 +182,25 @@ TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
     add("small", 1e-12, 1e-6, CheckStatus::pass);
     add("zero", 0.0, 1e-9, CheckStatus::pass);
     add("over", 3.0, 1.0, CheckStatus::fail);
-    add("zero_tolerance", 1.0, 0.0, CheckStatus::fail);   // infinitely over
+    add("zero_tolerance", 1.0, 0.0, CheckStatus::fail);  // infinitely over
     add("missing", std::nullopt, 1.0, CheckStatus::missing);
     const std::string doc = checks_chart(grouped_checks(checks));
     EXPECT_TRUE(well_formed(doc));
     // The worst validation check names the case's group; the others that did not pass are listed
     // by themselves, the passing ones not.
-    EXPECT_NE(doc.find(xml_escape(kHostile + ": worst of 5 validation checks: zero_tolerance/exact/model")), std::string::npos);
+    EXPECT_NE(doc.find(xml_escape(kHostile + ": worst of 5 validation checks: zero_tolerance/exact/model")),
+              std::string::npos);
     for (const auto& c : checks)
-        EXPECT_EQ(doc.find(xml_escape(c.id())) != std::string::npos, !c.passed() && c.metric != "zero_tolerance") << c.id();
+        EXPECT_EQ(doc.find(xml_escape(c.id())) != std::string::npos, !c.passed() && c.metric != "zero_tolerance")
+            << c.id();
     EXPECT_NE(doc.find("tolerance"), std::string::npos);
     EXPECT_NE(doc.find("MISSING"), std::string::npos);
     EXPECT_NE(doc.find("Validation (exact, converged, another engine)"), std::string::npos);
     EXPECT_EQ(doc.find("Regression (against baseline)"), std::string::npos) << "no regression checks, no heading";
 }
 
-CheckOutcome check(const std::string& case_name, const std::string& metric, const std::string& reference, double difference,
-                   CheckStatus status) {
+CheckOutcome check(const std::string& case_name, const std::string& metric, const std::string& reference,
+                   double difference, CheckStatus status) {
     CheckOutcome c;
     c.case_name = case_name, c.metric = metric, c.reference = reference, c.candidate = "model";
     c.difference = difference, c.tolerance = 1, c.status = status;
@@ -204,21 +209,21 @@ CheckOutcome check(const std::string& case_name, const std::string& metric, cons
 
 TEST(CheckGroups, ValidationFirstWorstPerCaseRegressionCollapsedUnlessFailed) {
     const std::vector<CheckOutcome> checks = {
-        check("a", "r1", "baseline", 0, CheckStatus::pass),        check("a", "v1", "exact", 0.1, CheckStatus::pass),
-        check("a", "r2", "baseline", 0.5, CheckStatus::pass),      check("a", "r3", "baseline", 2, CheckStatus::fail),
-        check("a", "v2", "converged", 0.3, CheckStatus::pass),     check("a", "r4", "baseline", 0, CheckStatus::pass),
-        check("b", "r1", "baseline", 0, CheckStatus::pass),        check("b", "r2", "baseline", 0, CheckStatus::pass),
-        check("b", "v1", "bullet", 3, CheckStatus::fail),          check("b", "v2", "bullet", 0.2, CheckStatus::pass),
+        check("a", "r1", "baseline", 0, CheckStatus::pass),    check("a", "v1", "exact", 0.1, CheckStatus::pass),
+        check("a", "r2", "baseline", 0.5, CheckStatus::pass),  check("a", "r3", "baseline", 2, CheckStatus::fail),
+        check("a", "v2", "converged", 0.3, CheckStatus::pass), check("a", "r4", "baseline", 0, CheckStatus::pass),
+        check("b", "r1", "baseline", 0, CheckStatus::pass),    check("b", "r2", "baseline", 0, CheckStatus::pass),
+        check("b", "v1", "bullet", 3, CheckStatus::fail),      check("b", "v2", "bullet", 0.2, CheckStatus::pass),
         check("b", "v3", "exact", 1.5, CheckStatus::fail)};
     const std::vector<CheckLine> lines = grouped_checks(checks);
     std::vector<std::string> labels;
     for (const auto& l : lines) labels.push_back(l.label());
     const std::vector<std::string> expected = {
-        "a: worst of 2 validation checks: v2/converged/model",   // a's worst validation check
-        "b: worst of 3 validation checks: v1/bullet/model",      // b's worst, a failure
-        "b/v3/exact/model",                                      // b's other failure, by itself
+        "a: worst of 2 validation checks: v2/converged/model",  // a's worst validation check
+        "b: worst of 3 validation checks: v1/bullet/model",  // b's worst, a failure
+        "b/v3/exact/model",  // b's other failure, by itself
         "a: 3 baseline checks passed, worst r2/baseline/model",  // a's passing regression checks: one line
-        "a/r3/baseline/model",                                   // a's failed regression check, by itself
+        "a/r3/baseline/model",  // a's failed regression check, by itself
         "b: 2 baseline checks passed, worst r1/baseline/model"};
     EXPECT_EQ(labels, expected);
     EXPECT_FALSE(lines[0].regression);
@@ -268,7 +273,7 @@ TEST(Charts, EngineComparisonHasOneSeriesPerEngineAndIntegrator) {
 TEST(Charts, StudyChartsAreWellFormedForDataAndForNothing) {
     std::vector<WorkPrecisionPoint> wp = {{"c", "model", "symplectic_euler", "apex_1", 1e-3, 0.01, 0.05},
                                           {"c", "model", "symplectic_euler", "apex_1", 5e-4, 0.02, 0.025},
-                                          {"c", "model", "rk4", "apex_1", 1e-3, 0.04, 0.0},   // not drawable on log
+                                          {"c", "model", "rk4", "apex_1", 1e-3, 0.04, 0.0},  // not drawable on log
                                           {"c", kHostile, kHostile, kHostile, 1e-3, 0.04, 1e-6}};
     const std::string w = work_precision_chart("c", wp);
     EXPECT_TRUE(well_formed(w));
@@ -277,7 +282,8 @@ TEST(Charts, StudyChartsAreWellFormedForDataAndForNothing) {
                                      {"model", "symplectic_euler", 15, 1, 0, 100, 0.05, 1.2e6},
                                      {"bullet", "symplectic_euler", 7, 4, 1, 100, 0.1, 2e5}};
     EXPECT_TRUE(well_formed(bench_chart(bench)));
-    std::vector<StabilityPoint> map = {{"c", "symplectic_euler", 1e4, 1e-3, 2e-3}, {"c", "symplectic_euler", 1e5, 3e-4, 6e-4}};
+    std::vector<StabilityPoint> map = {{"c", "symplectic_euler", 1e4, 1e-3, 2e-3},
+                                       {"c", "symplectic_euler", 1e5, 3e-4, 6e-4}};
     EXPECT_TRUE(well_formed(stability_chart(map)));
     EXPECT_TRUE(well_formed(work_precision_chart("none", {})));
     EXPECT_TRUE(well_formed(bench_chart({})));

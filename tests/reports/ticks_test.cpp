@@ -20,9 +20,10 @@ bool is_one_two_five(double step) {
     if (!is_one_two_five(t.step)) return ::testing::AssertionFailure() << "step " << t.step << " is not 1-2-5";
     if (t.major.size() < 2) return ::testing::AssertionFailure() << "fewer than two ticks";
     if (t.major.front() > std::min(lo, hi) || t.major.back() < std::max(lo, hi))
-        return ::testing::AssertionFailure() << "ticks " << t.major.front() << "…" << t.major.back() << " miss [" << lo << ", "
-                                             << hi << "]";
-    if (t.lo != t.major.front() || t.hi != t.major.back()) return ::testing::AssertionFailure() << "range is not the end ticks";
+        return ::testing::AssertionFailure()
+            << "ticks " << t.major.front() << "…" << t.major.back() << " miss [" << lo << ", " << hi << "]";
+    if (t.lo != t.major.front() || t.hi != t.major.back())
+        return ::testing::AssertionFailure() << "range is not the end ticks";
     for (std::size_t i = 0; i < t.major.size(); ++i) {
         const double multiple = t.major[i] / t.step;
         if (std::abs(multiple - std::round(multiple)) > 1e-6)
@@ -58,9 +59,9 @@ TEST(LinearTicks, RoundCoveringAndEvenOverManyRanges) {
         const double a = unit(random) * scale, b = unit(random) * scale;
         ASSERT_TRUE(good_linear(a, b)) << "range " << a << " " << b;
     }
-    EXPECT_TRUE(good_linear(1e6 + 1, 1e6 + 3));   // far from zero
-    EXPECT_TRUE(good_linear(-200, -3));           // all negative
-    EXPECT_TRUE(good_linear(5, 1));               // reversed
+    EXPECT_TRUE(good_linear(1e6 + 1, 1e6 + 3));  // far from zero
+    EXPECT_TRUE(good_linear(-200, -3));  // all negative
+    EXPECT_TRUE(good_linear(5, 1));  // reversed
     EXPECT_TRUE(good_linear(0, 8, 8));
 }
 
@@ -83,7 +84,8 @@ TEST(LogTicks, DecadesCoverTheRange) {
 }
 
 TEST(LogTicks, ManyDecadesAreLabelledSparselyButStillCovered) {
-    for (const auto& [lo, hi] : std::vector<std::pair<double, double>>{{1e-15, 10}, {3e-300, 1e300}, {0.5, 0.7}, {1, 1}}) {
+    for (const auto& [lo, hi] :
+         std::vector<std::pair<double, double>>{{1e-15, 10}, {3e-300, 1e300}, {0.5, 0.7}, {1, 1}}) {
         const Ticks t = log_ticks(lo, hi);
         EXPECT_LE(t.major.front(), lo * (1 + 1e-12)) << lo;
         EXPECT_GE(t.major.back(), hi * (1 - 1e-12)) << hi;

@@ -32,7 +32,8 @@ inline std::size_t entity_length(std::string_view text, std::size_t i) {
         const std::string_view digits = body.substr(hex ? 2 : 1);
         if (digits.empty()) return 0;
         for (char c : digits)
-            if (!(hex ? std::isxdigit(static_cast<unsigned char>(c)) : std::isdigit(static_cast<unsigned char>(c)))) return 0;
+            if (!(hex ? std::isxdigit(static_cast<unsigned char>(c)) : std::isdigit(static_cast<unsigned char>(c))))
+                return 0;
         return semi - i + 1;
     }
     return 0;
@@ -62,7 +63,8 @@ inline std::optional<std::string> xml_error(std::string_view text) {
             continue;
         }
         if (c != '<') {
-            if (open.empty() && !std::isspace(static_cast<unsigned char>(c))) return where(text, i) + "text outside the root element";
+            if (open.empty() && !std::isspace(static_cast<unsigned char>(c)))
+                return where(text, i) + "text outside the root element";
             ++i;
             continue;
         }
@@ -86,7 +88,8 @@ inline std::optional<std::string> xml_error(std::string_view text) {
             while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
             if (k >= text.size() || text[k] != '>') return where(text, i) + "malformed end tag </" + name;
             if (open.empty() || open.back() != name)
-                return where(text, i) + "end tag </" + name + "> does not match <" + (open.empty() ? "" : open.back()) + ">";
+                return where(text, i) + "end tag </" + name + "> does not match <" + (open.empty() ? "" : open.back()) +
+                    ">";
             open.pop_back();
             i = k + 1;
             continue;
@@ -109,15 +112,18 @@ inline std::optional<std::string> xml_error(std::string_view text) {
             while (k < text.size() && name_char(text[k])) ++k;
             const std::string attribute(text.substr(a, k - a));
             if (!attributes.insert(attribute).second) return where(text, k) + "duplicate attribute " + attribute;
-            if (k >= text.size() || text[k] != '=') return where(text, k) + "attribute " + attribute + " without a value";
+            if (k >= text.size() || text[k] != '=')
+                return where(text, k) + "attribute " + attribute + " without a value";
             ++k;
-            if (k >= text.size() || (text[k] != '"' && text[k] != '\'')) return where(text, k) + "unquoted attribute " + attribute;
+            if (k >= text.size() || (text[k] != '"' && text[k] != '\''))
+                return where(text, k) + "unquoted attribute " + attribute;
             const char quote = text[k++];
             const auto end = text.find(quote, k);
             if (end == std::string_view::npos) return where(text, k) + "unterminated attribute " + attribute;
             for (std::size_t v = k; v < end; ++v) {
                 if (text[v] == '<') return where(text, v) + "'<' in attribute " + attribute;
-                if (text[v] == '&' && entity_length(text, v) == 0) return where(text, v) + "bare '&' in attribute " + attribute;
+                if (text[v] == '&' && entity_length(text, v) == 0)
+                    return where(text, v) + "bare '&' in attribute " + attribute;
             }
             k = end + 1;
         }
