@@ -41,6 +41,7 @@ add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/suite/case_table.cpp"
   "${TRAMP_ROOT}/suite/names.cpp"
   "${TRAMP_ROOT}/suite/output_paths.cpp"
+  "${TRAMP_ROOT}/suite/check_status.cpp"
   "${TRAMP_ROOT}/suite/checks.cpp"
   "${TRAMP_ROOT}/suite/metrics.cpp"
   "${TRAMP_ROOT}/suite/selection.cpp"
