@@ -1,6 +1,7 @@
 #include "reports/check_groups.hpp"
 
 #include "reports/number_format.hpp"
+#include "reports/summary.hpp"
 
 #include <algorithm>
 
@@ -79,15 +80,9 @@ std::vector<std::string> check_line_header() {
 
 std::vector<std::string> check_line_cells(const CheckLine& line) {
     const CheckOutcome& c = *line.check;
-    return {line.regression ? "regression" : "validation",
-            c.status_text(),
-            line.label(),
-            display_number(c.reference_value),
-            display_number(c.candidate_value),
-            display_number(c.difference),
-            display_number(c.tolerance) + " " + c.kind_text(),
-            c.ratio() ? display_number(*c.ratio(), 3) : "—",
-            c.reason.empty() ? "—" : c.reason};
+    std::vector<std::string> cells = {line.regression ? "regression" : "validation", c.status_text(), line.label()};
+    for (auto& value : check_value_cells(c)) cells.push_back(std::move(value));
+    return cells;
 }
 
 }  // namespace tramp::reports

@@ -9,17 +9,8 @@
 namespace tramp::reports::html {
 
 std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
-    std::vector<std::string> row = {c.status_text(),
-                                    c.case_name,
-                                    c.metric,
-                                    c.reference,
-                                    c.candidate,
-                                    display_number(c.reference_value),
-                                    display_number(c.candidate_value),
-                                    display_number(c.difference),
-                                    display_number(c.tolerance) + " " + c.kind_text(),
-                                    c.ratio() ? display_number(*c.ratio(), 3) : "—",
-                                    c.reason.empty() ? "—" : c.reason};
+    std::vector<std::string> row = {c.status_text(), c.case_name, c.metric, c.reference, c.candidate};
+    for (auto& value : check_value_cells(c)) row.push_back(std::move(value));
     if (!with_case) row.erase(row.begin() + 1);
     return row;
 }

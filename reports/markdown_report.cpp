@@ -148,10 +148,9 @@ std::string failed_checks_section(const RunData& data) {
     md += rule(9, 3);
     for (std::size_t i = 0; i < std::min(failed.size(), kMaxRows); ++i) {
         const CheckOutcome* c = failed[i];
-        md += row({c->id(), c->regression() ? "regression" : "validation", c->status_text(),
-                   display_number(c->reference_value), display_number(c->candidate_value),
-                   display_number(c->difference), display_number(c->tolerance) + " " + c->kind_text(),
-                   c->ratio() ? display_number(*c->ratio(), 3) : "—", c->reason.empty() ? "—" : c->reason});
+        std::vector<std::string> cells = {c->id(), c->regression() ? "regression" : "validation", c->status_text()};
+        for (auto& value : check_value_cells(*c)) cells.push_back(std::move(value));
+        md += row(cells);
     }
     return md + more_rows(failed.size()) + "\n";
 }

@@ -34,6 +34,15 @@ CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
     return t;
 }
 
+std::vector<std::string> check_value_cells(const CheckOutcome& c) {
+    return {display_number(c.reference_value),
+            display_number(c.candidate_value),
+            display_number(c.difference),
+            display_number(c.tolerance) + " " + c.kind_text(),
+            c.ratio() ? display_number(*c.ratio(), 3) : "—",
+            c.reason.empty() ? "—" : c.reason};
+}
+
 std::string totals_line(const CheckTotals& totals) { return format_totals(totals.by_kind); }
 
 std::vector<const TruthRow*> truth_of(const RunData& data, const std::string& case_name) {

@@ -24,6 +24,9 @@ struct CheckTotals {
     bool all_passed() const { return failed == 0 && unpredictable == 0; }
 };
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
+// A check's numbers as every table of checks shows them: reference value, candidate value,
+// difference, tolerance with its kind, difference / tolerance, reason ("—" where there is none).
+std::vector<std::string> check_value_cells(const CheckOutcome& c);
 // The line tramp validate prints (tramp::format_totals).
 std::string totals_line(const CheckTotals& totals);
 
