@@ -51,6 +51,10 @@ MujocoSizes mujoco_sizes(const Scene& scene, const MujocoSettings& settings = {}
 // above the 32-bit limit, or more bodies than the broadphase's 16-bit body ids).
 std::string mujoco_refusal(const Scene& scene, const MujocoSettings& settings = {});
 
+// Empty when `integrator` has a MuJoCo counterpart (symplectic_euler → Euler, rk4 → RK4), else
+// the one-line reason make_mujoco_engine would throw.
+std::string mujoco_integrator_refusal(const std::string& integrator);
+
 // Builds the scene in MuJoCo. RunSettings::integrator "symplectic_euler" maps onto MuJoCo's
 // `Euler` (velocity first, then position with the new velocity; explicit, since no joint carries
 // damping), "rk4" onto `RK4`. RunSettings::threads and enforce_stability_estimate are ignored

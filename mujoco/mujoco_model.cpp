@@ -148,6 +148,15 @@ std::string mujoco_refusal(const Scene& scene, const MujocoSettings& settings) {
     return {};
 }
 
+std::string mujoco_integrator_refusal(const std::string& integrator) {
+    try {
+        mujoco_detail::integrator_option(integrator);
+        return {};
+    } catch (const std::invalid_argument& e) {
+        return e.what();
+    }
+}
+
 namespace mujoco_detail {
 
 const char* integrator_option(const std::string& integrator) {

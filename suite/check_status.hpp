@@ -12,7 +12,7 @@ enum class CheckStatus {
     fail,
     missing,  // a value that was not produced (the job's failure says why): fails
     unpredictable,  // past the predictable horizon (suite/horizon.hpp): never passes, never blessed
-    skipped,  // an engine that cannot represent the case (engine_refusal): neither judged nor failed
+    skipped,  // an engine that cannot represent the case (engine_refusal: scene or integrator): neither judged nor failed
 };
 
 // How checks.csv and checks lines spell it: PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED.

@@ -28,11 +28,14 @@ bool mujoco_available() {
 #endif
 }
 
-std::string engine_refusal(const std::string& engine, const Scene& scene) {
+std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator) {
 #ifdef TRAMP_WITH_MUJOCO
-    if (engine == "mujoco") return mujoco_refusal(scene);
+    if (engine == "mujoco") {
+        if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
+        return integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator);
+    }
 #endif
-    (void)engine, (void)scene;
+    (void)engine, (void)scene, (void)integrator;
     return {};
 }
 

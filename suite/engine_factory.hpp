@@ -13,8 +13,8 @@ namespace tramp {
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run);
 bool bullet_available();
 bool mujoco_available();
-// Why `engine` cannot build `scene`, before anything is built (MuJoCo 2.2.2's 2 GB cap); empty when
-// it can.
-std::string engine_refusal(const std::string& engine, const Scene& scene);
+// Why `engine` cannot represent the case, before anything is built: MuJoCo 2.2.2's size limits on
+// `scene`, and an `integrator` it has no counterpart for (when given); empty when it can.
+std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator = {});
 
 }  // namespace tramp

@@ -215,7 +215,7 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
 }
 
 void preflight(const CaseSpec& c, const std::string& engine) {
-    if (const std::string why = engine_refusal(engine, c.scene); !why.empty())
+    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     if (engine != "model") return;
     const auto integrator = make_integrator(c.run.integrator);
@@ -228,7 +228,7 @@ void preflight(const CaseSpec& c, const std::string& engine) {
 
 EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene)};
+    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
     if (!result.unsupported.empty()) return result;
     if (engine == "exact") {
         try {

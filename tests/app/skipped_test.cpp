@@ -36,6 +36,27 @@ TEST_F(Skipped, ValidateSkipsTheChecksOfAnEngineThatCannotBuildTheScene) {
     EXPECT_TRUE(no_temp_files());
 }
 
+// MuJoCo has no counterpart of implicit_euler (docs/engines.md): the same verdict, with that reason.
+TEST_F(Skipped, ValidateSkipsTheChecksOfAnEngineWithoutTheCasesIntegrator) {
+    tables(kScenes,
+           "case,scene,ball_radius,duration,integrator,engines\nimplicit_drop,tiny,0.5,0.05,implicit_euler,model;"
+           "mujoco\n");
+    write(dir_ / "cases" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\nimplicit_drop,max_energy_gain,0,mujoco,0.2,max\n"
+          "implicit_drop,max_energy_gain,0,model,0.2,max\n");
+    const Outcome o = tramp("validate --cases '" + cases_dir() + "' --out '" + out_.string() + "'");
+    EXPECT_EQ(o.status, 0) << o.out << o.err;
+    EXPECT_NE(o.out.find("validation: 1 passed, 0 failed, 1 skipped"), std::string::npos) << o.out;
+    const std::string checks = read_text(out_ / "checks.csv");
+    const auto lines = lines_of(checks);
+    ASSERT_EQ(lines.size(), 3u) << checks;
+    EXPECT_NE(lines[1].find(",SKIPPED,"), std::string::npos) << lines[1];
+    EXPECT_NE(lines[1].find("mujoco cannot run this case: engine 'mujoco' has no integrator 'implicit_euler'"),
+              std::string::npos)
+        << lines[1];
+    EXPECT_NE(lines[2].find(",PASS,"), std::string::npos) << "the model still runs it: " << lines[2];
+}
+
 TEST_F(Skipped, RunRefusesTheEngineOnThatSceneAsBadInput) {
     tables(kBigScene, kBigCase);
     EXPECT_TRUE(bad_input(run(), {"big_drop", "mujoco", "2 GB"}));
