@@ -12,24 +12,8 @@ namespace tramp::reports {
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
     CheckTotals t;
     for (const auto& c : checks) {
-        CheckTally& kind = c.regression() ? t.by_kind.regression : t.by_kind.validation;
-        switch (c.status) {
-            case CheckStatus::pass:
-                ++t.passed, ++kind.passed;
-                break;
-            case CheckStatus::unpredictable:
-                ++t.unpredictable, ++kind.unpredictable;
-                break;
-            case CheckStatus::skipped:
-                ++t.skipped, ++kind.skipped;
-                break;
-            case CheckStatus::missing:
-                ++t.missing, ++t.failed, ++kind.failed;
-                break;
-            case CheckStatus::fail:
-                ++t.failed, ++kind.failed;
-                break;
-        }
+        (c.regression() ? t.by_kind.regression : t.by_kind.validation).add(c.status);
+        t.missing += c.status == CheckStatus::missing;
     }
     return t;
 }

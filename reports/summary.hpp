@@ -13,15 +13,14 @@
 
 namespace tramp::reports {
 
+// tramp validate's counts (validation and regression apart, failed = FAIL and MISSING), and how
+// many of the failed ones are MISSING.
 struct CheckTotals {
-    int passed = 0;
-    int failed = 0;  // FAIL and MISSING: a value that was not produced fails its check
-    int missing = 0;  // of those, MISSING
-    int unpredictable = 0;  // UNPREDICTABLE: past the horizon, neither passed nor failed
-    int skipped = 0;  // SKIPPED: an engine that cannot run the case, neither passed nor failed
-    // The same, validation and regression apart, as tramp validate counts them.
     tramp::CheckTotals by_kind;
-    bool all_passed() const { return failed == 0 && unpredictable == 0; }
+    int missing = 0;
+    int passed() const { return by_kind.passed(); }
+    int failed() const { return by_kind.failed(); }
+    bool all_passed() const { return by_kind.all_passed(); }
 };
 CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
 // A check's numbers as every table of checks shows them: reference value, candidate value,

@@ -64,26 +64,27 @@ bool CheckTotals::all_passed() const {
     return validation.failed + validation.unpredictable + regression.failed + regression.unpredictable == 0;
 }
 
+void CheckTally::add(CheckStatus status) {
+    switch (status) {
+        case CheckStatus::pass:
+            ++passed;
+            break;
+        case CheckStatus::skipped:
+            ++skipped;
+            break;
+        case CheckStatus::unpredictable:
+            ++unpredictable;
+            break;
+        case CheckStatus::fail:
+        case CheckStatus::missing:
+            ++failed;
+            break;
+    }
+}
+
 CheckTotals tally(const std::vector<CheckResult>& results) {
     CheckTotals t;
-    for (const auto& r : results) {
-        CheckTally& kind = is_regression(r.spec) ? t.regression : t.validation;
-        switch (r.status) {
-            case CheckStatus::pass:
-                ++kind.passed;
-                break;
-            case CheckStatus::skipped:
-                ++kind.skipped;
-                break;
-            case CheckStatus::unpredictable:
-                ++kind.unpredictable;
-                break;
-            case CheckStatus::fail:
-            case CheckStatus::missing:
-                ++kind.failed;
-                break;
-        }
-    }
+    for (const auto& r : results) (is_regression(r.spec) ? t.regression : t.validation).add(r.status);
     return t;
 }
 

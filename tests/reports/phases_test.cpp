@@ -99,8 +99,8 @@ RunData sample_data() {
 TEST(Summary, TotalsCountMissingAsFailed) {
     const RunData d = sample_data();
     const CheckTotals t = check_totals(*d.checks);
-    EXPECT_EQ(t.passed, 1);
-    EXPECT_EQ(t.failed, 2);
+    EXPECT_EQ(t.passed(), 1);
+    EXPECT_EQ(t.failed(), 2);
     EXPECT_EQ(t.missing, 1);
 }
 
