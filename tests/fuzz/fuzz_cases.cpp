@@ -151,16 +151,7 @@ void check_library(const tramp::CaseLibrary& library, const std::vector<std::str
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    const std::string input(reinterpret_cast<const char*>(data), size);
-    std::vector<std::string> sections;
-    std::size_t start = 0;
-    while (sections.size() < 5) {
-        const std::size_t nul = input.find('\0', start);
-        if (nul == std::string::npos) break;
-        sections.push_back(input.substr(start, nul - start));
-        start = nul + 1;
-    }
-    sections.push_back(input.substr(start));
+    const std::vector<std::string> sections = tramp_fuzz::split_sections(data, size, 5);
     auto section = [&](std::size_t i) -> const std::string* { return i < sections.size() ? &sections[i] : nullptr; };
 
     const fs::path& dir = folder();

@@ -51,16 +51,7 @@ void read(const fs::path& path, Load load) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    const std::string input(reinterpret_cast<const char*>(data), size);
-    std::vector<std::string> sections;
-    std::size_t start = 0;
-    while (sections.size() < 2) {
-        const std::size_t nul = input.find('\0', start);
-        if (nul == std::string::npos) break;
-        sections.push_back(input.substr(start, nul - start));
-        start = nul + 1;
-    }
-    sections.push_back(input.substr(start));
+    const std::vector<std::string> sections = tramp_fuzz::split_sections(data, size, 2);
     const fs::path& dir = folder();
     const char* names[] = {"failures.csv", "stability_map.csv", "checks.csv"};
     for (std::size_t i = 0; i < sections.size(); ++i) put(dir / names[i], sections[i]);

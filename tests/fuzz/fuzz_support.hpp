@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <cstdint>
 #include <string>
+#include <vector>
 #include <string_view>
 
 namespace tramp_fuzz {
@@ -35,6 +37,22 @@ inline void require_one_line(std::string_view message, std::string_view kind) {
     if (message.empty()) bug(std::string(kind) + " with an empty message");
     if (strict() && message.find_first_of("\r\n") != std::string_view::npos)
         bug(std::string(kind) + " message is not one line", message);
+}
+
+// A fuzz input as up to `separators` + 1 sections split at NUL bytes (a table may not hold NUL, so
+// it is the one byte that can separate tables); the last section keeps any further NULs.
+inline std::vector<std::string> split_sections(const std::uint8_t* data, std::size_t size, std::size_t separators) {
+    const std::string input(reinterpret_cast<const char*>(data), size);
+    std::vector<std::string> sections;
+    std::size_t start = 0;
+    while (sections.size() < separators) {
+        const std::size_t nul = input.find('\0', start);
+        if (nul == std::string::npos) break;
+        sections.push_back(input.substr(start, nul - start));
+        start = nul + 1;
+    }
+    sections.push_back(input.substr(start));
+    return sections;
 }
 
 // One scratch folder per fuzzer process, reused for every input and removed at exit; `prefix`
