@@ -7,6 +7,7 @@
 #include "core/scene.hpp"
 #include "core/state.hpp"
 
+#include <cmath>
 #include <string>
 
 namespace tramp {
@@ -27,6 +28,10 @@ public:
     virtual void release_ball_now() = 0;
     // Nodes within the ball radius at the current state (docs/metrics.md definition).
     virtual ContactCount contacts() const { return count_contacts(scene(), state()); }
+    // The instant (s) inside the last step at which the ball's contact (any node within its
+    // radius) last began or ended, for an engine that locates it; NaN otherwise, and then the
+    // sample's own time stands for it (docs/metrics.md, contact phases).
+    virtual double contact_change_time() const { return NAN; }
 };
 
 }  // namespace tramp

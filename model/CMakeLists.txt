@@ -10,6 +10,7 @@ add_library(tramp_model
   velocity_verlet.cpp
   rk4.cpp
   contact_substep.cpp
+  contact_events.cpp
   implicit_euler.cpp
   derivative.cpp
   stability.cpp

@@ -82,6 +82,8 @@ void ContactTerm::visit(const State& state, const DriftBounds* known_bounds, dou
                     const double distance = std::sqrt(distance2);
                     if (distance == 0.0) continue;  // a node at the centre has no push direction
                     apply_push(i, penalty_push(d, distance, radius_, contact_stiffness_));
+                } else {
+                    apply_push(i, Vec3::Zero());  // without forces the sink only hears which node
                 }
             }
         }
@@ -110,6 +112,12 @@ void ContactTerm::count(const State& state, Forces& forces) const {
     visit<false>(state, nullptr, 0.0, tally, [](int, const Vec3&) {});
     forces.contact_nodes = tally.contact_nodes;
     forces.first_trampoline = tally.first_trampoline;
+}
+
+void ContactTerm::nodes_within(const State& state, double margin, std::vector<int>& out) const {
+    out.clear();
+    ContactTally tally;
+    visit<false>(state, nullptr, margin, tally, [&](int i, const Vec3&) { out.push_back(i); });
 }
 
 bool ContactTerm::within_reach(const State& state, double margin) const {

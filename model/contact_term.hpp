@@ -50,6 +50,8 @@ public:
     void count(const State& state, Forces& forces) const;
     // Whether any node is within ball_radius + margin (m): contact may begin within a step.
     bool within_reach(const State& state, double margin) const;
+    // The nodes within ball_radius + margin (m), in increasing index.
+    void nodes_within(const State& state, double margin, std::vector<int>& out) const;
     // The same forces as accumulate, as a list; `bounds` (one per trampoline, of this state's
     // nodes) spares the drift pass when the caller already has them, nullptr computes them.
     void pushes(const State& state, const DriftBounds* bounds, ContactPushes& out) const;

@@ -1,5 +1,6 @@
 #include "model/integrator.hpp"
 
+#include "model/contact_events.hpp"
 #include "model/contact_substep.hpp"
 #include "model/implicit_euler.hpp"
 #include "model/rk4.hpp"
@@ -50,6 +51,7 @@ constexpr IntegratorEntry kIntegrators[] = {
     {"rk4", make_scheme<Rk4>},
     {"implicit_euler", make_scheme<ImplicitEuler>},
     {"contact_substep", make_scheme<ContactSubstep>},
+    {"contact_events", make_scheme<ContactEvents>},
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ public:
     virtual void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) = 0;
     // The state was changed from outside (velocities zeroed, ball released): drop cached forces.
     virtual void reset() {}
+    // The instant (s) inside the last step at which the ball's contact (any node within its
+    // radius) last began or ended, when the scheme located it; NaN otherwise (the sample's time
+    // then stands for it, docs/metrics.md).
+    virtual double contact_change_time() const { return NAN; }
 
     // One step of the scheme on one damped mode, as the matrix taking (x, v) to the next (x, v): the
     // amplification matrix its stability condition comes from.

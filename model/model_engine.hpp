@@ -38,6 +38,7 @@ public:
     void release_ball_now() override;
     // The same nodes as count_contacts, found through the contact term's search window.
     ContactCount contacts() const override;
+    double contact_change_time() const override { return integrator_->contact_change_time(); }
 
     long steps() const { return steps_; }
     const Integrator& integrator() const { return *integrator_; }

@@ -54,15 +54,15 @@ void MetricsAccumulator::add(const Sample& s) {
     last_vz_ = s.velocity.z();
 
     final_.clear();
-    const PhaseTracker::Start start = tracker_.add(s.time, s.contacts > 0, final_);
+    const PhaseTracker::Start start = tracker_.add(s.phase_time(), s.contacts > 0, final_);
     for (const Phase& p : final_) take(p);  // before this sample starts anything: it is not theirs
     switch (start) {
         case PhaseTracker::Start::contact_phase:
-            contact_begin_time_ = s.time;
+            contact_begin_time_ = s.phase_time();
             touch_ = s.first_trampoline;
             break;
         case PhaseTracker::Start::flight:
-            flight_begin_time_ = s.time;
+            flight_begin_time_ = s.phase_time();
             flight_top_ = std::max(-double(INFINITY), s.position.z());  // as a max from −∞: a NaN z stays out
             break;
         case PhaseTracker::Start::nothing:

@@ -38,9 +38,14 @@ Sample sample_of(const Engine& engine) {
     const State& s = engine.state();
     const ContactCount contacts = engine.contacts();
     const bool behind = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
-    return {s.time,         s.ball_position,           s.ball_velocity,
-            contacts.nodes, contacts.first_trampoline, energy(engine.scene(), s).total(),
-            behind};
+    return {s.time,
+            s.ball_position,
+            s.ball_velocity,
+            contacts.nodes,
+            contacts.first_trampoline,
+            energy(engine.scene(), s).total(),
+            behind,
+            engine.contact_change_time()};
 }
 
 // A stage that threw while it ran: a blow-up names its time.

@@ -4,6 +4,7 @@
 
 #include "core/scene.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace tramp {
@@ -16,6 +17,10 @@ struct Sample {
     int first_trampoline = -1;  // lowest trampoline index among them
     double energy = 0;  // J, kinetic + gravitational + spring + penalty
     bool behind_net = false;  // ball_behind_net() at this state
+    // Where the engine located, inside the step that ended here, the last instant the contact
+    // began or ended (s); NaN when it did not, and the phase then begins at `time`.
+    double contact_change_time = NAN;
+    double phase_time() const { return std::isnan(contact_change_time) ? time : contact_change_time; }
 };
 
 using Trajectory = std::vector<Sample>;

@@ -258,3 +258,17 @@ TEST(Metrics, MaxEnergyGainIsTheLargestRelativeRise) {
 }
 
 }  // namespace
+
+// An engine that located where inside a step the contact began or ended (contact_events) puts the
+// phase boundary there; the other samples keep their own times.
+TEST(Metrics, ALocatedContactChangeIsThePhaseBoundary) {
+    Recorder r;
+    r.flight(50, 1.0, 25).contact(100, 0).flight(300, 3.25, 150).contact(80, 0).flight(20, 5.0, 100);
+    Trajectory t = r.trajectory;
+    const double dt = t[1].time - t[0].time;
+    t[50].contact_change_time = t[50].time - 0.3 * dt;  // the first contact began 0.3 dt before its sample
+    t[150].contact_change_time = t[150].time - 0.6 * dt;  // and ended 0.6 dt before the flight's first
+    const Metrics m = tramp::dynamic_metrics(t);
+    EXPECT_EQ(metric(m, "contact_duration_1"), t[150].contact_change_time - t[50].contact_change_time);
+    EXPECT_EQ(metric(m, "contact_duration_2"), t[530].time - t[450].time);  // nothing located: the samples
+}

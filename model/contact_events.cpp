@@ -1,0 +1,112 @@
+#include "model/contact_events.hpp"
+
+#include "model/contact_term.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+namespace tramp {
+
+namespace {
+
+// |X − C| − R of node i (m): negative inside the ball.
+double gap(const State& s, int node, double radius) { return (s.position.at(node) - s.ball_position).norm() - radius; }
+
+}  // namespace
+
+double ContactEvents::contact_substep(const Scene& scene) {
+    double lightest = scene.trampolines.front().node_mass;
+    for (const auto& t : scene.trampolines) lightest = std::min(lightest, t.node_mass);
+    const double omega_pair = std::sqrt(scene.ball->contact_stiffness * (1 / lightest + 1 / scene.ball->mass));
+    return std::min(kContactResolution / omega_pair, 0.5 * Rk4().stable_dt(mode_bounds(scene)));
+}
+
+Eigen::Matrix2d ContactEvents::amplification(const DampedMode& mode, double dt) const {
+    return rk4_.amplification({mode.omega2_links, 0, mode.two_gamma}, dt);
+}
+
+double ContactEvents::stable_dt(const ModeBounds& bounds) const {
+    ModeBounds links = bounds;
+    links.omega2_contact = 0;  // the substeps resolve the contact
+    return rk4_.stable_dt(links);
+}
+
+void ContactEvents::trial_step(const ForceModel& model, double ball_inverse_mass, const State& from, double h) {
+    trial_ = from;
+    rk4_.step(model, ball_inverse_mass, trial_, h);
+    model.contact()->nodes_within(trial_, 0.0, in_trial_);
+}
+
+double ContactEvents::locate_crossing(const ForceModel& model, double ball_inverse_mass, const State& from,
+                                      double span) {
+    const double radius = model.scene().ball->radius;
+    // The node whose secant crossing comes first brackets the instant: its gap changes sign
+    // between 0 (from) and span (trial_).
+    std::vector<int> changed;
+    std::set_symmetric_difference(in_now_.begin(), in_now_.end(), in_trial_.begin(), in_trial_.end(),
+                                  std::back_inserter(changed));
+    int node = changed.front();
+    double first = 2;
+    for (int i : changed) {
+        const double a = gap(from, i, radius), b = gap(trial_, i, radius);
+        const double fraction = a == b ? 1.0 : a / (a - b);
+        if (fraction < first) first = fraction, node = i;
+    }
+    // Regula falsi with the Illinois halving; the bracket's upper end is always a state on the
+    // changed side, kept in trial_.
+    double lo = 0, hi = span, gap_lo = gap(from, node, radius), gap_hi = gap(trial_, node, radius);
+    int kept = 0;  // which end stayed last: −1 lower, +1 upper
+    for (int k = 0; k < kCrossingIterations && hi - lo > kCrossingTolerance * span; ++k) {
+        const double at = lo + (hi - lo) * std::clamp(gap_lo / (gap_lo - gap_hi), 0.01, 0.99);
+        probe_ = from;
+        rk4_.step(model, ball_inverse_mass, probe_, at);
+        model.contact()->nodes_within(probe_, 0.0, in_probe_);
+        const double gap_at = gap(probe_, node, radius);
+        if (in_probe_ != in_now_) {
+            hi = at, gap_hi = gap_at;
+            std::swap(trial_, probe_);
+            std::swap(in_trial_, in_probe_);
+            if (kept == -1) gap_lo *= 0.5;
+            kept = -1;
+        } else {
+            lo = at, gap_lo = gap_at;
+            if (kept == 1) gap_hi *= 0.5;
+            kept = 1;
+        }
+    }
+    return hi;
+}
+
+void ContactEvents::substep_within_reach(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
+    if (substep_model_ != &model) substep_ = contact_substep(model.scene()), substep_model_ = &model;
+    const double start = state.time;
+    model.contact()->nodes_within(state, 0.0, in_now_);
+    double elapsed = 0;
+    while (dt - elapsed > 1e-12 * dt) {
+        // The last substep takes what is left, so the step ends on t + dt to round-off.
+        const double span = dt - elapsed < 1.5 * substep_ ? dt - elapsed : substep_;
+        trial_step(model, ball_inverse_mass, state, span);
+        const double taken = in_trial_ == in_now_ ? span : locate_crossing(model, ball_inverse_mass, state, span);
+        const bool was_in_contact = !in_now_.empty();
+        std::swap(state, trial_);
+        std::swap(in_now_, in_trial_);
+        elapsed = dt - elapsed - taken < 1e-12 * dt ? dt : elapsed + taken;
+        state.time = start + elapsed;
+        if (was_in_contact != !in_now_.empty()) contact_change_time_ = state.time;
+    }
+}
+
+void ContactEvents::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
+    contact_change_time_ = NAN;
+    const double start = state.time;
+    const Scene& scene = model.scene();
+    const double reach = scene.ball ? 2 * dt * state.ball_velocity.norm() + 0.05 * scene.ball->radius : 0;
+    if (model.contact_within_reach(state, reach)) {
+        substep_within_reach(model, ball_inverse_mass, state, dt);
+    } else {
+        rk4_.step(model, ball_inverse_mass, state, dt);
+    }
+    state.time = start + dt;
+}
+
+}  // namespace tramp

@@ -1,0 +1,75 @@
+// contact_events — rk4 at the case's dt in flight; within reach of contact, rk4 substeps that
+// step onto every instant a node enters or leaves the ball.
+//
+// Why. The penalty contact is the stiffest term of a scene (ω_p = √(k_c·(1/m_node + 1/m_ball)),
+// 1049 rad/s for the seed against 200 rad/s for its links), and its force k_c·(R − |X − C|) is
+// continuous but its derivative jumps when a node crosses the ball's surface. A substep across
+// that instant has an error that depends erratically on where in the substep the kink falls, so
+// contact_substep's errors scatter instead of shrinking (seed_drop apex_1 6e-4 at dt 1e-3, 7e-4 at
+// 2.5e-4), and a contact's start and end are known only to the sample, a whole dt. Here a substep
+// that changes any node's contact bit (|X − C| ≤ R, the test of docs/physics.md) is narrowed to
+// end just past the first crossing (regula falsi on that node's gap |X − C| − R), so every kink
+// falls on a substep boundary and the substeps keep rk4's order; the instant the ball's contact
+// began or ended is known inside the step (contact_change_time), not rounded to a sample.
+//
+// Why rk4 in flight too: the dashpots act along the links, so a flat net's transverse vibration
+// is barely damped (the seed net released flat still moves its centre at 0.3 m/s when the ball
+// arrives at t = 1 s), and the phase a second-order scheme gives that vibration over the flight
+// decides the impact: with velocity Verlet in flight seed_drop's apex_1 is 4e-4 off at dt 1e-3,
+// with rk4 3e-6 (tramp run, issue 15).
+//
+// Order 4 (rk4 throughout, the kinks stepped onto). The substep is h ≤ kContactResolution/ω_p, and
+// at most half rk4's limit on the scene's bounds. Within reach: a node within R + 2·dt·|V| +
+// 0.05·R of the ball's centre (contact_substep's reach: contact may begin within the step).
+//
+// Stability: in flight a step is rk4's on the links alone (rk4.hpp: |R(hλ)| ≤ 1 at both roots of
+// every mode of the box with the contact left out); the substeps are inside rk4's region on the
+// whole scene by construction.
+#pragma once
+
+#include "model/integrator.hpp"
+#include "model/rk4.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace tramp {
+
+class ContactEvents final : public Integrator {
+public:
+    // Largest ω_p·h of the substeps within reach of contact.
+    static constexpr double kContactResolution = 0.1;
+    // A crossing is narrowed to this fraction of its substep, in at most this many rk4 trials: the
+    // kink is then crossed within a sliver whose O(sliver²) error is far below the scheme's.
+    static constexpr double kCrossingTolerance = 1e-7;
+    static constexpr int kCrossingIterations = 12;
+
+    std::string name() const override { return "contact_events"; }
+    int order() const override { return 4; }
+    void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
+    // rk4's on the links (the contact is substepped), on (x, u).
+    Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;
+    double stable_dt(const ModeBounds& bounds) const override;
+    double contact_change_time() const override { return contact_change_time_; }
+
+    // The substep (s) within reach of contact in this scene.
+    static double contact_substep(const Scene& scene);
+
+private:
+    // trial_ = one rk4 step of h from `from`, and the nodes in contact there.
+    void trial_step(const ForceModel& model, double ball_inverse_mass, const State& from, double h);
+    // The substep from `from` (contacts in_now_) over `span` changed a contact (trial_,
+    // in_trial_): narrows it to end just past the first crossing, leaving that state in trial_;
+    // returns its length (s).
+    double locate_crossing(const ForceModel& model, double ball_inverse_mass, const State& from, double span);
+    void substep_within_reach(const ForceModel& model, double ball_inverse_mass, State& state, double dt);
+
+    Rk4 rk4_;
+    State trial_, probe_;
+    std::vector<int> in_now_, in_trial_, in_probe_;
+    double substep_ = 0;  // s, contact_substep() of the scene of substep_model_
+    const ForceModel* substep_model_ = nullptr;
+    double contact_change_time_ = NAN;
+};
+
+}  // namespace tramp
