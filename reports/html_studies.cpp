@@ -24,7 +24,7 @@ std::string engine_comparison(const RunData& data) {
     std::string joined;
     for (const auto& e : engines) joined += (joined.empty() ? "" : ", ") + e;
     std::string s = "<h3 id=\"engine-comparison\">Engines compared (work_precision.csv)</h3>\n";
-    for (const char* metric : {"apex_1", "contact_duration_1"})
+    for (const char* metric : {"apex_1", "contact_duration_1", "contact_duration_2"})
         s += "<figure>\n" + engine_comparison_chart(name, metric, data.work_precision, duration) +
             "<figcaption>After Erez, Tassa and Todorov (ICRA 2015): for each engine and integrator over its dt ladder, "
             "the CPU time of the integration per simulated second (" +

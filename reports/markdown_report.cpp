@@ -182,8 +182,9 @@ std::string engine_comparison_section(const RunData& data) {
         "\n\nAt each engine's and integrator's finest dt of "
         "work_precision.csv: integration CPU time per simulated second, and the relative error against "
         "the converged value.\n\n";
-    md += row({"engine", "integrator", "dt", "CPU s / simulated s", "apex_1 error", "contact_duration_1 error"}) +
-        rule(6, 2);
+    md += row({"engine", "integrator", "dt", "CPU s / simulated s", "apex_1 error", "contact_duration_1 error",
+               "contact_duration_2 error"}) +
+        rule(7, 2);
     for (const auto& [engine, integrator] : schemes) {
         double dt = INFINITY, cpu = 0;
         std::map<std::string, double> error;
@@ -194,7 +195,7 @@ std::string engine_comparison_section(const RunData& data) {
             }
         auto shown = [&](const char* m) { return error.count(m) ? display_number(error[m], 3) : std::string("—"); };
         md += row({engine, integrator, display_number(dt), display_number(cpu / chosen->duration, 3), shown("apex_1"),
-                   shown("contact_duration_1")});
+                   shown("contact_duration_1"), shown("contact_duration_2")});
     }
     return md + "\n";
 }

@@ -32,21 +32,22 @@ long relaxation_budget(const Scene& problem) {
     return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
 }
 
-// What the metrics need of the state after a step. The passage test counts only a ball that
-// touches no node, so it is not made while one does (docs/metrics.md, passed_through).
-Sample sample_of(const Engine& engine) {
+}  // namespace
+
+// The passage test counts only a ball that touches no node, so it is not made while one does
+// (docs/metrics.md, passed_through).
+Sample sample_of(const Engine& engine, bool energy_and_passage) {
     const State& s = engine.state();
     const ContactCount contacts = engine.contacts();
-    const bool behind = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
-    return {s.time,
-            s.ball_position,
-            s.ball_velocity,
-            contacts.nodes,
-            contacts.first_trampoline,
-            energy(engine.scene(), s).total(),
-            behind,
-            engine.contact_change_time()};
+    Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
+    sample.contact_change_time = engine.contact_change_time();
+    if (!energy_and_passage) return sample;
+    sample.energy = energy(engine.scene(), s).total();
+    sample.behind_net = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
+    return sample;
 }
+
+namespace {
 
 // A stage that threw while it ran: a blow-up names its time.
 void record_exception(const std::string& stage, const std::exception& e, double time, EngineResult& result) {

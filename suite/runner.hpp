@@ -62,6 +62,12 @@ struct RecordOptions {
 };
 
 // The engines a case runs: its `engines` column, or `forced` when not empty.
+// What the metrics need of an engine's state after a step (docs/metrics.md, contact phases): the
+// ball, the contact count, the located instant of a contact change and, unless `energy_and_passage`
+// is false (the sweep reads no metric of them), the energy and the behind-net test.
+class Engine;
+Sample sample_of(const Engine& engine, bool energy_and_passage = true);
+
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced);
 
 // Refuses, before anything runs, what would fail at start: an unstable dt for the model, a scene

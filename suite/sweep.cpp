@@ -5,6 +5,7 @@
 #include "suite/loop_cost.hpp"
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
+#include "suite/runner.hpp"
 #include "suite/metrics.hpp"
 #include "suite/truth.hpp"
 
@@ -20,7 +21,7 @@ namespace {
 
 constexpr int kMaxRepeats = 50;  // of one sweep point (SweepOptions::repeats)
 
-const std::vector<std::string> kMetrics = {"apex_1", "contact_duration_1"};
+const std::vector<std::string> kMetrics = {"apex_1", "contact_duration_1", "contact_duration_2"};
 
 struct Run {
     Trajectory trajectory;
@@ -38,12 +39,7 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
     const long steps = std::lround(c.run.duration / dt);
     Run run;
     run.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
-    auto observe = [&] {
-        const ContactCount contacts = e->contacts();
-        const State& s = e->state();
-        run.trajectory.push_back(
-            {s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline, 0});
-    };
+    auto observe = [&] { run.trajectory.push_back(sample_of(*e, false)); };
     observe();
     LoopCost cost;
     cost.start();
@@ -61,7 +57,7 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
 }
 
 // The converged reference: the case's truth (suite/truth.hpp), its predictable apex_1 and
-// contact_duration_1, and its ball height for the trajectory error.
+// contact_duration_1 and contact_duration_2, and its ball height for the trajectory error.
 struct Reference {
     std::map<std::string, Extrapolation> metrics;
     double grid_dt = 0;  // trajectories are compared at multiples of this (s)

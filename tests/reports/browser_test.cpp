@@ -90,13 +90,13 @@ TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
     write_text(dir.path() / "blank.html", "<!DOCTYPE html><html><body></body></html>\n");
     std::string charts = "<!DOCTYPE html><html><head><meta charset=\"utf-8\"/></head><body style=\"margin:0\">\n";
     const auto svgs = svg_documents(read_text(out / "report.html"));
-    ASSERT_GE(svgs.size(), 6u) << "checks chart, a height chart, scene pictures, two engine comparisons expected";
+    ASSERT_GE(svgs.size(), 6u) << "checks chart, a height chart, scene pictures, three engine comparisons expected";
     int comparisons = 0;
     for (const auto& svg : svgs) {
         charts += svg;
         comparisons += svg.find("Engines compared — ") != std::string::npos;
     }
-    EXPECT_EQ(comparisons, 2) << "apex_1 and contact_duration_1";
+    EXPECT_EQ(comparisons, 3) << "apex_1, contact_duration_1 and contact_duration_2";
     write_text(dir.path() / "charts.html", charts + "</body></html>\n");
 
     ASSERT_TRUE(screenshot(dir.path() / "blank.html", dir.path() / "blank.png", dir.path()));
