@@ -52,38 +52,39 @@ bool ball_behind_net(const Scene& scene, const State& state) {
 // Whole-array passes (Eigen's explicit SIMD sums, which the compiler may not make of a scalar
 // loop without reordering licence): the energy is observed after every step, and a node-by-node
 // loop with a square root per link cost about twice the seed net's step.
-Energy energy(const Scene& scene, const State& state) {
-    using Grid = Eigen::Map<const Eigen::ArrayXXd>;  // (ix, iy) of one net: node ix + n·iy
+Energy energy(const Scene& scene, const State& state, int nodes_in_contact) {
+    // Plain loops over the node arrays: the energy is observed every step, and on a seed-sized net
+    // these take half the time of the same sums as Eigen block expressions (141 ns against 285 ns
+    // on the 7 × 7 net, issue 16). Each sum runs in node order.
     Energy e;
     const double g = scene.gravity;
+    const double *x = state.position.x.data(), *y = state.position.y.data(), *z = state.position.z.data();
+    const double *u = state.velocity.x.data(), *v = state.velocity.y.data(), *w = state.velocity.z.data();
     int offset = 0;
     for (const auto& t : scene.trampolines) {
         const int n = t.n;
-        const Grid x(state.position.x.data() + offset, n, n), y(state.position.y.data() + offset, n, n),
-            z(state.position.z.data() + offset, n, n);
-        const Grid u(state.velocity.x.data() + offset, n, n), v(state.velocity.y.data() + offset, n, n),
-            w(state.velocity.z.data() + offset, n, n);
+        double kinetic = 0, height = 0, springs = 0;
         // Free nodes are the interior (n − 2)² of the grid.
-        const int f = n - 2;
-        e.kinetic += 0.5 * t.node_mass *
-            (u.block(1, 1, f, f).square() + v.block(1, 1, f, f).square() + w.block(1, 1, f, f).square()).sum();
-        e.gravitational += t.node_mass * g * z.block(1, 1, f, f).sum();
-        // Links along ix (node to node + 1) and along iy (node to node + n).
-        const double along_ix =
-            (((x.bottomRows(n - 1) - x.topRows(n - 1)).square() + (y.bottomRows(n - 1) - y.topRows(n - 1)).square() +
-              (z.bottomRows(n - 1) - z.topRows(n - 1)).square())
-                 .sqrt() -
-             t.rest_length)
-                .square()
-                .sum();
-        const double along_iy =
-            (((x.rightCols(n - 1) - x.leftCols(n - 1)).square() + (y.rightCols(n - 1) - y.leftCols(n - 1)).square() +
-              (z.rightCols(n - 1) - z.leftCols(n - 1)).square())
-                 .sqrt() -
-             t.rest_length)
-                .square()
-                .sum();
-        e.spring += 0.5 * t.stiffness * (along_ix + along_iy);
+        for (int iy = 1; iy + 1 < n; ++iy)
+            for (int i = offset + 1 + n * iy, end = i + n - 2; i < end; ++i) {
+                kinetic += u[i] * u[i] + v[i] * v[i] + w[i] * w[i];
+                height += z[i];
+            }
+        const double rest_length = t.rest_length;
+        auto stretch2 = [&](int a, int b) {  // (L − L0)² of the link a → b (m²)
+            const double dx = x[b] - x[a], dy = y[b] - y[a], dz = z[b] - z[a];
+            const double length2 = dx * dx + dy * dy + dz * dz;
+            if (rest_length == 0) return length2;  // no square root for a zero rest length
+            const double stretch = std::sqrt(length2) - rest_length;
+            return stretch * stretch;
+        };
+        // Links along ix (node to node + 1), then along iy (node to node + n).
+        for (int iy = 0; iy < n; ++iy)
+            for (int i = offset + n * iy, end = i + n - 1; i < end; ++i) springs += stretch2(i, i + 1);
+        for (int i = offset, end = offset + n * (n - 1); i < end; ++i) springs += stretch2(i, i + n);
+        e.kinetic += 0.5 * t.node_mass * kinetic;
+        e.gravitational += t.node_mass * g * height;
+        e.spring += 0.5 * t.stiffness * springs;
         offset += t.node_count();
     }
     if (scene.ball) {
@@ -91,11 +92,17 @@ Energy energy(const Scene& scene, const State& state) {
         const Vec3& c = state.ball_position;
         e.kinetic += 0.5 * b.mass * state.ball_velocity.squaredNorm();
         e.gravitational += b.mass * g * c.z();
-        const auto distance = ((state.position.x - c.x()).square() + (state.position.y - c.y()).square() +
-                               (state.position.z - c.z()).square())
-                                  .sqrt();
-        e.penalty +=
-            0.5 * b.contact_stiffness * (distance <= b.radius).select((b.radius - distance).square(), 0.0).sum();
+        // The contact test of docs/physics.md, |X − C| ≤ R; a square root only for the nodes in it.
+        const double r2 = b.radius * b.radius;
+        double penalty = 0;
+        for (int i = 0, end = nodes_in_contact == 0 ? 0 : offset; i < end; ++i) {
+            const double dx = x[i] - c.x(), dy = y[i] - c.y(), dz = z[i] - c.z();
+            const double distance2 = dx * dx + dy * dy + dz * dz;
+            if (distance2 > r2) continue;
+            const double depth = b.radius - std::sqrt(distance2);
+            penalty += depth * depth;
+        }
+        e.penalty += 0.5 * b.contact_stiffness * penalty;
     }
     return e;
 }

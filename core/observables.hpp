@@ -29,7 +29,9 @@ struct Energy {
     double total() const { return kinetic + gravitational + spring + penalty; }
 };
 
-Energy energy(const Scene& scene, const State& state);
+// `nodes_in_contact` is the count of nodes within the ball's radius when the caller already has it
+// (a sample has): with none the penalty is 0 without testing a node, as the test would find.
+Energy energy(const Scene& scene, const State& state, int nodes_in_contact = -1);
 
 // Runaway, not dynamics: a total energy gain above 100 times the energy scale (|E(0)| + 1 J). No
 // stable step on these scenes gains more than a fraction of E(0) (max_energy_gain is bounded by

@@ -108,10 +108,23 @@ void ContactTerm::pushes(const State& state, const DriftBounds* bounds, ContactP
 }
 
 void ContactTerm::count(const State& state, Forces& forces) const {
-    ContactTally tally{forces.contact_nodes, forces.first_trampoline};
-    visit<false>(state, nullptr, 0.0, tally, [](int, const Vec3&) {});
-    forces.contact_nodes = tally.contact_nodes;
-    forces.first_trampoline = tally.first_trampoline;
+    // A count needs no window: finding one takes a pass over the net (its drift bounds) as long as
+    // the test itself, so every node is tested directly, with the arithmetic of visit(): the same
+    // count. This runs once per observed sample (issue 16).
+    const double r2 = radius_ * radius_;
+    const Vec3 c = state.ball_position;
+    const double* x = state.position.x.data();
+    const double* y = state.position.y.data();
+    const double* z = state.position.z.data();
+    for (int t = 0; t < static_cast<int>(trampolines_.size()); ++t) {
+        int found = 0;
+        for (int i = offsets_[t], end = offsets_[t] + trampolines_[t].node_count(); i < end; ++i) {
+            const double dx = x[i] - c.x(), dy = y[i] - c.y(), dz = z[i] - c.z();
+            found += dx * dx + dy * dy + dz * dz <= r2;
+        }
+        if (found > 0 && forces.first_trampoline < 0) forces.first_trampoline = t;
+        forces.contact_nodes += found;
+    }
 }
 
 void ContactTerm::nodes_within(const State& state, double margin, std::vector<int>& out) const {

@@ -16,6 +16,7 @@
 #include "model/model_engine.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <mutex>
@@ -42,7 +43,7 @@ Sample sample_of(const Engine& engine, bool energy_and_passage) {
     Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
     sample.contact_change_time = engine.contact_change_time();
     if (!energy_and_passage) return sample;
-    sample.energy = energy(engine.scene(), s).total();
+    sample.energy = energy(engine.scene(), s, contacts.nodes).total();
     sample.behind_net = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
     return sample;
 }

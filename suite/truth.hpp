@@ -32,7 +32,8 @@ namespace tramp {
 // definitions (suite/metrics.cpp, core/contact_phases.hpp) or the predictability rules below.
 // The git commit is deliberately not part of the key: a warm `tramp validate` reuses the cache
 // across every commit that leaves the physics alone, and nothing else can change a truth.
-inline constexpr int kTruthVersion = 2;  // 2: energy() summed by whole-array passes (round-off of max_energy_gain)
+inline constexpr int kTruthVersion =
+    3;  // 3: energy() summed by plain loops in node order (round-off of max_energy_gain)
 
 // The ladder: h = the largest power of two at or below 2√2/ω_max over kLadderDivisor, ω_max the
 // stiffest mode's Gershgorin frequency (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the
