@@ -30,7 +30,9 @@ bool ball_behind_net(const Scene& scene, const State& state) {
         const TrampolineSpec& spec = scene.trampolines[t];
         // TrampolineSpec::to_local's arithmetic with its sine and cosine taken once, not per point:
         // this runs after every step of a ball out of contact.
-        const double cos_theta = std::cos(spec.theta_x), sin_theta = std::sin(spec.theta_x);
+        // An untilted net (most) skips the two library calls: cos 0 = 1 and sin 0 = 0 exactly.
+        const double cos_theta = spec.theta_x == 0 ? 1.0 : std::cos(spec.theta_x);
+        const double sin_theta = spec.theta_x == 0 ? 0.0 : std::sin(spec.theta_x);
         auto to_local = [&](const Vec3& world) {
             const Vec3 d = world - spec.translation;
             return Vec3(d.x(), d.y() * cos_theta + d.z() * sin_theta, -d.y() * sin_theta + d.z() * cos_theta);
@@ -49,9 +51,6 @@ bool ball_behind_net(const Scene& scene, const State& state) {
     return false;
 }
 
-// Whole-array passes (Eigen's explicit SIMD sums, which the compiler may not make of a scalar
-// loop without reordering licence): the energy is observed after every step, and a node-by-node
-// loop with a square root per link cost about twice the seed net's step.
 Energy energy(const Scene& scene, const State& state, int nodes_in_contact) {
     // Plain loops over the node arrays: the energy is observed every step, and on a seed-sized net
     // these take half the time of the same sums as Eigen block expressions (141 ns against 285 ns
