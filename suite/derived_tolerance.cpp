@@ -5,7 +5,9 @@
 #include "model/integrator.hpp"
 #include "suite/engine_factory.hpp"
 #include "suite/metrics.hpp"
+#include "suite/runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -33,8 +35,11 @@ std::string text(double v, int digits = 3) {
     return buffer;
 }
 
-// The case's dynamic metrics from one run of `engine` at `dt` with `integrator`.
-Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, const std::string& integrator) {
+// The case's dynamic metrics from one run of `engine` at `dt` with `integrator`, sampled as every
+// run is (runner.hpp); `located` says whether the engine located its contact changes inside the
+// step (then a contact duration is not rounded to the step).
+Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, const std::string& integrator,
+                    bool* located = nullptr) {
     RunSettings run = c.run;
     run.dt = dt;
     run.integrator = integrator;
@@ -42,17 +47,13 @@ Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, con
     const long steps = std::lround(run.duration / dt);
     Trajectory t;
     t.reserve(static_cast<std::size_t>(steps) + 1);
-    auto sample = [&] {
-        const State& s = e->state();
-        const ContactCount contacts = e->contacts();
-        t.push_back({s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline,
-                     energy(e->scene(), s).total(), ball_behind_net(e->scene(), s)});
-    };
-    sample();
+    t.push_back(sample_of(*e));
     for (long k = 0; k < steps; ++k) {
         e->step();
-        sample();
+        t.push_back(sample_of(*e));
     }
+    if (located)
+        *located = std::any_of(t.begin(), t.end(), [](const Sample& s) { return !std::isnan(s.contact_change_time); });
     Metrics m = dynamic_metrics(t);
     if (c.scene.ball) m.push_back(passage_metric(t));
     return m;
@@ -70,8 +71,9 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
     }
     Metrics actual, f1, f2, f4;
+    bool located = false;
     try {
-        actual = dynamic_run(c, engine, c.run.dt, c.run.integrator);
+        actual = dynamic_run(c, engine, c.run.dt, c.run.integrator, &located);
         f1 = step == c.run.dt && scheme == c.run.integrator ? actual : dynamic_run(c, engine, step, scheme);
         f2 = dynamic_run(c, engine, step / 2, scheme);
         f4 = dynamic_run(c, engine, step / 4, scheme);
@@ -114,10 +116,14 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         }
         const bool duration = m.name.rfind("contact_duration_", 0) == 0;
         const double c1 = *b - *a, c2 = *q - *b;
-        const double estimate = std::max(std::max(std::abs(c1), std::abs(c2)) * factor, duration ? c.run.dt : 0.0);
+        // A duration counted in whole samples is known to a step at best; one located inside the
+        // step is not.
+        const bool sampled_duration = duration && !located;
+        const double estimate =
+            std::max(std::max(std::abs(c1), std::abs(c2)) * factor, sampled_duration ? c.run.dt : 0.0);
         d.figures = "ladder " + text(*a, 9) + " " + text(*b, 9) + " " + text(*q, 9) + " at step " + text(step) +
             ", p " + std::to_string(p) + ", E " + text(estimate);
-        const bool sampled = duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * step;
+        const bool sampled = sampled_duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * step;
         if (!sampled && !(std::abs(c2) <= 2 * std::abs(c1))) {
             d.why = "not converging at dt: " + text(*a, 6) + ", " + text(*b, 6) + ", " + text(*q, 6) +
                 " at its step, /2, /4 (truth " + text(m.value, 6) + ")";
