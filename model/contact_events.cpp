@@ -81,10 +81,15 @@ void ContactEvents::substep_within_reach(const ForceModel& model, double ball_in
     if (substep_model_ != &model) substep_ = contact_substep(model.scene()), substep_model_ = &model;
     const double start = state.time;
     model.contact()->nodes_within(state, 0.0, in_now_);
+    // A step that ends in contact began its contact phase at the first touch within it, one that
+    // ends in flight began its flight at the last parting: a flight between them, shorter than a
+    // step, is chatter the contact phase takes in (docs/metrics.md).
+    double first_touch = NAN, last_parting = NAN;
     double elapsed = 0;
     while (dt - elapsed > 1e-12 * dt) {
-        // The last substep takes what is left, so the step ends on t + dt to round-off.
-        const double span = dt - elapsed < 1.5 * substep_ ? dt - elapsed : substep_;
+        // What is left in equal substeps of at most substep_, so the step ends on t + dt.
+        const double left = dt - elapsed;
+        const double span = left / std::ceil(left / substep_ * (1 - 1e-12));
         trial_step(model, ball_inverse_mass, state, span);
         const double taken = in_trial_ == in_now_ ? span : locate_crossing(model, ball_inverse_mass, state, span);
         const bool was_in_contact = !in_now_.empty();
@@ -92,8 +97,10 @@ void ContactEvents::substep_within_reach(const ForceModel& model, double ball_in
         std::swap(in_now_, in_trial_);
         elapsed = dt - elapsed - taken < 1e-12 * dt ? dt : elapsed + taken;
         state.time = start + elapsed;
-        if (was_in_contact != !in_now_.empty()) contact_change_time_ = state.time;
+        if (!was_in_contact && !in_now_.empty() && std::isnan(first_touch)) first_touch = state.time;
+        if (was_in_contact && in_now_.empty()) last_parting = state.time;
     }
+    contact_change_time_ = in_now_.empty() ? last_parting : first_touch;
 }
 
 void ContactEvents::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {

@@ -70,7 +70,7 @@ TEST(ContactEvents, TheFirstContactIsLocatedInsideItsStep) {
 TEST(ContactEvents, SeedDropFirstBounceAndBothContactsWithinOneInTenThousand) {
     const CaseSpec c = seed_drop();
     const Metrics reference = dynamic_metrics(truth_run(c, {6.103515625e-5, Vec3::Zero()}));
-    // dt 5e-4: measured 1.7e-6 (apex_1), 8e-7 and 6.2e-5 (the contact durations) against the
+    // dt 5e-4: measured 6.0e-7 (apex_1), 3.1e-7 and 2.6e-5 (the contact durations) against the
     // converged truth (tramp sweep, issue 15); the reference run itself is within ~1e-6 of it
     // (its rung of the truth ladder). The issue's target is 1e-4 on all three.
     const Metrics events = dynamic_metrics(run_engine(c, "contact_events", 5e-4));
