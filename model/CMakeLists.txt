@@ -5,6 +5,8 @@ add_library(tramp_model
   contact_term.cpp
   drift_bounds.cpp
   row_sweep.cpp
+  row_cursor.cpp
+  row_contacts.cpp
   integrator.cpp
   symplectic_euler.cpp
   velocity_verlet.cpp

@@ -43,28 +43,45 @@ Eigen::Matrix2d SymplecticEuler::amplification(const DampedMode& mode, double h)
     return a;
 }
 
-void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
-    Vec3 ball_force;
-    // Automatic passes honour a term the sweep does not know by taking the whole-net passes;
-    // asking for the sweep by name with such a term is refused by the sweep itself.
-    const bool row_sweep = passes_ == Passes::row_sweep ||
-        (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes && model.row_sweep_covers_every_term());
-    if (row_sweep) {
-        RowUpdate update;
-        update.model = &model;
-        update.dt = dt;
-        sweep_.run(model, state, update);
-        ball_force = sweep_.ball_force();
-    } else {
-        sweep_.forget_drift_bounds();
-        model.evaluate(state, forces_);
-        kick_drift(model, 0, model.node_count(), dt, forces_.node.x.data(), forces_.node.y.data(),
-                   forces_.node.z.data(), state);
-        ball_force = forces_.ball;
-    }
+void SymplecticEuler::RowUpdate::consume_ball(State& state, const Vec3& ball_force) const {
     state.ball_velocity += dt * ball_inverse_mass * ball_force;
     state.ball_position += dt * state.ball_velocity;
     state.time += dt;
+}
+
+bool SymplecticEuler::uses_row_sweep(const ForceModel& model) const {
+    // Automatic passes honour a term the sweep does not know by taking the whole-net passes;
+    // asking for the sweep by name with such a term is refused by the sweep itself.
+    return passes_ == Passes::row_sweep ||
+        (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes && model.row_sweep_covers_every_term());
+}
+
+void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
+    RowUpdate update;
+    update.model = &model;
+    update.dt = dt;
+    update.ball_inverse_mass = ball_inverse_mass;
+    if (uses_row_sweep(model)) {
+        sweep_.run(model, state, update);
+        update.consume_ball(state, sweep_.ball_force());
+        return;
+    }
+    sweep_.forget_drift_bounds();
+    model.evaluate(state, forces_);
+    kick_drift(model, 0, model.node_count(), dt, forces_.node.x.data(), forces_.node.y.data(), forces_.node.z.data(),
+               state);
+    update.consume_ball(state, forces_.ball);
+}
+
+void SymplecticEuler::advance(const ForceModel& model, double ball_inverse_mass, State& state, double dt, long steps) {
+    if (uses_row_sweep(model)) {
+        RowUpdate update;
+        update.model = &model;
+        update.dt = dt;
+        update.ball_inverse_mass = ball_inverse_mass;
+        for (; steps >= 2; steps -= 2) sweep_.run_two_steps(model, state, update);
+    }
+    for (; steps > 0; --steps) step(model, ball_inverse_mass, state, dt);
 }
 
 }  // namespace tramp

@@ -33,17 +33,24 @@ public:
     std::string name() const override { return "symplectic_euler"; }
     int order() const override { return 1; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
+    // `steps` steps, the same bits as as many step() calls; where the row sweep runs, two at a
+    // time in one pass over the net (RowSweep::run_two_steps), which only pays because nobody
+    // looks at the state between them: for runs that observe only the end (tramp bench).
+    void advance(const ForceModel& model, double ball_inverse_mass, State& state, double dt, long steps);
     void reset() override { sweep_.forget_drift_bounds(); }
     Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;
     double stable_dt(const ModeBounds& bounds) const override { return leapfrog_dt(bounds.omega2(), bounds.damping); }
 
 private:
-    struct RowUpdate final : RowForceConsumer {
+    struct RowUpdate final : StepConsumer {
         const ForceModel* model = nullptr;
         double dt = 0;  // s
+        double ball_inverse_mass = 0;  // 1/kg
         void consume_row(State& state, int first_node, int count, const double* fx, const double* fy,
                          const double* fz) const override;
+        void consume_ball(State& state, const Vec3& ball_force) const override;
     };
+    bool uses_row_sweep(const ForceModel& model) const;
     Passes passes_;
     RowSweep sweep_;
     Forces forces_;  // of the whole-net passes

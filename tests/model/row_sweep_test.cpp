@@ -205,5 +205,99 @@ TEST(RowSweep, OneAndTwoThreadsGiveTheSameNet) {
     EXPECT_TRUE(single.state().ball_position == pair.state().ball_position);
 }
 
+// Two steps per pass (RowSweep::run_two_steps) against the spec's step twice: the second step's
+// pushes are found row by row, so a missed or extra contact node, or a push summed in another
+// order, changes the ball's bits at once and the net's within a step.
+TEST(RowSweep, TwoStepPassIsTwoSpecStepsExactly) {
+    // The scene and steps of SymplecticEulerStepIsTheSpecStepExactly: landing, sinking in and
+    // coming back up on several rotated nets, with rest length and a net without links; an odd
+    // step count ends on a single step.
+    const Scene s = mixed_scene();
+    const ForceModel model(s);
+    State fused = initial_state(s), reference = initial_state(s);
+    fused.ball_velocity = reference.ball_velocity = s.ball->velocity;
+    SymplecticEuler scheme(Passes::row_sweep);
+    int steps_in_contact = 0;
+    for (int k = 0; k < 1500; ++k) {
+        scheme.advance(model, model.ball_inverse_mass(), fused, 1e-4, k == 0 ? 1 : 2);
+        for (int j = 0; j < (k == 0 ? 1 : 2); ++j) {
+            reference_step(model, model.ball_inverse_mass(), reference, 1e-4);
+            Forces contacts;
+            model.count_contacts(reference, contacts);
+            steps_in_contact += contacts.contact_nodes > 0;
+        }
+        ASSERT_TRUE(fused.ball_velocity == reference.ball_velocity) << "pass " << k;
+    }
+    EXPECT_GT(steps_in_contact, 300);
+    EXPECT_LT(steps_in_contact, 2999);
+    expect_same_arrays(fused.position, reference.position, "position");
+    expect_same_arrays(fused.velocity, reference.velocity, "velocity");
+    EXPECT_TRUE(fused.ball_position == reference.ball_position);
+    EXPECT_EQ(fused.time, reference.time);
+}
+
+// A net big enough for slices (kThreadedNodes), of n rows not a multiple of the slice count, with
+// the ball's contact disk across the slice border (row n / 2 lies at y ≈ 0).
+Scene sliced_net(int n, Vec3 ball_position, Vec3 ball_velocity) {
+    Scene s = test::seed_scene(true);
+    s.trampolines[0].n = n;
+    s.trampolines[0].spacing = 6.0 / (n - 1);
+    s.trampolines[0].rest_length = 0.01;  // the general link law, not only the zero-length one
+    s.ball->radius = 0.5;
+    s.ball->contact_stiffness = 1e3;  // N/m: soft enough that the nodes stay in contact for a while
+    s.ball->position = ball_position;
+    s.ball->velocity = ball_velocity;
+    return s;
+}
+
+TEST(RowSweep, TwoStepPassOnSlicesIsOneThreadSingleSteps) {
+    // The ball held pressed 5 cm in across the border (the tramp bench scene); falling onto the
+    // border at 3 m/s, from two heights a step's fall (0.3 mm) apart, so that contact begins on
+    // the first step of a pass once and on the second once; far above (only normal bounds
+    // folded). 2 and 3 threads: one and two borders, slices of 75/76 and 50/50/51 rows.
+    struct Case {
+        const char* name;
+        Vec3 position, velocity;
+        bool released;
+    };
+    const Case cases[] = {{"pressed in", Vec3(0.01, 0.02, 0.45), Vec3::Zero(), false},
+                          {"falling", Vec3(0.03, -0.01, 0.503), Vec3(0, 0.2, -3), true},
+                          {"falling a step later", Vec3(0.03, -0.01, 0.5033), Vec3(0, 0.2, -3), true},
+                          {"far above", Vec3(0, 0, 5), Vec3::Zero(), false}};
+    for (const Case& c : cases)
+        for (const int threads : {2, 3}) {
+            SCOPED_TRACE(std::string(c.name) + ", " + std::to_string(threads) + " threads");
+            const Scene s = sliced_net(151, c.position, c.velocity);
+            const ForceModel one(s), many(s, threads);
+            const double ball_inverse_mass = c.released ? one.ball_inverse_mass() : 0.0;
+            State single = test::shaken_state(s, 7, 1e-3), fused = single, reference = single;
+            single.ball_velocity = fused.ball_velocity = reference.ball_velocity =
+                c.released ? c.velocity : Vec3::Zero();
+            SymplecticEuler single_steps(Passes::row_sweep), two_step_passes(Passes::row_sweep);
+            int steps_in_contact = 0;
+            const int passes = 60;  // 120 steps of 1e-4 s: the falling ball lands and leaves
+            for (int k = 0; k < passes; ++k) {
+                two_step_passes.advance(many, ball_inverse_mass, fused, 1e-4, 2);
+                for (int j = 0; j < 2; ++j) {
+                    single_steps.step(one, ball_inverse_mass, single, 1e-4);
+                    if (k < 10) reference_step(one, ball_inverse_mass, reference, 1e-4);
+                    Forces contacts;
+                    one.count_contacts(single, contacts);
+                    steps_in_contact += contacts.contact_nodes > 0;
+                }
+                ASSERT_TRUE(fused.ball_velocity == single.ball_velocity) << "pass " << k;
+                if (k == 9) expect_same_arrays(single.velocity, reference.velocity, "velocity, single steps");
+            }
+            if (c.position.z() < 1) {
+                EXPECT_GT(steps_in_contact, 100);
+            } else {
+                EXPECT_EQ(steps_in_contact, 0);
+            }
+            expect_same_arrays(fused.position, single.position, "position");
+            expect_same_arrays(fused.velocity, single.velocity, "velocity");
+            EXPECT_TRUE(fused.ball_position == single.ball_position);
+        }
+}
+
 }  // namespace
 }  // namespace tramp
