@@ -7,26 +7,30 @@
 
 namespace tramp {
 
-RowContacts::RowContacts(const Scene& scene, int trampoline)
+RowContacts::RowContacts(const Scene& scene, int trampoline, const Vec3& ball)
     : net_(scene.trampolines[trampoline]),
       frame_(net_),
       trampoline_(trampoline),
       radius_(scene.ball->radius),
-      contact_stiffness_(scene.ball->contact_stiffness) {}
+      contact_stiffness_(scene.ball->contact_stiffness),
+      ball_(ball),
+      local_(net_.to_local(ball)),
+      // The range only has to hold every node that can pass the exact test below, so it is
+      // widened by far more than the round-off of the frame change and the bounds (1e-7 of the
+      // scene's size, against ~1e-15).
+      slack_(radius_ + 1e-7 * (net_.half_width() + radius_ + local_.cwiseAbs().maxCoeff())) {}
 
-void RowContacts::find(int iy, const State& state, int row, const Vec3& ball, const DriftBounds& row_bounds,
+void RowContacts::find(int iy, const State& state, int row, const DriftBounds& row_bounds,
                        std::vector<ContactPush>& out, ContactTally& tally) const {
-    const Vec3 local = net_.to_local(ball);
-    // The range only has to hold every node that can pass the exact test below, so it is widened
-    // by far more than the round-off of the frame change and the bounds (1e-7 of the scene's
-    // size, against ~1e-15).
-    const double slack = radius_ + 1e-7 * (net_.half_width() + radius_ + local.cwiseAbs().maxCoeff());
+    const Vec3& local = local_;
+    const double slack = slack_;
+    const Vec3& ball = ball_;
     const double gap = std::max({0.0, local.z() - row_bounds.normal_max, row_bounds.normal_min - local.z()});
     if (gap > slack) return;
     if (!row_bounds.has_in_plane) {
         DriftBounds full;
         fold_row_drift(frame_, iy, state, row, full, true);
-        find(iy, state, row, ball, full, out, tally);
+        find(iy, state, row, full, out, tally);
         return;
     }
     // A node within the ball is within `reach` of its centre in the plane, beyond its own drift.

@@ -14,12 +14,12 @@ namespace tramp {
 
 class RowContacts {
 public:
-    RowContacts(const Scene& scene, int trampoline);
-    // Appends the pushes on row iy (its nodes start at `row_first_node`) by a ball centred at
-    // `ball` (m, world) to `out`, counting them in `tally`. `row_bounds` bound this row alone at
-    // `state`; without their in-plane part the row is folded again with it when the ball may
-    // reach it.
-    void find(int iy, const State& state, int row_first_node, const Vec3& ball, const DriftBounds& row_bounds,
+    // For a ball centred at `ball` (m, world).
+    RowContacts(const Scene& scene, int trampoline, const Vec3& ball);
+    // Appends the pushes on row iy (its nodes start at `row_first_node`) to `out`, counting them
+    // in `tally`. `row_bounds` bound this row alone at `state`; without their in-plane part the
+    // row is folded again with it when the ball may reach it.
+    void find(int iy, const State& state, int row_first_node, const DriftBounds& row_bounds,
               std::vector<ContactPush>& out, ContactTally& tally) const;
     const PlateFrame& frame() const { return frame_; }
 
@@ -29,6 +29,8 @@ private:
     int trampoline_;
     double radius_;  // m
     double contact_stiffness_;  // N/m
+    Vec3 ball_, local_;  // the ball's centre in the world and in the plate's frame (m)
+    double slack_;  // radius_ widened for round-off (m)
 };
 
 }  // namespace tramp

@@ -11,9 +11,10 @@ namespace tramp {
 
 namespace {
 
-// A ball this far (m, in radii) from a net's slab cannot reach it within the steps of one run
-// unless it is fast; a faster one costs the next search a drift pass, never a missed contact.
-constexpr double kLookaheadRadiiPerStep = 2.0;
+// In-plane bounds are folded for the next run where the ball is this close (in radii) to a
+// net's slab: a ball cannot cover it within the run's one or two steps unless it is fast, and a
+// faster one costs the next search a drift pass, never a missed contact.
+constexpr double kLookaheadRadii = 2.0;
 
 void merge_into(DriftBounds& merged, const DriftBounds& b) {
     // max and min are exact, so merged bounds equal one pass over all the rows.
@@ -64,7 +65,7 @@ void RowSweep::merge_bounds(int t, int threads) {
 void RowSweep::run(const ForceModel& model, State& state, const RowForceConsumer& consumer) {
     refuse_unknown_terms(model);
     const bool contact = model.contact() != nullptr;
-    find_contacts(model, state, kLookaheadRadiiPerStep * (contact ? model.scene().ball->radius : 0));
+    find_contacts(model, state, kLookaheadRadii * (contact ? model.scene().ball->radius : 0));
     for (int t = 0; t < static_cast<int>(model.scene().trampolines.size()); ++t)
         sweep_trampoline(model, t, state, consumer);
     if (contact) {
@@ -164,12 +165,12 @@ void RowSweep::run_two_steps(const ForceModel& model, State& state, const StepCo
     const Scene& scene = model.scene();
     const bool contact = model.contact() != nullptr;
     const int trampolines = static_cast<int>(scene.trampolines.size());
-    // The second sweep folds the bounds the next run starts from, decided now: look two steps ahead.
-    find_contacts(model, state, 2 * kLookaheadRadiiPerStep * (contact ? scene.ball->radius : 0));
+    // The second sweep folds the bounds the next run starts from, decided now.
+    find_contacts(model, state, kLookaheadRadii * (contact ? scene.ball->radius : 0));
     consumer.consume_ball(state, ball_force_);  // the second step's pushes need its ball
     if (contact) {
         row_contacts_.clear();
-        for (int t = 0; t < trampolines; ++t) row_contacts_.emplace_back(scene, t);
+        for (int t = 0; t < trampolines; ++t) row_contacts_.emplace_back(scene, t, state.ball_position);
     }
     ContactTally tally;
     Vec3 ball_force = model.base_force().ball;
@@ -253,7 +254,7 @@ void RowSweep::two_steps_of_slice(const ForceModel& model, const NetRows& net, i
         if (search) {  // this row's pushes of the second step, while it is in cache
             DriftBounds row_bounds;
             fold_row_drift(search->frame(), iy, state, row, row_bounds, fold_in_plane_[t]);
-            search->find(iy, state, row, state.ball_position, row_bounds, s.pushes, s.tally);
+            search->find(iy, state, row, row_bounds, s.pushes, s.tally);
         }
         if (!second && iy == second_begin) {
             const double* below[3] = {none[0], none[1], none[2]};

@@ -74,7 +74,8 @@ void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, St
 }
 
 void SymplecticEuler::advance(const ForceModel& model, double ball_inverse_mass, State& state, double dt, long steps) {
-    if (uses_row_sweep(model)) {
+    // The sweep asked for by name takes two steps per pass at any size (the tests' small nets).
+    if (uses_row_sweep(model) && (passes_ == Passes::row_sweep || model.node_count() >= kTwoStepNodes)) {
         RowUpdate update;
         update.model = &model;
         update.dt = dt;

@@ -28,14 +28,20 @@ class SymplecticEuler final : public Integrator {
 public:
     enum class Passes { automatic, whole_net, row_sweep };
     static constexpr int kRowSweepNodes = 3000;  // automatic: the sweep from this many nodes
+    // advance: two steps per pass from this many nodes, where the state (64 bytes a node) outgrows
+    // a core's 1 MB L2 and each pass streams it from further out. Below it the net stays in L2
+    // and the pass's second cursor costs more than it saves (force_kernel_benchmark
+    // SymplecticEulerPasses at n = 101: 2.7e8 node-steps/s one step per pass, 2.5e8 two).
+    static constexpr int kTwoStepNodes = kThreadedNodes;
     explicit SymplecticEuler(Passes passes = Passes::automatic) : passes_(passes) {}
 
     std::string name() const override { return "symplectic_euler"; }
     int order() const override { return 1; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
-    // `steps` steps, the same bits as as many step() calls; where the row sweep runs, two at a
-    // time in one pass over the net (RowSweep::run_two_steps), which only pays because nobody
-    // looks at the state between them: for runs that observe only the end (tramp bench).
+    // `steps` steps, the same bits as as many step() calls; where the row sweep runs, from
+    // kTwoStepNodes (at any size with Passes::row_sweep), two at a time in one pass over the net (RowSweep::run_two_steps), possible
+    // because nobody looks at the state between them: for runs that observe only the end (tramp
+    // bench).
     void advance(const ForceModel& model, double ball_inverse_mass, State& state, double dt, long steps);
     void reset() override { sweep_.forget_drift_bounds(); }
     Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;

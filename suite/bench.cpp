@@ -3,6 +3,9 @@
 #include "suite/csv.hpp"
 #include "suite/engine_factory.hpp"
 
+#include "model/forces.hpp"
+#include "model/symplectic_euler.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,8 +29,26 @@ Scene bench_scene(int n, BenchBall ball) {
 
 namespace {
 
+// The model's steps through SymplecticEuler::advance, which runs two steps per pass over the
+// net where the row sweep runs: nothing is observed between the steps, so the pass may fuse them
+// (the engine, observed after every step, cannot; it also checks for a blow-up every 16 steps,
+// which is left out here).
+void measure_model_once(BenchRow& row, const BenchOptions& o, const Scene& scene) {
+    const ForceModel model(scene, row.threads);
+    SymplecticEuler scheme;
+    State state = initial_state(scene);
+    scheme.advance(model, 0.0, state, o.dt, 6);  // warm caches; the ball is held (inverse mass 0)
+    const auto start = std::chrono::steady_clock::now();
+    scheme.advance(model, 0.0, state, o.dt, row.steps);
+    row.seconds =
+        std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
 // One timed run of `row.steps` steps; the row keeps the fastest.
 void measure_once(BenchRow& row, const BenchOptions& o) {
+    if (row.engine == "model")
+        return measure_model_once(row, o,
+                                  bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above));
     RunSettings run;
     run.dt = o.dt;
     run.integrator = row.integrator;
@@ -55,6 +76,8 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         for (int contact : {0, 1}) {
             add("model", "symplectic_euler", 1, contact);
             if (n >= 301) add("model", "symplectic_euler", 2, contact);
+            // The reference engines would take minutes per row on a million nodes.
+            if (n > kLargestReferenceNet) continue;
             if (o.with_bullet && bullet_available()) {
                 add("bullet", "deformable", 1, contact);  // the penalty ball
                 add("bullet_native", "deformable", 1, contact);  // Bullet's own contact
@@ -135,8 +158,8 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
         for (int contact : {0, 1})
             if (const BenchRow* two = find_row(rows, "model", n, 2, contact))
                 if (const BenchRow* one = find_row(rows, "model", n, 1, contact))
-                    lines.push_back(line("n = %d, contact %d: 2 threads run %.2fx as fast as 1", n, contact,
-                                         one->seconds / two->seconds));
+                    lines.push_back(line("n = %d, contact %d: 2 threads run %.2fx as fast as 1 (target >= 1.6x)", n,
+                                         contact, one->seconds / two->seconds));
     }
     return lines;
 }

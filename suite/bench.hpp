@@ -1,7 +1,9 @@
-// tramp bench (issues 5, 11): node-steps per second of the model and both Bullet engines (`bullet`,
-// the penalty ball; `bullet_native`, Bullet's own contact) on the same scenes and dt,
-// n = 7, 31, 71, 101, 301, the net kept the seed's 6 m square (spacing 6/(n − 1)), the ball held
-// either 5 m above the net (contact 0) or pressed 5 cm into its centre (contact 1).
+// tramp bench (issues 5, 11, 15): node-steps per second of the model and both Bullet engines
+// (`bullet`, the penalty ball; `bullet_native`, Bullet's own contact) on the same scenes and dt,
+// n = 7, 31, 71, 101, 301 and, for the model alone, 1001, the net kept the seed's 6 m square
+// (spacing 6/(n − 1)), the ball held either 5 m above the net (contact 0) or pressed 5 cm into its
+// centre (contact 1). The model's steps are timed through SymplecticEuler::advance (two steps per
+// pass over the net), on one thread and, from n = 301, on two.
 #pragma once
 
 #include "core/scene.hpp"
@@ -27,8 +29,11 @@ struct BenchRow {
     double node_steps_per_second() const { return seconds > 0 ? double(n) * n * steps / seconds : 0; }
 };
 
+// Larger nets are measured on the model alone.
+inline constexpr int kLargestReferenceNet = 301;
+
 struct BenchOptions {
-    std::vector<int> sizes = {7, 31, 71, 101, 301};
+    std::vector<int> sizes = {7, 31, 71, 101, 301, 1001};
     double dt = 1e-4;  // s, stable for every size and both engines
     double model_node_steps = 1e8;  // work per model measurement (about 0.5 s)
     double reference_node_steps = 3e6;  // per Bullet or MuJoCo engine: ~100× slower per node-step
@@ -44,7 +49,7 @@ void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>&
 // What the rows say against issue 5's targets, one line each: node-steps per second at n = 101
 // without contact, the model against Bullet (`bullet`) per node-step, each Bullet engine's
 // node-steps per second (issue 11), a step in contact against one without, and two threads
-// against one.
+// against one (issue 15's target, 1.6x).
 std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows);
 
 }  // namespace tramp

@@ -67,7 +67,7 @@ void SymplecticEulerPasses(benchmark::State& bench) {
 
 BENCHMARK(ForceEvaluation)->ArgsProduct({{7, 31, 101, 301}, {0, 1, 2}});
 BENCHMARK(SymplecticEulerStep)->ArgsProduct({{7, 31, 51, 71, 101, 301}, {0, 1, 2}});
-BENCHMARK(SymplecticEulerPasses)->ArgsProduct({{101, 301, 1001}, {1, 2}, {1, 2}, {1, 2}})->UseRealTime();
+BENCHMARK(SymplecticEulerPasses)->ArgsProduct({{101, 151, 201, 301, 1001}, {1, 2}, {1, 2}, {1, 2}})->UseRealTime();
 
 }  // namespace
 }  // namespace tramp
