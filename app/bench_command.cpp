@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <vector>
 
 namespace tramp::app {
 
@@ -16,7 +17,11 @@ Command add_bench_command(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "bench", "node-steps per second of the model and both Bullet engines, n = 7 … 301 (the model to 1001)");
     command->add_option("--out", *out, "output folder")->capture_default_str();
-    return {command, [out] {
+    auto sizes = std::make_shared<std::vector<int>>(BenchOptions{}.sizes);
+    // One size alone, measured again on a quiet spell of a shared machine, without the minutes
+    // the reference engines take.
+    command->add_option("--size", *sizes, "only these n (repeatable)")->check(CLI::Range(2, 3001));
+    return {command, [out, sizes] {
                 prepare_output_folder(*out);
                 std::printf(
                     "cost: wall time of the engine's steps alone (integration; nothing is observed), best of 5; the "
@@ -25,6 +30,7 @@ Command add_bench_command(CLI::App& app) {
                             "contact", "steps", "seconds", "node-steps/s");
                 ProgressLine progress;
                 BenchOptions options;
+                options.sizes = *sizes;
                 options.progress = &progress;
                 const auto rows = run_bench(options, [&progress](const BenchRow& r) {
                     progress.above([&r] {

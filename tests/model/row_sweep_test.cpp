@@ -236,6 +236,37 @@ TEST(RowSweep, TwoStepPassIsTwoSpecStepsExactly) {
     EXPECT_EQ(fused.time, reference.time);
 }
 
+TEST(RowSweep, TwoStepPassFindsAFarDriftedNodeBetweenItsSteps) {
+    // The second step's pushes are searched row by row with each row's own drift bounds. One node
+    // of the first net starts 1.6 m from its grid place, right under the ball, which arrives
+    // between the two steps of the first pass at 3000 m/s (3 m a step, from 2.7 m above the
+    // net: too far for in-plane bounds to be folded): a row range that left out the row's
+    // in-plane drift would miss it.
+    Scene s = mixed_scene();
+    s.ball->radius = 0.6;
+    s.ball->position = Vec3(0.1, -0.05, 3.3);
+    s.ball->velocity = Vec3(0, 0, -3000);
+    const ForceModel model(s);
+    State fused = initial_state(s);
+    const int dragged = 9 + 11 * 5;  // flat at (2, 0, 0)
+    fused.position.set(dragged, Vec3(0.4, -0.05, 0));
+    fused.ball_velocity = s.ball->velocity;
+    State reference = fused;
+    SymplecticEuler scheme(Passes::row_sweep);
+    std::vector<int> contact_between;  // nodes in contact between the steps of each pass
+    for (int k = 0; k < 3; ++k) {
+        scheme.advance(model, model.ball_inverse_mass(), fused, 1e-3, 2);
+        reference_step(model, model.ball_inverse_mass(), reference, 1e-3);
+        Forces between;
+        model.count_contacts(reference, between);
+        contact_between.push_back(between.contact_nodes);
+        reference_step(model, model.ball_inverse_mass(), reference, 1e-3);
+        ASSERT_TRUE(fused.ball_velocity == reference.ball_velocity) << "pass " << k;
+        expect_same_arrays(fused.velocity, reference.velocity, "velocity");
+    }
+    EXPECT_GT(contact_between[0], 0);
+}
+
 // A net big enough for slices (kThreadedNodes), of n rows not a multiple of the slice count, with
 // the ball's contact disk across the slice border (row n / 2 lies at y ≈ 0).
 Scene sliced_net(int n, Vec3 ball_position, Vec3 ball_velocity) {
