@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cassert>
 #include <optional>
+
+#include <omp.h>
 #include <stdexcept>
 
 namespace tramp {
@@ -153,11 +155,13 @@ void RowSweep::sweep_rows(const ForceModel& model, const NetRows& net, int t, St
                           DriftBounds& bounds) const {
     const ContactTerm* contact = model.contact();  // without a ball nothing needs the bounds
     RowCursor cursor(net, buffers, below_first, pushes_.pushes, iy_begin);
+    DriftBounds folded = bounds;  // stored at the end, as in two_steps_of_slice
     for (int iy = iy_begin; iy < iy_end; ++iy) {
         cursor.advance(state, consumer, iy + 1 == iy_end ? above_last : nullptr);
         if (contact)
-            fold_row_drift(contact->plate_frame(t), iy, state, net.offset + iy * net.n, bounds, fold_in_plane_[t]);
+            fold_row_drift(contact->plate_frame(t), iy, state, net.offset + iy * net.n, folded, fold_in_plane_[t]);
     }
+    bounds = folded;
 }
 
 void RowSweep::run_two_steps(const ForceModel& model, State& state, const StepConsumer& consumer) {
@@ -177,8 +181,8 @@ void RowSweep::run_two_steps(const ForceModel& model, State& state, const StepCo
     for (int t = 0; t < trampolines; ++t) {
         two_steps_of_trampoline(model, t, state, consumer);
         // Slices in order, pushes in node order within each: the search's order.
-        const int threads = threads_of(model, scene.trampolines[t].n);
-        for (int k = 0; k < threads; ++k) {
+        const int slices = slices_of_two_step_pass(model, scene.trampolines[t].n);
+        for (int k = 0; k < slices; ++k) {
             for (const ContactPush& p : slices_[k].pushes) ball_force -= p.push;
             merge_into(tally, slices_[k].tally);
         }
@@ -194,41 +198,52 @@ void RowSweep::run_two_steps(const ForceModel& model, State& state, const StepCo
     }
 }
 
+int RowSweep::slices_of_two_step_pass(const ForceModel& model, int n) const {
+    const int threads = threads_of(model, n);
+    return threads == 1 ? 1 : std::min(threads * kSlicesPerThread, n / 8);
+}
+
 void RowSweep::two_steps_of_trampoline(const ForceModel& model, int t, State& state, const RowForceConsumer& consumer) {
     const NetRows net(model, t);
     const int n = net.n;
-    const int threads = threads_of(model, n);
-    size_scratch(threads, n);
-    for (int k = 0; k < threads; ++k) {
+    const int threads = threads_of(model, n), slices = slices_of_two_step_pass(model, n);
+    size_scratch(slices, n);
+    for (int k = 0; k < slices; ++k) {
         Slice& s = slices_[k];
-        s.begin = first_row(n, k, threads);
-        s.end = first_row(n, k + 1, threads);
+        s.begin = first_row(n, k, slices);
+        s.end = first_row(n, k + 1, slices);
         s.pushes.clear();
         s.tally = {};
         for (int axis = 0; axis < 3; ++axis) {
             s.below_first[axis] = k > 0 ? slice_links_[3 * k + axis].data() : zeros_.data();
-            s.above_last[axis] = k + 1 < threads ? slice_links_[3 * (k + 1) + axis].data() : zeros_.data();
+            s.above_last[axis] = k + 1 < slices ? slice_links_[3 * (k + 1) + axis].data() : zeros_.data();
             s.up_from_border[axis].assign(n, 0.0);
         }
     }
-    if (threads == 1) {
+    if (slices == 1) {
         two_steps_of_slice(model, net, t, state, consumer, slices_[0]);
     } else {
+        if (static_cast<int>(border_scratch_.size()) < threads) border_scratch_.resize(threads);
+        for (int k = 0; k < threads; ++k) border_scratch_[k].size_for(n);
 #pragma omp parallel num_threads(threads)
         {
             // As in a single step, the links across each slice boundary before any row moves.
 #pragma omp for schedule(static)
-            for (int k = 1; k < threads; ++k) {
+            for (int k = 1; k < slices; ++k) {
                 double* const out[3] = {slice_links_[3 * k].data(), slice_links_[3 * k + 1].data(),
                                         slice_links_[3 * k + 2].data()};
                 if (net.links) vertical_links(net, state, slices_[k].begin - 1, out);
             }
-#pragma omp for schedule(static)
-            for (int k = 0; k < threads; ++k) two_steps_of_slice(model, net, t, state, consumer, slices_[k]);
+            // More slices than threads, taken as threads come free: a thread slowed by the
+            // shared machine (or by the ball's rows) holds up the pass by one slice at most.
+#pragma omp for schedule(dynamic, 1)
+            for (int k = 0; k < slices; ++k) two_steps_of_slice(model, net, t, state, consumer, slices_[k]);
+#pragma omp for schedule(dynamic, 1)
+            for (int k = 1; k < slices; ++k)
+                two_steps_of_border(model, net, t, state, consumer, k, border_scratch_[omp_get_thread_num()]);
         }
-        two_steps_of_borders(model, net, t, state, consumer);
     }
-    if (model.contact()) merge_bounds(t, threads);
+    if (model.contact()) merge_bounds(t, slices);
 }
 
 void RowSweep::two_steps_of_slice(const ForceModel& model, const NetRows& net, int t, State& state,
@@ -242,11 +257,14 @@ void RowSweep::two_steps_of_slice(const ForceModel& model, const NetRows& net, i
     RowCursor first(net, s.first, s.below_first, pushes_.pushes, s.begin);
     // The second cursor starts once its first row and the row under it are between the steps.
     std::optional<RowCursor> second;
+    // Folded here, stored at the end: the slices sit side by side, and a write per row to a cache
+    // line another thread reads stalls both.
+    DriftBounds bounds = s.bounds;
     auto advance_second = [&](const double* const up[3]) {
         const int iy = second->next_row();
         second->advance(state, consumer, up);
         if (contact)
-            fold_row_drift(contact->plate_frame(t), iy, state, net.offset + iy * net.n, s.bounds, fold_in_plane_[t]);
+            fold_row_drift(contact->plate_frame(t), iy, state, net.offset + iy * net.n, bounds, fold_in_plane_[t]);
     };
     for (int iy = s.begin; iy < s.end; ++iy) {
         const int row = net.offset + iy * net.n;
@@ -278,30 +296,34 @@ void RowSweep::two_steps_of_slice(const ForceModel& model, const NetRows& net, i
             s.below_last[axis] = second->below()[axis];
         }
     }
+    s.bounds = bounds;
 }
 
-void RowSweep::two_steps_of_borders(const ForceModel& model, const NetRows& net, int t, State& state,
-                                    const RowForceConsumer& consumer) {
+void RowSweep::BorderScratch::size_for(int n) {
+    rows.size_for(n);
+    for (auto& links : across)
+        if (static_cast<int>(links.size()) != n) links.assign(n, 0.0);
+}
+
+void RowSweep::two_steps_of_border(const ForceModel& model, const NetRows& net, int t, State& state,
+                                   const RowForceConsumer& consumer, int k, BorderScratch& scratch) {
     const ContactTerm* contact = model.contact();
-    const int threads = threads_of(model, net.n);
-    border_buffers_.size_for(net.n);
-    for (int axis = 0; axis < 3; ++axis) across_border_[axis].assign(net.n, 0.0);
-    double* const across[3] = {across_border_[0].data(), across_border_[1].data(), across_border_[2].data()};
-    for (int k = 1; k < threads; ++k) {
-        Slice &below = slices_[k - 1], &above = slices_[k];
-        const int top_of_below = above.begin - 1;
-        // Both border rows are still between the steps: the links across them, then each row.
-        if (net.links) vertical_links(net, state, top_of_below, across);
-        const double* const up_from_border[3] = {above.up_from_border[0].data(), above.up_from_border[1].data(),
-                                                 above.up_from_border[2].data()};
-        RowCursor lower(net, border_buffers_, below.below_last, below.pushes, top_of_below);
-        lower.advance(state, consumer, across);
-        RowCursor upper(net, border_buffers_, across, above.pushes, above.begin);
-        upper.advance(state, consumer, up_from_border);
-        if (contact)
-            for (int iy : {top_of_below, above.begin})
-                fold_row_drift(contact->plate_frame(t), iy, state, net.offset + iy * net.n, above.bounds,
-                               fold_in_plane_[t]);
+    const Slice &below = slices_[k - 1], &above = slices_[k];
+    const int top_of_below = above.begin - 1;
+    double* const across[3] = {scratch.across[0].data(), scratch.across[1].data(), scratch.across[2].data()};
+    // Both border rows are still between the steps: the links across them, then each row.
+    if (net.links) vertical_links(net, state, top_of_below, across);
+    const double* const up_from_border[3] = {above.up_from_border[0].data(), above.up_from_border[1].data(),
+                                             above.up_from_border[2].data()};
+    RowCursor lower(net, scratch.rows, below.below_last, below.pushes, top_of_below);
+    lower.advance(state, consumer, across);
+    RowCursor upper(net, scratch.rows, across, above.pushes, above.begin);
+    upper.advance(state, consumer, up_from_border);
+    if (contact) {
+        // Into the slice above's bounds: no other border writes them.
+        DriftBounds& bounds = slices_[k].bounds;
+        for (int iy : {top_of_below, above.begin})
+            fold_row_drift(contact->plate_frame(t), iy, state, net.offset + iy * net.n, bounds, fold_in_plane_[t]);
     }
 }
 

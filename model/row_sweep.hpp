@@ -85,17 +85,23 @@ private:
     struct Slice;
     void two_steps_of_slice(const ForceModel& model, const NetRows& net, int t, State& state,
                             const RowForceConsumer& consumer, Slice& slice) const;
-    // The slices' border rows, second step, after every slice's own rows.
-    void two_steps_of_borders(const ForceModel& model, const NetRows& net, int t, State& state,
-                              const RowForceConsumer& consumer);
+    // The second step of the two rows at the border under slice k, after every slice's own rows.
+    struct BorderScratch;
+    void two_steps_of_border(const ForceModel& model, const NetRows& net, int t, State& state,
+                             const RowForceConsumer& consumer, int k, BorderScratch& scratch);
+    // A two-step pass on several threads cuts a net into this many slices per thread, at least
+    // 8 rows each.
+    static constexpr int kSlicesPerThread = 4;
+    int slices_of_two_step_pass(const ForceModel& model, int n) const;
     // Slice k of `threads` over n rows starts at this row.
     static int first_row(int n, int k, int threads) { return n * k / threads; }
     int threads_of(const ForceModel& model, int n) const;
     void size_scratch(int threads, int n);
     void merge_bounds(int t, int threads);
 
-    // Per thread: rows [begin, end) and what the slice leaves for its borders and the ball.
-    struct Slice {
+    // Rows [begin, end) and what the slice leaves for its borders and the ball (one per thread;
+    // in a two-step pass, kSlicesPerThread). Each on cache lines of its own.
+    struct alignas(64) Slice {
         int begin = 0, end = 0;
         RowBuffers first, second;  // the two cursors' scratch
         const double* below_first[3] = {};  // links begin − 1 → begin before either step
@@ -106,11 +112,16 @@ private:
         ContactTally tally;
         DriftBounds bounds;  // of its rows after both steps
     };
-    std::vector<Slice> slices_;  // per thread
+    std::vector<Slice> slices_;
     std::vector<std::vector<double>> slice_links_;  // per slice boundary and axis
     std::vector<double> zeros_;  // links below the bottom row, above the top
-    RowBuffers border_buffers_;
-    std::vector<double> across_border_[3];  // links of the two border rows between the steps
+    // Per thread: a border's rows, and the links across it between the steps.
+    struct alignas(64) BorderScratch {
+        RowBuffers rows;
+        std::vector<double> across[3];
+        void size_for(int n);
+    };
+    std::vector<BorderScratch> border_scratch_;
     std::vector<RowContacts> row_contacts_;  // per trampoline, of the last two-step pass's model
     ContactPushes pushes_;
     Vec3 ball_force_ = Vec3::Zero();
