@@ -7,6 +7,7 @@ add_library(tramp_model
   row_sweep.cpp
   row_cursor.cpp
   row_contacts.cpp
+  thread_team.cpp
   integrator.cpp
   symplectic_euler.cpp
   velocity_verlet.cpp
@@ -17,4 +18,4 @@ add_library(tramp_model
   stability.cpp
   model_engine.cpp
 )
-target_link_libraries(tramp_model PUBLIC tramp_core PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(tramp_model PUBLIC tramp_core PRIVATE OpenMP::OpenMP_CXX Threads::Threads)

@@ -4,9 +4,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <atomic>
 #include <optional>
-
-#include <omp.h>
 #include <stdexcept>
 
 namespace tramp {
@@ -225,23 +224,23 @@ void RowSweep::two_steps_of_trampoline(const ForceModel& model, int t, State& st
     } else {
         if (static_cast<int>(border_scratch_.size()) < threads) border_scratch_.resize(threads);
         for (int k = 0; k < threads; ++k) border_scratch_[k].size_for(n);
-#pragma omp parallel num_threads(threads)
-        {
+        std::atomic<int> next_slice{0}, next_border{1};
+        team_.run(threads, [&](int thread) {
             // As in a single step, the links across each slice boundary before any row moves.
-#pragma omp for schedule(static)
-            for (int k = 1; k < slices; ++k) {
+            for (int k = 1 + thread; k < slices; k += threads) {
                 double* const out[3] = {slice_links_[3 * k].data(), slice_links_[3 * k + 1].data(),
                                         slice_links_[3 * k + 2].data()};
                 if (net.links) vertical_links(net, state, slices_[k].begin - 1, out);
             }
+            team_.barrier();
             // More slices than threads, taken as threads come free: a thread slowed by the
             // shared machine (or by the ball's rows) holds up the pass by one slice at most.
-#pragma omp for schedule(dynamic, 1)
-            for (int k = 0; k < slices; ++k) two_steps_of_slice(model, net, t, state, consumer, slices_[k]);
-#pragma omp for schedule(dynamic, 1)
-            for (int k = 1; k < slices; ++k)
-                two_steps_of_border(model, net, t, state, consumer, k, border_scratch_[omp_get_thread_num()]);
-        }
+            for (int k; (k = next_slice.fetch_add(1, std::memory_order_relaxed)) < slices;)
+                two_steps_of_slice(model, net, t, state, consumer, slices_[k]);
+            team_.barrier();
+            for (int k; (k = next_border.fetch_add(1, std::memory_order_relaxed)) < slices;)
+                two_steps_of_border(model, net, t, state, consumer, k, border_scratch_[thread]);
+        });
     }
     if (model.contact()) merge_bounds(t, slices);
 }

@@ -31,6 +31,7 @@
 #include "model/forces.hpp"
 #include "model/row_contacts.hpp"
 #include "model/row_cursor.hpp"
+#include "model/thread_team.hpp"
 
 #include <vector>
 
@@ -113,6 +114,7 @@ private:
         DriftBounds bounds;  // of its rows after both steps
     };
     std::vector<Slice> slices_;
+    ThreadTeam team_;  // of the two-step pass (a single step uses OpenMP's)
     std::vector<std::vector<double>> slice_links_;  // per slice boundary and axis
     std::vector<double> zeros_;  // links below the bottom row, above the top
     // Per thread: a border's rows, and the links across it between the steps.
