@@ -199,7 +199,7 @@ void RowSweep::run_two_steps(const ForceModel& model, State& state, const StepCo
 
 int RowSweep::slices_of_two_step_pass(const ForceModel& model, int n) const {
     const int threads = threads_of(model, n);
-    return threads == 1 ? 1 : std::min(threads * kSlicesPerThread, n / 8);
+    return threads == 1 ? 1 : std::max(threads, std::min(threads * kSlicesPerThread, n / kRowsPerSlice));
 }
 
 void RowSweep::two_steps_of_trampoline(const ForceModel& model, int t, State& state, const RowForceConsumer& consumer) {

@@ -90,9 +90,11 @@ private:
     struct BorderScratch;
     void two_steps_of_border(const ForceModel& model, const NetRows& net, int t, State& state,
                              const RowForceConsumer& consumer, int k, BorderScratch& scratch);
-    // A two-step pass on several threads cuts a net into this many slices per thread, at least
-    // 8 rows each.
-    static constexpr int kSlicesPerThread = 4;
+    // A two-step pass on several threads cuts a net into up to this many slices per thread, of at
+    // least kRowsPerSlice rows (but one per thread): each border costs two rows done after a
+    // barrier, and at n = 301 eight slices ran 5–7% slower than two or four
+    // (force_kernel_benchmark SymplecticEulerPasses/301/*/2/2).
+    static constexpr int kSlicesPerThread = 4, kRowsPerSlice = 64;
     int slices_of_two_step_pass(const ForceModel& model, int n) const;
     // Slice k of `threads` over n rows starts at this row.
     static int first_row(int n, int k, int threads) { return n * k / threads; }

@@ -285,7 +285,8 @@ TEST(RowSweep, TwoStepPassOnSlicesIsOneThreadSingleSteps) {
     // The ball held pressed 5 cm in across the border (the tramp bench scene); falling onto the
     // border at 3 m/s, from two heights a step's fall (0.3 mm) apart, so that contact begins on
     // the first step of a pass once and on the second once; far above (only normal bounds
-    // folded). 2 and 3 threads: one and two borders, slices of 75/76 and 50/50/51 rows.
+    // folded). n = 151 on 2 and 3 threads: one slice per thread, one and two borders; n = 301: four
+    // slices (RowSweep::kRowsPerSlice) taken by 2 or 3 threads as they come free.
     struct Case {
         const char* name;
         Vec3 position, velocity;
@@ -295,39 +296,42 @@ TEST(RowSweep, TwoStepPassOnSlicesIsOneThreadSingleSteps) {
                           {"falling", Vec3(0.03, -0.01, 0.503), Vec3(0, 0.2, -3), true},
                           {"falling a step later", Vec3(0.03, -0.01, 0.5033), Vec3(0, 0.2, -3), true},
                           {"far above", Vec3(0, 0, 5), Vec3::Zero(), false}};
-    for (const Case& c : cases)
-        for (const int threads : {2, 3}) {
-            SCOPED_TRACE(std::string(c.name) + ", " + std::to_string(threads) + " threads");
-            const Scene s = sliced_net(151, c.position, c.velocity);
-            const ForceModel one(s), many(s, threads);
-            const double ball_inverse_mass = c.released ? one.ball_inverse_mass() : 0.0;
-            State single = test::shaken_state(s, 7, 1e-3), fused = single, reference = single;
-            single.ball_velocity = fused.ball_velocity = reference.ball_velocity =
-                c.released ? c.velocity : Vec3::Zero();
-            SymplecticEuler single_steps(Passes::row_sweep), two_step_passes(Passes::row_sweep);
-            int steps_in_contact = 0;
-            const int passes = 60;  // 120 steps of 1e-4 s: the falling ball lands and leaves
-            for (int k = 0; k < passes; ++k) {
-                two_step_passes.advance(many, ball_inverse_mass, fused, 1e-4, 2);
-                for (int j = 0; j < 2; ++j) {
-                    single_steps.step(one, ball_inverse_mass, single, 1e-4);
-                    if (k < 10) reference_step(one, ball_inverse_mass, reference, 1e-4);
-                    Forces contacts;
-                    one.count_contacts(single, contacts);
-                    steps_in_contact += contacts.contact_nodes > 0;
+    for (const int n : {151, 301})
+        for (const Case& c : cases)
+            for (const int threads : {2, 3}) {
+                if (n == 301 && c.position.z() > 1) continue;  // the far ball's rows are the same at any size
+                SCOPED_TRACE(std::string(c.name) + ", n = " + std::to_string(n) + ", " + std::to_string(threads) +
+                             " threads");
+                const Scene s = sliced_net(n, c.position, c.velocity);
+                const ForceModel one(s), many(s, threads);
+                const double ball_inverse_mass = c.released ? one.ball_inverse_mass() : 0.0;
+                State single = test::shaken_state(s, 7, 1e-3), fused = single, reference = single;
+                single.ball_velocity = fused.ball_velocity = reference.ball_velocity =
+                    c.released ? c.velocity : Vec3::Zero();
+                SymplecticEuler single_steps(Passes::row_sweep), two_step_passes(Passes::row_sweep);
+                int steps_in_contact = 0;
+                const int passes = 60;  // 120 steps of 1e-4 s: the falling ball lands and leaves
+                for (int k = 0; k < passes; ++k) {
+                    two_step_passes.advance(many, ball_inverse_mass, fused, 1e-4, 2);
+                    for (int j = 0; j < 2; ++j) {
+                        single_steps.step(one, ball_inverse_mass, single, 1e-4);
+                        if (k < 10) reference_step(one, ball_inverse_mass, reference, 1e-4);
+                        Forces contacts;
+                        one.count_contacts(single, contacts);
+                        steps_in_contact += contacts.contact_nodes > 0;
+                    }
+                    ASSERT_TRUE(fused.ball_velocity == single.ball_velocity) << "pass " << k;
+                    if (k == 9) expect_same_arrays(single.velocity, reference.velocity, "velocity, single steps");
                 }
-                ASSERT_TRUE(fused.ball_velocity == single.ball_velocity) << "pass " << k;
-                if (k == 9) expect_same_arrays(single.velocity, reference.velocity, "velocity, single steps");
+                if (c.position.z() < 1) {
+                    EXPECT_GT(steps_in_contact, 100);
+                } else {
+                    EXPECT_EQ(steps_in_contact, 0);
+                }
+                expect_same_arrays(fused.position, single.position, "position");
+                expect_same_arrays(fused.velocity, single.velocity, "velocity");
+                EXPECT_TRUE(fused.ball_position == single.ball_position);
             }
-            if (c.position.z() < 1) {
-                EXPECT_GT(steps_in_contact, 100);
-            } else {
-                EXPECT_EQ(steps_in_contact, 0);
-            }
-            expect_same_arrays(fused.position, single.position, "position");
-            expect_same_arrays(fused.velocity, single.velocity, "velocity");
-            EXPECT_TRUE(fused.ball_position == single.ball_position);
-        }
 }
 
 }  // namespace
