@@ -13,9 +13,10 @@
 // Two steps in one pass (run_two_steps, temporal blocking): a second sweep, a step later, trails
 // the first by one row. Row iy − 1 of the second step needs rows iy − 2 … iy at the state between
 // the steps, which the first sweep has just written and which are still in cache, so a big net
-// streams through memory once per two steps. On two threads each takes a slice of rows; the
-// second step of the two rows at a slice border needs the other slice's rows between the steps,
-// so those rows wait for the barrier and are done last from the links both sides kept.
+// streams through memory once per two steps. On two threads the net is cut into slices of rows
+// that the threads take as they come free (thread_team.hpp); the second step of the two rows at a
+// slice border needs the other slice's rows between the steps, so those rows wait for the
+// barrier and are done last from the links both sides kept.
 //
 // The contact search needs bounds on how far every node has drifted (drift_bounds.hpp), a pass
 // over the net of its own. The sweep folds each delivered row into the bounds for the next
