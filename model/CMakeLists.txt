@@ -5,6 +5,9 @@ add_library(tramp_model
   contact_term.cpp
   drift_bounds.cpp
   row_sweep.cpp
+  row_cursor.cpp
+  row_contacts.cpp
+  thread_team.cpp
   integrator.cpp
   symplectic_euler.cpp
   velocity_verlet.cpp
@@ -16,4 +19,4 @@ add_library(tramp_model
   stability.cpp
   model_engine.cpp
 )
-target_link_libraries(tramp_model PUBLIC tramp_core PRIVATE OpenMP::OpenMP_CXX)
+target_link_libraries(tramp_model PUBLIC tramp_core PRIVATE OpenMP::OpenMP_CXX Threads::Threads)
