@@ -122,6 +122,22 @@ TEST(RowSweep, SymplecticEulerStepIsTheSpecStepExactly) {
     }
 }
 
+// mixed_scene with a ball of radius 0.6 m falling at `speed` (m/s) from `height` (m) onto the
+// first net, and one node of that net dragged 1.6 m from its grid place to right under the ball.
+struct BallOverDraggedNode {
+    Scene scene = mixed_scene();
+    State start;
+    BallOverDraggedNode(double height, double speed) {
+        scene.ball->radius = 0.6;
+        scene.ball->position = Vec3(0.1, -0.05, height);
+        scene.ball->velocity = Vec3(0, 0, -speed);
+        start = initial_state(scene);
+        const int dragged = 9 + 11 * 5;  // flat at (2, 0, 0)
+        start.position.set(dragged, Vec3(0.4, -0.05, 0));
+        start.ball_velocity = scene.ball->velocity;
+    }
+};
+
 TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
     // Far from a net's slab the sweep folds only the nets' normal range; it must complete the
     // bounds the step the ball comes within reach, even when the ball crosses more than the
@@ -129,15 +145,9 @@ TEST(RowSweep, ABallArrivingFromFarIsSeenOnItsFirstStepInReach) {
     // of the first net starts 1.6 m from its grid place, right under the ball: a window that
     // left out in-plane drift would not reach it.
     for (const double speed : {5.0, 3000.0}) {
-        Scene s = mixed_scene();
-        s.ball->radius = 0.6;
-        s.ball->position = Vec3(0.1, -0.05, 6.0);
-        s.ball->velocity = Vec3(0, 0, -speed);
-        const ForceModel model(s);
-        State fused = initial_state(s);
-        const int dragged = 9 + 11 * 5;  // flat at (2, 0, 0)
-        fused.position.set(dragged, Vec3(0.4, -0.05, 0));
-        fused.ball_velocity = s.ball->velocity;
+        const BallOverDraggedNode drop(6.0, speed);
+        const ForceModel model(drop.scene);
+        State fused = drop.start;
         State reference = fused;
         auto scheme = std::make_unique<SymplecticEuler>(Passes::row_sweep);
         int steps_in_contact = 0;
@@ -242,15 +252,9 @@ TEST(RowSweep, TwoStepPassFindsAFarDriftedNodeBetweenItsSteps) {
     // between the two steps of the first pass at 3000 m/s (3 m a step, from 2.7 m above the
     // net: too far for in-plane bounds to be folded): a row range that left out the row's
     // in-plane drift would miss it.
-    Scene s = mixed_scene();
-    s.ball->radius = 0.6;
-    s.ball->position = Vec3(0.1, -0.05, 3.3);
-    s.ball->velocity = Vec3(0, 0, -3000);
-    const ForceModel model(s);
-    State fused = initial_state(s);
-    const int dragged = 9 + 11 * 5;  // flat at (2, 0, 0)
-    fused.position.set(dragged, Vec3(0.4, -0.05, 0));
-    fused.ball_velocity = s.ball->velocity;
+    const BallOverDraggedNode drop(3.3, 3000);
+    const ForceModel model(drop.scene);
+    State fused = drop.start;
     State reference = fused;
     SymplecticEuler scheme(Passes::row_sweep);
     std::vector<int> contact_between;  // nodes in contact between the steps of each pass
