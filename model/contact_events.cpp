@@ -1,6 +1,7 @@
 #include "model/contact_events.hpp"
 
 #include "model/contact_term.hpp"
+#include "model/stability.hpp"
 
 #include <algorithm>
 #include <iterator>
@@ -15,9 +16,7 @@ double gap(const State& s, int node, double radius) { return (s.position.at(node
 }  // namespace
 
 double ContactEvents::contact_substep(const Scene& scene) {
-    double lightest = scene.trampolines.front().node_mass;
-    for (const auto& t : scene.trampolines) lightest = std::min(lightest, t.node_mass);
-    const double omega_pair = std::sqrt(scene.ball->contact_stiffness * (1 / lightest + 1 / scene.ball->mass));
+    const double omega_pair = std::sqrt(omega2_contact_pair(scene, 1 / scene.ball->mass));
     return std::min(kContactResolution / omega_pair, 0.5 * Rk4().stable_dt(mode_bounds(scene)));
 }
 

@@ -1,5 +1,7 @@
 #include "model/contact_substep.hpp"
 
+#include "model/stability.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,9 +9,7 @@ namespace tramp {
 
 int ContactSubstep::substeps(const Scene& scene, double dt) {
     if (!scene.ball) return 1;
-    double lightest = scene.trampolines.front().node_mass;
-    for (const auto& t : scene.trampolines) lightest = std::min(lightest, t.node_mass);
-    const double omega_contact = std::sqrt(scene.ball->contact_stiffness * (1 / lightest + 1 / scene.ball->mass));
+    const double omega_contact = std::sqrt(omega2_contact_pair(scene, 1 / scene.ball->mass));
     return std::max(1, static_cast<int>(std::ceil(dt * omega_contact / kContactResolution)));
 }
 

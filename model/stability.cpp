@@ -123,6 +123,12 @@ bool ball_can_reach_a_net(const Scene& scene, double duration) {
     return false;
 }
 
+double omega2_contact_pair(const Scene& scene, double ball_inverse_mass) {
+    double lightest = INFINITY;
+    for (const auto& t : scene.trampolines) lightest = std::min(lightest, t.node_mass);
+    return scene.ball->contact_stiffness * (1.0 / lightest + ball_inverse_mass);
+}
+
 ModeBounds mode_bounds(const Scene& scene, double duration) {
     ModeBounds b;
     double lightest = INFINITY;
@@ -186,7 +192,7 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
     const bool fixed = ball.release_time >= duration;
     const double ball_inverse_mass = fixed ? 0.0 : 1.0 / ball.mass;
     b.omega2_contact = ball.contact_stiffness * (1.0 / lightest + b.contact_nodes * ball_inverse_mass);
-    b.omega2_contact_pair = ball.contact_stiffness * (1.0 / lightest + ball_inverse_mass);
+    b.omega2_contact_pair = omega2_contact_pair(scene, ball_inverse_mass);
     b.contact_from = "contact_stiffness " + number(ball.contact_stiffness) + " N/m, " +
         (fixed ? std::string("the ball held for the whole run")
                : "up to " + std::to_string(b.contact_nodes) + " nodes under the " + number(ball.mass) + " kg ball");

@@ -70,6 +70,10 @@ struct ModeBounds {
 // a net by then).
 ModeBounds mode_bounds(const Scene& scene, double duration = kUnlimitedDuration);
 
+// k_c·(1/m_lightest node + ball_inverse_mass) (rad²/s²): the stiffest pair mode of one node on the
+// ball, the one contact_substep and contact_events resolve. The scene has a ball.
+double omega2_contact_pair(const Scene& scene, double ball_inverse_mass);
+
 // Whether the ball can come within its radius of a node of any trampoline during [0, duration]:
 // until its first contact it moves under gravity alone (held at its start before release_time), and
 // every node stays within node_excursion_bound of its flat plate. Sampled along the path with a

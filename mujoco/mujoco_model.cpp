@@ -2,6 +2,8 @@
 // calibration that makes MuJoCo's soft contact docs/physics.md's penalty spring.
 #include "mujoco/mujoco_parts.hpp"
 
+#include "core/byte_size.hpp"
+
 #include <mujoco/mjxmacro.h>
 
 #include <algorithm>
@@ -83,12 +85,6 @@ ModelSizes model_sizes(const Scene& scene, int contact_capacity) {
     return s;
 }
 
-std::string gigabytes(long long bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f GB", static_cast<double>(bytes) / (1 << 30));
-    return text;
-}
-
 // Shortest text that reads back as the same double.
 void append_number(std::string& out, double value) {
     char text[32];
@@ -136,9 +132,10 @@ MujocoSizes mujoco_sizes(const Scene& scene, const MujocoSettings& settings) {
 std::string mujoco_refusal(const Scene& scene, const MujocoSettings& settings) {
     const MujocoSizes s = mujoco_sizes(scene, settings);
     if (s.data_buffer_bytes > INT_MAX)
-        return "MuJoCo 2.2.2 cannot build this scene: its mjData buffer would take " + gigabytes(s.data_buffer_bytes) +
-            " (the tendon Jacobian is dense, " + std::to_string(s.ntendon) + " tendons x " + std::to_string(s.nv) +
-            " DOFs), above MuJoCo's 2 GB limit (a 32-bit size)";
+        return "MuJoCo 2.2.2 cannot build this scene: its mjData buffer would take " +
+            gigabytes(static_cast<double>(s.data_buffer_bytes)) + " (the tendon Jacobian is dense, " +
+            std::to_string(s.ntendon) + " tendons x " + std::to_string(s.nv) +
+            " DOFs), above MuJoCo's 2 GB limit (2^31 bytes, a 32-bit size)";
     if (s.nstack > INT_MAX)
         return "MuJoCo 2.2.2 cannot build this scene: its mjData stack would need " + std::to_string(s.nstack) +
             " numbers, above MuJoCo's 32-bit limit";

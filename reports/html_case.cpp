@@ -31,7 +31,7 @@ std::string facts(const CaseSpec& spec) {
             display_number(scene.ball->position.z()) + ") m, contact stiffness " +
             display_number(scene.ball->contact_stiffness) + " N/m";
     auto fact = [](const std::string& k, const std::string& v) {
-        return "<dt>" + xml_escape(k) + "</dt><dd>" + xml_escape(v) + "</dd>\n";
+        return "<dt>" + xml_escaped(k) + "</dt><dd>" + xml_escaped(v) + "</dd>\n";
     };
     return "<dl class=\"facts\">\n" +
         fact("scene",
@@ -79,7 +79,7 @@ std::string truth_section(const RunData& data, const std::string& name) {
     const auto rows_of_case = truth_of(data, name);
     if (rows_of_case.empty()) return "";
     std::string s = "<h3>Converged truth</h3>\n<p>";
-    s += t.horizon ? "Predictable horizon: t = " + xml_escape(display_number(*t.horizon, 4)) +
+    s += t.horizon ? "Predictable horizon: t = " + xml_escaped(display_number(*t.horizon, 4)) +
             " s. Metrics of that phase and later are not facts of the physics and are not judged."
                    : std::string("Every dynamic metric is predictable.");
     s += " rk4 with every contact kink located, Richardson-extrapolated over h, h/2, h/4; distance: relative for "
@@ -142,9 +142,10 @@ std::string figures(const RunData& data, const CaseData& c) {
 // What the case is, then the pictures, then the numbers: the metrics and the checks on them.
 std::string case_section(const RunData& data, std::size_t index) {
     const CaseData& c = data.cases[index];
-    std::string s = "<section id=\"" + case_anchor(index, c.name) + "\">\n<h2>Case " + xml_escape(c.name) + "</h2>\n";
+    std::string s = "<section id=\"" + case_anchor(index, c.name) + "\">\n<h2>Case " + xml_escaped(c.name) + "</h2>\n";
     if (c.spec) {
-        if (!c.spec->description.empty()) s += "<p class=\"description\">" + xml_escape(c.spec->description) + "</p>\n";
+        if (!c.spec->description.empty())
+            s += "<p class=\"description\">" + xml_escaped(c.spec->description) + "</p>\n";
         s += facts(*c.spec);
     } else {
         s += "<p>This case is not in the copy of the case tables (OUT/cases), so only its results are shown.</p>\n";

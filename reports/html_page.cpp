@@ -19,12 +19,12 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
                   const std::vector<std::string>& classes, std::size_t numeric_from) {
     std::string t = "<table>\n<thead><tr>";
     for (std::size_t c = 0; c < header.size(); ++c)
-        t += (c >= numeric_from ? "<th class=\"num\">" : "<th>") + xml_escape(header[c]) + "</th>";
+        t += (c >= numeric_from ? "<th class=\"num\">" : "<th>") + xml_escaped(header[c]) + "</th>";
     t += "</tr></thead>\n<tbody>\n";
     for (std::size_t r = 0; r < rows.size(); ++r) {
-        t += r < classes.size() && !classes[r].empty() ? "<tr class=\"" + xml_escape(classes[r]) + "\">" : "<tr>";
+        t += r < classes.size() && !classes[r].empty() ? "<tr class=\"" + xml_escaped(classes[r]) + "\">" : "<tr>";
         for (std::size_t c = 0; c < rows[r].size(); ++c)
-            t += (c >= numeric_from ? "<td class=\"num\">" : "<td>") + xml_escape(rows[r][c]) + "</td>";
+            t += (c >= numeric_from ? "<td class=\"num\">" : "<td>") + xml_escaped(rows[r][c]) + "</td>";
         t += "</tr>\n";
     }
     return t + "</tbody>\n</table>\n";

@@ -1,5 +1,5 @@
 // The sections of report.html, each rendered by its own html_*.cpp and joined by html_page.cpp.
-// Every piece of text from the tables goes through xml_escape; the page is well-formed XML
+// Every piece of text from the tables goes through xml_escaped; the page is well-formed XML
 // (XHTML syntax in an HTML5 document), which the tests check.
 #pragma once
 

@@ -28,8 +28,9 @@ std::string engine_comparison(const RunData& data) {
         s += "<figure>\n" + engine_comparison_chart(name, metric, data.work_precision, duration) +
             "<figcaption>After Erez, Tassa and Todorov (ICRA 2015): for each engine and integrator over its dt ladder, "
             "the CPU time of the integration per simulated second (" +
-            xml_escape(name) + " lasts " + xml_escape(display_number(duration)) + " s) against the relative error of " +
-            metric + " versus the converged value; lower left is better. Engines swept: " + xml_escape(joined) +
+            xml_escaped(name) + " lasts " + xml_escaped(display_number(duration)) +
+            " s) against the relative error of " + metric +
+            " versus the converged value; lower left is better. Engines swept: " + xml_escaped(joined) +
             ".</figcaption>\n</figure>\n";
     return s;
 }
@@ -49,7 +50,7 @@ std::string studies_section(const RunData& data) {
             s += "<figure>\n" + work_precision_chart(c, data.work_precision) +
                 "<figcaption>Relative error against the converged reference versus the CPU time of the integration "
                 "alone (cpu_seconds; observing the run is not counted) for case " +
-                xml_escape(c) + "; lower left is better.</figcaption>\n</figure>\n";
+                xml_escaped(c) + "; lower left is better.</figcaption>\n</figure>\n";
     }
     if (!data.bench.empty())
         s += "<h3>Benchmark (bench.csv)</h3>\n<figure>\n" + bench_chart(data.bench) +

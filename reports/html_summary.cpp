@@ -10,7 +10,7 @@ namespace tramp::reports::html {
 namespace {
 
 std::string fact(const std::string& name, const std::string& value) {
-    return "<dt>" + xml_escape(name) + "</dt><dd>" + xml_escape(value) + "</dd>\n";
+    return "<dt>" + xml_escaped(name) + "</dt><dd>" + xml_escaped(value) + "</dd>\n";
 }
 
 // run_info's version of an engine library: "none" for a build without it; empty in the output of
@@ -30,7 +30,7 @@ std::string summary_section(const RunData& data) {
         s += "<div class=\"verdict fail\">" + std::to_string(data.failures.size()) +
             (data.failures.size() == 1 ? " job stage failed" : " job stages failed") +
             " (failures.csv)</div>\n<ul class=\"failures\">\n";
-        for (const auto& f : data.failures) s += "<li>" + xml_escape(failure_line(f)) + "</li>\n";
+        for (const auto& f : data.failures) s += "<li>" + xml_escaped(failure_line(f)) + "</li>\n";
         s += "</ul>\n";
     }
     if (!data.checks) {
@@ -41,7 +41,7 @@ std::string summary_section(const RunData& data) {
         std::string text = totals_line(t);
         if (t.missing > 0) text += " (" + std::to_string(t.missing) + " missing a value)";
         text += " — " + std::to_string(data.checks->size()) + " checks";
-        s += std::string("<div class=\"verdict ") + (t.all_passed() ? "pass" : "fail") + "\">" + xml_escape(text) +
+        s += std::string("<div class=\"verdict ") + (t.all_passed() ? "pass" : "fail") + "\">" + xml_escaped(text) +
             "</div>\n";
     }
     s += "<dl class=\"facts\">\n";
@@ -68,7 +68,7 @@ std::string contents_section(const RunData& data) {
     std::string s = "<nav>\n<h2>Contents</h2>\n<ul>\n<li><a href=\"#checks\">Checks</a></li>\n";
     if (!hard_case_rows(data).empty()) s += "<li><a href=\"#stability\">Stability on hard cases</a></li>\n";
     for (std::size_t i = 0; i < data.cases.size(); ++i)
-        s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escape(data.cases[i].name) +
+        s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escaped(data.cases[i].name) +
             "</a></li>\n";
     if (!data.work_precision.empty() || !data.bench.empty() || !data.stability.empty())
         s += "<li><a href=\"#studies\">Studies</a></li>\n";

@@ -6,34 +6,6 @@
 
 namespace tramp::reports {
 
-std::string xml_escape(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (const char c : text) {
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&#39;";
-                break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') break;
-                out += c;
-        }
-    }
-    return out;
-}
-
 std::string svg_number(double value) {
     if (!std::isfinite(value)) return "0";
     char text[32];
@@ -48,17 +20,17 @@ std::string svg_number(double value) {
 namespace {
 
 std::string stroke_attributes(const Stroke& s) {
-    std::string a = " stroke=\"" + xml_escape(s.colour) + "\"";
+    std::string a = " stroke=\"" + xml_escaped(s.colour) + "\"";
     if (s.colour != "none") {
         a += " stroke-width=\"" + svg_number(s.width) + "\"";
-        if (!s.dash.empty()) a += " stroke-dasharray=\"" + xml_escape(s.dash) + "\"";
+        if (!s.dash.empty()) a += " stroke-dasharray=\"" + xml_escaped(s.dash) + "\"";
         if (s.opacity < 1) a += " stroke-opacity=\"" + svg_number(s.opacity) + "\"";
     }
     return a;
 }
 
 std::string fill_attributes(const Fill& f) {
-    std::string a = " fill=\"" + xml_escape(f.colour) + "\"";
+    std::string a = " fill=\"" + xml_escaped(f.colour) + "\"";
     if (f.colour != "none" && f.opacity < 1) a += " fill-opacity=\"" + svg_number(f.opacity) + "\"";
     return a;
 }
@@ -75,7 +47,7 @@ std::string points_attribute(const std::vector<Point>& points) {
 }  // namespace
 
 Svg::Svg(double width, double height, std::string_view title) : width_(width), height_(height) {
-    body_ = "<title>" + xml_escape(title) + "</title>\n";
+    body_ = "<title>" + xml_escaped(title) + "</title>\n";
 }
 
 void Svg::element(std::string_view open, std::string_view tooltip) {
@@ -86,7 +58,7 @@ void Svg::element(std::string_view open, std::string_view tooltip) {
     }
     // The tag name is what follows '<' up to the first space.
     const std::string_view name = open.substr(1, open.find(' ') - 1);
-    body_ += "><title>" + xml_escape(tooltip) + "</title></" + std::string(name) + ">\n";
+    body_ += "><title>" + xml_escaped(tooltip) + "</title></" + std::string(name) + ">\n";
 }
 
 void Svg::line(Point a, Point b, const Stroke& stroke, std::string_view tooltip) {
@@ -137,14 +109,14 @@ void Svg::circle(Point centre, double radius, const Stroke& stroke, const Fill& 
 void Svg::text(Point at, std::string_view content, const TextStyle& style) {
     static const char* const anchors[] = {"start", "middle", "end"};
     std::string open = "<text x=\"" + svg_number(at.x) + "\" y=\"" + svg_number(at.y) + "\" font-size=\"" +
-        svg_number(style.size) + "\" fill=\"" + xml_escape(style.colour) + "\"";
+        svg_number(style.size) + "\" fill=\"" + xml_escaped(style.colour) + "\"";
     if (style.anchor != Anchor::start)
         open += std::string(" text-anchor=\"") + anchors[static_cast<int>(style.anchor)] + "\"";
     if (style.bold) open += " font-weight=\"bold\"";
     if (style.rotate != 0)
         open +=
             " transform=\"rotate(" + svg_number(style.rotate) + " " + svg_number(at.x) + " " + svg_number(at.y) + ")\"";
-    body_ += open + ">" + xml_escape(content) + "</text>\n";
+    body_ += open + ">" + xml_escaped(content) + "</text>\n";
 }
 
 std::string Svg::str() const {

@@ -1,17 +1,15 @@
 // A small SVG writer: one document built element by element into a string. Every text and
-// attribute value goes through xml_escape, so a case description with <&>" cannot break the
+// attribute value goes through xml_escaped (suite/xml_text.hpp), so a case description with <&>" cannot break the
 // markup of the page it ends up in.
 #pragma once
+
+#include "suite/xml_text.hpp"
 
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace tramp::reports {
-
-// &, <, >, " and ' as entities; control characters other than tab and line ends (not allowed
-// in XML 1.0) are dropped.
-std::string xml_escape(std::string_view text);
 
 // A coordinate or length with at most two decimals and no trailing zeros: charts hold thousands
 // of points, and 1/100 px is below what any screen shows.

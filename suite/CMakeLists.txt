@@ -28,6 +28,7 @@ add_library(tramp_suite
   stability_map.cpp
   validation.cpp
   junit.cpp
+  xml_text.cpp
   merge.cpp
 )
 target_link_libraries(tramp_suite PUBLIC tramp_core tramp_model tramp_exact tramp_options Threads::Threads)

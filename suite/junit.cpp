@@ -3,6 +3,7 @@
 #include "suite/case_table.hpp"
 #include "suite/check_status.hpp"
 #include "suite/output_paths.hpp"
+#include "suite/xml_text.hpp"
 
 #include <map>
 #include <sstream>
@@ -43,47 +44,6 @@ struct Case {
 };
 
 }  // namespace
-
-std::string xml_escaped(std::string_view text) {
-    std::string out;
-    out.reserve(text.size());
-    for (const char ch : text) {
-        const auto c = static_cast<unsigned char>(ch);
-        switch (c) {
-            case '&':
-                out += "&amp;";
-                break;
-            case '<':
-                out += "&lt;";
-                break;
-            case '>':
-                out += "&gt;";
-                break;
-            case '"':
-                out += "&quot;";
-                break;
-            case '\'':
-                out += "&apos;";
-                break;
-            // Kept as references so an attribute value keeps its line breaks and tabs.
-            case '\n':
-                out += "&#10;";
-                break;
-            case '\r':
-                out += "&#13;";
-                break;
-            case '\t':
-                out += "&#9;";
-                break;
-            default:
-                if (c < 0x20 || c == 0x7f)
-                    out += "\xEF\xBF\xBD";  // not allowed in XML 1.0, not even as &#N;
-                else
-                    out += ch;
-        }
-    }
-    return out;
-}
 
 std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>& failures) {
     std::vector<Case> cases;

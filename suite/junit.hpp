@@ -28,7 +28,4 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
 // Reads OUT/checks.csv and OUT/failures.csv (when present) and writes OUT/junit.xml atomically.
 void write_junit(const std::filesystem::path& out);
 
-// `text` escaped for XML character data and attribute values (both quotes escaped).
-std::string xml_escaped(std::string_view text);
-
 }  // namespace tramp

@@ -1,5 +1,6 @@
 #include "suite/output_budget.hpp"
 
+#include "core/byte_size.hpp"
 #include "suite/ball_csv.hpp"
 #include "suite/case_table.hpp"
 
@@ -8,16 +9,6 @@
 #include <string>
 
 namespace tramp {
-
-namespace {
-
-std::string gigabytes(double bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.3g GB", bytes / 1e9);
-    return text;
-}
-
-}  // namespace
 
 std::uintmax_t estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride) {
     double bytes = 0;  // a double: an absurd duration must overflow to a refusal, not wrap

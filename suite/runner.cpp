@@ -218,7 +218,12 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
 }  // namespace
 
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
-    return forced.empty() ? c.engines : forced;
+    if (forced.empty()) return c.engines;
+    // `--engine model --engine model` would run the pair twice and write its rows twice.
+    std::vector<std::string> once;
+    for (const auto& e : forced)
+        if (std::find(once.begin(), once.end(), e) == once.end()) once.push_back(e);
+    return once;
 }
 
 void preflight(const CaseSpec& c, const std::string& engine) {

@@ -68,6 +68,7 @@ struct RecordOptions {
 class Engine;
 Sample sample_of(const Engine& engine, bool energy_and_passage = true);
 
+// The case's engines column, or the `--engine` list in the order given, each engine once.
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced);
 
 // Refuses, before anything runs, what would fail at start: an unstable dt for the model, a scene

@@ -52,7 +52,7 @@ TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
     // Validation (against exact) and regression (against baseline) counted apart.
     EXPECT_NE(html.find("validation: 2 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos);
     EXPECT_NE(md.find("validation: 2 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos);
-    EXPECT_NE(html.find(reports::xml_escape("A ball <&> \"quoted\" bouncing")), std::string::npos);
+    EXPECT_NE(html.find(xml_escaped("A ball <&> \"quoted\" bouncing")), std::string::npos);
     EXPECT_EQ(html.find("A ball <&>"), std::string::npos);
     // The bounce has a trajectory: its height chart with apex marks is on the page.
     EXPECT_NE(html.find("Ball height — bounce"), std::string::npos);

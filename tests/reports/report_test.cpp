@@ -69,7 +69,7 @@ TEST(Report, EscapesMarkupInACaseDescription) {
     test::write_sample_out(dir.path());
     const Rendered r = render(dir.path());
     EXPECT_EQ(r.html.find(test::kHostileDescription), std::string::npos) << "the description went in unescaped";
-    EXPECT_NE(r.html.find(xml_escape(test::kHostileDescription)), std::string::npos);
+    EXPECT_NE(r.html.find(xml_escaped(test::kHostileDescription)), std::string::npos);
 }
 
 TEST(Report, PageAndEveryChartAreWellFormedXml) {

@@ -41,14 +41,6 @@ TEST(XmlChecker, AcceptsWellFormedAndRejectsEachKindOfMistake) {
     EXPECT_TRUE(xml_error("text"));  // no root
 }
 
-TEST(XmlEscape, EscapesMarkupCharactersAndDropsControlCharacters) {
-    EXPECT_EQ(xml_escape("<&>\"'"), "&lt;&amp;&gt;&quot;&#39;");
-    EXPECT_EQ(xml_escape("plain text, 1.5 m/s²"), "plain text, 1.5 m/s²");
-    EXPECT_EQ(xml_escape(std::string("a\x01"
-                                     "b\tc\n")),
-              "ab\tc\n");
-}
-
 TEST(SvgNumber, TwoDecimalsAtMostWithoutTrailingZeros) {
     EXPECT_EQ(svg_number(3), "3");
     EXPECT_EQ(svg_number(2.5), "2.5");
@@ -68,7 +60,7 @@ TEST(Svg, EveryElementKindIsWellFormedAndTextIsEscaped) {
     const std::string doc = svg.str();
     EXPECT_TRUE(well_formed(doc));
     EXPECT_EQ(doc.find(kHostile), std::string::npos) << "raw text leaked into the markup";
-    EXPECT_NE(doc.find(xml_escape(kHostile)), std::string::npos);
+    EXPECT_NE(doc.find(xml_escaped(kHostile)), std::string::npos);
     EXPECT_NE(doc.find("xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);
 }
 
@@ -188,10 +180,10 @@ TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
     EXPECT_TRUE(well_formed(doc));
     // The worst validation check names the case's group; the others that did not pass are listed
     // by themselves, the passing ones not.
-    EXPECT_NE(doc.find(xml_escape(kHostile + ": worst of 5 validation checks: zero_tolerance/exact/model")),
+    EXPECT_NE(doc.find(xml_escaped(kHostile + ": worst of 5 validation checks: zero_tolerance/exact/model")),
               std::string::npos);
     for (const auto& c : checks)
-        EXPECT_EQ(doc.find(xml_escape(c.id())) != std::string::npos, !c.passed() && c.metric != "zero_tolerance")
+        EXPECT_EQ(doc.find(xml_escaped(c.id())) != std::string::npos, !c.passed() && c.metric != "zero_tolerance")
             << c.id();
     EXPECT_NE(doc.find("tolerance"), std::string::npos);
     EXPECT_NE(doc.find("MISSING"), std::string::npos);

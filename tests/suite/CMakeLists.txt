@@ -17,6 +17,7 @@ tramp_add_test(suite_unit_tests LABEL unit
           names_test.cpp
           output_paths_test.cpp
           relaxation_test.cpp
+          xml_text_test.cpp
   LIBS tramp_suite)
 
 # junit.xml parsed and validated by a real XML parser: libxml2 (libxml2-dev, .ci/packages.txt),

@@ -1,6 +1,8 @@
 // Case selection and sharding (suite/selection.hpp), on the project's own case tables.
 #include "suite/selection.hpp"
 
+#include "suite/runner.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -10,6 +12,13 @@ namespace tramp {
 namespace {
 
 const std::filesystem::path kCases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
+
+TEST(EnginesFor, TakesTheForcedListInItsOrderEachEngineOnce) {
+    CaseSpec c;
+    c.engines = {"model", "bullet"};
+    EXPECT_EQ(engines_for(c, {}), c.engines);
+    EXPECT_EQ(engines_for(c, {"exact", "model", "exact", "model"}), (std::vector<std::string>{"exact", "model"}));
+}
 
 TEST(Shard, ParsesKOverN) {
     const Shard s = parse_shard("2/3");
