@@ -12,6 +12,8 @@ add_library(tramp_model
   symplectic_euler.cpp
   velocity_verlet.cpp
   rk4.cpp
+  dormand_prince5.cpp
+  polynomial_stability.cpp
   contact_substep.cpp
   contact_events.cpp
   implicit_euler.cpp

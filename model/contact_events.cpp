@@ -1,6 +1,7 @@
 #include "model/contact_events.hpp"
 
 #include "model/contact_term.hpp"
+#include "model/rk4.hpp"
 #include "model/stability.hpp"
 
 #include <algorithm>
@@ -17,17 +18,24 @@ double gap(const State& s, int node, double radius) { return (s.position.at(node
 
 double ContactEvents::contact_substep(const Scene& scene) {
     const double omega_pair = std::sqrt(omega2_contact_pair(scene, 1 / scene.ball->mass));
-    return std::min(kContactResolution / omega_pair, 0.5 * Rk4().stable_dt(mode_bounds(scene)));
+    const double resolved = kContactResolution / omega_pair;
+    // Half rk4's limit on the whole scene, contact included: the half-disk bound first, as it
+    // decides most scenes without the limit's bisection (which costs a millisecond, inside the
+    // run's integration time).
+    const ModeBounds bounds = mode_bounds(scene);
+    const double modes = std::max(std::sqrt(bounds.omega2()), bounds.damping);
+    if (resolved <= 0.5 * Rk4::kHalfDiskRadius / modes) return resolved;
+    return std::min(resolved, 0.5 * Rk4().stable_dt(bounds));
 }
 
 Eigen::Matrix2d ContactEvents::amplification(const DampedMode& mode, double dt) const {
-    return rk4_.amplification({mode.omega2_links, 0, mode.two_gamma}, dt);
+    return dp5_.amplification({mode.omega2_links, 0, mode.two_gamma}, dt);
 }
 
 double ContactEvents::stable_dt(const ModeBounds& bounds) const {
     ModeBounds links = bounds;
     links.omega2_contact = 0;  // the substeps resolve the contact
-    return rk4_.stable_dt(links);
+    return dp5_.stable_dt(links);
 }
 
 void ContactEvents::trial_step(const ForceModel& model, double ball_inverse_mass, const State& from, double h) {
@@ -110,7 +118,7 @@ void ContactEvents::step(const ForceModel& model, double ball_inverse_mass, Stat
     if (model.contact_within_reach(state, reach)) {
         substep_within_reach(model, ball_inverse_mass, state, dt);
     } else {
-        rk4_.step(model, ball_inverse_mass, state, dt);
+        dp5_.step(model, ball_inverse_mass, state, dt);
     }
     state.time = start + dt;
 }

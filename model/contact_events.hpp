@@ -1,5 +1,6 @@
-// contact_events — rk4 at the case's dt in flight; within reach of contact, rk4 substeps that
-// step onto every instant a node enters or leaves the ball.
+// contact_events — a fifth-order Runge–Kutta step (Dormand–Prince, dormand_prince5.hpp) at the
+// case's dt in flight; within reach of contact, rk4 substeps that step onto every instant a node
+// enters or leaves the ball.
 //
 // Why. The penalty contact is the stiffest term of a scene (ω_p = √(k_c·(1/m_node + 1/m_ball)),
 // 1049 rad/s for the seed against 200 rad/s for its links), and its force k_c·(R − |X − C|) is
@@ -12,22 +13,28 @@
 // falls on a substep boundary and the substeps keep rk4's order; the instant the ball's contact
 // began or ended is known inside the step (contact_change_time), not rounded to a sample.
 //
-// Why rk4 in flight too: the dashpots act along the links, so a flat net's transverse vibration
-// is barely damped (the seed net released flat still moves its centre at 0.3 m/s when the ball
-// arrives at t = 1 s), and the phase a second-order scheme gives that vibration over the flight
-// decides the impact: with velocity Verlet in flight seed_drop's apex_1 is 4e-4 off at dt 1e-3,
-// with rk4 3e-6 (tramp run, issue 15).
+// Why high order in flight: the dashpots act along the links, so a flat net's transverse
+// vibration is barely damped (the seed net released flat still moves its centre at 0.3 m/s when
+// the ball arrives at t = 1 s), and the phase a scheme gives that vibration over the flight
+// decides the impact. With velocity Verlet in flight seed_drop's apex_1 is 4e-4 off at dt 1e-3;
+// with rk4 at dt 5e-4 (8 force evaluations per ms) contact_duration_2 is 6e-5 off; with
+// Dormand–Prince at dt 2e-3 (3 per ms) 8e-6 (tramp sweep, issue 15). Within reach rk4 stays: it
+// costs less there for the same error (seed_offcentre at dt 1e-3: 12.6× the seed scheme's CPU,
+// against 22× with Dormand–Prince substeps of ω_p·h = 0.2; both within 1.4e-5).
 //
-// Order 4 (rk4 throughout, the kinks stepped onto). The substep is h ≤ kContactResolution/ω_p, and
-// at most half rk4's limit on the scene's bounds. Within reach: a node within R + 2·dt·|V| +
-// 0.05·R of the ball's centre (contact_substep's reach: contact may begin within the step).
+// Order 5: the substeps within reach have a fixed length, not a fraction of dt, so what changes
+// with dt is the flight's error, of Dormand–Prince's order (the Order test measures it). The
+// substep is h ≤ kContactResolution/ω_p, and at most half rk4's limit on the scene's bounds.
+// Within reach: a node within R + 2·dt·|V| + 0.05·R of the ball's centre (contact_substep's reach:
+// contact may begin within the step).
 //
-// Stability: in flight a step is rk4's on the links alone (rk4.hpp: |R(hλ)| ≤ 1 at both roots of
-// every mode of the box with the contact left out); the substeps are inside rk4's region on the
-// whole scene by construction.
+// Stability: in flight a step is Dormand–Prince's on the links alone (polynomial_stability.hpp:
+// |R(hλ)| ≤ 1 at both roots of every mode of the box with the contact left out); the substeps are
+// inside rk4's region on the whole scene by construction.
 #pragma once
 
 #include "model/integrator.hpp"
+#include "model/dormand_prince5.hpp"
 #include "model/rk4.hpp"
 
 #include <cmath>
@@ -45,9 +52,9 @@ public:
     static constexpr int kCrossingIterations = 12;
 
     std::string name() const override { return "contact_events"; }
-    int order() const override { return 4; }
+    int order() const override { return 5; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;
-    // rk4's on the links (the contact is substepped), on (x, u).
+    // Dormand–Prince's on the links (the contact is substepped), on (x, u).
     Eigen::Matrix2d amplification(const DampedMode& mode, double dt) const override;
     double stable_dt(const ModeBounds& bounds) const override;
     double contact_change_time() const override { return contact_change_time_; }
@@ -64,7 +71,8 @@ private:
     double locate_crossing(const ForceModel& model, double ball_inverse_mass, const State& from, double span);
     void substep_within_reach(const ForceModel& model, double ball_inverse_mass, State& state, double dt);
 
-    Rk4 rk4_;
+    DormandPrince5 dp5_;  // flight
+    Rk4 rk4_;  // substeps within reach
     State trial_, probe_;
     std::vector<int> in_now_, in_trial_, in_probe_;
     double substep_ = 0;  // s, contact_substep() of the scene of substep_model_

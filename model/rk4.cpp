@@ -1,5 +1,7 @@
 #include "model/rk4.hpp"
 
+#include "model/polynomial_stability.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -10,35 +12,6 @@ namespace {
 
 std::complex<double> rk4_factor(std::complex<double> z) {
     return 1.0 + z * (1.0 + z * (0.5 + z * (1.0 / 6 + z / 24.0)));
-}
-
-// |R| ≤ 1 on the boundary of h·S (upper half; R has real coefficients, so the lower half mirrors it).
-bool stable_on_box(double h, double omega, double damping) {
-    constexpr int kPoints = 2000;
-    constexpr double kSlack = 1e-12;  // |R(iy)| rounds to 1 ± 1e-16 near y = 0
-    auto fine = [&](std::complex<double> lambda) { return std::abs(rk4_factor(h * lambda)) <= 1 + kSlack; };
-    const double half = 0.5 * damping;
-    // Imaginary axis 0 … iΩ.
-    for (int k = 0; k <= kPoints; ++k)
-        if (!fine({0, omega * k / kPoints})) return false;
-    // Arc |λ| = Ω from the imaginary axis to Re λ = −Γ/2 (or to the real axis).
-    const double pi = 3.14159265358979323846;
-    const double end = half < omega ? pi / 2 + std::asin(half / omega) : pi;
-    for (int k = 0; k <= kPoints; ++k) {
-        const double angle = pi / 2 + (end - pi / 2) * k / kPoints;
-        if (!fine(std::polar(omega, angle))) return false;
-    }
-    // Re λ = −Γ/2 from the arc down to the real axis.
-    if (half < omega) {
-        const double top = std::sqrt(omega * omega - half * half);
-        for (int k = 0; k <= kPoints; ++k)
-            if (!fine({-half, top * k / kPoints})) return false;
-    }
-    // Real roots out to −Γ (beyond the disk's −Ω when Γ is large).
-    const double from = std::min(half, omega);
-    for (int k = 0; k <= kPoints; ++k)
-        if (!fine({-(from + (damping - from) * k / kPoints), 0})) return false;
-    return true;
 }
 
 }  // namespace
@@ -52,17 +25,8 @@ Eigen::Matrix2d Rk4::amplification(const DampedMode& mode, double h) const {
 }
 
 double Rk4::stable_dt(const ModeBounds& bounds) const {
-    const double omega = std::sqrt(bounds.omega2()), damping = bounds.damping;
-    if (!std::isfinite(omega) || !std::isfinite(damping)) return 0;
-    if (omega == 0 && damping == 0) return INFINITY;
     // Each extent alone bounds h from above: 2√2/Ω and 2.79/Γ.
-    double unstable = std::min(omega > 0 ? 2.9 / omega : INFINITY, damping > 0 ? 2.8 / damping : INFINITY);
-    double stable = 0;
-    while (unstable - stable > 1e-6 * unstable) {
-        const double middle = 0.5 * (stable + unstable);
-        (stable_on_box(middle, omega, damping) ? stable : unstable) = middle;
-    }
-    return stable;
+    return polynomial_stable_dt(bounds, rk4_factor, 2.9, 2.8);
 }
 
 void Rk4::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {

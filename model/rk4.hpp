@@ -19,6 +19,10 @@ namespace tramp {
 
 class Rk4 final : public Integrator {
 public:
+    // The region holds the left half-disk |z| ≤ 2.6, Re z ≤ 0 (its boundary comes nearest 0 at
+    // 2.61, off the axes): h·max(Ω, Γ) ≤ 2.6 is stable on any box of modes, with no bisection.
+    static constexpr double kHalfDiskRadius = 2.6;
+
     std::string name() const override { return "rk4"; }
     int order() const override { return 4; }
     void step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) override;

@@ -73,11 +73,16 @@ class Order : public ::testing::TestWithParam<std::string> {};
 TEST_P(Order, ObservedOrderMatchesTheStatedOne) {
     const LinearNet net = linear_net();
     const auto integrator = make_integrator(GetParam());
-    // ω_max·dt from 0.05 down to 0.0125: inside every scheme's asymptotic range, and the finest
-    // error still far above round-off (rk4's is ~1e-12 m against a 1e-3 m motion).
-    const double dt = 0.05 / net.frequencies.maxCoeff();
-    const double coarse = error_at(net, GetParam(), dt, 0.1), medium = error_at(net, GetParam(), dt / 2, 0.1),
-                 fine = error_at(net, GetParam(), dt / 4, 0.1);
+    // ω_max·dt from 0.05 down to 0.0125 over 0.1 s: inside every scheme's asymptotic range, and
+    // the finest error still far above round-off (rk4's is ~1e-12 m against a 1e-3 m motion). The
+    // fifth-order scheme (contact_events in flight) is at 2e-14 m already at 0.05, and over 0.1 s
+    // the amplitude (h⁵) and phase (h⁶) terms of its error are still mixed (observed 5.6, then
+    // 4.7): from 0.2 over 0.5 s the amplitude term leads (measured 5.19, 5.11; errors 1e-10 …
+    // 8e-14 m).
+    const bool fifth = integrator->order() >= 5;
+    const double dt = (fifth ? 0.2 : 0.05) / net.frequencies.maxCoeff(), duration = fifth ? 0.5 : 0.1;
+    const double coarse = error_at(net, GetParam(), dt, duration), medium = error_at(net, GetParam(), dt / 2, duration),
+                 fine = error_at(net, GetParam(), dt / 4, duration);
     const double order_coarse = std::log2(coarse / medium), order_fine = std::log2(medium / fine);
     // ±0.25: the pre-asymptotic drift of an observed order at these ω·dt (measured within 0.05).
     EXPECT_NEAR(order_coarse, integrator->order(), 0.25) << "errors " << coarse << " " << medium << " " << fine;
