@@ -18,7 +18,8 @@ struct Derivative {
 void evaluate_derivative(const ForceModel& model, double ball_inverse_mass, const State& state, Forces& scratch,
                          Derivative& out);
 
-// out = base + h·d (positions and velocities; time untouched).
+// out = base + h·d (positions and velocities; time untouched). out may be base: each element is
+// read before it is written.
 void add_scaled(const State& base, const Derivative& d, double h, State& out);
 
 }  // namespace tramp

@@ -17,18 +17,6 @@ constexpr double kA[DormandPrince5::kStages][DormandPrince5::kStages] = {
 };
 constexpr double kB[DormandPrince5::kStages] = {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84};
 
-// out += h·d (positions and velocities; time untouched).
-void add_scaled_in_place(State& out, const Derivative& d, double h) {
-    out.position.x += h * d.position_rate.x;
-    out.position.y += h * d.position_rate.y;
-    out.position.z += h * d.position_rate.z;
-    out.velocity.x += h * d.velocity_rate.x;
-    out.velocity.y += h * d.velocity_rate.y;
-    out.velocity.z += h * d.velocity_rate.z;
-    out.ball_position += h * d.ball_position_rate;
-    out.ball_velocity += h * d.ball_velocity_rate;
-}
-
 const Eigen::VectorXd& coefficients() {
     static const Eigen::VectorXd c = DormandPrince5::stability_coefficients();
     return c;
@@ -65,12 +53,13 @@ double DormandPrince5::stable_dt(const ModeBounds& bounds) const {
 void DormandPrince5::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     evaluate_derivative(model, ball_inverse_mass, state, forces_, k_[0]);
     for (int i = 1; i < kStages; ++i) {
-        stage_ = state;
-        for (int j = 0; j < i; ++j) add_scaled_in_place(stage_, k_[j], dt * kA[i][j]);
+        // stage = state + dt·Σ_j a_ij·k_j, one term at a time (add_scaled may write over its base).
+        add_scaled(state, k_[0], dt * kA[i][0], stage_);
+        for (int j = 1; j < i; ++j) add_scaled(stage_, k_[j], dt * kA[i][j], stage_);
         evaluate_derivative(model, ball_inverse_mass, stage_, forces_, k_[i]);
     }
     for (int j = 0; j < kStages; ++j)
-        if (kB[j] != 0) add_scaled_in_place(state, k_[j], dt * kB[j]);
+        if (kB[j] != 0) add_scaled(state, k_[j], dt * kB[j], state);
     state.time += dt;
 }
 

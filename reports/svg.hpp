@@ -1,6 +1,6 @@
 // A small SVG writer: one document built element by element into a string. Every text and
-// attribute value goes through xml_escaped (suite/xml_text.hpp), so a case description with <&>" cannot break the
-// markup of the page it ends up in.
+// attribute value goes through xml_escaped (suite/xml_text.hpp), so a case description with <&>"
+// cannot break the markup of the page it ends up in.
 #pragma once
 
 #include "suite/xml_text.hpp"

@@ -34,8 +34,10 @@ std::string xml_escaped(std::string_view text) {
                 out += "&#9;";
                 break;
             default:
+                // Below 0x20: not allowed in XML 1.0, not even as &#N;. DEL is allowed but
+                // discouraged, and no table means it.
                 if (c < 0x20 || c == 0x7f)
-                    out += "\xEF\xBF\xBD";  // not allowed in XML 1.0, not even as &#N;
+                    out += "\xEF\xBF\xBD";
                 else
                     out += ch;
         }
