@@ -10,5 +10,5 @@ add_executable(tramp
   merge_command.cpp
   progress.cpp
 )
-target_link_libraries(tramp PRIVATE tramp_suite tramp_reports CLI11::CLI11)
+target_link_libraries(tramp PRIVATE tramp_validation tramp_studies tramp_reports CLI11::CLI11)
 target_compile_definitions(tramp PRIVATE TRAMP_DEFAULT_CASES_DIR="${PROJECT_SOURCE_DIR}/cases")

@@ -2,9 +2,9 @@
 // bench.csv.
 #include "app/commands.hpp"
 #include "app/progress.hpp"
-#include "suite/bench.hpp"
-#include "suite/output_paths.hpp"
-#include "suite/runner.hpp"
+#include "studies/bench.hpp"
+#include "tables/output_paths.hpp"
+#include "runs/runner.hpp"
 
 #include <cstdio>
 #include <memory>

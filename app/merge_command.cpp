@@ -1,9 +1,9 @@
 // tramp merge: joins the output folders of shards (or of any runs of disjoint cases) into one, so
-// a sharded validation gives one report and one junit.xml (suite/merge.hpp). A mismatch — another
+// a sharded validation gives one report and one junit.xml (validation/merge.hpp). A mismatch — another
 // commit, engine version, case table or --set, a case in two folders — is bad input (exit 2),
 // found before anything is written.
 #include "app/commands.hpp"
-#include "suite/merge.hpp"
+#include "validation/merge.hpp"
 
 #include <iostream>
 #include <memory>

@@ -3,7 +3,7 @@
 // when stderr is no terminal (a CI log), one plain line per finished job. stdout is never touched.
 #pragma once
 
-#include "suite/progress.hpp"
+#include "runs/progress.hpp"
 
 #include <chrono>
 #include <condition_variable>

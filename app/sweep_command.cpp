@@ -6,12 +6,12 @@
 #include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
 #include "model/integrator.hpp"
-#include "suite/case_table.hpp"
-#include "suite/output_paths.hpp"
-#include "suite/parallel.hpp"
-#include "suite/runner.hpp"
-#include "suite/stability_map.hpp"
-#include "suite/sweep.hpp"
+#include "tables/case_table.hpp"
+#include "tables/output_paths.hpp"
+#include "runs/parallel.hpp"
+#include "runs/runner.hpp"
+#include "studies/stability_map.hpp"
+#include "studies/sweep.hpp"
 
 #include <iostream>
 #include <memory>

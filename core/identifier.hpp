@@ -13,11 +13,11 @@
 //   - unique ignoring letter case among the names of its kind (two cases "Drop" and "drop" would
 //     share one folder on a case-insensitive file system); identifier_fold() gives the key.
 // Besides, a case name must not be one of the names written at the top of OUT (metrics.csv,
-// cases, converged, ...: is_reserved_output_name in suite/output_paths.hpp), and a case lists
+// cases, converged, ...: is_reserved_output_name in tables/output_paths.hpp), and a case lists
 // each engine once.
-// The case-table loader (suite/case_table.cpp) applies the rule to every case and scene name, and
-// the known engines are identifiers; suite/names.hpp applies it to names read from other tables
-// (a report, `tramp merge`) or made by a generator (`--random`), and suite/output_paths.hpp
+// The case-table loader (tables/case_table.cpp) applies the rule to every case and scene name, and
+// the known engines are identifiers; tables/names.hpp applies it to names read from other tables
+// (a report, `tramp merge`) or made by a generator (`--random`), and tables/output_paths.hpp
 // refuses any path part that breaks it. identifier_problem() below checks everything but
 // uniqueness.
 #pragma once

@@ -9,7 +9,9 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <iterator>
 #include <stdexcept>
+#include <string_view>
 
 namespace tramp {
 
@@ -34,9 +36,9 @@ double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, d
 
 namespace {
 
-// The one list of integrators: its order is the order every listing (errors, sweeps) uses.
+// How each of core's integrator names is made, in core's order (checked below).
 struct IntegratorEntry {
-    const char* name;
+    std::string_view name;
     std::unique_ptr<Integrator> (*make)();
 };
 
@@ -54,13 +56,15 @@ constexpr IntegratorEntry kIntegrators[] = {
     {"contact_events", make_scheme<ContactEvents>},
 };
 
-}  // namespace
-
-std::vector<std::string> integrator_names() {
-    std::vector<std::string> names;
-    for (const IntegratorEntry& e : kIntegrators) names.emplace_back(e.name);
-    return names;
+constexpr bool same_names_as_core() {
+    if (std::size(kIntegrators) != kIntegratorNames.size()) return false;
+    for (std::size_t i = 0; i < kIntegratorNames.size(); ++i)
+        if (kIntegrators[i].name != kIntegratorNames[i]) return false;
+    return true;
 }
+static_assert(same_names_as_core(), "model/integrator.cpp makes exactly core/integrator_names.hpp's list");
+
+}  // namespace
 
 std::unique_ptr<Integrator> make_integrator(const std::string& name) {
     for (const IntegratorEntry& e : kIntegrators)

@@ -6,6 +6,7 @@
 
 #include "model/forces.hpp"
 #include "model/stability.hpp"
+#include "core/integrator_names.hpp"
 #include "core/state.hpp"
 
 #include <Eigen/Core>
@@ -45,8 +46,8 @@ public:
 // scan up to dt_max, then bisection to 1e-9 relative); dt_max when none is found below it.
 double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, double dt_max);
 
-// Throws std::invalid_argument for an unknown name, listing the known ones.
+// One of core's integrator names (core/integrator_names.hpp); throws std::invalid_argument for an
+// unknown name, listing the known ones.
 std::unique_ptr<Integrator> make_integrator(const std::string& name);
-std::vector<std::string> integrator_names();
 
 }  // namespace tramp

@@ -29,4 +29,4 @@ add_library(tramp_reports
   markdown_report.cpp
   report.cpp
 )
-target_link_libraries(tramp_reports PUBLIC tramp_suite tramp_options)
+target_link_libraries(tramp_reports PUBLIC tramp_tables tramp_core tramp_options)

@@ -1,7 +1,7 @@
 #include "reports/report.hpp"
 
-#include "suite/csv.hpp"
-#include "suite/output_paths.hpp"
+#include "tables/csv.hpp"
+#include "tables/output_paths.hpp"
 
 namespace tramp::reports {
 

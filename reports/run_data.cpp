@@ -4,7 +4,7 @@
 #include "core/engine_names.hpp"
 
 #include "core/identifier.hpp"
-#include "suite/output_paths.hpp"
+#include "tables/output_paths.hpp"
 
 #include <algorithm>
 #include <set>

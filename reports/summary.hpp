@@ -3,7 +3,7 @@
 #pragma once
 
 #include "reports/run_data.hpp"
-#include "suite/horizon.hpp"
+#include "tables/check_tally.hpp"
 
 #include <map>
 #include <optional>

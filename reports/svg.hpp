@@ -1,9 +1,9 @@
 // A small SVG writer: one document built element by element into a string. Every text and
-// attribute value goes through xml_escaped (suite/xml_text.hpp), so a case description with <&>"
+// attribute value goes through xml_escaped (tables/xml_text.hpp), so a case description with <&>"
 // cannot break the markup of the page it ends up in.
 #pragma once
 
-#include "suite/xml_text.hpp"
+#include "tables/xml_text.hpp"
 
 #include <string>
 #include <string_view>

@@ -2,7 +2,7 @@
 // stability_map.csv. Only the columns the charts use are required.
 #include "reports/run_data.hpp"
 #include "reports/table_reader.hpp"
-#include "suite/case_table.hpp"
+#include "tables/case_table.hpp"
 
 namespace tramp::reports {
 

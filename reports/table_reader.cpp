@@ -1,7 +1,7 @@
 #include "reports/table_reader.hpp"
 
-#include "suite/case_table.hpp"
-#include "suite/names.hpp"
+#include "tables/case_table.hpp"
+#include "tables/names.hpp"
 
 #include <limits>
 

@@ -3,7 +3,7 @@
 // and every problem reported as an InputError naming file, line and column.
 #pragma once
 
-#include "suite/csv.hpp"
+#include "tables/csv.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -22,7 +22,7 @@ public:
 
     const std::string& text(std::size_t row, const std::string& column) const;
     // A case or engine name: the text, which must be an identifier (core/identifier.hpp, checked by
-    // suite/names.hpp), else InputError "<file>:<line>:<column>: <kind> '...' is not a valid name: ...".
+    // tables/names.hpp), else InputError "<file>:<line>:<column>: <kind> '...' is not a valid name: ...".
     const std::string& name(std::size_t row, const std::string& column, std::string_view kind) const;
     // A number as csv::format_number writes it: decimal, or nan / inf / -inf.
     double number(std::size_t row, const std::string& column) const;

@@ -20,7 +20,7 @@
 // as a crash.
 #include "cli_helpers.hpp"
 
-#include "suite/csv.hpp"
+#include "tables/csv.hpp"
 
 #include <optional>
 #include <set>
@@ -157,7 +157,7 @@ std::vector<BadInputRow> rows() {
          .at = ":2:21:",
          .what = {"ball_z", "1e999"}},
         {.name = "nan_by_set", .args = "--set dt=nan", .what = {"--set dt=nan"}},
-        // 1e15 s at dt 1e-3: 1e18 ball.csv rows, far past any disk (suite/output_budget.hpp).
+        // 1e15 s at dt 1e-3: 1e18 ball.csv rows, far past any disk (runs/output_budget.hpp).
         {.name = "output_larger_than_the_disk",
          .args = "--set duration=1e15",
          .what = {"{out}: the runs would write about", "GB free there; shorten duration"}},
@@ -709,7 +709,7 @@ TEST_F(NameBoundary, LongestNameWithEveryAllowedCharacterRuns) {
     EXPECT_NE(read_text(out_ / "metrics.csv").find(name + ",model,steps,50"), std::string::npos);
 }
 
-// Found by tests/fuzz (fuzz_csv, tests/fuzz/regressions/fuzz_csv/): suite/csv.hpp promises that
+// Found by tests/fuzz (fuzz_csv, tests/fuzz/regressions/fuzz_csv/): tables/csv.hpp promises that
 // parse() reads back every row format_row() writes, but a first field starting with a UTF-8 byte
 // order mark was written unquoted, and on the first line of a file parse() dropped it as the BOM
 // (fixed: format_row now quotes such a field).

@@ -3,7 +3,7 @@
 // refused with one line naming them and what differs, nothing written.
 #include "cli_helpers.hpp"
 
-#include "suite/metrics.hpp"
+#include "runs/metrics.hpp"
 #include "tests/support/junit_reader.hpp"
 
 #include <algorithm>

@@ -1,11 +1,11 @@
 // Google Benchmark of the model's hot path: one force evaluation and one symplectic Euler step on
-// tramp bench's scene (suite/bench.hpp); second argument: 0 no ball, 1 the ball held pressed 5 cm
+// tramp bench's scene (studies/bench.hpp); second argument: 0 no ball, 1 the ball held pressed 5 cm
 // into the centre, 2 the ball held 5 m above the net (the contact search runs and finds nothing).
 // Run: build/release/tests/bench/force_kernel_benchmark
 #include "model/forces.hpp"
 #include "model/model_engine.hpp"
 #include "model/symplectic_euler.hpp"
-#include "suite/bench.hpp"
+#include "studies/bench.hpp"
 
 #include <benchmark/benchmark.h>
 

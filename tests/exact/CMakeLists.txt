@@ -2,4 +2,4 @@
 # the Newton solution (its residual under the model's own force evaluation), never by exact/.
 tramp_add_test(exact_unit_tests LABEL unit
   SOURCES equilibrium_test.cpp
-  LIBS tramp_exact tramp_model tramp_suite)
+  LIBS tramp_exact tramp_model tramp_validation)

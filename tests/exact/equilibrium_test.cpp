@@ -1,6 +1,6 @@
 #include "exact/equilibrium.hpp"
 #include "model/forces.hpp"
-#include "suite/static_problem.hpp"
+#include "runs/static_problem.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

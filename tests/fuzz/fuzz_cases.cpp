@@ -15,11 +15,11 @@
 #include "core/identifier.hpp"
 #include "model/integrator.hpp"
 #include "model/stability.hpp"
-#include "suite/case_table.hpp"
-#include "suite/checks.hpp"
-#include "suite/csv.hpp"
-#include "suite/output_paths.hpp"
-#include "suite/selection.hpp"
+#include "tables/case_table.hpp"
+#include "validation/checks.hpp"
+#include "tables/csv.hpp"
+#include "tables/output_paths.hpp"
+#include "validation/selection.hpp"
 
 #include "fuzz_support.hpp"
 
@@ -70,8 +70,8 @@ bool inside(const fs::path& path, const fs::path& out) {
     return !relative.empty() && relative.is_relative() && *relative.begin() != ".." && relative != ".";
 }
 
-// Every path a run, validate or sweep of case `c` on `engine` writes under OUT (suite/runner.cpp,
-// suite/vtk_frames.cpp, suite/sweep.cpp), must be inside OUT: joined naively, and by output_path.
+// Every path a run, validate or sweep of case `c` on `engine` writes under OUT (runs/runner.cpp,
+// runs/vtk_frames.cpp, studies/sweep.cpp), must be inside OUT: joined naively, and by output_path.
 void check_output_paths(const tramp::CaseSpec& c, const std::string& engine) {
     const fs::path out = folder() / "out";  // never created: the paths are only looked at
     const std::vector<std::vector<std::string>> written = {{c.name, engine, "ball.csv"},
@@ -101,7 +101,7 @@ void require_identifier(const std::string& name, const char* what) {
         bug(std::string(what) + " that is not an identifier accepted: " + *problem, name);
 }
 
-// What load_cases promises about every case it returns (suite/case_table.hpp, docs/tables.md).
+// What load_cases promises about every case it returns (tables/case_table.hpp, docs/tables.md).
 void check_library(const tramp::CaseLibrary& library, const std::vector<std::string>& selected) {
     std::set<std::string> names;
     std::set<std::string> folded;
@@ -136,7 +136,7 @@ void check_library(const tramp::CaseLibrary& library, const std::vector<std::str
         } catch (const std::invalid_argument& e) {
             bug("load_cases accepted an integrator make_integrator rejects", e.what());
         }
-        // The preflight of `tramp run` (suite/runner.cpp): a dt above the estimate is bad input.
+        // The preflight of `tramp run` (runs/runner.cpp): a dt above the estimate is bad input.
         try {
             tramp::require_stable_dt(c.scene, c.run.dt, c.run.duration, *integrator);
         } catch (const std::invalid_argument& e) {

@@ -1,16 +1,16 @@
-// fuzz_csv: arbitrary bytes into tramp::csv::parse (suite/csv.hpp), then every cell through
+// fuzz_csv: arbitrary bytes into tramp::csv::parse (tables/csv.hpp), then every cell through
 // parse_number and parse_integer. The only expected rejection is tramp::csv::Error with a one-line
 // message; anything else (a crash, another exception, a sanitizer report, a hang, a broken
 // invariant of the returned table) is a bug.
 //
-// Invariants checked on a table that parsed (all stated in suite/csv.hpp):
+// Invariants checked on a table that parsed (all stated in tables/csv.hpp):
 //   - every data row is exactly as wide as the header, and positions are 1-based;
 //   - column(name) finds every header name;
 //   - parse_number returns a finite value (the header promises "finite decimal number"), and
 //     format_number of it reads back as exactly the same double;
 //   - format_row of the header and rows reads back through parse as the same cell texts
 //     ("so that parse() reads back every row written").
-#include "suite/csv.hpp"
+#include "tables/csv.hpp"
 
 #include "fuzz_support.hpp"
 

@@ -7,7 +7,7 @@
 // Expected rejection: tramp::InputError with a one-line message naming the file. Anything else
 // (a crash, another exception, a sanitizer report, a hang) is a bug.
 #include "reports/run_data.hpp"
-#include "suite/case_table.hpp"
+#include "tables/case_table.hpp"
 
 #include "fuzz_support.hpp"
 

@@ -1,7 +1,7 @@
 #include "exact/equilibrium.hpp"
 #include "model/model_engine.hpp"
-#include "suite/relaxation.hpp"
-#include "suite/static_problem.hpp"
+#include "runs/relaxation.hpp"
+#include "runs/static_problem.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -6,10 +6,10 @@
 
 #include "core/observables.hpp"
 #include "exact/equilibrium.hpp"
-#include "suite/engine_factory.hpp"
-#include "suite/metrics.hpp"
-#include "suite/relaxation.hpp"
-#include "suite/static_problem.hpp"
+#include "runs/engine_factory.hpp"
+#include "runs/metrics.hpp"
+#include "runs/relaxation.hpp"
+#include "runs/static_problem.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

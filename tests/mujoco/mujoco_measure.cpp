@@ -1,18 +1,18 @@
 // The measurements behind mujoco/README.md. A tool, not a test: it prints tables and asserts
 // nothing about speed (the heavy runs, n = 71 loads 1.7 GB, take minutes). Run:
-//   build/release/tests/mujoco/mujoco_measure [--gtest_filter=MujocoMeasure.Cost]
+//   build/release/tests/mujoco/mujoco_measure [Cost]...
 // Cost is process CPU time (std::clock), less sensitive to other load than wall time.
 #include "mujoco/mujoco_engine.hpp"
 
 #include "core/observables.hpp"
 #include "exact/equilibrium.hpp"
-#include "suite/bench.hpp"
-#include "suite/metrics.hpp"
-#include "suite/relaxation.hpp"
-#include "suite/static_problem.hpp"
+#include "studies/bench.hpp"
+#include "runs/metrics.hpp"
+#include "runs/relaxation.hpp"
+#include "runs/static_problem.hpp"
 #include "tests/support/test_scenes.hpp"
 
-#include <gtest/gtest.h>
+#include "tests/support/measurements.hpp"
 
 #include <cstdio>
 #include <ctime>
@@ -60,7 +60,7 @@ Drop seed_drop(const std::string& integrator, double dt, const MujocoSettings& s
     return d;
 }
 
-TEST(MujocoMeasure, StaticMetricsAgainstExact) {
+void StaticMetricsAgainstExact() {
     RunSettings run;  // dt 1e-3, symplectic Euler
     auto relaxed = [&](const Scene& problem) {
         auto engine = make_mujoco_engine(problem, run);
@@ -87,7 +87,7 @@ TEST(MujocoMeasure, StaticMetricsAgainstExact) {
     }
 }
 
-TEST(MujocoMeasure, SeedDropApex) {
+void SeedDropApex() {
     std::printf(
         "seed drop: integrator, dt (s), apex_1 (m), rel. to 5.08743, contact_duration_1 (s), chatter, CPU (s)\n");
     auto row = [](const char* integrator, double dt, const MujocoSettings& settings = {}, const char* note = "") {
@@ -108,7 +108,7 @@ TEST(MujocoMeasure, SeedDropApex) {
 
 // node-steps per CPU second on tramp bench's scenes (the seed's 6 m square, spacing 6/(n − 1)):
 // no ball, and the ball held pressed 5 cm into the centre.
-TEST(MujocoMeasure, Cost) {
+void Cost() {
     std::printf(
         "n, spacing, integrator, ball, solver, load (s), mjData buffer (MB), stack (MB), node-steps/s, max stack used "
         "(MB)\n");
@@ -141,7 +141,7 @@ TEST(MujocoMeasure, Cost) {
     }
 }
 
-TEST(MujocoMeasure, SizeLimit) {
+void SizeLimit() {
     std::printf("n, spacing (m), DOFs, tendons, contact capacity, mjData buffer (GB), stack (GB), refused\n");
     for (int n : {7, 31, 41, 51, 61, 71, 73, 74, 75, 80}) {
         for (bool seed_spacing : {true, false}) {
@@ -157,3 +157,13 @@ TEST(MujocoMeasure, SizeLimit) {
 
 }  // namespace
 }  // namespace tramp
+
+int main(int argc, char** argv) {
+    return tramp::measure::run_measurements(argc, argv,
+                                            {
+                                                {"StaticMetricsAgainstExact", tramp::StaticMetricsAgainstExact},
+                                                {"SeedDropApex", tramp::SeedDropApex},
+                                                {"Cost", tramp::Cost},
+                                                {"SizeLimit", tramp::SizeLimit},
+                                            });
+}

@@ -1,18 +1,18 @@
 // The measurements behind BulletSettings' and BulletNativeSettings' defaults and the tables of
 // reference/README.md. A tool, not a test: it prints tables, asserts nothing and takes a few
-// minutes. Run all, or one table with --gtest_filter:
-//   build/release/tests/reference/bullet_measure [--gtest_filter=BulletMeasure.BounceStudy]
+// minutes. Run all, or the tables named:
+//   build/release/tests/reference/bullet_measure [BounceStudy]...
 // Cost is process CPU time (std::clock), less sensitive to other load than wall time.
 #include "reference/bullet_engine.hpp"
 
 #include "core/observables.hpp"
-#include "suite/case_table.hpp"
-#include "suite/convergence.hpp"
-#include "suite/engine_factory.hpp"
-#include "suite/metrics.hpp"
+#include "tables/case_table.hpp"
+#include "truth/convergence.hpp"
+#include "runs/engine_factory.hpp"
+#include "runs/metrics.hpp"
 #include "tests/support/test_scenes.hpp"
 
-#include <gtest/gtest.h>
+#include "tests/support/measurements.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -103,7 +103,7 @@ Bounce bounce(const EngineMaker& make, const Scene& scene, double dt, double dur
 }
 
 // apex_1 and contact_duration_1 of every engine over a range of dt (the last three halving),
-// each engine's Richardson extrapolation from its three finest steps (suite/convergence.hpp), and
+// each engine's Richardson extrapolation from its three finest steps (truth/convergence.hpp), and
 // apex_1's relative error against `converged`, the independent implementation's dt → 0 value
 // (docs/engines.md, issue 11).
 void bounce_table(const char* title, const Scene& scene, double duration, const std::vector<double>& dts,
@@ -133,7 +133,7 @@ void bounce_table(const char* title, const Scene& scene, double duration, const 
     }
 }
 
-TEST(BulletMeasure, BounceStudy) {
+void BounceStudy() {
     bounce_table("seed_drop (seed net, ball 1 kg r 2 m from z = 7 m)", seed_scene(true), 2.0,
                  {1e-3, 2e-4, 1e-4, 5e-5, 2.5e-5}, 5.08743);
     bounce_table("9×9 drop (spacing 0.75, node 0.08 kg, k 400, c 6; ball 0.7 kg r 1.2 m from z = 4 m, k_c 7e4)",
@@ -143,7 +143,7 @@ TEST(BulletMeasure, BounceStudy) {
 // Scenes nobody tuned (issue 11): n, spacing, masses, stiffness, damping, rest length, tilt and
 // ball drawn at random (fixed seed), the ball dropped a little off the plate's centre along its
 // normal. apex_1 and contact_duration_1 of the model and `bullet` at the same dt = 1e-4 s.
-TEST(BulletMeasure, UntunedScenes) {
+void UntunedScenes() {
     std::mt19937 random(11);
     auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
     std::printf(
@@ -182,7 +182,7 @@ TEST(BulletMeasure, UntunedScenes) {
 // How deep fixed nodes get into the ball (fraction of its radius), and when; for bullet_native
 // also the deepest free node. bullet_native runs with its pass-through guard at 99.9%, so the
 // run goes on past the pass-through.
-TEST(BulletMeasure, FixedNodeDepth) {
+void FixedNodeDepth() {
     BulletNativeSettings lax;
     lax.fixed_node_depth = 0.999;
     const std::vector<std::pair<const char*, EngineMaker>> engines = {
@@ -254,7 +254,7 @@ DropResult seed_drop(const BulletNativeSettings& settings) {
     return r;
 }
 
-TEST(BulletMeasure, SdfVoxelSize) {
+void SdfVoxelSize() {
     std::printf(
         "bullet_native seed drop: voxel (m), lateral kick (m/s), apex_1 (m), lowest z (m), drift at 3 s (m), CPU "
         "(s)\n");
@@ -282,7 +282,7 @@ TEST(BulletMeasure, SdfVoxelSize) {
     }
 }
 
-TEST(BulletMeasure, CollisionMargin) {
+void CollisionMargin() {
     std::printf("bullet_native seed drop: margin (m), apex_1 (m), lowest z (m)\n");
     for (double margin : {1e-2, 3e-3, 1e-3, 1e-4, 1e-5}) {
         BulletNativeSettings settings;
@@ -293,7 +293,7 @@ TEST(BulletMeasure, CollisionMargin) {
 }
 
 // CPU seconds per simulated second at dt = 1e-3 s, seed parameters and spacing 1 m.
-TEST(BulletMeasure, CostPerSimulatedSecond) {
+void CostPerSimulatedSecond() {
     std::printf("| engine | n | ball | CPU s per simulated s |\n| --- | --- | --- | --- |\n");
     for (const NamedEngine& e : all_engines()) {
         if (std::string(e.label) == "model") continue;
@@ -316,3 +316,15 @@ TEST(BulletMeasure, CostPerSimulatedSecond) {
 
 }  // namespace
 }  // namespace tramp
+
+int main(int argc, char** argv) {
+    return tramp::measure::run_measurements(argc, argv,
+                                            {
+                                                {"BounceStudy", tramp::BounceStudy},
+                                                {"UntunedScenes", tramp::UntunedScenes},
+                                                {"FixedNodeDepth", tramp::FixedNodeDepth},
+                                                {"SdfVoxelSize", tramp::SdfVoxelSize},
+                                                {"CollisionMargin", tramp::CollisionMargin},
+                                                {"CostPerSimulatedSecond", tramp::CostPerSimulatedSecond},
+                                            });
+}

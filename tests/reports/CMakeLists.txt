@@ -15,3 +15,8 @@ target_compile_definitions(reports_cli_tests PRIVATE TRAMP_EXE="$<TARGET_FILE:tr
 tramp_add_test(reports_browser_tests LABEL browser SOURCES browser_test.cpp LIBS tramp_reports)
 add_dependencies(reports_browser_tests tramp)
 target_compile_definitions(reports_browser_tests PRIVATE TRAMP_EXE="$<TARGET_FILE:tramp>")
+
+# The report's link graph holds no engine (docs/README.md): checked on CMake's graph of a scratch
+# configure of this source tree.
+add_test(NAME Reports.LinkGraphReachesNoEngine COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/link_graph_check ${PROJECT_SOURCE_DIR})
+set_tests_properties(Reports.LinkGraphReachesNoEngine PROPERTIES LABELS unit)

@@ -2,7 +2,7 @@
 // and bad usage exiting 2 with one line naming the problem.
 #include "process.hpp"
 #include "reports/svg.hpp"
-#include "suite/csv.hpp"
+#include "tables/csv.hpp"
 #include "xml_check.hpp"
 
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // (runs_stably: finite, and the energy never 10% above its start; the blow-up guard not tripped).
 #include "model/integrator.hpp"
 #include "model/stability.hpp"
-#include "suite/stability_map.hpp"
+#include "studies/stability_map.hpp"
 #include "tests/support/check_rows.hpp"
 
 #include <gtest/gtest.h>

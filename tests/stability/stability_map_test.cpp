@@ -1,6 +1,6 @@
 #include "model/integrator.hpp"
-#include "suite/case_table.hpp"
-#include "suite/stability_map.hpp"
+#include "tables/case_table.hpp"
+#include "studies/stability_map.hpp"
 
 #include <gtest/gtest.h>
 

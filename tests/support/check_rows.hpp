@@ -1,11 +1,11 @@
-// The rows of cases/checks.csv as tests, judged as `tramp validate` judges them (suite/validation):
+// The rows of cases/checks.csv as tests, judged as `tramp validate` judges them (validation/validation):
 // `ctest -L validation` takes the rows of the ordinary cases, `ctest -L stability` those of the
 // cases tagged hard. Within one test process a case's jobs run once.
 #pragma once
 
-#include "suite/case_table.hpp"
-#include "suite/checks.hpp"
-#include "suite/validation.hpp"
+#include "tables/case_table.hpp"
+#include "validation/checks.hpp"
+#include "validation/validation.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // junit.xml read by a real XML parser (libxml2) and validated against the common JUnit schema
-// (tests/support/junit.xsd), for the tests of suite/junit and of `tramp validate` / `tramp merge`.
+// (tests/support/junit.xsd), for the tests of validation/junit and of `tramp validate` / `tramp merge`.
 #pragma once
 
 #include <libxml/parser.h>

@@ -1,110 +1,98 @@
-// Every row of cases/checks.csv on an ordinary case is its own test, so `ctest -L validation` names
-// each check (the rows of the cases tagged hard run under `ctest -L stability`,
-// tests/stability/hard_cases_test.cpp). The engines and the converged truth ran once, in the
-// validation_run fixture; each test reads their values from its metrics.csv (exact to the bit:
-// numbers are written as the shortest text that reads back as the same double) and judges its row
-// as `tramp validate` does. A job that failed there fails its case's NoJobFailed test.
-#include "suite/case_table.hpp"
-#include "suite/checks.hpp"
-#include "suite/csv.hpp"
-#include "suite/horizon.hpp"
-#include "suite/output_paths.hpp"
-#include "suite/runner.hpp"
-#include "suite/truth.hpp"
-#include "tests/validation/validation_run.hpp"
+// How one check is judged (validation/checks.hpp): the edges of the comparison, and blessing.
+#include "validation/checks.hpp"
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <map>
+#include <cmath>
+#include <limits>
 
 namespace tramp {
 namespace {
 
-const std::filesystem::path& kCases = kValidationCases;
-
-const CaseLibrary& library() {
-    static const CaseLibrary cases = load_cases(kCases);
-    return cases;
+CheckSpec check(CheckKind kind, double tolerance) {
+    // Built in one aggregate: member-wise string assignment trips GCC 12's -Wrestrict false positive.
+    return CheckSpec{"a", "apex_1", "exact", "model", tolerance, kind, 0, std::nullopt};
 }
 
-std::vector<CheckSpec> all_checks() { return load_checks(kCases / "checks.csv", library()); }
-
-// The rows of the cases not tagged hard.
-std::vector<CheckSpec> ordinary_checks() {
-    std::vector<CheckSpec> rows;
-    for (const auto& c : all_checks())
-        if (!library().find(c.case_name).has_tag("hard")) rows.push_back(c);
-    return rows;
+EngineResult result(const std::string& engine, Metrics metrics) {
+    EngineResult r;
+    r.case_name = "a";
+    r.engine = engine;
+    r.metrics = std::move(metrics);
+    return r;
 }
 
-// The fixture's results of one case, engine `converged` among them.
-std::vector<EngineResult> results_for(const std::string& case_name) {
-    static const std::map<std::pair<std::string, std::string>, Metrics> values = [] {
-        std::map<std::pair<std::string, std::string>, Metrics> v;
-        const csv::Table table = csv::read_file(output_path(kValidationRun, {"metrics.csv"}));
-        for (const auto& row : table.rows)
-            v[{row.cells.at(0).text, row.cells.at(1).text}].push_back(
-                {row.cells.at(2).text, csv::parse_number(row.cells.at(3), table.file, "value")});
-        return v;
-    }();
-    std::vector<EngineResult> results;
-    for (const auto& [key, metrics] : values)
-        if (key.first == case_name) {
-            EngineResult r;
-            r.case_name = key.first;
-            r.engine = key.second;
-            r.metrics = metrics;
-            results.push_back(std::move(r));
-        }
-    return results;
+std::vector<EngineResult> results(double reference, double candidate) {
+    return {result("exact", {{"apex_1", reference}}), result("model", {{"apex_1", candidate}})};
 }
 
-// The case's truth, from the fixture's cache (computed there, once, only if the fixture did not run).
-std::vector<CaseTruth> truth_for(const std::string& case_name) {
-    const CaseSpec& spec = library().find(case_name);
-    return case_truths(cases_needing_truth({&spec}, all_checks()), output_path(kValidationRun, {"converged"}), 1);
+TEST(EvaluateCheck, RelativeDifferenceIsOverTheReferenceMagnitude) {
+    const CheckResult r = evaluate_check(check(CheckKind::rel, 0.01), results(-2.0, -2.03), {});
+    EXPECT_NEAR(r.difference, 0.015, 1e-15);
+    EXPECT_FALSE(r.passed());
+    EXPECT_EQ(r.status, CheckStatus::fail);
 }
 
-class Check : public ::testing::TestWithParam<CheckSpec> {};
-
-TEST_P(Check, Holds) {
-    const CheckSpec& check = GetParam();
-    CheckResult r = evaluate_check(check, results_for(check.case_name), load_baseline(kCases / "baseline.csv"));
-    apply_horizon(r, truth_for(check.case_name));  // a check past the horizon fails as UNPREDICTABLE
-    EXPECT_TRUE(r.passed()) << format_check_line(r) << "\n  (cases/checks.csv line " << check.line << ")";
+TEST(EvaluateCheck, RelativeToAZeroReferenceOnlyAnEqualCandidatePasses) {
+    const CheckResult equal = evaluate_check(check(CheckKind::rel, 1e-9), results(0.0, 0.0), {});
+    EXPECT_TRUE(equal.passed());
+    EXPECT_EQ(equal.difference, 0.0);
+    const CheckResult tiny = evaluate_check(check(CheckKind::rel, 1e-9), results(0.0, 1e-300), {});
+    EXPECT_FALSE(tiny.passed());
+    EXPECT_TRUE(std::isinf(tiny.difference));
 }
 
-std::string test_name(const ::testing::TestParamInfo<CheckSpec>& info) {
-    std::string name = info.param.id();
-    for (char& c : name)
-        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-    return name;
+TEST(EvaluateCheck, NanNeverPasses) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_FALSE(evaluate_check(check(CheckKind::abs, 1e300), results(1.0, nan), {}).passed());
+    EXPECT_FALSE(evaluate_check(check(CheckKind::abs, 1e300), results(nan, 1.0), {}).passed());
+    EXPECT_FALSE(evaluate_check(check(CheckKind::rel, 1e300), results(nan, nan), {}).passed());
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, Check, ::testing::ValuesIn(ordinary_checks()), test_name);
-
-// The fixture's failures.csv, as validate writes it: a failed job fails validation even where no
-// check reads the stage that failed.
-class CaseJobs : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(CaseJobs, NoJobFailed) {
-    const csv::Table failures = csv::read_file(output_path(kValidationRun, {"failures.csv"}));
-    for (const auto& row : failures.rows)
-        if (row.cells.at(0).text == GetParam())
-            ADD_FAILURE() << row.cells.at(1).text << " " << row.cells.at(2).text << " at t = " << row.cells.at(3).text
-                          << " s: " << row.cells.at(4).text;
+TEST(EvaluateCheck, AValueThatWasNotProducedIsMissingAndFails) {
+    auto only_reference = results(1.0, 1.0);
+    only_reference[1].metrics.clear();
+    const CheckResult r = evaluate_check(check(CheckKind::abs, 1.0), only_reference, {});
+    EXPECT_EQ(r.status, CheckStatus::missing);
+    EXPECT_FALSE(r.passed());
+    EXPECT_FALSE(r.candidate_value.has_value());
 }
 
-std::vector<std::string> ordinary_cases() {
-    std::vector<std::string> names;
-    for (const auto& c : ordinary_checks())
-        if (std::find(names.begin(), names.end(), c.case_name) == names.end()) names.push_back(c.case_name);
-    return names;
+// An engine that cannot represent the case (EngineResult::unsupported, from engine_refusal) judges
+// nothing and fails nothing: a check that reads it, as candidate or as reference, is SKIPPED with
+// the engine's own reason, even where the other value exists.
+TEST(EvaluateCheck, AnEngineThatCannotRunTheCaseSkipsEveryCheckThatReadsIt) {
+    for (const std::size_t refused : {std::size_t{0}, std::size_t{1}}) {
+        auto r = results(1.0, 1.0);
+        r[refused].metrics.clear();
+        r[refused].unsupported = "too many bodies";
+        const CheckResult c = evaluate_check(check(CheckKind::abs, 1.0), r, {});
+        EXPECT_EQ(c.status, CheckStatus::skipped);
+        EXPECT_EQ(c.reason, r[refused].engine + " cannot run this case: too many bodies");
+        EXPECT_FALSE(c.passed());
+        EXPECT_EQ(format_check_line(c).rfind("SKIPPED  a  apex_1  exact -> model", 0), 0u) << format_check_line(c);
+    }
 }
 
-INSTANTIATE_TEST_SUITE_P(Table, CaseJobs, ::testing::ValuesIn(ordinary_cases()),
-                         [](const auto& info) { return info.param; });
+TEST(EvaluateCheck, BaselineReferenceIsTheBlessedValueOfTheCandidate) {
+    CheckSpec c = check(CheckKind::abs, 1e-12);
+    c.reference = "baseline";
+    const Baseline blessed = {{{"a", "model", "apex_1"}, 5.0}};
+    EXPECT_TRUE(evaluate_check(c, results(0.0, 5.0), blessed).passed());
+    EXPECT_FALSE(evaluate_check(c, results(0.0, 5.0 + 1e-9), blessed).passed());
+    EXPECT_EQ(evaluate_check(c, results(0.0, 5.0), {}).status, CheckStatus::missing);  // nothing blessed yet
+}
+
+TEST(Bless, ReplacesTheRunsMetricsDropsStaleOnesAndNeverAMachineCost) {
+    Baseline baseline = {{{"a", "model", "apex_2"}, 1.0},  // no longer produced: dropped
+                         {{"b", "model", "apex_1"}, 7.0}};  // another case: kept
+    bless(baseline, {result("model", {{"apex_1", 2.0}, {"cpu_seconds", 0.5}, {"observe_seconds", 0.2}})});
+    EXPECT_EQ(baseline.size(), 2u);
+    EXPECT_EQ(baseline.at({"a", "model", "apex_1"}), 2.0);
+    EXPECT_EQ(baseline.at({"b", "model", "apex_1"}), 7.0);
+    EXPECT_FALSE(baseline.count({"a", "model", "cpu_seconds"}));
+    EXPECT_FALSE(baseline.count({"a", "model", "observe_seconds"}));
+}
 
 }  // namespace
 }  // namespace tramp

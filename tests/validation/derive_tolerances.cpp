@@ -1,5 +1,5 @@
 // The measurements behind the tolerances of cases/checks.csv against `converged` (cases/README.md;
-// the rule is suite/derived_tolerance.hpp). A tool, not a test: it prints, per case and engine,
+// the rule is truth/derived_tolerance.hpp). A tool, not a test: it prints, per case and engine,
 // every predictable metric of the converged truth, the engine's value at the case's dt, its own
 // ladder, its scheme's order p, the discretisation error estimated from them,
 //
@@ -16,12 +16,12 @@
 //
 // Without cases: every case of cases/cases.csv with a ball that a check names; without --engine:
 // each case's engines column (dynamic engines only).
-#include "suite/case_table.hpp"
-#include "suite/checks.hpp"
-#include "suite/derived_tolerance.hpp"
-#include "suite/output_paths.hpp"
-#include "suite/parallel.hpp"
-#include "suite/truth.hpp"
+#include "tables/case_table.hpp"
+#include "validation/checks.hpp"
+#include "truth/derived_tolerance.hpp"
+#include "tables/output_paths.hpp"
+#include "runs/parallel.hpp"
+#include "truth/truth.hpp"
 #include "tests/validation/validation_run.hpp"
 
 #include <algorithm>

@@ -1,0 +1,26 @@
+# Running cases (docs/cli.md `tramp run`): the engine factory (the one library that knows every
+# engine), the runner and its stages, relaxation, static problems, the streaming metrics, ball.csv,
+# VTK frames, the output budget, run info.
+add_library(tramp_runs
+  engine_factory.cpp
+  metrics.cpp
+  relaxation.cpp
+  static_problem.cpp
+  loop_cost.cpp
+  ball_csv.cpp
+  output_budget.cpp
+  vtk_frames.cpp
+  parallel.cpp
+  runner.cpp
+  run_info.cpp
+)
+target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
+target_compile_definitions(tramp_runs PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TRAMP_WITH_BULLET)
+  target_link_libraries(tramp_runs PUBLIC tramp_reference)
+  target_compile_definitions(tramp_runs PRIVATE TRAMP_WITH_BULLET)
+endif()
+if(TRAMP_WITH_MUJOCO)
+  target_link_libraries(tramp_runs PUBLIC tramp_mujoco)
+  target_compile_definitions(tramp_runs PRIVATE TRAMP_WITH_MUJOCO)
+endif()

@@ -1,0 +1,105 @@
+#include "runs/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tramp {
+
+std::optional<double> find_metric(const Metrics& metrics, const std::string& name) {
+    for (const auto& m : metrics)
+        if (m.name == name) return m.value;
+    return std::nullopt;
+}
+
+bool is_machine_cost(const std::string& metric) { return metric == "cpu_seconds" || metric == "observe_seconds"; }
+
+std::string stage_of(const std::string& metric) {
+    if (metric == "rest_sag") return "rest";
+    if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
+    if (metric == "refused") return "start";
+    return "dynamic";
+}
+
+std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight) {
+    return contact_phases(
+        trajectory.size(), [&](std::size_t i) { return trajectory[i].time; },
+        [&](std::size_t i) { return trajectory[i].contacts > 0; }, min_flight);
+}
+
+void MetricsAccumulator::take(const Phase& p) {
+    if (p.contact) {
+        ++contacts_;
+        phase_metrics_.push_back({"touch_" + std::to_string(contacts_), double(touch_)});
+        // A closed contact phase ends at the first sample of the real flight after it.
+        if (!p.open)
+            phase_metrics_.push_back(
+                {"contact_duration_" + std::to_string(contacts_), flight_begin_time_ - contact_begin_time_});
+        return;
+    }
+    // An open flight counts only once the ball is already descending: its apex is behind it.
+    if (p.open && !(last_vz_ < 0)) return;
+    phase_metrics_.push_back({"apex_" + std::to_string(++flights_), flight_top_});
+}
+
+void MetricsAccumulator::add(const Sample& s) {
+    if (!any_sample_) {
+        any_sample_ = true;
+        initial_energy_ = s.energy;
+        energy_gain_ = -INFINITY;
+    }
+    if (initial_energy_ != 0)
+        energy_gain_ = std::max(energy_gain_, (s.energy - initial_energy_) / std::abs(initial_energy_));
+    if (s.behind_net && s.contacts == 0) passed_through_ = true;
+    most_contacts_ = std::max(most_contacts_, s.contacts);
+    last_vz_ = s.velocity.z();
+
+    final_.clear();
+    const PhaseTracker::Start start = tracker_.add(s.phase_time(), s.contacts > 0, final_);
+    for (const Phase& p : final_) take(p);  // before this sample starts anything: it is not theirs
+    switch (start) {
+        case PhaseTracker::Start::contact_phase:
+            contact_begin_time_ = s.phase_time();
+            touch_ = s.first_trampoline;
+            break;
+        case PhaseTracker::Start::flight:
+            flight_begin_time_ = s.phase_time();
+            flight_top_ = std::max(-double(INFINITY), s.position.z());  // as a max from −∞: a NaN z stays out
+            break;
+        case PhaseTracker::Start::nothing:
+            flight_top_ = std::max(flight_top_, s.position.z());  // harmless outside a flight: reset at its start
+            break;
+    }
+}
+
+Metrics MetricsAccumulator::finish() {
+    final_.clear();
+    tracker_.finish(final_);
+    for (const Phase& p : final_) take(p);
+    Metrics metrics = std::move(phase_metrics_);
+    if (any_sample_ && initial_energy_ != 0) metrics.push_back({"max_energy_gain", energy_gain_});
+    std::stable_sort(metrics.begin(), metrics.end(), [](const Metric& a, const Metric& b) {
+        auto family = [](const std::string& n) { return n.substr(0, n.rfind('_')); };
+        return family(a.name) < family(b.name);
+    });
+    return metrics;
+}
+
+namespace {
+
+MetricsAccumulator accumulated(const Trajectory& trajectory, double min_flight = kMinFlight) {
+    MetricsAccumulator a(min_flight);
+    for (const Sample& s : trajectory) a.add(s);
+    return a;
+}
+
+}  // namespace
+
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) {
+    return accumulated(trajectory, min_flight).finish();
+}
+
+Metric passage_metric(const Trajectory& trajectory) { return accumulated(trajectory).passage(); }
+
+Metric contact_extent_metric(const Trajectory& trajectory) { return accumulated(trajectory).contact_extent(); }
+
+}  // namespace tramp

@@ -1,0 +1,81 @@
+// Metric definitions of docs/metrics.md, computed from a recorded trajectory or a static solution, so
+// every engine is measured by the same code.
+#pragma once
+
+#include "core/contact_phases.hpp"
+#include "runs/trajectory.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+struct Metric {
+    std::string name;
+    double value = 0;
+};
+using Metrics = std::vector<Metric>;
+
+std::optional<double> find_metric(const Metrics& metrics, const std::string& name);
+
+// The cost metrics `cpu_seconds` and `observe_seconds` (runs/loop_cost.hpp): CPU time on the
+// machine and under the load that ran the job, which no other run reproduces, so they are never
+// blessed into the baseline. The one place that says which metrics are costs.
+bool is_machine_cost(const std::string& metric);
+
+// The stage of a job (runs/runner.hpp) that produces a metric: `rest` (rest_sag), `loaded`
+// (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
+std::string stage_of(const std::string& metric);
+
+// The dynamic metrics of docs/metrics.md — apex_k, contact_duration_k, touch_k, max_energy_gain,
+// passed_through, max_contacts — computed online: fed every sample of a run in order, in constant
+// memory (a phase's figures are kept only until it is final). This is their one implementation:
+// the functions over a recorded trajectory below feed it.
+class MetricsAccumulator {
+public:
+    explicit MetricsAccumulator(double min_flight = kMinFlight) : tracker_(min_flight) {}
+    void add(const Sample& s);
+    // After the last sample, once: apex_k, contact_duration_k, touch_k and max_energy_gain.
+    Metrics finish();
+    Metric passage() const { return {"passed_through", passed_through_ ? 1.0 : 0.0}; }
+    Metric contact_extent() const { return {"max_contacts", static_cast<double>(most_contacts_)}; }
+
+private:
+    void take(const Phase& p);
+
+    PhaseTracker tracker_;
+    std::vector<Phase> final_;  // phases made final by the last sample (at most 2)
+    Metrics phase_metrics_;
+    int contacts_ = 0, flights_ = 0;
+    double contact_begin_time_ = 0, flight_begin_time_ = 0;  // s
+    int touch_ = -1;  // first_trampoline at the contact phase's first sample
+    double flight_top_ = 0;  // highest z since the flight began (m)
+    bool any_sample_ = false;
+    double initial_energy_ = 0, energy_gain_ = 0;
+    double last_vz_ = 0;
+    bool passed_through_ = false;
+    int most_contacts_ = 0;
+};
+
+// core/contact_phases.hpp's phases of a recorded trajectory.
+std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight = kMinFlight);
+
+// apex_k, contact_duration_k, touch_k and max_energy_gain.
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight = kMinFlight);
+
+}  // namespace tramp
+
+namespace tramp {
+
+// `passed_through` (1 or 0) for a run with a ball: at some sample the ball was behind a net
+// (Sample::behind_net: below the cell it is over) and touching no node — it went through (a heavy
+// ball punching through, a small ball slipping between nodes) rather than being held or thrown
+// back. A ball deep in a sagging net stays in front of its cell and does not count.
+Metric passage_metric(const Trajectory& trajectory);
+
+// `max_contacts` for a run with a ball: the most nodes in contact at one sample. A contact that
+// stays local touches a few nodes around the impact however fine the net (hard_fine).
+Metric contact_extent_metric(const Trajectory& trajectory);
+
+}  // namespace tramp

@@ -1,0 +1,29 @@
+// What a run will write, estimated before anything runs: a duration whose files cannot fit is
+// refused with the estimate (issue 16), instead of a disk filling half-way through the run.
+#pragma once
+
+#include "runs/runner.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace tramp {
+
+// Upper bounds per row and per node (bytes), from the writers' formats: a ball.csv row is 9
+// numbers of at most 24 characters (csv::format_number's 17 digits, sign, point, exponent) and
+// their separators; a VTK frame holds each node's 3 coordinates and its two links to the next
+// nodes; a snapshot row 8 such numbers.
+inline constexpr std::uintmax_t kBallRowBytes = 9 * 25;
+inline constexpr std::uintmax_t kFrameNodeBytes = 3 * 25 + 2 * 24;
+inline constexpr std::uintmax_t kSnapshotRowBytes = 8 * 25;
+
+// The bytes the dynamic runs of `jobs` write under OUT (ball.csv, snapshots, frames every
+// `frame_stride`-th step, 0 for none). Static stages and metrics.csv are a few kilobytes.
+std::uintmax_t estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride);
+
+// InputError "<out>: the runs would write about <X> GB (<jobs> dynamic runs), more than the <Y> GB
+// free there; shorten duration or drop --frames" when `bytes` exceed the space available at `out`.
+void require_room_for(const std::filesystem::path& out, std::uintmax_t bytes, std::size_t jobs);
+
+}  // namespace tramp

@@ -1,0 +1,102 @@
+#include "runs/run_info.hpp"
+
+#include "tables/csv.hpp"
+#include "tables/output_paths.hpp"
+#include "tables/text_hash.hpp"
+#ifdef TRAMP_WITH_BULLET
+#include "reference/bullet_engine.hpp"
+#endif
+#ifdef TRAMP_WITH_MUJOCO
+#include "mujoco/mujoco_engine.hpp"
+#endif
+
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+
+namespace tramp {
+
+namespace {
+
+std::string git_describe() {
+    const std::string command = "git -C \"" TRAMP_SOURCE_DIR "\" describe --always --dirty --abbrev=12 2>/dev/null";
+    std::FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return "unknown";
+    std::array<char, 128> buffer{};
+    std::string text;
+    while (std::fgets(buffer.data(), buffer.size(), pipe)) text += buffer.data();
+    const int status = pclose(pipe);
+    while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+    return status == 0 && !text.empty() ? text : "unknown";
+}
+
+std::string utc_now() {
+    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char text[32];
+    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return text;
+}
+
+}  // namespace
+
+RunInfo current_run_info(const std::string& command, const std::vector<Override>& overrides) {
+#ifdef TRAMP_WITH_BULLET
+    const std::string bullet = bullet_version();
+#else
+    const std::string bullet = "none";
+#endif
+#ifdef TRAMP_WITH_MUJOCO
+    const std::string mujoco = mujoco_version();
+#else
+    const std::string mujoco = "none";
+#endif
+    return {command, utc_now(), git_describe(), bullet, mujoco, overrides_text(overrides)};
+}
+
+std::string overrides_text(const std::vector<Override>& overrides) {
+    std::map<std::string, std::string> last;
+    for (const auto& o : overrides) last[o.key] = o.value;
+    std::string text;
+    for (const auto& [key, value] : last) text += (text.empty() ? "" : ";") + key + "=" + value;
+    return text;
+}
+
+std::string case_tables_hash(const std::filesystem::path& cases_dir) {
+    std::string all;
+    for (const char* table : kCaseTableFiles) {
+        const auto path = cases_dir / table;
+        if (!std::filesystem::exists(path)) continue;
+        std::ifstream in(path, std::ios::binary);
+        std::ostringstream content;
+        content << in.rdbuf();
+        if (!in && !in.eof()) throw InputError(path.string() + ": cannot read");
+        // Name and length first, so no two different sets of tables concatenate to the same text.
+        all += std::string(table) + '\0' + std::to_string(content.str().size()) + '\0' + content.str();
+    }
+    return hash_text(all);
+}
+
+void write_run_info(const std::filesystem::path& out, const RunInfo& info, const std::filesystem::path& cases_dir) {
+    csv::write_file_atomic(output_path(out, {"run_info.csv"}), {"key", "value"},
+                           {{"command", info.command},
+                            {"date_utc", info.date_utc},
+                            {"git_commit", info.git_commit},
+                            {"bullet_version", info.bullet_version},
+                            {"mujoco_version", info.mujoco_version},
+                            {"case_tables", case_tables_hash(cases_dir)},
+                            {"overrides", info.overrides}});
+    std::filesystem::create_directories(output_path(out, {"cases"}));
+    for (const char* table : kCaseTableFiles) {
+        const auto source = cases_dir / table;
+        if (!std::filesystem::exists(source)) continue;
+        std::filesystem::copy_file(source, output_path(out, {"cases", table}),
+                                   std::filesystem::copy_options::overwrite_existing);
+    }
+}
+
+}  // namespace tramp

@@ -1,0 +1,364 @@
+#include "runs/runner.hpp"
+
+#include "exact/equilibrium.hpp"
+#include "model/integrator.hpp"
+#include "runs/relaxation.hpp"
+#include "model/stability.hpp"
+#include "runs/static_problem.hpp"
+#include "runs/ball_csv.hpp"
+#include "tables/csv.hpp"
+#include "runs/engine_factory.hpp"
+#include "runs/loop_cost.hpp"
+#include "tables/output_paths.hpp"
+#include "runs/parallel.hpp"
+#include "runs/vtk_frames.hpp"
+
+#include "model/model_engine.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+namespace tramp {
+
+namespace {
+
+// Relaxation stops at 1e-9 m/s (docs/metrics.md); a budget of node-steps keeps a case that never
+// settles (or a very fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps,
+// and 5e8 node-steps (a few seconds of CPU).
+long relaxation_budget(const Scene& problem) {
+    return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
+}
+
+}  // namespace
+
+// The passage test counts only a ball that touches no node, so it is not made while one does
+// (docs/metrics.md, passed_through).
+Sample sample_of(const Engine& engine, bool energy_and_passage) {
+    const State& s = engine.state();
+    const ContactCount contacts = engine.contacts();
+    Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
+    sample.contact_change_time = engine.contact_change_time();
+    if (!energy_and_passage) return sample;
+    sample.energy = energy(engine.scene(), s, contacts.nodes).total();
+    sample.behind_net = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
+    return sample;
+}
+
+namespace {
+
+// A stage that threw while it ran: a blow-up names its time.
+void record_exception(const std::string& stage, const std::exception& e, double time, EngineResult& result) {
+    const auto* blow_up = dynamic_cast<const SimulationError*>(&e);
+    result.failures.push_back({stage, blow_up ? blow_up->time() : time, e.what()});
+}
+
+// The engine for one stage; a failure at `start` (stated once for the job) when it cannot be built.
+std::unique_ptr<Engine> build_engine(const std::string& engine_name, const Scene& scene, const RunSettings& run,
+                                     const char* what, EngineResult& result) {
+    try {
+        return make_engine(engine_name, scene, run);
+    } catch (const StabilityRefusal& e) {
+        result.notes.push_back(std::string(what) + ": not computed: " + e.what());
+    } catch (const std::exception& e) {
+        result.failures.push_back({"start", 0.0, e.what()});
+    }
+    return nullptr;
+}
+
+bool failed_to_start(const EngineResult& result) {
+    return !result.failures.empty() && result.failures.front().stage == "start";
+}
+
+void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, const Stages& stages,
+                                  EngineResult& result) {
+    auto relaxed = [&](const Scene& problem, const std::string& stage,
+                       const char* what) -> std::optional<StaticMeasures> {
+        if (failed_to_start(result)) return std::nullopt;
+        auto engine = build_engine(engine_name, problem, c.run, what, result);
+        if (!engine) return std::nullopt;
+        try {
+            const RelaxationResult r = relax(*engine, relaxation_budget(problem));
+            const double time = engine->state().time;
+            if (r.diverged) {
+                std::ostringstream message;
+                message << "at t = " << time
+                        << " s the relaxation blew up (a speed went non-finite or the energy ran away after " << r.steps
+                        << " steps)";
+                result.failures.push_back({stage, time, message.str()});
+                return std::nullopt;
+            }
+            if (r.ball_left_the_net) {
+                result.notes.push_back(std::string(what) +
+                                       ": no resting state, the ball left the net during relaxation");
+                return std::nullopt;
+            }
+            if (!r.converged) {
+                std::ostringstream message;
+                message << "relaxation did not settle below 1e-9 m/s in " << r.steps << " steps (t = " << time
+                        << " s, last speed " << r.max_speed << " m/s)";
+                result.failures.push_back({stage, time, message.str()});
+                return std::nullopt;
+            }
+            return measure_static(problem, engine->state());
+        } catch (const std::exception& e) {
+            record_exception(stage, e, engine->state().time, result);
+            return std::nullopt;
+        }
+    };
+    if (stages.rest)
+        if (auto rest = relaxed(rest_problem(c.scene), "rest", "rest_sag"))
+            result.metrics.push_back({"rest_sag", rest->sag});
+    if (!stages.loaded) return;
+    std::string why;
+    if (const auto loaded = loaded_problem(c.scene, &why)) {
+        if (auto m = relaxed(*loaded, "loaded", "loaded_sag, ball_rest_z")) {
+            result.metrics.push_back({"loaded_sag", m->sag});
+            result.metrics.push_back({"ball_rest_z", m->ball_height});
+        }
+    } else if (c.scene.ball) {
+        result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
+    }
+}
+
+void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult& result) {
+    auto solved = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
+        const EquilibriumResult r = solve_equilibrium(problem);
+        if (!r.converged) {
+            result.notes.push_back(std::string(what) + ": Newton did not converge: " + r.failure);
+            return std::nullopt;
+        }
+        return measure_static(problem, r.state);
+    };
+    if (stages.rest)
+        if (auto rest = solved(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+    if (!stages.loaded) return;
+    std::string why;
+    if (const auto loaded = loaded_problem(c.scene, &why)) {
+        if (auto m = solved(*loaded, "loaded_sag")) {
+            result.metrics.push_back({"loaded_sag", m->sag});
+            result.metrics.push_back({"ball_rest_z", m->ball_height});
+        }
+    } else if (c.scene.ball) {
+        result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
+    }
+}
+
+// Snapshots are for pictures: nets up to this many nodes in all (a 141×141 net).
+constexpr int kSnapshotNodeLimit = 20000;
+
+void dynamic_run(const CaseSpec& c, const std::string& engine_name, const RecordOptions& record, EngineResult& result) {
+    if (failed_to_start(result)) return;
+    auto engine = build_engine(engine_name, c.scene, c.run, "dynamic metrics", result);
+    if (!engine) return;
+    const long steps = std::lround(c.run.duration / c.run.dt);
+    std::optional<FrameWriter> frames;
+    if (record.frame_stride > 0) frames.emplace(output_path(record.out, {c.name, engine_name, "frames"}), c.scene);
+    const bool snapshots = c.scene.total_nodes() <= kSnapshotNodeLimit;
+    // cpu_seconds is the integration alone, observe_seconds the observables and the metrics made
+    // of them as the run goes; ball.csv rows and the pictures are neither (runs/loop_cost.hpp).
+    LoopCost cost;
+    auto record_state = [&](long k) {
+        const bool frame = frames && k % record.frame_stride == 0;
+        const bool snapshot = snapshots && (k == 0 || (k * 4) / steps != ((k - 1) * 4) / steps);
+        if (!frame && !snapshot) return;
+        cost.pause();
+        if (frame) frames->write(engine->state());
+        if (snapshot)
+            result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
+        cost.resume();
+    };
+    // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
+    // as the samples come.
+    MetricsAccumulator metrics;
+    std::optional<BallCsvWriter> ball_csv;
+    if (!record.out.empty())
+        ball_csv.emplace(output_path(record.out, {c.name, engine_name, "ball.csv"}), ball_csv_stride(c.run.dt));
+    auto take = [&](const Sample& s) {
+        metrics.add(s);
+        cost.end_part(LoopPart::observation);
+        if (ball_csv) ball_csv->add(s);
+        ++result.samples;
+        cost.end_part(LoopPart::recording);
+    };
+    cost.start();
+    take(sample_of(*engine));
+    record_state(0);
+    try {
+        for (long k = 1; k <= steps; ++k) {
+            cost.begin_step(k);
+            engine->step();
+            cost.end_part(LoopPart::integration);
+            take(sample_of(*engine));
+            record_state(k);
+        }
+    } catch (const std::exception& e) {
+        // ball.csv up to the last finite sample stays, to be looked at; no metric is made of the run.
+        if (frames) frames->finish();
+        if (ball_csv) ball_csv->commit();
+        record_exception("dynamic", e, engine->state().time, result);
+        return;
+    }
+    cost.stop();
+    if (frames) frames->finish();
+    if (ball_csv) ball_csv->commit();
+    for (const Metric& m : metrics.finish()) result.metrics.push_back(m);
+    if (c.scene.ball) {
+        result.metrics.push_back(metrics.passage());
+        result.metrics.push_back(metrics.contact_extent());
+    }
+    result.metrics.push_back({"steps", static_cast<double>(steps)});
+    result.metrics.push_back({"cpu_seconds", cost.seconds(LoopPart::integration)});
+    result.metrics.push_back({"observe_seconds", cost.seconds(LoopPart::observation)});
+}
+
+}  // namespace
+
+std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
+    if (forced.empty()) return c.engines;
+    // `--engine model --engine model` would run the pair twice and write its rows twice.
+    std::vector<std::string> once;
+    for (const auto& e : forced)
+        if (std::find(once.begin(), once.end(), e) == once.end()) once.push_back(e);
+    return once;
+}
+
+void preflight(const CaseSpec& c, const std::string& engine) {
+    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
+        throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
+    if (engine != "model") return;
+    const auto integrator = make_integrator(c.run.integrator);
+    try {
+        require_stable_dt(c.scene, c.run.dt, c.run.duration, *integrator);
+    } catch (const std::invalid_argument& e) {
+        throw InputError("case '" + c.name + "': " + e.what());
+    }
+}
+
+EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record,
+                        const Stages& stages) {
+    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
+    if (!result.unsupported.empty()) return result;
+    if (engine == "exact") {
+        try {
+            static_metrics_exact(c, stages, result);
+        } catch (const std::exception& e) {
+            result.failures.push_back({"start", 0.0, e.what()});
+        }
+        return result;
+    }
+    // The model refuses a dt above its estimate before any stage runs: the job's one result.
+    if (engine == "model") {
+        try {
+            require_stable_dt(c.scene, c.run.dt, c.run.duration, *make_integrator(c.run.integrator));
+        } catch (const StabilityRefusal& e) {
+            result.refused = true;
+            result.metrics.push_back({"refused", 1.0});
+            result.failures.push_back({"start", 0.0, e.what()});
+            return result;
+        } catch (const std::exception& e) {
+            result.failures.push_back({"start", 0.0, e.what()});
+            return result;
+        }
+    }
+    static_metrics_by_relaxation(c, engine, stages, result);
+    if (stages.dynamic) dynamic_run(c, engine, record, result);
+    return result;
+}
+
+std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
+                                   const std::function<void(int, int, const RunJob&)>& progress,
+                                   const RecordOptions& record, Progress* shown) {
+    std::vector<EngineResult> results(jobs.size());
+    std::mutex lock;
+    int done = 0;
+    expect_jobs(shown, static_cast<int>(jobs.size()));
+    parallel_for(static_cast<int>(jobs.size()), threads, [&](int i) {
+        {
+            const ProgressJob job(shown, jobs[i].spec->name + " " + jobs[i].engine);
+            results[i] = run_engine(*jobs[i].spec, jobs[i].engine, record, jobs[i].stages);
+        }
+        std::lock_guard guard(lock);
+        ++done;
+        if (progress) progress(done, static_cast<int>(jobs.size()), jobs[i]);
+    });
+    return results;
+}
+
+std::vector<FailureRow> failure_rows(const std::vector<EngineResult>& results) {
+    std::vector<FailureRow> rows;
+    for (const auto& r : results)
+        for (const auto& f : r.failures) rows.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
+    return rows;
+}
+
+std::string format_failure(const FailureRow& f) {
+    std::ostringstream line;
+    line << f.case_name << " " << f.engine << " " << f.stage;
+    if (f.time > 0) line << " at t = " << f.time << " s";
+    line << ": " << f.message;
+    return line.str();
+}
+
+void write_failures(const std::filesystem::path& out, const std::vector<FailureRow>& failures) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& f : failures)
+        rows.push_back({f.case_name, f.engine, f.stage, csv::format_number(f.time), f.message});
+    std::filesystem::create_directories(out);
+    csv::write_file_atomic(output_path(out, {"failures.csv"}), {"case", "engine", "stage", "time", "message"}, rows);
+}
+
+void prepare_output_folder(const std::filesystem::path& out) {
+    try {
+        const auto probe = output_path(out, {".tramp-write-probe"});
+        std::filesystem::create_directories(out);
+        csv::write_text_atomic(probe, "");
+        std::filesystem::remove(probe);
+    } catch (const std::exception& e) {
+        throw InputError("cannot write to output folder " + out.string() + ": " + e.what());
+    }
+}
+
+void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& r : results)
+        for (const auto& m : r.metrics) rows.push_back({r.case_name, r.engine, m.name, csv::format_number(m.value)});
+    std::filesystem::create_directories(out);
+    csv::write_file_atomic(output_path(out, {"metrics.csv"}), {"case", "engine", "metric", "value"}, rows);
+}
+
+namespace {
+
+void write_snapshots(const std::filesystem::path& path, const std::vector<Snapshot>& snapshots) {
+    if (snapshots.empty()) return;
+    std::vector<std::vector<std::string>> rows;
+    for (const Snapshot& s : snapshots)
+        for (int i = 0; i < s.positions.size(); ++i)
+            rows.push_back({csv::format_number(s.time), std::to_string(i), csv::format_number(s.positions.x[i]),
+                            csv::format_number(s.positions.y[i]), csv::format_number(s.positions.z[i]),
+                            csv::format_number(s.ball_position.x()), csv::format_number(s.ball_position.y()),
+                            csv::format_number(s.ball_position.z())});
+    csv::write_file_atomic(path, {"t", "node", "x", "y", "z", "ball_x", "ball_y", "ball_z"}, rows);
+}
+
+}  // namespace
+
+void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
+    for (const auto& r : results) {
+        if (r.samples == 0) {
+            // A job that failed before its run leaves no trajectory: an older run's must not stand in.
+            if (!r.failures.empty())
+                for (const char* name : {"ball.csv", "snapshots.csv"})
+                    std::filesystem::remove(output_path(out, {r.case_name, r.engine, name}));
+            continue;
+        }
+        // ball.csv was written during the run (runs/ball_csv.hpp).
+        std::filesystem::create_directories(output_path(out, {r.case_name, r.engine}));
+        write_snapshots(output_path(out, {r.case_name, r.engine, "snapshots.csv"}), r.snapshots);
+    }
+}
+
+}  // namespace tramp

@@ -1,0 +1,177 @@
+#include "studies/bench.hpp"
+
+#include "tables/csv.hpp"
+#include "runs/engine_factory.hpp"
+
+#include "model/forces.hpp"
+#include "model/symplectic_euler.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace tramp {
+
+Scene bench_scene(int n, BenchBall ball) {
+    TrampolineSpec t;
+    t.n = n;
+    t.spacing = 6.0 / (n - 1);
+    Scene s;
+    s.trampolines = {t};
+    if (ball != BenchBall::none) {
+        BallSpec b;
+        b.release_time = 1e9;
+        b.position = ball == BenchBall::in_contact ? Vec3(0.013, 0.007, b.radius - 0.05) : Vec3(0, 0, b.radius + 5);
+        s.ball = b;
+    }
+    return s;
+}
+
+namespace {
+
+// The model's steps through SymplecticEuler::advance, which runs two steps per pass over the
+// net where the row sweep runs: nothing is observed between the steps, so the pass may fuse them
+// (the engine, observed after every step, cannot; it also checks for a blow-up every 16 steps,
+// which is left out here).
+void measure_model_once(BenchRow& row, const BenchOptions& o, const Scene& scene) {
+    const ForceModel model(scene, row.threads);
+    SymplecticEuler scheme;
+    State state = initial_state(scene);
+    scheme.advance(model, 0.0, state, o.dt, 6);  // warm caches; the ball is held (inverse mass 0)
+    const auto start = std::chrono::steady_clock::now();
+    scheme.advance(model, 0.0, state, o.dt, row.steps);
+    row.seconds =
+        std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+// One timed run of `row.steps` steps; the row keeps the fastest.
+void measure_once(BenchRow& row, const BenchOptions& o) {
+    if (row.engine == "model")
+        return measure_model_once(row, o,
+                                  bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above));
+    RunSettings run;
+    run.dt = o.dt;
+    run.integrator = row.integrator;
+    run.threads = row.threads;
+    auto e =
+        make_engine(row.engine, bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above), run);
+    for (int k = 0; k < 5; ++k) e->step();  // warm caches and Bullet's lazy set-up
+    const auto start = std::chrono::steady_clock::now();
+    for (long k = 0; k < row.steps; ++k) e->step();
+    row.seconds =
+        std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+}  // namespace
+
+std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(const BenchRow&)>& on_row) {
+    std::vector<BenchRow> rows;
+    for (int n : o.sizes) {
+        std::vector<BenchRow> size_rows;
+        auto add = [&](const std::string& engine, const std::string& integrator, int threads, int contact) {
+            const double work = engine == "model" ? o.model_node_steps : o.reference_node_steps;
+            size_rows.push_back({engine, integrator, n, threads, contact,
+                                 std::max(10L, std::lround(work / (double(n) * n))), INFINITY});
+        };
+        for (int contact : {0, 1}) {
+            add("model", "symplectic_euler", 1, contact);
+            if (n >= 301) add("model", "symplectic_euler", 2, contact);
+            // The reference engines would take minutes per row on a million nodes.
+            if (n > kLargestReferenceNet) continue;
+            if (o.with_bullet && bullet_available()) {
+                add("bullet", "deformable", 1, contact);  // the penalty ball
+                add("bullet_native", "deformable", 1, contact);  // Bullet's own contact
+            }
+            // MuJoCo 2.2.2 cannot hold n ≥ 75, nor the 71-node net under a ball that touches
+            // ~1850 nodes (its contact buffers pass the 2 GB cap): such rows are left out.
+            if (o.with_mujoco && mujoco_available() &&
+                engine_refusal("mujoco", bench_scene(n, contact ? BenchBall::in_contact : BenchBall::above)).empty())
+                add("mujoco", "symplectic_euler", 1, contact);
+        }
+        // Repeats go round every configuration of this size in turn, so that a slow spell of the
+        // shared machine falls on all of them and the ratios between them hold.
+        expect_jobs(o.progress, o.repeats * static_cast<int>(size_rows.size()));
+        for (int r = 0; r < o.repeats; ++r)
+            for (auto& row : size_rows) {
+                const ProgressJob shown(o.progress,
+                                        "n = " + std::to_string(n) + " " + row.engine +
+                                            (row.threads > 1 ? " 2 threads" : "") + (row.contact ? " contact" : "") +
+                                            " repeat " + std::to_string(r + 1));
+                measure_once(row, o);
+            }
+        for (auto& row : size_rows) {
+            if (on_row) on_row(row);
+            rows.push_back(std::move(row));
+        }
+    }
+    return rows;
+}
+
+namespace {
+
+const BenchRow* find_row(const std::vector<BenchRow>& rows, const std::string& engine, int n, int threads,
+                         int contact) {
+    for (const auto& r : rows)
+        if (r.engine == engine && r.n == n && r.threads == threads && r.contact == contact) return &r;
+    return nullptr;
+}
+
+std::string line(const char* format, auto... values) {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, format, values...);
+    return buffer;
+}
+
+}  // namespace
+
+std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
+    std::vector<std::string> lines;
+    if (const BenchRow* r = find_row(rows, "model", 101, 1, 0))
+        lines.push_back(
+            line("model at n = 101 without contact: %.3g node-steps/s (target >= 2.5e8)", r->node_steps_per_second()));
+    std::vector<int> sizes;
+    for (const auto& r : rows)
+        if (std::find(sizes.begin(), sizes.end(), r.n) == sizes.end()) sizes.push_back(r.n);
+    for (int n : sizes) {
+        const BenchRow* model = find_row(rows, "model", n, 1, 0);
+        const BenchRow* bullet = find_row(rows, "bullet", n, 1, 0);
+        const BenchRow* model_contact = find_row(rows, "model", n, 1, 1);
+        const BenchRow* bullet_contact = find_row(rows, "bullet", n, 1, 1);
+        if (model && bullet)
+            lines.push_back(line("n = %d: model/Bullet per node-step %.0fx without contact (target >= 100x)%s", n,
+                                 model->node_steps_per_second() / bullet->node_steps_per_second(),
+                                 model_contact && bullet_contact ? line(", %.0fx in contact",
+                                                                        model_contact->node_steps_per_second() /
+                                                                            bullet_contact->node_steps_per_second())
+                                                                       .c_str()
+                                                                 : ""));
+        if (model && model_contact)
+            lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)",
+                                 n, model_contact->seconds / model->seconds));
+        for (const char* engine : {"bullet", "bullet_native", "mujoco"})
+            if (const BenchRow* alone = find_row(rows, engine, n, 1, 0)) {
+                const BenchRow* contact = find_row(rows, engine, n, 1, 1);
+                lines.push_back(
+                    line("n = %d: %s %.3g node-steps/s without contact%s", n, engine, alone->node_steps_per_second(),
+                         contact ? line(", %.3g in contact", contact->node_steps_per_second()).c_str() : ""));
+            }
+        for (int contact : {0, 1})
+            if (const BenchRow* two = find_row(rows, "model", n, 2, contact))
+                if (const BenchRow* one = find_row(rows, "model", n, 1, contact))
+                    lines.push_back(line("n = %d, contact %d: 2 threads run %.2fx as fast as 1 (target >= 1.6x)", n,
+                                         contact, one->seconds / two->seconds));
+    }
+    return lines;
+}
+
+void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
+    std::vector<std::vector<std::string>> out;
+    for (const auto& r : rows)
+        out.push_back({r.engine, r.integrator, std::to_string(r.n), std::to_string(r.threads),
+                       std::to_string(r.contact), std::to_string(r.steps), csv::format_number(r.seconds),
+                       csv::format_number(r.node_steps_per_second())});
+    csv::write_file_atomic(
+        path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"}, out);
+}
+
+}  // namespace tramp

@@ -1,0 +1,55 @@
+// tramp bench (issues 5, 11, 15): node-steps per second of the model and both Bullet engines
+// (`bullet`, the penalty ball; `bullet_native`, Bullet's own contact) on the same scenes and dt,
+// n = 7, 31, 71, 101, 301 and, for the model alone, 1001, the net kept the seed's 6 m square
+// (spacing 6/(n − 1)), the ball held either 5 m above the net (contact 0) or pressed 5 cm into its
+// centre (contact 1). The model's steps are timed through SymplecticEuler::advance (two steps per
+// pass over the net), on one thread and, from n = 301, on two.
+#pragma once
+
+#include "core/scene.hpp"
+#include "runs/progress.hpp"
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+// The benchmark scene: one n×n net keeping the seed's 6 m square (spacing 6/(n − 1)), the ball,
+// if any, held (released far in the future) so every measured step sees the same situation.
+enum class BenchBall { none, above, in_contact };  // above: 5 m over the net; in_contact: pressed 5 cm in
+Scene bench_scene(int n, BenchBall ball);
+
+struct BenchRow {
+    std::string engine, integrator;
+    int n = 0, threads = 1, contact = 0;
+    long steps = 0;
+    double seconds = 0;  // wall time of the steps, best of repeats
+    double node_steps_per_second() const { return seconds > 0 ? double(n) * n * steps / seconds : 0; }
+};
+
+// Larger nets are measured on the model alone.
+inline constexpr int kLargestReferenceNet = 301;
+
+struct BenchOptions {
+    std::vector<int> sizes = {7, 31, 71, 101, 301, 1001};
+    double dt = 1e-4;  // s, stable for every size and both engines
+    double model_node_steps = 1e8;  // work per model measurement (about 0.5 s)
+    double reference_node_steps = 3e6;  // per Bullet or MuJoCo engine: ~100× slower per node-step
+    int repeats = 5;  // best of: the machine is shared, noise only slows a run
+    bool with_bullet = true;
+    bool with_mujoco = true;
+    Progress* progress = nullptr;  // told of every measurement (a row's repeat)
+};
+
+std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
+void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
+
+// What the rows say against issue 5's targets, one line each: node-steps per second at n = 101
+// without contact, the model against Bullet (`bullet`) per node-step, each Bullet engine's
+// node-steps per second (issue 11), a step in contact against one without, and two threads
+// against one (issue 15's target, 1.6x).
+std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows);
+
+}  // namespace tramp

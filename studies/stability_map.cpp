@@ -1,0 +1,112 @@
+#include "studies/stability_map.hpp"
+
+#include "model/integrator.hpp"
+#include "model/model_engine.hpp"
+#include "core/observables.hpp"
+#include "tables/csv.hpp"
+#include "runs/parallel.hpp"
+
+#include <cmath>
+
+namespace tramp {
+
+bool runs_stably(const CaseSpec& c, double dt) {
+    RunSettings run = c.run;
+    run.dt = dt;
+    run.enforce_stability_estimate = false;  // the point is to look past the estimate
+    try {
+        ModelEngine engine(c.scene, run);
+        const double e0 = energy(c.scene, engine.state()).total();
+        const long steps = std::lround(c.run.duration / dt);
+        for (long k = 1; k <= steps; ++k) {
+            engine.step();
+            if (k % 16 != 0 && k != steps) continue;  // a blow-up grows by orders within 16 steps
+            const double e = energy(c.scene, engine.state()).total();
+            if (!std::isfinite(e) || e > e0 + 0.1 * std::abs(e0)) return false;
+        }
+        return true;
+    } catch (const SimulationError&) {
+        return false;
+    }
+}
+
+StabilityPoint measure_stability(const CaseSpec& spec, const std::string& integrator, double duration) {
+    CaseSpec c = spec;
+    c.run.integrator = integrator;
+    c.run.duration = duration;
+    StabilityPoint p{spec.name, integrator, spec.scene.ball ? spec.scene.ball->contact_stiffness : 0.0, spec.run.dt,
+                     duration};
+    p.dt_estimate = make_integrator(integrator)->dt_limit(c.scene, duration);
+    // No estimate (implicit_euler without dashpots or contact): start from the case's dt.
+    const double start = std::isfinite(p.dt_estimate) ? p.dt_estimate : spec.run.dt;
+    const double cap = std::min(64 * start, duration / 20);
+    double stable = std::min(start, cap), unstable = 0;
+    while (!runs_stably(c, stable) && stable > 1e-3 * start) {
+        unstable = stable;
+        stable /= 2;
+    }
+    if (unstable == 0) {
+        unstable = std::min(2 * stable, cap);
+        while (unstable < cap && runs_stably(c, unstable)) stable = unstable, unstable = std::min(2 * unstable, cap);
+        if (unstable >= cap && runs_stably(c, cap)) {
+            p.dt_largest_stable = cap;
+            p.capped = true;
+            return p;
+        }
+    }
+    while (unstable / stable > 1.01) {
+        const double middle = std::sqrt(stable * unstable);
+        (runs_stably(c, middle) ? stable : unstable) = middle;
+    }
+    p.dt_largest_stable = stable;
+    return p;
+}
+
+double stability_duration(const CaseSpec& c, double node_steps) {
+    constexpr double kSeconds = 60;
+    const double estimate = make_integrator(c.run.integrator)->dt_limit(c.scene, kSeconds);
+    const double dt = std::isfinite(estimate) ? estimate : c.run.dt;
+    return c.scene.total_nodes() * kSeconds / dt > node_steps ? c.run.duration : kSeconds;
+}
+
+std::vector<StabilityPoint> case_stability_map(const std::vector<const CaseSpec*>& cases,
+                                               const std::vector<std::string>& integrators, int threads,
+                                               Progress* progress) {
+    std::vector<StabilityPoint> points(cases.size() * integrators.size());
+    expect_jobs(progress, static_cast<int>(points.size()));
+    parallel_for(static_cast<int>(points.size()), threads, [&](int i) {
+        const CaseSpec& c = *cases[i / integrators.size()];
+        const ProgressJob shown(progress, c.name + " " + integrators[i % integrators.size()] + " stability");
+        points[i] = measure_stability(c, integrators[i % integrators.size()], stability_duration(c));
+    });
+    return points;
+}
+
+std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
+                                          const std::vector<double>& contact_stiffnesses, Progress* progress) {
+    std::vector<StabilityPoint> points;
+    expect_jobs(progress, static_cast<int>(contact_stiffnesses.size() * integrators.size()));
+    for (double stiffness : contact_stiffnesses) {
+        CaseSpec c = family;
+        c.scene.ball->contact_stiffness = stiffness;
+        for (const auto& name : integrators) {
+            const ProgressJob shown(progress, family.name + " " + name + " k_c " + csv::format_number(stiffness));
+            points.push_back(measure_stability(c, name, c.run.duration));
+        }
+    }
+    return points;
+}
+
+void write_stability_map(const std::filesystem::path& path, const std::vector<StabilityPoint>& points) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& p : points)
+        rows.push_back({p.case_name, p.integrator, csv::format_number(p.contact_stiffness), csv::format_number(p.dt),
+                        csv::format_number(p.duration), csv::format_number(p.dt_estimate),
+                        csv::format_number(p.dt_largest_stable), csv::format_number(p.ratio()), p.capped ? "1" : "0"});
+    csv::write_file_atomic(path,
+                           {"case", "integrator", "contact_stiffness", "dt", "duration", "dt_estimate",
+                            "dt_largest_stable", "ratio", "capped"},
+                           rows);
+}
+
+}  // namespace tramp

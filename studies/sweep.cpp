@@ -1,0 +1,181 @@
+#include "studies/sweep.hpp"
+
+#include "model/integrator.hpp"
+#include "truth/convergence.hpp"
+#include "runs/loop_cost.hpp"
+#include "tables/csv.hpp"
+#include "runs/engine_factory.hpp"
+#include "runs/runner.hpp"
+#include "runs/metrics.hpp"
+#include "truth/truth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <sstream>
+
+namespace tramp {
+
+namespace {
+
+constexpr int kMaxRepeats = 50;  // of one sweep point (SweepOptions::repeats)
+
+const std::vector<std::string> kMetrics = {"apex_1", "contact_duration_1", "contact_duration_2"};
+
+struct Run {
+    Trajectory trajectory;
+    double cpu_seconds = 0;  // integration alone (runs/loop_cost.hpp)
+    double observe_seconds = 0;  // the observables the metrics below need
+};
+
+// The case at another dt and integrator, observed as the metrics need (no energy: no metric of
+// the sweep reads it).
+Run simulate(const CaseSpec& c, const std::string& engine, const std::string& integrator, double dt) {
+    RunSettings settings = c.run;
+    settings.dt = dt;
+    settings.integrator = integrator;
+    auto e = make_engine(engine, c.scene, settings);
+    const long steps = std::lround(c.run.duration / dt);
+    Run run;
+    run.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
+    auto observe = [&] { run.trajectory.push_back(sample_of(*e, false)); };
+    observe();
+    LoopCost cost;
+    cost.start();
+    for (long k = 1; k <= steps; ++k) {
+        cost.begin_step(k);
+        e->step();
+        cost.end_part(LoopPart::integration);
+        observe();
+        cost.end_part(LoopPart::observation);
+    }
+    cost.stop();
+    run.cpu_seconds = cost.seconds(LoopPart::integration);
+    run.observe_seconds = cost.seconds(LoopPart::observation);
+    return run;
+}
+
+// The converged reference: the case's truth (truth/truth.hpp), its predictable apex_1 and
+// contact_duration_1 and contact_duration_2, and its ball height for the trajectory error.
+struct Reference {
+    std::map<std::string, Extrapolation> metrics;
+    double grid_dt = 0;  // trajectories are compared at multiples of this (s)
+    double window_end = 0;  // up to the second touch: later paths may part chaotically (s)
+    const CaseTruth* truth = nullptr;  // z(t) of its finest run
+    double z_error = 0;  // RMS change of z between its two finest runs (m)
+};
+
+Reference reference_of(const CaseSpec& c, const CaseTruth& truth) {
+    Reference r;
+    for (const auto& name : kMetrics)
+        if (const TruthMetric* m = truth.find(name); m && m->predictable)
+            r.metrics[name] = {m->value, m->error_estimate, m->observed_order};
+    r.grid_dt = 2 * c.run.dt;
+    r.window_end = truth.window_end;
+    r.truth = &truth;
+    r.z_error = truth.z_error;
+    return r;
+}
+
+// RMS of the run's z against the reference's, at multiples of grid_dt up to window_end.
+double grid_rms(const Reference& ref, const Trajectory& b, std::size_t stride) {
+    double sum = 0;
+    std::size_t count = 0;
+    for (std::size_t j = 0; j * stride < b.size() && static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12;
+         ++j) {
+        const double d = b[j * stride].position.z() - ref.truth->z_at(static_cast<double>(j) * ref.grid_dt);
+        sum += d * d;
+        ++count;
+    }
+    return count ? std::sqrt(sum / static_cast<double>(count)) : 0;
+}
+
+void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vector<std::string>& integrators,
+                  const std::vector<double>& factors, const SweepOptions& options, const Reference& ref,
+                  std::vector<SweepPoint>& points) {
+    double z_scale = 0;
+    std::size_t in_window = 0;
+    for (std::size_t j = 0; static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12; ++j, ++in_window) {
+        const double z = ref.truth->z_at(static_cast<double>(j) * ref.grid_dt);
+        z_scale += z * z;
+    }
+    z_scale = std::sqrt(z_scale / static_cast<double>(std::max<std::size_t>(in_window, 1)));
+    for (const auto& integrator : integrators) {
+        for (double factor : factors) {
+            const double dt = c.run.dt * factor;
+            if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration))
+                continue;  // refused
+            Run best;
+            best.cpu_seconds = best.observe_seconds = INFINITY;
+            // Repeats tame the shared machine's noise: at least options.repeats, and more until
+            // they add up to min_repeat_seconds (a quarter second), so a run of a few milliseconds gets tens of tries
+            // (min of 3 put seed_drop's contact_substep at 2.8x symplectic_euler's CPU in one
+            // sweep; min of 30, 1.6x). A run of a second or more is its own average. Integration
+            // and observation are each the least over the repeats (every repeat is the same run).
+            double spent = 0;
+            for (int r = 0; r < kMaxRepeats && (r == 0 || best.cpu_seconds < 1.0) &&
+                 (r < options.repeats || spent < options.min_repeat_seconds);
+                 ++r) {
+                Run run = simulate(c, engine, integrator, dt);
+                spent += run.cpu_seconds + run.observe_seconds;
+                best.observe_seconds = std::min(best.observe_seconds, run.observe_seconds);
+                if (run.cpu_seconds < best.cpu_seconds) {
+                    const double observe = best.observe_seconds;
+                    best = std::move(run);
+                    best.observe_seconds = observe;
+                }
+            }
+            const Metrics m = dynamic_metrics(best.trajectory);
+            for (const auto& [name, e] : ref.metrics) {
+                const auto value = find_metric(m, name);
+                if (!value) continue;
+                points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, name, *value,
+                                  std::abs(*value - e.value) / std::abs(e.value), e.value, e.error_estimate,
+                                  best.observe_seconds});
+            }
+            const auto stride = static_cast<std::size_t>(std::llround(ref.grid_dt / dt));
+            const double rms = grid_rms(ref, best.trajectory, stride);
+            points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, "trajectory_rms", rms, rms / z_scale, 0,
+                              ref.z_error / z_scale, best.observe_seconds});
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options) {
+    std::vector<SweepPoint> points;
+    const Reference ref = reference_of(c, truth);
+    sweep_engine(c, "model", options.integrators, options.dt_factors, options, ref, points);
+    if (options.with_bullet && bullet_available())
+        sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options, ref, points);
+    // Named in mujoco_cases and run by MuJoCo in cases.csv (its `engines` column): the sweep adds
+    // no engine a case does not already take.
+    const bool named =
+        std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
+    const bool listed = std::find(c.engines.begin(), c.engines.end(), "mujoco") != c.engines.end();
+    if (named && listed && mujoco_available())
+        sweep_engine(c, "mujoco", options.mujoco_integrators, options.mujoco_dt_factors, options, ref, points);
+    return points;
+}
+
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
+                                   const SweepOptions& options) {
+    return sweep_case(c, case_truths({&c}, cache_dir, 1).front(), options);
+}
+
+void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& p : points)
+        rows.push_back({p.case_name, p.engine, p.integrator, csv::format_number(p.dt),
+                        csv::format_number(p.cpu_seconds), p.metric, csv::format_number(p.error),
+                        csv::format_number(p.value), csv::format_number(p.reference),
+                        csv::format_number(p.reference_error), csv::format_number(p.observe_seconds)});
+    csv::write_file_atomic(path,
+                           {"case", "engine", "integrator", "dt", "cpu_seconds", "metric", "error", "value",
+                            "reference", "reference_error", "observe_seconds"},
+                           rows);
+}
+
+}  // namespace tramp

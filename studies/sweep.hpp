@@ -1,0 +1,54 @@
+// Speed against error (issue 5): every integrator over a dt ladder, each run's error against a
+// converged reference, and the CPU time its integration cost (observation apart). The reference of every engine is the case's
+// converged truth (truth/truth.hpp: rk4 with the contact kinks located, Richardson over a ladder
+// set by the physics, the one `tramp validate` judges against): Bullet's penalty ball is the
+// model's physics.
+#pragma once
+
+#include "model/integrator.hpp"
+#include "tables/case_table.hpp"
+#include "truth/truth.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+struct SweepOptions {
+    std::vector<std::string> integrators = integrator_names();
+    std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};  // × the case's dt
+    std::vector<double> bullet_dt_factors = {2, 1, 0.5, 0.25};
+    int repeats = 3;  // CPU time is the minimum over at least this many repeats (runs under
+        // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50
+    double min_repeat_seconds = 0.25;
+    bool with_bullet = true;
+    // MuJoCo with both of its integrators, on these cases only (and only where cases.csv has it
+    // among the case's engines): the engine comparison of the report needs the seed drop, and
+    // MuJoCo at the finer cases' dt would add minutes.
+    std::vector<std::string> mujoco_integrators = {"symplectic_euler", "rk4"};
+    std::vector<double> mujoco_dt_factors = {2, 1, 0.5, 0.25};
+    std::vector<std::string> mujoco_cases = {"seed_drop"};
+};
+
+struct SweepPoint {
+    std::string case_name, engine, integrator;
+    double dt = 0;
+    double cpu_seconds = 0;  // integration alone, the least over the repeats (runs/loop_cost.hpp)
+    std::string metric;  // apex_1, contact_duration_1, trajectory_rms
+    double value = 0;  // for trajectory_rms: the RMS difference itself (m)
+    double error = 0;  // relative to the reference
+    double reference = 0, reference_error = 0;  // converged value and its error estimate
+    double observe_seconds = 0;  // observing the run for these metrics, the least over the repeats
+};
+
+// Runs the sweep for one case against its truth (case_truths).
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options);
+// The same, the truth read from `cache_dir` (tramp sweep: output_path(OUT, {"converged"})), or
+// computed and cached there.
+std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
+                                   const SweepOptions& options);
+
+void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points);
+
+}  // namespace tramp

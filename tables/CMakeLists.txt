@@ -1,0 +1,14 @@
+# The tables (docs/tables.md, docs/cli.md): the CSV reader and writer, the case tables, names and
+# output paths, and the rows of the output tables with their writers and readers. It links `core`
+# alone, so `reports` can read every table with no engine in its link graph.
+add_library(tramp_tables
+  csv.cpp
+  names.cpp
+  output_paths.cpp
+  case_table.cpp
+  check_status.cpp
+  check_table.cpp
+  check_tally.cpp
+  xml_text.cpp
+)
+target_link_libraries(tramp_tables PUBLIC tramp_core tramp_options)

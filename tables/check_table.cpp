@@ -1,0 +1,154 @@
+#include "tables/check_table.hpp"
+
+#include "tables/csv.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace tramp {
+
+namespace {
+
+std::string at(const std::string& file, const csv::Cell& cell) {
+    return file + ":" + std::to_string(cell.line) + ":" + std::to_string(cell.column);
+}
+
+// Exactly these columns, in any order.
+void require_columns(const csv::Table& table, const std::vector<std::string>& columns) {
+    for (const auto& cell : table.header)
+        if (std::find(columns.begin(), columns.end(), cell.text) == columns.end())
+            throw InputError(at(table.file, cell) + ": unknown column " + csv::quoted_for_message(cell.text) + "");
+    for (const auto& name : columns)
+        if (table.column(name) < 0)
+            throw InputError(table.file + ":" + std::to_string(table.header.front().line) +
+                             ":1: missing required column " + csv::quoted_for_message(name) + "");
+}
+
+const csv::Cell& cell(const csv::Table& table, const csv::Row& row, const std::string& column) {
+    const csv::Cell& c = row.cells[table.column(column)];
+    if (c.text.empty())
+        throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + " is required");
+    return c;
+}
+
+void require_one_of(const csv::Table& table, const csv::Cell& c, const std::string& column,
+                    const std::vector<std::string>& allowed) {
+    if (std::find(allowed.begin(), allowed.end(), c.text) != allowed.end()) return;
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + ": " +
+                     csv::quoted_for_message(c.text) + " is not one of " + list);
+}
+
+// A difference exists only where both values do.
+bool has_difference(const CheckResult& r) {
+    return r.status != CheckStatus::missing && r.status != CheckStatus::skipped;
+}
+
+}  // namespace
+
+std::string CheckSpec::id() const { return case_name + "/" + metric + "/" + reference + "/" + candidate; }
+
+std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const CaseLibrary& library) {
+    const csv::Table table = csv::read_file(path);
+    require_columns(table, {"case", "metric", "reference", "candidate", "tolerance", "kind"});
+    std::vector<CheckSpec> checks;
+    std::set<std::string> ids;
+    for (const auto& row : table.rows) {
+        CheckSpec c;
+        c.line = row.line;
+        const csv::Cell& name = cell(table, row, "case");
+        c.case_name = name.text;
+        bool known = false;
+        for (const auto& spec : library.cases) known = known || spec.name == c.case_name;
+        if (!known)
+            throw InputError(at(table.file, name) + ": unknown case " + csv::quoted_for_message(c.case_name) + "");
+        c.metric = cell(table, row, "metric").text;
+        const csv::Cell& reference = cell(table, row, "reference");
+        c.reference = reference.text;
+        const bool figure = !reference.text.empty() &&
+            (std::isdigit(static_cast<unsigned char>(reference.text[0])) || reference.text[0] == '-' ||
+             reference.text[0] == '+' || reference.text[0] == '.');
+        if (figure) {
+            try {
+                c.stated = csv::parse_number(reference, table.file, "reference");
+            } catch (const csv::Error&) {
+                throw InputError(at(table.file, reference) +
+                                 ": column 'reference': " + csv::quoted_for_message(reference.text) +
+                                 " is neither an engine, converged, baseline nor a finite number");
+            }
+        } else {
+            require_one_of(table, reference, "reference",
+                           {"exact", "converged", "bullet", "bullet_native", "mujoco", "model", "baseline"});
+        }
+        const csv::Cell& candidate = cell(table, row, "candidate");
+        require_one_of(table, candidate, "candidate", {"exact", "bullet", "bullet_native", "mujoco", "model"});
+        c.candidate = candidate.text;
+        const csv::Cell& tolerance = cell(table, row, "tolerance");
+        c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");
+        if (c.tolerance < 0) throw InputError(at(table.file, tolerance) + ": column 'tolerance' must be >= 0");
+        const csv::Cell& kind = cell(table, row, "kind");
+        require_one_of(table, kind, "kind", {"abs", "rel", "max"});
+        c.kind = *parse_check_kind(kind.text);
+        if (c.kind == CheckKind::rel && c.stated && *c.stated == 0)
+            throw InputError(at(table.file, reference) +
+                             ": column 'reference': a relative check needs a figure other than 0");
+        if (!ids.insert(c.id()).second) throw InputError(at(table.file, name) + ": duplicate check " + c.id());
+        checks.push_back(c);
+    }
+    return checks;
+}
+
+Baseline load_baseline(const std::filesystem::path& path) {
+    Baseline baseline;
+    if (!std::filesystem::exists(path)) return baseline;
+    const csv::Table table = csv::read_file(path);
+    require_columns(table, {"case", "engine", "metric", "value"});
+    for (const auto& row : table.rows) {
+        const BaselineKey key{cell(table, row, "case").text, cell(table, row, "engine").text,
+                              cell(table, row, "metric").text};
+        const csv::Cell& value = cell(table, row, "value");
+        if (!baseline.emplace(key, csv::parse_number(value, table.file, "value")).second)
+            throw InputError(at(table.file, value) + ": duplicate baseline row");
+    }
+    return baseline;
+}
+
+void write_baseline(const std::filesystem::path& path, const Baseline& baseline) {
+    std::vector<std::vector<std::string>> rows;
+    for (const auto& [key, value] : baseline)
+        rows.push_back({std::get<0>(key), std::get<1>(key), std::get<2>(key), csv::format_number(value)});
+    csv::write_file_atomic(path, {"case", "engine", "metric", "value"}, rows);
+}
+
+void write_check_results(const std::filesystem::path& path, const std::vector<CheckResult>& results) {
+    std::vector<std::vector<std::string>> rows;
+    auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string(); };
+    for (const auto& r : results)
+        rows.push_back({r.spec.case_name, r.spec.metric, r.spec.reference, r.spec.candidate, number(r.reference_value),
+                        number(r.candidate_value), has_difference(r) ? csv::format_number(r.difference) : "",
+                        csv::format_number(r.spec.tolerance), std::string(kind_name(r.spec.kind)),
+                        std::string(status_name(r.status)), r.reason});
+    csv::write_file_atomic(path,
+                           {"case", "metric", "reference", "candidate", "reference_value", "candidate_value",
+                            "difference", "tolerance", "kind", "status", "reason"},
+                           rows);
+}
+
+std::string format_check_line(const CheckResult& r) {
+    std::ostringstream line;
+    auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string("-"); };
+    // A missing value fails like any other: the line says FAIL and why.
+    line << status_name(r.status == CheckStatus::missing ? CheckStatus::fail : r.status) << "  " << r.spec.case_name
+         << "  " << r.spec.metric << "  " << r.spec.reference << " -> " << r.spec.candidate << "  reference "
+         << number(r.reference_value) << "  candidate " << number(r.candidate_value) << "  difference "
+         << (has_difference(r) ? csv::format_number(r.difference) : "missing") << "  tolerance "
+         << csv::format_number(r.spec.tolerance) << " (" << kind_name(r.spec.kind) << ")";
+    if (!r.reason.empty()) line << (r.status == CheckStatus::missing ? "  because " : "  ") << r.reason;
+    return line.str();
+}
+
+}  // namespace tramp

@@ -1,0 +1,8 @@
+# runs/: the metrics (batch and streaming), the loop cost, the thread pool, relaxation.
+tramp_add_test(runs_unit_tests LABEL unit
+  SOURCES metrics_test.cpp
+          streaming_metrics_test.cpp
+          loop_cost_test.cpp
+          parallel_test.cpp
+          relaxation_test.cpp
+  LIBS tramp_runs)

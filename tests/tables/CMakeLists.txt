@@ -1,0 +1,9 @@
+# tables/: the CSV reader, the case tables, names, output paths, check statuses, XML text.
+tramp_add_test(tables_unit_tests LABEL unit
+  SOURCES csv_test.cpp
+          case_table_test.cpp
+          check_status_test.cpp
+          names_test.cpp
+          output_paths_test.cpp
+          xml_text_test.cpp
+  LIBS tramp_tables)

@@ -1,0 +1,147 @@
+#include "truth/derived_tolerance.hpp"
+
+#include "core/observables.hpp"
+#include "model/contact_substep.hpp"
+#include "model/integrator.hpp"
+#include "runs/engine_factory.hpp"
+#include "runs/metrics.hpp"
+#include "runs/runner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace tramp {
+
+namespace {
+
+// The order of an engine's scheme: the model's integrators state theirs (model/); Bullet's
+// deformable solver and MuJoCo's Euler are first order, MuJoCo's RK4 fourth (docs/engines.md).
+int scheme_order(const std::string& engine, const std::string& integrator) {
+    if (engine == "model") return make_integrator(integrator)->order();
+    if (engine == "mujoco" && integrator == "rk4") return 4;
+    return 1;
+}
+
+double round_up(double v) {
+    if (!(v > 0)) return 0;
+    const double scale = std::pow(10.0, std::floor(std::log10(v)) - 1);
+    return std::ceil(v / scale * (1 - 1e-12)) * scale;
+}
+
+std::string text(double v, int digits = 3) {
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+    return buffer;
+}
+
+// The case's dynamic metrics from one run of `engine` at `dt` with `integrator`, sampled as every
+// run is (runner.hpp); `located` says whether the engine located its contact changes inside the
+// step (then a contact duration is not rounded to the step).
+Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, const std::string& integrator,
+                    bool* located = nullptr) {
+    RunSettings run = c.run;
+    run.dt = dt;
+    run.integrator = integrator;
+    auto e = make_engine(engine, c.scene, run);
+    const long steps = std::lround(run.duration / dt);
+    Trajectory t;
+    t.reserve(static_cast<std::size_t>(steps) + 1);
+    t.push_back(sample_of(*e));
+    for (long k = 0; k < steps; ++k) {
+        e->step();
+        t.push_back(sample_of(*e));
+    }
+    if (located)
+        *located = std::any_of(t.begin(), t.end(), [](const Sample& s) { return !std::isnan(s.contact_change_time); });
+    Metrics m = dynamic_metrics(t);
+    if (c.scene.ball) m.push_back(passage_metric(t));
+    return m;
+}
+
+}  // namespace
+
+EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine, const CaseTruth& truth) {
+    EngineTolerances result;
+    result.engine = engine;
+    std::string scheme = c.run.integrator;
+    double step = c.run.dt;
+    if (engine == "model" && scheme == "contact_substep") {
+        scheme = "velocity_verlet";
+        step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
+    }
+    Metrics actual, f1, f2, f4;
+    bool located = false;
+    try {
+        actual = dynamic_run(c, engine, c.run.dt, c.run.integrator, &located);
+        f1 = step == c.run.dt && scheme == c.run.integrator ? actual : dynamic_run(c, engine, step, scheme);
+        f2 = dynamic_run(c, engine, step / 2, scheme);
+        f4 = dynamic_run(c, engine, step / 4, scheme);
+    } catch (const std::exception& e) {
+        result.refused = e.what();
+        return result;
+    }
+    const int p = scheme_order(engine, scheme);
+    const double factor = std::exp2(p) / (std::exp2(p) - 1);
+    for (const TruthMetric& m : truth.metrics) {
+        if (!m.predictable) continue;
+        DerivedTolerance d;
+        d.metric = m.name;
+        d.truth = m.value;
+        d.truth_error = m.error_estimate;
+        d.value = find_metric(actual, m.name);
+        const auto a = find_metric(f1, m.name), b = find_metric(f2, m.name), q = find_metric(f4, m.name);
+        const bool integer = m.name.rfind("touch_", 0) == 0 || m.name == "passed_through";
+        const bool relative = !integer && m.name != "max_energy_gain";
+        d.kind = relative ? CheckKind::rel : CheckKind::abs;
+        if (!d.value || !a || !b || !q) {
+            d.why = "not produced at " +
+                std::string(!d.value ? "dt"
+                                : !a ? "its step"
+                                : !b ? "its step/2"
+                                     : "its step/4");
+            result.rows.push_back(std::move(d));
+            continue;
+        }
+        d.distance = std::abs(*d.value - m.value);
+        if (relative && m.value != 0) *d.distance /= std::abs(m.value);
+        if (!integer) {
+            d.limit = *q + (*q - *b) / (std::exp2(p) - 1);
+            d.limit_distance = std::abs(*d.limit - m.value) / (relative && m.value != 0 ? std::abs(m.value) : 1.0);
+        }
+        if (integer) {  // equal or not
+            d.tolerance = 0;
+            result.rows.push_back(std::move(d));
+            continue;
+        }
+        const bool duration = m.name.rfind("contact_duration_", 0) == 0;
+        const double c1 = *b - *a, c2 = *q - *b;
+        // A duration counted in whole samples is known to a step at best; one located inside the
+        // step is not.
+        const bool sampled_duration = duration && !located;
+        const double estimate =
+            std::max(std::max(std::abs(c1), std::abs(c2)) * factor, sampled_duration ? c.run.dt : 0.0);
+        d.figures = "ladder " + text(*a, 9) + " " + text(*b, 9) + " " + text(*q, 9) + " at step " + text(step) +
+            ", p " + std::to_string(p) + ", E " + text(estimate);
+        const bool sampled = sampled_duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * step;
+        if (!sampled && !(std::abs(c2) <= 2 * std::abs(c1))) {
+            d.why = "not converging at dt: " + text(*a, 6) + ", " + text(*b, 6) + ", " + text(*q, 6) +
+                " at its step, /2, /4 (truth " + text(m.value, 6) + ")";
+            result.rows.push_back(std::move(d));
+            continue;
+        }
+        if (relative && estimate > kUnresolvedFraction * std::abs(m.value)) {
+            d.why = "estimated error " + text(estimate / std::abs(m.value), 2) + " of the value at dt (" +
+                text(*d.value, 6) + ", at dt/2 " + text(*b, 6) + ", truth " + text(m.value, 6) + ")";
+            result.rows.push_back(std::move(d));
+            continue;
+        }
+        double tolerance = kToleranceMultiple * estimate + m.error_estimate;
+        if (relative) tolerance /= std::abs(m.value);
+        d.tolerance = round_up(tolerance);
+        result.rows.push_back(std::move(d));
+    }
+    return result;
+}
+
+}  // namespace tramp

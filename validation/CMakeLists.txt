@@ -1,0 +1,11 @@
+# `tramp validate` (docs/cli.md): judging checks, the validation pipeline, random scenes, JUnit XML,
+# case selection and merging output folders.
+add_library(tramp_validation
+  checks.cpp
+  selection.cpp
+  validation.cpp
+  random_scenes.cpp
+  junit.cpp
+  merge.cpp
+)
+target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

@@ -1,0 +1,273 @@
+#include "validation/merge.hpp"
+
+#include "tables/case_table.hpp"
+#include "tables/csv.hpp"
+#include "validation/junit.hpp"
+#include "tables/output_paths.hpp"
+#include "runs/run_info.hpp"
+#include "runs/runner.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <tuple>
+
+namespace tramp {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The tables at the top of a folder that hold rows of cases, merged row by row. metrics.csv is
+// what makes a folder a run's; the others are there or not depending on the command.
+constexpr const char* kRowTables[] = {"metrics.csv", "failures.csv", "checks.csv", "truth.csv"};
+
+// A folder in a message, whole: what tells shard folders apart is often their tail, which
+// csv::quoted_for_message would cut. Control characters still may not break the line.
+std::string quoted(const fs::path& p) {
+    std::string text = "'";
+    for (const char c : p.string()) text += static_cast<unsigned char>(c) < 0x20 ? '?' : c;
+    return text + "'";
+}
+
+std::string read_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in && !in.eof()) throw InputError(path.string() + ": cannot read");
+    return text.str();
+}
+
+struct Folder {
+    fs::path dir;
+    std::map<std::string, std::string> info;  // run_info.csv
+    std::map<std::string, csv::Table> tables;  // those of kRowTables present
+    std::vector<std::string> cases;  // every case any of its tables names, first seen first
+};
+
+Folder read_folder(const fs::path& dir) {
+    if (!fs::is_directory(dir)) throw InputError("merge: " + quoted(dir) + " is not a folder");
+    Folder f{dir, {}, {}, {}};
+    for (const char* required : {"run_info.csv", "metrics.csv"})
+        if (!fs::exists(dir / required))
+            throw InputError("merge: " + quoted(dir) + " has no " + required +
+                             " (not the output of tramp run or validate)");
+    try {
+        const csv::Table info = csv::read_file(dir / "run_info.csv");
+        const int key = info.column("key"), value = info.column("value");
+        if (key < 0 || value < 0)
+            throw InputError((dir / "run_info.csv").string() + ":1:1: expected columns key,value");
+        for (const auto& row : info.rows) f.info[row.cells[key].text] = row.cells[value].text;
+        for (const char* name : kRowTables)
+            if (fs::exists(dir / name)) f.tables.emplace(name, csv::read_file(dir / name));
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+    for (const char* key : kMergeKeys)
+        if (!f.info.count(key))
+            throw InputError("merge: " + quoted(dir / "run_info.csv") + " has no " + key +
+                             " (written by an older tramp: rerun it)");
+    for (const auto& [name, table] : f.tables) {
+        const int column = table.column("case");
+        if (column < 0) throw InputError((dir / name).string() + ":1:1: no column 'case'");
+        for (const auto& row : table.rows)
+            if (std::find(f.cases.begin(), f.cases.end(), row.cells[column].text) == f.cases.end())
+                f.cases.push_back(row.cells[column].text);
+    }
+    return f;
+}
+
+std::vector<std::string> header_of(const csv::Table& t) {
+    std::vector<std::string> names;
+    for (const auto& cell : t.header) names.push_back(cell.text);
+    return names;
+}
+
+// Everything that makes folders not belong together, found before anything is written.
+void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) {
+    std::error_code ec;
+    const fs::path target = fs::weakly_canonical(out, ec);
+    for (const auto& f : folders)
+        if (!ec && fs::weakly_canonical(f.dir, ec) == target)
+            throw InputError("merge: --out " + quoted(out) + " is one of the folders merged");
+    const Folder& first = folders.front();
+    std::map<std::string, const Folder*> owner;
+    for (const auto& f : folders) {
+        for (const char* key : kMergeKeys)
+            if (f.info.at(key) != first.info.at(key))
+                throw InputError("merge: " + quoted(first.dir) + " and " + quoted(f.dir) + " differ in " + key + " (" +
+                                 csv::quoted_for_message(first.info.at(key)) + " against " +
+                                 csv::quoted_for_message(f.info.at(key)) + ")");
+        for (const char* name : kRowTables) {
+            const bool here = f.tables.count(name), there = first.tables.count(name);
+            if (here != there)
+                throw InputError("merge: " + quoted((here ? f : first).dir) + " has " + name + " and " +
+                                 quoted((here ? first : f).dir) + " has none");
+            if (here && header_of(f.tables.at(name)) != header_of(first.tables.at(name)))
+                throw InputError("merge: " + quoted(f.dir / name) + " and " + quoted(first.dir / name) +
+                                 " have different columns");
+        }
+        for (const auto& c : f.cases) {
+            const auto [it, fresh] = owner.emplace(c, &f);
+            if (!fresh)
+                throw InputError("merge: case " + csv::quoted_for_message(c) + " is in both " +
+                                 quoted(it->second->dir) + " and " + quoted(f.dir));
+        }
+    }
+}
+
+// A checks.csv that junit.xml cannot be made of (a status no check has) is bad input too, found
+// before anything is written.
+void refuse_bad_checks(const Folder& f) {
+    const auto checks = f.tables.find("checks.csv");
+    if (checks == f.tables.end()) return;
+    const auto failures = f.tables.find("failures.csv");
+    try {
+        junit_xml(checks->second, failures == f.tables.end() ? std::nullopt : std::optional(failures->second));
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+}
+
+// Where a row goes in the merged table: the order one run over all the cases writes. Rows of a
+// case follow its row in cases.csv (the tables are the same in every folder); metrics.csv's
+// `converged` rows (validate appends the truths after the jobs) come after all others; checks.csv
+// rows follow their check's row in cases/checks.csv (the order validate judges them in).
+class RowOrder {
+public:
+    explicit RowOrder(const fs::path& tables) {
+        for (const auto& row : rows_of(tables / "cases.csv", {"case"}))
+            cases_.emplace(row[0], static_cast<int>(cases_.size()));
+        for (const auto& row : rows_of(tables / "checks.csv", {"case", "metric", "reference", "candidate"}))
+            checks_.emplace(row, static_cast<int>(checks_.size()));
+    }
+
+    // (group, place, case): smaller first; rows with the same key keep their folder's order.
+    std::tuple<int, int, std::string> key(const std::string& table, const csv::Table& t, const csv::Row& row) const {
+        const std::string case_name = cell(t, row, "case");
+        int place = INT_MAX;
+        if (table == "checks.csv") {
+            if (const auto it = checks_.find(
+                    {case_name, cell(t, row, "metric"), cell(t, row, "reference"), cell(t, row, "candidate")});
+                it != checks_.end())
+                place = it->second;
+        } else if (const auto it = cases_.find(case_name); it != cases_.end()) {
+            place = it->second;
+        }
+        const int group = table == "metrics.csv" && cell(t, row, "engine") == "converged" ? 1 : 0;
+        return {group, place, case_name};
+    }
+
+private:
+    static std::string cell(const csv::Table& t, const csv::Row& row, std::string_view column) {
+        const int i = t.column(column);
+        return i < 0 ? std::string() : row.cells[static_cast<std::size_t>(i)].text;
+    }
+    // The named columns of every row of a table, none when the file or a column is not there.
+    static std::vector<std::vector<std::string>> rows_of(const fs::path& path,
+                                                         const std::vector<std::string>& columns) {
+        std::vector<std::vector<std::string>> rows;
+        if (!fs::exists(path)) return rows;
+        try {
+            const csv::Table t = csv::read_file(path);
+            for (const auto& c : columns)
+                if (t.column(c) < 0) return rows;
+            for (const auto& row : t.rows) {
+                std::vector<std::string> cells;
+                for (const auto& c : columns) cells.push_back(cell(t, row, c));
+                rows.push_back(std::move(cells));
+            }
+        } catch (const csv::Error& e) {
+            throw InputError(e.what());
+        }
+        return rows;
+    }
+
+    std::map<std::string, int> cases_;
+    std::map<std::vector<std::string>, int> checks_;
+};
+
+// All rows of one table, every folder's, in RowOrder.
+std::vector<std::vector<std::string>> merged_rows(const std::vector<Folder>& folders, const std::string& name,
+                                                  const RowOrder& order) {
+    struct Keyed {
+        std::tuple<int, int, std::string> key;
+        std::vector<std::string> cells;
+    };
+    std::vector<Keyed> rows;
+    for (const auto& f : folders) {
+        const csv::Table& t = f.tables.at(name);
+        for (const auto& row : t.rows) {
+            Keyed k{order.key(name, t, row), {}};
+            for (const auto& cell : row.cells) k.cells.push_back(cell.text);
+            rows.push_back(std::move(k));
+        }
+    }
+    std::stable_sort(rows.begin(), rows.end(), [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
+    std::vector<std::vector<std::string>> cells;
+    for (auto& r : rows) cells.push_back(std::move(r.cells));
+    return cells;
+}
+
+// OUT/<case>/... from one folder: ball.csv, snapshots.csv, frames/, whatever the run wrote there.
+void copy_case_files(const fs::path& from, const fs::path& out, const std::string& case_name) {
+    const fs::path source = from / case_name;
+    if (!fs::is_directory(source)) return;
+    for (const auto& entry : fs::recursive_directory_iterator(source)) {
+        if (!entry.is_regular_file()) continue;
+        if (entry.path().filename().string().find(".tmp-") != std::string::npos) continue;  // another run's leftover
+        fs::path target = output_path(out, {case_name});
+        for (const auto& part : entry.path().lexically_relative(source)) target = output_path(target, {part.string()});
+        fs::create_directories(target.parent_path());
+        csv::write_text_atomic(target, read_bytes(entry.path()));
+    }
+}
+
+}  // namespace
+
+void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, const std::string& command) {
+    if (inputs.empty()) throw InputError("merge: no folder to merge");
+    std::vector<Folder> folders;
+    for (const auto& dir : inputs) folders.push_back(read_folder(dir));
+    refuse_mismatches(folders, out);
+    for (const auto& f : folders) refuse_bad_checks(f);
+    const Folder& first = folders.front();
+    const RowOrder order(first.dir / "cases");
+
+    prepare_output_folder(out);
+    for (const auto& f : folders)
+        for (const auto& c : f.cases) copy_case_files(f.dir, out, c);
+    fs::create_directories(output_path(out, {"cases"}));
+    for (const char* table : kCaseTableFiles)
+        if (fs::exists(first.dir / "cases" / table))
+            csv::write_text_atomic(output_path(out, {"cases", table}), read_bytes(first.dir / "cases" / table));
+    for (const auto& [name, table] : first.tables)
+        csv::write_file_atomic(output_path(out, {name}), header_of(table), merged_rows(folders, name, order));
+
+    // run_info: the fields every folder shares, this command, and the latest date (the results
+    // are as old as their newest part).
+    std::map<std::string, std::string> info = first.info;
+    info["command"] = command;
+    for (const auto& f : folders)
+        if (f.info.count("date_utc") && f.info.at("date_utc") > info["date_utc"])
+            info["date_utc"] = f.info.at("date_utc");
+    std::string parts;
+    for (const auto& f : folders)
+        parts += (parts.empty() ? "" : " | ") + (f.info.count("command") ? f.info.at("command") : "");
+    info["merged_commands"] = parts;
+    std::vector<std::vector<std::string>> rows;
+    for (const char* key : {"command", "date_utc", "git_commit", "bullet_version", "mujoco_version", "case_tables",
+                            "overrides", "merged_commands"})
+        if (info.count(key)) rows.push_back({key, info.at(key)});
+    for (const auto& [key, value] : info)
+        if (std::none_of(rows.begin(), rows.end(), [&](const auto& r) { return r[0] == key; }))
+            rows.push_back({key, value});
+    csv::write_file_atomic(output_path(out, {"run_info.csv"}), {"key", "value"}, rows);
+
+    if (first.tables.count("checks.csv")) write_junit(out);
+}
+
+}  // namespace tramp

@@ -1,0 +1,62 @@
+// `tramp validate` as a library (docs/cli.md): the command parses its flags, calls run_validation
+// and prints the Verdict; the validation tests call the same function. A job that fails — a
+// blow-up, a relaxation that does not settle, an engine that throws or refuses its dt — is a
+// result: the checks that needed it fail with its reason, and every other job still runs. Which
+// cases a validation takes is validation/selection.hpp.
+#pragma once
+
+#include "runs/progress.hpp"
+#include "tables/case_table.hpp"
+#include "tables/check_tally.hpp"
+#include "validation/selection.hpp"
+#include "validation/checks.hpp"
+#include "runs/runner.hpp"
+#include "truth/truth.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+struct Verdict {
+    std::vector<CheckResult> outcomes;  // the checks of the cases, in checks.csv order
+    std::vector<FailureRow> failures;  // failed jobs; a refusal a check expects is left out
+    int failed_checks = 0;  // not passed: FAIL, MISSING and UNPREDICTABLE
+    CheckTotals totals;  // the outcomes counted by kind (tables/check_tally.hpp)
+    // What run_validation has to say besides the checks, in the order it happened: the metrics
+    // not defined for a case ("seed_rest model: …", for stderr), what became of the baseline, and
+    // the closing note of a --random validation.
+    std::vector<std::string> notes;
+    std::string baseline_message;
+    std::string random_summary;
+    bool passed() const { return failed_checks == 0 && failures.empty(); }
+    int exit_status() const { return passed() ? 0 : 1; }  // tramp validate's: 0 all passed, 1 not
+};
+
+struct ValidationOptions {
+    std::filesystem::path cases_dir;  // scenes.csv, cases.csv, checks.csv, baseline.csv
+    std::vector<std::string> case_names;  // empty: every case a check names
+    std::vector<std::string> overrides;  // --set KEY=VALUE, as typed
+    std::string shard;  // --shard K/N, empty for all
+    int jobs = 1;
+    std::filesystem::path out = "out";
+    bool update_baseline = false;
+    int random = 0;  // --random N: N scenes drawn by validation/random_scenes.hpp instead of the tables
+    std::uint64_t seed = 1;
+    std::string command_line;  // recorded in OUT/run_info.csv
+};
+
+// Runs what the checks need (the jobs, then the converged truth, cached in OUT/converged), judges
+// every check and writes OUT's tables (docs/cli.md, `tramp validate`). Throws InputError for bad
+// input, before anything runs.
+Verdict run_validation(const ValidationOptions& options, Progress* progress = nullptr);
+
+// Judges the checks of `cases` from `results` (engine `converged` among them when there are
+// truths), a check on a metric past the horizon UNPREDICTABLE (truth/horizon.hpp).
+Verdict judge(const std::vector<const CaseSpec*>& cases, const std::vector<CheckSpec>& checks,
+              const std::vector<EngineResult>& results, const Baseline& baseline,
+              const std::vector<CaseTruth>& truths = {});
+
+}  // namespace tramp
