@@ -35,7 +35,7 @@ struct CheckOutcome {
     bool skipped() const { return status == CheckStatus::skipped; }
     std::string status_text() const { return std::string(status_name(status)); }
     std::string kind_text() const { return std::string(kind_name(kind)); }
-    // A check against baseline guards regressions; every other one validates (truth/horizon.hpp).
+    // A check against baseline guards regressions; every other one validates (validation/horizon.hpp).
     bool regression() const { return reference == "baseline"; }
     // "seed_drop/rest_sag/exact/model", as the suite names a check.
     std::string id() const;

@@ -11,7 +11,7 @@ enum class CheckStatus {
     pass,
     fail,
     missing,  // a value that was not produced (the job's failure says why): fails
-    unpredictable,  // past the predictable horizon (truth/horizon.hpp): never passes, never blessed
+    unpredictable,  // past the predictable horizon (validation/horizon.hpp): never passes, never blessed
     skipped,  // an engine that cannot represent the case (engine_refusal: scene or integrator): neither judged nor failed
 };
 

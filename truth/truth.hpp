@@ -7,7 +7,7 @@
 // fourth run at h/4 starts the ball 1e-9 m away on each axis. A metric is *predictable* when its
 // extrapolation is sound and that nudge leaves it unchanged; every metric of a phase at or after
 // the first phase with an unpredictable metric is beyond the case's horizon. Only predictable
-// metrics may be judged: a check on any other is UNPREDICTABLE (truth/horizon.hpp).
+// metrics may be judged: a check on any other is UNPREDICTABLE (validation/horizon.hpp).
 //
 // The truth depends on the physics alone (scene, ball, gravity, duration), not on the case's dt,
 // integrator or engines: seed_drop, seed_drop_fine and seed_drop_substep share one. It is cached

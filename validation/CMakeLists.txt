@@ -1,7 +1,8 @@
-# `tramp validate` (docs/cli.md): judging checks, the validation pipeline, random scenes, JUnit XML,
-# case selection and merging output folders.
+# `tramp validate` (docs/cli.md): judging checks and the horizon applied to them, the validation
+# pipeline, random scenes, JUnit XML, case selection and merging output folders.
 add_library(tramp_validation
   checks.cpp
+  horizon.cpp
   selection.cpp
   validation.cpp
   random_scenes.cpp

@@ -3,7 +3,7 @@
 #include "runs/output_budget.hpp"
 #include "runs/run_info.hpp"
 #include "tables/output_paths.hpp"
-#include "truth/horizon.hpp"
+#include "validation/horizon.hpp"
 #include "validation/junit.hpp"
 #include "validation/random_scenes.hpp"
 

@@ -54,7 +54,7 @@ struct ValidationOptions {
 Verdict run_validation(const ValidationOptions& options, Progress* progress = nullptr);
 
 // Judges the checks of `cases` from `results` (engine `converged` among them when there are
-// truths), a check on a metric past the horizon UNPREDICTABLE (truth/horizon.hpp).
+// truths), a check on a metric past the horizon UNPREDICTABLE (validation/horizon.hpp).
 Verdict judge(const std::vector<const CaseSpec*>& cases, const std::vector<CheckSpec>& checks,
               const std::vector<EngineResult>& results, const Baseline& baseline,
               const std::vector<CaseTruth>& truths = {});

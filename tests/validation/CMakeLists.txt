@@ -3,6 +3,7 @@
 # writes the XML with no library.
 tramp_add_test(validation_unit_tests LABEL unit
   SOURCES checks_test.cpp
+          horizon_test.cpp
           selection_test.cpp
           random_scenes_test.cpp
   LIBS tramp_validation)

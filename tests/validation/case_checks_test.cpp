@@ -7,7 +7,7 @@
 #include "tables/case_table.hpp"
 #include "validation/checks.hpp"
 #include "tables/csv.hpp"
-#include "truth/horizon.hpp"
+#include "validation/horizon.hpp"
 #include "tables/output_paths.hpp"
 #include "runs/runner.hpp"
 #include "truth/truth.hpp"

@@ -1,8 +1,9 @@
-// What validation does with the horizon (truth/horizon.hpp): a check on an unpredictable metric
+// What validation does with the horizon (validation/horizon.hpp): a check on an unpredictable metric
 // is UNPREDICTABLE with its reason and never passes, metrics past the horizon are never blessed,
 // and checks are counted as validation or regression.
 #include "tables/check_tally.hpp"
-#include "truth/horizon.hpp"
+#include "validation/checks.hpp"
+#include "validation/horizon.hpp"
 
 #include <gtest/gtest.h>
 

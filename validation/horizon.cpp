@@ -1,4 +1,4 @@
-#include "truth/horizon.hpp"
+#include "validation/horizon.hpp"
 
 #include <algorithm>
 
