@@ -1,5 +1,5 @@
-// tramp: the command line of trampoline-validate (docs/cli.md). Parses arguments and calls suite/
-// and reports/; exit 0 all good, 1 a check or a job failed (the results are written), 2 bad input
+// tramp: the command line of trampoline-validate (docs/cli.md). Parses arguments and calls validation/,
+// studies/, runs/ and reports/; exit 0 all good, 1 a check or a job failed (the results are written), 2 bad input
 // or usage found before anything ran.
 #include "app/commands.hpp"
 

@@ -54,7 +54,7 @@ bool ball_behind_net(const Scene& scene, const State& state) {
 Energy energy(const Scene& scene, const State& state, int nodes_in_contact) {
     // Plain loops over the node arrays: the energy is observed every step, and on a seed-sized net
     // these take half the time of the same sums as Eigen block expressions (141 ns against 285 ns
-    // on the 7 × 7 net, issue 16). Each sum runs in node order.
+    // on the 7 × 7 net). Each sum runs in node order.
     Energy e;
     const double g = scene.gravity;
     const double *x = state.position.x.data(), *y = state.position.y.data(), *z = state.position.z.data();

@@ -110,7 +110,7 @@ void ContactTerm::pushes(const State& state, const DriftBounds* bounds, ContactP
 void ContactTerm::count(const State& state, Forces& forces) const {
     // A count needs no window: finding one takes a pass over the net (its drift bounds) as long as
     // the test itself, so every node is tested directly, with the arithmetic of visit(): the same
-    // count. This runs once per observed sample (issue 16).
+    // count. This runs once per observed sample.
     const double r2 = radius_ * radius_;
     const Vec3 c = state.ball_position;
     const double* x = state.position.x.data();

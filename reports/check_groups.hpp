@@ -1,4 +1,4 @@
-// The checks as a reader takes them in (issue 14): validation first — against exact, converged or
+// The checks as a reader takes them in: validation first — against exact, converged or
 // another engine, the question whether the model is right — then regression, against baseline,
 // which only asks whether anything moved. Each case's section still lists every check in full.
 #pragma once

@@ -229,7 +229,7 @@ std::string metrics_section(const RunData& data, bool with_metric_tables) {
 }  // namespace
 
 // A GitHub job summary takes at most 1 MiB per step and is meant to be read at a glance; the
-// project's budget is 64 KB (issue 14). The metric tables are the bulk and are all in report.html.
+// project's budget is 64 KB. The metric tables are the bulk and are all in report.html.
 constexpr std::size_t kMarkdownBudget = 60 * 1024;
 
 std::string render_markdown(const RunData& data) {

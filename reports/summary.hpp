@@ -88,7 +88,7 @@ struct HardCaseRow {
 };
 std::vector<HardCaseRow> hard_case_rows(const RunData& data);
 
-// The case the engines are compared on (issue 14): seed_drop when the sweep ran it, else the
+// The case the engines are compared on: seed_drop when the sweep ran it, else the
 // first case of work_precision.csv; with its duration from the case tables, which turns CPU
 // time into CPU time per simulated second. None without a sweep or without the case's tables.
 struct ComparisonCase {

@@ -1,5 +1,5 @@
 // What a run will write, estimated before anything runs: a duration whose files cannot fit is
-// refused with the estimate (issue 16), instead of a disk filling half-way through the run.
+// refused with the estimate, instead of a disk filling half-way through the run.
 #pragma once
 
 #include "runs/runner.hpp"

@@ -1,4 +1,4 @@
-// tramp bench (issues 5, 11, 15): node-steps per second of the model and both Bullet engines
+// tramp bench: node-steps per second of the model and both Bullet engines
 // (`bullet`, the penalty ball; `bullet_native`, Bullet's own contact) on the same scenes and dt,
 // n = 7, 31, 71, 101, 301 and, for the model alone, 1001, the net kept the seed's 6 m square
 // (spacing 6/(n − 1)), the ball held either 5 m above the net (contact 0) or pressed 5 cm into its
@@ -46,10 +46,10 @@ struct BenchOptions {
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
 void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
 
-// What the rows say against issue 5's targets, one line each: node-steps per second at n = 101
-// without contact, the model against Bullet (`bullet`) per node-step, each Bullet engine's
-// node-steps per second (issue 11), a step in contact against one without, and two threads
-// against one (issue 15's target, 1.6x).
+// What the rows say against the speed targets, one line each: node-steps per second at n = 101
+// without contact (2.5e8), the model against Bullet (`bullet`) per node-step (100x), the
+// node-steps per second of `bullet`, `bullet_native` and `mujoco`, a step in contact against one
+// without (1.1x at n = 301), and two threads against one (1.6x).
 std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows);
 
 }  // namespace tramp

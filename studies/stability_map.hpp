@@ -1,4 +1,4 @@
-// Stability map (issues 6 and 12): the largest dt each integrator survives, found by bisection, set
+// Stability map: the largest dt each integrator survives, found by bisection, set
 // beside the estimate the model enforces — per case and integrator (how tight the estimate is on
 // every case; below 1 it would be unsafe), and for the seed drop started just above the net
 // against the contact stiffness (how the two scale).

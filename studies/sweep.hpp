@@ -1,4 +1,4 @@
-// Speed against error (issue 5): every integrator over a dt ladder, each run's error against a
+// Speed against error: every integrator over a dt ladder, each run's error against a
 // converged reference, and the CPU time its integration cost (observation apart). The reference of every engine is the case's
 // converged truth (truth/truth.hpp: rk4 with the contact kinks located, Richardson over a ladder
 // set by the physics, the one `tramp validate` judges against): Bullet's penalty ball is the

@@ -1,4 +1,4 @@
-// The one place that builds paths under the output folder OUT (issue 17). Every file tramp writes
+// The one place that builds paths under the output folder OUT. Every file tramp writes
 // or a report reads under OUT goes through output_path(); no other code joins OUT with a name.
 //
 // The layout, for reference:

@@ -1,4 +1,4 @@
-// Converged references by Richardson extrapolation (issue 5): a metric computed at dt, dt/2, dt/4
+// Converged references by Richardson extrapolation: a metric computed at dt, dt/2, dt/4
 // gives the observed order p = log2((f₄ − f₂)/(f₂ − f₁)) (f₁ at the finest dt), the extrapolated
 // value f₁ + (f₁ − f₂)/(2ᵖ − 1), and the grid convergence index GCI = 1.25·|f₁ − f₂|/(2ᵖ − 1),
 // an error estimate of the finest value (Roache). When the three values do not converge

@@ -1,5 +1,5 @@
 // The tolerance of a check of an engine against the converged truth, derived from the engine's
-// own discretisation error at its dt (cases/README.md; issue 13). The engine's scheme runs at the
+// own discretisation error at its dt (cases/README.md). The engine's scheme runs at the
 // case's dt, dt/2 and dt/4 (values f₁, f₂, f₄; contact_substep: velocity Verlet at its contact
 // substep, /2, /4, since halving dt does not refine its contact), and with its order p
 //

@@ -47,9 +47,9 @@ int phase_number(const std::string& family, int k) { return family == "apex" ? 2
 
 double ladder_step(const Scene& scene) {
     // Resolution: 2√2/ω_max over kLadderDivisor, ω_max the Gershgorin frequency of the links and
-    // the contact on a node, √((8·k·max(1, |1 − L0/a|) + 2·k_c)/m) (the stiffest mode, as rk4's
-    // undamped limit saw it before the estimate took in dashpots and the ball, issue 12; kept so
-    // every truth and its cache stay as they were). Stability: never above half of rk4's limit on
+    // the contact on a node, √((8·k·max(1, |1 − L0/a|) + 2·k_c)/m) (the stiffest undamped mode; the
+    // ladder keeps this bound rather than rk4's damped estimate so that its steps, and with them
+    // every truth and its cache, stay fixed). Stability: never above half of rk4's limit on
     // the scene's damped modes (model/rk4.hpp), which a heavily damped net could otherwise exceed.
     double omega2 = 0;
     const double contact = scene.ball ? scene.ball->contact_stiffness : 0.0;

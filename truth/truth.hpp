@@ -1,4 +1,4 @@
-// The converged truth of a case and its predictable horizon (issue 13; docs/metrics.md#converged-truth).
+// The converged truth of a case and its predictable horizon (docs/metrics.md#converged-truth).
 //
 // For every dynamic metric of a case (apex_k, contact_duration_k, touch_k, max_energy_gain,
 // passed_through) the truth is what the model's physics gives as dt → 0, found by the most

@@ -1,4 +1,4 @@
-// One run of the converged truth's ladder (issue 13): the case's physics stepped by rk4 at a step
+// One run of the converged truth's ladder: the case's physics stepped by rk4 at a step
 // h with every non-smooth instant located and stepped onto, so that the run converges at rk4's
 // own order instead of the order the kinks would leave it.
 //
@@ -6,7 +6,7 @@
 // node enters or leaves the ball; an rk4 step across that instant has a local error of O(h²) in
 // the velocity, whose size depends erratically on where in the step the kink falls. Plain rk4 on
 // the seed drop therefore converges only at second order with a scatter of ±5e-5 m in apex_1 at
-// h ≈ 7e-6 s (measured, issue 13), which no three-level Richardson extrapolation can see
+// h ≈ 7e-6 s (measured), which no three-level Richardson extrapolation can see
 // through. Stepping exactly onto each kink restores fourth order. The same holds for the release
 // of a held ball (a jump in time) and, for the metric only, the apex (apex_k is the highest
 // sample, so a sample is put on the instant the ball's vertical velocity changes sign).

@@ -1,4 +1,4 @@
-// Scenes nobody tuned (issue 13): `tramp validate --random N --seed S` draws N scenes from the
+// Scenes nobody tuned: `tramp validate --random N --seed S` draws N scenes from the
 // distribution below, writes them as ordinary tables into OUT/random/ (scenes.csv, cases.csv and a
 // checks.csv of every engine against the converged truth, tolerances derived as for
 // cases/checks.csv), and validates those tables, so any failure can be rerun by name:
