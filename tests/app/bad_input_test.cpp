@@ -5,11 +5,11 @@
 //
 // Some rows overlap cli_test.cpp's CliBadTable on purpose: this is the complete table, that one
 // tests the CLI's other behaviour around it. The rows named regression_* reproduce findings of
-// tests/fuzz (inputs kept in tests/fuzz/regressions/), fixed by quoting user text through
-// csv::quoted_for_message; they stay so the fix stays.
+// tests/fuzz (inputs kept in tests/fuzz/regressions/): user text that a message must quote
+// through csv::quoted_for_message to stay one line.
 //
-// Names that are not identifiers (issue 17, core/identifier.hpp) are a class of their own: a case
-// name became a path under OUT unchecked, so `../../escape` or an absolute path wrote outside it.
+// Names that are not identifiers (core/identifier.hpp) are a class of their own: a case name
+// becomes a path under OUT, so `../../escape` or an absolute path would write outside it.
 // For those rows "nothing written" is checked in full: no file or folder appears anywhere in the
 // test folder but the tables (the out folder itself is not created), and the out folder is nested
 // two deep, so that the `../../escape` of a regression lands inside the test folder where it is
@@ -229,7 +229,7 @@ std::vector<BadInputRow> rows() {
          .file = "cases.csv",
          .at = ":3:1:",
          .what = {"duplicate", "tiny_drop"}},
-        // Names that are not identifiers (issue 17): each would have become a path under OUT.
+        // Names that are not identifiers: each would become a path under OUT.
         {.name = "name_parent_escape",
          .cases = case_named("../../escape"),
          .out = OutFolder::nested,
@@ -486,7 +486,7 @@ std::vector<BadInputRow> rows() {
          .file = "checks.csv",
          .at = ":2:1:",
          .what = {"unknown case"}},
-        // Issue 12, adversarially. --set values: each column's conversion and domain, by the flag.
+        // Adversarial --set values: each column's conversion and domain, by the flag.
         {.name = "set_number_with_a_unit", .args = "--set dt=1e-3s", .what = {"--set dt=1e-3s", "not a number"}},
         {.name = "set_hex_float", .args = "--set dt=0x1p-10", .what = {"--set dt=0x1p-10", "not a number"}},
         {.name = "set_empty_value", .args = "--set dt=", .what = {"--set dt=", "KEY=VALUE"}},
@@ -710,9 +710,9 @@ TEST_F(NameBoundary, LongestNameWithEveryAllowedCharacterRuns) {
 }
 
 // Found by tests/fuzz (fuzz_csv, tests/fuzz/regressions/fuzz_csv/): tables/csv.hpp promises that
-// parse() reads back every row format_row() writes, but a first field starting with a UTF-8 byte
-// order mark was written unquoted, and on the first line of a file parse() dropped it as the BOM
-// (fixed: format_row now quotes such a field).
+// parse() reads back every row format_row() writes; a first field starting with a UTF-8 byte order
+// mark must be quoted, or on the first line of a file parse() would drop it as the BOM, so
+// format_row quotes such a field.
 TEST(BadInputRegression, FirstFieldStartingWithAByteOrderMarkReadsBack) {
     const std::string bom = "\xEF\xBB\xBF";
     const std::string text = tramp::csv::format_row({bom + "case", "scene"}) + tramp::csv::format_row({"a", "b"});

@@ -42,7 +42,7 @@ TEST_F(CliRun, TinyCaseWritesMetricsAndBallTrajectory) {
     EXPECT_TRUE(no_temp_files());
 }
 
-// issue 13: a check on a metric past the predictable horizon is UNPREDICTABLE with its reason,
+// A check on a metric past the predictable horizon is UNPREDICTABLE with its reason,
 // makes validate exit 1, and is never blessed. The seed drop at dt = 1e-4 has an apex_2 (its
 // second contact splits in two) that the converged drop does not have.
 class CliValidate : public CliTest {};

@@ -1,4 +1,4 @@
-// Failures are results (issue 12): a job whose dt the estimate refuses, or whose relaxation does
+// Failures are results: a job whose dt the estimate refuses, or whose relaxation does
 // not settle, leaves its metrics missing with the reason in OUT/failures.csv and in every check
 // that needed them; the other jobs still run, every table and the report are written, and the
 // exit status is 1 (2 stays for bad input found before anything runs).

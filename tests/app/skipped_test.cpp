@@ -1,4 +1,4 @@
-// A judge that cannot represent a scene (issue 11): MuJoCo 2.2.2 refuses a 75×75 net before it
+// A judge that cannot represent a scene: MuJoCo 2.2.2 refuses a 75×75 net before it
 // builds anything (its mjData buffer would pass the 2 GB limit, tests/mujoco pins the trap).
 // `validate` then reports that engine's checks as SKIPPED with MuJoCo's reason — neither passed
 // nor failed, exit 0 when nothing else failed — and `run`, where the user asked for that engine

@@ -1,4 +1,4 @@
-// The identifier rule of core/identifier.hpp (issue 17): what a case, scene or engine name may be,
+// The identifier rule of core/identifier.hpp: what a case, scene or engine name may be,
 // class by class, and the reason given for each refusal.
 #include "core/identifier.hpp"
 

@@ -7,10 +7,10 @@
 // A section that is not there is a file that is not there (an input without NUL has no cases.csv).
 // Expected rejections: tramp::InputError, tramp::csv::Error, std::invalid_argument, each with a
 // one-line message (docs/cli.md). Anything else (a crash, another exception, a sanitizer report, a
-// hang, a loaded case that breaks what load_cases promises) is a bug. Among those promises
-// (issue 17): every case, scene and engine name is an identifier, and every path a run of a loaded
+// hang, a loaded case that breaks what load_cases promises) is a bug. Among those promises:
+// every case, scene and engine name is an identifier, and every path a run of a loaded
 // case writes lies inside the output folder; a path outside OUT is a crash. The paths are checked
-// twice, joined naively as the code once did (OUT / case / engine / ...) and through
+// twice, joined naively (OUT / case / engine / ...) and through
 // tramp::output_path, which must accept every loaded name and agree with the naive join.
 #include "core/identifier.hpp"
 #include "model/integrator.hpp"

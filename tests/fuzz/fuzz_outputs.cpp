@@ -1,4 +1,4 @@
-// fuzz_outputs: the tables `tramp report` reads that issue 12 added or widened, from an output
+// fuzz_outputs: failures.csv, stability_map.csv and checks.csv as `tramp report` reads them, from an output
 // folder that may come from anywhere (an archived or hand-edited run). The input is split at NUL
 // bytes into up to three sections, written into a temp folder and read by the report's loaders:
 //

@@ -73,8 +73,8 @@ TEST(ContactEvents, SeedDropFirstBounceAndBothContactsWithinOneInTenThousand) {
     const CaseSpec c = seed_drop();
     const Metrics reference = dynamic_metrics(truth_run(c, {6.103515625e-5, Vec3::Zero()}));
     // dt 2e-3, seed_drop_events' dt: measured 2.1e-6 (apex_1), 6.5e-7 and 7.9e-6 (the contact
-    // durations) against the converged truth (tramp sweep, issue 15); the reference run itself is
-    // within ~1e-6 of it (its rung of the truth ladder). The issue's target is 1e-4 on all three.
+    // durations) against the converged truth (tramp sweep --case seed_drop_events); the reference run
+    // itself is within ~1e-6 of it (its rung of the truth ladder). The target is 1e-4 on all three.
     const Metrics events = dynamic_metrics(run_engine(c, "contact_events", 2e-3));
     for (const char* name : {"apex_1", "contact_duration_1", "contact_duration_2"}) {
         const double want = *find_metric(reference, name), got = *find_metric(events, name);

@@ -158,7 +158,7 @@ TEST(Stability, DtAboveTheEstimateIsRefusedWithTheEstimateAndADtThatWorks) {
 TEST(Stability, TheDashpotsShrinkTheEstimate) {
     // The seed net without a ball: ω·dt < 2 alone would allow 2/193 = 0.0104 s; with its dashpots
     // (Γ = 746 1/s) symplectic Euler needs Ω²dt² + 2Γdt < 4, dt < 0.00252 s. At 0.006 s the net
-    // blows up (issue 12: "at t = 1.536 s the energy ran away").
+    // blows up ("at t = 1.536 s the energy ran away").
     const Scene s = test::seed_scene(false);
     const double limit = make_integrator("symplectic_euler")->dt_limit(s, 3.0);
     EXPECT_NEAR(limit, 4 / (746.41016 + std::sqrt(746.41016 * 746.41016 + 4 * 37320.508)), 1e-8);
@@ -207,8 +207,8 @@ bool names_a_free_node(const std::string& message, const Scene& s) {
 }
 
 TEST(Stability, ABlowUpNamesTheTimeAndTheFreeNodeThatDivergedFirst) {
-    // Three untuned nets (issue 12 saw "node 0 of trampoline 0 has a non-finite position": a fixed
-    // corner, whose inverse mass 0 times an infinite force is NaN). 3× the estimate grows over a
+    // Three untuned nets (the first node to go non-finite must be a free one, never "node 0 of
+    // trampoline 0": a fixed corner, whose inverse mass 0 times an infinite force is NaN). 3× the estimate grows over a
     // few hundred steps (caught by the energy check); 40× goes non-finite within the first 16.
     Scene s = test::seed_scene(false);
     s.trampolines.resize(3, s.trampolines[0]);

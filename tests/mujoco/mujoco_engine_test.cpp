@@ -392,7 +392,7 @@ TEST(MujocoEngine, LoadedSagAndBallRestZMatchNewton) {
 }
 
 // The seed drop with RK4 at dt = 5e-5 s against the converged apex_1 = 5.08743 m of an
-// independent implementation, within 0.05% (the target); measured +3.6e-5 relative
+// independent implementation, within 0.05% (the target for this engine); measured +3.6e-5 relative
 // (mujoco_measure: +5.6e-4 at 1e-4, so 1e-4 would not do; +7e-6 at 1e-5). contact_duration_1
 // (docs/metrics.md's phases, chatter merged) against 0.10262 s, its value at dt 2.5e-5 and 1e-5: the
 // phase ends are quantised to dt, so ±2·dt = 1e-4 s, plus the measured 3e-5 s drift from dt

@@ -28,7 +28,7 @@ namespace {
 
 using test::seed_scene;  // the seed net and ball (tests/support/test_scenes.hpp)
 
-// The drop "a new user would try" of issue 11: nothing in it was tuned to any engine.
+// The drop "a new user would try": nothing in it was tuned to any engine.
 Scene other_drop() {
     Scene scene;
     TrampolineSpec t;
@@ -105,7 +105,7 @@ Bounce bounce(const EngineMaker& make, const Scene& scene, double dt, double dur
 // apex_1 and contact_duration_1 of every engine over a range of dt (the last three halving),
 // each engine's Richardson extrapolation from its three finest steps (truth/convergence.hpp), and
 // apex_1's relative error against `converged`, the independent implementation's dt → 0 value
-// (docs/engines.md, issue 11).
+// (docs/engines.md).
 void bounce_table(const char* title, const Scene& scene, double duration, const std::vector<double>& dts,
                   double converged) {
     std::printf(
@@ -140,7 +140,7 @@ void BounceStudy() {
                  other_drop(), 2.0, {1e-3, 2.5e-4, 1e-4, 5e-5, 2.5e-5}, 1.87603);
 }
 
-// Scenes nobody tuned (issue 11): n, spacing, masses, stiffness, damping, rest length, tilt and
+// Scenes nobody tuned: n, spacing, masses, stiffness, damping, rest length, tilt and
 // ball drawn at random (fixed seed), the ball dropped a little off the plate's centre along its
 // normal. apex_1 and contact_duration_1 of the model and `bullet` at the same dt = 1e-4 s.
 void UntunedScenes() {

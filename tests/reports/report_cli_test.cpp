@@ -68,7 +68,7 @@ TEST(ReportCommand, MissingMetricsExitsTwoWithOneLineNamingTheFile) {
     EXPECT_FALSE(fs::exists(dir.path() / "report.html"));
 }
 
-// The tables issue 12 added to an output folder, malformed: exit 2, one line naming the file and
+// failures.csv and stability_map.csv, malformed: exit 2, one line naming the file and
 // where in it, and no report written.
 TEST(ReportCommand, MalformedFailuresAndStabilityMapExitTwoNamingFileAndPlace) {
     struct Bad {

@@ -206,7 +206,7 @@ TEST(Report, StudiesAppearOnlyWhenTheirTablesExist) {
     EXPECT_FALSE(test::xml_error(r.html));
 }
 
-// Issue 12: failed jobs lead the page and the summary; every hard case has a row in the stability
+// Failed jobs lead the page and the summary; every hard case has a row in the stability
 // section with its expectation, what happened, its energy gain and the stability map's margins.
 TEST(Report, FailuresComeFirstAndHardCasesHaveAStabilitySection) {
     TempFolder dir;
@@ -257,7 +257,7 @@ TEST(Report, FailuresComeFirstAndHardCasesHaveAStabilitySection) {
     EXPECT_NE(r.md.find("## Stability on hard cases"), std::string::npos);
 }
 
-// Issue 14 part 4: regression checks collapse per case unless one failed, the converged apexes
+// Regression checks collapse per case unless one failed, the converged apexes
 // are drawn, and the engines are compared on one chart per metric.
 TEST(Report, ChecksGroupedByKindConvergedApexesAndEngineComparison) {
     TempFolder dir;
@@ -376,7 +376,7 @@ TEST(Report, MalformedTablesAreInputErrorsNamingFileAndColumn) {
     }
 }
 
-// Issue 17: the report reads OUT/<case>/<engine>/ for every case named in metrics.csv and
+// The report reads OUT/<case>/<engine>/ for every case named in metrics.csv and
 // checks.csv, so a name there that is not an identifier (a tampered or hand-made folder) would
 // read outside OUT; it is bad input at its cell, and no report is written.
 TEST(Report, ACaseNameThatIsNotAnIdentifierIsAnInputErrorAtItsCell) {

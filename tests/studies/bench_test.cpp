@@ -1,4 +1,4 @@
-// tramp bench's measurement loop and its summary against issue 5's targets.
+// tramp bench's measurement loop and its summary against the speed targets.
 #include "studies/bench.hpp"
 #include "runs/engine_factory.hpp"
 

@@ -63,7 +63,7 @@ TEST(Sweep, SeedDropPointsConvergeAgainstACachedReference) {
     EXPECT_LT(fine->error, coarse->error);
     // The reference is converged far below the errors it judges (rk4 to dt/64 with a GCI).
     EXPECT_LT(coarse->reference_error, 0.01 * coarse->error * std::abs(coarse->reference));
-    // The subcycled scheme is the accurate one at the same dt (issue 5: within 0.5%).
+    // The subcycled scheme is the accurate one at the same dt (within 0.5%, the accuracy target).
     EXPECT_LT(point(points, "contact_substep", 1e-3, "apex_1")->error, 0.005);
 
     auto cached_files = [&] {

@@ -1,4 +1,4 @@
-// Names are identifiers (issue 17): the case-table loader refuses every case and scene name that is
+// Names are identifiers: the case-table loader refuses every case and scene name that is
 // not, with file:line:column, and names that differ only in letter case; tables/names.hpp gives the
 // same rule to other readers (a report, `tramp merge`) and to generated names (`--random`).
 #include "core/identifier.hpp"

@@ -1,4 +1,4 @@
-// output_path (tables/output_paths.hpp, issue 17): the one function that builds paths under OUT.
+// output_path (tables/output_paths.hpp): the one function that builds paths under OUT.
 // Every class of part that could leave OUT, or name something else than a plain file or folder, is
 // refused with std::invalid_argument and a one-line message; everything it returns is inside OUT.
 #include "tables/output_paths.hpp"

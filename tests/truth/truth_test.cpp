@@ -77,7 +77,7 @@ TEST(TruthRun, LocatedKinksConvergeAtHighOrder) {
     EXPECT_GE(order, 3.0) << apex[0] << " " << apex[1] << " " << apex[2];
 }
 
-// Issue 13's target: apex_1 within 1e-4 relative of the independent converged value 5.08743
+// The truth's target: apex_1 within 1e-4 relative of the independent converged value 5.08743
 // (docs/engines.md, quoted to six digits, so ±5e-6), the difference covered by the error
 // estimate and that rounding.
 TEST(CaseTruth, SeedDropFirstBounceMatchesTheIndependentValue) {

@@ -1,4 +1,4 @@
-// `tramp validate --random N --seed S` (issue 13): scenes nobody tuned, every engine against the
+// `tramp validate --random N --seed S`: scenes nobody tuned, every engine against the
 // converged truth inside the horizon. CI runs this fixed seed; a failure names the drawn case
 // (its name carries the seed) and can be rerun from OUT/random by name.
 #include "tables/csv.hpp"
@@ -26,7 +26,7 @@ TEST(RandomValidation, FixedSeedPassesAndAFailureCanBeRerunByName) {
     EXPECT_NE(o.out.find("largest model apex"), std::string::npos) << o.out;
     for (const char* table : {"scenes.csv", "cases.csv", "checks.csv", "limits.csv"})
         EXPECT_TRUE(std::filesystem::exists(out / "random" / table)) << table;
-    // Issue 11's target: on scenes nobody tuned each judge converges to where the model converges
+    // The judges' target: on scenes nobody tuned each judge converges to where the model converges
     // on apex_1 within 0.5%; the same law leaves only round-off and the engines' own
     // discretisation of it (1.6e-5 at most on these four scenes).
     const csv::Table limits = csv::read_file(out / "random" / "limits.csv");
