@@ -455,9 +455,10 @@ TEST(BulletPenalty, BulletsOwnContactIsOff) {
 }
 
 // The penalty drop of docs/physics.md keeps a centred ball on the axis: the field's tilted normals of
-// Bullet's contact (bullet_native kicks it sideways by ~6.6e-3 m/s) are gone, and the nodes'
+// Bullet's contact (bullet_native kicks it sideways by ~6.6e-3 m/s) play no part, and the nodes'
 // forces cancel by symmetry to round-off. After a full bounce (3 s) the ball must be within
-// 1e-12 m of the axis (measured below 1e-14 m by docs/engines.md; the native engine drifts 0.04 m).
+// 1e-12 m of the axis (measured below 1e-14 m; the native engine drifts 0.04 m, bullet_measure
+// SdfVoxelSize).
 TEST(BulletPenalty, CentredDropStaysOnTheAxis) {
     const Scene scene = seed_scene(true);
     auto engine = make_bullet_engine(scene, RunSettings{});
