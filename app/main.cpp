@@ -1,6 +1,6 @@
-// tramp: the command line of trampoline-validate (docs/cli.md). Parses arguments and calls validation/,
-// studies/, runs/ and reports/; exit 0 all good, 1 a check or a job failed (the results are written), 2 bad input
-// or usage found before anything ran.
+// tramp: the command line of trampoline-validate (docs/cli.md). Parses arguments and calls
+// validation/, studies/, runs/ and reports/; exit 0 all good, 1 a check or a job failed (the results
+// are written), 2 bad input or usage found before anything ran.
 #include "app/commands.hpp"
 
 #include <iostream>

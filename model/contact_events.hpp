@@ -18,9 +18,10 @@
 // the ball arrives at t = 1 s), and the phase a scheme gives that vibration over the flight
 // decides the impact. With velocity Verlet in flight seed_drop's apex_1 is 4e-4 off at dt 1e-3;
 // with rk4 at dt 5e-4 (8 force evaluations per ms) contact_duration_2 is 6e-5 off; with
-// Dormand–Prince at dt 2e-3 (3 per ms) 8e-6 (tramp sweep --case seed_drop). Within reach rk4 stays: it
-// costs less there for the same error (seed_offcentre at dt 1e-3: 12.6× the seed scheme's CPU,
-// against 22× with Dormand–Prince substeps of ω_p·h = 0.2; both within 1.4e-5).
+// Dormand–Prince at dt 2e-3 (3 per ms) 8e-6 (tramp sweep --case seed_drop; the first two are
+// variants not kept). Within reach rk4 stays: it costs less there for the same error
+// (seed_offcentre at dt 1e-3: 12.6× the seed scheme's CPU, against 22× with Dormand–Prince
+// substeps of ω_p·h = 0.2; both within 1.4e-5).
 //
 // Order 5: the substeps within reach have a fixed length, not a fraction of dt, so what changes
 // with dt is the flight's error, of Dormand–Prince's order (the Order test measures it). The

@@ -44,8 +44,8 @@ fs::path output_path(const fs::path& out, std::initializer_list<std::string_view
         joined /= fs::path(part);
         expected /= fs::path(part);
     }
-    // A part is one component without separators or dots of its own, so this cannot fail under the
-    // name rule; it is the guarantee itself, kept so a future exception to the name rule cannot break it.
+    // A part is one component without separators or dots of its own, so under the name rule this
+    // cannot fail; it is the guarantee itself, so that an exception to the name rule cannot break it.
     const fs::path base = out.lexically_normal();
     const fs::path result = joined.lexically_normal();
     const fs::path relative = result.lexically_relative(base);

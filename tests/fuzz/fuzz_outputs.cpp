@@ -1,5 +1,5 @@
-// fuzz_outputs: failures.csv, stability_map.csv and checks.csv as `tramp report` reads them, from an output
-// folder that may come from anywhere (an archived or hand-edited run). The input is split at NUL
+// fuzz_outputs: failures.csv, stability_map.csv and checks.csv as `tramp report` reads them, from
+// an output folder that may come from anywhere (an archived or hand-edited run). The input is split at NUL
 // bytes into up to three sections, written into a temp folder and read by the report's loaders:
 //
 //   failures.csv \0 stability_map.csv \0 checks.csv

@@ -207,9 +207,10 @@ bool names_a_free_node(const std::string& message, const Scene& s) {
 }
 
 TEST(Stability, ABlowUpNamesTheTimeAndTheFreeNodeThatDivergedFirst) {
-    // Three untuned nets (the first node to go non-finite must be a free one, never "node 0 of
-    // trampoline 0": a fixed corner, whose inverse mass 0 times an infinite force is NaN). 3× the estimate grows over a
-    // few hundred steps (caught by the energy check); 40× goes non-finite within the first 16.
+    // Three untuned nets. The message names a free node, never a fixed one such as "node 0 of
+    // trampoline 0" (a fixed corner, whose inverse mass 0 times an infinite force is NaN). 3× the
+    // estimate grows over a few hundred steps (caught by the energy check); 40× goes non-finite
+    // within the first 16.
     Scene s = test::seed_scene(false);
     s.trampolines.resize(3, s.trampolines[0]);
     s.trampolines[1].translation = Vec3(0, 10, 0);
