@@ -129,12 +129,12 @@ double omega2_contact_pair(const Scene& scene, double ball_inverse_mass) {
     return scene.ball->contact_stiffness * (1.0 / lightest + ball_inverse_mass);
 }
 
-ModeBounds mode_bounds(const Scene& scene, double duration) {
-    ModeBounds b;
-    double lightest = INFINITY;
+namespace {
+
+// The links' and dashpots' bounds of every net, each with the net that sets it.
+void link_bounds(const Scene& scene, ModeBounds& b) {
     for (std::size_t i = 0; i < scene.trampolines.size(); ++i) {
         const TrampolineSpec& t = scene.trampolines[i];
-        lightest = std::min(lightest, t.node_mass);
         const double rows = laplacian_max(t.n);
         const double stretch = 1.0 - t.rest_length / t.spacing;
         const double link_norm = t.stiffness * std::max(1.0, std::abs(stretch));
@@ -153,18 +153,12 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
             b.damping_from = "dashpots of " + number(t.damping) + " N*s/m" + net;
         }
     }
-    if (!scene.ball || !(scene.ball->contact_stiffness > 0)) {
-        b.contact_from = "no contact";
-        return b;
-    }
+}
+
+// Nodes in contact at once: those of one net within the radius, plus those of every net close
+// enough for the ball to touch both.
+long contact_nodes_at_once(const Scene& scene) {
     const BallSpec& ball = *scene.ball;
-    b.contact_reachable = ball_can_reach_a_net(scene, duration);
-    if (!b.contact_reachable) {
-        b.contact_from = "no contact: the ball cannot reach a net within " + number(duration) + " s";
-        return b;
-    }
-    // Nodes in contact at once: those of one net within the radius, plus those of every net close
-    // enough for the ball to touch both.
     const int nets = static_cast<int>(scene.trampolines.size());
     std::vector<int> held(nets);
     std::vector<double> excursion(nets);
@@ -181,12 +175,34 @@ ModeBounds mode_bounds(const Scene& scene, double duration) {
             (a.translation - c.translation).norm() - std::sqrt(2.0) * (a.half_width() + c.half_width());
         return !(apart > reach) && (nets > 64 || distance_between_plates(a, c) <= reach);
     };
+    long most = 0;
     for (int t = 0; t < nets; ++t) {
         long together = held[t];
         for (int u = 0; u < nets; ++u)
             if (u != t && near(t, u)) together += held[u];
-        b.contact_nodes = std::max(b.contact_nodes, together);
+        most = std::max(most, together);
     }
+    return most;
+}
+
+}  // namespace
+
+ModeBounds mode_bounds(const Scene& scene, double duration) {
+    ModeBounds b;
+    link_bounds(scene, b);
+    if (!scene.ball || !(scene.ball->contact_stiffness > 0)) {
+        b.contact_from = "no contact";
+        return b;
+    }
+    const BallSpec& ball = *scene.ball;
+    b.contact_reachable = ball_can_reach_a_net(scene, duration);
+    if (!b.contact_reachable) {
+        b.contact_from = "no contact: the ball cannot reach a net within " + number(duration) + " s";
+        return b;
+    }
+    b.contact_nodes = std::max(b.contact_nodes, contact_nodes_at_once(scene));
+    double lightest = INFINITY;
+    for (const auto& t : scene.trampolines) lightest = std::min(lightest, t.node_mass);
     // A ball held for the whole run does not move: its row of the system is gone, each node in
     // contact is pressed against a fixed sphere (k_c/m).
     const bool fixed = ball.release_time >= duration;

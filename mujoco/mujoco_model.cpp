@@ -163,10 +163,11 @@ const char* integrator_option(const std::string& integrator) {
                                 "' (it maps symplectic_euler onto MuJoCo's Euler and rk4 onto RK4)");
 }
 
-std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoSizes& sizes) {
-    std::string x;
-    x.reserve(static_cast<std::size_t>(scene.total_nodes()) * 160 + static_cast<std::size_t>(sizes.ntendon) * 150 +
-              4096);
+namespace {
+
+// <compiler>, <size>, <option> and the defaults: every attribute that would add physics is
+// written out as zero.
+void append_header(std::string& x, const Scene& scene, const RunSettings& run, const MujocoSizes& sizes) {
     x += "<mujoco model=\"trampoline\">\n";
     // Masses and inertias as written, never from geoms (a node geom is a 1e-6 m sphere).
     x += "<compiler inertiafromgeom=\"false\" angle=\"radian\"/>\n";
@@ -200,7 +201,10 @@ std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoS
     x += "<default class=\"ball\"><geom type=\"sphere\" contype=\"1\" conaffinity=\"0\" condim=\"1\" margin=\"0\" "
          "gap=\"0\"/></default>\n";
     x += "</default>\n";
+}
 
+// <worldbody>: a body per node (jointless where the node is fixed) and the ball.
+void append_bodies(std::string& x, const Scene& scene) {
     const std::string inertia = [] {
         std::string s;
         append_number(s, kBodyInertia);
@@ -239,7 +243,12 @@ std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoS
         append_number(x, b.radius - kNodeGeomRadius);
         x += "\"/></body>\n";
     }
-    x += "</worldbody>\n<tendon>\n";
+    x += "</worldbody>\n";
+}
+
+// <tendon>: a spatial tendon per link, with the link's spring and dashpot.
+void append_links(std::string& x, const Scene& scene) {
+    x += "<tendon>\n";
     int offset = 0;
     for (const TrampolineSpec& t : scene.trampolines) {
         std::string law = " stiffness=\"";
@@ -262,7 +271,19 @@ std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoS
             }
         offset += t.node_count();
     }
-    x += "</tendon>\n</mujoco>\n";
+    x += "</tendon>\n";
+}
+
+}  // namespace
+
+std::string scene_mjcf(const Scene& scene, const RunSettings& run, const MujocoSizes& sizes) {
+    std::string x;
+    x.reserve(static_cast<std::size_t>(scene.total_nodes()) * 160 + static_cast<std::size_t>(sizes.ntendon) * 150 +
+              4096);
+    append_header(x, scene, run, sizes);
+    append_bodies(x, scene);
+    append_links(x, scene);
+    x += "</mujoco>\n";
     return x;
 }
 

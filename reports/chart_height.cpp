@@ -39,22 +39,50 @@ void draw_converged_apex(Svg& svg, const Plot& plot, const ConvergedApex& a, dou
     svg.line({p.x - 11, p.y}, {p.x + 11, p.y}, {palette::black, 2.4, "", 1}, tip);
 }
 
+// The span of every finite sample and apex, the converged apexes included (s, m).
+struct HeightExtent {
+    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, z_lo = t_lo, z_hi = -t_lo;
+};
+HeightExtent height_extent(const std::vector<HeightSeries>& series, const std::vector<ConvergedApex>& converged) {
+    HeightExtent e;
+    for (const auto& s : series) {
+        for (std::size_t i = 0; i < s.ball->t.size(); ++i) {
+            if (!std::isfinite(s.ball->t[i]) || !std::isfinite(s.ball->z[i])) continue;
+            e.t_lo = std::min(e.t_lo, s.ball->t[i]), e.t_hi = std::max(e.t_hi, s.ball->t[i]);
+            e.z_lo = std::min(e.z_lo, s.ball->z[i]), e.z_hi = std::max(e.z_hi, s.ball->z[i]);
+        }
+        for (const double a : s.apexes)
+            if (std::isfinite(a)) e.z_lo = std::min(e.z_lo, a), e.z_hi = std::max(e.z_hi, a);
+    }
+    for (const auto& a : converged)
+        if (std::isfinite(a.value)) e.z_lo = std::min(e.z_lo, a.value), e.z_hi = std::max(e.z_hi, a.value);
+    return e;
+}
+
+// Every engine's apex marks, numbered, with a legend entry per engine that has apexes.
+void draw_apex_marks(Svg& svg, const Plot& plot, const std::vector<HeightSeries>& series,
+                     const std::vector<std::vector<ApexMark>>& marks, std::vector<LegendEntry>& legend) {
+    for (std::size_t i = 0; i < series.size(); ++i) {
+        const auto& s = series[i];
+        const std::string colour = palette::engine(s.engine);
+        for (const ApexMark& m : marks[i]) {
+            const Point p = plot.at(m.t, m.z);
+            svg.circle(p, 4.5, {"white", 1.2, "", 1}, {colour, 1},
+                       s.engine + " apex_" + std::to_string(m.k) + " = " + display_number(m.z) + " m at t ≈ " +
+                           display_number(m.t, 4) + " s");
+            // Labels above for the first engine, below for the others, so two engines' marks at
+            // the same apex do not print over each other.
+            svg.text({p.x, i == 0 ? p.y - 8 : p.y + 17}, std::to_string(m.k), {10, Anchor::middle, false, colour, 0});
+        }
+        if (!s.apexes.empty()) legend.push_back({s.engine + " apex_k", {}, colour, {}});
+    }
+}
+
 }  // namespace
 
 std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
                          std::optional<double> horizon, const std::vector<ConvergedApex>& converged) {
-    double t_lo = std::numeric_limits<double>::infinity(), t_hi = -t_lo, z_lo = t_lo, z_hi = -t_lo;
-    for (const auto& s : series) {
-        for (std::size_t i = 0; i < s.ball->t.size(); ++i) {
-            if (!std::isfinite(s.ball->t[i]) || !std::isfinite(s.ball->z[i])) continue;
-            t_lo = std::min(t_lo, s.ball->t[i]), t_hi = std::max(t_hi, s.ball->t[i]);
-            z_lo = std::min(z_lo, s.ball->z[i]), z_hi = std::max(z_hi, s.ball->z[i]);
-        }
-        for (const double a : s.apexes)
-            if (std::isfinite(a)) z_lo = std::min(z_lo, a), z_hi = std::max(z_hi, a);
-    }
-    for (const auto& a : converged)
-        if (std::isfinite(a.value)) z_lo = std::min(z_lo, a.value), z_hi = std::max(z_hi, a.value);
+    const auto [t_lo, t_hi, z_lo, z_hi] = height_extent(series, converged);
     Svg svg(1060, 340, "ball height of " + case_name);
     Plot plot(svg, linear_axis(t_lo, t_hi, "time t (s)", 8), linear_axis(z_lo, z_hi, "ball centre height z (m)"), 170);
     plot.title("Ball height — " + case_name);
@@ -91,20 +119,7 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
     }
     std::vector<std::vector<ApexMark>> marks;
     for (const auto& s : series) marks.push_back(locate_apexes(*s.ball, s.apexes));
-    for (std::size_t i = 0; i < series.size(); ++i) {
-        const auto& s = series[i];
-        const std::string colour = palette::engine(s.engine);
-        for (const ApexMark& m : marks[i]) {
-            const Point p = plot.at(m.t, m.z);
-            svg.circle(p, 4.5, {"white", 1.2, "", 1}, {colour, 1},
-                       s.engine + " apex_" + std::to_string(m.k) + " = " + display_number(m.z) + " m at t ≈ " +
-                           display_number(m.t, 4) + " s");
-            // Labels above for the first engine, below for the others, so two engines' marks at
-            // the same apex do not print over each other.
-            svg.text({p.x, i == 0 ? p.y - 8 : p.y + 17}, std::to_string(m.k), {10, Anchor::middle, false, colour, 0});
-        }
-        if (!s.apexes.empty()) legend.push_back({s.engine + " apex_k", {}, colour, {}});
-    }
+    draw_apex_marks(svg, plot, series, marks, legend);
     // On top of the engines' marks: the truth they are judged by.
     bool any_converged = false;
     for (const auto& a : converged)

@@ -59,88 +59,91 @@ Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, con
     return m;
 }
 
+// The four runs a tolerance is derived from: at the case's dt, and the engine's own step
+// (the substep of contact_substep) halved twice with the scheme it runs there.
+struct Ladder {
+    Metrics actual, f1, f2, f4;
+    double step = 0;
+    int order = 1;
+    bool located = false;  // the engine located its contact changes inside the step
+};
+
+// One metric's tolerance from the ladder: the distance to the truth at dt, and a tolerance of
+// kToleranceMultiple times the ladder's error estimate plus the truth's own, or why not.
+DerivedTolerance derive_one(const CaseSpec& c, const TruthMetric& m, const Ladder& l) {
+    DerivedTolerance d;
+    d.metric = m.name;
+    d.truth = m.value;
+    d.truth_error = m.error_estimate;
+    d.value = find_metric(l.actual, m.name);
+    const auto a = find_metric(l.f1, m.name), b = find_metric(l.f2, m.name), q = find_metric(l.f4, m.name);
+    const bool integer = m.name.rfind("touch_", 0) == 0 || m.name == "passed_through";
+    const bool relative = !integer && m.name != "max_energy_gain";
+    d.kind = relative ? CheckKind::rel : CheckKind::abs;
+    if (!d.value || !a || !b || !q) {
+        d.why = "not produced at " + std::string(!d.value ? "dt" : !a ? "its step" : !b ? "its step/2" : "its step/4");
+        return d;
+    }
+    const int p = l.order;
+    const double factor = std::exp2(p) / (std::exp2(p) - 1);
+    d.distance = std::abs(*d.value - m.value);
+    if (relative && m.value != 0) *d.distance /= std::abs(m.value);
+    if (integer) {  // equal or not
+        d.tolerance = 0;
+        return d;
+    }
+    d.limit = *q + (*q - *b) / (std::exp2(p) - 1);
+    d.limit_distance = std::abs(*d.limit - m.value) / (relative && m.value != 0 ? std::abs(m.value) : 1.0);
+    const bool duration = m.name.rfind("contact_duration_", 0) == 0;
+    const double c1 = *b - *a, c2 = *q - *b;
+    // A duration counted in whole samples is known to a step at best; one located inside the
+    // step is not.
+    const bool sampled_duration = duration && !l.located;
+    const double estimate = std::max(std::max(std::abs(c1), std::abs(c2)) * factor, sampled_duration ? c.run.dt : 0.0);
+    d.figures = "ladder " + text(*a, 9) + " " + text(*b, 9) + " " + text(*q, 9) + " at step " + text(l.step) + ", p " +
+        std::to_string(p) + ", E " + text(estimate);
+    const bool sampled = sampled_duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * l.step;
+    if (!sampled && !(std::abs(c2) <= 2 * std::abs(c1))) {
+        d.why = "not converging at dt: " + text(*a, 6) + ", " + text(*b, 6) + ", " + text(*q, 6) +
+            " at its step, /2, /4 (truth " + text(m.value, 6) + ")";
+        return d;
+    }
+    if (relative && estimate > kUnresolvedFraction * std::abs(m.value)) {
+        d.why = "estimated error " + text(estimate / std::abs(m.value), 2) + " of the value at dt (" +
+            text(*d.value, 6) + ", at dt/2 " + text(*b, 6) + ", truth " + text(m.value, 6) + ")";
+        return d;
+    }
+    double tolerance = kToleranceMultiple * estimate + m.error_estimate;
+    if (relative) tolerance /= std::abs(m.value);
+    d.tolerance = round_up(tolerance);
+    return d;
+}
+
 }  // namespace
 
 EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine, const CaseTruth& truth) {
     EngineTolerances result;
     result.engine = engine;
     std::string scheme = c.run.integrator;
-    double step = c.run.dt;
+    Ladder ladder;
+    ladder.step = c.run.dt;
     if (engine == "model" && scheme == "contact_substep") {
         scheme = "velocity_verlet";
-        step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
+        ladder.step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
     }
-    Metrics actual, f1, f2, f4;
-    bool located = false;
     try {
-        actual = dynamic_run(c, engine, c.run.dt, c.run.integrator, &located);
-        f1 = step == c.run.dt && scheme == c.run.integrator ? actual : dynamic_run(c, engine, step, scheme);
-        f2 = dynamic_run(c, engine, step / 2, scheme);
-        f4 = dynamic_run(c, engine, step / 4, scheme);
+        ladder.actual = dynamic_run(c, engine, c.run.dt, c.run.integrator, &ladder.located);
+        ladder.f1 = ladder.step == c.run.dt && scheme == c.run.integrator ? ladder.actual
+                                                                          : dynamic_run(c, engine, ladder.step, scheme);
+        ladder.f2 = dynamic_run(c, engine, ladder.step / 2, scheme);
+        ladder.f4 = dynamic_run(c, engine, ladder.step / 4, scheme);
     } catch (const std::exception& e) {
         result.refused = e.what();
         return result;
     }
-    const int p = scheme_order(engine, scheme);
-    const double factor = std::exp2(p) / (std::exp2(p) - 1);
-    for (const TruthMetric& m : truth.metrics) {
-        if (!m.predictable) continue;
-        DerivedTolerance d;
-        d.metric = m.name;
-        d.truth = m.value;
-        d.truth_error = m.error_estimate;
-        d.value = find_metric(actual, m.name);
-        const auto a = find_metric(f1, m.name), b = find_metric(f2, m.name), q = find_metric(f4, m.name);
-        const bool integer = m.name.rfind("touch_", 0) == 0 || m.name == "passed_through";
-        const bool relative = !integer && m.name != "max_energy_gain";
-        d.kind = relative ? CheckKind::rel : CheckKind::abs;
-        if (!d.value || !a || !b || !q) {
-            d.why = "not produced at " +
-                std::string(!d.value ? "dt"
-                                : !a ? "its step"
-                                : !b ? "its step/2"
-                                     : "its step/4");
-            result.rows.push_back(std::move(d));
-            continue;
-        }
-        d.distance = std::abs(*d.value - m.value);
-        if (relative && m.value != 0) *d.distance /= std::abs(m.value);
-        if (!integer) {
-            d.limit = *q + (*q - *b) / (std::exp2(p) - 1);
-            d.limit_distance = std::abs(*d.limit - m.value) / (relative && m.value != 0 ? std::abs(m.value) : 1.0);
-        }
-        if (integer) {  // equal or not
-            d.tolerance = 0;
-            result.rows.push_back(std::move(d));
-            continue;
-        }
-        const bool duration = m.name.rfind("contact_duration_", 0) == 0;
-        const double c1 = *b - *a, c2 = *q - *b;
-        // A duration counted in whole samples is known to a step at best; one located inside the
-        // step is not.
-        const bool sampled_duration = duration && !located;
-        const double estimate =
-            std::max(std::max(std::abs(c1), std::abs(c2)) * factor, sampled_duration ? c.run.dt : 0.0);
-        d.figures = "ladder " + text(*a, 9) + " " + text(*b, 9) + " " + text(*q, 9) + " at step " + text(step) +
-            ", p " + std::to_string(p) + ", E " + text(estimate);
-        const bool sampled = sampled_duration && std::max(std::abs(c1), std::abs(c2)) <= 2 * step;
-        if (!sampled && !(std::abs(c2) <= 2 * std::abs(c1))) {
-            d.why = "not converging at dt: " + text(*a, 6) + ", " + text(*b, 6) + ", " + text(*q, 6) +
-                " at its step, /2, /4 (truth " + text(m.value, 6) + ")";
-            result.rows.push_back(std::move(d));
-            continue;
-        }
-        if (relative && estimate > kUnresolvedFraction * std::abs(m.value)) {
-            d.why = "estimated error " + text(estimate / std::abs(m.value), 2) + " of the value at dt (" +
-                text(*d.value, 6) + ", at dt/2 " + text(*b, 6) + ", truth " + text(m.value, 6) + ")";
-            result.rows.push_back(std::move(d));
-            continue;
-        }
-        double tolerance = kToleranceMultiple * estimate + m.error_estimate;
-        if (relative) tolerance /= std::abs(m.value);
-        d.tolerance = round_up(tolerance);
-        result.rows.push_back(std::move(d));
-    }
+    ladder.order = scheme_order(engine, scheme);
+    for (const TruthMetric& m : truth.metrics)
+        if (m.predictable) result.rows.push_back(derive_one(c, m, ladder));
     return result;
 }
 

@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 namespace tramp {
@@ -136,6 +137,82 @@ std::string short_number(double v) {
     return s.str();
 }
 
+// max_energy_gain is not extrapolated: a bound, its error the largest difference over the runs.
+void judge_energy_gain(TruthMetric& m) {
+    for (int i = 0; i < kRuns; ++i) m.error_estimate = std::max(m.error_estimate, std::abs(*m.runs[i] - m.value));
+    m.predictable = m.error_estimate <= kEnergyGainSpread;
+    m.reason = m.predictable
+        ? "not extrapolated: the value at h/4, its error the largest difference over the other runs"
+        : "spread " + short_number(m.error_estimate) + " over the runs, above " + short_number(kEnergyGainSpread);
+}
+
+// passed_through is a fact when every run says the same.
+void judge_passage(TruthMetric& m) {
+    for (int i = 0; i < kRuns; ++i)
+        if (*m.runs[i] != m.value) {
+            m.reason = std::string("passed_through differs at ") + kRunLabels[i];
+            return;
+        }
+    m.predictable = true;  // until the horizon says otherwise (analyse)
+    m.reason = "the same on every run";
+}
+
+// A phase metric: the touches up to it must be the same on every run. Why not, or nothing.
+std::optional<std::string> touches_differ(const std::array<const RunSummary*, kRuns>& runs, int k) {
+    const std::size_t contacts = static_cast<std::size_t>(k);
+    for (int i = 0; i < kRuns; ++i) {
+        const auto& a = runs[2]->touches;
+        const auto& b = runs[i]->touches;
+        if (a.size() < contacts || b.size() < contacts || !std::equal(a.begin(), a.begin() + k, b.begin()))
+            return std::string("touch sequence differs at ") + kRunLabels[i] + ": " + sequence_text(a, contacts) +
+                " against " + sequence_text(b, contacts);
+    }
+    return std::nullopt;
+}
+
+// A metric of the ladder h, h/2, h/4 and the nudged run: Richardson where the changes shrink at
+// the order, the value at h/4 where they are below the resolution; predictable when its error
+// estimate and the nudge are small enough.
+void judge_ladder(TruthMetric& m) {
+    Convergence c = converge(*m.runs[0], *m.runs[1], *m.runs[2]);
+    const double largest_change = std::max(std::abs(*m.runs[1] - *m.runs[0]), std::abs(*m.runs[2] - *m.runs[1]));
+    const bool ordered = c.order && *c.order >= kMinOrder;
+    const bool resolved = largest_change <= kResolution * std::abs(*m.runs[2]);
+    if (!ordered && resolved) {  // converged below the truth's resolution: the whole change is the error
+        c.value = *m.runs[2];
+        c.estimate = largest_change;
+        c.extrapolated = false;
+    }
+    const double nudged = std::abs(*m.runs[3] - *m.runs[2]);
+    m.value = c.value;
+    m.observed_order = c.order;
+    m.error_estimate = std::max(c.estimate, nudged);
+    if (!ordered && !resolved) {
+        m.reason = "changes over the ladder (" + short_number(*m.runs[1] - *m.runs[0]) + ", " +
+            short_number(*m.runs[2] - *m.runs[1]) + ") shrink at order " + short_number(c.order.value_or(0)) +
+            ", below " + short_number(kMinOrder);
+        return;
+    }
+    if (!(m.error_estimate <= kMaxRelativeError * std::abs(m.value))) {
+        m.reason = "error estimate " + short_number(m.error_estimate) + " above " + short_number(kMaxRelativeError) +
+            " of the value";
+        return;
+    }
+    if (!(nudged <= std::max(c.estimate, kNudgeRelative * std::abs(m.value)))) {
+        m.reason = "the 1e-9 m nudge moves it by " + short_number(nudged) + ", more than the estimate " +
+            short_number(c.estimate) + " and " + short_number(kNudgeRelative) + " of the value";
+        return;
+    }
+    m.predictable = true;
+    if (!ordered)
+        m.reason = "every change below " + short_number(kResolution) +
+            " of the value: the value at h/4, the largest change as its error";
+    else if (c.extrapolated)
+        m.reason = "extrapolated";
+    else
+        m.reason = "changes alternate in sign: the value at h/4, the last change as its error";
+}
+
 TruthMetric judge(const std::string& name, const std::array<const RunSummary*, kRuns>& runs) {
     TruthMetric m;
     m.name = name;
@@ -157,76 +234,17 @@ TruthMetric judge(const std::string& name, const std::array<const RunSummary*, k
             return m;
         }
     if (name == "max_energy_gain") {
-        for (int i = 0; i < kRuns; ++i) m.error_estimate = std::max(m.error_estimate, std::abs(*m.runs[i] - m.value));
-        m.predictable = m.error_estimate <= kEnergyGainSpread;
-        m.reason = m.predictable
-            ? "not extrapolated: the value at h/4, its error the largest difference over the other runs"
-            : "spread " + short_number(m.error_estimate) + " over the runs, above " + short_number(kEnergyGainSpread);
-        return m;
-    }
-    if (name == "passed_through") {
-        for (int i = 0; i < kRuns; ++i)
-            if (*m.runs[i] != m.value) {
-                m.reason = std::string("passed_through differs at ") + kRunLabels[i];
-                return m;
-            }
-        m.predictable = true;  // until the horizon says otherwise (analyse)
-        m.reason = "the same on every run";
-        return m;
-    }
-    // A phase metric: the touches up to it must be the same on every run.
-    const std::size_t contacts = static_cast<std::size_t>(k);
-    for (int i = 0; i < kRuns; ++i) {
-        const auto& a = runs[2]->touches;
-        const auto& b = runs[i]->touches;
-        if (a.size() < contacts || b.size() < contacts || !std::equal(a.begin(), a.begin() + k, b.begin())) {
-            m.reason = std::string("touch sequence differs at ") + kRunLabels[i] + ": " + sequence_text(a, contacts) +
-                " against " + sequence_text(b, contacts);
-            return m;
-        }
-    }
-    if (family == "touch") {
+        judge_energy_gain(m);
+    } else if (name == "passed_through") {
+        judge_passage(m);
+    } else if (const auto differ = touches_differ(runs, k)) {
+        m.reason = *differ;
+    } else if (family == "touch") {
         m.predictable = true;
         m.reason = "the same touch sequence on every run";
-        return m;
+    } else {
+        judge_ladder(m);
     }
-    Convergence c = converge(*m.runs[0], *m.runs[1], *m.runs[2]);
-    const double largest_change = std::max(std::abs(*m.runs[1] - *m.runs[0]), std::abs(*m.runs[2] - *m.runs[1]));
-    const bool ordered = c.order && *c.order >= kMinOrder;
-    const bool resolved = largest_change <= kResolution * std::abs(*m.runs[2]);
-    if (!ordered && resolved) {  // converged below the truth's resolution: the whole change is the error
-        c.value = *m.runs[2];
-        c.estimate = largest_change;
-        c.extrapolated = false;
-    }
-    const double nudged = std::abs(*m.runs[3] - *m.runs[2]);
-    m.value = c.value;
-    m.observed_order = c.order;
-    m.error_estimate = std::max(c.estimate, nudged);
-    if (!ordered && !resolved) {
-        m.reason = "changes over the ladder (" + short_number(*m.runs[1] - *m.runs[0]) + ", " +
-            short_number(*m.runs[2] - *m.runs[1]) + ") shrink at order " + short_number(c.order.value_or(0)) +
-            ", below " + short_number(kMinOrder);
-        return m;
-    }
-    if (!(m.error_estimate <= kMaxRelativeError * std::abs(m.value))) {
-        m.reason = "error estimate " + short_number(m.error_estimate) + " above " + short_number(kMaxRelativeError) +
-            " of the value";
-        return m;
-    }
-    if (!(nudged <= std::max(c.estimate, kNudgeRelative * std::abs(m.value)))) {
-        m.reason = "the 1e-9 m nudge moves it by " + short_number(nudged) + ", more than the estimate " +
-            short_number(c.estimate) + " and " + short_number(kNudgeRelative) + " of the value";
-        return m;
-    }
-    m.predictable = true;
-    if (!ordered)
-        m.reason = "every change below " + short_number(kResolution) +
-            " of the value: the value at h/4, the largest change as its error";
-    else if (c.extrapolated)
-        m.reason = "extrapolated";
-    else
-        m.reason = "changes alternate in sign: the value at h/4, the last change as its error";
     return m;
 }
 
@@ -249,25 +267,9 @@ double height_at(const Trajectory& t, double time, std::size_t& cursor) {
     return a.position.z() + w * (b.position.z() - a.position.z());
 }
 
-CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h,
-                  const std::array<Trajectory, kRuns>& runs) {
-    CaseTruth truth;
-    truth.case_name = c.name;
-    truth.fingerprint = fingerprint;
-    truth.h = h;
-    std::array<RunSummary, kRuns> summaries;
-    for (int i = 0; i < kRuns; ++i) summaries[i] = summarise(c, runs[i]);
-    std::vector<std::string> names;
-    for (const auto& s : summaries)
-        for (const auto& m : s.metrics)
-            if (is_dynamic_metric(m.name) && std::find(names.begin(), names.end(), m.name) == names.end())
-                names.push_back(m.name);
-    std::sort(names.begin(), names.end(), metric_order);
-    const std::array<const RunSummary*, kRuns> pointers = {&summaries[0], &summaries[1], &summaries[2], &summaries[3]};
-    for (const auto& name : names) truth.metrics.push_back(judge(name, pointers));
-
-    // The horizon: the first phase with an unpredictable metric; every phase metric from there on
-    // is beyond it, whatever its own tests said.
+// The horizon: the first phase with an unpredictable metric; every phase metric from there on
+// is beyond it, whatever its own tests said. Returns the metric that set it, or none.
+const TruthMetric* set_horizon(CaseTruth& truth, const std::array<RunSummary, kRuns>& summaries, double duration) {
     int first = std::numeric_limits<int>::max();
     const TruthMetric* cause = nullptr;
     for (const auto& m : truth.metrics) {
@@ -276,39 +278,43 @@ CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h,
         const int phase = phase_number(family, k);
         if (phase < first) first = phase, cause = &m;
     }
-    truth.horizon = c.run.duration;
-    if (cause) {
-        for (int i : {2, 3, 1, 0})
-            if (summaries[i].phase_begins.size() >= static_cast<std::size_t>(first)) {
-                truth.horizon = summaries[i].phase_begins[first - 1];
-                break;
-            }
-        const std::string because = "beyond the horizon at t = " + short_number(truth.horizon) + " s (" + cause->name +
-            ": " + cause->reason + ")";
-        for (auto& m : truth.metrics) {
-            const auto [family, k] = split_index(m.name);
-            if (is_phase_family(family) && m.predictable && phase_number(family, k) >= first) {
-                m.predictable = false;
-                m.reason = because;
-            }
+    truth.horizon = duration;
+    if (!cause) return nullptr;
+    for (int i : {2, 3, 1, 0})
+        if (summaries[i].phase_begins.size() >= static_cast<std::size_t>(first)) {
+            truth.horizon = summaries[i].phase_begins[first - 1];
+            break;
+        }
+    const std::string because =
+        "beyond the horizon at t = " + short_number(truth.horizon) + " s (" + cause->name + ": " + cause->reason + ")";
+    for (auto& m : truth.metrics) {
+        const auto [family, k] = split_index(m.name);
+        if (is_phase_family(family) && m.predictable && phase_number(family, k) >= first) {
+            m.predictable = false;
+            m.reason = because;
         }
     }
+    return cause;
+}
 
-    // passed_through is a statement about the whole run: a pass it found before the horizon is a
-    // fact, but "no pass" is one only if the whole run is inside the horizon.
-    if (cause)
-        for (auto& m : truth.metrics)
-            if (m.name == "passed_through" && m.predictable) {
-                const auto& when = summaries[2].first_passage;
-                if (m.value == 1 && when && *when < truth.horizon) continue;
-                m.predictable = false;
-                m.reason = m.value == 1
-                    ? "the first pass comes after the horizon at t = " + short_number(truth.horizon) + " s"
-                    : "no pass on any run, but the run goes past the horizon at t = " + short_number(truth.horizon) +
-                        " s, after which one cannot be ruled out";
-            }
+// passed_through is a statement about the whole run: a pass it found before the horizon is a
+// fact, but "no pass" is one only if the whole run is inside the horizon.
+void passage_against_horizon(CaseTruth& truth, const std::optional<double>& first_passage) {
+    for (auto& m : truth.metrics)
+        if (m.name == "passed_through" && m.predictable) {
+            if (m.value == 1 && first_passage && *first_passage < truth.horizon) continue;
+            m.predictable = false;
+            m.reason = m.value == 1
+                ? "the first pass comes after the horizon at t = " + short_number(truth.horizon) + " s"
+                : "no pass on any run, but the run goes past the horizon at t = " + short_number(truth.horizon) +
+                    " s, after which one cannot be ruled out";
+        }
+}
 
-    // Heights for the sweep's trajectory error.
+// Heights for the sweep's trajectory error: the fine run's z every kHeightStep, and the RMS
+// distance of the medium run to it up to the third phase.
+void record_heights(CaseTruth& truth, const CaseSpec& c, const std::array<RunSummary, kRuns>& summaries,
+                    const std::array<Trajectory, kRuns>& runs) {
     const Trajectory& fine = runs[2];
     const Trajectory& medium = runs[1];
     truth.window_end = c.run.duration;
@@ -328,6 +334,26 @@ CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h,
         }
     }
     truth.z_error = count ? std::sqrt(sum / static_cast<double>(count)) : 0;
+}
+
+CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h,
+                  const std::array<Trajectory, kRuns>& runs) {
+    CaseTruth truth;
+    truth.case_name = c.name;
+    truth.fingerprint = fingerprint;
+    truth.h = h;
+    std::array<RunSummary, kRuns> summaries;
+    for (int i = 0; i < kRuns; ++i) summaries[i] = summarise(c, runs[i]);
+    std::vector<std::string> names;
+    for (const auto& s : summaries)
+        for (const auto& m : s.metrics)
+            if (is_dynamic_metric(m.name) && std::find(names.begin(), names.end(), m.name) == names.end())
+                names.push_back(m.name);
+    std::sort(names.begin(), names.end(), metric_order);
+    const std::array<const RunSummary*, kRuns> pointers = {&summaries[0], &summaries[1], &summaries[2], &summaries[3]};
+    for (const auto& name : names) truth.metrics.push_back(judge(name, pointers));
+    if (set_horizon(truth, summaries, c.run.duration)) passage_against_horizon(truth, summaries[2].first_passage);
+    record_heights(truth, c, summaries, runs);
     return truth;
 }
 

@@ -6,6 +6,7 @@
 #include "model/rk4.hpp"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace tramp {
@@ -60,6 +61,39 @@ void require_finite(const Scene& scene, const State& s) {
     }
 }
 
+// One rk4 step of `span` from `s` into `trial`; when any event signature changes inside it, the
+// step ends instead just past the first instant anything changed, found from the left within
+// 2^-30 of the span, on the changed side. Returns the length stepped when something changed.
+struct EventStep {
+    const ForceModel& model;
+    Rk4& rk4;
+    const EventSignature& signature;
+    State probe;
+    std::vector<char> changed;
+
+    std::optional<double> run(const State& s, double span, double inverse_mass, bool ball_free,
+                              const std::vector<char>& now, State& trial) {
+        trial = s;
+        rk4.step(model, inverse_mass, trial, span);
+        signature.of(trial, ball_free, changed);
+        if (changed == now) return std::nullopt;
+        double lo = 0, hi = span;
+        for (int i = 0; i < kBisections; ++i) {
+            const double mid = 0.5 * (lo + hi);
+            probe = s;
+            rk4.step(model, inverse_mass, probe, mid);
+            signature.of(probe, ball_free, changed);
+            if (changed != now) {
+                hi = mid;
+                std::swap(trial, probe);
+            } else {
+                lo = mid;
+            }
+        }
+        return hi;
+    }
+};
+
 }  // namespace
 
 Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
@@ -80,7 +114,7 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
     };
     const double release_time = scene.ball ? scene.ball->release_time : 0.0;
     const EventSignature signature(scene);
-    std::vector<char> now, trial_signature;
+    std::vector<char> now;
 
     Trajectory trajectory;
     trajectory.reserve(static_cast<std::size_t>(grid_steps) + 1024);
@@ -88,7 +122,8 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
     if (scene.ball && release_time <= 0) release();
     signature.of(s, ball_free, now);
 
-    State trial, probe;
+    State trial;
+    EventStep event_step{model, rk4, signature, {}, {}};
     for (long k = 1; k <= grid_steps; ++k) {
         const double grid_end = k == grid_steps ? duration : static_cast<double>(k) * h;
         while (s.time < grid_end) {
@@ -99,27 +134,9 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
                 releases = true;
             }
             const double inverse_mass = ball_free ? model.ball_inverse_mass() : 0.0;
-            trial = s;
-            rk4.step(model, inverse_mass, trial, span);
-            signature.of(trial, ball_free, trial_signature);
-            if (trial_signature != now) {
-                // The first instant at which anything changed, from the left within 2^-30 of the
-                // span; the step ends just past it, on the changed side.
-                double lo = 0, hi = span;
-                for (int i = 0; i < kBisections; ++i) {
-                    const double mid = 0.5 * (lo + hi);
-                    probe = s;
-                    rk4.step(model, inverse_mass, probe, mid);
-                    signature.of(probe, ball_free, trial_signature);
-                    if (trial_signature != now) {
-                        hi = mid;
-                        std::swap(trial, probe);
-                    } else {
-                        lo = mid;
-                    }
-                }
-                if (hi != span) releases = false;
-                trial.time = s.time + hi;
+            if (const auto stepped = event_step.run(s, span, inverse_mass, ball_free, now, trial)) {
+                if (*stepped != span) releases = false;
+                trial.time = s.time + *stepped;
             } else {
                 trial.time = releases ? release_time : grid_end;
             }

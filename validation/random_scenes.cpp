@@ -133,40 +133,25 @@ RandomTables draw_random_tables(int count, std::uint64_t seed) {
     return {scenes.str(), cases.str()};
 }
 
-RandomValidation write_random_tables(const std::filesystem::path& out, const RandomOptions& options) {
-    const std::filesystem::path folder = output_path(out, {"random"});
-    std::filesystem::create_directories(folder);
-    const RandomTables tables = draw_random_tables(options.count, options.seed);
-    csv::write_text_atomic(output_path(folder, {"scenes.csv"}), tables.scenes);
-    csv::write_text_atomic(output_path(folder, {"cases.csv"}), tables.cases);
-    // Read back, so that the truth and the tolerances are those of the tables as written.
-    const CaseLibrary library = load_cases(folder);
-    std::vector<const CaseSpec*> cases;
-    for (const auto& c : library.cases) cases.push_back(&c);
-    const std::vector<CaseTruth> truths =
-        case_truths(cases, output_path(out, {"converged"}), options.threads, options.progress);
+namespace {
 
-    struct Job {
-        std::size_t index;
-        std::string engine;
-        EngineTolerances result;
-    };
-    std::vector<Job> jobs;
-    for (std::size_t i = 0; i < cases.size(); ++i)
-        for (const auto& e : cases[i]->engines) jobs.push_back({i, e, {}});
-    expect_jobs(options.progress, static_cast<int>(jobs.size()));
-    parallel_for(static_cast<int>(jobs.size()), options.threads, [&](int j) {
-        Job& job = jobs[static_cast<std::size_t>(j)];
-        const ProgressJob shown(options.progress, cases[job.index]->name + " " + job.engine + " tolerances");
-        job.result = derive_tolerances(*cases[job.index], job.engine, truths[job.index]);
-    });
+// One engine's tolerances on one drawn case.
+struct ToleranceJob {
+    const CaseSpec* spec;
+    std::string engine;
+    EngineTolerances result;
+};
+
+// OUT/random/checks.csv: a check against the truth for every tolerance derived, a comment for
+// every metric or engine that has none, saying why.
+std::string random_checks_table(const std::vector<ToleranceJob>& jobs, std::uint64_t seed) {
     std::ostringstream checks;
     checks << "# Every engine against the converged truth inside the horizon, tolerances derived from each\n"
               "# engine's own error at its dt (truth/derived_tolerance.hpp); drawn with seed "
-           << options.seed << ".\n"
+           << seed << ".\n"
            << csv::format_row({"case", "metric", "reference", "candidate", "tolerance", "kind"});
     for (const auto& job : jobs) {
-        const std::string& name = cases[job.index]->name;
+        const std::string& name = job.spec->name;
         if (!job.result.refused.empty()) {
             checks << "# " << name << " " << job.engine << ": not judged: " << job.result.refused << "\n";
             continue;
@@ -180,22 +165,54 @@ RandomValidation write_random_tables(const std::filesystem::path& out, const Ran
                 {name, d.metric, "converged", job.engine, n(*d.tolerance), std::string(kind_name(d.kind))});
         }
     }
-    csv::write_text_atomic(output_path(folder, {"checks.csv"}), checks.str());
+    return checks.str();
+}
 
-    RandomValidation validation{folder, {}};
+// Where each engine converges to, against the truth (OUT/random/limits.csv).
+std::vector<EngineLimit> write_limits(const std::filesystem::path& folder, const std::vector<ToleranceJob>& jobs) {
+    std::vector<EngineLimit> limits;
     std::vector<std::vector<std::string>> rows;
     for (const auto& job : jobs)
         for (const DerivedTolerance& d : job.result.rows) {
             if (!d.limit) continue;
-            validation.limits.push_back({cases[job.index]->name, job.engine, d.metric, d.kind, d.truth, d.truth_error,
-                                         *d.limit, *d.limit_distance});
-            const EngineLimit& l = validation.limits.back();
+            limits.push_back(
+                {job.spec->name, job.engine, d.metric, d.kind, d.truth, d.truth_error, *d.limit, *d.limit_distance});
+            const EngineLimit& l = limits.back();
             rows.push_back({l.case_name, l.engine, l.metric, std::string(kind_name(l.kind)), n(l.truth),
                             n(l.truth_error), n(l.limit), n(l.distance)});
         }
     csv::write_file_atomic(output_path(folder, {"limits.csv"}),
                            {"case", "engine", "metric", "kind", "truth", "truth_error", "limit", "distance"}, rows);
-    return validation;
+    return limits;
+}
+
+}  // namespace
+
+RandomValidation write_random_tables(const std::filesystem::path& out, const RandomOptions& options) {
+    const std::filesystem::path folder = output_path(out, {"random"});
+    std::filesystem::create_directories(folder);
+    const RandomTables tables = draw_random_tables(options.count, options.seed);
+    csv::write_text_atomic(output_path(folder, {"scenes.csv"}), tables.scenes);
+    csv::write_text_atomic(output_path(folder, {"cases.csv"}), tables.cases);
+    // Read back, so that the truth and the tolerances are those of the tables as written.
+    const CaseLibrary library = load_cases(folder);
+    std::vector<const CaseSpec*> cases;
+    for (const auto& c : library.cases) cases.push_back(&c);
+    const std::vector<CaseTruth> truths =
+        case_truths(cases, output_path(out, {"converged"}), options.threads, options.progress);
+
+    std::vector<ToleranceJob> jobs;
+    std::vector<std::size_t> truth_of;  // the index of each job's case in `cases` and `truths`
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        for (const auto& e : cases[i]->engines) jobs.push_back({cases[i], e, {}}), truth_of.push_back(i);
+    expect_jobs(options.progress, static_cast<int>(jobs.size()));
+    parallel_for(static_cast<int>(jobs.size()), options.threads, [&](int j) {
+        ToleranceJob& job = jobs[static_cast<std::size_t>(j)];
+        const ProgressJob shown(options.progress, job.spec->name + " " + job.engine + " tolerances");
+        job.result = derive_tolerances(*job.spec, job.engine, truths[truth_of[static_cast<std::size_t>(j)]]);
+    });
+    csv::write_text_atomic(output_path(folder, {"checks.csv"}), random_checks_table(jobs, options.seed));
+    return {folder, write_limits(folder, jobs)};
 }
 
 const EngineLimit* law_reference(const std::vector<EngineLimit>& limits, const EngineLimit& l) {

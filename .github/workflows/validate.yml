@@ -67,7 +67,7 @@ jobs:
       - uses: actions/cache@v4
         with:
           path: out/shard-${{ matrix.shard }}/converged
-          key: truth-${{ matrix.shard }}-${{ hashFiles('cases/*.csv', 'model/**', 'truth/truth*') }}
+          key: truth-${{ matrix.shard }}-${{ hashFiles('cases/*.csv', 'core/**', 'model/**', 'truth/**', 'runs/metrics*') }}
           restore-keys: truth-${{ matrix.shard }}-
       - name: Validate shard ${{ matrix.shard }} of 3
         run: |
