@@ -64,6 +64,10 @@ double ContactEvents::locate_crossing(const ForceModel& model, double ball_inver
     double lo = 0, hi = span, gap_lo = gap(from, node, radius), gap_hi = gap(trial_, node, radius);
     int kept = 0;  // which end stayed last: −1 lower, +1 upper
     for (int k = 0; k < kCrossingIterations && hi - lo > kCrossingTolerance * span; ++k) {
+        // Equal gaps: the node lies on the ball's surface to round-off at both ends (the contact
+        // test compares |X − C|², the gap |X − C| − R, and they part within an ulp), as the loaded
+        // problem's four corner nodes do at release; its kink is at the bracket's start already.
+        if (gap_lo == gap_hi) break;
         const double at = lo + (hi - lo) * std::clamp(gap_lo / (gap_lo - gap_hi), 0.01, 0.99);
         probe_ = from;
         rk4_.step(model, ball_inverse_mass, probe_, at);

@@ -6,6 +6,7 @@ add_library(tramp_suite
   case_table.cpp
   metrics.cpp
   relaxation.cpp
+  relaxation_ladder.cpp
   static_problem.cpp
   engine_factory.cpp
   loop_cost.cpp
@@ -33,6 +34,8 @@ add_library(tramp_suite
 )
 target_link_libraries(tramp_suite PUBLIC tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
 target_compile_definitions(tramp_suite PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `tramp --version` names the project version; only run_info.cpp needs it.
+set_source_files_properties(run_info.cpp PROPERTIES COMPILE_DEFINITIONS TRAMP_VERSION="${PROJECT_VERSION}")
 if(TRAMP_WITH_BULLET)
   target_link_libraries(tramp_suite PUBLIC tramp_reference)
   target_compile_definitions(tramp_suite PRIVATE TRAMP_WITH_BULLET)

@@ -10,28 +10,47 @@
 
 namespace tramp {
 
-std::uintmax_t estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride) {
-    double bytes = 0;  // a double: an absurd duration must overflow to a refusal, not wrap
+namespace {
+
+// Doubles while summing: an absurd duration must overflow to a refusal, not wrap.
+std::uintmax_t saturated(double bytes) { return bytes >= 1.8e19 ? UINTMAX_MAX : static_cast<std::uintmax_t>(bytes); }
+
+std::uintmax_t saturated_sum(std::uintmax_t a, std::uintmax_t b) { return a > UINTMAX_MAX - b ? UINTMAX_MAX : a + b; }
+
+}  // namespace
+
+std::uintmax_t OutputBytes::total() const { return saturated_sum(saturated_sum(trajectory, snapshots), frames); }
+
+OutputBytes estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride) {
+    double trajectory = 0, snapshots = 0, frames = 0;
     for (const RunJob& job : jobs) {
         if (job.engine == "exact" || !job.stages.dynamic) continue;
         const CaseSpec& c = *job.spec;
         const double steps = std::ceil(c.run.duration / c.run.dt);
         const double nodes = c.scene.total_nodes();
-        bytes += (steps / static_cast<double>(ball_csv_stride(c.run.dt)) + 2) * kBallRowBytes;
-        bytes += 5 * (nodes + 1) * kSnapshotRowBytes;
-        if (frame_stride > 0) bytes += (steps / frame_stride + 1) * (nodes + 1) * kFrameNodeBytes;
+        trajectory += (steps / static_cast<double>(ball_csv_stride(c.run.dt)) + 2) * kBallRowBytes;
+        if (c.scene.total_nodes() <= kSnapshotNodeLimit) snapshots += 5 * (nodes + 1) * kSnapshotRowBytes;
+        if (frame_stride > 0) frames += (steps / frame_stride + 1) * (nodes + 1) * kFrameNodeBytes;
     }
-    return bytes >= 1.8e19 ? UINTMAX_MAX : static_cast<std::uintmax_t>(bytes);
+    return {saturated(trajectory), saturated(snapshots), saturated(frames)};
 }
 
-void require_room_for(const std::filesystem::path& out, std::uintmax_t bytes, std::size_t jobs) {
+void require_room_for(const std::filesystem::path& out, const OutputBytes& bytes, std::size_t jobs) {
     std::error_code error;
     const auto space = std::filesystem::space(out, error);
-    if (error || bytes <= space.available) return;  // an unknown free space refuses nothing
-    throw InputError(out.string() + ": the runs would write about " + gigabytes(static_cast<double>(bytes)) + " (" +
-                     std::to_string(jobs) + " runs, ball.csv at one row per ms of simulated time), more than the " +
-                     gigabytes(static_cast<double>(space.available)) +
-                     " free there; shorten duration or drop --frames");
+    if (error || bytes.total() <= space.available) return;  // an unknown free space refuses nothing
+    auto size = [](std::uintmax_t b) { return gigabytes(static_cast<double>(b)); };
+    // The advice is for the largest part: the trajectory grows with duration, the frames with
+    // duration over --frames, the snapshots (five per run) with the net's nodes alone.
+    const char* advice = "shorten duration";
+    if (bytes.frames >= bytes.trajectory && bytes.frames >= bytes.snapshots)
+        advice = "raise --frames or drop it";
+    else if (bytes.snapshots >= bytes.trajectory)
+        advice = "the snapshots (five per run) grow with the nodes: use a smaller n";
+    throw InputError(out.string() + ": the runs would write about " + size(bytes.total()) + " (" +
+                     std::to_string(jobs) + " runs: " + size(bytes.trajectory) + " of ball.csv at one row per ms of " +
+                     "simulated time, " + size(bytes.snapshots) + " of snapshots, " + size(bytes.frames) +
+                     " of frames), more than the " + size(space.available) + " free there; " + advice);
 }
 
 }  // namespace tramp

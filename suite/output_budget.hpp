@@ -18,12 +18,21 @@ inline constexpr std::uintmax_t kBallRowBytes = 9 * 25;
 inline constexpr std::uintmax_t kFrameNodeBytes = 3 * 25 + 2 * 24;
 inline constexpr std::uintmax_t kSnapshotRowBytes = 8 * 25;
 
-// The bytes the dynamic runs of `jobs` write under OUT (ball.csv, snapshots, frames every
-// `frame_stride`-th step, 0 for none). Static stages and metrics.csv are a few kilobytes.
-std::uintmax_t estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride);
+// The bytes the dynamic runs of `jobs` write under OUT, by file kind: ball.csv, snapshots.csv (only
+// scenes of at most kSnapshotNodeLimit nodes have them) and frames every `frame_stride`-th step (0
+// for none). Static stages and metrics.csv are a few kilobytes.
+struct OutputBytes {
+    std::uintmax_t trajectory = 0;  // ball.csv
+    std::uintmax_t snapshots = 0;  // snapshots.csv
+    std::uintmax_t frames = 0;  // frames/
+    std::uintmax_t total() const;
+};
 
-// InputError "<out>: the runs would write about <X> GB (<jobs> dynamic runs), more than the <Y> GB
-// free there; shorten duration or drop --frames" when `bytes` exceed the space available at `out`.
-void require_room_for(const std::filesystem::path& out, std::uintmax_t bytes, std::size_t jobs);
+OutputBytes estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride);
+
+// InputError "<out>: the runs would write about <X> GB (<jobs> runs: <T> GB of ball.csv, <S> GB of
+// snapshots, <F> GB of frames), more than the <Y> GB free there; <advice>" when the bytes exceed
+// the space available at `out`; the advice names what to change for the largest part.
+void require_room_for(const std::filesystem::path& out, const OutputBytes& bytes, std::size_t jobs);
 
 }  // namespace tramp

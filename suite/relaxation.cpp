@@ -38,6 +38,8 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
     double previous_energy = 0;
     bool just_reset = true;
     long steps_without_contact = 0;
+    double lowest_peak = INFINITY;  // J, the lowest kinetic energy removed by a reset so far
+    long lowest_peak_step = 0;  // when it last halved
     for (result.steps = 1; result.steps <= max_steps; ++result.steps) {
         engine.step();
         const State& s = engine.state();
@@ -64,6 +66,11 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
         }
         const double energy = kinetic_energy(engine.scene(), s);
         if (!just_reset && energy < previous_energy) {
+            if (previous_energy < 0.5 * lowest_peak) lowest_peak = previous_energy, lowest_peak_step = result.steps;
+            if (result.steps - lowest_peak_step > std::max(kStallSteps, lowest_peak_step)) {
+                result.stalled = true;
+                return result;
+            }
             engine.remove_kinetic_energy();
             just_reset = true;
             previous_energy = 0;

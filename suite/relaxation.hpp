@@ -19,7 +19,18 @@ struct RelaxationResult {
     // 256 steps: the step is unstable. Kinetic damping only removes energy, so a stable engine's
     // total never rises far above its start.
     bool diverged = false;
+    // stopped: the kinetic-energy peaks (the energy each reset removes) stopped falling. With a
+    // dt near the contact's limit, the symplectic schemes' penalty contact gains a little energy
+    // at each touch and a ball chattering on the net feeds a cycle that the resets balance
+    // (seed_loaded at stiffness 505 N/m: speed 0.02 m/s for 2e6 steps); a smaller dt has none.
+    bool stalled = false;
 };
+
+// Stalled: the lowest kinetic-energy peak has not halved for this many steps, nor for as many
+// steps as it took to reach it. A settling net halves its peaks at a steady pace (the seed net
+// every ~35 steps; the slowest drawn scene of tests/suite/drawn_scenes_test.cpp every ~CALIB), so
+// only a cycle waits that long.
+inline constexpr long kStallSteps = 2000;
 
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);
 

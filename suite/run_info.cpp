@@ -58,6 +58,15 @@ RunInfo current_run_info(const std::string& command, const std::vector<Override>
     return {command, utc_now(), git_describe(), bullet, mujoco, overrides_text(overrides)};
 }
 
+std::string version_text() {
+    const RunInfo info = current_run_info("");
+    auto line = [](const std::string& component, const std::string& version) {
+        return version == "none" ? component + " none\n" : version + "\n";
+    };
+    return std::string("tramp ") + TRAMP_VERSION + " (" + info.git_commit + ")\n" +
+        line("Bullet", info.bullet_version) + line("MuJoCo", info.mujoco_version);
+}
+
 std::string overrides_text(const std::vector<Override>& overrides) {
     std::map<std::string, std::string> last;
     for (const auto& o : overrides) last[o.key] = o.value;

@@ -25,6 +25,10 @@ struct RunInfo {
 
 RunInfo current_run_info(const std::string& command, const std::vector<Override>& overrides = {});
 
+// `tramp --version`: one line per component, "tramp <version> (<git_commit>)", then the Bullet
+// and MuJoCo versions as run_info.csv records them ("Bullet none" when built without it).
+std::string version_text();
+
 // The overrides as they act: the last value of each key, keys sorted, "key=value" joined by ';'
 // (so `--set a=1 --set b=2` and `--set b=2 --set a=1` record the same text).
 std::string overrides_text(const std::vector<Override>& overrides);

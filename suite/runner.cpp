@@ -2,7 +2,7 @@
 
 #include "exact/equilibrium.hpp"
 #include "model/integrator.hpp"
-#include "suite/relaxation.hpp"
+#include "suite/relaxation_ladder.hpp"
 #include "model/stability.hpp"
 #include "suite/static_problem.hpp"
 #include "suite/ball_csv.hpp"
@@ -78,11 +78,23 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
     auto relaxed = [&](const Scene& problem, const std::string& stage,
                        const char* what) -> std::optional<StaticMeasures> {
         if (failed_to_start(result)) return std::nullopt;
-        auto engine = build_engine(engine_name, problem, c.run, what, result);
-        if (!engine) return std::nullopt;
+        // The case's own engine first: a dt the estimate refuses is a note, as for the dynamic run.
+        std::unique_ptr<Engine> first = build_engine(engine_name, problem, c.run, what, result);
+        if (!first) return std::nullopt;
+        const Engine* current = first.get();
+        auto build = [&](double dt) {
+            if (first) return std::move(first);
+            RunSettings run = c.run;
+            run.dt = dt;
+            auto engine = make_engine(engine_name, problem, run);
+            current = engine.get();
+            return engine;
+        };
+        const long budget = relaxation_budget(problem);
         try {
-            const RelaxationResult r = relax(*engine, relaxation_budget(problem));
-            const double time = engine->state().time;
+            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget);
+            const RelaxationResult& r = ladder.result;
+            const double time = ladder.engine->state().time;
             if (r.diverged) {
                 std::ostringstream message;
                 message << "at t = " << time
@@ -98,14 +110,19 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             }
             if (!r.converged) {
                 std::ostringstream message;
-                message << "relaxation did not settle below 1e-9 m/s in " << r.steps << " steps (t = " << time
-                        << " s, last speed " << r.max_speed << " m/s)";
+                if (ladder.budget_spent)
+                    message << "relaxation ran out of its budget of " << budget << " steps (at most 2e6, and 5e8 "
+                            << "node-steps over " << problem.total_nodes() << " nodes) before settling below 1e-9 m/s";
+                else
+                    message << "relaxation did not settle below 1e-9 m/s: its kinetic-energy peaks stopped falling "
+                            << "at every dt down to " << ladder.dt << " s";
+                message << " (t = " << time << " s, last speed " << r.max_speed << " m/s)";
                 result.failures.push_back({stage, time, message.str()});
                 return std::nullopt;
             }
-            return measure_static(problem, engine->state());
+            return measure_static(problem, ladder.engine->state());
         } catch (const std::exception& e) {
-            record_exception(stage, e, engine->state().time, result);
+            record_exception(stage, e, current->state().time, result);
             return std::nullopt;
         }
     };
@@ -146,9 +163,6 @@ void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult&
         result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
     }
 }
-
-// Snapshots are for pictures: nets up to this many nodes in all (a 141×141 net).
-constexpr int kSnapshotNodeLimit = 20000;
 
 void dynamic_run(const CaseSpec& c, const std::string& engine_name, const RecordOptions& record, EngineResult& result) {
     if (failed_to_start(result)) return;

@@ -17,6 +17,9 @@
 
 namespace tramp {
 
+// Snapshots are for pictures: scenes of up to this many nodes in all (a 141×141 net).
+inline constexpr int kSnapshotNodeLimit = 20000;
+
 // Node positions at one moment, for pictures of the scene.
 struct Snapshot {
     double time = 0;

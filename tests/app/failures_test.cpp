@@ -97,7 +97,7 @@ TEST_F(Failures, RunRecordsARelaxationThatDoesNotSettleAndExitsOne) {
     const auto failures = lines_of(file("failures.csv"));
     ASSERT_EQ(failures.size(), 2u) << file("failures.csv");
     EXPECT_TRUE(failures[1].starts_with("fine_rest,model,rest,")) << failures[1];
-    EXPECT_NE(failures[1].find("did not settle"), std::string::npos) << failures[1];
+    EXPECT_NE(failures[1].find("ran out of its budget of 12375 steps"), std::string::npos) << failures[1];
     const std::string metrics = file("metrics.csv");
     EXPECT_NE(metrics.find("fine_rest,model,steps,10"), std::string::npos) << metrics;
     EXPECT_EQ(metrics.find("rest_sag"), std::string::npos) << metrics;

@@ -1,0 +1,20 @@
+#include "suite/relaxation_ladder.hpp"
+
+namespace tramp {
+
+LadderRelaxation relax_halving_dt(const std::function<std::unique_ptr<Engine>(double)>& build, double dt, long budget) {
+    LadderRelaxation ladder;
+    for (int halving = 0; halving <= kMaxRelaxationHalvings; ++halving, dt /= 2) {
+        ladder.engine = build(dt);
+        ladder.dt = dt;
+        ladder.result = relax(*ladder.engine, budget - ladder.steps);
+        ladder.steps += ladder.result.steps;
+        if (!ladder.result.stalled) break;
+        if (ladder.steps >= budget) break;
+    }
+    const RelaxationResult& r = ladder.result;
+    ladder.budget_spent = !r.converged && !r.diverged && !r.ball_left_the_net && ladder.steps >= budget;
+    return ladder;
+}
+
+}  // namespace tramp
