@@ -38,8 +38,10 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
     double previous_energy = 0;
     bool just_reset = true;
     long steps_without_contact = 0;
-    double lowest_peak = INFINITY;  // J, the lowest kinetic energy removed by a reset so far
-    long lowest_peak_step = 0;  // when it last halved
+    // The kinetic energies the resets remove (J): the highest so far, and the lowest since it. From
+    // rest the peaks first grow as the net starts to swing, so progress counts only after the highest.
+    double highest_peak = 0, lowest_peak = 0;
+    long resets = 0, lowest_peak_reset = 0;  // resets so far; at the last halving (or highest peak)
     for (result.steps = 1; result.steps <= max_steps; ++result.steps) {
         engine.step();
         const State& s = engine.state();
@@ -66,8 +68,12 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
         }
         const double energy = kinetic_energy(engine.scene(), s);
         if (!just_reset && energy < previous_energy) {
-            if (previous_energy < 0.5 * lowest_peak) lowest_peak = previous_energy, lowest_peak_step = result.steps;
-            if (result.steps - lowest_peak_step > std::max(kStallSteps, lowest_peak_step)) {
+            ++resets;
+            if (previous_energy > highest_peak)
+                highest_peak = lowest_peak = previous_energy, lowest_peak_reset = resets;
+            else if (previous_energy < 0.5 * lowest_peak)
+                lowest_peak = previous_energy, lowest_peak_reset = resets;
+            if (resets - lowest_peak_reset > std::max(kStallResets, lowest_peak_reset)) {
                 result.stalled = true;
                 return result;
             }

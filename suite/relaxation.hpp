@@ -26,11 +26,11 @@ struct RelaxationResult {
     bool stalled = false;
 };
 
-// Stalled: the lowest kinetic-energy peak has not halved for this many steps, nor for as many
-// steps as it took to reach it. A settling net halves its peaks at a steady pace (the seed net
-// every ~35 steps; the slowest drawn scene of tests/suite/drawn_scenes_test.cpp every ~CALIB), so
-// only a cycle waits that long.
-inline constexpr long kStallSteps = 2000;
+// Stalled: since the highest kinetic-energy peak, the lowest peak has not halved for this many
+// resets, nor for as many resets as it took to reach it. A settling net halves its peaks every few
+// resets (the seed net every 2 to 4), so only a cycle, resetting every step or two, waits that
+// long; a single slow swing (one reset in thousands of steps) is no stall.
+inline constexpr long kStallResets = 500;
 
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);
 

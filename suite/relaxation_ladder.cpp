@@ -2,12 +2,14 @@
 
 namespace tramp {
 
-LadderRelaxation relax_halving_dt(const std::function<std::unique_ptr<Engine>(double)>& build, double dt, long budget) {
+LadderRelaxation relax_halving_dt(const std::function<std::unique_ptr<Engine>(double)>& build, double dt, long budget,
+                                  std::unique_ptr<Engine>& engine) {
     LadderRelaxation ladder;
     for (int halving = 0; halving <= kMaxRelaxationHalvings; ++halving, dt /= 2) {
-        ladder.engine = build(dt);
+        std::unique_ptr<Engine> next = build(dt);
+        engine = std::move(next);
         ladder.dt = dt;
-        ladder.result = relax(*ladder.engine, budget - ladder.steps);
+        ladder.result = relax(*engine, budget - ladder.steps);
         ladder.steps += ladder.result.steps;
         if (!ladder.result.stalled) break;
         if (ladder.steps >= budget) break;

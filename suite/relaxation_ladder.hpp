@@ -19,14 +19,15 @@ inline constexpr int kMaxRelaxationHalvings = 5;
 
 struct LadderRelaxation {
     RelaxationResult result;  // of the last attempt
-    std::unique_ptr<Engine> engine;  // the last attempt's, at its final state; null if it could not be built
     double dt = 0;  // s, of the last attempt
     long steps = 0;  // over every attempt
     bool budget_spent = false;  // stopped: the attempts used every step of `budget`
 };
 
 // `build(dt)` makes the engine of the problem at that dt (it may throw); `budget` bounds the steps
-// of all attempts together.
-LadderRelaxation relax_halving_dt(const std::function<std::unique_ptr<Engine>(double)>& build, double dt, long budget);
+// of all attempts together. `engine` holds the last attempt's engine at its final state, also when
+// an attempt threw (its time says when).
+LadderRelaxation relax_halving_dt(const std::function<std::unique_ptr<Engine>(double)>& build, double dt, long budget,
+                                  std::unique_ptr<Engine>& engine);
 
 }  // namespace tramp

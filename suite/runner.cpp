@@ -79,22 +79,19 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
                        const char* what) -> std::optional<StaticMeasures> {
         if (failed_to_start(result)) return std::nullopt;
         // The case's own engine first: a dt the estimate refuses is a note, as for the dynamic run.
-        std::unique_ptr<Engine> first = build_engine(engine_name, problem, c.run, what, result);
-        if (!first) return std::nullopt;
-        const Engine* current = first.get();
+        std::unique_ptr<Engine> engine = build_engine(engine_name, problem, c.run, what, result);
+        if (!engine) return std::nullopt;
         auto build = [&](double dt) {
-            if (first) return std::move(first);
+            if (dt == c.run.dt) return std::move(engine);
             RunSettings run = c.run;
             run.dt = dt;
-            auto engine = make_engine(engine_name, problem, run);
-            current = engine.get();
-            return engine;
+            return make_engine(engine_name, problem, run);
         };
         const long budget = relaxation_budget(problem);
         try {
-            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget);
+            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget, engine);
             const RelaxationResult& r = ladder.result;
-            const double time = ladder.engine->state().time;
+            const double time = engine->state().time;
             if (r.diverged) {
                 std::ostringstream message;
                 message << "at t = " << time
@@ -120,9 +117,9 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
                 result.failures.push_back({stage, time, message.str()});
                 return std::nullopt;
             }
-            return measure_static(problem, ladder.engine->state());
+            return measure_static(problem, engine->state());
         } catch (const std::exception& e) {
-            record_exception(stage, e, current->state().time, result);
+            record_exception(stage, e, engine ? engine->state().time : 0.0, result);
             return std::nullopt;
         }
     };
