@@ -7,6 +7,7 @@ add_library(tramp_suite
   metrics.cpp
   relaxation.cpp
   relaxation_ladder.cpp
+  memory_estimate.cpp
   static_problem.cpp
   engine_factory.cpp
   loop_cost.cpp

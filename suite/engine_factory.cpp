@@ -1,6 +1,7 @@
 #include "suite/engine_factory.hpp"
 
 #include "model/model_engine.hpp"
+#include "suite/memory_estimate.hpp"
 #ifdef TRAMP_WITH_BULLET
 #include "reference/bullet_engine.hpp"
 #endif
@@ -32,11 +33,11 @@ std::string engine_refusal(const std::string& engine, const Scene& scene, const 
 #ifdef TRAMP_WITH_MUJOCO
     if (engine == "mujoco") {
         if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
-        return integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator);
+        if (std::string why = integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator); !why.empty())
+            return why;
     }
 #endif
-    (void)engine, (void)scene, (void)integrator;
-    return {};
+    return memory_refusal(engine, scene, integrator, available_memory());
 }
 
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {

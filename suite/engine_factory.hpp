@@ -14,7 +14,8 @@ std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scen
 bool bullet_available();
 bool mujoco_available();
 // Why `engine` cannot represent the case, before anything is built: MuJoCo 2.2.2's size limits on
-// `scene`, and an `integrator` it has no counterpart for (when given); empty when it can.
+// `scene`, an `integrator` it has no counterpart for (when given), and for every engine an estimate
+// of its memory above what this process may have (suite/memory_estimate.hpp); empty when it can.
 std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator = {});
 
 }  // namespace tramp
