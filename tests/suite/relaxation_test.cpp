@@ -4,6 +4,10 @@
 #include "suite/relaxation.hpp"
 
 #include "core/observables.hpp"
+#include "exact/equilibrium.hpp"
+#include "model/model_engine.hpp"
+#include "suite/relaxation_ladder.hpp"
+#include "suite/static_problem.hpp"
 #include "core/state.hpp"
 #include "tests/support/test_scenes.hpp"
 
@@ -50,6 +54,59 @@ TEST(Relaxation, RunawayIsAHundredTimesTheEnergyScale) {
     EXPECT_TRUE(energy_ran_away(10.0, 10.0 + 100.0 * 11.0 + 1e-9));
     EXPECT_TRUE(energy_ran_away(-10.0, -10.0 + 100.0 * 11.0 + 1e-9)) << "the scale is |E(0)| + 1 J";
     EXPECT_FALSE(energy_ran_away(0.0, 100.0));
+}
+
+// seed_loaded at stiffness 505 N/m and the seed's dt 1e-3 s: the ball chatters on its four corner
+// nodes and the resets only balance what the contact gains (0.02 m/s for 2e6 steps before the
+// stall rule). The rule stops it within a few thousand steps, and half the dt settles.
+Scene chattering_loaded_problem() {
+    Scene scene = test::seed_scene(true);
+    scene.trampolines[0].stiffness = 505;
+    return *loaded_problem(scene);
+}
+
+TEST(Relaxation, AContactCycleIsAStallNotABudgetSpent) {
+    ModelEngine engine(chattering_loaded_problem(), test::run_with_dt(1e-3));
+    const RelaxationResult r = relax(engine, 2'000'000);
+    EXPECT_TRUE(r.stalled);
+    EXPECT_FALSE(r.converged);
+    EXPECT_GT(r.max_speed, 1e-4) << "a cycle, not a slow settling";
+    // 500 resets at one every 1 to 3 steps, after the highest peak (measured: 1611 steps).
+    EXPECT_LT(r.steps, 5000);
+}
+
+TEST(Relaxation, HalvingTheDtSettlesAStalledSceneAtTheExactEquilibrium) {
+    const Scene problem = chattering_loaded_problem();
+    std::unique_ptr<Engine> engine;
+    std::vector<double> built;
+    const LadderRelaxation ladder = relax_halving_dt(
+        [&](double dt) {
+            built.push_back(dt);
+            return std::make_unique<ModelEngine>(problem, test::run_with_dt(dt));
+        },
+        1e-3, 2'000'000, engine);
+    ASSERT_TRUE(ladder.result.converged);
+    EXPECT_EQ(built, (std::vector<double>{1e-3, 5e-4}));
+    EXPECT_EQ(ladder.dt, 5e-4);
+    EXPECT_FALSE(ladder.budget_spent);
+    const EquilibriumResult exact = solve_equilibrium(problem);
+    ASSERT_TRUE(exact.converged);
+    const StaticMeasures relaxed = measure_static(problem, engine->state());
+    const StaticMeasures solved = measure_static(problem, exact.state);
+    // cases/checks.csv's bound for the seed's static metrics against exact (1e-6 relative); the
+    // stopping speed 1e-9 m/s leaves ~1e-10 m here (measured 1.9e-8 relative on the sag).
+    EXPECT_NEAR(relaxed.sag, solved.sag, 1e-6 * std::abs(solved.sag));
+    EXPECT_NEAR(relaxed.ball_height, solved.ball_height, 1e-6 * std::abs(solved.ball_height));
+}
+
+TEST(Relaxation, ABudgetSpentOverTheAttemptsIsSaid) {
+    const Scene problem = chattering_loaded_problem();
+    std::unique_ptr<Engine> engine;
+    const LadderRelaxation ladder = relax_halving_dt(
+        [&](double dt) { return std::make_unique<ModelEngine>(problem, test::run_with_dt(dt)); }, 1e-3, 300, engine);
+    EXPECT_FALSE(ladder.result.converged);
+    EXPECT_TRUE(ladder.budget_spent);
+    EXPECT_EQ(ladder.steps, 300);
 }
 
 }  // namespace

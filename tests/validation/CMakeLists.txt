@@ -25,3 +25,7 @@ add_executable(derive_tolerances derive_tolerances.cpp)
 target_link_libraries(derive_tolerances PRIVATE tramp_suite tramp_options)
 target_compile_definitions(derive_tolerances PRIVATE
   TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TRAMP_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# Drawn loaded scenes: every one settles in model, bullet and mujoco at the exact equilibrium
+# (label validation: the sanitizer build, which runs label unit, skips its minutes of relaxation).
+tramp_add_test(drawn_scenes_tests LABEL validation SOURCES drawn_scenes_test.cpp LIBS tramp_suite)
