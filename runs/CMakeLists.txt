@@ -5,6 +5,8 @@ add_library(tramp_runs
   engine_factory.cpp
   metrics.cpp
   relaxation.cpp
+  relaxation_ladder.cpp
+  memory_estimate.cpp
   static_problem.cpp
   loop_cost.cpp
   ball_csv.cpp
@@ -16,6 +18,8 @@ add_library(tramp_runs
 )
 target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
 target_compile_definitions(tramp_runs PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# `tramp --version` names the project version; only run_info.cpp needs it.
+set_source_files_properties(run_info.cpp PROPERTIES COMPILE_DEFINITIONS TRAMP_VERSION="${PROJECT_VERSION}")
 if(TRAMP_WITH_BULLET)
   target_link_libraries(tramp_runs PUBLIC tramp_reference)
   target_compile_definitions(tramp_runs PRIVATE TRAMP_WITH_BULLET)

@@ -19,7 +19,18 @@ struct RelaxationResult {
     // 256 steps: the step is unstable. Kinetic damping only removes energy, so a stable engine's
     // total never rises far above its start.
     bool diverged = false;
+    // stopped: the kinetic-energy peaks (the energy each reset removes) stopped falling. With a
+    // dt near the contact's limit, the symplectic schemes' penalty contact gains a little energy
+    // at each touch and a ball chattering on the net feeds a cycle that the resets balance
+    // (seed_loaded at stiffness 505 N/m: speed 0.02 m/s for 2e6 steps); a smaller dt has none.
+    bool stalled = false;
 };
+
+// Stalled: since the highest kinetic-energy peak, the lowest peak has not halved for this many
+// resets, nor for as many resets as it took to reach it. A settling net halves its peaks every few
+// resets (the seed net every 2 to 4), so only a cycle, resetting every step or two, waits that
+// long; a single slow swing (one reset in thousands of steps) is no stall.
+inline constexpr long kStallResets = 500;
 
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);
 
