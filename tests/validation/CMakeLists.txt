@@ -40,4 +40,4 @@ target_compile_definitions(derive_tolerances PRIVATE
 
 # Drawn loaded scenes: every one settles in model, bullet and mujoco at the exact equilibrium
 # (label validation: the sanitizer build, which runs label unit, skips its minutes of relaxation).
-tramp_add_test(drawn_scenes_tests LABEL validation SOURCES drawn_scenes_test.cpp LIBS tramp_suite)
+tramp_add_test(drawn_scenes_tests LABEL validation SOURCES drawn_scenes_test.cpp LIBS tramp_validation)
