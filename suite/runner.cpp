@@ -73,6 +73,20 @@ bool failed_to_start(const EngineResult& result) {
     return !result.failures.empty() && result.failures.front().stage == "start";
 }
 
+// Why a relaxation that neither converged nor diverged gave up: its step budget, or a stall at every
+// dt it tried.
+std::string unsettled_message(const LadderRelaxation& ladder, long budget, const Scene& problem, double time) {
+    std::ostringstream message;
+    if (ladder.budget_spent)
+        message << "relaxation ran out of its budget of " << budget << " steps (at most 2e6, and 5e8 node-steps over "
+                << problem.total_nodes() << " nodes) before settling below 1e-9 m/s";
+    else
+        message << "relaxation did not settle below 1e-9 m/s: its kinetic-energy peaks stopped falling at every dt "
+                << "down to " << ladder.dt << " s";
+    message << " (t = " << time << " s, last speed " << ladder.result.max_speed << " m/s)";
+    return message.str();
+}
+
 void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, const Stages& stages,
                                   EngineResult& result) {
     auto relaxed = [&](const Scene& problem, const std::string& stage,
@@ -106,15 +120,7 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
                 return std::nullopt;
             }
             if (!r.converged) {
-                std::ostringstream message;
-                if (ladder.budget_spent)
-                    message << "relaxation ran out of its budget of " << budget << " steps (at most 2e6, and 5e8 "
-                            << "node-steps over " << problem.total_nodes() << " nodes) before settling below 1e-9 m/s";
-                else
-                    message << "relaxation did not settle below 1e-9 m/s: its kinetic-energy peaks stopped falling "
-                            << "at every dt down to " << ladder.dt << " s";
-                message << " (t = " << time << " s, last speed " << r.max_speed << " m/s)";
-                result.failures.push_back({stage, time, message.str()});
+                result.failures.push_back({stage, time, unsettled_message(ladder, budget, problem, time)});
                 return std::nullopt;
             }
             return measure_static(problem, engine->state());
