@@ -6,6 +6,7 @@ add_executable(tramp
   validate_command.cpp
   sweep_command.cpp
   bench_command.cpp
+  bench_against_command.cpp
   report_command.cpp
   merge_command.cpp
   progress.cpp

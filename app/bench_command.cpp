@@ -1,8 +1,11 @@
 // tramp bench: node-steps per second of the model and both Bullet engines, printed and written to
-// bench.csv.
+// bench.csv; with --against, the model against another tramp (app/bench_against_command.cpp).
+#include "app/bench_modes.hpp"
 #include "app/commands.hpp"
+#include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
 #include "studies/bench.hpp"
+#include "tables/case_table.hpp"
 #include "tables/output_paths.hpp"
 #include "runs/runner.hpp"
 
@@ -21,7 +24,39 @@ Command add_bench_command(CLI::App& app) {
     // One size alone, measured again on a quiet spell of a shared machine, without the minutes
     // the reference engines take.
     command->add_option("--size", *sizes, "only these n (repeatable)")->check(CLI::Range(2, 3001));
-    return {command, [out, sizes] {
+    auto against = std::make_shared<CompareOptions>();
+    auto against_path = std::make_shared<std::string>();
+    command->add_option("--against", *against_path,
+                        "another tramp: the model's speed against it, on the same scenes, in one interleaved run");
+    command->add_option("--rounds", against->rounds, "--against: timed pairs per scene")
+        ->capture_default_str()
+        ->check(whole_number(kFewestPairs, 10000));
+    // The mode each timed child runs: one scene, one figure.
+    auto one = std::make_shared<BenchScene>();
+    auto one_repeat = std::make_shared<bool>(false);
+    CLI::Option* one_repeat_flag =
+        command->add_flag("--one-repeat", *one_repeat, "print one timed figure of one scene of the model");
+    command->add_option("--contact", one->contact, "--one-repeat: 1 ball pressed in, 0 held above")
+        ->check(whole_number(0, 1))
+        ->needs(one_repeat_flag);
+    command->add_option("--threads", one->threads, "--one-repeat: threads")
+        ->check(whole_number(1, 2))
+        ->needs(one_repeat_flag);
+    command->add_option("--node-steps", against->node_steps, "node-steps per timed child (--against, --one-repeat)")
+        ->capture_default_str()
+        ->check(whole_number(1000, 100'000'000'000LL));
+    one_repeat_flag->excludes(command->get_option("--against"));
+    return {command, [out, sizes, against, against_path, one, one_repeat] {
+                if (*one_repeat) {
+                    if (sizes->size() != 1) throw InputError("--one-repeat: needs exactly one --size");
+                    one->n = sizes->front();
+                    return run_bench_one_repeat(*one, against->node_steps);
+                }
+                if (!against_path->empty()) {
+                    against->other = *against_path;
+                    against->sizes = *sizes;
+                    return run_bench_against(*out, *against);
+                }
                 prepare_output_folder(*out);
                 std::printf(
                     "cost: wall time of the engine's steps alone (integration; nothing is observed), best of 5; the "

@@ -20,6 +20,7 @@ add_library(tramp_reports
   chart_work_precision.cpp
   chart_engine_comparison.cpp
   chart_bench.cpp
+  chart_bench_history.cpp
   chart_stability.cpp
   html_page.cpp
   html_summary.cpp

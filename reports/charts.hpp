@@ -55,6 +55,10 @@ std::string engine_comparison_chart(const std::string& case_name, const std::str
 // threads and contact.
 std::string bench_chart(const std::vector<BenchPoint>& points);
 
+// The model's node-steps per second against the commits of bench_history.csv (numbered oldest
+// first), linear, one line per scene (n, contact, threads).
+std::string bench_history_chart(const std::vector<BenchHistoryRow>& rows);
+
 // Largest stable dt against contact stiffness, log-log, with the stability estimate dashed.
 std::string stability_chart(const std::vector<StabilityPoint>& points);
 

@@ -35,10 +35,42 @@ std::string engine_comparison(const RunData& data) {
     return s;
 }
 
+// tramp bench --against: this binary against another, and this binary's speed commit by commit.
+std::string bench_against(const RunData& data) {
+    std::string s;
+    if (!data.bench_compare.empty()) {
+        std::vector<std::vector<std::string>> rows;
+        for (const auto& r : data.bench_compare)
+            rows.push_back({r.engine, std::to_string(r.n), std::to_string(r.contact), std::to_string(r.threads),
+                            display_number(r.speed.ratio, 4), display_number(r.speed.low, 4),
+                            display_number(r.speed.high, 4), verdict_name(r.verdict)});
+        s += "<h3>Speed against the other tramp (bench_compare.csv)</h3>\n" +
+            table({"engine", "n", "contact", "threads", "ratio", "low", "high", "verdict"}, rows, {}, 1) +
+            "<p>ratio: this binary's node-steps per second over the other's, the median of adjacent pairs of runs; "
+            "low–high its 95% interval. A slowdown smaller than the noise floor or than 5% is not seen.</p>\n";
+    }
+    if (!data.bench_history.empty()) {
+        s += "<h3>Speed per commit (bench_history.csv)</h3>\n<figure>\n" + bench_history_chart(data.bench_history) +
+            "<figcaption>Node-steps per second of the model's steps alone, each commit measured on whichever machine "
+            "ran it (the table names it and its load): compare neighbouring commits of one machine.</figcaption>\n"
+            "</figure>\n";
+        std::vector<std::string> commits;
+        std::vector<std::vector<std::string>> rows;
+        for (const auto& r : data.bench_history)
+            if (std::find(commits.begin(), commits.end(), r.commit) == commits.end()) {
+                rows.push_back(
+                    {std::to_string(commits.size()), r.commit, r.date, r.cpu_model, display_number(r.load, 3)});
+                commits.push_back(r.commit);
+            }
+        s += table({"number", "commit", "date", "cpu_model", "load"}, rows);
+    }
+    return s;
+}
+
 }  // namespace
 
 std::string studies_section(const RunData& data) {
-    if (data.work_precision.empty() && data.bench.empty() && data.stability.empty()) return "";
+    if (!data.has_studies()) return "";
     std::string s = "<section id=\"studies\">\n<h2>Studies</h2>\n";
     if (!data.work_precision.empty()) {
         s += engine_comparison(data);
@@ -58,6 +90,7 @@ std::string studies_section(const RunData& data) {
             "of "
             "nodes per net; flat lines scale "
             "linearly.</figcaption>\n</figure>\n";
+    s += bench_against(data);
     if (!data.stability.empty()) {
         s += "<h3>Stability map (stability_map.csv)</h3>\n<figure>\n" + stability_chart(data.stability) +
             "<figcaption>Largest time step that stayed stable (solid) and the integrator's estimate "

@@ -70,8 +70,7 @@ std::string contents_section(const RunData& data) {
     for (std::size_t i = 0; i < data.cases.size(); ++i)
         s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escaped(data.cases[i].name) +
             "</a></li>\n";
-    if (!data.work_precision.empty() || !data.bench.empty() || !data.stability.empty())
-        s += "<li><a href=\"#studies\">Studies</a></li>\n";
+    if (data.has_studies()) s += "<li><a href=\"#studies\">Studies</a></li>\n";
     return s + "</ul>\n</nav>\n";
 }
 

@@ -64,6 +64,8 @@ RunData load_run(const fs::path& out) {
     if (const auto p = present({"truth.csv"})) data.truth = load_truth(*p);
     if (const auto p = present({"work_precision.csv"})) data.work_precision = load_work_precision(*p);
     if (const auto p = present({"bench.csv"})) data.bench = load_bench(*p);
+    if (const auto p = present({"bench_compare.csv"})) data.bench_compare = read_bench_compare(*p);
+    if (const auto p = present({"bench_history.csv"})) data.bench_history = read_bench_history(*p);
     if (const auto p = present({"stability_map.csv"})) data.stability = load_stability(*p);
 
     std::optional<CaseLibrary> library;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/scene.hpp"
+#include "tables/bench_tables.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
 
@@ -119,7 +120,15 @@ struct RunData {
     std::vector<CaseData> cases;  // every case with a result, cases.csv order first
     std::vector<WorkPrecisionPoint> work_precision;
     std::vector<BenchPoint> bench;
+    std::vector<BenchCompareRow> bench_compare;  // OUT/bench_compare.csv, tramp bench --against
+    std::vector<BenchHistoryRow> bench_history;  // OUT/bench_history.csv, tramp bench --against
     std::vector<StabilityPoint> stability;
+
+    // Whether a study table (sweep's, bench's, the stability map) is in OUT.
+    bool has_studies() const {
+        return !work_precision.empty() || !bench.empty() || !bench_compare.empty() || !bench_history.empty() ||
+            !stability.empty();
+    }
 
     // run_info value, or `fallback` when the key or the file is missing.
     std::string info_value(const std::string& key, const std::string& fallback = "unknown") const;

@@ -1,5 +1,6 @@
 #include "runs/run_info.hpp"
 
+#include "runs/machine_info.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"
 #include "tables/text_hash.hpp"
@@ -31,15 +32,6 @@ std::string git_describe() {
     const int status = pclose(pipe);
     while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
     return status == 0 && !text.empty() ? text : "unknown";
-}
-
-std::string utc_now() {
-    const std::time_t now = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
-    std::tm tm{};
-    gmtime_r(&now, &tm);
-    char text[32];
-    std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &tm);
-    return text;
 }
 
 }  // namespace

@@ -4,5 +4,7 @@ add_library(tramp_studies
   sweep.cpp
   bench.cpp
   stability_map.cpp
+  child_process.cpp
+  bench_compare.cpp
 )
 target_link_libraries(tramp_studies PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_model tramp_options)

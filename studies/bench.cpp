@@ -1,5 +1,6 @@
 #include "studies/bench.hpp"
 
+#include "runs/cpu_time.hpp"
 #include "tables/csv.hpp"
 #include "runs/engine_factory.hpp"
 
@@ -27,28 +28,34 @@ Scene bench_scene(int n, BenchBall ball) {
     return s;
 }
 
-namespace {
-
 // The model's steps through SymplecticEuler::advance, which runs two steps per pass over the
 // net where the row sweep runs: nothing is observed between the steps, so the pass may fuse them
 // (the engine, observed after every step, cannot; it also checks for a blow-up every 16 steps,
 // which is left out here).
-void measure_model_once(BenchRow& row, const BenchOptions& o, const Scene& scene) {
+void measure_model_once(BenchRow& row, const BenchOptions& o) {
+    const Scene scene = bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above);
     const ForceModel model(scene, row.threads);
     SymplecticEuler scheme;
     State state = initial_state(scene);
     scheme.advance(model, 0.0, state, o.dt, 6);  // warm caches; the ball is held (inverse mass 0)
+    const double cpu_start = process_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
     scheme.advance(model, 0.0, state, o.dt, row.steps);
-    row.seconds =
-        std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    const double seconds = o.process_cpu_time
+        ? process_cpu_seconds() - cpu_start
+        : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    row.seconds = std::min(row.seconds, seconds);
 }
+
+std::vector<int> model_bench_threads(int n) { return n >= 301 ? std::vector<int>{1, 2} : std::vector<int>{1}; }
+
+long bench_steps(double node_steps, int n) { return std::max(10L, std::lround(node_steps / (double(n) * n))); }
+
+namespace {
 
 // One timed run of `row.steps` steps; the row keeps the fastest.
 void measure_once(BenchRow& row, const BenchOptions& o) {
-    if (row.engine == "model")
-        return measure_model_once(row, o,
-                                  bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above));
+    if (row.engine == "model") return measure_model_once(row, o);
     RunSettings run;
     run.dt = o.dt;
     run.integrator = row.integrator;
@@ -70,12 +77,10 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         std::vector<BenchRow> size_rows;
         auto add = [&](const std::string& engine, const std::string& integrator, int threads, int contact) {
             const double work = engine == "model" ? o.model_node_steps : o.reference_node_steps;
-            size_rows.push_back({engine, integrator, n, threads, contact,
-                                 std::max(10L, std::lround(work / (double(n) * n))), INFINITY});
+            size_rows.push_back({engine, integrator, n, threads, contact, bench_steps(work, n), INFINITY});
         };
         for (int contact : {0, 1}) {
-            add("model", "symplectic_euler", 1, contact);
-            if (n >= 301) add("model", "symplectic_euler", 2, contact);
+            for (int threads : model_bench_threads(n)) add("model", "symplectic_euler", threads, contact);
             // The reference engines would take minutes per row on a million nodes.
             if (n > kLargestReferenceNet) continue;
             if (o.with_bullet && bullet_available()) {

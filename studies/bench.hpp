@@ -38,10 +38,24 @@ struct BenchOptions {
     double model_node_steps = 1e8;  // work per model measurement (about 0.5 s)
     double reference_node_steps = 3e6;  // per Bullet or MuJoCo engine: ~100× slower per node-step
     int repeats = 5;  // best of: the machine is shared, noise only slows a run
+    // The model timed by the process's CPU time instead of the wall clock (`seconds` is then CPU
+    // seconds of every thread): what `tramp bench --against` compares, so that waiting for a core
+    // of a busy machine is not counted.
+    bool process_cpu_time = false;
     bool with_bullet = true;
     bool with_mujoco = true;
     Progress* progress = nullptr;  // told of every measurement (a row's repeat)
 };
+
+// The thread counts the model is measured on at size n: 1, and 2 from n = 301.
+std::vector<int> model_bench_threads(int n);
+
+// Steps that make `node_steps` node-steps on an n×n net (at least 10).
+long bench_steps(double node_steps, int n);
+
+// One timed run of the model's `row.steps` steps on `row`'s scene (n, contact, threads) at
+// `options.dt`; `row.seconds` keeps the fastest of the runs so far.
+void measure_model_once(BenchRow& row, const BenchOptions& options);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
 void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);

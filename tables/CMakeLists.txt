@@ -10,5 +10,7 @@ add_library(tramp_tables
   check_table.cpp
   check_tally.cpp
   xml_text.cpp
+  ratio_interval.cpp
+  bench_tables.cpp
 )
 target_link_libraries(tramp_tables PUBLIC tramp_core tramp_options)

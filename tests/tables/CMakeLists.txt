@@ -6,4 +6,6 @@ tramp_add_test(tables_unit_tests LABEL unit
           names_test.cpp
           output_paths_test.cpp
           xml_text_test.cpp
+          ratio_interval_test.cpp
+          bench_tables_test.cpp
   LIBS tramp_tables)
