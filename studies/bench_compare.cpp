@@ -64,12 +64,6 @@ double run_one_repeat(const std::filesystem::path& program, const BenchScene& sc
     return figure;
 }
 
-double median(std::vector<double> values) {
-    std::sort(values.begin(), values.end());
-    const std::size_t m = values.size() / 2;
-    return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
-}
-
 }  // namespace
 
 std::string one_repeat_line(double node_steps_per_second) {

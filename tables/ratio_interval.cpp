@@ -26,6 +26,13 @@ int median_interval_rank(int count) {
     return k;
 }
 
+double median(std::vector<double> values) {
+    if (values.empty()) return NAN;
+    std::sort(values.begin(), values.end());
+    const std::size_t m = values.size() / 2;
+    return values.size() % 2 == 1 ? values[m] : 0.5 * (values[m - 1] + values[m]);
+}
+
 RatioInterval median_ratio_interval(std::vector<double> ratios) {
     for (double r : ratios)
         if (!(std::isfinite(r) && r > 0))
@@ -33,8 +40,7 @@ RatioInterval median_ratio_interval(std::vector<double> ratios) {
     const int k = median_interval_rank(static_cast<int>(ratios.size()));
     std::sort(ratios.begin(), ratios.end());
     const std::size_t count = ratios.size();
-    const double median = count % 2 == 1 ? ratios[count / 2] : 0.5 * (ratios[count / 2 - 1] + ratios[count / 2]);
-    return {median, ratios[static_cast<std::size_t>(k - 1)], ratios[count - static_cast<std::size_t>(k)]};
+    return {median(ratios), ratios[static_cast<std::size_t>(k - 1)], ratios[count - static_cast<std::size_t>(k)]};
 }
 
 double noise_floor(const RatioInterval& same_binary) {

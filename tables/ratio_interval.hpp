@@ -25,7 +25,10 @@ inline constexpr int kFewestPairs = 6;
 // 2·P(Binomial(count, ½) ≤ k − 1) ≤ 0.05. Throws std::invalid_argument below kFewestPairs.
 int median_interval_rank(int count);
 
-// The median of `ratios` (the mean of the middle two for an even count) and its interval
+// The median of `values` (the mean of the middle two for an even count); NaN for none.
+double median(std::vector<double> values);
+
+// The median of `ratios` and its interval
 // [x_(k), x_(count+1−k)], k = median_interval_rank(count). Throws std::invalid_argument for fewer
 // than kFewestPairs ratios or for one not finite and positive.
 RatioInterval median_ratio_interval(std::vector<double> ratios);

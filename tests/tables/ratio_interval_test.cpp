@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <stdexcept>
 
@@ -88,6 +89,12 @@ TEST(SpeedVerdict, MarginIsFivePercentOrTheFloor) {
     EXPECT_EQ(speed_verdict({1.12, 1.09, 1.15}, 0.08), SpeedVerdict::faster);
     // An interval that holds 1 is never a verdict.
     EXPECT_EQ(speed_verdict({0.80, 0.50, 1.01}, 0.0), SpeedVerdict::same);
+}
+
+TEST(Median, MiddleValueOrMeanOfTheMiddleTwo) {
+    EXPECT_EQ(median({3.0, 1.0, 2.0}), 2.0);
+    EXPECT_EQ(median({4.0, 1.0, 3.0, 2.0}), 2.5);
+    EXPECT_TRUE(std::isnan(median({})));
 }
 
 TEST(SpeedVerdict, NamesAreTheCsvWords) {
