@@ -29,7 +29,7 @@ OutputBytes estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_st
         const double steps = std::ceil(c.run.duration / c.run.dt);
         const double nodes = c.scene.total_nodes();
         trajectory += (steps / static_cast<double>(ball_csv_stride(c.run.dt)) + 2) * kBallRowBytes;
-        if (c.scene.total_nodes() <= kSnapshotNodeLimit) snapshots += 5 * (nodes + 1) * kSnapshotRowBytes;
+        if (nodes <= kSnapshotNodeLimit) snapshots += 5 * (nodes + 1) * kSnapshotRowBytes;
         if (frame_stride > 0) frames += (steps / frame_stride + 1) * (nodes + 1) * kFrameNodeBytes;
     }
     return {saturated(trajectory), saturated(snapshots), saturated(frames)};
