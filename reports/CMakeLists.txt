@@ -6,7 +6,6 @@ add_library(tramp_reports
   plot.cpp
   loglog.cpp
   number_format.cpp
-  table_reader.cpp
   result_tables.cpp
   series_tables.cpp
   sweep_tables.cpp

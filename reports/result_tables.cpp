@@ -1,6 +1,6 @@
 // run_info.csv, metrics.csv, checks.csv and failures.csv: the small tables at the top of a run's folder.
 #include "reports/run_data.hpp"
-#include "reports/table_reader.hpp"
+#include "tables/table_reader.hpp"
 
 #include <cmath>
 #include <limits>

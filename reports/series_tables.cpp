@@ -1,6 +1,6 @@
 // The per-run files under OUT/<case>/<engine>/: the ball trajectory and the scene snapshots.
 #include "reports/run_data.hpp"
-#include "reports/table_reader.hpp"
+#include "tables/table_reader.hpp"
 
 namespace tramp::reports {
 

@@ -1,7 +1,7 @@
 // The optional study tables: work_precision.csv (tramp sweep), bench.csv (tramp bench) and
 // stability_map.csv. Only the columns the charts use are required.
 #include "reports/run_data.hpp"
-#include "reports/table_reader.hpp"
+#include "tables/table_reader.hpp"
 #include "tables/case_table.hpp"
 
 namespace tramp::reports {

@@ -10,6 +10,7 @@ add_library(tramp_tables
   check_table.cpp
   check_tally.cpp
   xml_text.cpp
+  table_reader.cpp
   ratio_interval.cpp
   bench_tables.cpp
 )

@@ -2,7 +2,7 @@
 // of bad input (tables/csv.hpp): every case, scene and engine name must pass before anything runs.
 //
 // Users: the case-table loader (tables/case_table.cpp), the report's readers of OUT's tables
-// (reports/table_reader.hpp), and what reads or makes names in future: `tramp merge` reading the
+// (tables/table_reader.hpp), and what reads or makes names in future: `tramp merge` reading the
 // tables of several output folders (require_name on each cell, UniqueNames across the folders)
 // and `--random` generating cases (require_name on each generated name, where = "--random").
 #pragma once

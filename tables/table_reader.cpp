@@ -1,11 +1,11 @@
-#include "reports/table_reader.hpp"
+#include "tables/table_reader.hpp"
 
 #include "tables/case_table.hpp"
 #include "tables/names.hpp"
 
 #include <limits>
 
-namespace tramp::reports {
+namespace tramp {
 
 TableReader::TableReader(const std::filesystem::path& path, const std::vector<std::string>& required) {
     if (!std::filesystem::exists(path))
@@ -63,4 +63,4 @@ long TableReader::integer(std::size_t row, const std::string& column) const {
     }
 }
 
-}  // namespace tramp::reports
+}  // namespace tramp

@@ -1,6 +1,7 @@
-// Reading one of a run's output tables with the suite's CSV reader: required columns looked up
-// by name (extra columns are ignored, so a newer writer's additions do not break old reports),
-// and every problem reported as an InputError naming file, line and column.
+// Reading one of a run's output tables with the project's CSV reader: required columns looked up
+// by name (extra columns are ignored, so a newer writer's additions do not break an older
+// reader), and every problem reported as an InputError naming file, line and column. The readers
+// of the output tables (reports/, tables/bench_tables) all read through it.
 #pragma once
 
 #include "tables/csv.hpp"
@@ -10,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace tramp::reports {
+namespace tramp {
 
 class TableReader {
 public:
@@ -44,4 +45,4 @@ private:
     csv::Table table_;
 };
 
-}  // namespace tramp::reports
+}  // namespace tramp

@@ -47,7 +47,7 @@ add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/validation/checks.cpp"
   "${TRAMP_ROOT}/runs/metrics.cpp"
   "${TRAMP_ROOT}/validation/selection.cpp"
-  "${TRAMP_ROOT}/reports/table_reader.cpp"
+  "${TRAMP_ROOT}/tables/table_reader.cpp"
   "${TRAMP_ROOT}/reports/result_tables.cpp"
   "${TRAMP_ROOT}/reports/sweep_tables.cpp"
   ${TRAMP_MODEL_SOURCES})

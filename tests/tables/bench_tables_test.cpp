@@ -76,7 +76,7 @@ TEST(BenchTables, BadVerdictNamesItsCell) {
     const auto path = folder.path() / "bench_compare.csv";
     write_text(path, "engine,n,contact,threads,ratio,low,high,verdict\nmodel,101,0,1,0.9,0.8,1.0,worse\n");
     const std::string e = error_of([&] { read_bench_compare(path); });
-    EXPECT_NE(e.find(path.string() + ":2:27: column 'verdict': 'worse' is not slower, same or faster"),
+    EXPECT_NE(e.find(path.string() + ":2:27: column 'verdict': 'worse' is not a verdict (slower, same or faster)"),
               std::string::npos)
         << e;
 }
