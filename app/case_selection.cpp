@@ -7,7 +7,8 @@ void add_case_selection(CLI::App& command, CaseSelection& selection) {
     command.add_option("--cases", selection.cases_dir, "folder with scenes.csv and cases.csv")->capture_default_str();
     command.add_option("--case", selection.case_names, "run only this case (repeatable)");
     command.add_option("--set", selection.overrides,
-                       "override a cases.csv or scenes.csv column, KEY=VALUE (repeatable)");
+                       "override a cases.csv or scenes.csv column: KEY=VALUE, KEY*=FACTOR, or ENGINE:KEY=VALUE / "
+                       "ENGINE:KEY*=FACTOR for one engine alone (repeatable)");
 }
 
 std::string join_arguments(const CLI::App& command) {

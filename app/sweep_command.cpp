@@ -28,7 +28,12 @@ struct SweepCommandOptions {
 
 int sweep(const SweepCommandOptions& o) {
     std::vector<Override> overrides;
-    for (const auto& text : o.selection.overrides) overrides.push_back(parse_override(text));
+    for (const auto& text : o.selection.overrides) {
+        overrides.push_back(parse_override(text));
+        // The sweep runs the model alone, so a scope has no other engine to leave as written.
+        if (!overrides.back().engine.empty())
+            throw InputError("--set " + text + ": sweep takes no engine's --set (it runs the model alone)");
+    }
     const CaseLibrary library = load_cases(o.selection.cases_dir, overrides, o.selection.case_names);
     // Without --case: the seed cases with a ball, the ones whose bounces the sweep measures.
     std::vector<const CaseSpec*> cases;

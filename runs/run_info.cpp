@@ -11,11 +11,13 @@
 #include "mujoco/mujoco_engine.hpp"
 #endif
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace tramp {
@@ -60,10 +62,21 @@ std::string version_text() {
 }
 
 std::string overrides_text(const std::vector<Override>& overrides) {
+    const bool plain_sets_only = std::all_of(overrides.begin(), overrides.end(), [](const Override& o) {
+        return o.engine.empty() && o.op == OverrideOp::set;
+    });
+    std::string text;
+    auto append = [&text](const std::string& item) {
+        if (!text.empty()) text += ';';
+        text += item;
+    };
+    if (!plain_sets_only) {  // a scale or an engine's --set acts on what came before it
+        for (const auto& o : overrides) append(o.text());
+        return text;
+    }
     std::map<std::string, std::string> last;
     for (const auto& o : overrides) last[o.key] = o.value;
-    std::string text;
-    for (const auto& [key, value] : last) text += (text.empty() ? "" : ";") + key + "=" + value;
+    for (const auto& [key, value] : last) append(key + "=" + value);
     return text;
 }
 

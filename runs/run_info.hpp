@@ -29,8 +29,9 @@ RunInfo current_run_info(const std::string& command, const std::vector<Override>
 // and MuJoCo versions as run_info.csv records them ("Bullet none" when built without it).
 std::string version_text();
 
-// The overrides as they act: the last value of each key, keys sorted, "key=value" joined by ';'
-// (so `--set a=1 --set b=2` and `--set b=2 --set a=1` record the same text).
+// The overrides as they act, joined by ';': for plain sets alone the last value of each key, keys
+// sorted, "key=value" (so `--set a=1 --set b=2` and `--set b=2 --set a=1` record the same text);
+// with a scale or an engine's --set, whose effect depends on the order, each as typed, in order.
 std::string overrides_text(const std::vector<Override>& overrides);
 
 // The case tables in `cases_dir` (scenes, cases, checks, baseline; those present) as one hash,

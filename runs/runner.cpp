@@ -243,7 +243,8 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
     return once;
 }
 
-void preflight(const CaseSpec& c, const std::string& engine) {
+void preflight(const CaseSpec& as_written, const std::string& engine) {
+    const CaseSpec c = as_written.as_run_by(engine);
     if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     if (engine != "model") return;
@@ -255,8 +256,9 @@ void preflight(const CaseSpec& c, const std::string& engine) {
     }
 }
 
-EngineResult run_engine(const CaseSpec& c, const std::string& engine, const RecordOptions& record,
+EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
+    const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
     EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
     if (!result.unsupported.empty()) return result;
     if (engine == "exact") {

@@ -141,8 +141,8 @@ std::string position(const std::string& file, const csv::Cell& cell) {
 // table has that column, else just the row's line.
 std::string cell_position(const csv::Table& table, const csv::Row& row, const std::string& column,
                           const std::vector<Override>& overrides) {
-    for (const auto& o : overrides)
-        if (o.key == column) return "--set " + o.key + "=" + o.value;
+    for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+        if (o->key == column) return "--set " + o->text();
     const int index = table.column(column);
     return index >= 0 ? position(table.file, row.cells[index]) : table.file + ":" + std::to_string(row.line);
 }
@@ -152,6 +152,32 @@ const csv::Cell& key_cell(const csv::Table& table, const csv::Row& row, const st
     if (cell.text.empty())
         throw InputError(position(table.file, cell) + ": column " + csv::quoted_for_message(key) + " is required");
     return cell;
+}
+
+double override_amount(const Override& o) {
+    try {
+        return csv::parse_number({o.value, 0, 0}, "", "factor");
+    } catch (const csv::Error&) {
+        throw InputError("--set " + o.text() + ": " + csv::quoted_for_message(o.value) + " is not a number");
+    }
+}
+
+// An override on the value so far (the cell, an earlier override, or else the default): a set
+// replaces it, a scale or a probe works on its number, so "--set model:integrator*=2" is an error
+// naming the flag.
+void apply_override(const Override& o, const std::string& fallback, Source& source) {
+    source.where = "--set " + o.text();
+    source.from_override = true;
+    if (o.op == OverrideOp::set) {
+        source.cell.text = o.value;
+        return;
+    }
+    if (source.cell.text.empty()) source.cell.text = fallback;
+    source.text = source.cell.text;
+    const double value = to_number(source);
+    const double amount = override_amount(o);
+    const double changed = o.op == OverrideOp::scale ? value * amount : value != 0 ? value * (1 + amount) : amount;
+    source.cell.text = csv::format_number(changed);
 }
 
 // Fills `target` from one row: overrides first, then the cell, then the default.
@@ -166,11 +192,7 @@ void fill(Target& target, const csv::Table& table, const csv::Row& row, const st
         source.cell = index >= 0 ? row.cells[index] : csv::Cell{"", row.line, 1};
         source.where = position(table.file, source.cell);
         for (const auto& o : overrides)
-            if (o.key == column.name) {
-                source.cell.text = o.value;
-                source.where = "--set " + o.key + "=" + o.value;
-                source.from_override = true;
-            }
+            if (o.key == column.name) apply_override(o, column.fallback, source);
         if (source.cell.text.empty()) {
             source.cell.text = column.fallback;
             if (column.fallback.empty()) continue;
@@ -235,11 +257,45 @@ std::vector<std::string> known_engines() {
     return names;
 }
 
+CaseSpec CaseSpec::as_run_by(const std::string& engine) const {
+    CaseSpec run_as = *this;
+    run_as.variants.clear();
+    for (const auto& v : variants)
+        if (v.engine == engine) {
+            run_as.scene = v.scene;
+            run_as.run = v.run;
+        }
+    return run_as;
+}
+
+std::string Override::text() const {
+    const char* op_text = op == OverrideOp::set ? "=" : op == OverrideOp::scale ? "*=" : "~=";
+    return (engine.empty() ? "" : engine + ":") + key + op_text + value;
+}
+
 Override parse_override(const std::string& text) {
+    Override o;
     const auto eq = text.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
-        throw InputError("--set " + text + ": expected KEY=VALUE");
-    return {text.substr(0, eq), text.substr(eq + 1)};
+    if (eq == std::string::npos || eq + 1 == text.size())
+        throw InputError("--set " + text + ": expected KEY=VALUE, KEY*=FACTOR, ENGINE:KEY=VALUE or ENGINE:KEY*=FACTOR");
+    std::string target = text.substr(0, eq);
+    o.value = text.substr(eq + 1);
+    if (!target.empty() && target.back() == '*') {
+        o.op = OverrideOp::scale;
+        target.pop_back();
+    }
+    if (const auto colon = target.find(':'); colon != std::string::npos) {
+        o.engine = target.substr(0, colon);
+        target = target.substr(colon + 1);
+        if (!is_engine(o.engine))
+            throw InputError("--set " + text + ": unknown engine " + csv::quoted_for_message(o.engine) +
+                             " (known: " + engine_list() + "; the converged truth and the baseline keep the scene)");
+    }
+    o.key = target;
+    if (o.key.empty())
+        throw InputError("--set " + text + ": expected KEY=VALUE, KEY*=FACTOR, ENGINE:KEY=VALUE or ENGINE:KEY*=FACTOR");
+    if (o.op == OverrideOp::scale) override_amount(o);  // a factor must be a number before anything runs
+    return o;
 }
 
 const CaseSpec& CaseLibrary::find(const std::string& name) const {
@@ -263,7 +319,7 @@ SplitOverrides split_overrides(const std::vector<Override>& overrides) {
         else if (find_column(case_columns(), o.key))
             split.case_row.push_back(o);
         else
-            throw InputError("--set " + o.key + "=" + o.value + ": unknown key " + csv::quoted_for_message(o.key));
+            throw InputError("--set " + o.text() + ": unknown key " + csv::quoted_for_message(o.key));
     }
     return split;
 }
@@ -311,15 +367,42 @@ CaseSpec case_of_row(const csv::Table& table, const csv::Row& row, const csv::Ce
 
 }  // namespace
 
-CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Override>& overrides,
-                       const std::vector<std::string>& selected) {
-    const SplitOverrides split = split_overrides(overrides);
-    const auto scenes = read_scenes(folder / "scenes.csv", split.scene);
-    const csv::Table table = csv::read_file(folder / "cases.csv");
-    check_header(table, case_columns(), {"case", "scene"});
+namespace {
 
-    CaseLibrary library;
-    library.folder = folder;
+// What one engine's run of a case sees: the unscoped overrides, then (for an engine) its own.
+std::vector<Override> overrides_seen_by(const std::vector<Override>& overrides, const std::string& engine) {
+    std::vector<Override> seen;
+    for (const auto& o : overrides)
+        if (o.engine.empty()) seen.push_back(o);
+    if (engine.empty()) return seen;
+    for (const auto& o : overrides)
+        if (o.engine == engine) {
+            if (o.key == "engines" || o.key == "tags" || o.key == "description")
+                throw InputError("--set " + o.text() + ": an engine's --set changes its scene, not " +
+                                 csv::quoted_for_message(o.key));
+            seen.push_back(o);
+        }
+    return seen;
+}
+
+// The engines a scoped --set names, in the order first named.
+std::vector<std::string> scoped_engines(const std::vector<Override>& overrides) {
+    std::vector<std::string> engines;
+    for (const auto& o : overrides)
+        if (!o.engine.empty() && std::find(engines.begin(), engines.end(), o.engine) == engines.end())
+            engines.push_back(o.engine);
+    return engines;
+}
+
+// The cases of cases.csv that `selected` asks for (empty: all), every row's name checked.
+struct CaseRow {
+    const csv::Row* row;
+    const csv::Cell* name;
+    const csv::Cell* scene;
+};
+
+std::vector<CaseRow> selected_rows(const csv::Table& table, const std::vector<std::string>& selected) {
+    std::vector<CaseRow> rows;
     std::set<std::string> seen;
     UniqueNames case_names("case");
     for (const auto& row : table.rows) {
@@ -327,17 +410,57 @@ CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Ov
         check_case_name(table, name, case_names);
         seen.insert(name.text);
         const csv::Cell& scene_cell = key_cell(table, row, "scene");
-        const bool wanted =
-            selected.empty() || std::find(selected.begin(), selected.end(), name.text) != selected.end();
-        if (!wanted) continue;
-        const auto scene = scenes.find(scene_cell.text);
-        if (scene == scenes.end())
-            throw InputError(position(table.file, scene_cell) + ": unknown scene " +
-                             csv::quoted_for_message(scene_cell.text) + "");
-        library.cases.push_back(case_of_row(table, row, name, scene_cell, scene->second, split.case_row));
+        if (selected.empty() || std::find(selected.begin(), selected.end(), name.text) != selected.end())
+            rows.push_back({&row, &name, &scene_cell});
     }
     for (const auto& name : selected)
         if (!seen.count(name)) throw InputError("unknown case " + csv::quoted_for_message(name) + " in " + table.file);
+    return rows;
+}
+
+// Every selected case as `overrides` leave it.
+std::vector<CaseSpec> cases_under(const std::filesystem::path& folder, const csv::Table& table,
+                                  const std::vector<CaseRow>& rows, const std::vector<Override>& overrides) {
+    const SplitOverrides split = split_overrides(overrides);
+    const auto scenes = read_scenes(folder / "scenes.csv", split.scene);
+    std::vector<CaseSpec> cases;
+    for (const auto& r : rows) {
+        const auto scene = scenes.find(r.scene->text);
+        if (scene == scenes.end())
+            throw InputError(position(table.file, *r.scene) + ": unknown scene " +
+                             csv::quoted_for_message(r.scene->text) + "");
+        cases.push_back(case_of_row(table, *r.row, *r.name, *r.scene, scene->second, split.case_row));
+    }
+    return cases;
+}
+
+}  // namespace
+
+CaseLibrary load_cases(const std::filesystem::path& folder, const std::vector<Override>& overrides,
+                       const std::vector<std::string>& selected) {
+    const csv::Table table = csv::read_file(folder / "cases.csv");
+    check_header(table, case_columns(), {"case", "scene"});
+    const std::vector<CaseRow> rows = selected_rows(table, selected);
+    CaseLibrary library;
+    library.folder = folder;
+    library.cases = cases_under(folder, table, rows, overrides_seen_by(overrides, ""));
+    // An engine's --set plants a defect in that engine's run alone: a variant of each case it runs.
+    for (const auto& engine : scoped_engines(overrides)) {
+        const std::vector<CaseSpec> planted = cases_under(folder, table, rows, overrides_seen_by(overrides, engine));
+        bool runs_it = false;
+        for (std::size_t i = 0; i < planted.size(); ++i) {
+            CaseSpec& c = library.cases[i];
+            if (std::find(c.engines.begin(), c.engines.end(), engine) == c.engines.end()) continue;
+            c.variants.push_back({engine, planted[i].scene, planted[i].run});
+            runs_it = true;
+        }
+        if (!runs_it) {
+            const auto first =
+                std::find_if(overrides.begin(), overrides.end(), [&](const Override& o) { return o.engine == engine; });
+            throw InputError("--set " + first->text() + ": no selected case runs engine " +
+                             csv::quoted_for_message(engine));
+        }
+    }
     return library;
 }
 

@@ -219,6 +219,33 @@ TEST_F(CliUsage, UnknownSetKey) {
     EXPECT_TRUE(out_is_clean());
 }
 
+// A defect planted in one engine (--set ENGINE:KEY*=FACTOR) fails the check that compares it with
+// another; the same change unscoped moves both engines and the check still passes. The rest sag
+// of the seed net is 5.1e-3 m, so 1% stiffer links move it by about 5e-5 m, far outside the
+// check's 1e-8 m (relaxation stops at 1e-9 m/s: cases/README.md).
+TEST_F(CliValidate, AnEnginesPlantedDefectFailsOnlyWhenScoped) {
+    tables("scene\nseed\n", "case,scene,ball_mass,engines\nrest,seed,0,model;exact\n");
+    write(dir_ / "cases" / "checks.csv",
+          "case,metric,reference,candidate,tolerance,kind\n"
+          "rest,rest_sag,exact,model,1e-8,abs\n");
+    const std::string validate = "validate --cases '" + cases_dir() + "' --out '" + out_.string() + "' ";
+    for (const std::string planted : {"model:stiffness*=1.01", "exact:stiffness*=1.01"}) {
+        const Outcome o = tramp(validate + "--set " + planted);
+        EXPECT_EQ(o.status, 1) << planted << "\n" << o.out << o.err;
+        EXPECT_NE(o.out.find("FAIL  rest  rest_sag  exact -> model"), std::string::npos) << o.out;
+        EXPECT_NE(read_text(out_ / "run_info.csv").find("overrides," + planted), std::string::npos);
+    }
+    const Outcome both = tramp(validate + "--set stiffness*=1.01");
+    EXPECT_EQ(both.status, 0) << both.out << both.err;
+}
+
+TEST_F(CliUsage, UnknownEngineInSet) {
+    tables(kScenes, kCases);
+    EXPECT_TRUE(bad_input(run("--set converged:dt=1e-4"), {"--set converged:dt=1e-4", "unknown engine"}));
+    EXPECT_TRUE(bad_input(run("--set bullet:dt=1e-4"), {"--set bullet:dt=1e-4", "no selected case runs engine"}));
+    EXPECT_TRUE(out_is_clean());
+}
+
 TEST_F(CliUsage, MalformedSet) {
     tables(kScenes, kCases);
     EXPECT_TRUE(bad_input(run("--set dt"), {"--set dt"}));

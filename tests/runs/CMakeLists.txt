@@ -1,8 +1,9 @@
-# runs/: the metrics (batch and streaming), the loop cost, the thread pool, relaxation.
+# runs/: the metrics (batch and streaming), the loop cost, the thread pool, relaxation, run info.
 tramp_add_test(runs_unit_tests LABEL unit
   SOURCES metrics_test.cpp
           streaming_metrics_test.cpp
           loop_cost_test.cpp
           parallel_test.cpp
           relaxation_test.cpp
+          run_info_test.cpp
   LIBS tramp_runs)

@@ -314,6 +314,95 @@ TEST_F(CaseTableOverrides, OutOfDomainOverrideNamesTheParameter) {
 }
 
 // ------------------------------------------------------------------------------------------------
+// Scaled and engine-scoped --set: a defect planted in one engine
+
+Override parsed(const std::string& text) { return tramp::parse_override(text); }
+
+TEST_F(CaseTableOverrides, ParsesScaleAndEngineScope) {
+    const Override scaled = parsed("stiffness*=1.01");
+    EXPECT_EQ(scaled.key, "stiffness");
+    EXPECT_EQ(scaled.value, "1.01");
+    EXPECT_EQ(scaled.op, tramp::OverrideOp::scale);
+    EXPECT_EQ(scaled.engine, "");
+    const Override scoped = parsed("bullet:ball_mass=2");
+    EXPECT_EQ(scoped.engine, "bullet");
+    EXPECT_EQ(scoped.key, "ball_mass");
+    EXPECT_EQ(scoped.op, tramp::OverrideOp::set);
+    for (const std::string text : {"stiffness*=1.01", "model:damping*=0.9", "mujoco:dt=1e-4"})
+        EXPECT_EQ(parsed(text).text(), text) << "text() gives back what was typed";
+}
+
+// The truth and the baseline are not engines a user can plant a defect in: they keep the scene.
+TEST_F(CaseTableOverrides, ScopeMustBeAnEngine) {
+    for (const std::string text : {"converged:stiffness=1", "baseline:stiffness*=2", "warp:dt=1", ":dt=1"}) {
+        SCOPED_TRACE(text);
+        try {
+            parsed(text);
+            ADD_FAILURE() << "accepted";
+        } catch (const InputError& e) {
+            EXPECT_TRUE(std::string(e.what()).starts_with("--set " + text + ": unknown engine")) << e.what();
+        }
+    }
+    EXPECT_THROW(parsed("model:stiffness*=abc"), InputError) << "a factor is a number, checked before anything runs";
+    EXPECT_THROW(parsed("model:*=2"), InputError);
+}
+
+// KEY*=FACTOR multiplies each case's own value: its cell, or the column's default when empty.
+TEST_F(CaseTableOverrides, ScaleMultipliesEachCasesOwnValue) {
+    tables("scene,n,stiffness\ns,3,400\nt,3,\n", "case,scene,contact_stiffness\na,s,2e5\nb,t,\n");
+    const CaseLibrary library = load({parsed("stiffness*=1.5"), parsed("contact_stiffness*=2")});
+    EXPECT_EQ(library.find("a").scene.trampolines[0].stiffness, 600.0);
+    EXPECT_EQ(library.find("b").scene.trampolines[0].stiffness, 750.0) << "the default, 500 N/m, scaled";
+    EXPECT_EQ(library.find("a").scene.ball->contact_stiffness, 4e5);
+    EXPECT_EQ(library.find("b").scene.ball->contact_stiffness, 2e5) << "the default, 1e5 N/m, scaled";
+}
+
+// ENGINE:… changes the case for that engine alone; the scene as written stays for every other
+// engine and for the converged truth, which reads CaseSpec::scene.
+TEST_F(CaseTableOverrides, EngineScopeChangesThatEngineAlone) {
+    tables("scene,n,stiffness\ns,3,400\n", "case,scene,engines,dt\na,s,model;bullet,0.001\nb,s,bullet,0.001\n");
+    const CaseLibrary library = load({parsed("model:stiffness*=1.01"), parsed("model:dt=5e-4")});
+    const tramp::CaseSpec& a = library.find("a");
+    EXPECT_EQ(a.scene.trampolines[0].stiffness, 400.0);
+    EXPECT_EQ(a.run.dt, 0.001);
+    EXPECT_EQ(a.as_run_by("model").scene.trampolines[0].stiffness, 400.0 * 1.01);
+    EXPECT_EQ(a.as_run_by("model").run.dt, 5e-4);
+    EXPECT_EQ(a.as_run_by("bullet").scene.trampolines[0].stiffness, 400.0);
+    EXPECT_TRUE(library.find("b").variants.empty()) << "b does not run the model";
+}
+
+// Unscoped overrides act first, then an engine's: the scale works on the value the set left.
+TEST_F(CaseTableOverrides, EngineScopeActsAfterPlainSet) {
+    tables(kScenes, "case,scene,engines\na,s,model;bullet\n");
+    const CaseLibrary library = load({parsed("model:stiffness*=2"), parsed("stiffness=100")});
+    EXPECT_EQ(library.find("a").as_run_by("model").scene.trampolines[0].stiffness, 200.0);
+    EXPECT_EQ(library.find("a").as_run_by("bullet").scene.trampolines[0].stiffness, 100.0);
+}
+
+TEST_F(CaseTableOverrides, EngineScopeErrorsNameTheFlag) {
+    tables(kScenes, "case,scene,engines\na,s,model\n");
+    EXPECT_TRUE(
+        fails("--set mujoco:stiffness*=2", "no selected case runs engine 'mujoco'", {parsed("mujoco:stiffness*=2")}));
+    EXPECT_TRUE(fails("--set model:engines=exact", "not 'engines'", {parsed("model:engines=exact")}));
+    EXPECT_TRUE(
+        fails("--set model:integrator*=2", "'symplectic_euler' is not a number", {parsed("model:integrator*=2")}));
+    EXPECT_TRUE(fails("--set model:node_mass*=0", "node_mass", {parsed("model:node_mass*=0")}))
+        << "a scaled value is checked like a cell";
+    EXPECT_TRUE(fails("--set model:colour*=2", "unknown key 'colour'", {parsed("model:colour*=2")}));
+}
+
+// tramp detect's probe: a relative change where the value is not 0, a change in the column's unit
+// where it is.
+TEST_F(CaseTableOverrides, RelativeChangeShiftsAZeroValue) {
+    const Override probe{"rest_length", "1e-3", "model", tramp::OverrideOp::relative_change};
+    tables("scene,n,rest_length\ns,3,0.5\nt,3,0\n", "case,scene,engines\na,s,model\nb,t,model\n");
+    const CaseLibrary library = load({probe});
+    EXPECT_EQ(library.find("a").as_run_by("model").scene.trampolines[0].rest_length, 0.5 * (1 + 1e-3));
+    EXPECT_EQ(library.find("b").as_run_by("model").scene.trampolines[0].rest_length, 1e-3);
+    EXPECT_EQ(probe.text(), "model:rest_length~=1e-3");
+}
+
+// ------------------------------------------------------------------------------------------------
 // Selection
 
 class CaseTableSelection : public CaseTableTest {};
