@@ -9,6 +9,7 @@ add_executable(tramp
   bench_against_command.cpp
   report_command.cpp
   merge_command.cpp
+  detect_command.cpp
   progress.cpp
 )
 target_link_libraries(tramp PRIVATE tramp_validation tramp_studies tramp_reports CLI11::CLI11)

@@ -32,6 +32,7 @@ Command add_sweep_command(CLI::App& app);
 Command add_bench_command(CLI::App& app);
 Command add_report_command(CLI::App& app);
 Command add_merge_command(CLI::App& app);
+Command add_detect_command(CLI::App& app);
 
 // The parsed options of a subcommand, as they would be typed again.
 std::string join_arguments(const CLI::App& command);

@@ -14,8 +14,9 @@ int main(int argc, char** argv) {
         "--version", [] { return tramp::version_text(); },
         "Print the versions of tramp (with its git commit), Bullet and MuJoCo, and exit");
     const std::vector<tramp::app::Command> commands = {
-        tramp::app::add_run_command(app),   tramp::app::add_validate_command(app), tramp::app::add_sweep_command(app),
-        tramp::app::add_bench_command(app), tramp::app::add_report_command(app),   tramp::app::add_merge_command(app),
+        tramp::app::add_run_command(app),    tramp::app::add_validate_command(app), tramp::app::add_sweep_command(app),
+        tramp::app::add_bench_command(app),  tramp::app::add_report_command(app),   tramp::app::add_merge_command(app),
+        tramp::app::add_detect_command(app),
     };
     try {
         app.parse(argc, argv);

@@ -13,5 +13,6 @@ add_library(tramp_tables
   table_reader.cpp
   ratio_interval.cpp
   bench_tables.cpp
+  detectability_table.cpp
 )
 target_link_libraries(tramp_tables PUBLIC tramp_core tramp_options)

@@ -23,6 +23,10 @@ struct Column {
     std::string name;
     std::string fallback;
     std::function<void(Target&, const std::string& text, const std::function<double()>& number)> apply;
+    // A physical quantity of the scene, in SI units: what `tramp detect` probes. Not the net's
+    // size n, nor how a case is stepped (dt, duration), nor release_time, which acts only at a
+    // step boundary.
+    bool physical = false;
 };
 
 // Where a value came from, for messages: a cell of a file, or an override.
@@ -62,15 +66,15 @@ const std::vector<Column<TrampolineSpec>>& scene_columns() {
     using Num = std::function<double()>;
     static const std::vector<Column<T>> columns = {
         {"n", "7", [](T& t, const std::string&, const Num& v) { t.n = static_cast<int>(v()); }},
-        {"spacing", "1", [](T& t, const std::string&, const Num& v) { t.spacing = v(); }},
-        {"node_mass", "0.1", [](T& t, const std::string&, const Num& v) { t.node_mass = v(); }},
-        {"stiffness", "500", [](T& t, const std::string&, const Num& v) { t.stiffness = v(); }},
-        {"damping", "10", [](T& t, const std::string&, const Num& v) { t.damping = v(); }},
-        {"rest_length", "0", [](T& t, const std::string&, const Num& v) { t.rest_length = v(); }},
-        {"theta_x", "0", [](T& t, const std::string&, const Num& v) { t.theta_x = v(); }},
-        {"x", "0", [](T& t, const std::string&, const Num& v) { t.translation.x() = v(); }},
-        {"y", "0", [](T& t, const std::string&, const Num& v) { t.translation.y() = v(); }},
-        {"z", "0", [](T& t, const std::string&, const Num& v) { t.translation.z() = v(); }},
+        {"spacing", "1", [](T& t, const std::string&, const Num& v) { t.spacing = v(); }, true},
+        {"node_mass", "0.1", [](T& t, const std::string&, const Num& v) { t.node_mass = v(); }, true},
+        {"stiffness", "500", [](T& t, const std::string&, const Num& v) { t.stiffness = v(); }, true},
+        {"damping", "10", [](T& t, const std::string&, const Num& v) { t.damping = v(); }, true},
+        {"rest_length", "0", [](T& t, const std::string&, const Num& v) { t.rest_length = v(); }, true},
+        {"theta_x", "0", [](T& t, const std::string&, const Num& v) { t.theta_x = v(); }, true},
+        {"x", "0", [](T& t, const std::string&, const Num& v) { t.translation.x() = v(); }, true},
+        {"y", "0", [](T& t, const std::string&, const Num& v) { t.translation.y() = v(); }, true},
+        {"z", "0", [](T& t, const std::string&, const Num& v) { t.translation.z() = v(); }, true},
     };
     return columns;
 }
@@ -85,17 +89,18 @@ const std::vector<Column<CaseDraft>>& case_columns() {
     using C = CaseDraft;
     using Num = std::function<double()>;
     static const std::vector<Column<C>> columns = {
-        {"ball_mass", "1", [](C& c, const std::string&, const Num& v) { c.ball.mass = v(); }},
-        {"ball_radius", "2", [](C& c, const std::string&, const Num& v) { c.ball.radius = v(); }},
-        {"ball_x", "0", [](C& c, const std::string&, const Num& v) { c.ball.position.x() = v(); }},
-        {"ball_y", "0", [](C& c, const std::string&, const Num& v) { c.ball.position.y() = v(); }},
-        {"ball_z", "7", [](C& c, const std::string&, const Num& v) { c.ball.position.z() = v(); }},
-        {"ball_vx", "0", [](C& c, const std::string&, const Num& v) { c.ball.velocity.x() = v(); }},
-        {"ball_vy", "0", [](C& c, const std::string&, const Num& v) { c.ball.velocity.y() = v(); }},
-        {"ball_vz", "0", [](C& c, const std::string&, const Num& v) { c.ball.velocity.z() = v(); }},
+        {"ball_mass", "1", [](C& c, const std::string&, const Num& v) { c.ball.mass = v(); }, true},
+        {"ball_radius", "2", [](C& c, const std::string&, const Num& v) { c.ball.radius = v(); }, true},
+        {"ball_x", "0", [](C& c, const std::string&, const Num& v) { c.ball.position.x() = v(); }, true},
+        {"ball_y", "0", [](C& c, const std::string&, const Num& v) { c.ball.position.y() = v(); }, true},
+        {"ball_z", "7", [](C& c, const std::string&, const Num& v) { c.ball.position.z() = v(); }, true},
+        {"ball_vx", "0", [](C& c, const std::string&, const Num& v) { c.ball.velocity.x() = v(); }, true},
+        {"ball_vy", "0", [](C& c, const std::string&, const Num& v) { c.ball.velocity.y() = v(); }, true},
+        {"ball_vz", "0", [](C& c, const std::string&, const Num& v) { c.ball.velocity.z() = v(); }, true},
         {"release_time", "0", [](C& c, const std::string&, const Num& v) { c.ball.release_time = v(); }},
-        {"contact_stiffness", "1e5", [](C& c, const std::string&, const Num& v) { c.ball.contact_stiffness = v(); }},
-        {"gravity", "9.8", [](C& c, const std::string&, const Num& v) { c.spec.scene.gravity = v(); }},
+        {"contact_stiffness", "1e5", [](C& c, const std::string&, const Num& v) { c.ball.contact_stiffness = v(); },
+         true},
+        {"gravity", "9.8", [](C& c, const std::string&, const Num& v) { c.spec.scene.gravity = v(); }, true},
         {"dt", "0.001", [](C& c, const std::string&, const Num& v) { c.spec.run.dt = v(); }},
         {"duration", "3", [](C& c, const std::string&, const Num& v) { c.spec.run.duration = v(); }},
         {"integrator", "symplectic_euler", [](C& c, const std::string& s, const Num&) { c.spec.run.integrator = s; }},
@@ -176,6 +181,8 @@ void apply_override(const Override& o, const std::string& fallback, Source& sour
     source.text = source.cell.text;
     const double value = to_number(source);
     const double amount = override_amount(o);
+    // A probe leaves a case without a ball without one: ball_mass 0 means no ball, not a small one.
+    if (o.op == OverrideOp::relative_change && value == 0 && source.column == "ball_mass") return;
     const double changed = o.op == OverrideOp::scale ? value * amount : value != 0 ? value * (1 + amount) : amount;
     source.cell.text = csv::format_number(changed);
 }
@@ -250,6 +257,15 @@ void check_case_name(const csv::Table& table, const csv::Cell& name, UniqueNames
 }  // namespace
 
 bool CaseSpec::has_tag(const std::string& tag) const { return std::find(tags.begin(), tags.end(), tag) != tags.end(); }
+
+std::vector<std::string> physical_parameters() {
+    std::vector<std::string> names;
+    for (const auto& c : scene_columns())
+        if (c.physical) names.push_back(c.name);
+    for (const auto& c : case_columns())
+        if (c.physical) names.push_back(c.name);
+    return names;
+}
 
 std::vector<std::string> known_engines() {
     std::vector<std::string> names;

@@ -68,6 +68,10 @@ struct CaseLibrary {
 
 std::vector<std::string> known_engines();
 
+// The columns that are physical quantities of the scene (SI units), scenes.csv's then cases.csv's,
+// in table order: spacing … z, ball_mass … gravity. Not n, dt, duration, release_time or the words.
+std::vector<std::string> physical_parameters();
+
 // Reads DIR/scenes.csv and DIR/cases.csv. Every override must name a cases.csv column other than
 // `case` and `scene`, or a scenes.csv column other than `scene` (applied to every trampoline of
 // the case's scene). `selected` limits the cases (empty: all); an unknown name is an error.

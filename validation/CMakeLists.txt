@@ -1,5 +1,5 @@
 # `tramp validate` (docs/cli.md): judging checks and the horizon applied to them, the validation
-# pipeline, random scenes, JUnit XML, case selection and merging output folders.
+# pipeline, random scenes, JUnit XML, case selection, merging output folders, and `tramp detect`.
 add_library(tramp_validation
   checks.cpp
   horizon.cpp
@@ -8,5 +8,6 @@ add_library(tramp_validation
   random_scenes.cpp
   junit.cpp
   merge.cpp
+  detect.cpp
 )
 target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

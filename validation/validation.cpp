@@ -45,52 +45,67 @@ std::string update_baseline(const std::filesystem::path& path, Baseline& baselin
 
 }  // namespace
 
+std::vector<EngineResult> ValidationRun::judged() const {
+    std::vector<EngineResult> all = results;
+    for (const auto& t : truths) all.push_back(converged_result(t));
+    return all;
+}
+
+ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesystem::path& cases_dir,
+                                  Progress* progress) {
+    ValidationRun run;
+    for (const auto& text : o.overrides) run.overrides.push_back(parse_override(text));
+    run.library = load_cases(cases_dir, run.overrides);
+    run.checks = load_checks(cases_dir / "checks.csv", run.library);
+    run.baseline = load_baseline(cases_dir / "baseline.csv");
+    run.slice = select_cases(run.library, run.checks, o.case_names, parse_shard(o.shard));
+
+    prepare_output_folder(o.out);
+    run.jobs = validation_jobs(run.slice, run.checks, o.update_baseline);
+    require_room_for(o.out, estimated_output_bytes(run.jobs, 0), run.jobs.size());
+    run.results = run_jobs(run.jobs, o.jobs, {}, {0, o.out}, progress);  // ball.csv as the runs go
+    run.truths =
+        case_truths(cases_needing_truth(run.slice, run.checks), output_path(o.out, {"converged"}), o.jobs, progress);
+    return run;
+}
+
+void write_validation_tables(const std::filesystem::path& out, const std::string& command_line,
+                             const std::filesystem::path& cases_dir, const ValidationRun& run, const Verdict& verdict) {
+    write_run_info(out, current_run_info(command_line, run.overrides), cases_dir);
+    write_trajectories(out, run.results);
+    write_metrics(out, run.judged());
+    write_truth_table(output_path(out, {"truth.csv"}), run.truths);
+    write_failures(out, verdict.failures);
+    write_check_results(output_path(out, {"checks.csv"}), verdict.outcomes);
+    write_junit(out);  // from the files just written, as `tramp merge` does
+}
+
 Verdict run_validation(const ValidationOptions& o, Progress* progress) {
-    std::vector<Override> overrides;
-    for (const auto& text : o.overrides) overrides.push_back(parse_override(text));
-    const Shard shard = parse_shard(o.shard);
+    parse_shard(o.shard);
     std::filesystem::path cases_dir = o.cases_dir;
     RandomValidation random;
     if (o.random > 0) {  // scenes nobody tuned, written as ordinary tables into OUT/random and validated
-        if (!o.case_names.empty() || !overrides.empty() || o.update_baseline)
+        if (!o.case_names.empty() || !o.overrides.empty() || o.update_baseline)
             throw InputError(
                 "--random takes no --case, --set or --update-baseline (rerun a drawn case with --cases OUT/random)");
         prepare_output_folder(o.out);
         random = write_random_tables(o.out, {o.random, o.seed, o.jobs, progress});
         cases_dir = random.folder;
     }
-    const CaseLibrary library = load_cases(cases_dir, overrides);
-    const std::vector<CheckSpec> checks = load_checks(cases_dir / "checks.csv", library);
-    const std::filesystem::path baseline_path = cases_dir / "baseline.csv";
-    Baseline baseline = load_baseline(baseline_path);
-    const std::vector<const CaseSpec*> slice = select_cases(library, checks, o.case_names, shard);
-
-    prepare_output_folder(o.out);
-    const std::vector<RunJob> jobs = validation_jobs(slice, checks, o.update_baseline);
-    require_room_for(o.out, estimated_output_bytes(jobs, 0), jobs.size());
-    // ball.csv as the runs go
-    const auto results = run_jobs(jobs, o.jobs, {}, {0, o.out}, progress);
-    // The converged truth (cached in OUT/converged) joins the results as engine `converged`.
-    const std::vector<CaseTruth> truths =
-        case_truths(cases_needing_truth(slice, checks), output_path(o.out, {"converged"}), o.jobs, progress);
-    std::vector<EngineResult> judged = results;
-    for (const auto& t : truths) judged.push_back(converged_result(t));
+    ValidationRun run = run_validation_jobs(o, cases_dir, progress);
+    const std::vector<EngineResult> judged = run.judged();
 
     std::string baseline_message;
-    if (o.update_baseline) baseline_message = update_baseline(baseline_path, baseline, results, checks, truths);
-    Verdict verdict = judge(slice, checks, judged, baseline, truths);
-    for (const auto& r : results)
+    if (o.update_baseline)
+        baseline_message =
+            update_baseline(cases_dir / "baseline.csv", run.baseline, run.results, run.checks, run.truths);
+    Verdict verdict = judge(run.slice, run.checks, judged, run.baseline, run.truths);
+    for (const auto& r : run.results)
         for (const auto& note : r.notes) verdict.notes.push_back(r.case_name + " " + r.engine + ": " + note);
     verdict.baseline_message = baseline_message;
 
-    write_run_info(o.out, current_run_info(o.command_line, overrides), cases_dir);
-    write_trajectories(o.out, results);
-    write_metrics(o.out, judged);
-    write_truth_table(output_path(o.out, {"truth.csv"}), truths);
-    write_failures(o.out, verdict.failures);
-    write_check_results(output_path(o.out, {"checks.csv"}), verdict.outcomes);
-    write_junit(o.out);  // from the files just written, as `tramp merge` does
-    if (o.random > 0) verdict.random_summary = random_summary(verdict.outcomes, truths, o.seed, random.limits);
+    write_validation_tables(o.out, o.command_line, cases_dir, run, verdict);
+    if (o.random > 0) verdict.random_summary = random_summary(verdict.outcomes, run.truths, o.seed, random.limits);
     return verdict;
 }
 

@@ -48,6 +48,30 @@ struct ValidationOptions {
     std::string command_line;  // recorded in OUT/run_info.csv
 };
 
+// What a validation ran, before it is judged: tramp detect reruns one engine's jobs against the rest.
+struct ValidationRun {
+    std::vector<Override> overrides;  // --set, parsed
+    CaseLibrary library;
+    std::vector<CheckSpec> checks;
+    Baseline baseline;
+    std::vector<const CaseSpec*> slice;  // the cases validated, into `library`
+    std::vector<RunJob> jobs;
+    std::vector<EngineResult> results;  // of `jobs`, in their order
+    std::vector<CaseTruth> truths;  // the converged truth of the cases that need it
+    // The results and, as engine `converged`, the truths: what the checks judge.
+    std::vector<EngineResult> judged() const;
+};
+
+// Loads the tables of `options` (with --set), runs the jobs the checks need and the converged
+// truth (cached in OUT/converged). Throws InputError for bad input, before anything runs.
+ValidationRun run_validation_jobs(const ValidationOptions& options, const std::filesystem::path& cases_dir,
+                                  Progress* progress);
+
+// What validate writes of a judged run: run_info.csv, the trajectories, metrics.csv, truth.csv,
+// failures.csv, checks.csv and junit.xml.
+void write_validation_tables(const std::filesystem::path& out, const std::string& command_line,
+                             const std::filesystem::path& cases_dir, const ValidationRun& run, const Verdict& verdict);
+
 // Runs what the checks need (the jobs, then the converged truth, cached in OUT/converged), judges
 // every check and writes OUT's tables (docs/cli.md, `tramp validate`). Throws InputError for bad
 // input, before anything runs.
