@@ -23,6 +23,7 @@ add_library(tramp_reports
   chart_stability.cpp
   html_page.cpp
   html_summary.cpp
+  html_detectability.cpp
   html_checks.cpp
   html_case.cpp
   html_studies.cpp

@@ -28,5 +28,6 @@ std::string checks_section(const RunData& data);  // chart and table of every ch
 std::string stability_section(const RunData& data);  // one row per hard case (empty without any)
 std::string case_section(const RunData& data, std::size_t index);
 std::string studies_section(const RunData& data);  // work precision, bench, stability (if any)
+std::string detectability_section(const RunData& data);  // tramp detect's table (empty without it)
 
 }  // namespace tramp::reports::html

@@ -168,6 +168,19 @@ std::string stability_section(const RunData& data) {
     return md + "\n";
 }
 
+// tramp detect's table: the suite's resolution per parameter.
+std::string detectability_section(const RunData& data) {
+    if (data.detectability.empty()) return "";
+    std::string md =
+        "## Detectability\n\nThe smallest relative change of each parameter, in the model alone, that "
+        "fails a validation check (`tramp detect`).\n\n" +
+        row({"parameter", "smallest relative change", "first check that failed"}) + rule(3, 1);
+    for (const auto& r : data.detectability)
+        md += row({r.parameter, r.smallest_relative_change ? display_number(*r.smallest_relative_change, 2) : "none",
+                   r.check});
+    return md + "\n";
+}
+
 // The engine comparison in numbers (the charts are in report.html): per engine and integrator
 // its finest dt, what it cost per simulated second and how far it came from the converged value.
 std::string engine_comparison_section(const RunData& data) {
@@ -235,7 +248,7 @@ constexpr std::size_t kMarkdownBudget = 60 * 1024;
 std::string render_markdown(const RunData& data) {
     const std::string head = "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) +
         versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) + stability_section(data) +
-        engine_comparison_section(data);
+        detectability_section(data) + engine_comparison_section(data);
     const std::string tail = "Charts and every check: report.html in the same folder.\n";
     const std::string full = metrics_section(data, true);
     if (head.size() + full.size() + tail.size() <= kMarkdownBudget) return head + full + tail;

@@ -67,6 +67,7 @@ RunData load_run(const fs::path& out) {
     if (const auto p = present({"bench_compare.csv"})) data.bench_compare = read_bench_compare(*p);
     if (const auto p = present({"bench_history.csv"})) data.bench_history = read_bench_history(*p);
     if (const auto p = present({"stability_map.csv"})) data.stability = load_stability(*p);
+    if (const auto p = present({"detectability.csv"})) data.detectability = read_detectability(*p);
 
     std::optional<CaseLibrary> library;
     if (present({"cases", "cases.csv"}) && present({"cases", "scenes.csv"}))

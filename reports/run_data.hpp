@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/scene.hpp"
+#include "tables/detectability_table.hpp"
 #include "tables/bench_tables.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
@@ -123,6 +124,7 @@ struct RunData {
     std::vector<BenchCompareRow> bench_compare;  // OUT/bench_compare.csv, tramp bench --against
     std::vector<BenchHistoryRow> bench_history;  // OUT/bench_history.csv, tramp bench --against
     std::vector<StabilityPoint> stability;
+    std::vector<DetectabilityRow> detectability;  // OUT/detectability.csv, tramp detect
 
     // Whether a study table (sweep's, bench's, the stability map) is in OUT.
     bool has_studies() const {

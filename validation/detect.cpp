@@ -5,6 +5,7 @@
 #include "tables/output_paths.hpp"
 #include "validation/validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -20,20 +21,40 @@ std::string first_failing_check(const Verdict& verdict) {
 }
 
 // What every probe is judged against: the unchanged run of every other engine and the truth.
+// The probed engine's jobs run in two tiers, the cheap ones first: most probes are caught there,
+// and the dear ones (a 201×201 net) run only when the cheap ones passed.
 struct Probing {
     const DetectOptions& options;
     const ValidationRun& unchanged;
-    std::vector<RunJob> probed_jobs;  // the probed engine's jobs
+    std::vector<RunJob> cheap_jobs, dear_jobs;  // the probed engine's jobs
+    std::vector<EngineResult> cheap_unchanged, dear_unchanged;  // their unchanged results
     std::vector<EngineResult> fixed;  // every other engine's results and the converged truth
 };
 
 Probing probing(const DetectOptions& options, const ValidationRun& unchanged) {
-    Probing p{options, unchanged, {}, {}};
-    for (const auto& job : unchanged.jobs)
-        if (job.engine == options.engine) p.probed_jobs.push_back(job);
+    Probing p{options, unchanged, {}, {}, {}, {}, {}};
+    std::vector<std::pair<double, std::size_t>> by_cost;  // the unchanged run's CPU time (s), job
+    for (std::size_t i = 0; i < unchanged.jobs.size(); ++i)
+        if (unchanged.jobs[i].engine == options.engine)
+            by_cost.push_back({find_metric(unchanged.results[i].metrics, "cpu_seconds").value_or(0), i});
+    std::sort(by_cost.begin(), by_cost.end());
+    double total = 0;
+    for (const auto& [cost, i] : by_cost) total += cost;
+    double cheap = 0;  // the cheap tier: jobs from the cheapest up to half the total cost
+    for (const auto& [cost, i] : by_cost) {
+        const bool is_cheap = (cheap += cost) <= total / 2 || cost == 0;
+        (is_cheap ? p.cheap_jobs : p.dear_jobs).push_back(unchanged.jobs[i]);
+        (is_cheap ? p.cheap_unchanged : p.dear_unchanged).push_back(unchanged.results[i]);
+    }
     for (const auto& r : unchanged.judged())
         if (r.engine != options.engine) p.fixed.push_back(r);
     return p;
+}
+
+std::vector<EngineResult> run_changed(const std::vector<RunJob>& jobs, const CaseLibrary& changed, int threads) {
+    std::vector<RunJob> changed_jobs = jobs;
+    for (auto& job : changed_jobs) job.spec = &changed.find(job.spec->name);
+    return run_jobs(changed_jobs, threads);
 }
 
 // The first validation check that fails with `parameter` changed by `change` in the probed
@@ -48,13 +69,16 @@ std::optional<std::string> probe(const Probing& p, const std::string& parameter,
     } catch (const InputError&) {
         return std::nullopt;
     }
-    const CaseLibrary& changed = *loaded;
-    std::vector<RunJob> jobs = p.probed_jobs;
-    for (auto& job : jobs) job.spec = &changed.find(job.spec->name);
-    std::vector<EngineResult> results = run_jobs(jobs, p.options.jobs);
-    results.insert(results.end(), p.fixed.begin(), p.fixed.end());
     const auto& u = p.unchanged;
-    return first_failing_check(judge(u.slice, u.checks, results, u.baseline, u.truths));
+    auto first_failing = [&](const std::vector<EngineResult>& cheap, const std::vector<EngineResult>& dear) {
+        std::vector<EngineResult> results = cheap;
+        results.insert(results.end(), dear.begin(), dear.end());
+        results.insert(results.end(), p.fixed.begin(), p.fixed.end());
+        return first_failing_check(judge(u.slice, u.checks, results, u.baseline, u.truths));
+    };
+    const std::vector<EngineResult> cheap = run_changed(p.cheap_jobs, *loaded, p.options.jobs);
+    if (std::string check = first_failing(cheap, p.dear_unchanged); !check.empty() || p.dear_jobs.empty()) return check;
+    return first_failing(cheap, run_changed(p.dear_jobs, *loaded, p.options.jobs));
 }
 
 struct Caught {
