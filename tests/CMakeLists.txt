@@ -38,6 +38,7 @@ add_subdirectory(reports)
 add_subdirectory(validation)
 add_subdirectory(stability)
 add_subdirectory(bench)
+add_subdirectory(mutation)
 
 # One style for all files (.clang-format), checked by the clang-format Debian 12 ships (14: another
 # major version formats some constructs differently, so the check names the version it trusts).

@@ -1,0 +1,19 @@
+# The mutation harness (tests/mutation/README.md). mutation_score reads one mutant's checks.csv
+# with the project's reader; tests/mutation/run builds it in its scratch copy beside tramp.
+add_executable(mutation_score mutation_score.cpp)
+target_link_libraries(mutation_score PRIVATE tramp_tables tramp_options)
+
+# The harness refuses a mutant table whose `find` is not exactly once in its file: bad input,
+# found before anything is built, so this test costs no build (label unit).
+add_test(NAME Mutation.RefusesAFindThatIsNotUnique
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/mutation/harness_test refuses-bad-table ${PROJECT_BINARY_DIR}/mutation-bad-table)
+set_tests_properties(Mutation.RefusesAFindThatIsNotUnique PROPERTIES LABELS unit)
+
+# Two mutants through the whole harness: a scratch copy, its unmutated validation, a mutant the
+# validation kills (net_weight_low) and a second (ball_kinetic_energy_low, whatever its verdict),
+# each in a .cpp with few dependents. Label mutation: the release workflow runs it, the sanitize one
+# (label unit) does not. The timeout: a scratch build without ccache took ~4 min on 2 cores, each
+# mutant ~30 s; 900 s trips only on a hang.
+add_test(NAME Mutation.SmokeKillsTheNetWeightMutant
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/mutation/harness_test smoke ${PROJECT_BINARY_DIR}/mutation-smoke)
+set_tests_properties(Mutation.SmokeKillsTheNetWeightMutant PROPERTIES LABELS mutation TIMEOUT 900)
