@@ -1,6 +1,6 @@
 # Mutation testing of the validation (tests/mutation/README.md): every mutant of
 # tests/mutation/mutants.csv applied alone to a scratch copy, tramp rebuilt and validated cold.
-# Weekly and on demand: the ~40 rebuilds and cold validations take about an hour on a runner.
+# Weekly and on demand: 40 rebuilds and cold validations took 27 min on 2 shared cores.
 # Debian 12 in a container, the platform the project is built for; .ci/packages.txt is the list,
 # and ccache, so restoring each mutated file rebuilds from the cache.
 name: mutation

@@ -12,8 +12,8 @@ set_tests_properties(Mutation.RefusesAFindThatIsNotUnique PROPERTIES LABELS unit
 # Two mutants through the whole harness: a scratch copy, its unmutated validation, a mutant the
 # validation kills (net_weight_low) and a second (ball_kinetic_energy_low, whatever its verdict),
 # each in a .cpp with few dependents. Label mutation: the release workflow runs it, the sanitize one
-# (label unit) does not. The timeout: a scratch build without ccache took ~4 min on 2 cores, each
-# mutant ~30 s; 900 s trips only on a hang.
+# (label unit) does not. The timeout: the scratch build took 4 min on 2 idle cores and 11 min under
+# a load of 8 without ccache (23 s with it), each mutant 30-40 s; 1800 s trips only on a hang.
 add_test(NAME Mutation.SmokeKillsTheNetWeightMutant
   COMMAND ${PROJECT_SOURCE_DIR}/tests/mutation/harness_test smoke ${PROJECT_BINARY_DIR}/mutation-smoke)
-set_tests_properties(Mutation.SmokeKillsTheNetWeightMutant PROPERTIES LABELS mutation TIMEOUT 900)
+set_tests_properties(Mutation.SmokeKillsTheNetWeightMutant PROPERTIES LABELS mutation TIMEOUT 1800)
