@@ -39,7 +39,7 @@ bool ball_behind_net(const Scene& scene, const State& state) {
         };
         const Vec3 ball = to_local(state.ball_position);
         const double h = spec.half_width();
-        if (std::abs(ball.x()) > h || std::abs(ball.y()) > h) continue;
+        if (spec.outside_footprint(ball)) continue;
         const int ix = std::clamp(static_cast<int>(std::floor((ball.x() + h) / spec.spacing)), 0, spec.n - 2);
         const int iy = std::clamp(static_cast<int>(std::floor((ball.y() + h) / spec.spacing)), 0, spec.n - 2);
         const int corner = scene.node_offset(t) + ix + spec.n * iy;

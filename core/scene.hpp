@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -37,6 +38,17 @@ struct TrampolineSpec {
     Vec3 normal() const { return to_world(0, 0, 1) - translation; }  // Rx(theta_x)·ẑ
     // Local coordinates of a world point: the inverse of to_world.
     Vec3 to_local(const Vec3& world) const;
+    // Whether a point in local coordinates (to_local) lies outside the plate's square, grown by
+    // `margin` (m) on every side: outside the net's footprint along its normal.
+    bool outside_footprint(const Vec3& local, double margin = 0) const {
+        return std::abs(local.x()) > half_width() + margin || std::abs(local.y()) > half_width() + margin;
+    }
+    // Whether a ball of this radius (m) fits through a cell of the flat net: the cell's four corner
+    // nodes lie spacing/√2 from its centre, and the links do not touch the ball.
+    bool fits_through_a_cell(double radius) const {
+        const double half_cell = spacing / 2.0;
+        return radius * radius <= 2.0 * half_cell * half_cell;
+    }
 };
 
 // Frictionless point-mass ball with a radius, pushed out of nodes by a penalty spring.

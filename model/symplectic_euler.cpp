@@ -53,7 +53,7 @@ bool SymplecticEuler::uses_row_sweep(const ForceModel& model) const {
     // Automatic passes honour a term the sweep does not know by taking the whole-net passes;
     // asking for the sweep by name with such a term is refused by the sweep itself.
     return passes_ == Passes::row_sweep ||
-        (passes_ == Passes::automatic && model.node_count() >= kRowSweepNodes && model.row_sweep_covers_every_term());
+        (passes_ == Passes::automatic && sweeps_rows(model.node_count()) && model.row_sweep_covers_every_term());
 }
 
 void SymplecticEuler::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {

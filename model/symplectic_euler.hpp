@@ -28,6 +28,9 @@ class SymplecticEuler final : public Integrator {
 public:
     enum class Passes { automatic, whole_net, row_sweep };
     static constexpr int kRowSweepNodes = 3000;  // automatic: the sweep from this many nodes
+    // Whether automatic passes sweep rows on a model of `node_count` nodes (when the sweep knows
+    // every term, as it knows every term a scene builds).
+    static constexpr bool sweeps_rows(int node_count) { return node_count >= kRowSweepNodes; }
     // advance: two steps per pass from this many nodes, where the state (64 bytes a node) outgrows
     // a core's 1 MB L2 and each pass streams it from further out. Below it the net stays in L2
     // and the pass's second cursor costs more than it saves (force_kernel_benchmark

@@ -16,6 +16,7 @@ add_library(tramp_runs
   runner.cpp
   run_info.cpp
   machine_info.cpp
+  model_paths.cpp
 )
 target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
 target_compile_definitions(tramp_runs PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

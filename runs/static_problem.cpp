@@ -25,7 +25,7 @@ std::optional<Scene> loaded_problem(const Scene& scene, std::string* why) {
     const double half_cell = t.spacing / 2.0;
     const double corner_distance2 = 2.0 * half_cell * half_cell;  // cell centre to a corner, squared
     const double radius = scene.ball->radius;
-    if (radius * radius <= corner_distance2) return refuse("the ball fits through a cell");
+    if (t.fits_through_a_cell(radius)) return refuse("the ball fits through a cell");
     Scene problem = rest_problem(scene);
     BallSpec ball = *scene.ball;
     const double offset = (t.n % 2 == 0) ? 0.0 : half_cell;

@@ -12,6 +12,7 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <string_view>
 
 namespace tramp {
 
@@ -104,6 +105,7 @@ const std::vector<Column<CaseDraft>>& case_columns() {
         {"dt", "0.001", [](C& c, const std::string&, const Num& v) { c.spec.run.dt = v(); }},
         {"duration", "3", [](C& c, const std::string&, const Num& v) { c.spec.run.duration = v(); }},
         {"integrator", "symplectic_euler", [](C& c, const std::string& s, const Num&) { c.spec.run.integrator = s; }},
+        {"threads", "1", [](C& c, const std::string&, const Num& v) { c.spec.run.threads = static_cast<int>(v()); }},
         {"engines", "model", [](C& c, const std::string& s, const Num&) { c.spec.engines = split_list(s); }},
         {"tags", "", [](C& c, const std::string& s, const Num&) { c.spec.tags = split_list(s); }},
         {"description", "", [](C& c, const std::string& s, const Num&) { c.spec.description = s; }},
@@ -187,6 +189,14 @@ void apply_override(const Override& o, const std::string& fallback, Source& sour
     source.cell.text = csv::format_number(changed);
 }
 
+// The columns that become an int, with their range. `threads` is bounded by far more threads than
+// any machine has cores: past that a net only oversubscribes, and the bound keeps the int defined.
+struct WholeColumn {
+    std::string_view name;
+    int low, high;
+};
+constexpr WholeColumn kWholeColumns[] = {{"n", 3, 10001}, {"threads", 1, 1024}};
+
 // Fills `target` from one row: overrides first, then the cell, then the default.
 template <typename Target>
 void fill(Target& target, const csv::Table& table, const csv::Row& row, const std::vector<Column<Target>>& columns,
@@ -205,14 +215,16 @@ void fill(Target& target, const csv::Table& table, const csv::Row& row, const st
             if (column.fallback.empty()) continue;
         }
         source.text = source.cell.text;
-        if (column.name == "n") {
-            // Checked before the conversion to int, which would overflow far outside the range.
-            const double v = to_number(source);
-            if (v != std::floor(v) || v < 3 || v > 10001)
-                fail_at(
-                    source,
-                    "column 'n': " + csv::quoted_for_message(source.text) + " must be a whole number from 3 to 10001");
-        }
+        for (const WholeColumn& whole : kWholeColumns)
+            if (column.name == whole.name) {
+                // Checked before the conversion to int, which would overflow far outside the range.
+                const double v = to_number(source);
+                if (v != std::floor(v) || v < whole.low || v > whole.high)
+                    fail_at(source,
+                            "column '" + column.name + "': " + csv::quoted_for_message(source.text) +
+                                " must be a whole number from " + std::to_string(whole.low) + " to " +
+                                std::to_string(whole.high));
+            }
         column.apply(target, source.text, [&] { return to_number(source); });
     }
 }

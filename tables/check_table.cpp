@@ -50,6 +50,12 @@ bool has_difference(const CheckResult& r) {
 
 }  // namespace
 
+bool is_stated_figure(std::string_view reference) {
+    return !reference.empty() &&
+        (std::isdigit(static_cast<unsigned char>(reference[0])) || reference[0] == '-' || reference[0] == '+' ||
+         reference[0] == '.');
+}
+
 std::string CheckSpec::id() const { return case_name + "/" + metric + "/" + reference + "/" + candidate; }
 
 std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const CaseLibrary& library) {
@@ -69,10 +75,7 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
         c.metric = cell(table, row, "metric").text;
         const csv::Cell& reference = cell(table, row, "reference");
         c.reference = reference.text;
-        const bool figure = !reference.text.empty() &&
-            (std::isdigit(static_cast<unsigned char>(reference.text[0])) || reference.text[0] == '-' ||
-             reference.text[0] == '+' || reference.text[0] == '.');
-        if (figure) {
+        if (is_stated_figure(reference.text)) {
             try {
                 c.stated = csv::parse_number(reference, table.file, "reference");
             } catch (const csv::Error&) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <tuple>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct CheckSpec {
     // "seed_drop/rest_sag/exact/model": unique per row, usable as a test name.
     std::string id() const;
 };
+
+// Whether a `reference` cell is meant as a stated figure: it begins as a number does (a digit, a
+// sign or a point), where every other reference is a word.
+bool is_stated_figure(std::string_view reference);
 
 // Reads checks.csv; every case must be in `library` (when `library` holds all cases) and every
 // field valid, else InputError with file, line and column.

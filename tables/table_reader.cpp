@@ -3,6 +3,7 @@
 #include "tables/case_table.hpp"
 #include "tables/names.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace tramp {
@@ -36,6 +37,23 @@ const std::string& TableReader::name(std::size_t row, const std::string& column,
     const csv::Cell& c = cell(row, column);
     require_name(c, table_.file, kind);
     return c.text;
+}
+
+std::vector<std::string> TableReader::list(
+    std::size_t row, const std::string& column, std::string_view separator,
+    const std::function<std::optional<std::string>(std::string_view)>& problem) const {
+    const csv::Cell& c = cell(row, column);
+    std::vector<std::string> items;
+    for (std::size_t start = 0; !c.text.empty() && start <= c.text.size();) {
+        const std::size_t end = std::min(c.text.find(separator, start), c.text.size());
+        items.push_back(c.text.substr(start, end - start));
+        if (problem)
+            if (const auto fault = problem(items.back()))
+                throw InputError(table_.file + ":" + std::to_string(c.line) + ":" + std::to_string(c.column) +
+                                 ": column '" + column + "': " + csv::quoted_for_message(items.back()) + " " + *fault);
+        start = end + separator.size();
+    }
+    return items;
 }
 
 double TableReader::number(std::size_t row, const std::string& column) const {

@@ -7,6 +7,7 @@
 #include "tables/csv.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,6 +31,12 @@ public:
     // An empty cell is no value (checks.csv leaves a value that was not produced empty).
     std::optional<double> optional_number(std::size_t row, const std::string& column) const;
     long integer(std::size_t row, const std::string& column) const;
+    // A list joined by `separator` (an empty cell: none), each item checked by `problem` (the item's
+    // fault, nothing when it is good), else InputError
+    // "<file>:<line>:<column>: column '<column>': '<item>' <fault>".
+    std::vector<std::string> list(
+        std::size_t row, const std::string& column, std::string_view separator,
+        const std::function<std::optional<std::string>(std::string_view)>& problem = nullptr) const;
     // A word of a closed set (a check's status or kind): `parse` (text → optional value) decides,
     // else InputError "<file>:<line>:<column>: column '<column>': '<text>' is not a <what>".
     template <typename Parse>

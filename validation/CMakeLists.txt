@@ -1,5 +1,6 @@
 # `tramp validate` (docs/cli.md): judging checks and the horizon applied to them, the validation
-# pipeline, random scenes, JUnit XML, case selection, merging output folders, and `tramp detect`.
+# pipeline, random scenes, JUnit XML, case selection, merging output folders, `tramp detect` and the
+# coverage of the scene features.
 add_library(tramp_validation
   checks.cpp
   horizon.cpp
@@ -9,5 +10,7 @@ add_library(tramp_validation
   junit.cpp
   merge.cpp
   detect.cpp
+  coverage_features.cpp
+  coverage.cpp
 )
 target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

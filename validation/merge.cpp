@@ -2,6 +2,7 @@
 
 #include "tables/case_table.hpp"
 #include "tables/csv.hpp"
+#include "validation/coverage.hpp"
 #include "validation/junit.hpp"
 #include "tables/output_paths.hpp"
 #include "runs/run_info.hpp"
@@ -45,12 +46,13 @@ struct Folder {
     fs::path dir;
     std::map<std::string, std::string> info;  // run_info.csv
     std::map<std::string, csv::Table> tables;  // those of kRowTables present
+    std::optional<std::vector<CoverageRow>> coverage;  // coverage.csv, written by validate
     std::vector<std::string> cases;  // every case any of its tables names, first seen first
 };
 
 Folder read_folder(const fs::path& dir) {
     if (!fs::is_directory(dir)) throw InputError("merge: " + quoted(dir) + " is not a folder");
-    Folder f{dir, {}, {}, {}};
+    Folder f{dir, {}, {}, {}, {}};
     for (const char* required : {"run_info.csv", "metrics.csv"})
         if (!fs::exists(dir / required))
             throw InputError("merge: " + quoted(dir) + " has no " + required +
@@ -66,6 +68,7 @@ Folder read_folder(const fs::path& dir) {
     } catch (const csv::Error& e) {
         throw InputError(e.what());
     }
+    if (fs::exists(dir / "coverage.csv")) f.coverage = read_coverage(dir / "coverage.csv");
     for (const char* key : kMergeKeys)
         if (!f.info.count(key))
             throw InputError("merge: " + quoted(dir / "run_info.csv") + " has no " + key +
@@ -110,6 +113,9 @@ void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) 
                 throw InputError("merge: " + quoted(f.dir / name) + " and " + quoted(first.dir / name) +
                                  " have different columns");
         }
+        if (f.coverage.has_value() != first.coverage.has_value())
+            throw InputError("merge: " + quoted((f.coverage ? f : first).dir) + " has coverage.csv and " +
+                             quoted((f.coverage ? first : f).dir) + " has none");
         for (const auto& c : f.cases) {
             const auto [it, fresh] = owner.emplace(c, &f);
             if (!fresh)
@@ -246,6 +252,11 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
             csv::write_text_atomic(output_path(out, {"cases", table}), read_bytes(first.dir / "cases" / table));
     for (const auto& [name, table] : first.tables)
         csv::write_file_atomic(output_path(out, {name}), header_of(table), merged_rows(folders, name, order));
+    if (first.coverage) {
+        std::vector<CoverageRow> coverage;
+        for (const auto& f : folders) coverage = united(coverage, *f.coverage);
+        write_coverage(output_path(out, {"coverage.csv"}), coverage);
+    }
 
     // run_info: the fields every folder shares, this command, and the latest date (the results
     // are as old as their newest part).

@@ -12,12 +12,13 @@ namespace tramp {
 // Merges `inputs` into `out`: metrics.csv, checks.csv, failures.csv and truth.csv (rows ordered by
 // the cases.csv order of the tables, a case's rows in the order its folder had them), every
 // case's trajectory files (OUT/<case>/...), the case tables (OUT/cases/), run_info.csv (the
-// shared fields, `command` = `command`, the latest date) and, when there are checks, junit.xml.
+// shared fields, `command` = `command`, the latest date), coverage.csv (the folders' rows united
+// feature by feature, validation/coverage.hpp) and, when there are checks, junit.xml.
 //
 // Refuses with InputError — one line naming the folders and what differs, before anything is
 // written — folders that are not the output of `run` or `validate`, that differ in git_commit,
 // bullet_version, mujoco_version, case_tables or overrides (run_info.csv), that hold different
-// tables (one has checks.csv, another none; different headers), a case present in two of them,
+// tables (one has checks.csv or coverage.csv, another none; different headers), a case present in two of them,
 // and an `out` that is one of the inputs. Every file is written atomically.
 void merge_outputs(const std::vector<std::filesystem::path>& inputs, const std::filesystem::path& out,
                    const std::string& command);

@@ -3,6 +3,7 @@
 #include "runs/output_budget.hpp"
 #include "runs/run_info.hpp"
 #include "tables/output_paths.hpp"
+#include "validation/coverage.hpp"
 #include "validation/horizon.hpp"
 #include "validation/junit.hpp"
 #include "validation/random_scenes.hpp"
@@ -77,6 +78,7 @@ void write_validation_tables(const std::filesystem::path& out, const std::string
     write_truth_table(output_path(out, {"truth.csv"}), run.truths);
     write_failures(out, verdict.failures);
     write_check_results(output_path(out, {"checks.csv"}), verdict.outcomes);
+    write_coverage(output_path(out, {"coverage.csv"}), coverage_rows(run.slice, verdict.outcomes));
     write_junit(out);  // from the files just written, as `tramp merge` does
 }
 

@@ -1,4 +1,5 @@
-# runs/: the metrics (batch and streaming), the loop cost, the thread pool, relaxation, run info.
+# runs/: the metrics (batch and streaming), the loop cost, the thread pool, relaxation, run info, the
+# model's code paths.
 tramp_add_test(runs_unit_tests LABEL unit
   SOURCES metrics_test.cpp
           streaming_metrics_test.cpp
@@ -6,4 +7,5 @@ tramp_add_test(runs_unit_tests LABEL unit
           parallel_test.cpp
           relaxation_test.cpp
           run_info_test.cpp
+          model_paths_test.cpp
   LIBS tramp_runs)

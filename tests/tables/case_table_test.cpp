@@ -22,10 +22,11 @@ using tramp::Override;
 // Every column of docs/tables.md, in the order of the spec's tables.
 const std::vector<std::string> kSceneColumns = {
     "scene", "n", "spacing", "node_mass", "stiffness", "damping", "rest_length", "theta_x", "x", "y", "z"};
-const std::vector<std::string> kCaseColumns = {
-    "case",    "scene",   "ball_mass",    "ball_radius",       "ball_x",  "ball_y", "ball_z",   "ball_vx",
-    "ball_vy", "ball_vz", "release_time", "contact_stiffness", "gravity", "dt",     "duration", "integrator",
-    "engines", "tags",    "description"};
+const std::vector<std::string> kCaseColumns = {"case",    "scene",   "ball_mass",    "ball_radius",
+                                               "ball_x",  "ball_y",  "ball_z",       "ball_vx",
+                                               "ball_vy", "ball_vz", "release_time", "contact_stiffness",
+                                               "gravity", "dt",      "duration",     "integrator",
+                                               "engines", "tags",    "description",  "threads"};
 
 std::string join(const std::vector<std::string>& fields) {
     std::string line;
@@ -141,6 +142,7 @@ TEST_F(CaseTableDefaults, EmptyCellsTakeTheSpecDefaults) {
     EXPECT_EQ(c.run.dt, 0.001);
     EXPECT_EQ(c.run.duration, 3.0);
     EXPECT_EQ(c.run.integrator, "symplectic_euler");
+    EXPECT_EQ(c.run.threads, 1);
     EXPECT_EQ(c.engines, std::vector<std::string>{"model"});
     EXPECT_TRUE(c.tags.empty());
     EXPECT_EQ(c.description, "");
@@ -533,6 +535,24 @@ TEST_F(CaseTableErrors, NBelowThreeOrNotAWholeNumber) {
         EXPECT_TRUE(result);
         EXPECT_TRUE(std::regex_search(std::string(result.message()), names_n)) << result.message();
     }
+}
+
+// threads fills RunSettings::threads; like n it is checked whole before it becomes an int, and
+// the message names the cell and the column.
+TEST_F(CaseTableErrors, ThreadsIsAWholeNumberFromOne) {
+    tables(kScenes, "case,scene,threads\na,s,2\nb,s,\n");
+    const CaseLibrary library = load();
+    EXPECT_EQ(library.find("a").run.threads, 2);
+    EXPECT_EQ(library.find("b").run.threads, 1) << "an empty cell takes the default";
+    EXPECT_EQ(load({{"threads", "3"}}).find("b").run.threads, 3) << "--set threads=3";
+    for (const std::string text : {"0", "-1", "1.5", "1e100", "two"}) {
+        SCOPED_TRACE("threads " + text);
+        tables(kScenes, "case,scene,threads\na,s," + text + "\n");  // "a,s," is 4 bytes
+        EXPECT_TRUE(fails(at("cases.csv", 2, 5), "'threads'"));
+    }
+    tables(kScenes, "case,scene,threads\na,s,0\n");
+    EXPECT_TRUE(fails(at("cases.csv", 2, 5), "column 'threads': '0' must be a whole number from 1 to 1024"));
+    EXPECT_TRUE(fails("--set threads=0.5", "'threads'", {{"threads", "0.5"}}));
 }
 
 TEST_F(CaseTableErrors, DtZeroOrNegative) {

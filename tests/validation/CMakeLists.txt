@@ -7,6 +7,7 @@ tramp_add_test(validation_unit_tests LABEL unit
           selection_test.cpp
           random_scenes_test.cpp
           detect_test.cpp
+          coverage_test.cpp
   LIBS tramp_validation)
 find_package(LibXml2 REQUIRED)
 tramp_add_test(validation_junit_tests LABEL unit SOURCES junit_test.cpp LIBS tramp_validation LibXml2::LibXml2)

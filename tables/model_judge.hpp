@@ -1,0 +1,28 @@
+// Who judges engine `model` in a check (docs/metrics.md#coverage-of-the-scene-features): code
+// independent of the model — `exact`, `bullet`, `mujoco` — or a figure stated in checks.csv. Not
+// `converged` (integrated by the model's own force code, it moves with a defect there), not
+// `baseline` (the model against itself), not `bullet_native` (a study of another contact law).
+// Written once for the suite, which finds what judges each scene feature, and for the report,
+// which counts those checks by judge.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace tramp {
+
+// A stated figure as a judge.
+inline constexpr std::string_view kStatedJudge = "stated";
+// The judges, in the order the report's coverage matrix shows them.
+inline constexpr std::array<std::string_view, 4> kModelJudges = {"exact", "bullet", "mujoco", kStatedJudge};
+
+// The judge of a check whose one side is `model` and whose other side is independent of it
+// (either side for an engine, the reference for a stated figure); nothing for any other check.
+std::optional<std::string_view> model_judge(std::string_view reference, std::string_view candidate);
+
+// The same for a check named by its id, "case/metric/reference/candidate" (CheckSpec::id); nothing
+// for text that is not such an id.
+std::optional<std::string_view> model_judge_of_id(std::string_view id);
+
+}  // namespace tramp
