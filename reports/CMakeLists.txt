@@ -27,6 +27,8 @@ add_library(tramp_reports
   html_checks.cpp
   html_case.cpp
   html_studies.cpp
+  html_coverage.cpp
+  coverage_matrix.cpp
   markdown_report.cpp
   report.cpp
 )

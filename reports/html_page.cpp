@@ -78,6 +78,7 @@ std::string render_html(const RunData& data) {
     page += html::contents_section(data);
     page += html::checks_section(data);
     page += html::stability_section(data);
+    page += html::coverage_section(data);
     page += html::detectability_section(data);
     for (std::size_t i = 0; i < data.cases.size(); ++i) page += html::case_section(data, i);
     page += html::studies_section(data);

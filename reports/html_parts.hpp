@@ -26,6 +26,7 @@ std::string summary_section(const RunData& data);  // verdict, worst discrepancy
 std::string contents_section(const RunData& data);  // links to every section
 std::string checks_section(const RunData& data);  // chart and table of every check
 std::string stability_section(const RunData& data);  // one row per hard case (empty without any)
+std::string coverage_section(const RunData& data);  // the features × judges matrix (empty without coverage.csv)
 std::string case_section(const RunData& data, std::size_t index);
 std::string studies_section(const RunData& data);  // work precision, bench, stability (if any)
 std::string detectability_section(const RunData& data);  // tramp detect's table (empty without it)

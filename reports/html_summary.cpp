@@ -67,6 +67,7 @@ std::string summary_section(const RunData& data) {
 std::string contents_section(const RunData& data) {
     std::string s = "<nav>\n<h2>Contents</h2>\n<ul>\n<li><a href=\"#checks\">Checks</a></li>\n";
     if (!hard_case_rows(data).empty()) s += "<li><a href=\"#stability\">Stability on hard cases</a></li>\n";
+    if (!data.coverage.empty()) s += "<li><a href=\"#coverage\">Coverage of the scene features</a></li>\n";
     if (!data.detectability.empty()) s += "<li><a href=\"#detectability\">Detectability</a></li>\n";
     for (std::size_t i = 0; i < data.cases.size(); ++i)
         s += "<li><a href=\"#" + case_anchor(i, data.cases[i].name) + "\">" + xml_escaped(data.cases[i].name) +

@@ -1,6 +1,7 @@
 // report.md: the few lines a CI job summary or a pull request comment needs — the totals, the
 // worst discrepancy, the failed checks, and every case's metrics side by side.
 #include "reports/check_groups.hpp"
+#include "reports/coverage_matrix.hpp"
 #include "reports/number_format.hpp"
 #include "reports/report.hpp"
 #include "reports/summary.hpp"
@@ -155,6 +156,24 @@ std::string failed_checks_section(const RunData& data) {
     return md + more_rows(failed.size()) + "\n";
 }
 
+// Which scene features the checks judge, by judge; the unjudged ones flagged with their reason.
+std::string coverage_section(const RunData& data) {
+    if (data.coverage.empty()) return "";
+    const auto matrix = coverage_matrix(data.coverage);
+    const auto unjudged = std::count_if(matrix.begin(), matrix.end(), [](const auto& r) { return !r.judged(); });
+    std::string md = "## Coverage of the scene features\n\n" + std::to_string(unjudged) + " of " +
+        std::to_string(matrix.size()) +
+        " features judged by no check against exact, bullet, mujoco or a stated figure (coverage.csv).\n\n";
+    const auto header = coverage_matrix_header();
+    md += row(header) + rule(header.size(), kFirstCountColumn);
+    for (const auto& r : matrix) {
+        auto cells = coverage_matrix_cells(r);
+        if (!r.judged()) cells.front() = "⚠ " + cells.front();
+        md += row(cells);
+    }
+    return md + "\n";
+}
+
 std::string stability_section(const RunData& data) {
     const auto hard = hard_case_rows(data);
     if (hard.empty()) return "";
@@ -248,7 +267,7 @@ constexpr std::size_t kMarkdownBudget = 60 * 1024;
 std::string render_markdown(const RunData& data) {
     const std::string head = "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) +
         versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) + stability_section(data) +
-        detectability_section(data) + engine_comparison_section(data);
+        coverage_section(data) + detectability_section(data) + engine_comparison_section(data);
     const std::string tail = "Charts and every check: report.html in the same folder.\n";
     const std::string full = metrics_section(data, true);
     if (head.size() + full.size() + tail.size() <= kMarkdownBudget) return head + full + tail;
