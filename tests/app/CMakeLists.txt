@@ -2,7 +2,7 @@
 # (tests/support/junit_reader.hpp).
 find_package(LibXml2 REQUIRED)
 set(app_test_sources cli_test.cpp bad_input_test.cpp failures_test.cpp merge_test.cpp progress_test.cpp
-  bench_against_test.cpp)
+  bench_against_test.cpp coverage_test.cpp)
 if(TRAMP_WITH_MUJOCO)
   list(APPEND app_test_sources skipped_test.cpp)   # a scene MuJoCo refuses: its checks are SKIPPED
 endif()

@@ -125,6 +125,11 @@ TEST_F(Merge, ThreeShardsMergeToTheUnshardedRun) {
         EXPECT_EQ(rows_of(merged / table), rows_of(whole / table)) << table;
     EXPECT_EQ(read_text(merged / "checks.csv"), read_text(whole / "checks.csv"));
     EXPECT_EQ(read_text(merged / "junit.xml"), read_text(whole / "junit.xml"));
+    EXPECT_EQ(read_text(merged / "coverage.csv"), read_text(whole / "coverage.csv"));
+    EXPECT_NE(
+        read_text(merged / "coverage.csv").find("\nn_not_7,drop_a;drop_b;drop_c;drop_d,drop_a/rest_sag/exact/model,\n"),
+        std::string::npos)
+        << "the shards' cases and checks united";
     const auto files = case_files(merged);
     EXPECT_EQ(files, case_files(whole)) << "trajectories and case tables";
     EXPECT_TRUE(files.count("drop_a/model/ball.csv") && files.count("drop_c/model/snapshots.csv") &&
@@ -150,6 +155,15 @@ TEST_F(Merge, ThreeShardsMergeToTheUnshardedRun) {
     // A merged folder is a run's folder: the report renders from it.
     const Outcome report = tramp("report --out '" + merged.string() + "'");
     EXPECT_EQ(report.status, 0) << report.err;
+}
+
+// coverage.csv, like every table of a validation, is in every folder merged or in none.
+TEST_F(Merge, RefusesAShardWithoutCoverage) {
+    const fs::path a = dir_ / "a", b = dir_ / "b";
+    ASSERT_NE(validate(a, "--shard 1/2").status, 2);
+    ASSERT_NE(validate(b, "--shard 2/2").status, 2);
+    fs::remove(b / "coverage.csv");
+    EXPECT_TRUE(refused(merge({a, b}, dir_ / "merged"), {"has coverage.csv and", a.string(), b.string(), "has none"}));
 }
 
 TEST_F(Merge, RunInfoRecordsTheTablesAndTheOverridesAsTheyAct) {
