@@ -3,4 +3,5 @@ tramp_add_test(core_unit_tests LABEL unit
           contact_phases_test.cpp
           identifier_test.cpp
           scene_test.cpp
+          footprint_test.cpp
   LIBS tramp_core)
