@@ -125,9 +125,9 @@ TEST(OutputPath, EveryResultIsInsideOut) {
 }
 
 TEST(OutputPath, ReservedNamesAreTheTopOfOutIgnoringCase) {
-    for (const std::string name :
-         {"metrics.csv", "checks.csv", "run_info.csv", "work_precision.csv", "bench.csv", "stability_map.csv",
-          "report.html", "report.md", "cases", "converged", "Cases", "METRICS.CSV", "failures.csv", "junit.xml"})
+    for (const std::string name : {"metrics.csv", "checks.csv", "run_info.csv", "work_precision.csv", "bench.csv",
+                                   "stability_map.csv", "report.html", "report.md", "cases", "converged", "Cases",
+                                   "METRICS.CSV", "failures.csv", "junit.xml", "coverage.csv", "Coverage.CSV"})
         EXPECT_TRUE(is_reserved_output_name(name)) << name;
     for (const std::string name : {"seed_drop", "metrics", "ball.csv", "model", "frames", "case"})
         EXPECT_FALSE(is_reserved_output_name(name)) << name;
