@@ -70,10 +70,18 @@ std::vector<SceneFeature> make_features() {
              return with_ball(c, [](const B& b) { return b.contact_stiffness != kSeedBall.contact_stiffness; });
          }},
     };
+    // The model's code paths as the model runs the case: a `--set model:…` acts on them.
     for (const auto name : kIntegratorNames)
-        f.push_back({"integrator_" + std::string(name), [name](const C& c) { return c.run.integrator == name; }});
-    f.push_back({"fast_path", [](const C& c) { return model_sweeps_rows(c.scene, c.run); }});
-    f.push_back({"two_threads", [](const C& c) { return model_net_threads(c.scene, c.run) >= 2; }});
+        f.push_back({"integrator_" + std::string(name),
+                     [name](const C& c) { return c.as_run_by("model").run.integrator == name; }});
+    f.push_back({"fast_path", [](const C& c) {
+                     const CaseSpec m = c.as_run_by("model");
+                     return model_sweeps_rows(m.scene, m.run);
+                 }});
+    f.push_back({"two_threads", [](const C& c) {
+                     const CaseSpec m = c.as_run_by("model");
+                     return model_net_threads(m.scene, m.run) >= 2;
+                 }});
     return f;
 }
 

@@ -165,6 +165,21 @@ TEST(CoverageFeatures, FastPathAndTwoThreadsFollowTheModelsSizes) {
     EXPECT_FALSE(has(big(threaded - 1, 2), "two_threads")) << "a net below the threaded size runs on one";
 }
 
+// A scoped --set model:… changes what the model runs: its code paths follow it, the scene's
+// features stay the case as written.
+TEST(CoverageFeatures, TheModelsPathsAsTheModelRunsTheCase) {
+    CaseSpec c = seed_case();
+    EngineVariant model{"model", c.scene, c.run};
+    model.scene.trampolines[0].n = side_for(kThreadedNodes);
+    model.run.threads = 2;
+    model.run.integrator = "rk4";
+    c.variants.push_back(model);
+    EXPECT_TRUE(has(c, "two_threads"));
+    EXPECT_TRUE(has(c, "integrator_rk4"));
+    EXPECT_FALSE(has(c, "integrator_symplectic_euler"));
+    EXPECT_FALSE(has(c, "n_not_7")) << "the other engines run the net as written";
+}
+
 // ------------------------------------------------------------------------------------------------
 // Judging
 
