@@ -24,7 +24,10 @@ int validate(const ValidationOptions& o) {
     std::cout << format_totals(verdict.totals);
     if (!verdict.failures.empty())
         std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
-    std::cout << "\n" << verdict.random_summary;
+    std::cout << "\n";
+    if (!verdict.diagnosis.empty()) std::cout << "what broke:\n";
+    for (const auto& paragraph : diagnosis_paragraphs(verdict.diagnosis)) std::cout << "  " << paragraph << "\n";
+    std::cout << verdict.random_summary;
     return verdict.exit_status();
 }
 

@@ -31,6 +31,36 @@ constexpr std::size_t engine_rank(std::string_view name) {
 
 constexpr bool is_engine(std::string_view name) { return engine_rank(name) < kEngines.size(); }
 
+// Where the numbers of every source a check reads come from (docs/engines.md#lineage): the
+// engines, the converged truth and the baseline. Sources of one `code` move together under a defect
+// in it, so a consensus counts codes, not sources; a `study` (another contact law) takes part only
+// through its own checks and adds no weight. `probe` is the engine whose runs stand for the source
+// in a finite difference (the truth is integrated by the model's force code; the baseline, the
+// model at the blessed commit, cannot be run again: empty).
+struct Lineage {
+    std::string_view source;
+    std::string_view code;
+    bool study;
+    std::string_view probe;
+};
+
+inline constexpr std::array<Lineage, 7> kLineages = {{
+    {"model", "the model's force code (model/)", false, "model"},
+    {"converged", "the model's force code (model/)", false, "model"},
+    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "bullet"},
+    {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native"},
+    {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco"},
+    {"exact", "the Newton solve of exact/", false, "exact"},
+    {"baseline", "the model at the commit that blessed baseline.csv", false, ""},
+}};
+
+// The lineage of a source, or null for one that is not a source (a stated figure).
+constexpr const Lineage* lineage_of(std::string_view source) {
+    for (const Lineage& l : kLineages)
+        if (l.source == source) return &l;
+    return nullptr;
+}
+
 // "model, bullet, bullet_native, mujoco, exact", for messages.
 inline std::string engine_list() {
     std::string list;

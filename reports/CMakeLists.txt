@@ -21,12 +21,15 @@ add_library(tramp_reports
   chart_bench.cpp
   chart_bench_history.cpp
   chart_stability.cpp
+  chart_parting.cpp
+  what_broke.cpp
   html_page.cpp
   html_summary.cpp
   html_detectability.cpp
   html_checks.cpp
   html_case.cpp
   html_studies.cpp
+  html_diagnosis.cpp
   markdown_report.cpp
   report.cpp
 )

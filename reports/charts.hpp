@@ -4,6 +4,7 @@
 
 #include "reports/check_groups.hpp"
 #include "reports/run_data.hpp"
+#include "reports/what_broke.hpp"
 
 #include <optional>
 #include <string>
@@ -32,6 +33,10 @@ struct ConvergedApex {
 std::string height_chart(const std::string& case_name, const std::vector<HeightSeries>& series,
                          std::optional<double> horizon = std::nullopt,
                          const std::vector<ConvergedApex>& converged = {});
+
+// A suspect's ball height against the consensus's with the tube around the consensus, the first
+// time they part by more than it, and the part past the predictable horizon hatched grey.
+std::string parting_chart(const Parting& parting);
 
 // The nets and the ball seen from +x, slightly above, at each snapshot moment (one row of small
 // multiples per engine); the flat scene at t = 0 when no snapshots were written.

@@ -74,6 +74,7 @@ std::string render_html(const RunData& data) {
         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"/>\n"
         "<title>trampoline-validate report</title>\n<style>" +
         std::string(kStyle) + "</style>\n</head>\n<body>\n<h1>trampoline-validate report</h1>\n";
+    page += html::diagnosis_section(data);
     page += html::summary_section(data);
     page += html::contents_section(data);
     page += html::checks_section(data);

@@ -22,6 +22,7 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
 std::vector<std::string> check_row(const CheckOutcome& c, bool with_case = true);
 std::vector<std::string> check_header(bool with_case = true);
 
+std::string diagnosis_section(const RunData& data);  // what broke, when a check failed (empty otherwise)
 std::string summary_section(const RunData& data);  // verdict, worst discrepancy, provenance
 std::string contents_section(const RunData& data);  // links to every section
 std::string checks_section(const RunData& data);  // chart and table of every check

@@ -4,6 +4,7 @@
 #include "reports/number_format.hpp"
 #include "reports/report.hpp"
 #include "reports/summary.hpp"
+#include "reports/what_broke.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -76,6 +77,30 @@ std::string truth_markdown(const RunData& data, const std::string& name) {
         md += row(cells);
     }
     return md + "\n";
+}
+
+// What broke opens the summary: per suspect its paragraph, its most telling checks and where its
+// ball first left the consensus's tube (the chart is in report.html).
+std::string what_broke_section(const RunData& data) {
+    if (data.diagnosis.empty()) return "";
+    std::string md = "## What broke\n\n";
+    for (const auto& v : what_broke(data)) {
+        md += cell(v.paragraph) + "\n\n";
+        for (const auto* c : v.telling)
+            md += "- " + cell(c->id()) + ": " + display_number(*c->ratio(), 3) + "× the tolerance\n";
+        if (v.parting)
+            md += std::string(v.telling.empty() ? "" : "\n") + "In " + cell(v.parting->case_name) + " " +
+                cell(v.parting->suspect_engine) + "'s ball " +
+                (v.parting->parted ? "leaves " + cell(v.parting->consensus_engine) + "'s by more than " +
+                         display_number(v.parting->tube, 3) + " m at t = " + display_number(*v.parting->parted, 4) +
+                         " s"
+                                   : "stays within " + display_number(v.parting->tube, 3) + " m of " +
+                         cell(v.parting->consensus_engine) + "'s") +
+                (v.parting->horizon ? " (predictable up to " + display_number(*v.parting->horizon, 4) + " s)" : "") +
+                ".\n";
+        md += "\n";
+    }
+    return md;
 }
 
 // Failed jobs first: every check that needed them failed for that reason.
@@ -246,9 +271,9 @@ std::string metrics_section(const RunData& data, bool with_metric_tables) {
 constexpr std::size_t kMarkdownBudget = 60 * 1024;
 
 std::string render_markdown(const RunData& data) {
-    const std::string head = "# trampoline-validate report\n\n" + failures_headline(data) + totals_headline(data) +
-        versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) + stability_section(data) +
-        detectability_section(data) + engine_comparison_section(data);
+    const std::string head = "# trampoline-validate report\n\n" + what_broke_section(data) + failures_headline(data) +
+        totals_headline(data) + versions_line(data) + grouped_checks_section(data) + failed_checks_section(data) +
+        stability_section(data) + detectability_section(data) + engine_comparison_section(data);
     const std::string tail = "Charts and every check: report.html in the same folder.\n";
     const std::string full = metrics_section(data, true);
     if (head.size() + full.size() + tail.size() <= kMarkdownBudget) return head + full + tail;

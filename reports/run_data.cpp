@@ -62,6 +62,7 @@ RunData load_run(const fs::path& out) {
     if (const auto p = present({"failures.csv"})) data.failures = load_failures(*p);
     if (const auto p = present({"cases", "baseline.csv"})) data.baseline = load_metric_values(*p);
     if (const auto p = present({"truth.csv"})) data.truth = load_truth(*p);
+    if (const auto p = present({"diagnosis.csv"})) data.diagnosis = load_diagnosis(*p);
     if (const auto p = present({"work_precision.csv"})) data.work_precision = load_work_precision(*p);
     if (const auto p = present({"bench.csv"})) data.bench = load_bench(*p);
     if (const auto p = present({"bench_compare.csv"})) data.bench_compare = read_bench_compare(*p);

@@ -8,6 +8,7 @@
 #include "tables/bench_tables.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
+#include "tables/diagnosis_table.hpp"
 
 #include <filesystem>
 #include <map>
@@ -118,6 +119,7 @@ struct RunData {
     std::vector<FailureRecord> failures;  // OUT/failures.csv (absent: none recorded)
     std::vector<MetricValue> baseline;  // OUT/cases/baseline.csv
     std::vector<TruthRow> truth;  // OUT/truth.csv, written by validate
+    std::vector<DiagnosisRow> diagnosis;  // OUT/diagnosis.csv, written by validate: what broke
     std::vector<CaseData> cases;  // every case with a result, cases.csv order first
     std::vector<WorkPrecisionPoint> work_precision;
     std::vector<BenchPoint> bench;

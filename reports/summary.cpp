@@ -44,9 +44,15 @@ std::optional<double> horizon_of(const RunData& data, const std::string& case_na
 }
 
 const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks) {
+    // A failed validation check says more than any regression row: the model against itself.
+    const bool validation_failed = std::any_of(checks.begin(), checks.end(), [](const CheckOutcome& c) {
+        return !c.regression() && c.status == CheckStatus::fail;
+    });
     const CheckOutcome* worst = nullptr;
     for (const auto& c : checks)
-        if (!c.unpredictable() && c.ratio() && (!worst || *c.ratio() > *worst->ratio())) worst = &c;
+        if (!c.unpredictable() && c.ratio() && !(validation_failed && c.regression()) &&
+            (!worst || *c.ratio() > *worst->ratio()))
+            worst = &c;
     return worst;
 }
 

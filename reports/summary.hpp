@@ -51,7 +51,8 @@ struct TruthTable {
 TruthTable truth_table(const RunData& data, const std::string& case_name);
 
 // The check with the largest difference / tolerance, or null when no check has a difference
-// (UNPREDICTABLE checks left out: their difference judges nothing).
+// (UNPREDICTABLE checks left out: their difference judges nothing); among the validation checks
+// alone when one of them failed, so a regression row heads only a validation that passed.
 const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks);
 
 // Every metric of one case by engine: rows in a stable natural order (families as they first

@@ -14,5 +14,7 @@ add_library(tramp_tables
   ratio_interval.cpp
   bench_tables.cpp
   detectability_table.cpp
+  physical_parameters.cpp
+  diagnosis_table.cpp
 )
 target_link_libraries(tramp_tables PUBLIC tramp_core tramp_options)

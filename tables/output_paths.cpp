@@ -16,13 +16,13 @@ namespace {
 constexpr std::array<std::string_view, 1> kFixedNames = {".tramp-write-probe"};
 
 // What tramp writes at the top of OUT (output_paths.hpp's layout).
-constexpr std::array<std::string_view, 17> kTopLevelNames = {
+constexpr std::array<std::string_view, 18> kTopLevelNames = {
     "metrics.csv",        "checks.csv",         "run_info.csv",
     "work_precision.csv", "bench.csv",          "stability_map.csv",
     "report.html",        "report.md",          "cases",
     "converged",          ".tramp-write-probe", "truth.csv",
     "failures.csv",       "junit.xml",          "bench_compare.csv",
-    "bench_history.csv",  "detectability.csv"};
+    "bench_history.csv",  "detectability.csv",  "diagnosis.csv"};
 
 bool is_fixed_name(std::string_view part) {
     for (const auto name : kFixedNames)

@@ -4,7 +4,7 @@
 // The layout, for reference:
 //   OUT/metrics.csv, checks.csv, truth.csv, failures.csv, run_info.csv, work_precision.csv,
 //       bench.csv, bench_compare.csv, bench_history.csv, stability_map.csv, junit.xml, report.html,
-//       report.md
+//       report.md, diagnosis.csv
 //   OUT/cases/{scenes,cases,checks,baseline}.csv        copy of the case tables used
 //   OUT/<case>/<engine>/ball.csv, snapshots.csv, frames/ trajectories and VTK frames
 //   OUT/converged/<case>/<engine>.csv, <engine>_z.csv   tramp sweep's cache of Bullet's own reference

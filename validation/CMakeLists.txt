@@ -9,5 +9,8 @@ add_library(tramp_validation
   junit.cpp
   merge.cpp
   detect.cpp
+  consensus.cpp
+  attribution.cpp
+  diagnosis.cpp
 )
 target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

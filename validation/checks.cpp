@@ -38,18 +38,25 @@ std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, co
     return engines;
 }
 
-Stages stages_needed(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine) {
+Stages stages_of_metrics(const std::vector<std::string>& metrics) {
     Stages stages{false, false, false};
-    for (const auto& c : checks) {
-        if (c.case_name != name) continue;
-        const auto engines = engines_of(c);
-        if (std::find(engines.begin(), engines.end(), engine) == engines.end()) continue;
-        const std::string stage = stage_of(c.metric);
+    for (const auto& metric : metrics) {
+        const std::string stage = stage_of(metric);
         stages.rest = stages.rest || stage == "rest";
         stages.loaded = stages.loaded || stage == "loaded";
         stages.dynamic = stages.dynamic || stage == "dynamic";
     }
     return stages;
+}
+
+Stages stages_needed(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine) {
+    std::vector<std::string> metrics;
+    for (const auto& c : checks) {
+        if (c.case_name != name) continue;
+        const auto engines = engines_of(c);
+        if (std::find(engines.begin(), engines.end(), engine) != engines.end()) metrics.push_back(c.metric);
+    }
+    return stages_of_metrics(metrics);
 }
 
 bool refusal_expected(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine) {

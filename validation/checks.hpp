@@ -24,6 +24,8 @@ std::vector<std::string> engines_of(const CheckSpec& check);
 // Engines that must run for these checks on case `name` (not `baseline` or `converged`, which
 // are no engines).
 std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, const std::string& name);
+// The stages (runner.hpp) that produce these metrics.
+Stages stages_of_metrics(const std::vector<std::string>& metrics);
 // The stages (runner.hpp) engine `engine` must run on case `name` for these checks.
 Stages stages_needed(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine);
 // Whether a check expects this job's refusal (metric `refused` of that engine): the refusal is

@@ -3,6 +3,7 @@
 #include "runs/output_budget.hpp"
 #include "runs/run_info.hpp"
 #include "tables/output_paths.hpp"
+#include "validation/diagnosis.hpp"
 #include "validation/horizon.hpp"
 #include "validation/junit.hpp"
 #include "validation/random_scenes.hpp"
@@ -103,8 +104,10 @@ Verdict run_validation(const ValidationOptions& o, Progress* progress) {
     for (const auto& r : run.results)
         for (const auto& note : r.notes) verdict.notes.push_back(r.case_name + " " + r.engine + ": " + note);
     verdict.baseline_message = baseline_message;
+    verdict.diagnosis = diagnose({cases_dir, run.overrides, run.slice, &verdict.outcomes, &run.results, o.jobs});
 
     write_validation_tables(o.out, o.command_line, cases_dir, run, verdict);
+    write_diagnosis(output_path(o.out, {"diagnosis.csv"}), verdict.diagnosis);
     if (o.random > 0) verdict.random_summary = random_summary(verdict.outcomes, run.truths, o.seed, random.limits);
     return verdict;
 }

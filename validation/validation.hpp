@@ -8,6 +8,7 @@
 #include "runs/progress.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_tally.hpp"
+#include "tables/diagnosis_table.hpp"
 #include "validation/selection.hpp"
 #include "validation/checks.hpp"
 #include "runs/runner.hpp"
@@ -31,6 +32,7 @@ struct Verdict {
     std::vector<std::string> notes;
     std::string baseline_message;
     std::string random_summary;
+    std::vector<DiagnosisRow> diagnosis;  // what broke, per case with a failed check (OUT/diagnosis.csv)
     bool passed() const { return failed_checks == 0 && failures.empty(); }
     int exit_status() const { return passed() ? 0 : 1; }  // tramp validate's: 0 all passed, 1 not
 };

@@ -7,6 +7,7 @@ tramp_add_test(reports_unit_tests LABEL unit
           phases_test.cpp
           report_test.cpp
           bench_history_report_test.cpp
+          what_broke_test.cpp
   LIBS tramp_reports)
 
 tramp_add_test(reports_cli_tests LABEL unit SOURCES report_cli_test.cpp LIBS tramp_reports)

@@ -8,4 +8,5 @@ tramp_add_test(tables_unit_tests LABEL unit
           xml_text_test.cpp
           ratio_interval_test.cpp
           bench_tables_test.cpp
+          diagnosis_table_test.cpp
   LIBS tramp_tables)

@@ -7,6 +7,8 @@ tramp_add_test(validation_unit_tests LABEL unit
           selection_test.cpp
           random_scenes_test.cpp
           detect_test.cpp
+          consensus_test.cpp
+          attribution_test.cpp
   LIBS tramp_validation)
 find_package(LibXml2 REQUIRED)
 tramp_add_test(validation_junit_tests LABEL unit SOURCES junit_test.cpp LIBS tramp_validation LibXml2::LibXml2)
@@ -25,7 +27,7 @@ set_tests_properties(validation_run PROPERTIES LABELS validation FIXTURES_SETUP 
 # Discovered when ctest runs (PRE_TEST), not when the executable is linked, so an edit of
 # cases/checks.csv gives its rows as tests without a rebuild.
 tramp_add_test(validation_tests LABEL validation
-  SOURCES case_checks_test.cpp guard_test.cpp random_test.cpp
+  SOURCES case_checks_test.cpp guard_test.cpp random_test.cpp diagnosis_test.cpp
   LIBS tramp_validation
   PROPERTIES FIXTURES_REQUIRED validation_run
   DISCOVERY_MODE PRE_TEST)

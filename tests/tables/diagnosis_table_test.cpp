@@ -1,0 +1,66 @@
+// OUT/diagnosis.csv (tables/diagnosis_table.hpp): written and read back unchanged, header only for
+// no rows, a name that is no source refused with its position, and the summary's sentences.
+#include "tables/diagnosis_table.hpp"
+#include "tables/case_table.hpp"
+
+#include "tests/support/test_folder.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tramp {
+namespace {
+
+using test::read_text;
+using test::TempFolder;
+using test::write_text;
+
+const DiagnosisRow kPlanted = {"seed_drop", {"model"}, {"converged", "bullet"}, {"bullet"}, "stiffness", 1.0099, 0.999};
+const DiagnosisRow kShared = {"seed_four", {"model", "converged"}, {"bullet", "mujoco"}, {"bullet"}, "damping", 0.97,
+                              0.4};
+const DiagnosisRow kNone = {"seed_rest", {}, {}, {"model", "bullet"}, "", std::nullopt, std::nullopt};
+
+bool same(const DiagnosisRow& a, const DiagnosisRow& b) {
+    return a.case_name == b.case_name && a.suspect == b.suspect && a.agrees == b.agrees && a.disagrees == b.disagrees &&
+        a.parameter == b.parameter && a.factor == b.factor && a.explained == b.explained;
+}
+
+TEST(DiagnosisTable, RoundTrip) {
+    TempFolder dir;
+    const auto path = dir.path() / "diagnosis.csv";
+    write_diagnosis(path, {kPlanted, kShared, kNone});
+    const auto back = load_diagnosis(path);
+    ASSERT_EQ(back.size(), 3u);
+    EXPECT_TRUE(same(back[0], kPlanted));
+    EXPECT_TRUE(same(back[1], kShared));
+    EXPECT_TRUE(same(back[2], kNone));
+    write_diagnosis(path, {});
+    EXPECT_EQ(read_text(path), "case,suspect,agrees,disagrees,parameter,factor,explained\n");
+}
+
+TEST(DiagnosisTable, ANameThatIsNoSourceIsRefusedWhereItIs) {
+    TempFolder dir;
+    const auto path = dir.path() / "diagnosis.csv";
+    write_text(path, "case,suspect,agrees,disagrees,parameter,factor,explained\nseed_drop,model;ode,bullet,,,,\n");
+    try {
+        load_diagnosis(path);
+        FAIL() << "read a suspect that is no engine";
+    } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find(path.string() + ":2:11"), std::string::npos) << e.what();
+    }
+}
+
+TEST(DiagnosisTable, OneParagraphPerSuspect) {
+    const auto paragraphs = diagnosis_paragraphs({kPlanted, kShared, kNone, kPlanted});
+    ASSERT_EQ(paragraphs.size(), 3u);
+    EXPECT_EQ(paragraphs[0].rfind("model (the model's force code (model/)) disagrees with bullet in 2 cases", 0), 0u);
+    EXPECT_NE(paragraphs[0].find("seed_drop: stiffness ×1.0099 (explains 99.9%)"), std::string::npos);
+    EXPECT_NE(paragraphs[1].find("model and converged, which share the model's force code (model/), disagree"),
+              std::string::npos);
+    EXPECT_NE(paragraphs[1].find("no parameter explains it — a defect in a law or in the code (closest: damping ×0.97"),
+              std::string::npos);
+    EXPECT_EQ(paragraphs[2], "No consensus in 1 case: model and bullet disagree among themselves; seed_rest.");
+    EXPECT_TRUE(diagnosis_paragraphs({}).empty());
+}
+
+}  // namespace
+}  // namespace tramp

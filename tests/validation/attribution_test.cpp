@@ -1,0 +1,89 @@
+// The least squares of the attribution (validation/attribution.hpp) and the parameters it varies
+// (tables/physical_parameters.hpp), on numbers built by hand.
+#include "tables/csv.hpp"
+#include "tables/physical_parameters.hpp"
+#include "validation/attribution.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace tramp {
+namespace {
+
+CheckResult failed(const std::string& metric, double r, double c, double tolerance) {
+    CheckResult x;
+    x.spec = {"seed_drop", metric, "bullet", "model", tolerance, CheckKind::abs, 0, std::nullopt};
+    x.reference_value = r;
+    x.candidate_value = c;
+    x.difference = std::abs(c - r);
+    x.status = CheckStatus::fail;
+    return x;
+}
+
+TEST(Attribution, RowsAreScaledByTheTolerancesAndCountsAreLeftOut) {
+    const std::vector<CheckResult> checks = {failed("apex_1", 5.0, 5.1, 0.01), failed("touch_1", 0, 1, 0),
+                                             failed("contact_duration_1", 0.12, 0.125, 1e-9)};
+    std::vector<const CheckResult*> p;
+    for (const auto& c : checks) p.push_back(&c);
+    const auto rows = discrepancies(p, {"model"}, 1e-3);
+    ASSERT_EQ(rows.size(), 2u);  // touch_1 is a count
+    EXPECT_NEAR(rows[0].scaled, 10, 1e-9);  // (5.1 − 5.0) / 0.01
+    // A contact duration moves by whole steps: scaled by dt, not by its 1e-9.
+    EXPECT_NEAR(rows[1].scaled, 5, 1e-9);
+    EXPECT_EQ(discrepancies(p, {"bullet", "model"}, 1e-3).size(), 0u);  // no side outside the suspects
+}
+
+TEST(Attribution, ALinearResponseIsExplainedWhollyWithItsChange) {
+    // Rows d = (2, −1); the parameter moves them by (−20, 10) per unit relative change: η = 0.1.
+    const std::vector<Discrepancy> rows = {{"apex_1", 0, 2, 1}, {"rest_sag", 0, -1, 1}};
+    const Metrics base = {{"apex_1", 1}, {"rest_sag", 1}};
+    const Metrics changed = {{"apex_1", 1 - 20 * 1e-3}, {"rest_sag", 1 + 10 * 1e-3}};
+    const auto f = fit(rows, base, changed, 1e-3);
+    ASSERT_TRUE(f);
+    EXPECT_NEAR(f->change, 0.1, 1e-9);
+    EXPECT_NEAR(f->explained, 1, 1e-9);
+    EXPECT_NEAR(factor_of(f->change), 1 / 1.1, 1e-12);
+}
+
+TEST(Attribution, AResponseAcrossTheDiscrepancyExplainsNothing) {
+    // The parameter moves only rest_sag; the discrepancy is all in apex_1.
+    const std::vector<Discrepancy> rows = {{"apex_1", 0, 3, 1}, {"rest_sag", 0, 0, 1}};
+    const auto f = fit(rows, {{"apex_1", 1}, {"rest_sag", 1}}, {{"apex_1", 1}, {"rest_sag", 1.01}}, 1e-3);
+    ASSERT_TRUE(f);
+    EXPECT_NEAR(f->explained, 0, 1e-12);
+    EXPECT_FALSE(fit(rows, {{"apex_1", 1}}, {{"apex_1", 1}}, 1e-3));  // a metric missing from a run
+}
+
+TEST(Attribution, SmoothRowsAreTheStaticsWhenThereAreAny) {
+    const std::vector<Discrepancy> rows = {{"apex_1", 0, 1, 1}, {"rest_sag", 0, 1, 1}, {"contact_duration_1", 0, 1, 1}};
+    ASSERT_EQ(smooth_rows(rows).size(), 1u);
+    EXPECT_EQ(smooth_rows(rows).front().metric, "rest_sag");
+    EXPECT_EQ(smooth_rows({rows[0], rows[2]}).front().metric, "apex_1");
+}
+
+TEST(Attribution, ThePhysicalParametersAreTheNumericColumnsButFour) {
+    // Every column of the project's tables that a case gives a number, less n, dt, duration and
+    // release_time; the words (integrator, engines, tags, description) and the keys are not.
+    std::set<std::string> columns;
+    const auto cases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
+    for (const char* table : {"scenes.csv", "cases.csv"})
+        for (const auto& cell : csv::read_file(cases / table).header) columns.insert(cell.text);
+    for (const char* not_physical : {"case", "scene", "integrator", "engines", "tags", "description", "n", "dt",
+                                     "duration", "release_time", "threads"})
+        columns.erase(not_physical);
+    const auto& parameters = physical_parameters();
+    EXPECT_EQ(std::set<std::string>(parameters.begin(), parameters.end()), columns);
+}
+
+TEST(Attribution, OnlyNonzeroParametersAreVaried) {
+    const CaseLibrary library = load_cases(std::filesystem::path(TRAMP_SOURCE_DIR) / "cases", {}, {"seed_rest"});
+    const auto keys = parameters_to_vary(library.cases.front());
+    const std::set<std::string> varied(keys.begin(), keys.end());
+    EXPECT_TRUE(varied.count("stiffness") && varied.count("node_mass") && varied.count("gravity"));
+    EXPECT_FALSE(varied.count("ball_mass"));  // seed_rest has no ball
+    EXPECT_FALSE(varied.count("rest_length") || varied.count("theta_x"));  // zero in the seed net
+}
+
+}  // namespace
+}  // namespace tramp

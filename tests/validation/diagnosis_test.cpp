@@ -1,0 +1,55 @@
+// What broke, end to end (validation/diagnosis.hpp): defects planted with --set ENGINE:KEY*=FACTOR
+// are found in the engine that has them and put down to the parameter they change.
+#include "tables/diagnosis_table.hpp"
+#include "validation/validation.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tramp {
+namespace {
+
+const std::filesystem::path kCases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
+
+Verdict validate(const std::string& name, const std::vector<std::string>& overrides) {
+    ValidationOptions o;
+    o.cases_dir = kCases;
+    o.case_names = {"seed_loaded"};
+    o.overrides = overrides;
+    o.jobs = 2;
+    o.out = std::filesystem::temp_directory_path() / ("tramp_diagnosis_" + name);
+    return run_validation(o);
+}
+
+TEST(Diagnosis, APassingValidationWritesTheHeaderAlone) {
+    const Verdict v = validate("pass", {});
+    ASSERT_TRUE(v.passed());
+    EXPECT_TRUE(v.diagnosis.empty());
+    EXPECT_TRUE(
+        load_diagnosis(std::filesystem::temp_directory_path() / "tramp_diagnosis_pass" / "diagnosis.csv").empty());
+}
+
+TEST(Diagnosis, StifferModelLinksArePutDownToTheStiffness) {
+    const Verdict v = validate("stiffness", {"model:stiffness*=1.01"});
+    ASSERT_EQ(v.diagnosis.size(), 1u);
+    const DiagnosisRow& row = v.diagnosis.front();
+    EXPECT_EQ(row.suspect, std::vector<std::string>{"model"});
+    EXPECT_EQ(row.parameter, "stiffness");
+    // Within 10% of the planted change: the statics of seed_loaded are smooth in the stiffness.
+    ASSERT_TRUE(row.factor);
+    EXPECT_NEAR(*row.factor, 1.01, 0.001);
+    EXPECT_GE(row.explained.value_or(0), kExplainedEnough);
+    EXPECT_EQ(
+        load_diagnosis(std::filesystem::temp_directory_path() / "tramp_diagnosis_stiffness" / "diagnosis.csv").size(),
+        1u);
+}
+
+TEST(Diagnosis, AHeavierBallInBulletIsBulletsAlone) {
+    const Verdict v = validate("bullet", {"bullet:ball_mass*=1.01"});
+    ASSERT_EQ(v.diagnosis.size(), 1u);
+    EXPECT_EQ(v.diagnosis.front().suspect, std::vector<std::string>{"bullet"});
+    EXPECT_EQ(v.diagnosis.front().parameter, "ball_mass");
+    EXPECT_NEAR(v.diagnosis.front().factor.value_or(0), 1.01, 0.001);
+}
+
+}  // namespace
+}  // namespace tramp

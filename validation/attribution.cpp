@@ -1,0 +1,130 @@
+#include "validation/attribution.hpp"
+
+#include "core/engine_names.hpp"
+#include "tables/csv.hpp"
+#include "tables/physical_parameters.hpp"
+#include "validation/checks.hpp"
+#include "validation/consensus.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tramp {
+
+namespace {
+
+bool is_count(const std::string& metric) {
+    return metric.rfind("touch_", 0) == 0 || metric == "passed_through" || metric == "steps" ||
+        metric == "max_contacts" || metric == "refused";
+}
+
+bool in(const std::vector<std::string>& names, const std::string& name) {
+    return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+}  // namespace
+
+std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& checks,
+                                       const std::vector<std::string>& suspect, double dt) {
+    std::vector<Discrepancy> rows;
+    for (const auto* c : checks) {
+        if (c->status != CheckStatus::fail || is_count(c->spec.metric) || !c->reference_value || !c->candidate_value)
+            continue;
+        const bool candidate_suspect = in(suspect, c->spec.candidate);
+        const bool reference_suspect = !c->spec.stated && in(suspect, c->spec.reference);
+        if (candidate_suspect == reference_suspect) continue;  // both or neither: no side to move toward
+        double scale = absolute_tolerance(*c).value_or(c->spec.tolerance);
+        if (c->spec.metric.rfind("contact_duration_", 0) == 0) scale = std::max(scale, dt);
+        if (!(scale > 0)) continue;
+        const double mine = candidate_suspect ? *c->candidate_value : *c->reference_value;
+        const double other = candidate_suspect ? *c->reference_value : *c->candidate_value;
+        rows.push_back({c->spec.metric, mine, (mine - other) / scale, scale});
+    }
+    return rows;
+}
+
+std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows) {
+    std::vector<Discrepancy> statics;
+    for (const auto& r : rows)
+        if (stage_of(r.metric) != "dynamic") statics.push_back(r);
+    return statics;
+}
+
+std::vector<Discrepancy> smooth_rows(const std::vector<Discrepancy>& rows) {
+    if (auto statics = static_rows(rows); !statics.empty()) return statics;
+    std::vector<Discrepancy> apexes;
+    for (const auto& r : rows)
+        if (r.metric.rfind("apex_", 0) == 0) apexes.push_back(r);
+    return apexes.empty() ? rows : apexes;
+}
+
+std::vector<std::string> parameters_to_vary(const CaseSpec& c) {
+    std::vector<std::string> keys;
+    for (const auto& key : physical_parameters())
+        if (parameter_magnitude(c, key) != 0) keys.push_back(key);
+    return keys;
+}
+
+Override relative_change(const std::string& key, double step, const std::string& engine) {
+    return Override{key, csv::format_number(step), engine, OverrideOp::relative_change};
+}
+
+std::optional<Metrics> probe_run(const std::filesystem::path& folder, std::vector<Override> overrides,
+                                 const std::string& case_name, const std::string& engine, const Stages& stages,
+                                 const std::optional<Override>& probe) {
+    if (probe) overrides.push_back(*probe);
+    try {
+        const CaseLibrary library = load_cases(folder, overrides, {case_name});
+        EngineResult result = run_engine(library.find(case_name), engine, {}, stages);
+        if (!result.failures.empty() || !result.unsupported.empty()) return std::nullopt;
+        return std::move(result.metrics);
+    } catch (const InputError&) {
+        return std::nullopt;  // the changed value is out of its domain: this parameter cannot be probed so far
+    }
+}
+
+namespace {
+
+// Row i's change per unit relative change of the parameter, scaled like the row; none when a
+// run lacks one of the metrics.
+std::optional<std::vector<double>> slopes(const std::vector<Discrepancy>& rows, const Metrics& base,
+                                          const Metrics& changed, double step) {
+    std::vector<double> s;
+    for (const auto& r : rows) {
+        const auto before = find_metric(base, r.metric), after = find_metric(changed, r.metric);
+        if (!before || !after) return std::nullopt;
+        s.push_back((*after - *before) / (step * r.scale));
+    }
+    return s;
+}
+
+}  // namespace
+
+std::optional<FitSums> fit_sums(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& changed,
+                                double step) {
+    const auto s = slopes(rows, base, changed, step);
+    if (!s) return std::nullopt;
+    FitSums sums;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        sums.sd += (*s)[i] * rows[i].scaled;
+        sums.ss += (*s)[i] * (*s)[i];
+        sums.dd += rows[i].scaled * rows[i].scaled;
+    }
+    return sums;
+}
+
+std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& changed, double step) {
+    const auto sums = fit_sums(rows, base, changed, step);
+    if (!sums || !(sums->ss > 0) || !(sums->dd > 0) || !std::isfinite(sums->ss)) return std::nullopt;
+    // The least-squares residual |d + s·η|² at η = −Σ s·d / Σ s² is Σ d² − (Σ s·d)² / Σ s².
+    const double change = -sums->sd / sums->ss;
+    return Fit{change, sums->sd * sums->sd / (sums->ss * sums->dd)};
+}
+
+Stages stages_for(const std::vector<Discrepancy>& rows) {
+    std::vector<std::string> metrics;
+    for (const auto& r : rows) metrics.push_back(r.metric);
+    return stages_of_metrics(metrics);
+}
+
+}  // namespace tramp

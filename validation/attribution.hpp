@@ -1,0 +1,88 @@
+// Which physical parameter explains a suspect's discrepancy (docs/metrics.md#diagnosis): the
+// sensitivity of each failing metric to each parameter the case gives a nonzero value, by a
+// one-sided finite difference with the suspect's own engine, then the best single-parameter
+// explanation by least squares, refined by one secant run of the best candidate.
+#pragma once
+
+#include "runs/runner.hpp"
+#include "tables/case_table.hpp"
+#include "tables/check_table.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tramp {
+
+// The relative step of the finite differences: far above the metrics' round-off (relaxation
+// settles to 1e-9 m/s, a dynamic run is deterministic) and small enough to stay linear.
+inline constexpr double kProbeStep = 1e-3;
+
+// An explanation that asks a parameter to change by more than half its value is no small defect
+// and leaves the linear range the fit stands on: it is not offered.
+inline constexpr double kLargestChange = 0.5;
+
+// One failed check as the least squares sees it: the suspect's value minus the other side's, over
+// the check's tolerance in the metric's unit (a contact duration, counted in whole steps, at least
+// the case's dt).
+struct Discrepancy {
+    std::string metric;
+    double suspect_value = 0;
+    double scaled = 0;  // (suspect − other) / scale
+    double scale = 1;
+};
+
+// The rows of the failed checks of one case between `suspect` (sharing one code) and a source
+// outside it; a count (touch_k, passed_through, steps, max_contacts, refused) has no derivative and
+// is left out.
+std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& checks,
+                                       const std::vector<std::string>& suspect, double dt);
+
+// The rows of the statics (rest_sag, loaded_sag, ball_rest_z): smooth in every parameter, since an
+// equilibrium does not depend on the steps that reach it.
+std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows);
+// The rows a first estimate from a small step can read: the statics when the case has any, else
+// apex_k, else all. At a coarse dt apex_k is rough in the parameters (at dt 1e-3 the seed drop's
+// apex_1 moves up and down by 0.5% as the stiffness grows by 0.2%: where in a step the contact's
+// kinks fall), contact durations move by whole steps and by the merging of chatter, and
+// max_energy_gain is a maximum over a chattering contact.
+std::vector<Discrepancy> smooth_rows(const std::vector<Discrepancy>& rows);
+
+// The parameters to vary in a case: the physical ones (tables/physical_parameters.hpp) it gives a
+// nonzero value.
+std::vector<std::string> parameters_to_vary(const CaseSpec& c);
+
+// One engine's run of a case as loaded from `folder` with `overrides` and, when given, `probe`
+// (a relative change of one parameter in that engine alone), only the stages `stages`; none when
+// the changed case is bad input or the run fails.
+std::optional<Metrics> probe_run(const std::filesystem::path& folder, std::vector<Override> overrides,
+                                 const std::string& case_name, const std::string& engine, const Stages& stages,
+                                 const std::optional<Override>& probe = std::nullopt);
+Override relative_change(const std::string& key, double step, const std::string& engine);
+
+// The least-squares fit of the discrepancies to one parameter's effect: with s_i the change of row
+// i per unit relative change of the parameter (scaled like the row), the change η = −Σ s·d / Σ s²
+// that takes the suspect back to the other side, and the share 1 − |d + s·η|²/|d|² it explains.
+struct Fit {
+    double change = 0;  // η
+    double explained = 0;
+};
+// `base` and `changed`: the engine's metrics at the suspect's values and after relative change `step`.
+// Its sums Σ s·d, Σ s², Σ d², which fits over several cases add.
+struct FitSums {
+    double sd = 0, ss = 0, dd = 0;
+};
+std::optional<FitSums> fit_sums(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& changed,
+                                double step);
+std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& changed, double step);
+
+// The suspect's parameter over the table's: the engine ran a value v (the table's, or what a --set
+// made of it) and v·(1 + η) brings it back to the consensus, whose value is the table's, so the
+// suspect acts as if the table's value were multiplied by 1 / (1 + η).
+inline double factor_of(double change) { return 1 / (1 + change); }
+
+// What the stages of these metrics are (runner.hpp): only those the failing metrics need run.
+Stages stages_for(const std::vector<Discrepancy>& rows);
+
+}  // namespace tramp

@@ -1,0 +1,29 @@
+// When checks fail, what broke (docs/metrics.md#diagnosis): per case with a failed check the
+// consensus and its suspects (validation/consensus.hpp), and for a case with a failed validation
+// check the physical parameter that best explains the suspect (validation/attribution.hpp), its
+// probe runs on the job pool.
+#pragma once
+
+#include "runs/runner.hpp"
+#include "tables/case_table.hpp"
+#include "tables/check_table.hpp"
+#include "tables/diagnosis_table.hpp"
+
+#include <filesystem>
+#include <vector>
+
+namespace tramp {
+
+struct DiagnosisInput {
+    std::filesystem::path cases_dir;  // the tables the cases were loaded from
+    std::vector<Override> overrides;  // as the validation applied them
+    std::vector<const CaseSpec*> cases;  // the slice, in order
+    const std::vector<CheckResult>* outcomes = nullptr;  // the judged checks
+    const std::vector<EngineResult>* results = nullptr;  // the jobs' results (no truth)
+    int jobs = 1;
+};
+
+// One row per case with a FAIL check, in the cases' order; none when nothing failed (no run then).
+std::vector<DiagnosisRow> diagnose(const DiagnosisInput& input);
+
+}  // namespace tramp
