@@ -21,6 +21,8 @@ add_library(tramp_reports
   chart_bench.cpp
   chart_bench_history.cpp
   chart_stability.cpp
+  chart_parting.cpp
+  what_broke.cpp
   html_page.cpp
   html_summary.cpp
   html_detectability.cpp
@@ -29,6 +31,7 @@ add_library(tramp_reports
   html_studies.cpp
   html_coverage.cpp
   coverage_matrix.cpp
+  html_diagnosis.cpp
   markdown_report.cpp
   report.cpp
 )

@@ -9,6 +9,7 @@
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
 #include "tables/coverage_table.hpp"
+#include "tables/diagnosis_table.hpp"
 
 #include <filesystem>
 #include <map>
@@ -120,6 +121,7 @@ struct RunData {
     std::vector<MetricValue> baseline;  // OUT/cases/baseline.csv
     std::vector<TruthRow> truth;  // OUT/truth.csv, written by validate
     std::vector<CoverageRow> coverage;  // OUT/coverage.csv, written by validate
+    std::vector<DiagnosisRow> diagnosis;  // OUT/diagnosis.csv, written by validate: what broke
     std::vector<CaseData> cases;  // every case with a result, cases.csv order first
     std::vector<WorkPrecisionPoint> work_precision;
     std::vector<BenchPoint> bench;

@@ -16,5 +16,7 @@ add_library(tramp_tables
   detectability_table.cpp
   model_judge.cpp
   coverage_table.cpp
+  physical_parameters.cpp
+  diagnosis_table.cpp
 )
 target_link_libraries(tramp_tables PUBLIC tramp_core tramp_options)

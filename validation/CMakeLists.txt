@@ -12,5 +12,8 @@ add_library(tramp_validation
   detect.cpp
   coverage_features.cpp
   coverage.cpp
+  consensus.cpp
+  attribution.cpp
+  diagnosis.cpp
 )
 target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

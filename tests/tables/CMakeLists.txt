@@ -9,4 +9,5 @@ tramp_add_test(tables_unit_tests LABEL unit
           ratio_interval_test.cpp
           bench_tables_test.cpp
           coverage_table_test.cpp
+          diagnosis_table_test.cpp
   LIBS tramp_tables)
