@@ -2,6 +2,7 @@
 // metric by engine, and the checks on them.
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
+#include "tables/csv.hpp"
 #include "reports/number_format.hpp"
 #include "reports/summary.hpp"
 #include "reports/svg.hpp"
@@ -11,8 +12,7 @@ namespace tramp::reports::html {
 namespace {
 
 std::string joined(const std::vector<std::string>& items) {
-    std::string s;
-    for (const auto& i : items) s += (s.empty() ? "" : ", ") + i;
+    const std::string s = csv::joined(items, ", ");
     return s.empty() ? "—" : s;
 }
 

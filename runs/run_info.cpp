@@ -65,19 +65,15 @@ std::string overrides_text(const std::vector<Override>& overrides) {
     const bool plain_sets_only = std::all_of(overrides.begin(), overrides.end(), [](const Override& o) {
         return o.engine.empty() && o.op == OverrideOp::set;
     });
-    std::string text;
-    auto append = [&text](const std::string& item) {
-        if (!text.empty()) text += ';';
-        text += item;
-    };
+    std::vector<std::string> items;
     if (!plain_sets_only) {  // a scale or an engine's --set acts on what came before it
-        for (const auto& o : overrides) append(o.text());
-        return text;
+        for (const auto& o : overrides) items.push_back(o.text());
+        return csv::joined(items, ";");
     }
     std::map<std::string, std::string> last;
     for (const auto& o : overrides) last[o.key] = o.value;
-    for (const auto& [key, value] : last) append(key + "=" + value);
-    return text;
+    for (const auto& [key, value] : last) items.push_back(key + "=" + value);
+    return csv::joined(items, ";");
 }
 
 std::string case_tables_hash(const std::filesystem::path& cases_dir) {

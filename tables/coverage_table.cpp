@@ -14,12 +14,6 @@ const std::vector<std::string> kColumns = {"feature", "cases", "judged_by", "rea
 // which may hold ';', hence its own separator.
 constexpr std::string_view kListSeparator = ";", kReasonSeparator = " | ";
 
-std::string joined(const std::vector<std::string>& items, std::string_view separator) {
-    std::string text;
-    for (const auto& item : items) (text += text.empty() ? "" : separator) += item;
-    return text;
-}
-
 std::optional<std::string> not_a_case(std::string_view name) {
     if (const auto problem = identifier_problem(name)) return "is not a valid case name: " + *problem;
     return std::nullopt;
@@ -35,8 +29,8 @@ std::optional<std::string> not_a_judging_check(std::string_view id) {
 void write_coverage(const std::filesystem::path& path, const std::vector<CoverageRow>& rows) {
     std::vector<std::vector<std::string>> out;
     for (const auto& r : rows)
-        out.push_back({r.feature, joined(r.cases, kListSeparator), joined(r.judged_by, kListSeparator),
-                       joined(r.reasons, kReasonSeparator)});
+        out.push_back({r.feature, csv::joined(r.cases, kListSeparator), csv::joined(r.judged_by, kListSeparator),
+                       csv::joined(r.reasons, kReasonSeparator)});
     csv::write_file_atomic(path, kColumns, out);
 }
 

@@ -403,6 +403,15 @@ void write_text_atomic(const fs::path& path, std::string_view text) {
 
 std::string quoted_for_message(std::string_view text) { return for_message(text); }
 
+std::string joined(const std::vector<std::string>& items, std::string_view separator) {
+    std::string text;
+    for (const auto& item : items) {
+        if (!text.empty()) text += separator;
+        text += item;
+    }
+    return text;
+}
+
 std::string format_number(double value) {
     if (std::isnan(value)) return "nan";  // to_chars may say "-nan"; the sign of a NaN means nothing here
     char buffer[32];  // the longest shortest-form double is 24 characters

@@ -79,6 +79,9 @@ void write_file_atomic(const std::filesystem::path& path, const std::vector<std:
 // the path is thrown; `path` itself is either untouched or completely replaced.
 void write_text_atomic(const std::filesystem::path& path, std::string_view text);
 
+// A list cell: the items joined by `separator` ("a;b;c"); empty for no items.
+std::string joined(const std::vector<std::string>& items, std::string_view separator);
+
 // Shortest text that reads back as exactly `value` (std::to_chars); "nan", "inf", "-inf" for
 // non-finite values.
 std::string format_number(double value);

@@ -14,12 +14,6 @@ namespace {
 const std::vector<std::string> kColumns = {"case",      "suspect", "agrees",   "disagrees",
                                            "parameter", "factor",  "explained"};
 
-std::string joined(const std::vector<std::string>& names) {
-    std::string text;
-    for (const auto& n : names) (text += text.empty() ? "" : ";") += n;
-    return text;
-}
-
 // A ';'-joined list of sources (engines, converged, baseline), or none when one is not a source.
 std::optional<std::vector<std::string>> parse_sources(std::string_view text) {
     std::vector<std::string> names;
@@ -100,8 +94,9 @@ std::string spoken_list(const std::vector<std::string>& names) {
 void write_diagnosis(const std::filesystem::path& path, const std::vector<DiagnosisRow>& rows) {
     std::vector<std::vector<std::string>> cells;
     for (const auto& r : rows)
-        cells.push_back({r.case_name, joined(r.suspect), joined(r.agrees), joined(r.disagrees), r.parameter,
-                         optional_text(r.factor), optional_text(r.explained)});
+        cells.push_back({r.case_name, csv::joined(r.suspect, ";"), csv::joined(r.agrees, ";"),
+                         csv::joined(r.disagrees, ";"), r.parameter, optional_text(r.factor),
+                         optional_text(r.explained)});
     csv::write_file_atomic(path, kColumns, cells);
 }
 
