@@ -23,8 +23,9 @@ namespace fs = std::filesystem;
 namespace {
 
 // The tables at the top of a folder that hold rows of cases, merged row by row. metrics.csv is
-// what makes a folder a run's; the others are there or not depending on the command.
-constexpr const char* kRowTables[] = {"metrics.csv", "failures.csv", "checks.csv", "truth.csv"};
+// what makes a folder a run's; the others are there or not depending on the command. A case's
+// diagnosis reads that case's checks and runs alone, so its rows merge like any other.
+constexpr const char* kRowTables[] = {"metrics.csv", "failures.csv", "checks.csv", "truth.csv", "diagnosis.csv"};
 
 // A folder in a message, whole: what tells shard folders apart is often their tail, which
 // csv::quoted_for_message would cut. Control characters still may not break the line.

@@ -121,8 +121,10 @@ TEST_F(Merge, ThreeShardsMergeToTheUnshardedRun) {
     EXPECT_NE(o.out.find("merged 3 folder(s) into"), std::string::npos) << o.out;
 
     // Row for row in the same order, so checks.csv (and junit.xml, made of it) is the same file.
-    for (const char* table : {"metrics.csv", "checks.csv", "failures.csv", "truth.csv"})
+    for (const char* table : {"metrics.csv", "checks.csv", "failures.csv", "truth.csv", "diagnosis.csv"})
         EXPECT_EQ(rows_of(merged / table), rows_of(whole / table)) << table;
+    EXPECT_NE(read_text(merged / "diagnosis.csv").find("\ndrop_b,"), std::string::npos)
+        << "the failing case's diagnosis, from its shard";
     EXPECT_EQ(read_text(merged / "checks.csv"), read_text(whole / "checks.csv"));
     EXPECT_EQ(read_text(merged / "junit.xml"), read_text(whole / "junit.xml"));
     EXPECT_EQ(read_text(merged / "coverage.csv"), read_text(whole / "coverage.csv"));
