@@ -13,7 +13,9 @@ bool names(const std::vector<std::string>& list, const std::string& name) {
     return std::find(list.begin(), list.end(), name) != list.end();
 }
 
-// Failed checks of the group's cases that read a suspect: validation before regression, then by
+// Failed checks of the group's cases that read a suspect: validation before regression, then
+// those that measure the size of the discrepancy before the exact counts (a touch or a passage
+// with tolerance 0 fails by an infinite ratio for any miss, so its ratio ranks nothing), then by
 // how far past its tolerance.
 std::vector<const CheckOutcome*> telling_checks(const RunData& data, const std::vector<const DiagnosisRow*>& group) {
     std::vector<const CheckOutcome*> failed;
@@ -27,6 +29,8 @@ std::vector<const CheckOutcome*> telling_checks(const RunData& data, const std::
     }
     std::stable_sort(failed.begin(), failed.end(), [](const CheckOutcome* a, const CheckOutcome* b) {
         if (a->regression() != b->regression()) return !a->regression();
+        const bool a_counts = a->tolerance == 0, b_counts = b->tolerance == 0;
+        if (a_counts != b_counts) return !a_counts;
         return a->ratio().value_or(0) > b->ratio().value_or(0);
     });
     if (failed.size() > 3) failed.resize(3);

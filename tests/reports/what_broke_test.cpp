@@ -50,6 +50,22 @@ TEST(WhatBroke, OpensThePageAndTheSummary) {
     EXPECT_NE(md.find("- drop/apex_1/bullet/model: "), std::string::npos);
 }
 
+// A touch count misses by an infinite ratio against its zero tolerance, whatever the size of the
+// defect; the apex that says how far the model is off leads.
+TEST(WhatBroke, SizesLeadTheExactCounts) {
+    TempFolder dir;
+    write_diagnosis_of_sample(dir.path());
+    std::string checks = read_text(dir.path() / "checks.csv");
+    checks += "drop,touch_2,bullet,model,1,0,1,0,abs,FAIL\n";
+    write_text(dir.path() / "checks.csv", checks);
+    const RunData data = load_run(dir.path());
+    const auto views = what_broke(data);
+    ASSERT_EQ(views.size(), 1u);
+    ASSERT_EQ(views[0].telling.size(), 2u);
+    EXPECT_EQ(views[0].telling[0]->metric, "apex_1");
+    EXPECT_EQ(views[0].telling[1]->metric, "touch_2");
+}
+
 TEST(WhatBroke, NoSectionWithoutADiagnosis) {
     TempFolder dir;
     test::write_sample_out(dir.path());
