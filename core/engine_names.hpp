@@ -36,18 +36,23 @@ constexpr bool is_engine(std::string_view name) { return engine_rank(name) < kEn
 // in it, so a consensus counts codes, not sources; a `study` (another contact law) takes part only
 // through its own checks and adds no weight. `probe` is the engine whose runs stand for the source
 // in a finite difference (the truth is integrated by the model's force code; the baseline, the
-// model at the blessed commit, cannot be run again: empty).
+// model at the blessed commit, cannot be run again: empty). A `twin` probe is another code that
+// agrees with the source to round-off: its runs start where the consensus is and move toward the
+// suspect, where the source's own start at the suspect and move back.
 struct Lineage {
     std::string_view source;
     std::string_view code;
     bool study;
     std::string_view probe;
+    bool twin = false;
 };
 
 inline constexpr std::array<Lineage, 7> kLineages = {{
     {"model", "the model's force code (model/)", false, "model"},
     {"converged", "the model's force code (model/)", false, "model"},
-    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "bullet"},
+    // Bullet with the penalty ball agrees with the model to round-off at one dt: the model's
+    // derivatives are its own, for a tenth of the cost.
+    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "model", true},
     {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native"},
     {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco"},
     {"exact", "the Newton solve of exact/", false, "exact"},

@@ -35,7 +35,8 @@ struct Parting {
 struct SuspectView {
     std::vector<std::string> suspect;  // empty: the cases without a consensus
     std::string paragraph;  // tables/diagnosis_table.hpp's, as validate prints it
-    std::vector<const CheckOutcome*> telling;  // up to three: failed, validation first, sizes before counts, worst first
+    std::vector<const CheckOutcome*>
+        telling;  // up to three: failed, validation first, sizes before counts, worst first
     std::optional<Parting> parting;  // in the case of the most telling check, when both have a ball.csv
 };
 

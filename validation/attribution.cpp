@@ -22,14 +22,12 @@ bool in(const std::vector<std::string>& names, const std::string& name) {
     return std::find(names.begin(), names.end(), name) != names.end();
 }
 
-}  // namespace
-
-std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& checks,
-                                       const std::vector<std::string>& suspect, double dt) {
+// The rows of the checks of one status between the suspect and a source outside it.
+std::vector<Discrepancy> rows_of_status(const std::vector<const CheckResult*>& checks,
+                                        const std::vector<std::string>& suspect, double dt, CheckStatus status) {
     std::vector<Discrepancy> rows;
     for (const auto* c : checks) {
-        if (c->status != CheckStatus::fail || is_count(c->spec.metric) || !c->reference_value || !c->candidate_value)
-            continue;
+        if (c->status != status || is_count(c->spec.metric) || !c->reference_value || !c->candidate_value) continue;
         const bool candidate_suspect = in(suspect, c->spec.candidate);
         const bool reference_suspect = !c->spec.stated && in(suspect, c->spec.reference);
         if (candidate_suspect == reference_suspect) continue;  // both or neither: no side to move toward
@@ -41,6 +39,18 @@ std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& ch
         rows.push_back({c->spec.metric, mine, (mine - other) / scale, scale});
     }
     return rows;
+}
+
+}  // namespace
+
+std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& checks,
+                                       const std::vector<std::string>& suspect, double dt) {
+    return rows_of_status(checks, suspect, dt, CheckStatus::fail);
+}
+
+std::vector<Discrepancy> held_rows(const std::vector<const CheckResult*>& checks,
+                                   const std::vector<std::string>& suspect, double dt) {
+    return rows_of_status(checks, suspect, dt, CheckStatus::pass);
 }
 
 std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows) {
@@ -66,7 +76,7 @@ std::vector<std::string> parameters_to_vary(const CaseSpec& c) {
 }
 
 Override relative_change(const std::string& key, double step, const std::string& engine) {
-    return Override{key, csv::format_number(step), engine, OverrideOp::relative_change};
+    return Override{key, csv::format_number(1 + step), engine, OverrideOp::scale};
 }
 
 std::optional<Metrics> probe_run(const std::filesystem::path& folder, std::vector<Override> overrides,
@@ -118,7 +128,44 @@ std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const Metrics& base
     if (!sums || !(sums->ss > 0) || !(sums->dd > 0) || !std::isfinite(sums->ss)) return std::nullopt;
     // The least-squares residual |d + s·η|² at η = −Σ s·d / Σ s² is Σ d² − (Σ s·d)² / Σ s².
     const double change = -sums->sd / sums->ss;
-    return Fit{change, sums->sd * sums->sd / (sums->ss * sums->dd)};
+    const double share = sums->sd * sums->sd / (sums->ss * sums->dd);
+    return Fit{change, share, share, 0};
+}
+
+std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const std::vector<Discrepancy>& held, const Metrics& base,
+                       const Metrics& changed, double step) {
+    auto f = fit(rows, base, changed, step);
+    if (!f) return f;
+    for (const auto& h : held) {
+        const auto s = slopes({h}, base, changed, step);
+        if (s && std::abs(h.scaled + s->front() * f->change) > 1) ++f->breaks;
+    }
+    if (f->breaks > 0) f->explained = 0;
+    return f;
+}
+
+std::optional<Fit> reproduced(const std::vector<Discrepancy>& rows, const std::vector<Discrepancy>& held,
+                              const Metrics& base, const Metrics& run, double change) {
+    const auto s = slopes(rows, base, run, change);
+    if (!s) return std::nullopt;
+    double left = 0, dd = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const double r = rows[i].scaled + (*s)[i] * change;
+        left += r * r;
+        dd += rows[i].scaled * rows[i].scaled;
+    }
+    if (!(dd > 0)) return std::nullopt;
+    Fit f{change, 1 - left / dd, 1 - left / dd, 0};
+    for (const auto& h : held) {
+        const auto sh = slopes({h}, base, run, change);
+        if (sh && std::abs(h.scaled + sh->front() * change) > 1) ++f.breaks;
+    }
+    if (f.breaks > 0) f.explained = 0;
+    return f;
+}
+
+bool better(const Fit& a, const Fit& b) {
+    return a.explained != b.explained ? a.explained > b.explained : a.share > b.share;
 }
 
 Stages stages_for(const std::vector<Discrepancy>& rows) {

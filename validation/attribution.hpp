@@ -38,6 +38,11 @@ struct Discrepancy {
 // is left out.
 std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& checks,
                                        const std::vector<std::string>& suspect, double dt);
+// The same rows of the checks that passed: what the defect did not move. An explanation must keep
+// them where they are, so a parameter that would move a passing metric past its tolerance (a ball
+// heavier by 0.1% moves the loaded sag 1e3 tolerances) explains less the farther it moves it.
+std::vector<Discrepancy> held_rows(const std::vector<const CheckResult*>& checks,
+                                   const std::vector<std::string>& suspect, double dt);
 
 // The rows of the statics (rest_sag, loaded_sag, ball_rest_z): smooth in every parameter, since an
 // equilibrium does not depend on the steps that reach it.
@@ -59,6 +64,9 @@ std::vector<std::string> parameters_to_vary(const CaseSpec& c);
 std::optional<Metrics> probe_run(const std::filesystem::path& folder, std::vector<Override> overrides,
                                  const std::string& case_name, const std::string& engine, const Stages& stages,
                                  const std::optional<Override>& probe = std::nullopt);
+// The probe: `engine`'s value of `key` scaled by 1 + step. A scale leaves a zero where the
+// table has one, so the probe of a parameter the case gives a value never moves a scene it does
+// not use out of its domain (a damping of 0 made negative).
 Override relative_change(const std::string& key, double step, const std::string& engine);
 
 // The least-squares fit of the discrepancies to one parameter's effect: with s_i the change of row
@@ -66,8 +74,17 @@ Override relative_change(const std::string& key, double step, const std::string&
 // that takes the suspect back to the other side, and the share 1 − |d + s·η|²/|d|² it explains.
 struct Fit {
     double change = 0;  // η
-    double explained = 0;
+    double explained = 0;  // `share`, or 0 when the change moves a held row past its tolerance
+    double share = 0;  // 1 − |d + s·η|²/|d|² over the failed rows
+    int breaks = 0;  // held rows the change moves past their tolerance (|d + s·η| > 1)
 };
+// How much of the discrepancy a run at a change itself takes back: 1 − |d + Δ|²/|d|², Δ the rows'
+// change from `base` to `run` (scaled like them); 0 when it moves a held row past its tolerance.
+// The fit along a chord extrapolates where the metrics are rough; this is what the run showed.
+std::optional<Fit> reproduced(const std::vector<Discrepancy>& rows, const std::vector<Discrepancy>& held,
+                              const Metrics& base, const Metrics& run, double change);
+// Better explains more; between equals (two that break a held row), the larger share.
+bool better(const Fit& a, const Fit& b);
 // `base` and `changed`: the engine's metrics at the suspect's values and after relative change `step`.
 // Its sums Σ s·d, Σ s², Σ d², which fits over several cases add.
 struct FitSums {
@@ -76,6 +93,10 @@ struct FitSums {
 std::optional<FitSums> fit_sums(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& changed,
                                 double step);
 std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& changed, double step);
+// The fit of the failed rows, judged on the held ones too: a change that moves a check that passed
+// past its tolerance explains nothing, whatever share of the failed rows it takes back.
+std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const std::vector<Discrepancy>& held, const Metrics& base,
+                       const Metrics& changed, double step);
 
 // The suspect's parameter over the table's: the engine ran a value v (the table's, or what a --set
 // made of it) and v·(1 + η) brings it back to the consensus, whose value is the table's, so the

@@ -88,12 +88,13 @@ private:
 
 using Members = unsigned;
 
-// No two members disagree, and agreement joins them all.
-bool coherent(const Agreement& g, Members m) {
+// No two members disagree, and (when `joined`) agreement joins them all.
+bool coherent(const Agreement& g, Members m, bool joined) {
     const std::size_t n = g.sources().size();
     for (std::size_t a = 0; a < n; ++a)
         for (std::size_t b = a + 1; b < n; ++b)
             if ((m >> a & 1) && (m >> b & 1) && g.between(a, b) == Relation::disagree) return false;
+    if (!joined) return true;
     Members reached = m & (~m + 1);  // the lowest member
     for (bool grew = true; grew;) {
         grew = false;
@@ -117,11 +118,11 @@ std::pair<int, int> weight(const Agreement& g, Members m) {
 
 // The heaviest coherent set of sources, when one is; a tie goes to the only one without a planted
 // engine, else there is no consensus.
-std::optional<Members> heaviest(const Agreement& g, const std::vector<std::string>& planted) {
+std::optional<Members> heaviest(const Agreement& g, const std::vector<std::string>& planted, bool joined) {
     std::vector<Members> best;
     std::pair<int, int> most{0, 0};
     for (Members m = 1; m < (1u << g.sources().size()); ++m) {
-        if (!coherent(g, m)) continue;
+        if (!coherent(g, m, joined)) continue;
         const auto w = weight(g, m);
         if (w > most) best.clear(), most = w;
         if (w == most) best.push_back(m);
@@ -148,12 +149,30 @@ std::vector<std::string> against_stated(const std::vector<const CheckResult*>& c
     return names;
 }
 
+// The checks on the metrics some check between two sources failed on: the witnesses of a
+// disagreement are the sources that have values there. A source that agrees with another on
+// other metrics vouches for nothing here (exact solves statics: it cannot speak for a bounce).
+std::vector<const CheckResult*> on_disputed_metrics(const std::vector<const CheckResult*>& checks) {
+    std::set<std::string> disputed;
+    for (const auto* c : checks)
+        if (compares_sources(*c) && c->status == CheckStatus::fail) disputed.insert(c->spec.metric);
+    std::vector<const CheckResult*> witnesses;
+    for (const auto* c : checks)
+        if (disputed.count(c->spec.metric)) witnesses.push_back(c);
+    return witnesses;
+}
+
 }  // namespace
 
-Consensus find_consensus(const std::vector<const CheckResult*>& checks, const std::vector<std::string>& planted) {
+Consensus find_consensus(const std::vector<const CheckResult*>& all_checks, const std::vector<std::string>& planted) {
+    const auto checks = on_disputed_metrics(all_checks);
     const Agreement g(checks);
     const std::size_t n = g.sources().size();
-    const auto members = heaviest(g, planted);
+    // Sources joined by agreement first; when they leave no consensus, sources that no check sets
+    // apart (each may have failed only against the same one: exact on the sag, bullet on the
+    // bounce, both against the model).
+    auto members = heaviest(g, planted, true);
+    if (!members) members = heaviest(g, planted, false);
     const auto member = [&](std::size_t b) { return members && (*members >> b & 1); };
     std::vector<bool> suspect(n, false);
     const auto disputes = [&](std::size_t a, const auto& with) {
@@ -171,7 +190,7 @@ Consensus find_consensus(const std::vector<const CheckResult*>& checks, const st
                                          : disputes(a, [](std::size_t) { return true; });
         if (disagreeing) c.disagrees.push_back(name);
     }
-    if (c.suspect.empty()) c.suspect = against_stated(checks);
+    if (c.suspect.empty()) c.suspect = against_stated(all_checks);
     return c;
 }
 

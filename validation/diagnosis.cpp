@@ -29,8 +29,15 @@ struct Candidate {
 // One case's attribution: the engine that stands for the suspect, what failed, what to vary.
 struct Plan {
     DiagnosisRow* row;
-    std::string engine;
-    std::vector<Discrepancy> rows;
+    std::string engine;  // whose runs stand for the suspect (core/engine_names.hpp's probe)
+    std::string group;  // the suspect's code: a defect in it acts on every case it runs
+    bool twin = false;  // `engine` is the suspect's twin (Lineage::twin): it moves from the consensus
+    // The suspect's value over the table's for a change along this plan's chords: its own engine
+    // moves from the suspect's value back by 1 + η; a twin from the table's toward the suspect.
+    double factor(double change) const { return twin ? 1 + change : factor_of(change); }
+    double change_for(double factor) const { return twin ? factor - 1 : 1 / factor - 1; }
+    std::vector<Discrepancy> rows;  // the failed checks
+    std::vector<Discrepancy> held;  // the passed ones, which an explanation must keep
     std::vector<std::string> parameters;
     Stages stages;
     std::optional<Metrics> base;  // the engine's metrics as the suspect ran (from the jobs, else a run)
@@ -54,10 +61,17 @@ std::vector<std::string> of_one_code(const std::vector<std::string>& suspect, co
     return group;
 }
 
+// The failed rows and the held ones: what an explanation is judged on.
+std::vector<Discrepancy> judged_rows(const Plan& p) {
+    std::vector<Discrepancy> rows = p.rows;
+    rows.insert(rows.end(), p.held.begin(), p.held.end());
+    return rows;
+}
+
 std::optional<Metrics> metrics_of_job(const std::vector<EngineResult>& results, const Plan& p) {
     for (const auto& r : results)
         if (r.case_name == p.row->case_name && r.engine == p.engine) {
-            for (const auto& d : p.rows)
+            for (const auto& d : judged_rows(p))
                 if (!find_metric(r.metrics, d.metric)) return std::nullopt;
             return r.metrics;
         }
@@ -74,12 +88,28 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
     const auto runnable = std::find_if(row.suspect.begin(), row.suspect.end(),
                                        [](const std::string& s) { return !lineage_of(s)->probe.empty(); });
     if (!validation_failed || runnable == row.suspect.end()) return std::nullopt;
-    Plan p{&row, std::string(lineage_of(*runnable)->probe), {}, {}, {}, {}, {}, {}, {}};
+    Plan p{&row,
+           std::string(lineage_of(*runnable)->probe),
+           std::string(lineage_of(*runnable)->code),
+           {},
+           {},
+           {},
+           {},
+           {},
+           {},
+           {},
+           {}};
     const CaseSpec as_run = c.as_run_by(p.engine);
-    p.rows = discrepancies(checks, of_one_code(row.suspect, *runnable), as_run.run.dt);
+    const auto suspects = of_one_code(row.suspect, *runnable);
+    p.rows = discrepancies(checks, suspects, as_run.run.dt);
     if (p.rows.empty()) return std::nullopt;
+    p.held = held_rows(checks, suspects, as_run.run.dt);
+    p.twin = lineage_of(*runnable)->twin;
+    if (p.twin)  // the twin's runs must reach the suspect's values: the other side of each row
+        for (auto* rows : {&p.rows, &p.held})
+            for (auto& r : *rows) r.scaled = -r.scaled;
     p.parameters = parameters_to_vary(c);
-    p.stages = stages_for(p.rows);
+    p.stages = stages_for(judged_rows(p));
     p.base = metrics_of_job(*in.results, p);
     p.stepped.resize(p.parameters.size());
     p.first.resize(p.parameters.size());
@@ -119,7 +149,7 @@ void first_estimates(const DiagnosisInput& in, std::vector<Plan>& plans) {
         const auto smooth = smooth_rows(p.rows);
         const auto& ranked = smooth.size() > 1 ? smooth : p.rows;
         for (std::size_t i = 0; i < p.parameters.size(); ++i)
-            if (p.base && p.stepped[i]) p.first[i] = fit(ranked, *p.base, *p.stepped[i], kProbeStep);
+            if (p.base && p.stepped[i]) p.first[i] = fit(ranked, p.held, *p.base, *p.stepped[i], kProbeStep);
     }
 }
 
@@ -131,12 +161,12 @@ constexpr int kPooled = 3;
 // The change of `key` that the statics of the engine's cases ask for together, from each case's
 // run of `key` changed by `change_of(plan)` into `run_of(plan)`; none without statics.
 template <typename Run, typename Change>
-std::optional<Fit> pooled_fit(const std::vector<Plan>& plans, const std::string& engine, const std::string& key,
+std::optional<Fit> pooled_fit(const std::vector<Plan>& plans, const std::string& group, const std::string& key,
                               const Run& run_of, const Change& change_of) {
     FitSums total;
     for (const auto& p : plans) {
         const auto at = std::find(p.parameters.begin(), p.parameters.end(), key);
-        if (p.engine != engine || at == p.parameters.end() || !p.base) continue;
+        if (p.group != group || at == p.parameters.end() || !p.base) continue;
         const int i = static_cast<int>(at - p.parameters.begin());
         const std::optional<Metrics>* run = run_of(p, i);
         if (!run || !*run) continue;
@@ -144,15 +174,16 @@ std::optional<Fit> pooled_fit(const std::vector<Plan>& plans, const std::string&
             total.sd += sums->sd, total.ss += sums->ss, total.dd += sums->dd;
     }
     if (!(total.ss > 0) || !(total.dd > 0)) return std::nullopt;
-    return Fit{-total.sd / total.ss, total.sd * total.sd / (total.ss * total.dd)};
+    const double share = total.sd * total.sd / (total.ss * total.dd);
+    return Fit{-total.sd / total.ss, share, share, 0};
 }
 
 // The kPooled parameters the engine's statics explain best together, from the small steps.
-std::vector<std::pair<std::string, double>> pooled(const std::vector<Plan>& plans, const std::string& engine) {
+std::vector<std::pair<std::string, double>> pooled(const std::vector<Plan>& plans, const std::string& group) {
     std::vector<std::tuple<double, std::string, double>> ranked;  // explained, parameter, change
     for (const auto& key : physical_parameters()) {
         const auto f = pooled_fit(
-            plans, engine, key, [](const Plan& p, int i) { return &p.stepped[i]; },
+            plans, group, key, [](const Plan& p, int i) { return &p.stepped[i]; },
             [](const Plan&, int) { return kProbeStep; });
         if (f && std::abs(f->change) <= kLargestChange) ranked.emplace_back(f->explained, key, f->change);
     }
@@ -172,7 +203,7 @@ void add_candidates(Plan& p, const std::vector<std::pair<std::string, double>>& 
     std::vector<int> own;
     for (int i = 0; i < static_cast<int>(p.parameters.size()); ++i)
         if (p.first[i] && std::abs(p.first[i]->change) <= kLargestChange) own.push_back(i);
-    std::sort(own.begin(), own.end(), [&](int a, int b) { return p.first[a]->explained > p.first[b]->explained; });
+    std::sort(own.begin(), own.end(), [&](int a, int b) { return better(*p.first[a], *p.first[b]); });
     if (own.size() > kOwn) own.resize(kOwn);
     for (const int i : own) p.candidates.push_back({i, p.first[i]->change, false, {}, {}});
     for (const auto& [key, change] : pool) {
@@ -206,7 +237,7 @@ void correct(std::vector<Plan>& plans) {
             std::optional<Fit> f;
             if (c.pooled)
                 f = pooled_fit(
-                    plans, plans[k].engine, plans[k].parameters[c.parameter],
+                    plans, plans[k].group, plans[k].parameters[c.parameter],
                     [](const Plan& p, int i) -> const std::optional<Metrics>* {
                         for (const auto& own : p.candidates)
                             if (own.parameter == i && !own.pooled) return &own.run;
@@ -230,84 +261,123 @@ void correct(std::vector<Plan>& plans) {
 
 void fit_candidates(std::vector<Plan>& plans) {
     for (auto& p : plans)
-        for (auto& c : p.candidates) c.fit = c.run ? fit(p.rows, *p.base, *c.run, c.change) : std::nullopt;
+        for (auto& c : p.candidates) c.fit = c.run ? fit(p.rows, p.held, *p.base, *c.run, c.change) : std::nullopt;
 }
 
 // Each candidate run at its change, its change corrected by a secant along that chord, run again
 // and fitted on every failed metric: the true parameter taken the whole way back reproduces the
 // other side, jumps of contact durations and energy included, where a wrong one does not.
 void chords(const DiagnosisInput& in, std::vector<Plan>& plans) {
-    for (auto& p : plans) add_candidates(p, pooled(plans, p.engine));
+    for (auto& p : plans) add_candidates(p, pooled(plans, p.group));
     run_candidates(in, plans);
     correct(plans);
     run_candidates(in, plans);
     fit_candidates(plans);
 }
 
-// The share parameter `key` explains of a case at best (0 when it was not tried there).
-double explained_by(const Plan& p, const std::string& key) {
-    double best = 0;
-    for (const auto& c : p.candidates)
-        if (c.fit && p.parameters[c.parameter] == key) best = std::max(best, c.fit->explained);
-    return best;
-}
-
 const Candidate* best_candidate(const Plan& p) {
     const Candidate* best = nullptr;
     for (const auto& c : p.candidates)
-        if (c.fit && (!best || c.fit->explained > best->fit->explained)) best = &c;
+        if (c.fit && (!best || better(*c.fit, *best->fit))) best = &c;
     return best;
 }
 
 // The engine's common explanation: a defect acts on every case the engine runs with one factor
-// (the suspect's value over the table's), so the parameter that explains the most cases enough,
-// with the median of their factors; none when no case is explained.
+// (the suspect's value over the table's), so the parameter that is the best explanation of the
+// most cases enough, at the factor that explains the most of them when tried on all. A rough case
+// (a coarse dt, a chaotic path) can be fitted by a tiny change of almost any parameter, so the
+// factor is not the median of the cases' own: each case's own factor is tried on every case, and
+// the factor a smooth case found is the one the others confirm.
 struct Common {
     std::string parameter;
-    double factor = 1;
+    double change = 0;  // along the chords of the group's plans (Plan::factor turns it into a factor)
 };
 
-std::optional<Common> common_explanation(const std::vector<Plan>& plans, const std::string& engine) {
-    std::map<std::string, std::vector<double>> factors;
-    for (const auto& p : plans)
-        if (const Candidate* c = best_candidate(p); p.engine == engine && c && c->fit->explained >= kExplainedEnough)
-            factors[p.parameters[c->parameter]].push_back(factor_of(c->fit->change));
-    const auto most = std::max_element(factors.begin(), factors.end(),
-                                       [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
-    if (most == factors.end()) return std::nullopt;
-    auto& f = most->second;
-    std::nth_element(f.begin(), f.begin() + f.size() / 2, f.end());
-    return Common{most->first, f[f.size() / 2]};
+// Two changes within 1% of each other are one trial.
+bool same_change(double a, double b) { return std::abs(a - b) <= 0.01 * std::abs(b); }
+
+// The candidate of `key` run at `change` (within 1%), with its fit.
+const Candidate* candidate_at(const Plan& p, const std::string& key, double change) {
+    for (const auto& c : p.candidates)
+        if (c.fit && p.parameters[c.parameter] == key && same_change(c.change, change)) return &c;
+    return nullptr;
 }
 
-// The common explanation tried, at its factor, on every case of the engine that has not tried it.
-void try_common(const DiagnosisInput& in, std::vector<Plan>& plans, const std::map<std::string, Common>& common) {
+// The explanations to try on every case of a group: each case's best that explains enough, as
+// (parameter, change). Every change of the parameter most cases name; of the others the change of
+// the case it explains best. Cases that name different parameters (a bounce that a weaker dashpot
+// and a higher drop both take back) are settled by what each proposal does to the other cases.
+std::vector<Common> proposals(const std::vector<Plan>& plans, const std::string& group) {
+    std::map<std::string, std::vector<std::pair<double, double>>> named;  // parameter → (explained, change)
+    for (const auto& p : plans)
+        if (const Candidate* c = best_candidate(p); p.group == group && c && c->fit->explained >= kExplainedEnough)
+            named[p.parameters[c->parameter]].emplace_back(c->fit->explained, c->fit->change);
+    const auto most = std::max_element(named.begin(), named.end(),
+                                       [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); });
+    std::vector<Common> tried;
+    for (const auto& [key, found] : named)
+        if (key == most->first)
+            for (const auto& f : found) tried.push_back({key, f.second});
+        else
+            tried.push_back({key, std::max_element(found.begin(), found.end())->second});
+    return tried;
+}
+
+// Every proposal tried, as a candidate, on every case of the group that has not run it.
+void try_proposals(const DiagnosisInput& in, std::vector<Plan>& plans, const std::string& group,
+                   const std::vector<Common>& tried) {
     for (auto& p : plans) {
-        const auto c = common.find(p.engine);
-        if (c == common.end()) continue;
-        const auto at = std::find(p.parameters.begin(), p.parameters.end(), c->second.parameter);
-        const int i = static_cast<int>(at - p.parameters.begin());
-        // Tried already when a candidate of the parameter came within 1% of the common change.
-        const double change = 1 / c->second.factor - 1;
-        const bool tried = std::any_of(p.candidates.begin(), p.candidates.end(), [&](const Candidate& k) {
-            return k.parameter == i && k.fit && std::abs(k.fit->change - change) <= 0.01 * std::abs(change);
-        });
-        if (at != p.parameters.end() && !tried) p.candidates.push_back({i, change, true, {}, {}});
+        if (p.group != group) continue;
+        for (const auto& t : tried) {
+            const auto at = std::find(p.parameters.begin(), p.parameters.end(), t.parameter);
+            if (at != p.parameters.end() && !candidate_at(p, t.parameter, t.change))
+                p.candidates.push_back({static_cast<int>(at - p.parameters.begin()), t.change, true, {}, {}});
+        }
     }
     run_candidates(in, plans);
     fit_candidates(plans);
 }
 
-// The best explanation of a case: the engine's common one when it explains enough here, else the
-// case's own best.
-const Candidate* best_of(const Plan& p, const std::optional<Common>& common) {
-    const bool shared = common && explained_by(p, common->parameter) >= kExplainedEnough;
-    const Candidate* best = nullptr;
-    for (const auto& c : p.candidates) {
-        if (!c.fit || (shared && p.parameters[c.parameter] != common->parameter)) continue;
-        if (!best || c.fit->explained > best->fit->explained) best = &c;
+// The proposal whose runs reproduce the most of the group's discrepancies, each case's share
+// counted from 0 to 1 (a chaotic case that no change reproduces weighs nothing either way).
+Common confirmed(const std::vector<Plan>& plans, const std::string& group, const std::vector<Common>& tried) {
+    double best = -1;
+    Common chosen = tried.front();
+    for (const auto& t : tried) {
+        double score = 0;
+        for (const auto& p : plans)
+            if (const Candidate* c = p.group == group ? candidate_at(p, t.parameter, t.change) : nullptr)
+                if (const auto run = reproduced(p.rows, p.held, *p.base, *c->run, c->change))
+                    score += std::clamp(run->explained, 0.0, 1.0);
+        if (score > best) best = score, chosen = t;
     }
-    return best;
+    return chosen;
+}
+
+std::map<std::string, Common> common_explanations(const DiagnosisInput& in, std::vector<Plan>& plans) {
+    std::map<std::string, Common> common;
+    std::vector<std::string> groups;
+    for (const auto& p : plans)
+        if (std::find(groups.begin(), groups.end(), p.group) == groups.end()) groups.push_back(p.group);
+    for (const auto& group : groups)
+        if (const auto tried = proposals(plans, group); !tried.empty()) {
+            try_proposals(in, plans, group, tried);
+            common.emplace(group, confirmed(plans, group, tried));
+        }
+    return common;
+}
+
+// The explanation a case gets: the common one when its run here reproduces enough of the
+// discrepancy, else when its chord does, else the case's own best.
+std::optional<std::pair<std::string, Fit>> best_of(const Plan& p, const std::optional<Common>& common) {
+    if (const Candidate* c = common ? candidate_at(p, common->parameter, common->change) : nullptr) {
+        if (const auto run = reproduced(p.rows, p.held, *p.base, *c->run, c->change);
+            run && run->explained >= kExplainedEnough)
+            return std::pair{common->parameter, *run};
+        if (c->fit->explained >= kExplainedEnough) return std::pair{common->parameter, *c->fit};
+    }
+    if (const Candidate* c = best_candidate(p)) return std::pair{p.parameters[c->parameter], *c->fit};
+    return std::nullopt;
 }
 
 }  // namespace
@@ -332,16 +402,12 @@ std::vector<DiagnosisRow> diagnose(const DiagnosisInput& in) {
             plans.push_back(std::move(*p));
     first_estimates(in, plans);
     chords(in, plans);
-    std::map<std::string, Common> common;
+    const std::map<std::string, Common> common = common_explanations(in, plans);
     for (const auto& p : plans)
-        if (const auto c = common_explanation(plans, p.engine)) common.emplace(p.engine, *c);
-    try_common(in, plans, common);
-    for (const auto& p : plans)
-        if (const Candidate* best =
-                best_of(p, common.count(p.engine) ? std::optional(common.at(p.engine)) : std::nullopt)) {
-            p.row->parameter = p.parameters[best->parameter];
-            p.row->factor = factor_of(best->fit->change);
-            p.row->explained = best->fit->explained;
+        if (const auto best = best_of(p, common.count(p.group) ? std::optional(common.at(p.group)) : std::nullopt)) {
+            p.row->parameter = best->first;
+            p.row->factor = p.factor(best->second.change);
+            p.row->explained = best->second.explained;
         }
     return rows;
 }

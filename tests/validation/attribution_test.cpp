@@ -55,6 +55,36 @@ TEST(Attribution, AResponseAcrossTheDiscrepancyExplainsNothing) {
     EXPECT_FALSE(fit(rows, {{"apex_1", 1}}, {{"apex_1", 1}}, 1e-3));  // a metric missing from a run
 }
 
+TEST(Attribution, AChangeThatMovesAHeldRowPastItsToleranceExplainsNothing) {
+    // The failed apex is taken back wholly by η = 0.1; the parameter also moves the passing sag by
+    // 40 per unit relative change, 4 tolerances at η = 0.1 (|0.5 + 4| > 1). A second parameter
+    // that leaves the sag alone explains the apex the same and keeps it.
+    const std::vector<Discrepancy> rows = {{"apex_1", 0, 2, 1}};
+    const std::vector<Discrepancy> held = {{"loaded_sag", 0, 0.5, 1}};
+    const Metrics base = {{"apex_1", 1}, {"loaded_sag", 1}};
+    const Metrics moves_sag = {{"apex_1", 1 - 20 * 1e-3}, {"loaded_sag", 1 + 40 * 1e-3}};
+    const Metrics keeps_sag = {{"apex_1", 1 - 20 * 1e-3}, {"loaded_sag", 1}};
+    const auto breaking = fit(rows, held, base, moves_sag, 1e-3);
+    const auto keeping = fit(rows, held, base, keeps_sag, 1e-3);
+    ASSERT_TRUE(breaking && keeping);
+    EXPECT_EQ(breaking->breaks, 1);
+    EXPECT_EQ(breaking->explained, 0);
+    EXPECT_NEAR(breaking->share, 1, 1e-9);
+    EXPECT_EQ(keeping->breaks, 0);
+    EXPECT_NEAR(keeping->explained, 1, 1e-9);
+    EXPECT_TRUE(better(*keeping, *breaking));
+}
+
+TEST(Attribution, ARunReproducesWhatItTakesBackAtItsOwnChange) {
+    // d = 2; the run at change 0.1 moves the row by −1.5 (of the −2 that would take it back): the
+    // residual 0.5 leaves 1 − 0.5²/2² = 0.9375 of the discrepancy explained.
+    const std::vector<Discrepancy> rows = {{"apex_1", 0, 2, 1}};
+    const auto r = reproduced(rows, {}, {{"apex_1", 1}}, {{"apex_1", 1 - 1.5}}, 0.1);
+    ASSERT_TRUE(r);
+    EXPECT_NEAR(r->explained, 1 - 0.25 / 4, 1e-12);
+    EXPECT_EQ(r->change, 0.1);
+}
+
 TEST(Attribution, SmoothRowsAreTheStaticsWhenThereAreAny) {
     const std::vector<Discrepancy> rows = {{"apex_1", 0, 1, 1}, {"rest_sag", 0, 1, 1}, {"contact_duration_1", 0, 1, 1}};
     ASSERT_EQ(smooth_rows(rows).size(), 1u);

@@ -60,6 +60,16 @@ TEST(Consensus, TwoEnginesAgainstEachOtherHaveNoConsensusUnlessOneWasPlanted) {
     EXPECT_EQ(find_consensus(pointers(checks), {"bullet"}).suspect, Names({"bullet"}));
 }
 
+TEST(Consensus, SourcesNoCheckSetsApartOutweighTheOneEachFailedAgainst) {
+    // exact fails the model on the sag, bullet on the bounce; exact and bullet share no metric, so
+    // agreement cannot join them, but nothing sets them apart either.
+    const std::vector<CheckResult> checks = {judged("bullet", "model", 5.0, 5.05, 1e-9),
+                                             judged("exact", "model", 0.1, 0.101, 1e-6, "rest_sag")};
+    const Consensus c = find_consensus(pointers(checks), {});
+    EXPECT_EQ(c.suspect, Names({"model"}));
+    EXPECT_EQ(c.agrees, Names({"bullet", "exact"}));
+}
+
 TEST(Consensus, AStudyAddsNoWeight) {
     // model and bullet_native against bullet: bullet_native's vote does not make {model, bullet_native}
     // outweigh bullet, so without a planted engine there is no consensus.
@@ -70,12 +80,25 @@ TEST(Consensus, AStudyAddsNoWeight) {
 
 TEST(Consensus, ThroughAThirdSourceFartherThanBothTolerancesIsADisagreement) {
     // bullet 0.05 from the truth (tolerance 0.01) and mujoco on it: 0.05 > 0.01 + 0.01 apart.
+    // exact agrees with mujoco on the statics alone, so it is no witness of the apex.
     const std::vector<CheckResult> checks = {judged("converged", "bullet", 5.0, 5.05, 0.01),
                                              judged("converged", "mujoco", 5.0, 5.0, 0.01),
                                              judged("exact", "mujoco", 0.1, 0.1, 1e-6, "rest_sag")};
     const Consensus c = find_consensus(pointers(checks), {});
     EXPECT_EQ(c.suspect, Names({"bullet"}));
-    EXPECT_EQ(c.agrees, Names({"converged", "mujoco", "exact"}));
+    EXPECT_EQ(c.agrees, Names({"converged", "mujoco"}));
+}
+
+TEST(Consensus, ASourceThatAgreesOnOtherMetricsIsNoWitness) {
+    // The model 1% off bullet on its bounce; exact agrees with the model on the statics, which the
+    // defect did not move. Without exact's vote it is one engine against another: no consensus,
+    // unless the model was planted.
+    const std::vector<CheckResult> checks = {judged("bullet", "model", 5.0, 5.05, 1e-9),
+                                             judged("exact", "model", 0.1, 0.1, 1e-6, "rest_sag")};
+    EXPECT_TRUE(find_consensus(pointers(checks), {}).suspect.empty());
+    const Consensus planted = find_consensus(pointers(checks), {"model"});
+    EXPECT_EQ(planted.suspect, Names({"model"}));
+    EXPECT_EQ(planted.agrees, Names({"bullet"}));
 }
 
 TEST(Consensus, AFailedStatedFigureSuspectsItsCandidate) {

@@ -10,10 +10,11 @@ namespace {
 
 const std::filesystem::path kCases = std::filesystem::path(TRAMP_SOURCE_DIR) / "cases";
 
-Verdict validate(const std::string& name, const std::vector<std::string>& overrides) {
+Verdict validate(const std::string& name, const std::vector<std::string>& overrides,
+                 std::vector<std::string> cases = {"seed_loaded"}) {
     ValidationOptions o;
     o.cases_dir = kCases;
-    o.case_names = {"seed_loaded"};
+    o.case_names = std::move(cases);
     o.overrides = overrides;
     o.jobs = 2;
     o.out = std::filesystem::temp_directory_path() / ("tramp_diagnosis_" + name);
@@ -41,6 +42,23 @@ TEST(Diagnosis, StifferModelLinksArePutDownToTheStiffness) {
     EXPECT_EQ(
         load_diagnosis(std::filesystem::temp_directory_path() / "tramp_diagnosis_stiffness" / "diagnosis.csv").size(),
         1u);
+}
+
+// Weaker dashpots change only the bounce. A ball 0.1% lighter takes seed_loaded's bounce back
+// just as well, but moves the loaded sag that exact still agrees with by 1e3 of its tolerances:
+// the held checks rule it out. A higher drop is a twin of the weaker dashpots in one bounce; the
+// 61 × 61 net's bounces at dt 2e-4 tell them apart, and its damping, tried on seed_loaded,
+// explains it too.
+TEST(Diagnosis, WeakerDashpotsAreNotALighterBall) {
+    const Verdict v = validate("damping", {"model:damping*=0.9"}, {"seed_loaded", "big_drop"});
+    ASSERT_EQ(v.diagnosis.size(), 2u);
+    for (const DiagnosisRow& row : v.diagnosis) {
+        EXPECT_EQ(row.suspect, std::vector<std::string>{"model"}) << row.case_name;
+        EXPECT_EQ(row.parameter, "damping") << row.case_name;
+        ASSERT_TRUE(row.factor) << row.case_name;
+        EXPECT_NEAR(*row.factor, 0.9, 0.01) << row.case_name;  // within 10% of the planted change of 0.1
+        EXPECT_GE(row.explained.value_or(0), kExplainedEnough) << row.case_name;
+    }
 }
 
 TEST(Diagnosis, AHeavierBallInBulletIsBulletsAlone) {
