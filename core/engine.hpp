@@ -1,8 +1,11 @@
-// What the suite sees of any dynamic engine (the hand-written model, Bullet): a case's scene
-// stepped by a fixed dt, yielding States. Every metric is computed from those States by the
-// suite, so all engines are judged by one definition.
+// What the suite sees of any dynamic engine (the hand-written model, Bullet, MuJoCo): a case's
+// scene stepped by a fixed dt, yielding States. Every metric is computed from those States by the
+// suite, so all engines are judged by one definition. Each engine states its traits (what it is,
+// the integrators it offers, what it refuses, whether it locates contact changes) as its row of
+// core/engine_names.hpp's table, so a decision taken before it is built reads the same row.
 #pragma once
 
+#include "core/engine_names.hpp"
 #include "core/observables.hpp"
 #include "core/scene.hpp"
 #include "core/state.hpp"
@@ -15,7 +18,8 @@ namespace tramp {
 class Engine {
 public:
     virtual ~Engine() = default;
-    virtual std::string name() const = 0;
+    virtual const EngineTraits& traits() const = 0;
+    std::string name() const { return std::string(traits().name); }
     // Advances the state by one time step.
     virtual void step() = 0;
     virtual const State& state() const = 0;

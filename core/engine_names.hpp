@@ -1,35 +1,140 @@
 // The engines, by the names the case tables, the command line and the output folders use
-// (docs/engines.md). The one list: its order is the order reports show engines in.
+// (docs/engines.md), each with its traits: what it is (dynamic or static), the integrators it
+// offers and their orders, what it refuses before it is built and why, whether it locates contact
+// changes inside a step. The one list: its order is the order reports show engines in. A name is
+// parsed into an EngineId (or, for a check's sides, a SourceId) by the lookups below, the one place
+// a name is compared as text; a decision that must be taken before an engine is built (a job plan,
+// a memory estimate, a derived tolerance's order) reads this table through the id.
 #pragma once
+
+#include "core/integrator_names.hpp"
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
 namespace tramp {
 
-struct EngineName {
+enum class EngineId { model, bullet, bullet_native, mujoco, exact };
+
+// One scheme an engine offers for a case's `integrator` column (core/integrator_names.hpp).
+struct IntegratorTraits {
     std::string_view name;
-    bool dynamic;  // steps a scene in time (every engine but `exact`, which solves statics)
+    int order;  // global order of accuracy in dt (docs/integrators.md)
+    bool locates_contact_changes;  // finds the instant inside a step at which contact begins or ends
+    // The scheme it runs between contact changes at a substep of its own choosing, when it substeps
+    // (a derived tolerance halves that substep with this scheme); empty when it does not.
+    std::string_view substep_scheme;
 };
 
-inline constexpr std::array<EngineName, 5> kEngines = {{
-    {"model", true},  // the hand-written net (model/)
-    {"bullet", true},  // Bullet with the penalty ball (reference/)
-    {"bullet_native", true},  // Bullet's own constraint contact, a contact-law study (reference/)
-    {"mujoco", true},  // MuJoCo 2.2.2 (mujoco/)
-    {"exact", false},  // static equilibria by Newton (exact/)
+// The model's schemes, in core/integrator_names.hpp's order (model/integrator.cpp makes them).
+inline constexpr std::array<IntegratorTraits, 6> kModelIntegrators = {{
+    {"symplectic_euler", 1, false, ""},
+    {"velocity_verlet", 2, false, ""},
+    {"rk4", 4, false, ""},
+    {"implicit_euler", 1, false, ""},
+    {"contact_substep", 2, false, "velocity_verlet"},  // velocity Verlet at a substep near contact
+    {"contact_events", 5, true, ""},  // Dormand–Prince 5 stopped at each contact change
 }};
+
+// MuJoCo 2.2.2's counterparts: its Euler (semi-implicit, first order) and its RK4.
+inline constexpr std::array<IntegratorTraits, 2> kMujocoIntegrators = {{
+    {"symplectic_euler", 1, false, ""},
+    {"rk4", 4, false, ""},
+}};
+
+struct EngineTraits {
+    EngineId id;
+    std::string_view name;
+    bool dynamic;  // steps a scene in time (every engine but `exact`, which solves statics)
+    // The schemes a case may name; empty when the engine ignores the case's integrator and runs
+    // its own step, of order `own_order` (0 for a static engine).
+    std::span<const IntegratorTraits> integrators;
+    int own_order;
+    // Refuses a dt above its own stability estimate (model/stability.hpp) before any stage runs:
+    // an explicit scheme there blows up, and the run would measure the blow-up, not the physics.
+    bool refuses_unstable_dt;
+    // What else it refuses before it is built, and why; empty for nothing else (every engine
+    // refuses a scene whose memory estimate exceeds what the process may have:
+    // runs/memory_estimate.hpp).
+    std::string_view refuses;
+
+    // The integrator `name` among those it offers, or null.
+    constexpr const IntegratorTraits* integrator(std::string_view scheme) const {
+        for (const IntegratorTraits& i : integrators)
+            if (i.name == scheme) return &i;
+        return nullptr;
+    }
+    // The order of its step with `scheme`: the scheme's own when it offers it, else its own step's.
+    constexpr int order(std::string_view scheme) const {
+        const IntegratorTraits* i = integrator(scheme);
+        return i ? i->order : own_order;
+    }
+    constexpr bool locates_contact_changes() const {
+        return std::any_of(integrators.begin(), integrators.end(),
+                           [](const IntegratorTraits& i) { return i.locates_contact_changes; });
+    }
+};
+
+inline constexpr std::array<EngineTraits, 5> kEngines = {{
+    // the hand-written net (model/)
+    {EngineId::model, "model", true, kModelIntegrators, 1, true, ""},
+    // Bullet with the penalty ball (reference/): its deformable solver's first-order step
+    {EngineId::bullet, "bullet", true, {}, 1, false, ""},
+    // Bullet's own constraint contact, a contact-law study (reference/)
+    {EngineId::bullet_native, "bullet_native", true, {}, 1, false, ""},
+    // MuJoCo 2.2.2 (mujoco/)
+    {EngineId::mujoco, "mujoco", true, kMujocoIntegrators, 1, false,
+     "a scene beyond MuJoCo 2.2.2's size limits (it would not compile the model), an integrator it "
+     "has no counterpart for"},
+    // static equilibria by Newton (exact/)
+    {EngineId::exact, "exact", false, {}, 0, false, ""},
+}};
+
+constexpr bool ids_follow_the_list() {
+    for (std::size_t i = 0; i < kEngines.size(); ++i)
+        if (static_cast<std::size_t>(kEngines[i].id) != i) return false;
+    for (std::size_t i = 0; i < kModelIntegrators.size(); ++i)
+        if (kModelIntegrators[i].name != kIntegratorNames[i]) return false;
+    return kModelIntegrators.size() == kIntegratorNames.size();
+}
+static_assert(ids_follow_the_list(), "kEngines in EngineId's order; the model offers kIntegratorNames in order");
+
+constexpr const EngineTraits& engine_traits(EngineId id) { return kEngines[static_cast<std::size_t>(id)]; }
+
+// The engine named `name`, or nothing for a name that is not an engine.
+constexpr std::optional<EngineId> engine_id(std::string_view name) {
+    for (const EngineTraits& e : kEngines)
+        if (e.name == name) return e.id;
+    return std::nullopt;
+}
+
+// The traits of the engine named `name`, or null for a name that is not an engine.
+constexpr const EngineTraits* find_engine(std::string_view name) {
+    const auto id = engine_id(name);
+    return id ? &engine_traits(*id) : nullptr;
+}
 
 // Position in kEngines, or kEngines.size() for a name that is not an engine.
 constexpr std::size_t engine_rank(std::string_view name) {
-    for (std::size_t i = 0; i < kEngines.size(); ++i)
-        if (kEngines[i].name == name) return i;
-    return kEngines.size();
+    const auto id = engine_id(name);
+    return id ? static_cast<std::size_t>(*id) : kEngines.size();
 }
 
-constexpr bool is_engine(std::string_view name) { return engine_rank(name) < kEngines.size(); }
+constexpr bool is_engine(std::string_view name) { return engine_id(name).has_value(); }
+
+// Whether `names` (a case's engines column, a flag's list) holds engine `id`.
+template <class Names>
+bool lists_engine(const Names& names, EngineId id) {
+    return std::any_of(names.begin(), names.end(), [id](const auto& n) { return engine_id(n) == id; });
+}
+
+// The sources a check may read: the engines, then the two reference words, the converged truth
+// (`converged`) and the blessed baseline (`baseline`). A stated figure is a number, no source.
+enum class SourceId { model, bullet, bullet_native, mujoco, exact, converged, baseline };
 
 // Where the numbers of every source a check reads come from (docs/engines.md#lineage): the
 // engines, the converged truth and the baseline. Sources of one `code` move together under a defect
@@ -42,16 +147,18 @@ struct Lineage {
     std::string_view code;
     bool study;
     std::string_view probe;
+    SourceId id;
 };
 
 inline constexpr std::array<Lineage, 7> kLineages = {{
-    {"model", "the model's force code (model/)", false, "model"},
-    {"converged", "the model's force code (model/)", false, "model"},
-    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "bullet"},
-    {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native"},
-    {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco"},
-    {"exact", "the Newton solve of exact/", false, "exact"},
-    {"baseline", "the model at the commit that blessed baseline.csv", false, ""},
+    {"model", "the model's force code (model/)", false, "model", SourceId::model},
+    {"converged", "the model's force code (model/)", false, "model", SourceId::converged},
+    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "bullet", SourceId::bullet},
+    {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native",
+     SourceId::bullet_native},
+    {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco", SourceId::mujoco},
+    {"exact", "the Newton solve of exact/", false, "exact", SourceId::exact},
+    {"baseline", "the model at the commit that blessed baseline.csv", false, "", SourceId::baseline},
 }};
 
 // The lineage of a source, or null for one that is not a source (a stated figure).
@@ -61,10 +168,22 @@ constexpr const Lineage* lineage_of(std::string_view source) {
     return nullptr;
 }
 
+// The source named `name`, or nothing for a stated figure or a word that is no source.
+constexpr std::optional<SourceId> source_id(std::string_view name) {
+    const Lineage* l = lineage_of(name);
+    return l ? std::optional(l->id) : std::nullopt;
+}
+
+// `converged` or `baseline`: a source that is no engine's run of the case.
+constexpr bool is_reference_word(std::string_view name) {
+    const auto id = source_id(name);
+    return id == SourceId::converged || id == SourceId::baseline;
+}
+
 // "model, bullet, bullet_native, mujoco, exact", for messages.
 inline std::string engine_list() {
     std::string list;
-    for (const EngineName& e : kEngines) (list += list.empty() ? "" : ", ") += e.name;
+    for (const EngineTraits& e : kEngines) (list += list.empty() ? "" : ", ") += e.name;
     return list;
 }
 

@@ -29,7 +29,7 @@ public:
     // invalid_argument) for a dt above the estimate of a run of run.duration seconds.
     ModelEngine(const Scene& scene, const RunSettings& run);
 
-    std::string name() const override { return "model"; }
+    const EngineTraits& traits() const override { return engine_traits(EngineId::model); }
     void step() override;
     const State& state() const override { return state_; }
     const Scene& scene() const override { return model_.scene(); }

@@ -26,7 +26,7 @@ class MujocoEngine final : public Engine {
 public:
     MujocoEngine(const Scene& scene, const RunSettings& run, const MujocoSettings& settings);
 
-    std::string name() const override { return "mujoco"; }
+    const EngineTraits& traits() const override { return engine_traits(EngineId::mujoco); }
     void step() override;
     const State& state() const override { return state_; }
     const Scene& scene() const override { return scene_; }

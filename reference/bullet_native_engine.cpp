@@ -54,7 +54,7 @@ public:
         copy_state();  // t = 0 as Bullet holds it, so a layout error shows before the first step
     }
 
-    std::string name() const override { return "bullet_native"; }
+    const EngineTraits& traits() const override { return engine_traits(EngineId::bullet_native); }
     const State& state() const override { return state_; }
     const Scene& scene() const override { return scene_; }
     double dt() const override { return run_.dt; }

@@ -44,7 +44,7 @@ public:
         copy_state();  // t = 0 as Bullet holds it, so a layout error shows before the first step
     }
 
-    std::string name() const override { return "bullet"; }
+    const EngineTraits& traits() const override { return engine_traits(EngineId::bullet); }
     const State& state() const override { return state_; }
     const Scene& scene() const override { return scene_; }
     double dt() const override { return run_.dt; }

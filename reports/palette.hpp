@@ -2,6 +2,8 @@
 // distinct under the common colour-vision deficiencies. Engines keep one colour everywhere.
 #pragma once
 
+#include "core/engine_names.hpp"
+
 #include <string>
 
 namespace tramp::reports::palette {
@@ -27,15 +29,27 @@ inline const char* series(int i) {
 }
 
 // model blue, bullet vermillion, bullet_native orange (Bullet's other contact law, next to
-// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green; anything else
-// reddish purple.
+// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green, baseline grey;
+// anything else (the converged truth, a name that is no source) reddish purple.
 inline std::string engine(const std::string& name) {
-    if (name == "model") return blue;
-    if (name == "bullet") return vermillion;
-    if (name == "bullet_native") return orange;
-    if (name == "mujoco") return sky_blue;
-    if (name == "exact") return bluish_green;
-    if (name == "baseline") return grey;
+    const auto source = source_id(name);
+    if (!source) return reddish_purple;
+    switch (*source) {
+        case SourceId::model:
+            return blue;
+        case SourceId::bullet:
+            return vermillion;
+        case SourceId::bullet_native:
+            return orange;
+        case SourceId::mujoco:
+            return sky_blue;
+        case SourceId::exact:
+            return bluish_green;
+        case SourceId::baseline:
+            return grey;
+        case SourceId::converged:
+            break;
+    }
     return reddish_purple;
 }
 

@@ -3,6 +3,7 @@
 // their part empty; a required file that is absent or malformed is an InputError naming it.
 #pragma once
 
+#include "core/engine_names.hpp"
 #include "core/scene.hpp"
 #include "tables/detectability_table.hpp"
 #include "tables/bench_tables.hpp"
@@ -40,7 +41,7 @@ struct CheckOutcome {
     std::string status_text() const { return std::string(status_name(status)); }
     std::string kind_text() const { return std::string(kind_name(kind)); }
     // A check against baseline guards regressions; every other one validates (validation/horizon.hpp).
-    bool regression() const { return reference == "baseline"; }
+    bool regression() const { return source_id(reference) == SourceId::baseline; }
     // "seed_drop/rest_sag/exact/model", as the suite names a check.
     std::string id() const;
     // difference / tolerance: how far into its budget the check went (> 1 fails). None when the

@@ -138,8 +138,13 @@ std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::strin
 TruthTable truth_table(const RunData& data, const std::string& case_name) {
     TruthTable t;
     t.horizon = horizon_of(data, case_name);
+    // The dynamic engines beside the truth: not the truth itself, not a static solve.
+    auto beside_truth = [](const std::string& engine) {
+        const EngineTraits* e = find_engine(engine);
+        return source_id(engine) != SourceId::converged && (!e || e->dynamic);
+    };
     for (const auto& m : data.metrics)
-        if (m.case_name == case_name && m.engine != "converged" && m.engine != "exact" &&
+        if (m.case_name == case_name && beside_truth(m.engine) &&
             std::find(t.engines.begin(), t.engines.end(), m.engine) == t.engines.end())
             t.engines.push_back(m.engine);
     std::sort(t.engines.begin(), t.engines.end(), [](const std::string& a, const std::string& b) {
@@ -207,7 +212,7 @@ std::vector<HardCaseRow> hard_case_rows(const RunData& data) {
         const auto checks = checks_of(data, c.name);
         int passed = 0;
         for (const CheckOutcome* k : checks) {
-            if (k->candidate != "model") continue;
+            if (engine_id(k->candidate) != EngineId::model) continue;
             row.expected += (row.expected.empty() ? "" : "; ") + expectation(*k);
         }
         for (const CheckOutcome* k : checks) passed += k->passed();

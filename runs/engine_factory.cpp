@@ -31,7 +31,7 @@ bool mujoco_available() {
 
 std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator) {
 #ifdef TRAMP_WITH_MUJOCO
-    if (engine == "mujoco") {
+    if (engine_id(engine) == EngineId::mujoco) {
         if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
         if (std::string why = integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator); !why.empty())
             return why;
@@ -40,20 +40,40 @@ std::string engine_refusal(const std::string& engine, const Scene& scene, const 
     return memory_refusal(engine, scene, integrator, available_memory());
 }
 
+#if !defined(TRAMP_WITH_BULLET) || !defined(TRAMP_WITH_MUJOCO)
+namespace {
+
+[[noreturn]] void not_built(const std::string& engine, const char* option) {
+    throw std::invalid_argument("engine '" + engine + "' is not built (" + option + "=OFF)");
+}
+
+}  // namespace
+#endif
+
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
-    if (engine == "model") return std::make_unique<ModelEngine>(scene, run);
+    switch (engine_id(engine).value_or(EngineId::exact)) {
+        case EngineId::model:
+            return std::make_unique<ModelEngine>(scene, run);
 #ifdef TRAMP_WITH_BULLET
-    if (engine == "bullet") return make_bullet_engine(scene, run);  // the penalty ball
-    if (engine == "bullet_native") return make_bullet_native_engine(scene, run);  // Bullet's contact
+        case EngineId::bullet:
+            return make_bullet_engine(scene, run);  // the penalty ball
+        case EngineId::bullet_native:
+            return make_bullet_native_engine(scene, run);  // Bullet's contact
 #else
-    if (engine == "bullet" || engine == "bullet_native")
-        throw std::invalid_argument("engine '" + engine + "' is not built (TRAMP_WITH_BULLET=OFF)");
+        case EngineId::bullet:
+        case EngineId::bullet_native:
+            not_built(engine, "TRAMP_WITH_BULLET");
 #endif
 #ifdef TRAMP_WITH_MUJOCO
-    if (engine == "mujoco") return make_mujoco_engine(scene, run);
+        case EngineId::mujoco:
+            return make_mujoco_engine(scene, run);
 #else
-    if (engine == "mujoco") throw std::invalid_argument("engine 'mujoco' is not built (TRAMP_WITH_MUJOCO=OFF)");
+        case EngineId::mujoco:
+            not_built(engine, "TRAMP_WITH_MUJOCO");
 #endif
+        case EngineId::exact:  // static: no engine to step, like a name that is no engine
+            break;
+    }
     throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
 }
 

@@ -1,5 +1,6 @@
 // Builds a dynamic engine by name: `model` (model/), `bullet` (reference/: Bullet with the
-// penalty ball) or `bullet_native` (reference/: Bullet's own contact, a contact-law study).
+// penalty ball), `bullet_native` (reference/: Bullet's own contact, a contact-law study) or
+// `mujoco` (mujoco/). The name is parsed once into its EngineId (core/engine_names.hpp).
 #pragma once
 
 #include "core/engine.hpp"

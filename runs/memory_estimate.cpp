@@ -1,6 +1,7 @@
 #include "runs/memory_estimate.hpp"
 
 #include "core/byte_size.hpp"
+#include "core/engine_names.hpp"
 #ifdef TRAMP_WITH_MUJOCO
 #include "mujoco/mujoco_engine.hpp"
 #endif
@@ -48,17 +49,28 @@ double scene_nodes(const Scene& scene) { return static_cast<double>(scene.total_
 
 double engine_memory_bytes(const std::string& engine, const Scene& scene, const std::string& integrator) {
     const double nodes = scene_nodes(scene);
-    if (engine == "model") return kBaseBytes + model_bytes_per_node(integrator) * nodes;
-    if (engine == "bullet" || engine == "bullet_native") return kBaseBytes + kBulletBytesPerNode * nodes;
-    if (engine == "exact") return kBaseBytes + kExactBytesPerNodeBit * nodes * std::log2(std::max(2.0, nodes));
+    const auto id = engine_id(engine);
+    if (!id) return kBaseBytes;
+    switch (*id) {
+        case EngineId::model:
+            return kBaseBytes + model_bytes_per_node(integrator) * nodes;
+        case EngineId::bullet:
+        case EngineId::bullet_native:
+            return kBaseBytes + kBulletBytesPerNode * nodes;
+        case EngineId::exact:
+            return kBaseBytes + kExactBytesPerNodeBit * nodes * std::log2(std::max(2.0, nodes));
+        case EngineId::mujoco:
 #ifdef TRAMP_WITH_MUJOCO
-    if (engine == "mujoco") {
-        // mjData's buffer and stack as mj_makeData allocates them, and 10% for mjModel and the
-        // compiler (the address-space peak was 3% to 9% above the two on 31 × 31 to 61 × 61 nets).
-        const MujocoSizes s = mujoco_sizes(scene);
-        return kBaseBytes + 1.1 * (static_cast<double>(s.data_buffer_bytes) + 8.0 * static_cast<double>(s.nstack));
-    }
+        {
+            // mjData's buffer and stack as mj_makeData allocates them, and 10% for mjModel and the
+            // compiler (the address-space peak was 3% to 9% above the two on 31 × 31 to 61 × 61 nets).
+            const MujocoSizes s = mujoco_sizes(scene);
+            return kBaseBytes + 1.1 * (static_cast<double>(s.data_buffer_bytes) + 8.0 * static_cast<double>(s.nstack));
+        }
+#else
+            break;
 #endif
+    }
     return kBaseBytes;
 }
 

@@ -1,6 +1,7 @@
 #include "runs/output_budget.hpp"
 
 #include "core/byte_size.hpp"
+#include "core/engine_names.hpp"
 #include "runs/ball_csv.hpp"
 #include "tables/case_table.hpp"
 
@@ -24,7 +25,8 @@ std::uintmax_t OutputBytes::total() const { return saturated_sum(saturated_sum(t
 OutputBytes estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_stride) {
     double trajectory = 0, snapshots = 0, frames = 0;
     for (const RunJob& job : jobs) {
-        if (job.engine == "exact" || !job.stages.dynamic) continue;
+        const EngineTraits* engine = find_engine(job.engine);
+        if ((engine && !engine->dynamic) || !job.stages.dynamic) continue;  // a static solve writes no trajectory
         const CaseSpec& c = *job.spec;
         const double steps = std::ceil(c.run.duration / c.run.dt);
         const double nodes = c.scene.total_nodes();

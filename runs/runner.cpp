@@ -247,7 +247,8 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
     const CaseSpec c = as_written.as_run_by(engine);
     if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
-    if (engine != "model") return;
+    const EngineTraits* traits = find_engine(engine);
+    if (!traits || !traits->refuses_unstable_dt) return;
     const auto integrator = make_integrator(c.run.integrator);
     try {
         require_stable_dt(c.scene, c.run.dt, c.run.duration, *integrator);
@@ -261,7 +262,8 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
     const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
     EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
     if (!result.unsupported.empty()) return result;
-    if (engine == "exact") {
+    const EngineTraits* traits = find_engine(engine);
+    if (traits && !traits->dynamic) {
         try {
             static_metrics_exact(c, stages, result);
         } catch (const std::exception& e) {
@@ -270,7 +272,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
         return result;
     }
     // The model refuses a dt above its estimate before any stage runs: the job's one result.
-    if (engine == "model") {
+    if (traits && traits->refuses_unstable_dt) {
         try {
             require_stable_dt(c.scene, c.run.dt, c.run.duration, *make_integrator(c.run.integrator));
         } catch (const StabilityRefusal& e) {

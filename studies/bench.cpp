@@ -55,7 +55,7 @@ namespace {
 
 // One timed run of `row.steps` steps; the row keeps the fastest.
 void measure_once(BenchRow& row, const BenchOptions& o) {
-    if (row.engine == "model") return measure_model_once(row, o);
+    if (engine_id(row.engine) == EngineId::model) return measure_model_once(row, o);
     RunSettings run;
     run.dt = o.dt;
     run.integrator = row.integrator;
@@ -76,7 +76,7 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
     for (int n : o.sizes) {
         std::vector<BenchRow> size_rows;
         auto add = [&](const std::string& engine, const std::string& integrator, int threads, int contact) {
-            const double work = engine == "model" ? o.model_node_steps : o.reference_node_steps;
+            const double work = engine_id(engine) == EngineId::model ? o.model_node_steps : o.reference_node_steps;
             size_rows.push_back({engine, integrator, n, threads, contact, bench_steps(work, n), INFINITY});
         };
         for (int contact : {0, 1}) {

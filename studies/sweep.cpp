@@ -101,10 +101,12 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
         z_scale += z * z;
     }
     z_scale = std::sqrt(z_scale / static_cast<double>(std::max<std::size_t>(in_window, 1)));
+    const EngineTraits* traits = find_engine(engine);
     for (const auto& integrator : integrators) {
         for (double factor : factors) {
             const double dt = c.run.dt * factor;
-            if (engine == "model" && dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration))
+            if (traits && traits->refuses_unstable_dt &&
+                dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration))
                 continue;  // refused
             Run best;
             best.cpu_seconds = best.observe_seconds = INFINITY;
@@ -154,7 +156,7 @@ std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, co
     // no engine a case does not already take.
     const bool named =
         std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
-    const bool listed = std::find(c.engines.begin(), c.engines.end(), "mujoco") != c.engines.end();
+    const bool listed = lists_engine(c.engines, EngineId::mujoco);
     if (named && listed && mujoco_available())
         sweep_engine(c, "mujoco", options.mujoco_integrators, options.mujoco_dt_factors, options, ref, points);
     return points;

@@ -281,7 +281,7 @@ std::vector<std::string> physical_parameters() {
 
 std::vector<std::string> known_engines() {
     std::vector<std::string> names;
-    for (const EngineName& e : kEngines) names.emplace_back(e.name);
+    for (const EngineTraits& e : kEngines) names.emplace_back(e.name);
     return names;
 }
 

@@ -2,6 +2,7 @@
 // guard model changes; and OUT/checks.csv, the judged checks (docs/cli.md).
 #pragma once
 
+#include "core/engine_names.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
 
@@ -27,6 +28,10 @@ struct CheckSpec {
     std::optional<double> stated;  // the figure, when `reference` is one
     // "seed_drop/rest_sag/exact/model": unique per row, usable as a test name.
     std::string id() const;
+    // The source `reference` names (nothing for a stated figure) and the engine judged, parsed
+    // into their types (core/engine_names.hpp).
+    std::optional<SourceId> reference_source() const { return source_id(reference); }
+    std::optional<EngineId> candidate_engine() const { return engine_id(candidate); }
 };
 
 // Whether a `reference` cell is meant as a stated figure: it begins as a number does (a digit, a

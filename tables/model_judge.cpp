@@ -1,5 +1,6 @@
 #include "tables/model_judge.hpp"
 
+#include "core/engine_names.hpp"
 #include "tables/check_table.hpp"
 
 #include <algorithm>
@@ -9,17 +10,20 @@ namespace tramp {
 namespace {
 
 std::optional<std::string_view> engine_judge(std::string_view engine) {
-    const auto it = std::find(kModelJudges.begin(), kModelJudges.end(), engine);
-    if (it == kModelJudges.end() || *it == kStatedJudge) return std::nullopt;
+    const auto id = engine_id(engine);
+    if (!id) return std::nullopt;
+    const auto it = std::find_if(kModelJudges.begin(), kModelJudges.end(),
+                                 [id](std::string_view judge) { return engine_id(judge) == id; });
+    if (it == kModelJudges.end()) return std::nullopt;
     return *it;
 }
 
 }  // namespace
 
 std::optional<std::string_view> model_judge(std::string_view reference, std::string_view candidate) {
-    if (candidate == "model")
+    if (engine_id(candidate) == EngineId::model)
         return is_stated_figure(reference) ? std::optional(kStatedJudge) : engine_judge(reference);
-    if (reference == "model") return engine_judge(candidate);
+    if (engine_id(reference) == EngineId::model) return engine_judge(candidate);
     return std::nullopt;
 }
 

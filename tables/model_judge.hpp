@@ -14,7 +14,7 @@ namespace tramp {
 
 // A stated figure as a judge.
 inline constexpr std::string_view kStatedJudge = "stated";
-// The judges, in the order the report's coverage matrix shows them.
+// The judges, in the order the report's coverage matrix shows them: the engines, then a stated figure.
 inline constexpr std::array<std::string_view, 4> kModelJudges = {"exact", "bullet", "mujoco", kStatedJudge};
 
 // The judge of a check whose one side is `model` and whose other side is independent of it

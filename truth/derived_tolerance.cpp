@@ -2,7 +2,6 @@
 
 #include "core/observables.hpp"
 #include "model/contact_substep.hpp"
-#include "model/integrator.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
 #include "runs/runner.hpp"
@@ -14,14 +13,6 @@
 namespace tramp {
 
 namespace {
-
-// The order of an engine's scheme: the model's integrators state theirs (model/); Bullet's
-// deformable solver and MuJoCo's Euler are first order, MuJoCo's RK4 fourth (docs/engines.md).
-int scheme_order(const std::string& engine, const std::string& integrator) {
-    if (engine == "model") return make_integrator(integrator)->order();
-    if (engine == "mujoco" && integrator == "rk4") return 4;
-    return 1;
-}
 
 double round_up(double v) {
     if (!(v > 0)) return 0;
@@ -124,11 +115,16 @@ DerivedTolerance derive_one(const CaseSpec& c, const TruthMetric& m, const Ladde
 EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine, const CaseTruth& truth) {
     EngineTolerances result;
     result.engine = engine;
+    // The order of the engine's scheme, and the scheme and step the ladder halves, from its traits
+    // (core/engine_names.hpp): a scheme that substeps is halved at its substep with the scheme it
+    // runs there.
+    const EngineTraits* traits = find_engine(engine);
     std::string scheme = c.run.integrator;
     Ladder ladder;
     ladder.step = c.run.dt;
-    if (engine == "model" && scheme == "contact_substep") {
-        scheme = "velocity_verlet";
+    const IntegratorTraits* offered = traits ? traits->integrator(scheme) : nullptr;
+    if (offered && !offered->substep_scheme.empty()) {
+        scheme = offered->substep_scheme;
         ladder.step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
     }
     try {
@@ -141,7 +137,7 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         result.refused = e.what();
         return result;
     }
-    ladder.order = scheme_order(engine, scheme);
+    ladder.order = traits ? traits->order(scheme) : 1;
     for (const TruthMetric& m : truth.metrics)
         if (m.predictable) result.rows.push_back(derive_one(c, m, ladder));
     return result;

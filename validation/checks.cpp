@@ -23,8 +23,7 @@ void bless(Baseline& baseline, const std::vector<EngineResult>& results) {
 
 std::vector<std::string> engines_of(const CheckSpec& check) {
     std::vector<std::string> engines;
-    if (check.reference != "baseline" && check.reference != "converged" && !check.stated)
-        engines.push_back(check.reference);
+    if (!is_reference_word(check.reference) && !check.stated) engines.push_back(check.reference);
     if (std::find(engines.begin(), engines.end(), check.candidate) == engines.end()) engines.push_back(check.candidate);
     return engines;
 }
@@ -109,7 +108,7 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
     };
     if (check.stated) {
         r.reference_value = check.stated;
-    } else if (check.reference == "baseline") {
+    } else if (check.reference_source() == SourceId::baseline) {
         const auto it = baseline.find({check.case_name, check.candidate, check.metric});
         if (it != baseline.end())
             r.reference_value = it->second;

@@ -33,8 +33,8 @@ bool judged(CheckStatus status) { return status != CheckStatus::skipped && statu
 
 // The side of a check that is not the model, or both sides when neither is.
 std::string counterpart(const CheckSpec& s) {
-    if (s.candidate == "model") return s.reference;
-    if (s.reference == "model") return s.candidate;
+    if (s.candidate_engine() == EngineId::model) return s.reference;
+    if (s.reference_source() == SourceId::model) return s.candidate;
     return s.reference + " -> " + s.candidate;
 }
 

@@ -20,7 +20,7 @@ std::vector<const CaseSpec*> cases_needing_truth(const std::vector<const CaseSpe
     for (const CaseSpec* c : slice)
         for (const auto& check : checks)
             if (check.case_name == c->name && !check.stated &&
-                (is_dynamic_metric(check.metric) || check.reference == "converged")) {
+                (is_dynamic_metric(check.metric) || check.reference_source() == SourceId::converged)) {
                 needed.push_back(c);
                 break;
             }

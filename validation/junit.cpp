@@ -1,5 +1,6 @@
 #include "validation/junit.hpp"
 
+#include "core/engine_names.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
 #include "tables/output_paths.hpp"
@@ -31,7 +32,7 @@ struct JobFailure {
 
 // Engines a check reads: what is neither baseline, converged nor a stated figure (a number).
 bool reads_engine(const std::string& side, const std::string& engine) {
-    return side == engine && side != "baseline" && side != "converged";
+    return side == engine && !is_reference_word(side);
 }
 
 std::string value_or_dash(const std::string& v) { return v.empty() ? "-" : v; }

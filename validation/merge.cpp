@@ -1,5 +1,6 @@
 #include "validation/merge.hpp"
 
+#include "core/engine_names.hpp"
 #include "tables/case_table.hpp"
 #include "tables/csv.hpp"
 #include "validation/coverage.hpp"
@@ -163,7 +164,7 @@ public:
         } else if (const auto it = cases_.find(case_name); it != cases_.end()) {
             place = it->second;
         }
-        const int group = table == "metrics.csv" && cell(t, row, "engine") == "converged" ? 1 : 0;
+        const int group = table == "metrics.csv" && source_id(cell(t, row, "engine")) == SourceId::converged ? 1 : 0;
         return {group, place, case_name};
     }
 

@@ -217,7 +217,7 @@ RandomValidation write_random_tables(const std::filesystem::path& out, const Ran
 
 const EngineLimit* law_reference(const std::vector<EngineLimit>& limits, const EngineLimit& l) {
     for (const auto& m : limits)
-        if (m.engine == "model" && m.case_name == l.case_name && m.metric == l.metric) return &m;
+        if (engine_id(m.engine) == EngineId::model && m.case_name == l.case_name && m.metric == l.metric) return &m;
     return nullptr;
 }
 
@@ -240,7 +240,8 @@ std::string random_summary(const std::vector<CheckResult>& results, const std::v
     };
     std::map<std::pair<std::string, std::string>, Worst> worst;
     for (const auto& r : results) {
-        if (r.spec.reference != "converged" || (r.status != CheckStatus::pass && r.status != CheckStatus::fail))
+        if (r.spec.reference_source() != SourceId::converged ||
+            (r.status != CheckStatus::pass && r.status != CheckStatus::fail))
             continue;
         const std::string family = family_of(r.spec.metric);
         Worst& w = worst[{r.spec.candidate, family}];
@@ -258,7 +259,7 @@ std::string random_summary(const std::vector<CheckResult>& results, const std::v
             double distance = l.distance;
             if (against_model) {
                 const EngineLimit* model = law_reference(limits, l);
-                if (l.engine == "model" || !model) continue;
+                if (engine_id(l.engine) == EngineId::model || !model) continue;
                 distance = std::abs(l.limit - model->limit) / (l.kind == CheckKind::rel ? std::abs(l.truth) : 1.0);
             }
             by_family[{l.engine, family_of(l.metric)}].push_back({distance, &l});

@@ -4,4 +4,5 @@ tramp_add_test(core_unit_tests LABEL unit
           identifier_test.cpp
           scene_test.cpp
           footprint_test.cpp
+          engine_names_test.cpp
   LIBS tramp_core)

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -67,6 +68,20 @@ TEST(ContactEvents, TheFirstContactIsLocatedInsideItsStep) {
     EXPECT_NEAR(located, reference, 1e-7);
     const Trajectory plain = run_engine(c, "rk4", dt);
     EXPECT_GT(std::abs(first_contact_time(plain) - reference), 1e-5);  // the sample time alone is not enough
+}
+
+// The traits table (core/engine_names.hpp) names the schemes that locate a contact change; over the
+// seed drop's first touch exactly those yield a located instant, and the others leave it NaN.
+TEST(ContactEvents, TheSchemesThatLocateContactChangesAreThoseTheTraitsName) {
+    CaseSpec c = seed_drop();
+    c.run.duration = 1.1;
+    for (const IntegratorTraits& i : engine_traits(EngineId::model).integrators) {
+        const Trajectory t = run_engine(c, std::string(i.name), 1e-3);
+        ASSERT_GT(first_contact_time(t), 0) << i.name << ": the ball touches within the run";
+        const bool located =
+            std::any_of(t.begin(), t.end(), [](const Sample& s) { return !std::isnan(s.contact_change_time); });
+        EXPECT_EQ(located, i.locates_contact_changes) << i.name;
+    }
 }
 
 TEST(ContactEvents, SeedDropFirstBounceAndBothContactsWithinOneInTenThousand) {

@@ -91,5 +91,18 @@ TEST_P(Order, ObservedOrderMatchesTheStatedOne) {
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Order, ::testing::ValuesIn(integrator_names()));
 
+// The traits table (core/engine_names.hpp) gives a derived tolerance its order before any engine is
+// built: it must state the order each scheme states of itself, the one the test above observes.
+TEST(OrderTraits, TheModelsTraitsStateTheOrderOfEachScheme) {
+    const EngineTraits& model = engine_traits(EngineId::model);
+    EXPECT_EQ(&ModelEngine(linear_net().scene, RunSettings{}).traits(), &model);
+    ASSERT_EQ(model.integrators.size(), integrator_names().size());
+    for (const std::string& name : integrator_names()) {
+        const IntegratorTraits* traits = model.integrator(name);
+        ASSERT_NE(traits, nullptr) << name;
+        EXPECT_EQ(traits->order, make_integrator(name)->order()) << name;
+    }
+}
+
 }  // namespace
 }  // namespace tramp

@@ -133,6 +133,16 @@ TEST(MujocoEngine, IntegratorsMapOntoEulerAndRk4AndOthersAreRefused) {
     }
 }
 
+// The traits table (core/engine_names.hpp) offers exactly the integrators the engine maps, so a
+// job plan taken before MuJoCo is built agrees with what building it would refuse.
+TEST(MujocoEngine, TraitsOfferExactlyTheIntegratorsItMaps) {
+    const EngineTraits& traits = engine_traits(EngineId::mujoco);
+    EXPECT_EQ(&make_mujoco_engine(seed_scene(false), RunSettings{})->traits(), &traits);
+    for (const std::string& integrator : integrator_names())
+        EXPECT_EQ(mujoco_integrator_refusal(integrator).empty(), traits.integrator(integrator) != nullptr)
+            << integrator;
+}
+
 // Trap: a full contact buffer only sets a warning counter, and MuJoCo drops the contacts beyond
 // it. With room for 3 contacts, the seed ball dropped over the centre of the cell at (0.5, 0.5)
 // (it lands on the cell's four corner nodes at once) must throw at the first step that starts

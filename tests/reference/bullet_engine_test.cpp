@@ -644,11 +644,35 @@ TEST(BulletNative, RejectsInvalidSettings) {
     EXPECT_THROW(make_bullet_native_engine(seed_scene(true), RunSettings{}, settings), std::invalid_argument);
 }
 
+// The traits table (core/engine_names.hpp) offers no integrator for either Bullet engine: each runs
+// its own step whatever the case names, so the same case under two integrators is the same run.
+TEST(BulletEngine, TraitsOfferNoIntegratorAndTheStepIgnoresTheCasesOne) {
+    RunSettings euler, rk4;
+    euler.integrator = "symplectic_euler";
+    rk4.integrator = "rk4";
+    for (const EngineId id : {EngineId::bullet, EngineId::bullet_native}) {
+        const std::string name(engine_traits(id).name);
+        EXPECT_TRUE(engine_traits(id).integrators.empty()) << name;
+        auto make = [id](const RunSettings& run) {
+            return id == EngineId::bullet ? make_bullet_engine(seed_scene(true), run)
+                                          : make_bullet_native_engine(seed_scene(true), run);
+        };
+        auto a = make(euler), b = make(rk4);
+        EXPECT_EQ(&a->traits(), &engine_traits(id));
+        for (int k = 0; k < 200; ++k) {
+            a->step();
+            b->step();
+        }
+        EXPECT_TRUE(a->state().ball_position == b->state().ball_position) << name;
+        EXPECT_TRUE(a->state().position.z == b->state().position.z) << name;
+    }
+}
+
 TEST(BulletEngine, IntrospectionRefusesOtherEngines) {
     struct NotBullet final : Engine {
         Scene s;
         State st;
-        std::string name() const override { return "x"; }
+        const EngineTraits& traits() const override { return engine_traits(EngineId::model); }
         void step() override {}
         const State& state() const override { return st; }
         const Scene& scene() const override { return s; }

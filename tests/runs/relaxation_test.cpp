@@ -23,7 +23,7 @@ public:
     explicit GrowingEngine(const Scene& scene) : scene_(scene), state_(initial_state(scene)) {
         state_.velocity.z.setConstant(0.01);
     }
-    std::string name() const override { return "growing"; }
+    const EngineTraits& traits() const override { return engine_traits(EngineId::model); }  // a dynamic engine
     void step() override {
         state_.velocity.z *= 1.5;
         state_.position.z += dt() * state_.velocity.z;
