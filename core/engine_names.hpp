@@ -187,4 +187,11 @@ inline std::string engine_list() {
     return list;
 }
 
+// "model, converged, bullet, bullet_native, mujoco, exact, baseline", for messages.
+inline std::string source_list() {
+    std::string list;
+    for (const Lineage& l : kLineages) (list += list.empty() ? "" : ", ") += l.source;
+    return list;
+}
+
 }  // namespace tramp

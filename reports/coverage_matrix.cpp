@@ -16,8 +16,7 @@ std::vector<CoverageMatrixRow> coverage_matrix(const std::vector<CoverageRow>& r
         m.cases = r.cases.size();
         for (const auto& id : r.judged_by) {
             // read_coverage lets only ids with a judge through.
-            const auto judge = std::find(kModelJudges.begin(), kModelJudges.end(), *model_judge_of_id(id));
-            ++m.checks[static_cast<std::size_t>(judge - kModelJudges.begin())];
+            ++m.checks[*model_judge_column_of_id(id)];
         }
         for (const auto& why : r.reasons) (m.reason += m.reason.empty() ? "" : "; ") += why;
         matrix.push_back(std::move(m));

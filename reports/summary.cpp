@@ -194,10 +194,10 @@ std::string expectation(const CheckOutcome& c) {
     return c.metric + " within " + tolerance + (c.kind == CheckKind::rel ? " (rel)" : "") + " of " + c.reference;
 }
 
-std::optional<double> metric_of(const RunData& data, const std::string& case_name, const std::string& engine,
+std::optional<double> metric_of(const RunData& data, const std::string& case_name, EngineId engine,
                                 const std::string& metric) {
     for (const auto& m : data.metrics)
-        if (m.case_name == case_name && m.engine == engine && m.metric == metric) return m.value;
+        if (m.case_name == case_name && engine_id(m.engine) == engine && m.metric == metric) return m.value;
     return std::nullopt;
 }
 
@@ -220,22 +220,22 @@ std::vector<HardCaseRow> hard_case_rows(const RunData& data) {
         std::vector<const FailureRecord*> failed;
         for (const auto& f : data.failures)
             if (f.case_name == c.name) failed.push_back(&f);
-        const bool refused = metric_of(data, c.name, "model", "refused").value_or(0) == 1;
+        const bool refused = metric_of(data, c.name, EngineId::model, "refused").value_or(0) == 1;
         if (refused) {
             row.happened = "refused: the dt is above the stability estimate";
         } else if (!failed.empty()) {
             row.happened = "failed: " + failure_line(*failed.front());
-        } else if (metric_of(data, c.name, "model", "steps")) {
+        } else if (metric_of(data, c.name, EngineId::model, "steps")) {
             row.happened = "ran " + display_number(c.spec->run.duration) + " s";
             for (const char* m : {"passed_through", "max_contacts"})
-                if (const auto v = metric_of(data, c.name, "model", m))
+                if (const auto v = metric_of(data, c.name, EngineId::model, m))
                     row.happened += std::string(", ") + m + " " + display_number(*v);
         } else {
             row.happened = "no model run in this output";
         }
         row.happened += " (" + std::to_string(passed) + " of " + std::to_string(checks.size()) + " checks passed)";
         row.as_expected = !checks.empty() && passed == static_cast<int>(checks.size()) && failed.empty();
-        row.energy_gain = metric_of(data, c.name, "model", "max_energy_gain");
+        row.energy_gain = metric_of(data, c.name, EngineId::model, "max_energy_gain");
         for (const auto& p : data.stability)
             if (p.case_name == c.name && p.integrator == c.spec->run.integrator && c.spec->run.dt > 0) {
                 row.margin = p.dt_largest_stable / c.spec->run.dt;

@@ -114,10 +114,9 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
 
 namespace {
 
-const BenchRow* find_row(const std::vector<BenchRow>& rows, const std::string& engine, int n, int threads,
-                         int contact) {
+const BenchRow* find_row(const std::vector<BenchRow>& rows, EngineId engine, int n, int threads, int contact) {
     for (const auto& r : rows)
-        if (r.engine == engine && r.n == n && r.threads == threads && r.contact == contact) return &r;
+        if (engine_id(r.engine) == engine && r.n == n && r.threads == threads && r.contact == contact) return &r;
     return nullptr;
 }
 
@@ -131,17 +130,17 @@ std::string line(const char* format, auto... values) {
 
 std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
     std::vector<std::string> lines;
-    if (const BenchRow* r = find_row(rows, "model", 101, 1, 0))
+    if (const BenchRow* r = find_row(rows, EngineId::model, 101, 1, 0))
         lines.push_back(
             line("model at n = 101 without contact: %.3g node-steps/s (target >= 2.5e8)", r->node_steps_per_second()));
     std::vector<int> sizes;
     for (const auto& r : rows)
         if (std::find(sizes.begin(), sizes.end(), r.n) == sizes.end()) sizes.push_back(r.n);
     for (int n : sizes) {
-        const BenchRow* model = find_row(rows, "model", n, 1, 0);
-        const BenchRow* bullet = find_row(rows, "bullet", n, 1, 0);
-        const BenchRow* model_contact = find_row(rows, "model", n, 1, 1);
-        const BenchRow* bullet_contact = find_row(rows, "bullet", n, 1, 1);
+        const BenchRow* model = find_row(rows, EngineId::model, n, 1, 0);
+        const BenchRow* bullet = find_row(rows, EngineId::bullet, n, 1, 0);
+        const BenchRow* model_contact = find_row(rows, EngineId::model, n, 1, 1);
+        const BenchRow* bullet_contact = find_row(rows, EngineId::bullet, n, 1, 1);
         if (model && bullet)
             lines.push_back(line("n = %d: model/Bullet per node-step %.0fx without contact (target >= 100x)%s", n,
                                  model->node_steps_per_second() / bullet->node_steps_per_second(),
@@ -153,16 +152,17 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
         if (model && model_contact)
             lines.push_back(line("n = %d: a model step in contact costs %.3fx one without (target <= 1.1x at n = 301)",
                                  n, model_contact->seconds / model->seconds));
-        for (const char* engine : {"bullet", "bullet_native", "mujoco"})
+        for (const EngineId engine : {EngineId::bullet, EngineId::bullet_native, EngineId::mujoco})
             if (const BenchRow* alone = find_row(rows, engine, n, 1, 0)) {
                 const BenchRow* contact = find_row(rows, engine, n, 1, 1);
                 lines.push_back(
-                    line("n = %d: %s %.3g node-steps/s without contact%s", n, engine, alone->node_steps_per_second(),
+                    line("n = %d: %s %.3g node-steps/s without contact%s", n, alone->engine.c_str(),
+                         alone->node_steps_per_second(),
                          contact ? line(", %.3g in contact", contact->node_steps_per_second()).c_str() : ""));
             }
         for (int contact : {0, 1})
-            if (const BenchRow* two = find_row(rows, "model", n, 2, contact))
-                if (const BenchRow* one = find_row(rows, "model", n, 1, contact))
+            if (const BenchRow* two = find_row(rows, EngineId::model, n, 2, contact))
+                if (const BenchRow* one = find_row(rows, EngineId::model, n, 1, contact))
                     lines.push_back(line("n = %d, contact %d: 2 threads run %.2fx as fast as 1 (target >= 1.6x)", n,
                                          contact, one->seconds / two->seconds));
     }

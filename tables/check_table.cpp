@@ -34,13 +34,19 @@ const csv::Cell& cell(const csv::Table& table, const csv::Row& row, const std::s
     return c;
 }
 
-void require_one_of(const csv::Table& table, const csv::Cell& c, const std::string& column,
-                    const std::vector<std::string>& allowed) {
-    if (std::find(allowed.begin(), allowed.end(), c.text) != allowed.end()) return;
-    std::string list;
-    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+// Refuses a cell that is not `known`, naming what `list` allows.
+void require_known(const csv::Table& table, const csv::Cell& c, const std::string& column, bool known,
+                   const std::string& list) {
+    if (known) return;
     throw InputError(at(table.file, c) + ": column " + csv::quoted_for_message(column) + ": " +
                      csv::quoted_for_message(c.text) + " is not one of " + list);
+}
+
+void require_one_of(const csv::Table& table, const csv::Cell& c, const std::string& column,
+                    const std::vector<std::string>& allowed) {
+    std::string list;
+    for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+    require_known(table, c, column, std::find(allowed.begin(), allowed.end(), c.text) != allowed.end(), list);
 }
 
 // A difference exists only where both values do.
@@ -84,11 +90,10 @@ std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const Case
                                  " is neither an engine, converged, baseline nor a finite number");
             }
         } else {
-            require_one_of(table, reference, "reference",
-                           {"exact", "converged", "bullet", "bullet_native", "mujoco", "model", "baseline"});
+            require_known(table, reference, "reference", source_id(reference.text).has_value(), source_list());
         }
         const csv::Cell& candidate = cell(table, row, "candidate");
-        require_one_of(table, candidate, "candidate", {"exact", "bullet", "bullet_native", "mujoco", "model"});
+        require_known(table, candidate, "candidate", is_engine(candidate.text), engine_list());
         c.candidate = candidate.text;
         const csv::Cell& tolerance = cell(table, row, "tolerance");
         c.tolerance = csv::parse_number(tolerance, table.file, "tolerance");

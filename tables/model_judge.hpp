@@ -7,15 +7,16 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <string_view>
 
 namespace tramp {
 
-// A stated figure as a judge.
-inline constexpr std::string_view kStatedJudge = "stated";
 // The judges, in the order the report's coverage matrix shows them: the engines, then a stated figure.
-inline constexpr std::array<std::string_view, 4> kModelJudges = {"exact", "bullet", "mujoco", kStatedJudge};
+inline constexpr std::array<std::string_view, 4> kModelJudges = {"exact", "bullet", "mujoco", "stated"};
+// A stated figure as a judge: the last column.
+inline constexpr std::string_view kStatedJudge = kModelJudges.back();
 
 // The judge of a check whose one side is `model` and whose other side is independent of it
 // (either side for an engine, the reference for a stated figure); nothing for any other check.
@@ -24,5 +25,7 @@ std::optional<std::string_view> model_judge(std::string_view reference, std::str
 // The same for a check named by its id, "case/metric/reference/candidate" (CheckSpec::id); nothing
 // for text that is not such an id.
 std::optional<std::string_view> model_judge_of_id(std::string_view id);
+// The same judge as its position in kModelJudges (the report's column).
+std::optional<std::size_t> model_judge_column_of_id(std::string_view id);
 
 }  // namespace tramp

@@ -664,7 +664,7 @@ TEST(BulletEngine, TraitsOfferNoIntegratorAndTheStepIgnoresTheCasesOne) {
             b->step();
         }
         EXPECT_TRUE(a->state().ball_position == b->state().ball_position) << name;
-        EXPECT_TRUE(a->state().position.z == b->state().position.z) << name;
+        EXPECT_TRUE((a->state().position.z == b->state().position.z).all()) << name;
     }
 }
 
