@@ -132,10 +132,6 @@ bool lists_engine(const Names& names, EngineId id) {
     return std::any_of(names.begin(), names.end(), [id](const auto& n) { return engine_id(n) == id; });
 }
 
-// The sources a check may read: the engines, then the two reference words, the converged truth
-// (`converged`) and the blessed baseline (`baseline`). A stated figure is a number, no source.
-enum class SourceId { model, bullet, bullet_native, mujoco, exact, converged, baseline };
-
 // Where the numbers of every source a check reads come from (docs/engines.md#lineage): the
 // engines, the converged truth and the baseline. Sources of one `code` move together under a defect
 // in it, so a consensus counts codes, not sources; a `study` (another contact law) takes part only
@@ -147,18 +143,16 @@ struct Lineage {
     std::string_view code;
     bool study;
     std::string_view probe;
-    SourceId id;
 };
 
 inline constexpr std::array<Lineage, 7> kLineages = {{
-    {"model", "the model's force code (model/)", false, "model", SourceId::model},
-    {"converged", "the model's force code (model/)", false, "model", SourceId::converged},
-    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "bullet", SourceId::bullet},
-    {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native",
-     SourceId::bullet_native},
-    {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco", SourceId::mujoco},
-    {"exact", "the Newton solve of exact/", false, "exact", SourceId::exact},
-    {"baseline", "the model at the commit that blessed baseline.csv", false, "", SourceId::baseline},
+    {"model", "the model's force code (model/)", false, "model"},
+    {"converged", "the model's force code (model/)", false, "model"},
+    {"bullet", "Bullet 3.24 with the penalty ball of reference/", false, "bullet"},
+    {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native"},
+    {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco"},
+    {"exact", "the Newton solve of exact/", false, "exact"},
+    {"baseline", "the model at the commit that blessed baseline.csv", false, ""},
 }};
 
 // The lineage of a source, or null for one that is not a source (a stated figure).
@@ -168,10 +162,15 @@ constexpr const Lineage* lineage_of(std::string_view source) {
     return nullptr;
 }
 
+// The sources a check may read, in kLineages' order: the engines and the two reference words, the
+// converged truth (`converged`) and the blessed baseline (`baseline`). A stated figure is a
+// number, no source.
+enum class SourceId { model, converged, bullet, bullet_native, mujoco, exact, baseline };
+
 // The source named `name`, or nothing for a stated figure or a word that is no source.
 constexpr std::optional<SourceId> source_id(std::string_view name) {
     const Lineage* l = lineage_of(name);
-    return l ? std::optional(l->id) : std::nullopt;
+    return l ? std::optional(static_cast<SourceId>(l - kLineages.data())) : std::nullopt;
 }
 
 // `converged` or `baseline`: a source that is no engine's run of the case.

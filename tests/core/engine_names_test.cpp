@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -102,13 +102,19 @@ TEST(EngineNames, SourcesAreTheEnginesAndTheTwoReferenceWords) {
         EXPECT_FALSE(source_id(other)) << other;
         EXPECT_FALSE(is_reference_word(other)) << other;
     }
-    // Every lineage's source parses to the id it holds, and the ids are all distinct.
-    std::vector<SourceId> seen;
-    for (const Lineage& l : kLineages) {
-        EXPECT_EQ(source_id(l.source), l.id) << l.source;
-        EXPECT_EQ(std::count(seen.begin(), seen.end(), l.id), 0) << l.source;
-        seen.push_back(l.id);
+    // Each id stands for its own name, and names its row of kLineages (source_id counts on the
+    // enum following the table's order).
+    const std::vector<std::pair<SourceId, std::string>> named = {
+        {SourceId::model, "model"},      {SourceId::converged, "converged"},
+        {SourceId::bullet, "bullet"},    {SourceId::bullet_native, "bullet_native"},
+        {SourceId::mujoco, "mujoco"},    {SourceId::exact, "exact"},
+        {SourceId::baseline, "baseline"}};
+    ASSERT_EQ(named.size(), kLineages.size());
+    for (const auto& [id, name] : named) {
+        EXPECT_EQ(source_id(name), id) << name;
+        EXPECT_EQ(kLineages[static_cast<std::size_t>(id)].source, name);
     }
+    EXPECT_EQ(source_list(), "model, converged, bullet, bullet_native, mujoco, exact, baseline");
 }
 
 TEST(EngineNames, ListsEngineFindsAnIdInAListOfNames) {

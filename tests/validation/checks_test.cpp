@@ -16,7 +16,7 @@ CheckSpec check(CheckKind kind, double tolerance) {
 
 EngineResult result(const std::string& engine, Metrics metrics) {
     EngineResult r;
-    r.case_name = "a";
+    r.case_name = std::string("a");  // a move: assigning the literal trips GCC 12's -Wrestrict false positive
     r.engine = engine;
     r.metrics = std::move(metrics);
     return r;
