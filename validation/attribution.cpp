@@ -83,6 +83,10 @@ std::optional<Metrics> probe_run(const std::filesystem::path& folder, std::vecto
                                  const std::string& case_name, const std::string& engine, const Stages& stages,
                                  const std::optional<Override>& probe) {
     if (probe) overrides.push_back(*probe);
+    // One thread per probe: the model's sweep on two threads is bit-identical to one
+    // (tests/model/row_sweep_test), and the probes already run -j N at once, where two threads each
+    // would wait on each other, spinning, on shared cores (threaded_drop's run: 1.8 s against 0.06 s).
+    overrides.push_back(Override{"threads", "1", engine, OverrideOp::set});
     try {
         const CaseLibrary library = load_cases(folder, overrides, {case_name});
         EngineResult result = run_engine(library.find(case_name), engine, {}, stages);
