@@ -1,5 +1,7 @@
 #include "runs/runner.hpp"
 
+#include "runs/step_loop.hpp"
+
 #include "exact/equilibrium.hpp"
 #include "model/integrator.hpp"
 #include "runs/relaxation_ladder.hpp"
@@ -37,15 +39,19 @@ long relaxation_budget(const Scene& problem) {
 
 // The passage test counts only a ball that touches no node, so it is not made while one does
 // (docs/metrics.md, passed_through).
-Sample sample_of(const Engine& engine, bool energy_and_passage) {
-    const State& s = engine.state();
-    const ContactCount contacts = engine.contacts();
+Sample sample_of(const Scene& scene, const State& s, const ContactCount& contacts, double contact_change_time,
+                 bool energy_and_passage) {
     Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
-    sample.contact_change_time = engine.contact_change_time();
+    sample.contact_change_time = contact_change_time;
     if (!energy_and_passage) return sample;
-    sample.energy = energy(engine.scene(), s, contacts.nodes).total();
-    sample.behind_net = contacts.nodes == 0 && ball_behind_net(engine.scene(), s);
+    sample.energy = energy(scene, s, contacts.nodes).total();
+    sample.behind_net = contacts.nodes == 0 && ball_behind_net(scene, s);
     return sample;
+}
+
+Sample sample_of(const Engine& engine, bool energy_and_passage) {
+    return sample_of(engine.scene(), engine.state(), engine.contacts(), engine.contact_change_time(),
+                     energy_and_passage);
 }
 
 namespace {
@@ -202,16 +208,15 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         cost.end_part(LoopPart::recording);
     };
     cost.start();
-    take(sample_of(*engine));
-    record_state(0);
     try {
-        for (long k = 1; k <= steps; ++k) {
-            cost.begin_step(k);
-            engine->step();
-            cost.end_part(LoopPart::integration);
-            take(sample_of(*engine));
-            record_state(k);
-        }
+        step_and_observe(
+            *engine, steps,
+            [&](long k) {
+                take(sample_of(*engine));
+                record_state(k);
+                return true;
+            },
+            &cost);
     } catch (const std::exception& e) {
         // ball.csv up to the last finite sample stays, to be looked at; no metric is made of the run.
         if (frames) frames->finish();

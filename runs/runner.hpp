@@ -4,6 +4,7 @@
 // metrics are missing and a Failure says why, and every other stage and job still runs.
 #pragma once
 
+#include "core/observables.hpp"
 #include "core/state.hpp"
 #include "tables/case_table.hpp"
 #include "runs/metrics.hpp"
@@ -70,6 +71,10 @@ struct RecordOptions {
 // is false (the sweep reads no metric of them), the energy and the behind-net test.
 class Engine;
 Sample sample_of(const Engine& engine, bool energy_and_passage = true);
+// The same of a state stepped without an Engine (the truth's rk4 with located events), its
+// contacts counted by the caller and the instant of a contact change, if it located one.
+Sample sample_of(const Scene& scene, const State& state, const ContactCount& contacts, double contact_change_time,
+                 bool energy_and_passage = true);
 
 // The case's engines column, or the `--engine` list in the order given, each engine once.
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced);

@@ -1,5 +1,7 @@
 #include "studies/stability_map.hpp"
 
+#include "runs/step_loop.hpp"
+
 #include "model/integrator.hpp"
 #include "model/model_engine.hpp"
 #include "core/observables.hpp"
@@ -18,13 +20,14 @@ bool runs_stably(const CaseSpec& c, double dt) {
         ModelEngine engine(c.scene, run);
         const double e0 = energy(c.scene, engine.state()).total();
         const long steps = std::lround(c.run.duration / dt);
-        for (long k = 1; k <= steps; ++k) {
-            engine.step();
-            if (k % 16 != 0 && k != steps) continue;  // a blow-up grows by orders within 16 steps
+        bool stable = true;
+        step_and_observe(engine, steps, [&](long k) {
+            if (k == 0 || (k % 16 != 0 && k != steps)) return true;  // a blow-up grows by orders within 16 steps
             const double e = energy(c.scene, engine.state()).total();
-            if (!std::isfinite(e) || e > e0 + 0.1 * std::abs(e0)) return false;
-        }
-        return true;
+            stable = std::isfinite(e) && !(e > e0 + 0.1 * std::abs(e0));
+            return stable;
+        });
+        return stable;
     } catch (const SimulationError&) {
         return false;
     }

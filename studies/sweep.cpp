@@ -6,6 +6,7 @@
 #include "tables/csv.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/runner.hpp"
+#include "runs/step_loop.hpp"
 #include "runs/metrics.hpp"
 #include "truth/truth.hpp"
 
@@ -39,17 +40,16 @@ Run simulate(const CaseSpec& c, const std::string& engine, const std::string& in
     const long steps = std::lround(c.run.duration / dt);
     Run run;
     run.trajectory.reserve(static_cast<std::size_t>(steps) + 1);
-    auto observe = [&] { run.trajectory.push_back(sample_of(*e, false)); };
-    observe();
     LoopCost cost;
     cost.start();
-    for (long k = 1; k <= steps; ++k) {
-        cost.begin_step(k);
-        e->step();
-        cost.end_part(LoopPart::integration);
-        observe();
-        cost.end_part(LoopPart::observation);
-    }
+    step_and_observe(
+        *e, steps,
+        [&](long) {
+            run.trajectory.push_back(sample_of(*e, false));
+            cost.end_part(LoopPart::observation);
+            return true;
+        },
+        &cost);
     cost.stop();
     run.cpu_seconds = cost.seconds(LoopPart::integration);
     run.observe_seconds = cost.seconds(LoopPart::observation);

@@ -5,6 +5,7 @@
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
 #include "runs/runner.hpp"
+#include "runs/step_loop.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,8 +30,8 @@ std::string text(double v, int digits = 3) {
 // The case's dynamic metrics from one run of `engine` at `dt` with `integrator`, sampled as every
 // run is (runner.hpp); `located` says whether the engine located its contact changes inside the
 // step (then a contact duration is not rounded to the step).
-Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, const std::string& integrator,
-                    bool* located = nullptr) {
+Metrics metrics_at(const CaseSpec& c, const std::string& engine, double dt, const std::string& integrator,
+                   bool* located = nullptr) {
     RunSettings run = c.run;
     run.dt = dt;
     run.integrator = integrator;
@@ -38,11 +39,10 @@ Metrics dynamic_run(const CaseSpec& c, const std::string& engine, double dt, con
     const long steps = std::lround(run.duration / dt);
     Trajectory t;
     t.reserve(static_cast<std::size_t>(steps) + 1);
-    t.push_back(sample_of(*e));
-    for (long k = 0; k < steps; ++k) {
-        e->step();
+    step_and_observe(*e, steps, [&](long) {
         t.push_back(sample_of(*e));
-    }
+        return true;
+    });
     if (located)
         *located = std::any_of(t.begin(), t.end(), [](const Sample& s) { return !std::isnan(s.contact_change_time); });
     Metrics m = dynamic_metrics(t);
@@ -128,11 +128,11 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
         ladder.step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
     }
     try {
-        ladder.actual = dynamic_run(c, engine, c.run.dt, c.run.integrator, &ladder.located);
+        ladder.actual = metrics_at(c, engine, c.run.dt, c.run.integrator, &ladder.located);
         ladder.f1 = ladder.step == c.run.dt && scheme == c.run.integrator ? ladder.actual
-                                                                          : dynamic_run(c, engine, ladder.step, scheme);
-        ladder.f2 = dynamic_run(c, engine, ladder.step / 2, scheme);
-        ladder.f4 = dynamic_run(c, engine, ladder.step / 4, scheme);
+                                                                          : metrics_at(c, engine, ladder.step, scheme);
+        ladder.f2 = metrics_at(c, engine, ladder.step / 2, scheme);
+        ladder.f4 = metrics_at(c, engine, ladder.step / 4, scheme);
     } catch (const std::exception& e) {
         result.refused = e.what();
         return result;

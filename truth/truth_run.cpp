@@ -4,6 +4,7 @@
 #include "model/forces.hpp"
 #include "model/model_engine.hpp"
 #include "model/rk4.hpp"
+#include "runs/runner.hpp"
 
 #include <cmath>
 #include <optional>
@@ -41,17 +42,6 @@ public:
 private:
     const Scene& scene_;
 };
-
-Sample sample_of(const Scene& scene, const State& s) {
-    const ContactCount contacts = count_contacts(scene, s);
-    return {s.time,
-            s.ball_position,
-            s.ball_velocity,
-            contacts.nodes,
-            contacts.first_trampoline,
-            energy(scene, s).total(),
-            ball_behind_net(scene, s)};
-}
 
 void require_finite(const Scene& scene, const State& s) {
     if (!s.ball_position.allFinite() || !s.ball_velocity.allFinite() || !s.position.all_finite() ||
@@ -118,7 +108,8 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
 
     Trajectory trajectory;
     trajectory.reserve(static_cast<std::size_t>(grid_steps) + 1024);
-    trajectory.push_back(sample_of(scene, s));  // t = 0, before the release, as every engine records it
+    trajectory.push_back(
+        sample_of(scene, s, count_contacts(scene, s), NAN));  // t = 0, before the release, as every engine records it
     if (scene.ball && release_time <= 0) release();
     signature.of(s, ball_free, now);
 
@@ -142,7 +133,7 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
             }
             std::swap(s, trial);
             require_finite(scene, s);
-            trajectory.push_back(sample_of(scene, s));
+            trajectory.push_back(sample_of(scene, s, count_contacts(scene, s), NAN));
             if (releases) release();
             signature.of(s, ball_free, now);
         }

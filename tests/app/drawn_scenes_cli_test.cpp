@@ -1,4 +1,4 @@
-// What a user who draws a scene meets (issue 26), through the command line: the resting state found
+// What a user who draws a scene meets, through the command line: the resting state found
 // away from the seed's parameters, a ball that meets no net, contact_events in its loaded stage,
 // memory refused before anything is built, and `tramp --version`.
 #include "cli_helpers.hpp"
