@@ -15,6 +15,35 @@
 
 namespace tramp::app {
 
+namespace {
+
+// `tramp bench`'s own mode: every engine at every size, a row printed as it is measured.
+int run_bench_table(const std::string& out, const std::vector<int>& sizes) {
+    prepare_output_folder(out);
+    std::printf(
+        "cost: wall time of the engine's steps alone (integration; nothing is observed), best of 5; the "
+        "model's through SymplecticEuler::advance, two steps per pass over the net\n");
+    std::printf("%-13s %-17s %4s %7s %7s %8s %10s %16s\n", "engine", "integrator", "n", "threads", "contact", "steps",
+                "seconds", "node-steps/s");
+    ProgressLine progress;
+    BenchOptions options;
+    options.sizes = sizes;
+    options.progress = &progress;
+    const auto rows = run_bench(options, [&progress](const BenchRow& r) {
+        progress.above([&r] {
+            std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(), r.integrator.c_str(), r.n,
+                        r.threads, r.contact, r.steps, r.seconds, r.node_steps_per_second());
+        });
+    });
+    progress.finish();
+    write_bench(output_path(out, {"bench.csv"}), rows);
+    std::printf("\n");
+    for (const auto& summary : bench_summary(rows)) std::printf("%s\n", summary.c_str());
+    return 0;
+}
+
+}  // namespace
+
 Command add_bench_command(CLI::App& app) {
     auto out = std::make_shared<std::string>("out");
     CLI::App* command = app.add_subcommand(
@@ -57,28 +86,7 @@ Command add_bench_command(CLI::App& app) {
                     against->sizes = *sizes;
                     return run_bench_against(*out, *against);
                 }
-                prepare_output_folder(*out);
-                std::printf(
-                    "cost: wall time of the engine's steps alone (integration; nothing is observed), best of 5; the "
-                    "model's through SymplecticEuler::advance, two steps per pass over the net\n");
-                std::printf("%-13s %-17s %4s %7s %7s %8s %10s %16s\n", "engine", "integrator", "n", "threads",
-                            "contact", "steps", "seconds", "node-steps/s");
-                ProgressLine progress;
-                BenchOptions options;
-                options.sizes = *sizes;
-                options.progress = &progress;
-                const auto rows = run_bench(options, [&progress](const BenchRow& r) {
-                    progress.above([&r] {
-                        std::printf("%-13s %-17s %4d %7d %7d %8ld %10.4f %16.4g\n", r.engine.c_str(),
-                                    r.integrator.c_str(), r.n, r.threads, r.contact, r.steps, r.seconds,
-                                    r.node_steps_per_second());
-                    });
-                });
-                progress.finish();
-                write_bench(output_path(*out, {"bench.csv"}), rows);
-                std::printf("\n");
-                for (const auto& summary : bench_summary(rows)) std::printf("%s\n", summary.c_str());
-                return 0;
+                return run_bench_table(*out, *sizes);
             }};
 }
 

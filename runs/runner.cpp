@@ -173,6 +173,20 @@ void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult&
     }
 }
 
+// What a whole dynamic run measured: its metrics, and (with a ball) passage and contact extent,
+// then its steps and costs.
+void push_run_metrics(const CaseSpec& c, MetricsAccumulator& metrics, long steps, const LoopCost& cost,
+                      EngineResult& result) {
+    for (const Metric& m : metrics.finish()) result.metrics.push_back(m);
+    if (c.scene.ball) {
+        result.metrics.push_back(metrics.passage());
+        result.metrics.push_back(metrics.contact_extent());
+    }
+    result.metrics.push_back({"steps", static_cast<double>(steps)});
+    result.metrics.push_back({"cpu_seconds", cost.seconds(LoopPart::integration)});
+    result.metrics.push_back({"observe_seconds", cost.seconds(LoopPart::observation)});
+}
+
 void dynamic_run(const CaseSpec& c, const std::string& engine_name, const RecordOptions& record, EngineResult& result) {
     if (failed_to_start(result)) return;
     auto engine = build_engine(engine_name, c.scene, c.run, "dynamic metrics", result);
@@ -227,14 +241,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     cost.stop();
     if (frames) frames->finish();
     if (ball_csv) ball_csv->commit();
-    for (const Metric& m : metrics.finish()) result.metrics.push_back(m);
-    if (c.scene.ball) {
-        result.metrics.push_back(metrics.passage());
-        result.metrics.push_back(metrics.contact_extent());
-    }
-    result.metrics.push_back({"steps", static_cast<double>(steps)});
-    result.metrics.push_back({"cpu_seconds", cost.seconds(LoopPart::integration)});
-    result.metrics.push_back({"observe_seconds", cost.seconds(LoopPart::observation)});
+    push_run_metrics(c, metrics, steps, cost, result);
 }
 
 }  // namespace

@@ -213,7 +213,7 @@ void judge_ladder(TruthMetric& m) {
         m.reason = "changes alternate in sign: the value at h/4, the last change as its error";
 }
 
-TruthMetric judge(const std::string& name, const std::array<const RunSummary*, kRuns>& runs) {
+TruthMetric metric_of_ladder(const std::string& name, const std::array<const RunSummary*, kRuns>& runs) {
     TruthMetric m;
     m.name = name;
     for (int i = 0; i < kRuns; ++i) m.runs[i] = find_metric(runs[i]->metrics, name);
@@ -351,7 +351,7 @@ CaseTruth analyse(const CaseSpec& c, const std::string& fingerprint, double h,
                 names.push_back(m.name);
     std::sort(names.begin(), names.end(), metric_order);
     const std::array<const RunSummary*, kRuns> pointers = {&summaries[0], &summaries[1], &summaries[2], &summaries[3]};
-    for (const auto& name : names) truth.metrics.push_back(judge(name, pointers));
+    for (const auto& name : names) truth.metrics.push_back(metric_of_ladder(name, pointers));
     if (set_horizon(truth, summaries, c.run.duration)) passage_against_horizon(truth, summaries[2].first_passage);
     record_heights(truth, c, summaries, runs);
     return truth;
