@@ -6,6 +6,7 @@
 #include "tables/check_tally.hpp"
 #include "validation/attribution.hpp"
 #include "validation/consensus.hpp"
+#include "validation/horizon.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -78,6 +79,15 @@ std::optional<Metrics> metrics_of_job(const std::vector<EngineResult>& results, 
     return std::nullopt;
 }
 
+// The rows inside the case's predictable horizon (validation/horizon.hpp): past it a path depends
+// on the parameters chaotically, and a tiny change of any of them fits it.
+std::vector<Discrepancy> predictable(const DiagnosisInput& in, const CaseSpec& c, std::vector<Discrepancy> rows) {
+    if (!in.truths) return rows;
+    std::erase_if(rows,
+                  [&](const Discrepancy& d) { return unpredictable_reason(*in.truths, c.name, d.metric).has_value(); });
+    return rows;
+}
+
 // The attribution a case gets: a failed validation check, a suspect that can be run again, and a
 // failed metric with a derivative.
 std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const std::vector<const CheckResult*>& checks,
@@ -101,9 +111,9 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
            {}};
     const CaseSpec as_run = c.as_run_by(p.engine);
     const auto suspects = of_one_code(row.suspect, *runnable);
-    p.rows = discrepancies(checks, suspects, as_run.run.dt);
+    p.rows = predictable(in, c, discrepancies(checks, suspects, as_run.run.dt));
     if (p.rows.empty()) return std::nullopt;
-    p.held = held_rows(checks, suspects, as_run.run.dt);
+    p.held = predictable(in, c, held_rows(checks, suspects, as_run.run.dt));
     p.twin = lineage_of(*runnable)->twin;
     if (p.twin)  // the twin's runs must reach the suspect's values: the other side of each row
         for (auto* rows : {&p.rows, &p.held})

@@ -8,6 +8,7 @@
 #include "tables/case_table.hpp"
 #include "tables/check_table.hpp"
 #include "tables/diagnosis_table.hpp"
+#include "truth/truth.hpp"
 
 #include <filesystem>
 #include <vector>
@@ -21,6 +22,9 @@ struct DiagnosisInput {
     const std::vector<CheckResult>* outcomes = nullptr;  // the judged checks
     const std::vector<EngineResult>* results = nullptr;  // the jobs' results (no truth)
     int jobs = 1;
+    // The converged truths: a metric past a case's predictable horizon is left out of its
+    // attribution, as it is of its checks (a chaotic path answers a tiny change of any parameter).
+    const std::vector<CaseTruth>* truths = nullptr;
 };
 
 // One row per case with a FAIL check, in the cases' order; none when nothing failed (no run then).

@@ -106,7 +106,8 @@ Verdict run_validation(const ValidationOptions& o, Progress* progress) {
     for (const auto& r : run.results)
         for (const auto& note : r.notes) verdict.notes.push_back(r.case_name + " " + r.engine + ": " + note);
     verdict.baseline_message = baseline_message;
-    verdict.diagnosis = diagnose({cases_dir, run.overrides, run.slice, &verdict.outcomes, &run.results, o.jobs});
+    verdict.diagnosis =
+        diagnose({cases_dir, run.overrides, run.slice, &verdict.outcomes, &run.results, o.jobs, &run.truths});
 
     write_validation_tables(o.out, o.command_line, cases_dir, run, verdict);
     write_diagnosis(output_path(o.out, {"diagnosis.csv"}), verdict.diagnosis);
