@@ -156,9 +156,10 @@ Detection run_detect(const DetectOptions& o, Progress* progress, const ProbeRepo
     const ValidationRun unchanged = run_validation_jobs(v, o.cases_dir, progress);
     Detection detection;
     const auto& u = unchanged;
-    const Verdict verdict = judge(u.slice, u.checks, u.judged(), u.baseline, u.truths);
+    const std::vector<EngineResult> judged = u.judged();
+    const Verdict verdict = judge(u.slice, u.checks, judged, u.baseline, u.truths);
     detection.unchanged_failure = first_failing_check(verdict);
-    write_validation_tables(o.out, o.command_line, o.cases_dir, unchanged, verdict);  // for tramp report
+    write_validation_tables(o.out, o.command_line, o.cases_dir, unchanged, judged, verdict);  // for tramp report
     if (detection.unchanged_failure.empty()) {
         const Probing p = probing(o, unchanged);
         for (const auto& parameter : physical_parameters())

@@ -72,10 +72,11 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
 }
 
 void write_validation_tables(const std::filesystem::path& out, const std::string& command_line,
-                             const std::filesystem::path& cases_dir, const ValidationRun& run, const Verdict& verdict) {
+                             const std::filesystem::path& cases_dir, const ValidationRun& run,
+                             const std::vector<EngineResult>& judged, const Verdict& verdict) {
     write_run_info(out, current_run_info(command_line, run.overrides), cases_dir);
     write_trajectories(out, run.results);
-    write_metrics(out, run.judged());
+    write_metrics(out, judged);
     write_truth_table(output_path(out, {"truth.csv"}), run.truths);
     write_failures(out, verdict.failures);
     write_check_results(output_path(out, {"checks.csv"}), verdict.outcomes);
@@ -109,7 +110,7 @@ Verdict run_validation(const ValidationOptions& o, Progress* progress) {
     verdict.diagnosis =
         diagnose({cases_dir, run.overrides, run.slice, &verdict.outcomes, &run.results, o.jobs, &run.truths});
 
-    write_validation_tables(o.out, o.command_line, cases_dir, run, verdict);
+    write_validation_tables(o.out, o.command_line, cases_dir, run, judged, verdict);
     write_diagnosis(output_path(o.out, {"diagnosis.csv"}), verdict.diagnosis);
     if (o.random > 0) verdict.random_summary = random_summary(verdict.outcomes, run.truths, o.seed, random.limits);
     return verdict;

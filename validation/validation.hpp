@@ -69,10 +69,11 @@ struct ValidationRun {
 ValidationRun run_validation_jobs(const ValidationOptions& options, const std::filesystem::path& cases_dir,
                                   Progress* progress);
 
-// What validate writes of a judged run: run_info.csv, the trajectories, metrics.csv, truth.csv,
-// failures.csv, checks.csv and junit.xml.
+// What validate writes of a judged run: run_info.csv, the trajectories, metrics.csv (of `judged`,
+// run.judged() as the checks read it), truth.csv, failures.csv, checks.csv and junit.xml.
 void write_validation_tables(const std::filesystem::path& out, const std::string& command_line,
-                             const std::filesystem::path& cases_dir, const ValidationRun& run, const Verdict& verdict);
+                             const std::filesystem::path& cases_dir, const ValidationRun& run,
+                             const std::vector<EngineResult>& judged, const Verdict& verdict);
 
 // Runs what the checks need (the jobs, then the converged truth, cached in OUT/converged), judges
 // every check and writes OUT's tables (docs/cli.md, `tramp validate`). Throws InputError for bad
