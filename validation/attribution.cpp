@@ -36,7 +36,7 @@ std::vector<Discrepancy> rows_of_status(const std::vector<const CheckResult*>& c
         if (!(scale > 0)) continue;
         const double mine = candidate_suspect ? *c->candidate_value : *c->reference_value;
         const double other = candidate_suspect ? *c->reference_value : *c->candidate_value;
-        rows.push_back({c->spec.metric, mine, (mine - other) / scale, scale});
+        rows.push_back({c->spec.metric, (mine - other) / scale, scale});
     }
     return rows;
 }
@@ -136,15 +136,24 @@ std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const Metrics& base
     return Fit{change, share, share, 0};
 }
 
+namespace {
+
+// The held rows a change along the chord base → changed (a relative change `step`) moves past
+// their tolerance; a fit that moves any explains nothing.
+void hold(Fit& f, const std::vector<Discrepancy>& held, const Metrics& base, const Metrics& changed, double step) {
+    for (const auto& h : held) {
+        const auto s = slopes({h}, base, changed, step);
+        if (s && std::abs(h.scaled + s->front() * f.change) > 1) ++f.breaks;
+    }
+    if (f.breaks > 0) f.explained = 0;
+}
+
+}  // namespace
+
 std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const std::vector<Discrepancy>& held, const Metrics& base,
                        const Metrics& changed, double step) {
     auto f = fit(rows, base, changed, step);
-    if (!f) return f;
-    for (const auto& h : held) {
-        const auto s = slopes({h}, base, changed, step);
-        if (s && std::abs(h.scaled + s->front() * f->change) > 1) ++f->breaks;
-    }
-    if (f->breaks > 0) f->explained = 0;
+    if (f) hold(*f, held, base, changed, step);
     return f;
 }
 
@@ -160,11 +169,7 @@ std::optional<Fit> reproduced(const std::vector<Discrepancy>& rows, const std::v
     }
     if (!(dd > 0)) return std::nullopt;
     Fit f{change, 1 - left / dd, 1 - left / dd, 0};
-    for (const auto& h : held) {
-        const auto sh = slopes({h}, base, run, change);
-        if (sh && std::abs(h.scaled + sh->front() * change) > 1) ++f.breaks;
-    }
-    if (f.breaks > 0) f.explained = 0;
+    hold(f, held, base, run, change);
     return f;
 }
 

@@ -1,7 +1,8 @@
 // Which physical parameter explains a suspect's discrepancy (docs/metrics.md#diagnosis): the
 // sensitivity of each failing metric to each parameter the case gives a nonzero value, by a
-// one-sided finite difference with the suspect's own engine, then the best single-parameter
-// explanation by least squares, refined by one secant run of the best candidate.
+// one-sided finite difference with the engine that stands for the suspect (its own, or its twin:
+// core/engine_names.hpp), then the best single-parameter explanation by least squares, held to
+// the checks that passed.
 #pragma once
 
 #include "runs/runner.hpp"
@@ -28,7 +29,6 @@ inline constexpr double kLargestChange = 0.5;
 // the case's dt).
 struct Discrepancy {
     std::string metric;
-    double suspect_value = 0;
     double scaled = 0;  // (suspect − other) / scale
     double scale = 1;
 };
@@ -39,8 +39,8 @@ struct Discrepancy {
 std::vector<Discrepancy> discrepancies(const std::vector<const CheckResult*>& checks,
                                        const std::vector<std::string>& suspect, double dt);
 // The same rows of the checks that passed: what the defect did not move. An explanation must keep
-// them where they are, so a parameter that would move a passing metric past its tolerance (a ball
-// heavier by 0.1% moves the loaded sag 1e3 tolerances) explains less the farther it moves it.
+// them within their tolerance: a change that moves a passing metric past it (a ball heavier by 0.1%
+// moves the loaded sag 1e3 tolerances) explains nothing.
 std::vector<Discrepancy> held_rows(const std::vector<const CheckResult*>& checks,
                                    const std::vector<std::string>& suspect, double dt);
 

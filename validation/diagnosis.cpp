@@ -36,7 +36,6 @@ struct Plan {
     // The suspect's value over the table's for a change along this plan's chords: its own engine
     // moves from the suspect's value back by 1 + η; a twin from the table's toward the suspect.
     double factor(double change) const { return twin ? 1 + change : factor_of(change); }
-    double change_for(double factor) const { return twin ? factor - 1 : 1 / factor - 1; }
     std::vector<Discrepancy> rows;  // the failed checks
     std::vector<Discrepancy> held;  // the passed ones, which an explanation must keep
     std::vector<std::string> parameters;

@@ -36,7 +36,7 @@ TEST(Attribution, RowsAreScaledByTheTolerancesAndCountsAreLeftOut) {
 
 TEST(Attribution, ALinearResponseIsExplainedWhollyWithItsChange) {
     // Rows d = (2, −1); the parameter moves them by (−20, 10) per unit relative change: η = 0.1.
-    const std::vector<Discrepancy> rows = {{"apex_1", 0, 2, 1}, {"rest_sag", 0, -1, 1}};
+    const std::vector<Discrepancy> rows = {{"apex_1", 2, 1}, {"rest_sag", -1, 1}};
     const Metrics base = {{"apex_1", 1}, {"rest_sag", 1}};
     const Metrics changed = {{"apex_1", 1 - 20 * 1e-3}, {"rest_sag", 1 + 10 * 1e-3}};
     const auto f = fit(rows, base, changed, 1e-3);
@@ -48,7 +48,7 @@ TEST(Attribution, ALinearResponseIsExplainedWhollyWithItsChange) {
 
 TEST(Attribution, AResponseAcrossTheDiscrepancyExplainsNothing) {
     // The parameter moves only rest_sag; the discrepancy is all in apex_1.
-    const std::vector<Discrepancy> rows = {{"apex_1", 0, 3, 1}, {"rest_sag", 0, 0, 1}};
+    const std::vector<Discrepancy> rows = {{"apex_1", 3, 1}, {"rest_sag", 0, 1}};
     const auto f = fit(rows, {{"apex_1", 1}, {"rest_sag", 1}}, {{"apex_1", 1}, {"rest_sag", 1.01}}, 1e-3);
     ASSERT_TRUE(f);
     EXPECT_NEAR(f->explained, 0, 1e-12);
@@ -59,8 +59,8 @@ TEST(Attribution, AChangeThatMovesAHeldRowPastItsToleranceExplainsNothing) {
     // The failed apex is taken back wholly by η = 0.1; the parameter also moves the passing sag by
     // 40 per unit relative change, 4 tolerances at η = 0.1 (|0.5 + 4| > 1). A second parameter
     // that leaves the sag alone explains the apex the same and keeps it.
-    const std::vector<Discrepancy> rows = {{"apex_1", 0, 2, 1}};
-    const std::vector<Discrepancy> held = {{"loaded_sag", 0, 0.5, 1}};
+    const std::vector<Discrepancy> rows = {{"apex_1", 2, 1}};
+    const std::vector<Discrepancy> held = {{"loaded_sag", 0.5, 1}};
     const Metrics base = {{"apex_1", 1}, {"loaded_sag", 1}};
     const Metrics moves_sag = {{"apex_1", 1 - 20 * 1e-3}, {"loaded_sag", 1 + 40 * 1e-3}};
     const Metrics keeps_sag = {{"apex_1", 1 - 20 * 1e-3}, {"loaded_sag", 1}};
@@ -78,7 +78,7 @@ TEST(Attribution, AChangeThatMovesAHeldRowPastItsToleranceExplainsNothing) {
 TEST(Attribution, ARunReproducesWhatItTakesBackAtItsOwnChange) {
     // d = 2; the run at change 0.1 moves the row by −1.5 (of the −2 that would take it back): the
     // residual 0.5 leaves 1 − 0.5²/2² = 0.9375 of the discrepancy explained.
-    const std::vector<Discrepancy> rows = {{"apex_1", 0, 2, 1}};
+    const std::vector<Discrepancy> rows = {{"apex_1", 2, 1}};
     const auto r = reproduced(rows, {}, {{"apex_1", 1}}, {{"apex_1", 1 - 1.5}}, 0.1);
     ASSERT_TRUE(r);
     EXPECT_NEAR(r->explained, 1 - 0.25 / 4, 1e-12);
@@ -86,7 +86,7 @@ TEST(Attribution, ARunReproducesWhatItTakesBackAtItsOwnChange) {
 }
 
 TEST(Attribution, SmoothRowsAreTheStaticsWhenThereAreAny) {
-    const std::vector<Discrepancy> rows = {{"apex_1", 0, 1, 1}, {"rest_sag", 0, 1, 1}, {"contact_duration_1", 0, 1, 1}};
+    const std::vector<Discrepancy> rows = {{"apex_1", 1, 1}, {"rest_sag", 1, 1}, {"contact_duration_1", 1, 1}};
     ASSERT_EQ(smooth_rows(rows).size(), 1u);
     EXPECT_EQ(smooth_rows(rows).front().metric, "rest_sag");
     EXPECT_EQ(smooth_rows({rows[0], rows[2]}).front().metric, "apex_1");
