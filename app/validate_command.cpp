@@ -6,6 +6,7 @@
 #include "app/progress.hpp"
 #include "validation/validation.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -25,6 +26,9 @@ int validate(const ValidationOptions& o) {
     if (!verdict.failures.empty())
         std::cout << "; " << verdict.failures.size() << " job stage(s) failed (failures.csv)";
     std::cout << "\n";
+    if (verdict.diagnosis_runs > 0)  // stderr, as a machine cost: stdout is the same on every machine
+        std::cerr << "tramp: what broke took " << verdict.diagnosis_runs << " probe runs, "
+                  << std::lround(verdict.diagnosis_seconds * 10) / 10.0 << " s\n";
     if (!verdict.diagnosis.empty()) std::cout << "what broke:\n";
     for (const auto& paragraph : diagnosis_paragraphs(verdict.diagnosis)) std::cout << "  " << paragraph << "\n";
     std::cout << verdict.random_summary;

@@ -44,6 +44,10 @@ struct Plan {
     std::vector<std::optional<Metrics>> stepped;  // one per parameter, changed by kProbeStep
     std::vector<std::optional<Fit>> first;  // one per parameter: the estimate from the smooth rows
     std::vector<Candidate> candidates;
+    double node_steps = 0;  // what one probe run costs: the nodes times the steps its stages take
+    // When it is probed: round 0, or, for a case dearer than the cheaper ones of its group
+    // together, round 1, and only when the common explanation of round 0 leaves it unexplained.
+    int round = 0;
 };
 
 std::vector<const CheckResult*> checks_of(const std::vector<CheckResult>& outcomes, const std::string& name) {
@@ -107,7 +111,10 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
            {},
            {},
            {},
-           {}};
+           {},
+           {},
+           0,
+           0};
     const CaseSpec as_run = c.as_run_by(p.engine);
     const auto suspects = of_one_code(row.suspect, *runnable);
     p.rows = predictable(in, c, discrepancies(checks, suspects, as_run.run.dt));
@@ -120,6 +127,8 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
     p.parameters = parameters_to_vary(c);
     p.stages = stages_for(judged_rows(p));
     p.base = metrics_of_job(*in.results, p);
+    p.node_steps =
+        as_run.scene.total_nodes() * (p.stages.dynamic ? std::max(1.0, as_run.run.duration / as_run.run.dt) : 1.0);
     p.stepped.resize(p.parameters.size());
     p.first.resize(p.parameters.size());
     return p;
@@ -133,27 +142,36 @@ struct Task {
     std::optional<Metrics>* slot;
 };
 
-void run_tasks(const DiagnosisInput& in, const std::vector<Task>& tasks) {
-    parallel_for(static_cast<int>(tasks.size()), in.jobs, [&](int t) {
-        const Task& task = tasks[t];
-        const Plan& p = *task.plan;
-        auto probe = task.parameter < 0
-            ? std::nullopt
-            : std::optional<Override>(relative_change(p.parameters[task.parameter], task.change, p.engine));
-        *task.slot = probe_run(in.cases_dir, in.overrides, p.row->case_name, p.engine, p.stages, probe);
-    });
-}
+// The probe runs on the job pool, counted: what the diagnosis cost.
+struct Prober {
+    const DiagnosisInput& in;
+    int runs = 0;
+    void run(const std::vector<Task>& tasks) {
+        runs += static_cast<int>(tasks.size());
+        parallel_for(static_cast<int>(tasks.size()), in.jobs, [&](int t) {
+            const Task& task = tasks[t];
+            const Plan& p = *task.plan;
+            auto probe = task.parameter < 0
+                ? std::nullopt
+                : std::optional<Override>(relative_change(p.parameters[task.parameter], task.change, p.engine));
+            *task.slot = probe_run(in.cases_dir, in.overrides, p.row->case_name, p.engine, p.stages, probe);
+        });
+    }
+};
 
-// Every parameter changed by kProbeStep, and the first estimate of its change from the smooth rows.
-void first_estimates(const DiagnosisInput& in, std::vector<Plan>& plans) {
+// Every parameter changed by kProbeStep, and the first estimate of its change from the smooth rows,
+// for the plans of `round`; every plan's base run.
+void first_estimates(Prober& probes, std::vector<Plan>& plans, int round) {
     std::vector<Task> tasks;
     for (auto& p : plans) {
         if (!p.base) tasks.push_back({&p, -1, 0, &p.base});
+        if (p.round != round) continue;
         for (int i = 0; i < static_cast<int>(p.parameters.size()); ++i)
             tasks.push_back({&p, i, kProbeStep, &p.stepped[i]});
     }
-    run_tasks(in, tasks);
+    probes.run(tasks);
     for (auto& p : plans) {
+        if (p.round != round) continue;
         // One smooth row is fitted by every parameter alike: the rough ones then rank them.
         const auto smooth = smooth_rows(p.rows);
         const auto& ranked = smooth.size() > 1 ? smooth : p.rows;
@@ -222,26 +240,28 @@ void add_candidates(Plan& p, const std::vector<std::pair<std::string, double>>& 
     }
 }
 
-// Runs every candidate not yet run at its change (a change within kProbeStep reuses the small step).
-void run_candidates(const DiagnosisInput& in, std::vector<Plan>& plans) {
+// Runs every candidate not yet run at its change (a change within kProbeStep reuses the small step
+// where there is one).
+void run_candidates(Prober& probes, std::vector<Plan>& plans) {
     std::vector<Task> tasks;
     for (auto& p : plans)
         for (auto& c : p.candidates)
             if (c.run)
                 continue;
-            else if (std::abs(c.change) > kProbeStep)
+            else if (std::abs(c.change) > kProbeStep || !p.stepped[c.parameter])
                 tasks.push_back({&p, c.parameter, c.change, &c.run});
             else
                 c.run = p.stepped[c.parameter], c.change = kProbeStep;
-    run_tasks(in, tasks);
+    probes.run(tasks);
 }
 
 // Each candidate's change corrected by a secant along its chord, on its case's smooth rows, a
 // pooled one on the statics of all the engine's cases: the first estimate is linear, and at a
 // coarse dt a change 1% off still moves the rough metrics by their roughness.
-void correct(std::vector<Plan>& plans) {
+void correct(std::vector<Plan>& plans, int round) {
     std::vector<std::vector<double>> next(plans.size());
-    for (std::size_t k = 0; k < plans.size(); ++k)
+    for (std::size_t k = 0; k < plans.size(); ++k) {
+        if (plans[k].round != round) continue;
         for (const auto& c : plans[k].candidates) {
             std::optional<Fit> f;
             if (c.pooled)
@@ -261,8 +281,9 @@ void correct(std::vector<Plan>& plans) {
                 f = fit(smooth_rows(plans[k].rows), *plans[k].base, *c.run, c.change);
             next[k].push_back(f && std::abs(f->change) <= kLargestChange ? f->change : c.change);
         }
+    }
     for (std::size_t k = 0; k < plans.size(); ++k)
-        for (std::size_t j = 0; j < plans[k].candidates.size(); ++j) {
+        for (std::size_t j = 0; j < next[k].size(); ++j) {
             plans[k].candidates[j].change = next[k][j];
             plans[k].candidates[j].run.reset();
         }
@@ -276,11 +297,12 @@ void fit_candidates(std::vector<Plan>& plans) {
 // Each candidate run at its change, its change corrected by a secant along that chord, run again
 // and fitted on every failed metric: the true parameter taken the whole way back reproduces the
 // other side, jumps of contact durations and energy included, where a wrong one does not.
-void chords(const DiagnosisInput& in, std::vector<Plan>& plans) {
-    for (auto& p : plans) add_candidates(p, pooled(plans, p.group));
-    run_candidates(in, plans);
-    correct(plans);
-    run_candidates(in, plans);
+void chords(Prober& probes, std::vector<Plan>& plans, int round) {
+    for (auto& p : plans)
+        if (p.round == round) add_candidates(p, pooled(plans, p.group));
+    run_candidates(probes, plans);
+    correct(plans, round);
+    run_candidates(probes, plans);
     fit_candidates(plans);
 }
 
@@ -305,11 +327,29 @@ struct Common {
 // Two changes within 1% of each other are one trial.
 bool same_change(double a, double b) { return std::abs(a - b) <= 0.01 * std::abs(b); }
 
-// The candidate of `key` run at `change` (within 1%), with its fit.
-const Candidate* candidate_at(const Plan& p, const std::string& key, double change) {
+// The candidates of `key` run at `change` (within 1%), with their fits.
+std::vector<const Candidate*> candidates_at(const Plan& p, const std::string& key, double change) {
+    std::vector<const Candidate*> found;
     for (const auto& c : p.candidates)
-        if (c.fit && p.parameters[c.parameter] == key && same_change(c.change, change)) return &c;
-    return nullptr;
+        if (c.fit && p.parameters[c.parameter] == key && same_change(c.change, change)) found.push_back(&c);
+    return found;
+}
+
+// The most a run of `t` on the case itself takes back (Fit::explained from `reproduced`), and the
+// best fit along the chords of those runs.
+std::optional<Fit> best_reproduced(const Plan& p, const Common& t) {
+    std::optional<Fit> best;
+    for (const Candidate* c : candidates_at(p, t.parameter, t.change))
+        if (const auto run = reproduced(p.rows, p.held, *p.base, *c->run, c->change);
+            run && (!best || better(*run, *best)))
+            best = run;
+    return best;
+}
+std::optional<Fit> best_chord(const Plan& p, const Common& t) {
+    std::optional<Fit> best;
+    for (const Candidate* c : candidates_at(p, t.parameter, t.change))
+        if (!best || better(*c->fit, *best)) best = c->fit;
+    return best;
 }
 
 // The explanations to try on every case of a group: each case's best that explains enough, as
@@ -332,18 +372,18 @@ std::vector<Common> proposals(const std::vector<Plan>& plans, const std::string&
     return tried;
 }
 
-// Every proposal tried, as a candidate, on every case of the group that has not run it.
-void try_proposals(const DiagnosisInput& in, std::vector<Plan>& plans, const std::string& group,
-                   const std::vector<Common>& tried) {
+// Every proposal tried, as a candidate, on every case of the group up to `round` that has not run it.
+void try_proposals(Prober& probes, std::vector<Plan>& plans, const std::string& group, const std::vector<Common>& tried,
+                   int round) {
     for (auto& p : plans) {
-        if (p.group != group) continue;
+        if (p.group != group || p.round > round) continue;
         for (const auto& t : tried) {
             const auto at = std::find(p.parameters.begin(), p.parameters.end(), t.parameter);
-            if (at != p.parameters.end() && !candidate_at(p, t.parameter, t.change))
+            if (at != p.parameters.end() && candidates_at(p, t.parameter, t.change).empty())
                 p.candidates.push_back({static_cast<int>(at - p.parameters.begin()), t.change, true, {}, {}});
         }
     }
-    run_candidates(in, plans);
+    run_candidates(probes, plans);
     fit_candidates(plans);
 }
 
@@ -355,44 +395,126 @@ Common confirmed(const std::vector<Plan>& plans, const std::string& group, const
     for (const auto& t : tried) {
         double score = 0;
         for (const auto& p : plans)
-            if (const Candidate* c = p.group == group ? candidate_at(p, t.parameter, t.change) : nullptr)
-                if (const auto run = reproduced(p.rows, p.held, *p.base, *c->run, c->change))
-                    score += std::clamp(run->explained, 0.0, 1.0);
+            if (const auto run = p.group == group ? best_reproduced(p, t) : std::nullopt)
+                score += std::clamp(run->explained, 0.0, 1.0);
         if (score > best) best = score, chosen = t;
     }
     return chosen;
 }
 
-std::map<std::string, Common> common_explanations(const DiagnosisInput& in, std::vector<Plan>& plans) {
+// The dear cases of a group (round 1) were not probed, so no change was read off them, yet a
+// smooth one reads it best (big_drop's dashpots, against untuned_loaded's 1.4% off). Run at the
+// group's choice, each one's chord, from its run as planted to that run, refines the change in one
+// secant step; the refined changes that differ are proposals too.
+std::vector<Common> refined_on_dear_cases(const std::vector<Plan>& plans, const std::string& group,
+                                          const Common& choice) {
+    std::vector<Common> refined;
+    for (const auto& p : plans) {
+        if (p.group != group || p.round != 1) continue;
+        const auto chord = best_chord(p, choice);
+        if (!chord || chord->explained < kExplainedEnough || std::abs(chord->change) > kLargestChange ||
+            same_change(chord->change, choice.change))
+            continue;
+        if (std::none_of(refined.begin(), refined.end(),
+                         [&](const Common& r) { return same_change(r.change, chord->change); }))
+            refined.push_back({choice.parameter, chord->change});
+    }
+    return refined;
+}
+
+std::map<std::string, Common> common_explanations(Prober& probes, std::vector<Plan>& plans) {
     std::map<std::string, Common> common;
     std::vector<std::string> groups;
     for (const auto& p : plans)
         if (std::find(groups.begin(), groups.end(), p.group) == groups.end()) groups.push_back(p.group);
-    for (const auto& group : groups)
-        if (const auto tried = proposals(plans, group); !tried.empty()) {
-            try_proposals(in, plans, group, tried);
-            common.emplace(group, confirmed(plans, group, tried));
-        }
+    for (const auto& group : groups) {
+        std::vector<Common> tried = proposals(plans, group);
+        if (tried.empty()) continue;
+        try_proposals(probes, plans, group, tried, 0);
+        const Common choice = confirmed(plans, group, tried);  // by the cases probed
+        try_proposals(probes, plans, group, {choice}, 1);
+        const std::vector<Common> refined = refined_on_dear_cases(plans, group, choice);
+        try_proposals(probes, plans, group, refined, 1);
+        tried.insert(tried.end(), refined.begin(), refined.end());
+        common.emplace(group, confirmed(plans, group, tried));
+    }
     return common;
 }
 
 // The explanation a case gets: the common one when its run here reproduces enough of the
 // discrepancy, else when its chord does, else the case's own best.
 std::optional<std::pair<std::string, Fit>> best_of(const Plan& p, const std::optional<Common>& common) {
-    if (const Candidate* c = common ? candidate_at(p, common->parameter, common->change) : nullptr) {
-        if (const auto run = reproduced(p.rows, p.held, *p.base, *c->run, c->change);
-            run && run->explained >= kExplainedEnough)
+    if (common) {
+        if (const auto run = best_reproduced(p, *common); run && run->explained >= kExplainedEnough)
             return std::pair{common->parameter, *run};
-        if (c->fit->explained >= kExplainedEnough) return std::pair{common->parameter, *c->fit};
+        if (const auto chord = best_chord(p, *common); chord && chord->explained >= kExplainedEnough)
+            return std::pair{common->parameter, *chord};
     }
     if (const Candidate* c = best_candidate(p)) return std::pair{p.parameters[c->parameter], *c->fit};
     return std::nullopt;
 }
 
+// Whether a run of the common explanation on the case takes back enough of its discrepancy.
+bool explained_by_common(const Plan& p, const std::optional<Common>& common) {
+    const auto run = common ? best_reproduced(p, *common) : std::nullopt;
+    return run && run->explained >= kExplainedEnough;
+}
+
+// The dearest cases of a group that make up half of what its probe runs cost, each more than
+// kDearer times the group's median case, wait for round 1 (big_drop's and threaded_drop's runs
+// cost 10 to 100 times the seed cases' and half of every probe run together), where they are
+// probed only if the common explanation of the others does not explain them.
+constexpr double kDearer = 4;
+
+void defer_dear_cases(std::vector<Plan>& plans) {
+    std::map<std::string, std::vector<Plan*>> groups;
+    for (auto& p : plans) groups[p.group].push_back(&p);
+    for (auto& [group, members] : groups) {
+        std::stable_sort(members.begin(), members.end(),
+                         [](const Plan* a, const Plan* b) { return a->node_steps > b->node_steps; });
+        const double median = members[members.size() / 2]->node_steps;  // the lower, dearest first
+        double total = 0, deferred = 0;
+        for (const Plan* p : members) total += p->node_steps;
+        for (Plan* p : members) {
+            if (deferred >= total / 2 || p->node_steps <= kDearer * median) break;
+            p->round = 1;
+            deferred += p->node_steps;
+        }
+    }
+}
+
+// The dear cases the common explanation leaves unexplained, probed as round 0 was; the others are
+// done (round 2). The groups of those probed then choose their common explanation again, from
+// every case's best as in round 0 and the choice so far.
+void probe_unexplained(Prober& probes, std::vector<Plan>& plans, std::map<std::string, Common>& common) {
+    std::vector<std::string> reopened;
+    for (auto& p : plans) {
+        if (p.round != 1) continue;
+        const auto c = common.find(p.group);
+        if (explained_by_common(p, c == common.end() ? std::nullopt : std::optional(c->second))) {
+            p.round = 2;
+        } else {
+            p.candidates.clear();
+            if (std::find(reopened.begin(), reopened.end(), p.group) == reopened.end()) reopened.push_back(p.group);
+        }
+    }
+    if (reopened.empty()) return;
+    first_estimates(probes, plans, 1);
+    chords(probes, plans, 1);
+    for (const auto& group : reopened) {
+        std::vector<Common> tried = proposals(plans, group);
+        if (const auto c = common.find(group); c != common.end()) tried.push_back(c->second);
+        if (tried.empty()) continue;
+        try_proposals(probes, plans, group, tried, 1);
+        common.insert_or_assign(group, confirmed(plans, group, tried));
+    }
+}
+
 }  // namespace
 
-std::vector<DiagnosisRow> diagnose(const DiagnosisInput& in) {
-    std::vector<DiagnosisRow> rows;
+Diagnosis diagnose(const DiagnosisInput& in) {
+    Diagnosis diagnosis;
+    std::vector<DiagnosisRow>& rows = diagnosis.rows;
     std::vector<const CaseSpec*> failing;
     for (const CaseSpec* c : in.cases) {
         const auto checks = checks_of(*in.outcomes, c->name);
@@ -409,16 +531,20 @@ std::vector<DiagnosisRow> diagnose(const DiagnosisInput& in) {
     for (std::size_t k = 0; k < rows.size(); ++k)
         if (auto p = plan_for(in, *failing[k], checks_of(*in.outcomes, failing[k]->name), rows[k]))
             plans.push_back(std::move(*p));
-    first_estimates(in, plans);
-    chords(in, plans);
-    const std::map<std::string, Common> common = common_explanations(in, plans);
+    Prober probes{in};
+    defer_dear_cases(plans);
+    first_estimates(probes, plans, 0);
+    chords(probes, plans, 0);
+    std::map<std::string, Common> common = common_explanations(probes, plans);
+    probe_unexplained(probes, plans, common);
     for (const auto& p : plans)
         if (const auto best = best_of(p, common.count(p.group) ? std::optional(common.at(p.group)) : std::nullopt)) {
             p.row->parameter = best->first;
             p.row->factor = p.factor(best->second.change);
             p.row->explained = best->second.explained;
         }
-    return rows;
+    diagnosis.probe_runs = probes.runs;
+    return diagnosis;
 }
 
 }  // namespace tramp

@@ -27,7 +27,10 @@ struct DiagnosisInput {
     const std::vector<CaseTruth>* truths = nullptr;
 };
 
-// One row per case with a FAIL check, in the cases' order; none when nothing failed (no run then).
-std::vector<DiagnosisRow> diagnose(const DiagnosisInput& input);
+struct Diagnosis {
+    std::vector<DiagnosisRow> rows;  // one per case with a FAIL check, in the cases' order
+    int probe_runs = 0;  // the engine runs it took: none when nothing failed
+};
+Diagnosis diagnose(const DiagnosisInput& input);
 
 }  // namespace tramp

@@ -10,6 +10,7 @@
 #include "validation/random_scenes.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <string>
 
 namespace tramp {
@@ -107,8 +108,13 @@ Verdict run_validation(const ValidationOptions& o, Progress* progress) {
     for (const auto& r : run.results)
         for (const auto& note : r.notes) verdict.notes.push_back(r.case_name + " " + r.engine + ": " + note);
     verdict.baseline_message = baseline_message;
-    verdict.diagnosis =
+    const auto diagnosis_start = std::chrono::steady_clock::now();
+    Diagnosis diagnosis =
         diagnose({cases_dir, run.overrides, run.slice, &verdict.outcomes, &run.results, o.jobs, &run.truths});
+    verdict.diagnosis_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - diagnosis_start).count();
+    verdict.diagnosis = std::move(diagnosis.rows);
+    verdict.diagnosis_runs = diagnosis.probe_runs;
 
     write_validation_tables(o.out, o.command_line, cases_dir, run, judged, verdict);
     write_diagnosis(output_path(o.out, {"diagnosis.csv"}), verdict.diagnosis);

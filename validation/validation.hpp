@@ -33,6 +33,9 @@ struct Verdict {
     std::string baseline_message;
     std::string random_summary;
     std::vector<DiagnosisRow> diagnosis;  // what broke, per case with a failed check (OUT/diagnosis.csv)
+    // What finding it cost: its probe runs, and their wall time (s), a machine cost like cpu_seconds.
+    int diagnosis_runs = 0;
+    double diagnosis_seconds = 0;
     bool passed() const { return failed_checks == 0 && failures.empty(); }
     int exit_status() const { return passed() ? 0 : 1; }  // tramp validate's: 0 all passed, 1 not
 };
