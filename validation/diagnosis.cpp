@@ -240,15 +240,18 @@ void add_candidates(Plan& p, const std::vector<std::pair<std::string, double>>& 
     }
 }
 
-// Runs every candidate not yet run at its change (a change within kProbeStep reuses the small step
-// where there is one).
+// Two changes within 1% of each other are one trial.
+bool same_change(double a, double b) { return std::abs(a - b) <= 0.01 * std::abs(b); }
+
+// Runs every candidate not yet run at its change (the small step's change reuses its run, where
+// there is one; a change below it is run, since its sign may be the other).
 void run_candidates(Prober& probes, std::vector<Plan>& plans) {
     std::vector<Task> tasks;
     for (auto& p : plans)
         for (auto& c : p.candidates)
             if (c.run)
                 continue;
-            else if (std::abs(c.change) > kProbeStep || !p.stepped[c.parameter])
+            else if (!same_change(c.change, kProbeStep) || !p.stepped[c.parameter])
                 tasks.push_back({&p, c.parameter, c.change, &c.run});
             else
                 c.run = p.stepped[c.parameter], c.change = kProbeStep;
@@ -323,9 +326,6 @@ struct Common {
     std::string parameter;
     double change = 0;  // along the chords of the group's plans (Plan::factor turns it into a factor)
 };
-
-// Two changes within 1% of each other are one trial.
-bool same_change(double a, double b) { return std::abs(a - b) <= 0.01 * std::abs(b); }
 
 // The candidates of `key` run at `change` (within 1%), with their fits.
 std::vector<const Candidate*> candidates_at(const Plan& p, const std::string& key, double change) {
@@ -406,6 +406,10 @@ Common confirmed(const std::vector<Plan>& plans, const std::string& group, const
 // smooth one reads it best (big_drop's dashpots, against untuned_loaded's 1.4% off). Run at the
 // group's choice, each one's chord, from its run as planted to that run, refines the change in one
 // secant step; the refined changes that differ are proposals too.
+// Secant steps along the dear cases' chords: a choice far off (×1.007 for a planted ×1.001 radius)
+// comes within 1% of the change in two or three (×1.00117, then ×1.00096 from big_drop).
+constexpr int kRefinements = 3;
+
 std::vector<Common> refined_on_dear_cases(const std::vector<Plan>& plans, const std::string& group,
                                           const Common& choice) {
     std::vector<Common> refined;
@@ -431,12 +435,16 @@ std::map<std::string, Common> common_explanations(Prober& probes, std::vector<Pl
         std::vector<Common> tried = proposals(plans, group);
         if (tried.empty()) continue;
         try_proposals(probes, plans, group, tried, 0);
-        const Common choice = confirmed(plans, group, tried);  // by the cases probed
+        Common choice = confirmed(plans, group, tried);  // by the cases probed
         try_proposals(probes, plans, group, {choice}, 1);
-        const std::vector<Common> refined = refined_on_dear_cases(plans, group, choice);
-        try_proposals(probes, plans, group, refined, 1);
-        tried.insert(tried.end(), refined.begin(), refined.end());
-        common.emplace(group, confirmed(plans, group, tried));
+        for (int step = 0; step < kRefinements; ++step) {
+            const std::vector<Common> refined = refined_on_dear_cases(plans, group, choice);
+            if (refined.empty()) break;
+            try_proposals(probes, plans, group, refined, 1);
+            tried.insert(tried.end(), refined.begin(), refined.end());
+            choice = confirmed(plans, group, tried);
+        }
+        common.emplace(group, choice);
     }
     return common;
 }
