@@ -8,6 +8,12 @@ add_library(tramp_tables
   case_table.cpp
   check_status.cpp
   check_table.cpp
+  metric_table.cpp
+  failure_table.cpp
+  truth_table.cpp
+  work_precision_table.cpp
+  bench_speed_table.cpp
+  stability_map_table.cpp
   check_tally.cpp
   xml_text.cpp
   table_reader.cpp

@@ -1,10 +1,12 @@
 #include "tables/check_table.hpp"
 
 #include "tables/csv.hpp"
+#include "tables/table_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -49,6 +51,10 @@ void require_one_of(const csv::Table& table, const csv::Cell& c, const std::stri
     require_known(table, c, column, std::find(allowed.begin(), allowed.end(), c.text) != allowed.end(), list);
 }
 
+const std::vector<std::string> kResultColumns = {
+    "case",       "metric",    "reference", "candidate", "reference_value", "candidate_value",
+    "difference", "tolerance", "kind",      "status",    "reason"};
+
 // A difference exists only where both values do.
 bool has_difference(const CheckResult& r) {
     return r.status != CheckStatus::missing && r.status != CheckStatus::skipped;
@@ -62,7 +68,14 @@ bool is_stated_figure(std::string_view reference) {
          reference[0] == '.');
 }
 
-std::string CheckSpec::id() const { return case_name + "/" + metric + "/" + reference + "/" + candidate; }
+std::string check_id(std::string_view case_name, std::string_view metric, std::string_view reference,
+                     std::string_view candidate) {
+    std::string id(case_name);
+    for (const std::string_view part : {metric, reference, candidate}) (id += "/") += part;
+    return id;
+}
+
+bool is_regression_reference(std::string_view reference) { return source_id(reference) == SourceId::baseline; }
 
 std::vector<CheckSpec> load_checks(const std::filesystem::path& path, const CaseLibrary& library) {
     const csv::Table table = csv::read_file(path);
@@ -132,18 +145,67 @@ void write_baseline(const std::filesystem::path& path, const Baseline& baseline)
     csv::write_file_atomic(path, {"case", "engine", "metric", "value"}, rows);
 }
 
-void write_check_results(const std::filesystem::path& path, const std::vector<CheckResult>& results) {
-    std::vector<std::vector<std::string>> rows;
+std::optional<double> CheckRow::ratio() const {
+    if (!difference) return std::nullopt;
+    if (tolerance > 0) return *difference / tolerance;
+    return *difference == 0 ? 0.0 : std::numeric_limits<double>::infinity();
+}
+
+CheckRow check_row(const CheckResult& r) {
+    return {r.spec.case_name,
+            r.spec.metric,
+            r.spec.reference,
+            r.spec.candidate,
+            r.reference_value,
+            r.candidate_value,
+            has_difference(r) ? std::optional(r.difference) : std::nullopt,
+            r.spec.tolerance,
+            r.spec.kind,
+            r.status,
+            r.reason};
+}
+
+std::vector<CheckRow> check_rows(const std::vector<CheckResult>& results) {
+    std::vector<CheckRow> rows;
+    for (const auto& r : results) rows.push_back(check_row(r));
+    return rows;
+}
+
+void write_check_rows(const std::filesystem::path& path, const std::vector<CheckRow>& rows) {
+    std::vector<std::vector<std::string>> out;
     auto number = [](const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string(); };
-    for (const auto& r : results)
-        rows.push_back({r.spec.case_name, r.spec.metric, r.spec.reference, r.spec.candidate, number(r.reference_value),
-                        number(r.candidate_value), has_difference(r) ? csv::format_number(r.difference) : "",
-                        csv::format_number(r.spec.tolerance), std::string(kind_name(r.spec.kind)),
-                        std::string(status_name(r.status)), r.reason});
-    csv::write_file_atomic(path,
-                           {"case", "metric", "reference", "candidate", "reference_value", "candidate_value",
-                            "difference", "tolerance", "kind", "status", "reason"},
-                           rows);
+    for (const auto& r : rows)
+        out.push_back({r.case_name, r.metric, r.reference, r.candidate, number(r.reference_value),
+                       number(r.candidate_value), number(r.difference), csv::format_number(r.tolerance), r.kind_text(),
+                       r.status_text(), r.reason});
+    csv::write_file_atomic(path, kResultColumns, out);
+}
+
+void write_check_results(const std::filesystem::path& path, const std::vector<CheckResult>& results) {
+    write_check_rows(path, check_rows(results));
+}
+
+std::vector<CheckRow> read_check_rows(const std::filesystem::path& path) {
+    const TableReader t(path, {kResultColumns.begin(), kResultColumns.end() - 1});  // all but reason
+    const bool with_reason = t.table().column("reason") >= 0;
+    std::vector<CheckRow> rows;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        CheckRow c;
+        c.case_name = t.name(i, "case", "case");
+        c.metric = t.text(i, "metric");
+        c.reference = t.text(i, "reference");
+        c.candidate = t.text(i, "candidate");
+        c.reference_value = t.optional_number(i, "reference_value");
+        c.candidate_value = t.optional_number(i, "candidate_value");
+        c.difference = t.optional_number(i, "difference");
+        c.tolerance = t.number(i, "tolerance");
+        c.kind = t.word(i, "kind", parse_check_kind, "check kind (abs, rel, max)");
+        c.status =
+            t.word(i, "status", parse_check_status, "check status (PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED)");
+        if (with_reason) c.reason = t.text(i, "reason");
+        rows.push_back(std::move(c));
+    }
+    return rows;
 }
 
 std::string format_check_line(const CheckResult& r) {

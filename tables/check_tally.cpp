@@ -2,7 +2,7 @@
 
 namespace tramp {
 
-bool is_regression(const CheckSpec& check) { return check.reference_source() == SourceId::baseline; }
+bool is_regression(const CheckSpec& check) { return is_regression_reference(check.reference); }
 
 bool CheckTotals::all_passed() const {
     return validation.failed + validation.unpredictable + regression.failed + regression.unpredictable == 0;
