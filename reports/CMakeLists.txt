@@ -6,9 +6,7 @@ add_library(tramp_reports
   plot.cpp
   loglog.cpp
   number_format.cpp
-  result_tables.cpp
   series_tables.cpp
-  sweep_tables.cpp
   run_data.cpp
   phases.cpp
   summary.cpp

@@ -5,7 +5,7 @@
 
 namespace tramp::reports {
 
-std::string bench_chart(const std::vector<BenchPoint>& points) {
+std::string bench_chart(const std::vector<BenchRow>& points) {
     // Colour by engine + integrator, dash by threads and contact.
     std::vector<DataLine> data;
     std::vector<std::string> schemes, variants;
@@ -23,7 +23,7 @@ std::string bench_chart(const std::vector<BenchPoint>& points) {
         const std::string key = scheme + " · " + variant;
         const std::size_t before = data.size();
         line_for(data, key).points.push_back(
-            {static_cast<double>(p.n) * static_cast<double>(p.n), p.node_steps_per_second});
+            {static_cast<double>(p.n) * static_cast<double>(p.n), p.node_steps_per_second()});
         if (data.size() != before) styles.push_back({index_of(schemes, scheme), index_of(variants, variant)});
     }
     sort_along_x(data);

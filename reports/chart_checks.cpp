@@ -29,7 +29,7 @@ std::pair<double, double> ratio_axis(const std::vector<CheckLine>& lines) {
 
 // One check's bar on its row (or, for a check judged by nothing or missing, why there is none).
 void check_bar(Svg& svg, const Plot& plot, const Ticks& x, const CheckLine& line, double top, double row_h) {
-    const CheckOutcome& c = *line.check;
+    const CheckRow& c = *line.check;
     const double mid = top + row_h / 2;
     const std::string colour = c.passed() ? palette::pass : fails_validation(c.status) ? palette::fail : palette::grey;
     svg.text({plot.left() - 8, mid + 4}, line.label(), {11, Anchor::end, false, "#222", 0});

@@ -10,7 +10,7 @@
 namespace tramp::reports {
 
 std::string engine_comparison_chart(const std::string& case_name, const std::string& metric,
-                                    const std::vector<WorkPrecisionPoint>& points, double simulated_seconds) {
+                                    const std::vector<WorkPrecisionRow>& points, double simulated_seconds) {
     // Colour is the engine (as in every chart), dash the integrator, the same integrator dashed
     // alike in every engine.
     std::vector<std::string> integrators;

@@ -6,7 +6,7 @@
 
 namespace tramp::reports {
 
-std::string stability_chart(const std::vector<StabilityPoint>& points) {
+std::string stability_chart(const std::vector<StabilityRow>& points) {
     std::vector<DataLine> measured, estimated;
     for (const auto& p : points) {
         const std::string key = p.case_name + " " + p.integrator;

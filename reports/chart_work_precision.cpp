@@ -6,7 +6,7 @@
 
 namespace tramp::reports {
 
-std::string work_precision_chart(const std::string& case_name, const std::vector<WorkPrecisionPoint>& points) {
+std::string work_precision_chart(const std::string& case_name, const std::vector<WorkPrecisionRow>& points) {
     // Colour tells engine + integrator apart, dash the metric.
     std::vector<std::string> schemes, metrics;
     auto index_of = [](std::vector<std::string>& list, const std::string& key) {

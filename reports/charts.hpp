@@ -48,23 +48,23 @@ std::string checks_chart(const std::vector<CheckLine>& lines);
 
 // Relative error against CPU time, log-log, one line per engine, integrator and metric, for the
 // points of one case.
-std::string work_precision_chart(const std::string& case_name, const std::vector<WorkPrecisionPoint>& points);
+std::string work_precision_chart(const std::string& case_name, const std::vector<WorkPrecisionRow>& points);
 
 // For one metric of one case, one line per engine and integrator (its dt ladder): the CPU time
 // of the integration per simulated second against the relative error versus the converged
 // value, log-log, engines in their colours and each integrator in its own dash.
 std::string engine_comparison_chart(const std::string& case_name, const std::string& metric,
-                                    const std::vector<WorkPrecisionPoint>& points, double simulated_seconds);
+                                    const std::vector<WorkPrecisionRow>& points, double simulated_seconds);
 
 // Node-steps per second against nodes per net (n²), log-log, one line per engine, integrator,
 // threads and contact.
-std::string bench_chart(const std::vector<BenchPoint>& points);
+std::string bench_chart(const std::vector<BenchRow>& points);
 
 // The model's node-steps per second against the commits of bench_history.csv (numbered oldest
 // first), linear, one line per scene (n, contact, threads).
 std::string bench_history_chart(const std::vector<BenchHistoryRow>& rows);
 
 // Largest stable dt against contact stiffness, log-log, with the stability estimate dashed.
-std::string stability_chart(const std::vector<StabilityPoint>& points);
+std::string stability_chart(const std::vector<StabilityRow>& points);
 
 }  // namespace tramp::reports

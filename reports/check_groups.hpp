@@ -13,7 +13,7 @@ namespace tramp::reports {
 // One line of the grouped checks: a check shown by itself, or one that stands for `count`
 // passing checks of its case and kind (the worst of them, by difference / tolerance).
 struct CheckLine {
-    const CheckOutcome* check = nullptr;
+    const CheckRow* check = nullptr;
     bool regression = false;
     int count = 1;  // checks this line stands for; > 1 only for a collapsed line
     bool collapsed() const { return count > 1; }
@@ -25,7 +25,7 @@ struct CheckLine {
 // Validation: per case its worst check, then every other one that did not pass. Regression: per
 // case one line for its passing checks, and every one that did not pass by itself. Cases in the
 // order their checks first appear.
-std::vector<CheckLine> grouped_checks(const std::vector<CheckOutcome>& checks);
+std::vector<CheckLine> grouped_checks(const std::vector<CheckRow>& checks);
 
 // The grouped lines as table cells, the same in report.html and report.md; values from 3 on.
 std::vector<std::string> check_line_header();

@@ -64,7 +64,7 @@ std::string checks_table(const RunData& data, const std::string& name) {
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> classes;
     int passed = 0;
-    for (const CheckOutcome* k : checks) {
+    for (const CheckRow* k : checks) {
         rows.push_back(check_row(*k, false));
         classes.push_back(k->passed() ? "pass" : k->unpredictable() ? "unpredictable" : "fail");
         passed += k->passed();

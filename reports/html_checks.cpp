@@ -8,7 +8,7 @@
 
 namespace tramp::reports::html {
 
-std::vector<std::string> check_row(const CheckOutcome& c, bool with_case) {
+std::vector<std::string> check_row(const CheckRow& c, bool with_case) {
     std::vector<std::string> row = {c.status_text(), c.case_name, c.metric, c.reference, c.candidate};
     for (auto& value : check_value_cells(c)) row.push_back(std::move(value));
     if (!with_case) row.erase(row.begin() + 1);
@@ -43,7 +43,7 @@ std::string checks_section(const RunData& data) {
     std::vector<std::string> classes;
     for (const auto& line : lines) {
         rows.push_back(check_line_cells(line));
-        const CheckOutcome& c = *line.check;
+        const CheckRow& c = *line.check;
         classes.push_back(c.passed()                                             ? "pass"
                               : fails_validation(c.status) && !c.unpredictable() ? "fail"
                                                                                  : "unpredictable");

@@ -19,7 +19,7 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
                   const std::vector<std::string>& classes = {}, std::size_t numeric_from = SIZE_MAX);
 
 // One row of the checks table, and its header (used by the checks section and by each case).
-std::vector<std::string> check_row(const CheckOutcome& c, bool with_case = true);
+std::vector<std::string> check_row(const CheckRow& c, bool with_case = true);
 std::vector<std::string> check_header(bool with_case = true);
 
 std::string diagnosis_section(const RunData& data);  // what broke, when a check failed (empty otherwise)

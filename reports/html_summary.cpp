@@ -46,7 +46,7 @@ std::string summary_section(const RunData& data) {
     }
     s += "<dl class=\"facts\">\n";
     if (data.checks) {
-        const CheckOutcome* worst = worst_check(*data.checks);
+        const CheckRow* worst = worst_check(*data.checks);
         s += fact("worst discrepancy",
                   worst ? worst->id() + ": difference " + display_number(worst->difference) + " against tolerance " +
                           display_number(worst->tolerance) + " (" + worst->kind_text() + "), " +

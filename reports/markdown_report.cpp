@@ -119,7 +119,7 @@ std::string totals_headline(const RunData& data) {
     std::string md = std::string(t.all_passed() ? "✅" : "❌") + " **" + totals_line(t) + "**" +
         (t.missing ? " (" + std::to_string(t.missing) + " missing a value)" : "") + " of " +
         std::to_string(data.checks->size()) + " checks\n\n";
-    if (const CheckOutcome* worst = worst_check(*data.checks))
+    if (const CheckRow* worst = worst_check(*data.checks))
         md += "Worst discrepancy: " + cell(worst->id()) + " — difference " + display_number(worst->difference) +
             " against tolerance " + display_number(worst->tolerance) + " (" + cell(worst->kind_text()) + "), " +
             display_number(*worst->ratio(), 3) + "× the tolerance (" + cell(worst->status_text()) + ")\n\n";
@@ -164,7 +164,7 @@ std::string grouped_checks_section(const RunData& data) {
 
 std::string failed_checks_section(const RunData& data) {
     if (!data.checks) return "";
-    std::vector<const CheckOutcome*> failed;
+    std::vector<const CheckRow*> failed;
     for (const auto& c : *data.checks)
         if (fails_validation(c.status)) failed.push_back(&c);
     std::string md = "## Failed checks\n\n";
@@ -173,7 +173,7 @@ std::string failed_checks_section(const RunData& data) {
                "difference / tolerance", "reason"});
     md += rule(9, 3);
     for (std::size_t i = 0; i < std::min(failed.size(), kMaxRows); ++i) {
-        const CheckOutcome* c = failed[i];
+        const CheckRow* c = failed[i];
         std::vector<std::string> cells = {c->id(), c->regression() ? "regression" : "validation", c->status_text()};
         for (auto& value : check_value_cells(*c)) cells.push_back(std::move(value));
         md += row(cells);

@@ -1,10 +1,11 @@
-// load_run: gathers the tables of one output folder and finds every case that has a result.
+// load_run: gathers the tables of one output folder and finds every case that has a result; run_info.csv.
 #include "reports/run_data.hpp"
 
 #include "core/engine_names.hpp"
 
 #include "core/identifier.hpp"
 #include "tables/output_paths.hpp"
+#include "tables/table_reader.hpp"
 
 #include <algorithm>
 #include <set>
@@ -14,6 +15,13 @@ namespace tramp::reports {
 std::string RunData::info_value(const std::string& key, const std::string& fallback) const {
     const auto it = info.find(key);
     return it == info.end() || it->second.empty() ? fallback : it->second;
+}
+
+std::map<std::string, std::string> load_run_info(const std::filesystem::path& path) {
+    const TableReader t(path, {"key", "value"});
+    std::map<std::string, std::string> info;
+    for (std::size_t i = 0; i < t.size(); ++i) info[t.text(i, "key")] = t.text(i, "value");
+    return info;
 }
 
 namespace {
@@ -56,19 +64,19 @@ RunData load_run(const fs::path& out) {
         if (!fs::exists(path)) return std::nullopt;
         return path;
     };
-    data.metrics = load_metric_values(output_path(out, {"metrics.csv"}));
+    data.metrics = read_metrics(output_path(out, {"metrics.csv"}));
     if (const auto p = present({"run_info.csv"})) data.info = load_run_info(*p);
-    if (const auto p = present({"checks.csv"})) data.checks = load_check_outcomes(*p);
-    if (const auto p = present({"failures.csv"})) data.failures = load_failures(*p);
-    if (const auto p = present({"cases", "baseline.csv"})) data.baseline = load_metric_values(*p);
-    if (const auto p = present({"truth.csv"})) data.truth = load_truth(*p);
+    if (const auto p = present({"checks.csv"})) data.checks = read_check_rows(*p);
+    if (const auto p = present({"failures.csv"})) data.failures = read_failures(*p);
+    if (const auto p = present({"cases", "baseline.csv"})) data.baseline = read_metrics(*p);
+    if (const auto p = present({"truth.csv"})) data.truth = read_truth(*p);
     if (const auto p = present({"coverage.csv"})) data.coverage = read_coverage(*p);
     if (const auto p = present({"diagnosis.csv"})) data.diagnosis = load_diagnosis(*p);
-    if (const auto p = present({"work_precision.csv"})) data.work_precision = load_work_precision(*p);
-    if (const auto p = present({"bench.csv"})) data.bench = load_bench(*p);
+    if (const auto p = present({"work_precision.csv"})) data.work_precision = read_work_precision(*p);
+    if (const auto p = present({"bench.csv"})) data.bench = read_bench(*p);
     if (const auto p = present({"bench_compare.csv"})) data.bench_compare = read_bench_compare(*p);
     if (const auto p = present({"bench_history.csv"})) data.bench_history = read_bench_history(*p);
-    if (const auto p = present({"stability_map.csv"})) data.stability = load_stability(*p);
+    if (const auto p = present({"stability_map.csv"})) data.stability = read_stability_map(*p);
     if (const auto p = present({"detectability.csv"})) data.detectability = read_detectability(*p);
 
     std::optional<CaseLibrary> library;

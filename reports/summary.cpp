@@ -9,7 +9,7 @@
 
 namespace tramp::reports {
 
-CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
+CheckTotals check_totals(const std::vector<CheckRow>& checks) {
     CheckTotals t;
     for (const auto& c : checks) {
         (c.regression() ? t.by_kind.regression : t.by_kind.validation).add(c.status);
@@ -18,7 +18,7 @@ CheckTotals check_totals(const std::vector<CheckOutcome>& checks) {
     return t;
 }
 
-std::vector<std::string> check_value_cells(const CheckOutcome& c) {
+std::vector<std::string> check_value_cells(const CheckRow& c) {
     return {display_number(c.reference_value),
             display_number(c.candidate_value),
             display_number(c.difference),
@@ -43,12 +43,12 @@ std::optional<double> horizon_of(const RunData& data, const std::string& case_na
     return rows.front()->horizon;  // the same on every row of a case
 }
 
-const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks) {
+const CheckRow* worst_check(const std::vector<CheckRow>& checks) {
     // A failed validation check says more than any regression row: the model against itself.
-    const bool validation_failed = std::any_of(checks.begin(), checks.end(), [](const CheckOutcome& c) {
+    const bool validation_failed = std::any_of(checks.begin(), checks.end(), [](const CheckRow& c) {
         return !c.regression() && c.status == CheckStatus::fail;
     });
-    const CheckOutcome* worst = nullptr;
+    const CheckRow* worst = nullptr;
     for (const auto& c : checks)
         if (!c.unpredictable() && c.ratio() && !(validation_failed && c.regression()) &&
             (!worst || *c.ratio() > *worst->ratio()))
@@ -79,7 +79,7 @@ std::pair<std::string, long> split_index(const std::string& name) {
 MetricTable metric_table(const RunData& data, const std::string& case_name, bool with_baseline) {
     MetricTable table;
     std::vector<std::string> families, engines, baseline_engines;
-    auto note = [&](const MetricValue& m, const std::string& column) {
+    auto note = [&](const MetricRow& m, const std::string& column) {
         table.values[{m.metric, column}] = m.value;
         if (std::find(table.metrics.begin(), table.metrics.end(), m.metric) == table.metrics.end()) {
             table.metrics.push_back(m.metric);
@@ -127,8 +127,8 @@ std::vector<double> apex_values(const RunData& data, const std::string& case_nam
     return values;
 }
 
-std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::string& case_name) {
-    std::vector<const CheckOutcome*> found;
+std::vector<const CheckRow*> checks_of(const RunData& data, const std::string& case_name) {
+    std::vector<const CheckRow*> found;
     if (data.checks)
         for (const auto& c : *data.checks)
             if (c.case_name == case_name) found.push_back(&c);
@@ -169,7 +169,7 @@ TruthTable truth_table(const RunData& data, const std::string& case_name) {
     return t;
 }
 
-std::string failure_line(const FailureRecord& f) {
+std::string failure_line(const FailureRow& f) {
     std::string line = f.case_name + " " + f.engine + ", ";
     if (f.stage == "start")
         line += f.message.find("exceeds the stability estimate") != std::string::npos ? "refused before the first step"
@@ -182,7 +182,7 @@ std::string failure_line(const FailureRecord& f) {
 namespace {
 
 // What one check expects, in words.
-std::string expectation(const CheckOutcome& c) {
+std::string expectation(const CheckRow& c) {
     if (c.metric == "refused") return "refused before it starts";
     const bool stated = !c.reference.empty() &&
         (std::isdigit(static_cast<unsigned char>(c.reference[0])) || c.reference[0] == '-' || c.reference[0] == '.');
@@ -211,13 +211,13 @@ std::vector<HardCaseRow> hard_case_rows(const RunData& data) {
         row.case_name = c.name;
         const auto checks = checks_of(data, c.name);
         int passed = 0;
-        for (const CheckOutcome* k : checks) {
+        for (const CheckRow* k : checks) {
             if (engine_id(k->candidate) != EngineId::model) continue;
             row.expected += (row.expected.empty() ? "" : "; ") + expectation(*k);
         }
-        for (const CheckOutcome* k : checks) passed += k->passed();
+        for (const CheckRow* k : checks) passed += k->passed();
         if (row.expected.empty()) row.expected = "—";
-        std::vector<const FailureRecord*> failed;
+        std::vector<const FailureRow*> failed;
         for (const auto& f : data.failures)
             if (f.case_name == c.name) failed.push_back(&f);
         const bool refused = metric_of(data, c.name, EngineId::model, "refused").value_or(0) == 1;

@@ -22,10 +22,10 @@ struct CheckTotals {
     int failed() const { return by_kind.failed(); }
     bool all_passed() const { return by_kind.all_passed(); }
 };
-CheckTotals check_totals(const std::vector<CheckOutcome>& checks);
+CheckTotals check_totals(const std::vector<CheckRow>& checks);
 // A check's numbers as every table of checks shows them: reference value, candidate value,
 // difference, tolerance with its kind, difference / tolerance, reason ("—" where there is none).
-std::vector<std::string> check_value_cells(const CheckOutcome& c);
+std::vector<std::string> check_value_cells(const CheckRow& c);
 // The line tramp validate prints (tramp::format_totals).
 std::string totals_line(const CheckTotals& totals);
 
@@ -53,7 +53,7 @@ TruthTable truth_table(const RunData& data, const std::string& case_name);
 // The check with the largest difference / tolerance, or null when no check has a difference
 // (UNPREDICTABLE checks left out: their difference judges nothing); among the validation checks
 // alone when one of them failed, so a regression row heads only a validation that passed.
-const CheckOutcome* worst_check(const std::vector<CheckOutcome>& checks);
+const CheckRow* worst_check(const std::vector<CheckRow>& checks);
 
 // Every metric of one case by engine: rows in a stable natural order (families as they first
 // appear, apex_2 before apex_10), columns model, bullet, bullet_native, exact, then others, then
@@ -70,11 +70,11 @@ MetricTable metric_table(const RunData& data, const std::string& case_name, bool
 std::vector<double> apex_values(const RunData& data, const std::string& case_name, const std::string& engine);
 
 // The checks of one case, in checks.csv order.
-std::vector<const CheckOutcome*> checks_of(const RunData& data, const std::string& case_name);
+std::vector<const CheckRow*> checks_of(const RunData& data, const std::string& case_name);
 
 // "seed_rest model, dynamic stage at t = 1.536 s: …", or "… refused before the first step: …": how
 // the header names a failure.
-std::string failure_line(const FailureRecord& f);
+std::string failure_line(const FailureRow& f);
 
 // One row of the stability section: a case tagged `hard`, what its checks expect of it, what
 // happened, its energy gain and how far its dt is from the largest stable dt of the stability map.

@@ -17,8 +17,8 @@ bool names(const std::vector<std::string>& list, const std::string& name) {
 // those that measure the size of the discrepancy before the exact counts (a touch or a passage
 // with tolerance 0 fails by an infinite ratio for any miss, so its ratio ranks nothing), then by
 // how far past its tolerance.
-std::vector<const CheckOutcome*> telling_checks(const RunData& data, const std::vector<const DiagnosisRow*>& group) {
-    std::vector<const CheckOutcome*> failed;
+std::vector<const CheckRow*> telling_checks(const RunData& data, const std::vector<const DiagnosisRow*>& group) {
+    std::vector<const CheckRow*> failed;
     if (!data.checks) return failed;
     for (const auto& c : *data.checks) {
         const auto row = std::find_if(group.begin(), group.end(),
@@ -27,7 +27,7 @@ std::vector<const CheckOutcome*> telling_checks(const RunData& data, const std::
         const auto& suspect = (*row)->suspect;
         if (suspect.empty() || names(suspect, c.reference) || names(suspect, c.candidate)) failed.push_back(&c);
     }
-    std::stable_sort(failed.begin(), failed.end(), [](const CheckOutcome* a, const CheckOutcome* b) {
+    std::stable_sort(failed.begin(), failed.end(), [](const CheckRow* a, const CheckRow* b) {
         if (a->regression() != b->regression()) return !a->regression();
         const bool a_counts = a->tolerance == 0, b_counts = b->tolerance == 0;
         if (a_counts != b_counts) return !a_counts;
@@ -59,7 +59,7 @@ std::optional<Parting> parting_in(const RunData& data, const DiagnosisRow& row) 
 
 }  // namespace
 
-double tube_of(const std::vector<const CheckOutcome*>& checks) {
+double tube_of(const std::vector<const CheckRow*>& checks) {
     double tube = kTubeFloor;
     for (const auto* c : checks) {
         if (c->metric.rfind("apex_", 0) != 0) continue;

@@ -15,7 +15,7 @@ namespace tramp::reports {
 // metres, of the case's apex_k checks (what the checks accept between agreeing engines), at least
 // kTubeFloor.
 inline constexpr double kTubeFloor = 1e-3;  // m
-double tube_of(const std::vector<const CheckOutcome*>& checks);
+double tube_of(const std::vector<const CheckRow*>& checks);
 
 // The first time of `suspect` at or before `until` where its height is more than `tube` from
 // `consensus` (linear between the consensus's samples, inside its time span); none when it never is.
@@ -35,8 +35,7 @@ struct Parting {
 struct SuspectView {
     std::vector<std::string> suspect;  // empty: the cases without a consensus
     std::string paragraph;  // tables/diagnosis_table.hpp's, as validate prints it
-    std::vector<const CheckOutcome*>
-        telling;  // up to three: failed, validation first, sizes before counts, worst first
+    std::vector<const CheckRow*> telling;  // up to three: failed, validation first, sizes before counts, worst first
     std::optional<Parting> parting;  // in the case of the most telling check, when both have a ball.csv
 };
 

@@ -48,8 +48,8 @@ add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/runs/metrics.cpp"
   "${TRAMP_ROOT}/validation/selection.cpp"
   "${TRAMP_ROOT}/tables/table_reader.cpp"
-  "${TRAMP_ROOT}/reports/result_tables.cpp"
-  "${TRAMP_ROOT}/reports/sweep_tables.cpp"
+  "${TRAMP_ROOT}/tables/failure_table.cpp"
+  "${TRAMP_ROOT}/tables/stability_map_table.cpp"
   ${TRAMP_MODEL_SOURCES})
 target_compile_options(tramp_fuzz_core PRIVATE -fsanitize=fuzzer-no-link,${TRAMP_FUZZ_SANITIZERS})
 target_link_libraries(tramp_fuzz_core PUBLIC tramp_fuzz_options)

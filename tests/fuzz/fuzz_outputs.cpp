@@ -1,12 +1,14 @@
 // fuzz_outputs: failures.csv, stability_map.csv and checks.csv as `tramp report` reads them, from
 // an output folder that may come from anywhere (an archived or hand-edited run). The input is split at NUL
-// bytes into up to three sections, written into a temp folder and read by the report's loaders:
+// bytes into up to three sections, written into a temp folder and read by their readers in tables/:
 //
 //   failures.csv \0 stability_map.csv \0 checks.csv
 //
 // Expected rejection: tramp::InputError with a one-line message naming the file. Anything else
 // (a crash, another exception, a sanitizer report, a hang) is a bug.
-#include "reports/run_data.hpp"
+#include "tables/check_table.hpp"
+#include "tables/failure_table.hpp"
+#include "tables/stability_map_table.hpp"
 #include "tables/case_table.hpp"
 
 #include "fuzz_support.hpp"
@@ -56,14 +58,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const char* names[] = {"failures.csv", "stability_map.csv", "checks.csv"};
     for (std::size_t i = 0; i < sections.size(); ++i) put(dir / names[i], sections[i]);
 
-    read(dir / "failures.csv", [](const fs::path& p) { (void)tramp::reports::load_failures(p); });
+    read(dir / "failures.csv", [](const fs::path& p) { (void)tramp::read_failures(p); });
     if (sections.size() > 1)
         read(dir / "stability_map.csv", [](const fs::path& p) {
-            for (const auto& point : tramp::reports::load_stability(p)) (void)point.ratio();
+            for (const auto& point : tramp::read_stability_map(p)) (void)point.ratio();
         });
     if (sections.size() > 2)
         read(dir / "checks.csv", [](const fs::path& p) {
-            for (const auto& c : tramp::reports::load_check_outcomes(p)) (void)c.ratio(), (void)c.id();
+            for (const auto& c : tramp::read_check_rows(p)) (void)c.ratio(), (void)c.id();
         });
     return 0;
 }

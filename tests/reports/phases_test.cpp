@@ -87,7 +87,7 @@ RunData sample_data() {
                  {"c", "model", "apex_1", 1.1},  {"c", "exact", "rest_sag", -0.0051},
                  {"other", "model", "apex_1", 5}};
     d.baseline = {{"c", "model", "apex_1", 1.1}};
-    std::vector<CheckOutcome> checks(3);
+    std::vector<CheckRow> checks(3);
     checks[0] = {"c", "apex_1", "bullet", "model", 1.0, 1.1, 0.1, 0.2, CheckKind::rel, CheckStatus::pass, ""};
     checks[1] = {"c", "rest_sag", "exact", "model", -0.0051, -0.005, 1e-4, 1e-5, CheckKind::abs, CheckStatus::fail, ""};
     checks[2] = {"c",  "apex_2",       "baseline",           "model", std::nullopt, 0.9, std::nullopt,
@@ -106,7 +106,7 @@ TEST(Summary, TotalsCountMissingAsFailed) {
 
 TEST(Summary, WorstDiscrepancyIsTheLargestDifferenceOverTolerance) {
     const RunData d = sample_data();
-    const CheckOutcome* worst = worst_check(*d.checks);
+    const CheckRow* worst = worst_check(*d.checks);
     ASSERT_NE(worst, nullptr);
     EXPECT_EQ(worst->id(), "c/rest_sag/exact/model");
     EXPECT_NEAR(*worst->ratio(), 10, 1e-9);

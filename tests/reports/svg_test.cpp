@@ -158,9 +158,9 @@ TEST(Charts, SceneChartWithoutSnapshotsDrawsTheFlatScene) {
 }
 
 TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
-    std::vector<CheckOutcome> checks;
+    std::vector<CheckRow> checks;
     auto add = [&](const std::string& metric, std::optional<double> difference, double tolerance, CheckStatus status) {
-        CheckOutcome c;
+        CheckRow c;
         c.case_name = kHostile;
         c.metric = metric;
         c.reference = "exact";
@@ -191,16 +191,16 @@ TEST(Charts, ChecksChartNamesEveryCheckAndMarksTheTolerance) {
     EXPECT_EQ(doc.find("Regression (against baseline)"), std::string::npos) << "no regression checks, no heading";
 }
 
-CheckOutcome check(const std::string& case_name, const std::string& metric, const std::string& reference,
-                   double difference, CheckStatus status) {
-    CheckOutcome c;
+CheckRow check(const std::string& case_name, const std::string& metric, const std::string& reference, double difference,
+               CheckStatus status) {
+    CheckRow c;
     c.case_name = case_name, c.metric = metric, c.reference = reference, c.candidate = "model";
     c.difference = difference, c.tolerance = 1, c.status = status;
     return c;
 }
 
 TEST(CheckGroups, ValidationFirstWorstPerCaseRegressionCollapsedUnlessFailed) {
-    const std::vector<CheckOutcome> checks = {
+    const std::vector<CheckRow> checks = {
         check("a", "r1", "baseline", 0, CheckStatus::pass),    check("a", "v1", "exact", 0.1, CheckStatus::pass),
         check("a", "r2", "baseline", 0.5, CheckStatus::pass),  check("a", "r3", "baseline", 2, CheckStatus::fail),
         check("a", "v2", "converged", 0.3, CheckStatus::pass), check("a", "r4", "baseline", 0, CheckStatus::pass),
@@ -240,14 +240,26 @@ TEST(Charts, HeightChartDrawsTheConvergedApexesWithErrorBars) {
     EXPECT_EQ(height_chart("drop", {{"model", &model, {1.14}}}).find("converged apex"), std::string::npos);
 }
 
+WorkPrecisionRow work_precision(const std::string& case_name, const std::string& engine, const std::string& integrator,
+                                const std::string& metric, double dt, double cpu_seconds, double error) {
+    return {.case_name = case_name,
+            .engine = engine,
+            .integrator = integrator,
+            .dt = dt,
+            .cpu_seconds = cpu_seconds,
+            .metric = metric,
+            .error = error};
+}
+
 TEST(Charts, EngineComparisonHasOneSeriesPerEngineAndIntegrator) {
-    std::vector<WorkPrecisionPoint> wp;
+    std::vector<WorkPrecisionRow> wp;
     for (const auto& [engine, integrator] : std::vector<std::pair<std::string, std::string>>{
              {"model", "symplectic_euler"}, {"model", "rk4"}, {"bullet", "deformable"}, {"mujoco", "rk4"}})
         for (const double dt : {1e-3, 5e-4}) {
-            wp.push_back({"seed_drop", engine, integrator, "apex_1", dt, 1e-3 / dt * 0.01, dt * 10});
-            wp.push_back({"seed_drop", engine, integrator, "contact_duration_1", dt, 1e-3 / dt * 0.01, dt * 20});
-            wp.push_back({"other", engine, integrator, "apex_1", dt, 1, 1});
+            wp.push_back(work_precision("seed_drop", engine, integrator, "apex_1", dt, 1e-3 / dt * 0.01, dt * 10));
+            wp.push_back(
+                work_precision("seed_drop", engine, integrator, "contact_duration_1", dt, 1e-3 / dt * 0.01, dt * 20));
+            wp.push_back(work_precision("other", engine, integrator, "apex_1", dt, 1, 1));
         }
     const std::string doc = engine_comparison_chart("seed_drop", "apex_1", wp, 3);
     EXPECT_TRUE(well_formed(doc));
@@ -263,19 +275,28 @@ TEST(Charts, EngineComparisonHasOneSeriesPerEngineAndIntegrator) {
 }
 
 TEST(Charts, StudyChartsAreWellFormedForDataAndForNothing) {
-    std::vector<WorkPrecisionPoint> wp = {{"c", "model", "symplectic_euler", "apex_1", 1e-3, 0.01, 0.05},
-                                          {"c", "model", "symplectic_euler", "apex_1", 5e-4, 0.02, 0.025},
-                                          {"c", "model", "rk4", "apex_1", 1e-3, 0.04, 0.0},  // not drawable on log
-                                          {"c", kHostile, kHostile, kHostile, 1e-3, 0.04, 1e-6}};
+    std::vector<WorkPrecisionRow> wp = {work_precision("c", "model", "symplectic_euler", "apex_1", 1e-3, 0.01, 0.05),
+                                        work_precision("c", "model", "symplectic_euler", "apex_1", 5e-4, 0.02, 0.025),
+                                        // an error of 0 is not drawable on a log axis
+                                        work_precision("c", "model", "rk4", "apex_1", 1e-3, 0.04, 0.0),
+                                        work_precision("c", kHostile, kHostile, kHostile, 1e-3, 0.04, 1e-6)};
     const std::string w = work_precision_chart("c", wp);
     EXPECT_TRUE(well_formed(w));
     EXPECT_NE(w.find("not drawn"), std::string::npos);
-    std::vector<BenchPoint> bench = {{"model", "symplectic_euler", 7, 1, 0, 100, 0.01, 1e6},
-                                     {"model", "symplectic_euler", 15, 1, 0, 100, 0.05, 1.2e6},
-                                     {"bullet", "symplectic_euler", 7, 4, 1, 100, 0.1, 2e5}};
+    std::vector<BenchRow> bench = {{"model", "symplectic_euler", 7, 1, 0, 100, 0.01},
+                                   {"model", "symplectic_euler", 15, 1, 0, 100, 0.05},
+                                   {"bullet", "symplectic_euler", 7, 4, 1, 100, 0.1}};
     EXPECT_TRUE(well_formed(bench_chart(bench)));
-    std::vector<StabilityPoint> map = {{"c", "symplectic_euler", 1e4, 1e-3, 2e-3},
-                                       {"c", "symplectic_euler", 1e5, 3e-4, 6e-4}};
+    std::vector<StabilityRow> map = {{.case_name = "c",
+                                      .integrator = "symplectic_euler",
+                                      .contact_stiffness = 1e4,
+                                      .dt_estimate = 1e-3,
+                                      .dt_largest_stable = 2e-3},
+                                     {.case_name = "c",
+                                      .integrator = "symplectic_euler",
+                                      .contact_stiffness = 1e5,
+                                      .dt_estimate = 3e-4,
+                                      .dt_largest_stable = 6e-4}};
     EXPECT_TRUE(well_formed(stability_chart(map)));
     EXPECT_TRUE(well_formed(work_precision_chart("none", {})));
     EXPECT_TRUE(well_formed(bench_chart({})));

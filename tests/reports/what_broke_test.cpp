@@ -85,7 +85,7 @@ TEST(WhatBroke, FirstPartingIsTheFirstSampleOutsideTheTube) {
 }
 
 TEST(WhatBroke, TheTubeIsTheWidestApexToleranceInMetres) {
-    CheckOutcome rel, abs, other;
+    CheckRow rel, abs, other;
     rel.metric = "apex_1", rel.kind = CheckKind::rel, rel.tolerance = 0.01, rel.reference_value = 5.0;
     abs.metric = "apex_2", abs.kind = CheckKind::abs, abs.tolerance = 0.02;
     other.metric = "rest_sag", other.kind = CheckKind::abs, other.tolerance = 1;
@@ -94,7 +94,7 @@ TEST(WhatBroke, TheTubeIsTheWidestApexToleranceInMetres) {
 }
 
 TEST(WhatBroke, TheHeadlineIsTheWorstValidationCheckWhenOneFailed) {
-    CheckOutcome validation, regression;
+    CheckRow validation, regression;
     validation.reference = "bullet", validation.status = CheckStatus::fail;
     validation.difference = 2, validation.tolerance = 1;
     regression.reference = "baseline", regression.status = CheckStatus::fail;
