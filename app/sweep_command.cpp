@@ -43,13 +43,13 @@ int sweep(const SweepCommandOptions& o) {
     // One converged truth per distinct physics, shared by the cases that have it (cached in OUT/converged).
     ProgressLine progress;
     const std::vector<CaseTruth> truths = case_truths(cases, output_path(o.out, {"converged"}), o.jobs, &progress);
-    std::vector<std::vector<SweepPoint>> per_case(cases.size());
+    std::vector<std::vector<WorkPrecisionRow>> per_case(cases.size());
     progress.expect(static_cast<int>(cases.size()));
     parallel_for(static_cast<int>(cases.size()), o.jobs, [&](int i) {
         const ProgressJob shown(&progress, cases[i]->name + " sweep");
         per_case[i] = sweep_case(*cases[i], truths[static_cast<std::size_t>(i)], SweepOptions{});
     });
-    std::vector<SweepPoint> points;
+    std::vector<WorkPrecisionRow> points;
     for (auto& p : per_case) points.insert(points.end(), p.begin(), p.end());
     write_work_precision(output_path(o.out, {"work_precision.csv"}), points);
     // The stability map: every case (the named ones, else all of cases.csv) on every integrator,
@@ -70,7 +70,7 @@ int sweep(const SweepCommandOptions& o) {
     write_stability_map(output_path(o.out, {"stability_map.csv"}), map);
     std::cout << "wrote " << output_path(o.out, {"stability_map.csv"}).string() << " (" << map.size() << " points)\n";
     for (const auto& integrator : integrator_names()) {
-        const StabilityPoint* loosest = nullptr;
+        const StabilityRow* loosest = nullptr;
         for (const auto& p : map)
             if (p.integrator == integrator && (!loosest || p.ratio() > loosest->ratio())) loosest = &p;
         if (loosest)

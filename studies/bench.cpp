@@ -169,14 +169,4 @@ std::vector<std::string> bench_summary(const std::vector<BenchRow>& rows) {
     return lines;
 }
 
-void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
-    std::vector<std::vector<std::string>> out;
-    for (const auto& r : rows)
-        out.push_back({r.engine, r.integrator, std::to_string(r.n), std::to_string(r.threads),
-                       std::to_string(r.contact), std::to_string(r.steps), csv::format_number(r.seconds),
-                       csv::format_number(r.node_steps_per_second())});
-    csv::write_file_atomic(
-        path, {"engine", "integrator", "n", "threads", "contact", "steps", "seconds", "node_steps_per_second"}, out);
-}
-
 }  // namespace tramp

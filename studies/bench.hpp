@@ -8,6 +8,7 @@
 
 #include "core/scene.hpp"
 #include "runs/progress.hpp"
+#include "tables/bench_speed_table.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -20,14 +21,6 @@ namespace tramp {
 // if any, held (released far in the future) so every measured step sees the same situation.
 enum class BenchBall { none, above, in_contact };  // above: 5 m over the net; in_contact: pressed 5 cm in
 Scene bench_scene(int n, BenchBall ball);
-
-struct BenchRow {
-    std::string engine, integrator;
-    int n = 0, threads = 1, contact = 0;
-    long steps = 0;
-    double seconds = 0;  // wall time of the steps, best of repeats
-    double node_steps_per_second() const { return seconds > 0 ? double(n) * n * steps / seconds : 0; }
-};
 
 // Larger nets are measured on the model alone.
 inline constexpr int kLargestReferenceNet = 301;
@@ -58,7 +51,6 @@ long bench_steps(double node_steps, int n);
 void measure_model_once(BenchRow& row, const BenchOptions& options);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
-void write_bench(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
 
 // What the rows say against the speed targets, one line each: node-steps per second at n = 101
 // without contact (2.5e8), the model against Bullet (`bullet`) per node-step (100x), the

@@ -33,12 +33,12 @@ bool runs_stably(const CaseSpec& c, double dt) {
     }
 }
 
-StabilityPoint measure_stability(const CaseSpec& spec, const std::string& integrator, double duration) {
+StabilityRow measure_stability(const CaseSpec& spec, const std::string& integrator, double duration) {
     CaseSpec c = spec;
     c.run.integrator = integrator;
     c.run.duration = duration;
-    StabilityPoint p{spec.name, integrator, spec.scene.ball ? spec.scene.ball->contact_stiffness : 0.0, spec.run.dt,
-                     duration};
+    StabilityRow p{spec.name, integrator, spec.scene.ball ? spec.scene.ball->contact_stiffness : 0.0, spec.run.dt,
+                   duration};
     p.dt_estimate = make_integrator(integrator)->dt_limit(c.scene, duration);
     // No estimate (implicit_euler without dashpots or contact): start from the case's dt.
     const double start = std::isfinite(p.dt_estimate) ? p.dt_estimate : spec.run.dt;
@@ -72,10 +72,10 @@ double stability_duration(const CaseSpec& c, double node_steps) {
     return c.scene.total_nodes() * kSeconds / dt > node_steps ? c.run.duration : kSeconds;
 }
 
-std::vector<StabilityPoint> case_stability_map(const std::vector<const CaseSpec*>& cases,
-                                               const std::vector<std::string>& integrators, int threads,
-                                               Progress* progress) {
-    std::vector<StabilityPoint> points(cases.size() * integrators.size());
+std::vector<StabilityRow> case_stability_map(const std::vector<const CaseSpec*>& cases,
+                                             const std::vector<std::string>& integrators, int threads,
+                                             Progress* progress) {
+    std::vector<StabilityRow> points(cases.size() * integrators.size());
     expect_jobs(progress, static_cast<int>(points.size()));
     parallel_for(static_cast<int>(points.size()), threads, [&](int i) {
         const CaseSpec& c = *cases[i / integrators.size()];
@@ -85,9 +85,9 @@ std::vector<StabilityPoint> case_stability_map(const std::vector<const CaseSpec*
     return points;
 }
 
-std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
-                                          const std::vector<double>& contact_stiffnesses, Progress* progress) {
-    std::vector<StabilityPoint> points;
+std::vector<StabilityRow> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
+                                        const std::vector<double>& contact_stiffnesses, Progress* progress) {
+    std::vector<StabilityRow> points;
     expect_jobs(progress, static_cast<int>(contact_stiffnesses.size() * integrators.size()));
     for (double stiffness : contact_stiffnesses) {
         CaseSpec c = family;
@@ -98,18 +98,6 @@ std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vec
         }
     }
     return points;
-}
-
-void write_stability_map(const std::filesystem::path& path, const std::vector<StabilityPoint>& points) {
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& p : points)
-        rows.push_back({p.case_name, p.integrator, csv::format_number(p.contact_stiffness), csv::format_number(p.dt),
-                        csv::format_number(p.duration), csv::format_number(p.dt_estimate),
-                        csv::format_number(p.dt_largest_stable), csv::format_number(p.ratio()), p.capped ? "1" : "0"});
-    csv::write_file_atomic(path,
-                           {"case", "integrator", "contact_stiffness", "dt", "duration", "dt_estimate",
-                            "dt_largest_stable", "ratio", "capped"},
-                           rows);
 }
 
 }  // namespace tramp

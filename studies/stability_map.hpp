@@ -6,23 +6,13 @@
 
 #include "tables/case_table.hpp"
 #include "runs/progress.hpp"
+#include "tables/stability_map_table.hpp"
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
 namespace tramp {
-
-struct StabilityPoint {
-    std::string case_name, integrator;
-    double contact_stiffness = 0;  // N/m (0 without a ball)
-    double dt = 0;  // s, the case's own dt
-    double duration = 0;  // s, of every trial run
-    double dt_estimate = 0;  // s, what the model refuses above (for a run of `duration`)
-    double dt_largest_stable = 0;  // s, by bisection to 1%
-    bool capped = false;  // still stable at the largest dt tried: a lower bound
-    double ratio() const { return dt_estimate > 0 ? dt_largest_stable / dt_estimate : 0; }
-};
 
 // A run is stable when it ends with finite states and its energy never exceeds E(0) by more than
 // 10% of |E(0)|: a damped scene gains nothing, a blow-up gains without bound.
@@ -31,7 +21,7 @@ bool runs_stably(const CaseSpec& c, double dt);
 // The largest stable dt of `c` on `integrator` over runs of `duration` s: bracketed from the
 // estimate (doubling up to 64 × it, or to 20 steps a run, where it is `capped`; halving down when
 // the estimate itself fails), then bisected in log dt to 1%.
-StabilityPoint measure_stability(const CaseSpec& c, const std::string& integrator, double duration);
+StabilityRow measure_stability(const CaseSpec& c, const std::string& integrator, double duration);
 
 // 60 s, the span the estimate is promised safe over, unless that is more than `node_steps` node-steps
 // at the estimate's dt: then the case's own duration.
@@ -39,15 +29,12 @@ double stability_duration(const CaseSpec& c, double node_steps = 2e9);
 
 // Every case × integrator, each over stability_duration, on up to `threads` threads; `progress`,
 // when given, is told of each ("<case> <integrator> stability").
-std::vector<StabilityPoint> case_stability_map(const std::vector<const CaseSpec*>& cases,
-                                               const std::vector<std::string>& integrators, int threads,
-                                               Progress* progress = nullptr);
+std::vector<StabilityRow> case_stability_map(const std::vector<const CaseSpec*>& cases,
+                                             const std::vector<std::string>& integrators, int threads,
+                                             Progress* progress = nullptr);
 
 // The family against contact stiffness (its own duration).
-std::vector<StabilityPoint> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
-                                          const std::vector<double>& contact_stiffnesses, Progress* progress = nullptr);
-
-// case,integrator,contact_stiffness,dt,duration,dt_estimate,dt_largest_stable,ratio,capped
-void write_stability_map(const std::filesystem::path& path, const std::vector<StabilityPoint>& points);
+std::vector<StabilityRow> stability_map(const CaseSpec& family, const std::vector<std::string>& integrators,
+                                        const std::vector<double>& contact_stiffnesses, Progress* progress = nullptr);
 
 }  // namespace tramp

@@ -93,7 +93,7 @@ double grid_rms(const Reference& ref, const Trajectory& b, std::size_t stride) {
 
 void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vector<std::string>& integrators,
                   const std::vector<double>& factors, const SweepOptions& options, const Reference& ref,
-                  std::vector<SweepPoint>& points) {
+                  std::vector<WorkPrecisionRow>& points) {
     double z_scale = 0;
     std::size_t in_window = 0;
     for (std::size_t j = 0; static_cast<double>(j) * ref.grid_dt <= ref.window_end + 1e-12; ++j, ++in_window) {
@@ -146,8 +146,8 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
 
 }  // namespace
 
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options) {
-    std::vector<SweepPoint> points;
+std::vector<WorkPrecisionRow> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options) {
+    std::vector<WorkPrecisionRow> points;
     const Reference ref = reference_of(c, truth);
     sweep_engine(c, "model", options.integrators, options.dt_factors, options, ref, points);
     if (options.with_bullet && bullet_available())
@@ -162,22 +162,9 @@ std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, co
     return points;
 }
 
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
-                                   const SweepOptions& options) {
+std::vector<WorkPrecisionRow> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
+                                         const SweepOptions& options) {
     return sweep_case(c, case_truths({&c}, cache_dir, 1).front(), options);
-}
-
-void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points) {
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& p : points)
-        rows.push_back({p.case_name, p.engine, p.integrator, csv::format_number(p.dt),
-                        csv::format_number(p.cpu_seconds), p.metric, csv::format_number(p.error),
-                        csv::format_number(p.value), csv::format_number(p.reference),
-                        csv::format_number(p.reference_error), csv::format_number(p.observe_seconds)});
-    csv::write_file_atomic(path,
-                           {"case", "engine", "integrator", "dt", "cpu_seconds", "metric", "error", "value",
-                            "reference", "reference_error", "observe_seconds"},
-                           rows);
 }
 
 }  // namespace tramp

@@ -7,6 +7,7 @@
 
 #include "model/integrator.hpp"
 #include "tables/case_table.hpp"
+#include "tables/work_precision_table.hpp"
 #include "truth/truth.hpp"
 
 #include <filesystem>
@@ -31,24 +32,11 @@ struct SweepOptions {
     std::vector<std::string> mujoco_cases = {"seed_drop"};
 };
 
-struct SweepPoint {
-    std::string case_name, engine, integrator;
-    double dt = 0;
-    double cpu_seconds = 0;  // integration alone, the least over the repeats (runs/loop_cost.hpp)
-    std::string metric;  // apex_1, contact_duration_1, trajectory_rms
-    double value = 0;  // for trajectory_rms: the RMS difference itself (m)
-    double error = 0;  // relative to the reference
-    double reference = 0, reference_error = 0;  // converged value and its error estimate
-    double observe_seconds = 0;  // observing the run for these metrics, the least over the repeats
-};
-
 // Runs the sweep for one case against its truth (case_truths).
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options);
+std::vector<WorkPrecisionRow> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options);
 // The same, the truth read from `cache_dir` (tramp sweep: output_path(OUT, {"converged"})), or
 // computed and cached there.
-std::vector<SweepPoint> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
-                                   const SweepOptions& options);
-
-void write_work_precision(const std::filesystem::path& path, const std::vector<SweepPoint>& points);
+std::vector<WorkPrecisionRow> sweep_case(const CaseSpec& c, const std::filesystem::path& cache_dir,
+                                         const SweepOptions& options);
 
 }  // namespace tramp

@@ -38,7 +38,7 @@ TEST(StabilityMap, TheBareNetsDashpotsSetItsEdgeWhereTheDampedConditionSays) {
     // from 4.4e-3 s (ratio 1.74), but a net falling straight down excites it only through
     // round-off, so over 60 s the run survives to 5.2e-3 s: measured ratio 2.05.
     const CaseSpec c = load_cases(kCases, {}, {"seed_rest"}).cases.front();
-    const StabilityPoint p = measure_stability(c, "symplectic_euler", 60);
+    const StabilityRow p = measure_stability(c, "symplectic_euler", 60);
     EXPECT_GE(p.ratio(), 1.74);
     EXPECT_LT(p.ratio(), 2.5);
     EXPECT_EQ(p.duration, 60);

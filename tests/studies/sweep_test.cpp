@@ -23,8 +23,8 @@ CaseSpec seed_drop() {
     return c;
 }
 
-const SweepPoint* point(const std::vector<SweepPoint>& points, const std::string& integrator, double dt,
-                        const std::string& metric) {
+const WorkPrecisionRow* point(const std::vector<WorkPrecisionRow>& points, const std::string& integrator, double dt,
+                              const std::string& metric) {
     for (const auto& p : points)
         if (p.integrator == integrator && std::abs(p.dt - dt) < 1e-12 && p.metric == metric) return &p;
     return nullptr;
@@ -44,7 +44,7 @@ TEST(Sweep, SeedDropPointsConvergeAgainstACachedReference) {
     for (const char* integrator : {"symplectic_euler", "contact_substep"})
         for (double dt : {1e-3, 5e-4})
             for (const char* metric : {"apex_1", "contact_duration_1", "trajectory_rms"}) {
-                const SweepPoint* p = point(points, integrator, dt, metric);
+                const WorkPrecisionRow* p = point(points, integrator, dt, metric);
                 ASSERT_NE(p, nullptr) << integrator << " " << dt << " " << metric;
                 EXPECT_GT(p->cpu_seconds, 0.0);
                 // No discretised run lands exactly on the extrapolated reference: an error of 0
@@ -53,12 +53,12 @@ TEST(Sweep, SeedDropPointsConvergeAgainstACachedReference) {
                 if (std::string(metric) != "trajectory_rms") {  // error is relative to the reference
                     EXPECT_NEAR(p->error, std::abs(p->value - p->reference) / std::abs(p->reference), 1e-12);
                 } else {  // the RMS difference over one height scale of the reference, the same for all
-                    const SweepPoint* first = point(points, "symplectic_euler", 1e-3, "trajectory_rms");
+                    const WorkPrecisionRow* first = point(points, "symplectic_euler", 1e-3, "trajectory_rms");
                     EXPECT_NEAR(p->value / p->error, first->value / first->error, 1e-12 * first->value / first->error);
                 }
             }
-    const SweepPoint* coarse = point(points, "symplectic_euler", 1e-3, "apex_1");
-    const SweepPoint* fine = point(points, "symplectic_euler", 5e-4, "apex_1");
+    const WorkPrecisionRow* coarse = point(points, "symplectic_euler", 1e-3, "apex_1");
+    const WorkPrecisionRow* fine = point(points, "symplectic_euler", 5e-4, "apex_1");
     // First order: halving dt roughly halves the error; at least it shrinks.
     EXPECT_LT(fine->error, coarse->error);
     // The reference is converged far below the errors it judges (rk4 to dt/64 with a GCI).
