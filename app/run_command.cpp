@@ -49,8 +49,8 @@ int run(const RunOptions& o) {
     for (const auto& f : failures) std::cerr << "tramp: FAILED " << format_failure(f) << "\n";
     write_run_info(o.out, current_run_info(o.command_line, overrides), o.selection.cases_dir);
     write_trajectories(o.out, results);
-    write_metrics(o.out, results);
-    write_failures(o.out, failures);
+    write_metrics(output_path(o.out, {"metrics.csv"}), metric_rows(results));
+    write_failures(output_path(o.out, {"failures.csv"}), failures);
     std::cout << "wrote " << output_path(o.out, {"metrics.csv"}).string() << " (" << results.size()
               << " case-engine runs";
     if (!failures.empty()) std::cout << "; " << failures.size() << " failed, see failures.csv";

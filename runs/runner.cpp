@@ -328,22 +328,6 @@ std::vector<FailureRow> failure_rows(const std::vector<EngineResult>& results) {
     return rows;
 }
 
-std::string format_failure(const FailureRow& f) {
-    std::ostringstream line;
-    line << f.case_name << " " << f.engine << " " << f.stage;
-    if (f.time > 0) line << " at t = " << f.time << " s";
-    line << ": " << f.message;
-    return line.str();
-}
-
-void write_failures(const std::filesystem::path& out, const std::vector<FailureRow>& failures) {
-    std::vector<std::vector<std::string>> rows;
-    for (const auto& f : failures)
-        rows.push_back({f.case_name, f.engine, f.stage, csv::format_number(f.time), f.message});
-    std::filesystem::create_directories(out);
-    csv::write_file_atomic(output_path(out, {"failures.csv"}), {"case", "engine", "stage", "time", "message"}, rows);
-}
-
 void prepare_output_folder(const std::filesystem::path& out) {
     try {
         const auto probe = output_path(out, {".tramp-write-probe"});
@@ -355,12 +339,11 @@ void prepare_output_folder(const std::filesystem::path& out) {
     }
 }
 
-void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results) {
-    std::vector<std::vector<std::string>> rows;
+std::vector<MetricRow> metric_rows(const std::vector<EngineResult>& results) {
+    std::vector<MetricRow> rows;
     for (const auto& r : results)
-        for (const auto& m : r.metrics) rows.push_back({r.case_name, r.engine, m.name, csv::format_number(m.value)});
-    std::filesystem::create_directories(out);
-    csv::write_file_atomic(output_path(out, {"metrics.csv"}), {"case", "engine", "metric", "value"}, rows);
+        for (const auto& m : r.metrics) rows.push_back({r.case_name, r.engine, m.name, m.value});
+    return rows;
 }
 
 namespace {

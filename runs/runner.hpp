@@ -7,6 +7,8 @@
 #include "core/observables.hpp"
 #include "core/state.hpp"
 #include "tables/case_table.hpp"
+#include "tables/failure_table.hpp"
+#include "tables/metric_table.hpp"
 #include "runs/metrics.hpp"
 #include "runs/progress.hpp"
 #include "runs/trajectory.hpp"
@@ -103,24 +105,17 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
                                    const std::function<void(int, int, const RunJob&)>& progress = {},
                                    const RecordOptions& record = {}, Progress* shown = nullptr);
 
-// One row of OUT/failures.csv.
-struct FailureRow {
-    std::string case_name, engine, stage;
-    double time = 0;
-    std::string message;
-};
+// The failed stages of every result, in the results' order, as OUT/failures.csv holds them.
 std::vector<FailureRow> failure_rows(const std::vector<EngineResult>& results);
-// "seed_rest model dynamic at t = 1.536 s: …": how a failure is printed.
-std::string format_failure(const FailureRow& f);
-// OUT/failures.csv (case,engine,stage,time,message), header only when nothing failed.
-void write_failures(const std::filesystem::path& out, const std::vector<FailureRow>& failures);
 
 // Creates `out` and proves it writable before any work is done; InputError naming it otherwise.
 void prepare_output_folder(const std::filesystem::path& out);
 
-// OUT/metrics.csv and OUT/<case>/<engine>/snapshots.csv (ball.csv is written by the run itself),
-// each written atomically; a job that failed before its run removes an older run's files.
-void write_metrics(const std::filesystem::path& out, const std::vector<EngineResult>& results);
+// Every metric of every result, in the results' order, as OUT/metrics.csv holds them.
+std::vector<MetricRow> metric_rows(const std::vector<EngineResult>& results);
+
+// OUT/<case>/<engine>/snapshots.csv (ball.csv is written by the run itself), each written
+// atomically; a job that failed before its run removes an older run's files.
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results);
 
 }  // namespace tramp

@@ -181,10 +181,6 @@ void write_check_rows(const std::filesystem::path& path, const std::vector<Check
     csv::write_file_atomic(path, kResultColumns, out);
 }
 
-void write_check_results(const std::filesystem::path& path, const std::vector<CheckResult>& results) {
-    write_check_rows(path, check_rows(results));
-}
-
 std::vector<CheckRow> read_check_rows(const std::filesystem::path& path) {
     const TableReader t(path, {kResultColumns.begin(), kResultColumns.end() - 1});  // all but reason
     const bool with_reason = t.table().column("reason") >= 0;

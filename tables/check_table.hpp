@@ -102,7 +102,6 @@ std::vector<CheckRow> check_rows(const std::vector<CheckResult>& results);
 // Columns case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,
 // kind,status,reason; a value that is not there is an empty cell; written atomically.
 void write_check_rows(const std::filesystem::path& path, const std::vector<CheckRow>& rows);
-void write_check_results(const std::filesystem::path& path, const std::vector<CheckResult>& results);
 // Requires every column but reason; throws InputError naming file, line and column for a missing
 // column, a case that is not a valid name, a bad number, kind or status.
 std::vector<CheckRow> read_check_rows(const std::filesystem::path& path);

@@ -571,22 +571,13 @@ EngineResult converged_result(const CaseTruth& truth) {
     return r;
 }
 
-void write_truth_table(const std::filesystem::path& path, const std::vector<CaseTruth>& truths) {
-    // The cache's columns with the case first and the case's horizon after phase_begin.
-    const auto at_horizon = std::find(kMetricColumns.begin(), kMetricColumns.end(), "phase_begin") + 1;
-    const auto offset = at_horizon - kMetricColumns.begin();
-    std::vector<std::vector<std::string>> rows;
+std::vector<TruthRow> truth_rows(const std::vector<CaseTruth>& truths) {
+    std::vector<TruthRow> rows;
     for (const auto& t : truths)
-        for (const auto& m : t.metrics) {
-            std::vector<std::string> cells = metric_cells(m);
-            cells.insert(cells.begin() + offset, number(t.horizon));
-            cells.insert(cells.begin(), t.case_name);
-            rows.push_back(std::move(cells));
-        }
-    std::vector<std::string> header(kMetricColumns.begin(), kMetricColumns.end());
-    header.insert(header.begin() + offset, "horizon");
-    header.insert(header.begin(), "case");
-    csv::write_file_atomic(path, header, rows);
+        for (const auto& m : t.metrics)
+            rows.push_back({t.case_name, m.name, m.value, m.error_estimate, m.observed_order, m.predictable, m.reason,
+                            m.phase_begin, t.horizon, m.runs});
+    return rows;
 }
 
 }  // namespace tramp

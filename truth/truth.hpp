@@ -17,6 +17,7 @@
 #include "tables/case_table.hpp"
 #include "runs/progress.hpp"
 #include "runs/runner.hpp"
+#include "tables/truth_table.hpp"
 
 #include <array>
 #include <filesystem>
@@ -113,9 +114,7 @@ std::vector<CaseTruth> case_truths(const std::vector<const CaseSpec*>& cases, co
 // The truth as engine `converged`, for metrics.csv and as the reference of checks.
 EngineResult converged_result(const CaseTruth& truth);
 
-// OUT/truth.csv: case,metric,value,error_estimate,observed_order,predictable,reason, then
-// phase_begin, the case's horizon and the four runs' values (value_h, value_h2, value_h4,
-// value_nudged).
-void write_truth_table(const std::filesystem::path& path, const std::vector<CaseTruth>& truths);
+// Every metric of every truth, with its case's horizon, as OUT/truth.csv holds them.
+std::vector<TruthRow> truth_rows(const std::vector<CaseTruth>& truths);
 
 }  // namespace tramp

@@ -1,8 +1,7 @@
 #include "validation/junit.hpp"
 
 #include "core/engine_names.hpp"
-#include "tables/case_table.hpp"
-#include "tables/check_status.hpp"
+#include "tables/csv.hpp"
 #include "tables/output_paths.hpp"
 #include "tables/xml_text.hpp"
 
@@ -12,21 +11,10 @@
 
 namespace tramp {
 
-namespace fs = std::filesystem;
-
 namespace {
 
-// A table's cell by column name; "" when the table lacks the column (an older file).
-struct Rows {
-    const csv::Table& table;
-    std::string at(const csv::Row& row, std::string_view column) const {
-        const int i = table.column(column);
-        return i < 0 ? std::string() : row.cells[static_cast<std::size_t>(i)].text;
-    }
-};
-
 struct JobFailure {
-    std::string engine, line;  // line: "<case> <engine> <stage> at t = <t> s: <message>"
+    std::string engine, line;  // line: format_failure's, its time as failures.csv holds it
     bool carried = false;  // shown as the <error> of a MISSING check
 };
 
@@ -35,7 +23,7 @@ bool reads_engine(const std::string& side, const std::string& engine) {
     return side == engine && !is_reference_word(side);
 }
 
-std::string value_or_dash(const std::string& v) { return v.empty() ? "-" : v; }
+std::string number_or_dash(const std::optional<double>& v) { return v ? csv::format_number(*v) : "-"; }
 
 struct Case {
     std::string name;
@@ -46,33 +34,25 @@ struct Case {
 
 // One check as a <testcase>, counted into its case's failures, errors or skipped; a MISSING
 // check carries the job failures of the engines it reads.
-std::string testcase_xml(const csv::Table& checks, const csv::Row& row, Case& k) {
-    const Rows c{checks};
-    const std::string reference = c.at(row, "reference"), candidate = c.at(row, "candidate");
-    const std::string status_text = c.at(row, "status"), reason = c.at(row, "reason");
-    const auto parsed = parse_check_status(status_text);
-    if (!parsed) {
-        const int column = checks.column("status");
-        throw csv::Error(
-            checks.file, row.line, column < 0 ? 1 : row.cells[static_cast<std::size_t>(column)].column,
-            "status " + csv::quoted_for_message(status_text) + " is not PASS, FAIL, MISSING, UNPREDICTABLE or SKIPPED");
-    }
-    const CheckStatus status = *parsed;
+std::string testcase_xml(const CheckRow& row, Case& k) {
+    const std::string& reference = row.reference;
+    const std::string& candidate = row.candidate;
+    const std::string& reason = row.reason;
     std::ostringstream t;
-    t << "    <testcase name=\"" << xml_escaped(c.at(row, "metric") + " " + reference + "\u2192" + candidate)
+    t << "    <testcase name=\"" << xml_escaped(row.metric + " " + reference + "\u2192" + candidate)
       << "\" classname=\"" << xml_escaped(k.name) << "\" time=\"0\"";
-    const std::string values = "reference " + value_or_dash(c.at(row, "reference_value")) + ", candidate " +
-        value_or_dash(c.at(row, "candidate_value")) + ", difference " +
-        (status == CheckStatus::missing ? std::string("missing") : value_or_dash(c.at(row, "difference"))) +
-        ", tolerance " + c.at(row, "tolerance") + " (" + c.at(row, "kind") + ")";
-    if (status == CheckStatus::pass) {
+    const std::string values = "reference " + number_or_dash(row.reference_value) + ", candidate " +
+        number_or_dash(row.candidate_value) + ", difference " +
+        (row.status == CheckStatus::missing ? std::string("missing") : number_or_dash(row.difference)) +
+        ", tolerance " + csv::format_number(row.tolerance) + " (" + row.kind_text() + ")";
+    if (row.status == CheckStatus::pass) {
         t << "/>\n";
-    } else if (status == CheckStatus::fail) {
+    } else if (row.status == CheckStatus::fail) {
         ++k.failures;
         t << ">\n      <failure type=\"FAIL\" message=\"" << xml_escaped(values) << "\">" << xml_escaped(values);
         if (!reason.empty()) t << "&#10;" << xml_escaped(reason);
         t << "</failure>\n    </testcase>\n";
-    } else if (status == CheckStatus::missing) {
+    } else if (row.status == CheckStatus::missing) {
         std::vector<std::string> jobs;
         for (auto& j : k.jobs)
             if (reads_engine(reference, j.engine) || reads_engine(candidate, j.engine)) {
@@ -92,11 +72,11 @@ std::string testcase_xml(const csv::Table& checks, const csv::Row& row, Case& k)
         }
     } else {  // UNPREDICTABLE, SKIPPED: judged by no one, which a CI reporter shows as skipped
         ++k.skipped;
-        t << ">\n      <skipped message=\"" << xml_escaped(status_text + ": " + reason) << "\"/>\n    </testcase>\n";
+        t << ">\n      <skipped message=\"" << xml_escaped(row.status_text() + ": " + reason)
+          << "\"/>\n    </testcase>\n";
     }
     return t.str();
 }
-
 // The document: the totals, then one <testsuite> per case with the job failures no check carried.
 std::string document_xml(const std::vector<Case>& cases) {
     int tests = 0, failed = 0, errors = 0;
@@ -125,7 +105,7 @@ std::string document_xml(const std::vector<Case>& cases) {
 
 }  // namespace
 
-std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>& failures) {
+std::string junit_xml(const std::vector<CheckRow>& checks, const std::vector<FailureRow>& failures) {
     std::vector<Case> cases;
     std::map<std::string, std::size_t> index;
     auto case_of = [&](const std::string& name) -> Case& {
@@ -133,33 +113,19 @@ std::string junit_xml(const csv::Table& checks, const std::optional<csv::Table>&
         if (fresh) cases.push_back({name, {}, 0, 0, 0, {}});
         return cases[it->second];
     };
-    const Rows c{checks};
-    for (const auto& row : checks.rows) case_of(c.at(row, "case"));
-    if (failures) {
-        const Rows f{*failures};
-        for (const auto& row : failures->rows) {
-            std::string line = f.at(row, "case") + " " + f.at(row, "engine") + " " + f.at(row, "stage");
-            if (const std::string t = f.at(row, "time"); !t.empty() && t != "0") line += " at t = " + t + " s";
-            line += ": " + f.at(row, "message");
-            case_of(f.at(row, "case")).jobs.push_back({f.at(row, "engine"), line, false});
-        }
-    }
-    for (const auto& row : checks.rows) {
-        Case& k = case_of(c.at(row, "case"));
-        k.testcases.push_back(testcase_xml(checks, row, k));
+    for (const auto& row : checks) case_of(row.case_name);
+    for (const auto& f : failures)
+        case_of(f.case_name).jobs.push_back({f.engine, format_failure(f, FailureTime::exact), false});
+    for (const auto& row : checks) {
+        Case& k = case_of(row.case_name);
+        k.testcases.push_back(testcase_xml(row, k));
     }
     return document_xml(cases);
 }
 
-void write_junit(const fs::path& out) {
-    try {
-        const csv::Table checks = csv::read_file(output_path(out, {"checks.csv"}));
-        std::optional<csv::Table> failures;
-        if (const auto path = output_path(out, {"failures.csv"}); fs::exists(path)) failures = csv::read_file(path);
-        csv::write_text_atomic(output_path(out, {"junit.xml"}), junit_xml(checks, failures));
-    } catch (const csv::Error& e) {
-        throw InputError(e.what());
-    }
+void write_junit(const std::filesystem::path& out, const std::vector<CheckRow>& checks,
+                 const std::vector<FailureRow>& failures) {
+    csv::write_text_atomic(output_path(out, {"junit.xml"}), junit_xml(checks, failures));
 }
 
 }  // namespace tramp

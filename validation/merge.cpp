@@ -2,7 +2,12 @@
 
 #include "core/engine_names.hpp"
 #include "tables/case_table.hpp"
+#include "tables/check_table.hpp"
 #include "tables/csv.hpp"
+#include "tables/diagnosis_table.hpp"
+#include "tables/failure_table.hpp"
+#include "tables/metric_table.hpp"
+#include "tables/truth_table.hpp"
 #include "validation/coverage.hpp"
 #include "validation/junit.hpp"
 #include "tables/output_paths.hpp"
@@ -23,10 +28,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The tables at the top of a folder that hold rows of cases, merged row by row. metrics.csv is
-// what makes a folder a run's; the others are there or not depending on the command. A case's
-// diagnosis reads that case's checks and runs alone, so its rows merge like any other.
-constexpr const char* kRowTables[] = {"metrics.csv", "failures.csv", "checks.csv", "truth.csv", "diagnosis.csv"};
+// The tables at the top of a folder that hold rows of cases, each read and written through its
+// one reader and writer (tables/): a row that does not read is bad input before anything is
+// written, and csv::format_number's text reads back as the same double, so the merged tables hold
+// their parts' rows byte for byte. metrics.csv is what makes a folder a run's; the others are
+// there or not depending on the command. A case's diagnosis reads that case's checks and runs
+// alone, so its rows merge like any other. In name order, the order a folder's cases are gathered in.
+constexpr const char* kRowTables[] = {"checks.csv", "diagnosis.csv", "failures.csv", "metrics.csv", "truth.csv"};
 
 // A folder in a message, whole: what tells shard folders apart is often their tail, which
 // csv::quoted_for_message would cut. Control characters still may not break the line.
@@ -47,48 +55,68 @@ std::string read_bytes(const fs::path& path) {
 struct Folder {
     fs::path dir;
     std::map<std::string, std::string> info;  // run_info.csv
-    std::map<std::string, csv::Table> tables;  // those of kRowTables present
+    std::map<std::string, std::vector<std::string>> headers;  // the columns of those of kRowTables present
+    std::vector<MetricRow> metrics;
+    std::vector<FailureRow> failures;
+    std::vector<CheckRow> checks;
+    std::vector<TruthRow> truth;
+    std::vector<DiagnosisRow> diagnosis;
     std::optional<std::vector<CoverageRow>> coverage;  // coverage.csv, written by validate
     std::vector<std::string> cases;  // every case any of its tables names, first seen first
 };
 
+std::vector<std::string> header_of(const fs::path& path) {
+    std::vector<std::string> names;
+    try {
+        for (const auto& cell : csv::read_file(path).header) names.push_back(cell.text);
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+    return names;
+}
+
+void read_info(Folder& f) {
+    try {
+        const csv::Table info = csv::read_file(f.dir / "run_info.csv");
+        const int key = info.column("key"), value = info.column("value");
+        if (key < 0 || value < 0)
+            throw InputError((f.dir / "run_info.csv").string() + ":1:1: expected columns key,value");
+        for (const auto& row : info.rows) f.info[row.cells[key].text] = row.cells[value].text;
+    } catch (const csv::Error& e) {
+        throw InputError(e.what());
+    }
+    for (const char* key : kMergeKeys)
+        if (!f.info.count(key))
+            throw InputError("merge: " + quoted(f.dir / "run_info.csv") + " has no " + key +
+                             " (written by an older tramp: rerun it)");
+}
+
+// Reads the row table `name` of `f` into `rows` when the folder has it, its cases into f.cases.
+template <typename Row, typename Read>
+void read_rows(Folder& f, const char* name, std::vector<Row>& rows, Read read) {
+    const fs::path path = f.dir / name;
+    if (!fs::exists(path)) return;
+    f.headers.emplace(name, header_of(path));
+    rows = read(path);
+    for (const auto& row : rows)
+        if (std::find(f.cases.begin(), f.cases.end(), row.case_name) == f.cases.end()) f.cases.push_back(row.case_name);
+}
+
 Folder read_folder(const fs::path& dir) {
     if (!fs::is_directory(dir)) throw InputError("merge: " + quoted(dir) + " is not a folder");
-    Folder f{dir, {}, {}, {}, {}};
+    Folder f{dir, {}, {}, {}, {}, {}, {}, {}, {}, {}};
     for (const char* required : {"run_info.csv", "metrics.csv"})
         if (!fs::exists(dir / required))
             throw InputError("merge: " + quoted(dir) + " has no " + required +
                              " (not the output of tramp run or validate)");
-    try {
-        const csv::Table info = csv::read_file(dir / "run_info.csv");
-        const int key = info.column("key"), value = info.column("value");
-        if (key < 0 || value < 0)
-            throw InputError((dir / "run_info.csv").string() + ":1:1: expected columns key,value");
-        for (const auto& row : info.rows) f.info[row.cells[key].text] = row.cells[value].text;
-        for (const char* name : kRowTables)
-            if (fs::exists(dir / name)) f.tables.emplace(name, csv::read_file(dir / name));
-    } catch (const csv::Error& e) {
-        throw InputError(e.what());
-    }
+    read_info(f);
+    read_rows(f, "checks.csv", f.checks, read_check_rows);
+    read_rows(f, "diagnosis.csv", f.diagnosis, load_diagnosis);
+    read_rows(f, "failures.csv", f.failures, read_failures);
+    read_rows(f, "metrics.csv", f.metrics, read_metrics);
+    read_rows(f, "truth.csv", f.truth, read_truth);
     if (fs::exists(dir / "coverage.csv")) f.coverage = read_coverage(dir / "coverage.csv");
-    for (const char* key : kMergeKeys)
-        if (!f.info.count(key))
-            throw InputError("merge: " + quoted(dir / "run_info.csv") + " has no " + key +
-                             " (written by an older tramp: rerun it)");
-    for (const auto& [name, table] : f.tables) {
-        const int column = table.column("case");
-        if (column < 0) throw InputError((dir / name).string() + ":1:1: no column 'case'");
-        for (const auto& row : table.rows)
-            if (std::find(f.cases.begin(), f.cases.end(), row.cells[column].text) == f.cases.end())
-                f.cases.push_back(row.cells[column].text);
-    }
     return f;
-}
-
-std::vector<std::string> header_of(const csv::Table& t) {
-    std::vector<std::string> names;
-    for (const auto& cell : t.header) names.push_back(cell.text);
-    return names;
 }
 
 // Everything that makes folders not belong together, found before anything is written.
@@ -107,11 +135,11 @@ void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) 
                                  csv::quoted_for_message(first.info.at(key)) + " against " +
                                  csv::quoted_for_message(f.info.at(key)) + ")");
         for (const char* name : kRowTables) {
-            const bool here = f.tables.count(name), there = first.tables.count(name);
+            const bool here = f.headers.count(name), there = first.headers.count(name);
             if (here != there)
                 throw InputError("merge: " + quoted((here ? f : first).dir) + " has " + name + " and " +
                                  quoted((here ? first : f).dir) + " has none");
-            if (here && header_of(f.tables.at(name)) != header_of(first.tables.at(name)))
+            if (here && f.headers.at(name) != first.headers.at(name))
                 throw InputError("merge: " + quoted(f.dir / name) + " and " + quoted(first.dir / name) +
                                  " have different columns");
         }
@@ -124,19 +152,6 @@ void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) 
                 throw InputError("merge: case " + csv::quoted_for_message(c) + " is in both " +
                                  quoted(it->second->dir) + " and " + quoted(f.dir));
         }
-    }
-}
-
-// A checks.csv that junit.xml cannot be made of (a status no check has) is bad input too, found
-// before anything is written.
-void refuse_bad_checks(const Folder& f) {
-    const auto checks = f.tables.find("checks.csv");
-    if (checks == f.tables.end()) return;
-    const auto failures = f.tables.find("failures.csv");
-    try {
-        junit_xml(checks->second, failures == f.tables.end() ? std::nullopt : std::optional(failures->second));
-    } catch (const csv::Error& e) {
-        throw InputError(e.what());
     }
 }
 
@@ -153,20 +168,18 @@ public:
             checks_.emplace(row, static_cast<int>(checks_.size()));
     }
 
-    // (group, place, case): smaller first; rows with the same key keep their folder's order.
-    std::tuple<int, int, std::string> key(const std::string& table, const csv::Table& t, const csv::Row& row) const {
-        const std::string case_name = cell(t, row, "case");
-        int place = INT_MAX;
-        if (table == "checks.csv") {
-            if (const auto it = checks_.find(
-                    {case_name, cell(t, row, "metric"), cell(t, row, "reference"), cell(t, row, "candidate")});
-                it != checks_.end())
-                place = it->second;
-        } else if (const auto it = cases_.find(case_name); it != cases_.end()) {
-            place = it->second;
-        }
-        const int group = table == "metrics.csv" && source_id(cell(t, row, "engine")) == SourceId::converged ? 1 : 0;
-        return {group, place, case_name};
+    using Key = std::tuple<int, int, std::string>;  // (group, place, case): smaller first
+
+    Key of(const MetricRow& m) const {
+        return {source_id(m.engine) == SourceId::converged ? 1 : 0, case_place(m.case_name), m.case_name};
+    }
+    Key of(const CheckRow& c) const {
+        const auto it = checks_.find({c.case_name, c.metric, c.reference, c.candidate});
+        return {0, it == checks_.end() ? INT_MAX : it->second, c.case_name};
+    }
+    template <typename Row>
+    Key of(const Row& row) const {
+        return {0, case_place(row.case_name), row.case_name};
     }
 
 private:
@@ -194,30 +207,25 @@ private:
         return rows;
     }
 
+    int case_place(const std::string& case_name) const {
+        const auto it = cases_.find(case_name);
+        return it == cases_.end() ? INT_MAX : it->second;
+    }
+
     std::map<std::string, int> cases_;
     std::map<std::vector<std::string>, int> checks_;
 };
 
-// All rows of one table, every folder's, in RowOrder.
-std::vector<std::vector<std::string>> merged_rows(const std::vector<Folder>& folders, const std::string& name,
-                                                  const RowOrder& order) {
-    struct Keyed {
-        std::tuple<int, int, std::string> key;
-        std::vector<std::string> cells;
-    };
-    std::vector<Keyed> rows;
-    for (const auto& f : folders) {
-        const csv::Table& t = f.tables.at(name);
-        for (const auto& row : t.rows) {
-            Keyed k{order.key(name, t, row), {}};
-            for (const auto& cell : row.cells) k.cells.push_back(cell.text);
-            rows.push_back(std::move(k));
-        }
-    }
-    std::stable_sort(rows.begin(), rows.end(), [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
-    std::vector<std::vector<std::string>> cells;
-    for (auto& r : rows) cells.push_back(std::move(r.cells));
-    return cells;
+// All rows of one table, every folder's, in RowOrder; rows with the same key keep their folder's order.
+template <typename Row>
+std::vector<Row> merged(const std::vector<Folder>& folders, std::vector<Row> Folder::*table, const RowOrder& order) {
+    std::vector<std::pair<RowOrder::Key, const Row*>> keyed;
+    for (const auto& f : folders)
+        for (const auto& row : f.*table) keyed.emplace_back(order.of(row), &row);
+    std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::vector<Row> rows;
+    for (const auto& [key, row] : keyed) rows.push_back(*row);
+    return rows;
 }
 
 // OUT/<case>/... from one folder: ball.csv, snapshots.csv, frames/, whatever the run wrote there.
@@ -241,7 +249,6 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
     std::vector<Folder> folders;
     for (const auto& dir : inputs) folders.push_back(read_folder(dir));
     refuse_mismatches(folders, out);
-    for (const auto& f : folders) refuse_bad_checks(f);
     const Folder& first = folders.front();
     const RowOrder order(first.dir / "cases");
 
@@ -252,8 +259,15 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
     for (const char* table : kCaseTableFiles)
         if (fs::exists(first.dir / "cases" / table))
             csv::write_text_atomic(output_path(out, {"cases", table}), read_bytes(first.dir / "cases" / table));
-    for (const auto& [name, table] : first.tables)
-        csv::write_file_atomic(output_path(out, {name}), header_of(table), merged_rows(folders, name, order));
+    const auto has = [&](const char* table) { return first.headers.count(table) > 0; };
+    const std::vector<CheckRow> checks = merged(folders, &Folder::checks, order);
+    const std::vector<FailureRow> failures = merged(folders, &Folder::failures, order);
+    write_metrics(output_path(out, {"metrics.csv"}), merged(folders, &Folder::metrics, order));
+    if (has("failures.csv")) write_failures(output_path(out, {"failures.csv"}), failures);
+    if (has("checks.csv")) write_check_rows(output_path(out, {"checks.csv"}), checks);
+    if (has("truth.csv")) write_truth(output_path(out, {"truth.csv"}), merged(folders, &Folder::truth, order));
+    if (has("diagnosis.csv"))
+        write_diagnosis(output_path(out, {"diagnosis.csv"}), merged(folders, &Folder::diagnosis, order));
     if (first.coverage) {
         std::vector<CoverageRow> coverage;
         for (const auto& f : folders) coverage = united(coverage, *f.coverage);
@@ -280,7 +294,7 @@ void merge_outputs(const std::vector<fs::path>& inputs, const fs::path& out, con
             rows.push_back({key, value});
     csv::write_file_atomic(output_path(out, {"run_info.csv"}), {"key", "value"}, rows);
 
-    if (first.tables.count("checks.csv")) write_junit(out);
+    if (has("checks.csv")) write_junit(out, checks, failures);
 }
 
 }  // namespace tramp

@@ -76,12 +76,13 @@ void write_validation_tables(const std::filesystem::path& out, const std::string
                              const std::vector<EngineResult>& judged, const Verdict& verdict) {
     write_run_info(out, current_run_info(command_line, run.overrides), cases_dir);
     write_trajectories(out, run.results);
-    write_metrics(out, judged);
-    write_truth_table(output_path(out, {"truth.csv"}), run.truths);
-    write_failures(out, verdict.failures);
-    write_check_results(output_path(out, {"checks.csv"}), verdict.outcomes);
+    write_metrics(output_path(out, {"metrics.csv"}), metric_rows(judged));
+    write_truth(output_path(out, {"truth.csv"}), truth_rows(run.truths));
+    write_failures(output_path(out, {"failures.csv"}), verdict.failures);
+    const std::vector<CheckRow> checks = check_rows(verdict.outcomes);
+    write_check_rows(output_path(out, {"checks.csv"}), checks);
     write_coverage(output_path(out, {"coverage.csv"}), coverage_rows(run.slice, verdict.outcomes));
-    write_junit(out);  // from the files just written, as `tramp merge` does
+    write_junit(out, checks, verdict.failures);  // from the rows just written, as `tramp merge` does
 }
 
 Verdict run_validation(const ValidationOptions& o, Progress* progress) {

@@ -256,8 +256,9 @@ TEST_F(Merge, RefusesAChecksTableItCannotReport) {
     ASSERT_EQ(tramp(validate + (dir_ / "a").string() + "' --shard 1/2").status, 0);
     ASSERT_EQ(tramp(validate + (dir_ / "b").string() + "' --shard 2/2").status, 0);
     replace_in(dir_ / "b" / "checks.csv", ",PASS,", ",PASSED,");
-    EXPECT_TRUE(refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"),
-                        {(dir_ / "b" / "checks.csv").string() + ":2:", "status 'PASSED'"}));
+    EXPECT_TRUE(
+        refused(merge({dir_ / "a", dir_ / "b"}, dir_ / "merged"),
+                {(dir_ / "b" / "checks.csv").string() + ":2:", "column 'status': 'PASSED' is not a check status"}));
 }
 
 TEST_F(Merge, RefusesToMergeIntoOneOfItsFolders) {

@@ -1,9 +1,10 @@
-// validation/junit: checks.csv and failures.csv as JUnit XML, parsed back by libxml2 and validated
-// against the common schema (tests/support/junit.xsd): every check a testcase, each status its
-// element, job failures shown, and every text escaped.
+// validation/junit: the rows of checks.csv and failures.csv as JUnit XML, parsed back by libxml2
+// and validated against the common schema (tests/support/junit.xsd): every check a testcase, each
+// status its element, job failures shown, and every text escaped.
 #include "validation/junit.hpp"
 
 #include "tests/support/junit_reader.hpp"
+#include "tests/support/test_folder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,10 +16,12 @@ using test::JunitDocument;
 const std::string kHeader =
     "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n";
 
+// The rows as validate holds them, written here as the tables' text and read by their readers.
 std::string xml_of(const std::string& checks, const std::string& failures = "") {
-    const csv::Table c = csv::parse(kHeader + checks, "checks.csv");
-    if (failures.empty()) return junit_xml(c, std::nullopt);
-    return junit_xml(c, csv::parse("case,engine,stage,time,message\n" + failures, "failures.csv"));
+    const test::TempFolder folder;
+    test::write_text(folder.path() / "checks.csv", kHeader + checks);
+    test::write_text(folder.path() / "failures.csv", "case,engine,stage,time,message\n" + failures);
+    return junit_xml(read_check_rows(folder.path() / "checks.csv"), read_failures(folder.path() / "failures.csv"));
 }
 
 TEST(Junit, EveryStatusHasItsElement) {
@@ -50,7 +53,8 @@ TEST(Junit, EveryStatusHasItsElement) {
     EXPECT_EQ(doc.text("//testsuite[1]/testcase[2]/@name"), "rest_sag exact\u2192model");
     EXPECT_EQ(doc.text("//testsuite[1]/testcase[2]/@classname"), "drop");
     EXPECT_EQ(doc.text("//testsuite[1]/testcase[2]/failure/@message"),
-              "reference -0.2, candidate -0.3, difference 0.1, tolerance 1e-6 (abs)");
+              "reference -0.2, candidate -0.3, difference 0.1, tolerance 1e-06 (abs)")
+        << "every number as checks.csv writes it (csv::format_number)";
     EXPECT_EQ(doc.text("//skipped/@message"), "UNPREDICTABLE: no apex_2 in any converged run");
     EXPECT_EQ(doc.text("//testsuite[2]/testcase[3]/skipped/@message"),
               "SKIPPED: mujoco cannot run this case: too large");
@@ -101,13 +105,20 @@ TEST(Junit, TheReaderRefusesWhatCiCannotRead) {
     EXPECT_TRUE(JunitDocument("<testsuites name=\"a &amp; b\"/>").ok());
 }
 
-TEST(Junit, AnUnknownStatusIsAnErrorAtItsCell) {
-    try {
-        xml_of("drop,apex_1,converged,model,1,1,0,0.1,abs,PASSED,\n");
-        FAIL() << "no error";
-    } catch (const csv::Error& e) {
-        EXPECT_STREQ(e.what(), "checks.csv:2:43: status 'PASSED' is not PASS, FAIL, MISSING, UNPREDICTABLE or SKIPPED");
-    }
+// A failure's time in the line is failures.csv's text to the last digit, where the console
+// prints 6 significant digits; a failure at t = 0 (nothing ran) has no time.
+TEST(Junit, AFailureLineKeepsTheTimeAsTheTableHoldsIt) {
+    const std::string xml = xml_of("drop,apex_1,converged,model,1.5,,,0.01,rel,MISSING,model dynamic failed\n",
+                                   "drop,model,dynamic,0.123456789,blew up\ndrop,model,start,0,refused\n");
+    const JunitDocument doc(xml);
+    ASSERT_TRUE(doc.ok()) << doc.error() << "\n" << xml;
+    EXPECT_EQ(doc.text("//error"),
+              "job failed: drop model dynamic at t = 0.123456789 s: blew up\n"
+              "job failed: drop model start: refused\n"
+              "reference 1.5, candidate -, difference missing, tolerance 0.01 (rel)");
+    const FailureRow f{"drop", "model", "dynamic", 0.123456789, "blew up"};
+    EXPECT_EQ(format_failure(f), "drop model dynamic at t = 0.123457 s: blew up");
+    EXPECT_EQ(format_failure(f, FailureTime::exact), "drop model dynamic at t = 0.123456789 s: blew up");
 }
 
 TEST(Junit, NoChecksIsAnEmptyValidDocument) {
