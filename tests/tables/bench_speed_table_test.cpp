@@ -2,18 +2,14 @@
 // written from the exact seconds; a damaged file is an InputError naming file, line and column.
 #include "tables/bench_speed_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 TEST(BenchSpeedTable, RowsReadBackAsWritten) {
     const TempFolder folder;
@@ -33,12 +29,12 @@ TEST(BenchSpeedTable, RowsReadBackAsWritten) {
 TEST(BenchSpeedTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "bench.csv";
-    write_text(path, "engine,integrator,n,threads,contact,steps,seconds\n");
-    EXPECT_EQ(read_error(read_bench, path), path.string() + ":1: missing column 'node_steps_per_second'");
-    write_text(path,
-               "engine,integrator,n,threads,contact,steps,seconds,node_steps_per_second\n"
-               "model,rk4,7.5,1,0,10,1,1\n");
-    EXPECT_EQ(read_error(read_bench, path), path.string() + ":2:11: column 'n': '7.5' is not an integer");
+    EXPECT_EQ(read_error(read_bench, path, "engine,integrator,n,threads,contact,steps,seconds\n"),
+              path.string() + ":1: missing column 'node_steps_per_second'");
+    EXPECT_EQ(read_error(read_bench, path,
+                         "engine,integrator,n,threads,contact,steps,seconds,node_steps_per_second\n"
+                         "model,rk4,7.5,1,0,10,1,1\n"),
+              path.string() + ":2:11: column 'n': '7.5' is not an integer");
 }
 
 }  // namespace

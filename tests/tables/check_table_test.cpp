@@ -3,8 +3,7 @@
 // line and column.
 #include "tables/check_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +13,7 @@
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 const std::string kHeader =
     "case,metric,reference,candidate,reference_value,candidate_value,difference,tolerance,kind,status,reason\n";
@@ -65,7 +61,7 @@ TEST(CheckTable, AResultsRowsReadBackAsWritten) {
 
 TEST(CheckTable, NonFiniteValuesRewriteToTheSameBytes) {
     const TempFolder folder;
-    const auto path = folder.path() / "checks.csv", again = folder.path() / "again.csv";
+    const auto path = folder.path() / "checks.csv";
     const double inf = std::numeric_limits<double>::infinity();
     write_check_rows(path, check_rows({result("converged", CheckStatus::fail, std::nan(""), -inf, inf)}));
     const auto back = read_check_rows(path);
@@ -73,8 +69,7 @@ TEST(CheckTable, NonFiniteValuesRewriteToTheSameBytes) {
     EXPECT_TRUE(std::isnan(*back[0].reference_value));
     EXPECT_EQ(back[0].candidate_value, -inf);
     EXPECT_EQ(back[0].ratio(), inf);
-    write_check_rows(again, back);
-    EXPECT_EQ(read_text(again), read_text(path));
+    EXPECT_EQ(rewritten(path, read_check_rows, write_check_rows), read_text(path));
 }
 
 TEST(CheckTable, ACheckAndItsRowHaveOneId) {
@@ -112,16 +107,15 @@ TEST(CheckTable, AFileWithoutReasonsReadsWithNone) {
 TEST(CheckTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "checks.csv";
-    write_text(path, "case,metric,reference,candidate,reference_value,candidate_value,tolerance,kind,status\n");
-    EXPECT_EQ(read_error(read_check_rows, path), path.string() + ":1: missing column 'difference'");
+    EXPECT_EQ(read_error(read_check_rows, path,
+                         "case,metric,reference,candidate,reference_value,candidate_value,tolerance,kind,status\n"),
+              path.string() + ":1: missing column 'difference'");
     // "drop,apex_1,converged,model,1,1,0,0.1,abs," is 42 bytes: the status starts at column 43.
-    write_text(path, kHeader + "drop,apex_1,converged,model,1,1,0,0.1,abs,PASSED,\n");
     EXPECT_EQ(
-        read_error(read_check_rows, path),
+        read_error(read_check_rows, path, kHeader + "drop,apex_1,converged,model,1,1,0,0.1,abs,PASSED,\n"),
         path.string() +
             ":2:43: column 'status': 'PASSED' is not a check status (PASS, FAIL, MISSING, UNPREDICTABLE, SKIPPED)");
-    write_text(path, kHeader + "drop,apex_1,converged,model,1,1,0,0.1,absolute,PASS,\n");
-    EXPECT_EQ(read_error(read_check_rows, path),
+    EXPECT_EQ(read_error(read_check_rows, path, kHeader + "drop,apex_1,converged,model,1,1,0,0.1,absolute,PASS,\n"),
               path.string() + ":2:39: column 'kind': 'absolute' is not a check kind (abs, rel, max)");
 }
 

@@ -3,18 +3,14 @@
 // InputError naming file, line and column.
 #include "tables/failure_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 TEST(FailureTable, RowsReadBackAsWritten) {
     const TempFolder folder;
@@ -43,14 +39,13 @@ TEST(FailureTable, TheLineSaysWhenOnlyWhenSomethingRan) {
 TEST(FailureTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "failures.csv";
-    write_text(path, "case,engine,stage,message\na,model,start,x\n");
-    EXPECT_EQ(read_error(read_failures, path), path.string() + ":1: missing column 'time'");
-    write_text(path, "case,engine,stage,time,message\na,model,dynamic,soon,x\n");
-    EXPECT_EQ(read_error(read_failures, path), path.string() + ":2:17: column 'time': 'soon' is not a number");
-    write_text(path, "case,engine,stage,time,message\na b,model,dynamic,1,x\n");
-    EXPECT_NE(read_error(read_failures, path).find(path.string() + ":2:1: case 'a b' is not a valid name"),
-              std::string::npos)
-        << read_error(read_failures, path);
+    EXPECT_EQ(read_error(read_failures, path, "case,engine,stage,message\na,model,start,x\n"),
+              path.string() + ":1: missing column 'time'");
+    EXPECT_EQ(read_error(read_failures, path, "case,engine,stage,time,message\na,model,dynamic,soon,x\n"),
+              path.string() + ":2:17: column 'time': 'soon' is not a number");
+    const std::string bad_name =
+        read_error(read_failures, path, "case,engine,stage,time,message\na b,model,dynamic,1,x\n");
+    EXPECT_NE(bad_name.find(path.string() + ":2:1: case 'a b' is not a valid name"), std::string::npos) << bad_name;
 }
 
 }  // namespace

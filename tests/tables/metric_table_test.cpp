@@ -3,8 +3,7 @@
 // `tramp merge` relies on); a damaged file is an InputError naming file, line and column.
 #include "tables/metric_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +13,7 @@
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 TEST(MetricTable, RowsReadBackAsWritten) {
     const TempFolder folder;
@@ -36,7 +32,7 @@ TEST(MetricTable, RowsReadBackAsWritten) {
 
 TEST(MetricTable, NonFiniteValuesReadBackAndRewriteToTheSameBytes) {
     const TempFolder folder;
-    const auto path = folder.path() / "metrics.csv", again = folder.path() / "again.csv";
+    const auto path = folder.path() / "metrics.csv";
     const double inf = std::numeric_limits<double>::infinity();
     write_metrics(
         path, {{"a", "model", "apex_1", std::nan("")}, {"a", "model", "apex_2", inf}, {"a", "model", "apex_3", -inf}});
@@ -45,21 +41,19 @@ TEST(MetricTable, NonFiniteValuesReadBackAndRewriteToTheSameBytes) {
     EXPECT_TRUE(std::isnan(back[0].value));
     EXPECT_EQ(back[1].value, inf);
     EXPECT_EQ(back[2].value, -inf);
-    write_metrics(again, back);
-    EXPECT_EQ(read_text(again), read_text(path));
+    EXPECT_EQ(rewritten(path, read_metrics, write_metrics), read_text(path));
 }
 
 TEST(MetricTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "metrics.csv";
-    write_text(path, "case,engine,value\na,model,1\n");
-    EXPECT_EQ(read_error(read_metrics, path), path.string() + ":1: missing column 'metric'");
-    write_text(path, "case,engine,metric,value\na,model,apex_1,high\n");
-    EXPECT_EQ(read_error(read_metrics, path), path.string() + ":2:16: column 'value': 'high' is not a number");
-    write_text(path, "case,engine,metric,value\na,../model,apex_1,1\n");
-    EXPECT_NE(read_error(read_metrics, path).find(path.string() + ":2:3: engine '../model' is not a valid name"),
-              std::string::npos)
-        << read_error(read_metrics, path);
+    EXPECT_EQ(read_error(read_metrics, path, "case,engine,value\na,model,1\n"),
+              path.string() + ":1: missing column 'metric'");
+    EXPECT_EQ(read_error(read_metrics, path, "case,engine,metric,value\na,model,apex_1,high\n"),
+              path.string() + ":2:16: column 'value': 'high' is not a number");
+    const std::string bad_name = read_error(read_metrics, path, "case,engine,metric,value\na,../model,apex_1,1\n");
+    EXPECT_NE(bad_name.find(path.string() + ":2:3: engine '../model' is not a valid name"), std::string::npos)
+        << bad_name;
 }
 
 }  // namespace

@@ -3,18 +3,14 @@
 // naming file, line and column.
 #include "tables/stability_map_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 TEST(StabilityMapTable, RowsReadBackAsWritten) {
     const TempFolder folder;
@@ -45,10 +41,11 @@ TEST(StabilityMapTable, AnOlderMapReadsWithoutItsLaterColumns) {
 TEST(StabilityMapTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "stability_map.csv";
-    write_text(path, "case,integrator,dt_estimate,dt_largest_stable\n");
-    EXPECT_EQ(read_error(read_stability_map, path), path.string() + ":1: missing column 'contact_stiffness'");
-    write_text(path, "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,capped\nc,rk4,1,1,1,yes\n");
-    EXPECT_EQ(read_error(read_stability_map, path), path.string() + ":2:13: column 'capped': 'yes' is not 0 or 1");
+    EXPECT_EQ(read_error(read_stability_map, path, "case,integrator,dt_estimate,dt_largest_stable\n"),
+              path.string() + ":1: missing column 'contact_stiffness'");
+    EXPECT_EQ(read_error(read_stability_map, path,
+                         "case,integrator,contact_stiffness,dt_estimate,dt_largest_stable,capped\nc,rk4,1,1,1,yes\n"),
+              path.string() + ":2:13: column 'capped': 'yes' is not 0 or 1");
 }
 
 }  // namespace

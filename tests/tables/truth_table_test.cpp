@@ -3,8 +3,7 @@
 // naming file, line and column.
 #include "tables/truth_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,10 +13,7 @@
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 const std::string kHeader =
     "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon,value_h,value_h2,"
@@ -56,15 +52,14 @@ TEST(TruthTable, RowsReadBackAsWritten) {
 
 TEST(TruthTable, NonFiniteValuesRewriteToTheSameBytes) {
     const TempFolder folder;
-    const auto path = folder.path() / "truth.csv", again = folder.path() / "again.csv";
+    const auto path = folder.path() / "truth.csv";
     const double inf = std::numeric_limits<double>::infinity();
     write_truth(path, {{"a", "apex_1", std::nan(""), inf, -inf, false, "", std::nullopt, 2, {}}});
     const auto back = read_truth(path);
     ASSERT_EQ(back.size(), 1u);
     EXPECT_TRUE(std::isnan(back[0].value));
     EXPECT_EQ(back[0].observed_order, -inf);
-    write_truth(again, back);
-    EXPECT_EQ(read_text(again), read_text(path));
+    EXPECT_EQ(rewritten(path, read_truth, write_truth), read_text(path));
 }
 
 TEST(TruthTable, AFileWithoutTheRunsReadsWithNone) {
@@ -83,10 +78,11 @@ TEST(TruthTable, AFileWithoutTheRunsReadsWithNone) {
 TEST(TruthTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "truth.csv";
-    write_text(path, "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin\n");
-    EXPECT_EQ(read_error(read_truth, path), path.string() + ":1: missing column 'horizon'");
-    write_text(path, kHeader + "a,apex_1,1,0.1,,yes,why,,2,,,,\n");
-    EXPECT_EQ(read_error(read_truth, path), path.string() + ":2:17: column 'predictable': 'yes' is not an integer");
+    EXPECT_EQ(read_error(read_truth, path,
+                         "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin\n"),
+              path.string() + ":1: missing column 'horizon'");
+    EXPECT_EQ(read_error(read_truth, path, kHeader + "a,apex_1,1,0.1,,yes,why,,2,,,,\n"),
+              path.string() + ":2:17: column 'predictable': 'yes' is not an integer");
 }
 
 }  // namespace

@@ -3,8 +3,7 @@
 // file, line and column.
 #include "tables/work_precision_table.hpp"
 
-#include "tests/support/table_errors.hpp"
-#include "tests/support/test_folder.hpp"
+#include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>
 
@@ -13,10 +12,7 @@
 namespace tramp {
 namespace {
 
-using test::read_error;
-using test::read_text;
-using test::TempFolder;
-using test::write_text;
+using namespace test;
 
 TEST(WorkPrecisionTable, RowsReadBackAsWritten) {
     const TempFolder folder;
@@ -49,10 +45,11 @@ TEST(WorkPrecisionTable, AFileWithTheChartsColumnsAloneReads) {
 TEST(WorkPrecisionTable, ADamagedFileNamesItsCell) {
     const TempFolder folder;
     const auto path = folder.path() / "work_precision.csv";
-    write_text(path, "case,engine,integrator,dt,metric,error\n");
-    EXPECT_EQ(read_error(read_work_precision, path), path.string() + ":1: missing column 'cpu_seconds'");
-    write_text(path, "case,engine,integrator,dt,cpu_seconds,metric,error\nc,model,rk4,fine,0.5,apex_1,0.01\n");
-    EXPECT_EQ(read_error(read_work_precision, path), path.string() + ":2:13: column 'dt': 'fine' is not a number");
+    EXPECT_EQ(read_error(read_work_precision, path, "case,engine,integrator,dt,metric,error\n"),
+              path.string() + ":1: missing column 'cpu_seconds'");
+    EXPECT_EQ(read_error(read_work_precision, path,
+                         "case,engine,integrator,dt,cpu_seconds,metric,error\nc,model,rk4,fine,0.5,apex_1,0.01\n"),
+              path.string() + ":2:13: column 'dt': 'fine' is not a number");
 }
 
 }  // namespace
