@@ -407,7 +407,7 @@ Common confirmed(const std::vector<Plan>& plans, const std::string& group, const
 // group's choice, each one's chord, from its run as planted to that run, refines the change in one
 // secant step; the refined changes that differ are proposals too.
 // Secant steps along the dear cases' chords: a choice far off (×1.007 for a planted ×1.001 radius)
-// comes within 1% of the change in two or three (×1.00117, then ×1.00096 from big_drop).
+// comes within 1% of the change in two or three (from ×1.007 to ×1.00100).
 constexpr int kRefinements = 3;
 
 std::vector<Common> refined_on_dear_cases(const std::vector<Plan>& plans, const std::string& group,
