@@ -68,6 +68,20 @@ std::vector<Discrepancy> smooth_rows(const std::vector<Discrepancy>& rows) {
     return apexes.empty() ? rows : apexes;
 }
 
+std::vector<Discrepancy> steady_rows(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& nudged,
+                                     const Metrics& stepped) {
+    constexpr double kFar = 1e-3;  // a thousand times a linear response, a thousandth of a tolerance
+    std::vector<Discrepancy> steady;
+    for (const auto& r : rows) {
+        const auto at = find_metric(base, r.metric), nudge = find_metric(nudged, r.metric),
+                   step = find_metric(stepped, r.metric);
+        if (!at || !nudge || !step) continue;
+        const double moved = std::abs(*nudge - *at);
+        if (moved <= kFar * std::abs(*step - *at) || moved <= kFar * r.scale) steady.push_back(r);
+    }
+    return steady;
+}
+
 std::vector<std::string> parameters_to_vary(const CaseSpec& c) {
     std::vector<std::string> keys;
     for (const auto& key : physical_parameters())

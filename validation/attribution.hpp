@@ -54,6 +54,19 @@ std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows);
 // max_energy_gain is a maximum over a chattering contact.
 std::vector<Discrepancy> smooth_rows(const std::vector<Discrepancy>& rows);
 
+// The nudge that tells a steady row from a chaotic one: a relative change of one parameter a
+// millionth of kProbeStep. At dt 1e-3 the seed's off-centre drop is chaotic from its second bounce
+// (a stiffness 1e-10 higher moves apex_3 by 12 mm, 500 of its tolerances), though the converged
+// truth, at its finer dts, predicts it up to 5.9 s.
+inline constexpr double kChaosNudge = 1e-9;
+
+// The rows that answer the nudge as a smooth function would: a row is chaotic in the engine at the
+// case's dt when the nudge moves it by more than 1e-3 of what the small step of the same parameter
+// does (linear: 1e-6) and by more than 1e-3 of its tolerance (not round-off); no factor reproduces
+// a chaotic row, and it is left out.
+std::vector<Discrepancy> steady_rows(const std::vector<Discrepancy>& rows, const Metrics& base, const Metrics& nudged,
+                                     const Metrics& stepped);
+
 // The parameters to vary in a case: the physical ones (tables/physical_parameters.hpp) it gives a
 // nonzero value.
 std::vector<std::string> parameters_to_vary(const CaseSpec& c);

@@ -29,7 +29,7 @@ struct Candidate {
 
 // One case's attribution: the engine that stands for the suspect, what failed, what to vary.
 struct Plan {
-    DiagnosisRow* row;
+    DiagnosisRow* row = nullptr;
     std::string engine;  // whose runs stand for the suspect (core/engine_names.hpp's probe)
     std::string group;  // the suspect's code: a defect in it acts on every case it runs
     bool twin = false;  // `engine` is the suspect's twin (Lineage::twin): it moves from the consensus
@@ -41,6 +41,7 @@ struct Plan {
     std::vector<std::string> parameters;
     Stages stages;
     std::optional<Metrics> base;  // the engine's metrics as the suspect ran (from the jobs, else a run)
+    std::optional<Metrics> nudged;  // the first parameter changed by kChaosNudge: which rows are steady
     std::vector<std::optional<Metrics>> stepped;  // one per parameter, changed by kProbeStep
     std::vector<std::optional<Fit>> first;  // one per parameter: the estimate from the smooth rows
     std::vector<Candidate> candidates;
@@ -101,20 +102,10 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
     const auto runnable = std::find_if(row.suspect.begin(), row.suspect.end(),
                                        [](const std::string& s) { return !lineage_of(s)->probe.empty(); });
     if (!validation_failed || runnable == row.suspect.end()) return std::nullopt;
-    Plan p{&row,
-           std::string(lineage_of(*runnable)->probe),
-           std::string(lineage_of(*runnable)->code),
-           {},
-           {},
-           {},
-           {},
-           {},
-           {},
-           {},
-           {},
-           {},
-           0,
-           0};
+    Plan p{};
+    p.row = &row;
+    p.engine = std::string(lineage_of(*runnable)->probe);
+    p.group = std::string(lineage_of(*runnable)->code);
     const CaseSpec as_run = c.as_run_by(p.engine);
     const auto suspects = of_one_code(row.suspect, *runnable);
     p.rows = predictable(in, c, discrepancies(checks, suspects, as_run.run.dt));
@@ -159,19 +150,24 @@ struct Prober {
     }
 };
 
-// Every parameter changed by kProbeStep, and the first estimate of its change from the smooth rows,
-// for the plans of `round`; every plan's base run.
+// Every parameter changed by kProbeStep, and the first estimate of its change from the steady,
+// smooth rows, for the plans of `round`; every plan's base run.
 void first_estimates(Prober& probes, std::vector<Plan>& plans, int round) {
     std::vector<Task> tasks;
     for (auto& p : plans) {
         if (!p.base) tasks.push_back({&p, -1, 0, &p.base});
         if (p.round != round) continue;
+        if (!p.parameters.empty()) tasks.push_back({&p, 0, kChaosNudge, &p.nudged});
         for (int i = 0; i < static_cast<int>(p.parameters.size()); ++i)
             tasks.push_back({&p, i, kProbeStep, &p.stepped[i]});
     }
     probes.run(tasks);
     for (auto& p : plans) {
         if (p.round != round) continue;
+        if (p.base && p.nudged && p.stepped[0]) {
+            p.rows = steady_rows(p.rows, *p.base, *p.nudged, *p.stepped[0]);
+            p.held = steady_rows(p.held, *p.base, *p.nudged, *p.stepped[0]);
+        }
         // One smooth row is fitted by every parameter alike: the rough ones then rank them.
         const auto smooth = smooth_rows(p.rows);
         const auto& ranked = smooth.size() > 1 ? smooth : p.rows;
