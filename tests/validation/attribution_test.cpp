@@ -92,6 +92,26 @@ TEST(Attribution, SmoothRowsAreTheStaticsWhenThereAreAny) {
     EXPECT_EQ(smooth_rows({rows[0], rows[2]}).front().metric, "apex_1");
 }
 
+TEST(Attribution, ARowTheNudgeMovesLikeTheStepIsChaoticAndLeftOut) {
+    // Each row's scale is its tolerance (m). The small step (1e-3) moves rest_sag by 1e-3 m, so a
+    // linear row moves by 1e-9 m under the nudge (1e-9): steady. apex_3 moves by 5 mm under the
+    // step and by 2 mm under the nudge, 0.4 of the step's move (> 1e-3) and 2e3 tolerances (> 1e-3
+    // of one): chaotic. apex_2 moves by 2e-9 m under the nudge, 2e-6 of the step's 1 mm, yet 2e3
+    // times a linear response; that is still below 1e-3 of its 1e-5 m tolerance: steady.
+    const std::vector<Discrepancy> rows = {{"rest_sag", 4, 1e-6}, {"apex_3", 7, 1e-6}, {"apex_2", 3, 1e-5}};
+    const Metrics base = {{"rest_sag", 1}, {"apex_3", 2}, {"apex_2", 3}};
+    const Metrics stepped = {{"rest_sag", 1 + 1e-3}, {"apex_3", 2 + 5e-3}, {"apex_2", 3 + 1e-3}};
+    const Metrics nudged = {{"rest_sag", 1 + 1e-9}, {"apex_3", 2 + 2e-3}, {"apex_2", 3 + 2e-9}};
+    const auto steady = steady_rows(rows, base, nudged, stepped);
+    ASSERT_EQ(steady.size(), 2u);
+    EXPECT_EQ(steady[0].metric, "rest_sag");
+    EXPECT_EQ(steady[1].metric, "apex_2");
+    // A row missing from a run cannot be judged steady; one the nudge leaves where it was is.
+    const auto partial = steady_rows(rows, base, {{"apex_3", 2}}, stepped);
+    ASSERT_EQ(partial.size(), 1u);
+    EXPECT_EQ(partial[0].metric, "apex_3");
+}
+
 TEST(Attribution, ThePhysicalParametersAreTheNumericColumnsButFour) {
     // Every column of the project's tables that a case gives a number, less n, dt, duration and
     // release_time; the words (integrator, engines, tags, description) and the keys are not.
