@@ -61,6 +61,18 @@ TEST(Diagnosis, WeakerDashpotsAreNotALighterBall) {
     }
 }
 
+// At dt 1e-3 the off-centre drop is chaotic in the model from its second bounce, which the truth,
+// at finer dts, still predicts: alone, its steady rows (the first bounce) name the stiffness.
+TEST(Diagnosis, AChaoticBounceIsReadFromItsSteadyRows) {
+    const Verdict v = validate("offcentre", {"model:stiffness*=1.01"}, {"seed_offcentre"});
+    ASSERT_EQ(v.diagnosis.size(), 1u);
+    const DiagnosisRow& row = v.diagnosis.front();
+    EXPECT_EQ(row.parameter, "stiffness");
+    ASSERT_TRUE(row.factor);
+    EXPECT_NEAR(*row.factor, 1.01, 0.001);  // within 10% of the planted change of 0.01
+    EXPECT_GE(row.explained.value_or(0), kExplainedEnough);
+}
+
 TEST(Diagnosis, AHeavierBallInBulletIsBulletsAlone) {
     const Verdict v = validate("bullet", {"bullet:ball_mass*=1.01"});
     ASSERT_EQ(v.diagnosis.size(), 1u);
