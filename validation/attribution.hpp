@@ -1,8 +1,8 @@
 // Which physical parameter explains a suspect's discrepancy (docs/metrics.md#diagnosis): the
 // sensitivity of each failing metric to each parameter the case gives a nonzero value, by a
 // one-sided finite difference with the engine that stands for the suspect (its own, or its twin:
-// core/engine_names.hpp), then the best single-parameter explanation by least squares, held to
-// the checks that passed.
+// core/engine_names.hpp), of the metrics steady in that engine at the case's dt, then the best
+// single-parameter explanation by least squares, held to the checks that passed.
 #pragma once
 
 #include "runs/runner.hpp"
