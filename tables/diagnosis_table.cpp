@@ -41,7 +41,9 @@ std::string short_number(double value, const char* format = "%.5g") {
 
 std::string explanation(const DiagnosisRow& r) {
     if (r.parameter.empty())
-        return r.suspect.empty() ? "" : "not attributed (no failed validation check with a derivative)";
+        return r.suspect.empty()
+            ? ""
+            : "not attributed (no failed validation check with a derivative, steady at the case's dt)";
     const std::string candidate = r.parameter + " ×" + short_number(r.factor.value_or(1)) + " (explains " +
         short_number(100 * r.explained.value_or(0), "%.3g") + "%)";
     return r.explains() ? candidate
