@@ -46,8 +46,8 @@ struct Plan {
     std::vector<std::optional<Fit>> first;  // one per parameter: the estimate from the smooth rows
     std::vector<Candidate> candidates;
     double node_steps = 0;  // what one probe run costs: the nodes times the steps its stages take
-    // When it is probed: round 0, or, for a case dearer than the cheaper ones of its group
-    // together, round 1, and only when the common explanation of round 0 leaves it unexplained.
+    // When it is probed: round 0; round 1 for a dear case (defer_dear_cases), probed only when the
+    // common explanation of round 0 leaves it unexplained; round 2 for a dear case it explained.
     int round = 0;
 };
 
@@ -398,14 +398,14 @@ Common confirmed(const std::vector<Plan>& plans, const std::string& group, const
     return chosen;
 }
 
-// The dear cases of a group (round 1) were not probed, so no change was read off them, yet a
-// smooth one reads it best (big_drop's dashpots, against untuned_loaded's 1.4% off). Run at the
-// group's choice, each one's chord, from its run as planted to that run, refines the change in one
-// secant step; the refined changes that differ are proposals too.
-// Secant steps along the dear cases' chords: a choice far off (×1.007 for a planted ×1.001 radius)
-// comes within 1% of the change in two or three (from ×1.007 to ×1.00100).
+// The secant steps along the dear cases' chords: a choice far off (×1.007 for a planted ×1.001
+// radius) comes within 1% of the change in two or three (from ×1.007 to ×1.00100).
 constexpr int kRefinements = 3;
 
+// The dear cases of a group (round 1) were not probed, so no change was read off them, yet a
+// smooth one reads it best (big_drop's dashpots at ×0.901 where the cheaper cases chose ×0.914).
+// Run at the group's choice, each one's chord, from its run as planted to that run, refines the
+// change by one secant step; the refined changes that differ are proposals too.
 std::vector<Common> refined_on_dear_cases(const std::vector<Plan>& plans, const std::string& group,
                                           const Common& choice) {
     std::vector<Common> refined;
@@ -466,7 +466,7 @@ bool explained_by_common(const Plan& p, const std::optional<Common>& common) {
 
 // The dearest cases of a group that make up half of what its probe runs cost, each more than
 // kDearer times the group's median case, wait for round 1 (big_drop's and threaded_drop's runs
-// cost 10 to 100 times the seed cases' and half of every probe run together), where they are
+// cost 76 and 107 seed drops', half of every probe run together), where they are
 // probed only if the common explanation of the others does not explain them.
 constexpr double kDearer = 4;
 
