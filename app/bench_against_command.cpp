@@ -2,9 +2,9 @@
 #include "app/bench_modes.hpp"
 #include "app/progress.hpp"
 #include "runs/machine_info.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/run_info.hpp"
 #include "runs/runner.hpp"
+#include "tables/output_paths.hpp"
 
 #include <cstdio>
 #include <filesystem>

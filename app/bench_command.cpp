@@ -4,10 +4,11 @@
 #include "app/commands.hpp"
 #include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
+#include "core/input_error.hpp"
+#include "runs/runner.hpp"
 #include "studies/bench.hpp"
 #include "tables/case_table.hpp"
 #include "tables/output_paths.hpp"
-#include "runs/runner.hpp"
 
 #include <cstdio>
 #include <memory>

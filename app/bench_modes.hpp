@@ -3,6 +3,7 @@
 // their child processes prints.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "studies/bench_compare.hpp"
 
 #include <string>

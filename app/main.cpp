@@ -2,13 +2,15 @@
 // validation/, studies/, runs/ and reports/; exit 0 all good, 1 a check or a job failed (the results
 // are written), 2 bad input or usage found before anything ran.
 #include "app/commands.hpp"
+#include "core/engine_names.hpp"
 #include "runs/run_info.hpp"
 
 #include <iostream>
 #include <stdexcept>
 
 int main(int argc, char** argv) {
-    CLI::App app{"trampoline-validate: the spring–dashpot trampoline model against Bullet and exact answers"};
+    CLI::App app{"trampoline-validate: the spring–dashpot trampoline model judged by its engines (" +
+                 tramp::engine_list() + ")"};
     app.require_subcommand(1);
     app.set_version_flag(
         "--version", [] { return tramp::version_text(); },

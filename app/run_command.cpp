@@ -4,11 +4,11 @@
 #include "app/commands.hpp"
 #include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
-#include "tables/case_table.hpp"
 #include "runs/output_budget.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/run_info.hpp"
 #include "runs/runner.hpp"
+#include "tables/case_table.hpp"
+#include "tables/output_paths.hpp"
 
 #include <iostream>
 #include <memory>

@@ -5,13 +5,14 @@
 #include "app/commands.hpp"
 #include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
+#include "core/input_error.hpp"
 #include "model/integrator.hpp"
-#include "tables/case_table.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/parallel.hpp"
 #include "runs/runner.hpp"
 #include "studies/stability_map.hpp"
 #include "studies/sweep.hpp"
+#include "tables/case_table.hpp"
+#include "tables/output_paths.hpp"
 
 #include <iostream>
 #include <memory>

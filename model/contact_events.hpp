@@ -34,8 +34,8 @@
 // inside rk4's region on the whole scene by construction.
 #pragma once
 
-#include "model/integrator.hpp"
 #include "model/dormand_prince5.hpp"
+#include "model/integrator.hpp"
 #include "model/rk4.hpp"
 
 #include <cmath>

@@ -3,8 +3,8 @@
 // them where they are.
 #pragma once
 
-#include "model/forces.hpp"
 #include "core/state.hpp"
+#include "model/forces.hpp"
 
 namespace tramp {
 

@@ -4,10 +4,10 @@
 // scene's Gershgorin bounds allow makes the whole scene stable).
 #pragma once
 
-#include "model/forces.hpp"
-#include "model/stability.hpp"
 #include "core/integrator_names.hpp"
 #include "core/state.hpp"
+#include "model/forces.hpp"
+#include "model/stability.hpp"
 
 #include <Eigen/Core>
 

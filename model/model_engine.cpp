@@ -1,8 +1,7 @@
 #include "model/model_engine.hpp"
 
-#include "core/release.hpp"
-
 #include "core/observables.hpp"
+#include "core/release.hpp"
 #include "model/stability.hpp"
 
 #include <cmath>

@@ -3,8 +3,8 @@
 #include "model/link_term.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <atomic>
+#include <cassert>
 #include <optional>
 #include <stdexcept>
 

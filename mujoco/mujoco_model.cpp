@@ -1,8 +1,7 @@
 // The scene as MJCF text, what MuJoCo will allocate for it, loading it, and the contact
 // calibration that makes MuJoCo's soft contact docs/physics.md's penalty spring.
-#include "mujoco/mujoco_parts.hpp"
-
 #include "core/byte_size.hpp"
+#include "mujoco/mujoco_parts.hpp"
 
 #include <mujoco/mjxmacro.h>
 

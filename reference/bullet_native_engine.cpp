@@ -4,7 +4,6 @@
 // and ball into a tramp::State after every step, and stops with an error when the ball passes
 // through a fixed node, which this contact cannot prevent.
 #include "reference/bullet_engine.hpp"
-
 #include "reference/bullet_parts.hpp"
 
 #include <cmath>

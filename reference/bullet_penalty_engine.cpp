@@ -3,7 +3,6 @@
 // (collision groups), the penalty force acts on the nodes through PenaltyBallForce and on the
 // ball as a velocity kick before each step.
 #include "reference/bullet_engine.hpp"
-
 #include "reference/bullet_forces.hpp"
 #include "reference/bullet_parts.hpp"
 

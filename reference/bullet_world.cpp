@@ -1,8 +1,7 @@
 // The Bullet world both engines step: solvers, one soft body per trampoline with its link and
 // gravity forces, the ball.
-#include "reference/bullet_parts.hpp"
-
 #include "core/release.hpp"
+#include "reference/bullet_parts.hpp"
 
 #include <stdexcept>
 

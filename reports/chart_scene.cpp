@@ -1,10 +1,9 @@
 // A picture of one case's scene: the nets and the ball projected from 3D at the snapshot moments.
+#include "core/state.hpp"
 #include "reports/charts.hpp"
 #include "reports/number_format.hpp"
 #include "reports/palette.hpp"
 #include "reports/plot.hpp"
-
-#include "core/state.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,10 +2,10 @@
 // metric by engine, and the checks on them.
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
-#include "tables/csv.hpp"
 #include "reports/number_format.hpp"
 #include "reports/summary.hpp"
 #include "reports/svg.hpp"
+#include "tables/csv.hpp"
 
 namespace tramp::reports::html {
 

@@ -3,6 +3,7 @@
 // summary or a pull request).
 #pragma once
 
+#include "core/input_error.hpp"
 #include "reports/run_data.hpp"
 
 #include <filesystem>

@@ -2,7 +2,6 @@
 #include "reports/run_data.hpp"
 
 #include "core/engine_names.hpp"
-
 #include "core/identifier.hpp"
 #include "tables/output_paths.hpp"
 #include "tables/table_reader.hpp"

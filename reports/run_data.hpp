@@ -3,6 +3,7 @@
 // their part empty; a required file that is absent or malformed is an InputError naming it.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "core/scene.hpp"
 #include "tables/bench_speed_table.hpp"
 #include "tables/bench_tables.hpp"

@@ -1,4 +1,5 @@
 // The per-run files under OUT/<case>/<engine>/: the ball trajectory and the scene snapshots.
+#include "core/input_error.hpp"
 #include "reports/run_data.hpp"
 #include "tables/table_reader.hpp"
 

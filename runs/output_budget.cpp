@@ -2,6 +2,7 @@
 
 #include "core/byte_size.hpp"
 #include "core/engine_names.hpp"
+#include "core/input_error.hpp"
 #include "runs/ball_csv.hpp"
 #include "tables/case_table.hpp"
 

@@ -2,6 +2,7 @@
 // refused with the estimate, instead of a disk filling half-way through the run.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "runs/runner.hpp"
 
 #include <cstdint>

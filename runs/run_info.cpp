@@ -1,5 +1,6 @@
 #include "runs/run_info.hpp"
 
+#include "core/input_error.hpp"
 #include "runs/machine_info.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"

@@ -1,25 +1,24 @@
 #include "runs/runner.hpp"
 
-#include "runs/step_loop.hpp"
-
+#include "core/input_error.hpp"
 #include "exact/equilibrium.hpp"
 #include "model/integrator.hpp"
-#include "runs/relaxation_ladder.hpp"
+#include "model/model_engine.hpp"
 #include "model/stability.hpp"
-#include "runs/static_problem.hpp"
 #include "runs/ball_csv.hpp"
-#include "tables/csv.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/parallel.hpp"
+#include "runs/relaxation_ladder.hpp"
+#include "runs/static_problem.hpp"
+#include "runs/step_loop.hpp"
 #include "runs/vtk_frames.hpp"
-
-#include "model/model_engine.hpp"
+#include "tables/csv.hpp"
+#include "tables/output_paths.hpp"
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <mutex>
 #include <sstream>

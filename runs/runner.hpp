@@ -4,14 +4,15 @@
 // metrics are missing and a Failure says why, and every other stage and job still runs.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "core/observables.hpp"
 #include "core/state.hpp"
-#include "tables/case_table.hpp"
-#include "tables/failure_table.hpp"
-#include "tables/metric_table.hpp"
 #include "runs/metrics.hpp"
 #include "runs/progress.hpp"
 #include "runs/trajectory.hpp"
+#include "tables/case_table.hpp"
+#include "tables/failure_table.hpp"
+#include "tables/metric_table.hpp"
 
 #include <filesystem>
 #include <functional>

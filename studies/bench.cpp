@@ -1,11 +1,10 @@
 #include "studies/bench.hpp"
 
-#include "runs/cpu_time.hpp"
-#include "tables/csv.hpp"
-#include "runs/engine_factory.hpp"
-
 #include "model/forces.hpp"
 #include "model/symplectic_euler.hpp"
+#include "runs/cpu_time.hpp"
+#include "runs/engine_factory.hpp"
+#include "tables/csv.hpp"
 
 #include <algorithm>
 #include <chrono>

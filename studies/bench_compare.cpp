@@ -1,7 +1,8 @@
 #include "studies/bench_compare.hpp"
 
-#include "tables/case_table.hpp"
+#include "core/input_error.hpp"
 #include "studies/child_process.hpp"
+#include "tables/case_table.hpp"
 #include "tables/csv.hpp"
 
 #include <unistd.h>

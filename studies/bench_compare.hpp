@@ -9,9 +9,10 @@
 // strays from itself on this machine at this time (tables/ratio_interval.hpp).
 #pragma once
 
+#include "core/input_error.hpp"
+#include "runs/progress.hpp"
 #include "studies/bench.hpp"
 #include "tables/bench_tables.hpp"
-#include "runs/progress.hpp"
 
 #include <filesystem>
 #include <string>

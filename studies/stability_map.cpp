@@ -1,12 +1,11 @@
 #include "studies/stability_map.hpp"
 
-#include "runs/step_loop.hpp"
-
+#include "core/observables.hpp"
 #include "model/integrator.hpp"
 #include "model/model_engine.hpp"
-#include "core/observables.hpp"
-#include "tables/csv.hpp"
 #include "runs/parallel.hpp"
+#include "runs/step_loop.hpp"
+#include "tables/csv.hpp"
 
 #include <cmath>
 

@@ -4,8 +4,8 @@
 // against the contact stiffness (how the two scale).
 #pragma once
 
-#include "tables/case_table.hpp"
 #include "runs/progress.hpp"
+#include "tables/case_table.hpp"
 #include "tables/stability_map_table.hpp"
 
 #include <filesystem>

@@ -1,13 +1,13 @@
 #include "studies/sweep.hpp"
 
 #include "model/integrator.hpp"
-#include "truth/convergence.hpp"
-#include "runs/loop_cost.hpp"
-#include "tables/csv.hpp"
 #include "runs/engine_factory.hpp"
+#include "runs/loop_cost.hpp"
+#include "runs/metrics.hpp"
 #include "runs/runner.hpp"
 #include "runs/step_loop.hpp"
-#include "runs/metrics.hpp"
+#include "tables/csv.hpp"
+#include "truth/convergence.hpp"
 #include "truth/truth.hpp"
 
 #include <algorithm>

@@ -4,6 +4,7 @@
 // draws the history through read_bench_history.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "tables/ratio_interval.hpp"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "tables/case_table.hpp"
 
 #include "core/engine_names.hpp"
-
+#include "core/input_error.hpp"
 #include "core/integrator_names.hpp"
 #include "tables/csv.hpp"
 #include "tables/names.hpp"

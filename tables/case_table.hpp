@@ -5,21 +5,15 @@
 // scene as written for every other engine and for the converged truth.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "core/scene.hpp"
 
 #include <filesystem>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace tramp {
-
-// Bad input: a one-line message naming the file, line and column, or the parameter.
-class InputError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 // A case as one engine runs it, where `--set ENGINE:…` changed it for that engine.
 struct EngineVariant {

@@ -1,5 +1,6 @@
 #include "tables/check_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tables/csv.hpp"
 #include "tables/table_reader.hpp"
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/engine_names.hpp"
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_status.hpp"
 

@@ -1,6 +1,7 @@
 #include "tables/names.hpp"
 
 #include "core/identifier.hpp"
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 
 #include <utility>

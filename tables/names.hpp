@@ -7,6 +7,7 @@
 // and `--random` generating cases (require_name on each generated name, where = "--random").
 #pragma once
 
+#include "core/input_error.hpp"
 #include "tables/csv.hpp"
 
 #include <map>

@@ -1,5 +1,6 @@
 #include "tables/stability_map_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 #include "tables/csv.hpp"
 #include "tables/table_reader.hpp"

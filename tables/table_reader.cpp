@@ -1,5 +1,6 @@
 #include "tables/table_reader.hpp"
 
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 #include "tables/names.hpp"
 

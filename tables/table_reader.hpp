@@ -4,6 +4,7 @@
 // of the output tables (reports/, tables/bench_tables) all read through it.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "tables/csv.hpp"
 
 #include <filesystem>

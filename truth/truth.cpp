@@ -1,12 +1,12 @@
 #include "truth/truth.hpp"
 
 #include "model/integrator.hpp"
-#include "truth/convergence.hpp"
-#include "tables/csv.hpp"
 #include "runs/metrics.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/parallel.hpp"
+#include "tables/csv.hpp"
+#include "tables/output_paths.hpp"
 #include "tables/text_hash.hpp"
+#include "truth/convergence.hpp"
 #include "truth/truth_run.hpp"
 
 #include <algorithm>

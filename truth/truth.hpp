@@ -14,9 +14,9 @@
 // in OUT/converged/ under a hash of that physics and kTruthVersion.
 #pragma once
 
-#include "tables/case_table.hpp"
 #include "runs/progress.hpp"
 #include "runs/runner.hpp"
+#include "tables/case_table.hpp"
 #include "tables/truth_table.hpp"
 
 #include <array>

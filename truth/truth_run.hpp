@@ -12,8 +12,8 @@
 // sample, so a sample is put on the instant the ball's vertical velocity changes sign).
 #pragma once
 
-#include "tables/case_table.hpp"
 #include "runs/trajectory.hpp"
+#include "tables/case_table.hpp"
 
 namespace tramp {
 

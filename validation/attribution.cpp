@@ -1,6 +1,7 @@
 #include "validation/attribution.hpp"
 
 #include "core/engine_names.hpp"
+#include "core/input_error.hpp"
 #include "tables/csv.hpp"
 #include "tables/physical_parameters.hpp"
 #include "validation/checks.hpp"

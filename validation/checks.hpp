@@ -2,8 +2,8 @@
 // against its reference, and blessing a baseline.
 #pragma once
 
-#include "tables/check_table.hpp"
 #include "runs/runner.hpp"
+#include "tables/check_table.hpp"
 
 #include <filesystem>
 #include <map>

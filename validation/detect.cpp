@@ -1,5 +1,6 @@
 #include "validation/detect.hpp"
 
+#include "core/input_error.hpp"
 #include "tables/check_tally.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"

@@ -2,8 +2,8 @@
 
 #include "core/engine_names.hpp"
 #include "runs/parallel.hpp"
-#include "tables/physical_parameters.hpp"
 #include "tables/check_tally.hpp"
+#include "tables/physical_parameters.hpp"
 #include "validation/attribution.hpp"
 #include "validation/consensus.hpp"
 #include "validation/horizon.hpp"

@@ -2,8 +2,8 @@
 // metric the converged truth cannot vouch for is UNPREDICTABLE — neither passed nor blessed.
 #pragma once
 
-#include "tables/check_table.hpp"
 #include "runs/runner.hpp"
+#include "tables/check_table.hpp"
 #include "truth/truth.hpp"
 
 #include <optional>

@@ -1,18 +1,19 @@
 #include "validation/merge.hpp"
 
 #include "core/engine_names.hpp"
+#include "core/input_error.hpp"
+#include "runs/run_info.hpp"
+#include "runs/runner.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_table.hpp"
 #include "tables/csv.hpp"
 #include "tables/diagnosis_table.hpp"
 #include "tables/failure_table.hpp"
 #include "tables/metric_table.hpp"
+#include "tables/output_paths.hpp"
 #include "tables/truth_table.hpp"
 #include "validation/coverage.hpp"
 #include "validation/junit.hpp"
-#include "tables/output_paths.hpp"
-#include "runs/run_info.hpp"
-#include "runs/runner.hpp"
 
 #include <algorithm>
 #include <climits>

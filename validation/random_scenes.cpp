@@ -1,12 +1,12 @@
 #include "validation/random_scenes.hpp"
 
 #include "model/integrator.hpp"
+#include "runs/engine_factory.hpp"
+#include "runs/parallel.hpp"
 #include "tables/case_table.hpp"
 #include "tables/csv.hpp"
-#include "truth/derived_tolerance.hpp"
-#include "runs/engine_factory.hpp"
 #include "tables/output_paths.hpp"
-#include "runs/parallel.hpp"
+#include "truth/derived_tolerance.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -24,8 +24,8 @@
 // SplitMix64 with its own uniform mapping, so a seed gives the same scenes on every platform.
 #pragma once
 
-#include "validation/checks.hpp"
 #include "truth/truth.hpp"
+#include "validation/checks.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -1,5 +1,6 @@
 #include "validation/selection.hpp"
 
+#include "core/input_error.hpp"
 #include "tables/csv.hpp"
 
 #include <charconv>

@@ -2,6 +2,7 @@
 // slice of them, so one validation splits over a CI matrix or a Slurm array (docs/cli.md).
 #pragma once
 
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 #include "validation/checks.hpp"
 

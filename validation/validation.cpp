@@ -1,5 +1,6 @@
 #include "validation/validation.hpp"
 
+#include "core/input_error.hpp"
 #include "runs/output_budget.hpp"
 #include "runs/run_info.hpp"
 #include "tables/output_paths.hpp"

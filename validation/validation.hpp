@@ -5,14 +5,15 @@
 // cases a validation takes is validation/selection.hpp.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "runs/progress.hpp"
+#include "runs/runner.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_tally.hpp"
 #include "tables/diagnosis_table.hpp"
-#include "validation/selection.hpp"
-#include "validation/checks.hpp"
-#include "runs/runner.hpp"
 #include "truth/truth.hpp"
+#include "validation/checks.hpp"
+#include "validation/selection.hpp"
 
 #include <cstdint>
 #include <filesystem>

@@ -19,12 +19,11 @@
 // scene-name-*), where fuzz_cases treats a name that is not an identifier, or a path outside OUT,
 // as a crash.
 #include "cli_helpers.hpp"
-
 #include "tables/csv.hpp"
 
 #include <optional>
-#include <set>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 

@@ -2,7 +2,6 @@
 // with nothing written (the path is quoted as every user text is, cut short past 60 bytes), and
 // the binary against itself writes both tables and exits as they say.
 #include "cli_helpers.hpp"
-
 #include "tables/bench_tables.hpp"
 
 #include <sys/stat.h>

@@ -3,7 +3,6 @@
 // independent code, and why none when none; and cases.csv's `threads` column, bad input when it
 // is not a whole number from 1.
 #include "cli_helpers.hpp"
-
 #include "validation/coverage_features.hpp"
 
 #include <string>

@@ -2,7 +2,6 @@
 // exactly the unsharded run, junit.xml included, and folders that do not belong together are
 // refused with one line naming them and what differs, nothing written.
 #include "cli_helpers.hpp"
-
 #include "runs/metrics.hpp"
 #include "tests/support/junit_reader.hpp"
 

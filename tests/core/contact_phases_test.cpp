@@ -1,6 +1,7 @@
 // The one contact-phase rule (core/contact_phases.hpp) that metrics and the report's shading both
 // use, and the release rule (core/release.hpp) every engine asks.
 #include "core/contact_phases.hpp"
+
 #include "core/release.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,5 @@
 #include "exact/equilibrium.hpp"
+
 #include "model/forces.hpp"
 #include "runs/static_problem.hpp"
 #include "tests/support/test_scenes.hpp"

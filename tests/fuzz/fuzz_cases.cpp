@@ -13,15 +13,15 @@
 // twice, joined naively (OUT / case / engine / ...) and through
 // tramp::output_path, which must accept every loaded name and agree with the naive join.
 #include "core/identifier.hpp"
+#include "core/input_error.hpp"
+#include "fuzz_support.hpp"
 #include "model/integrator.hpp"
 #include "model/stability.hpp"
 #include "tables/case_table.hpp"
-#include "validation/checks.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"
+#include "validation/checks.hpp"
 #include "validation/selection.hpp"
-
-#include "fuzz_support.hpp"
 
 #include <unistd.h>
 

@@ -10,9 +10,8 @@
 //     format_number of it reads back as exactly the same double;
 //   - format_row of the header and rows reads back through parse as the same cell texts
 //     ("so that parse() reads back every row written").
-#include "tables/csv.hpp"
-
 #include "fuzz_support.hpp"
+#include "tables/csv.hpp"
 
 #include <cmath>
 #include <cstdint>

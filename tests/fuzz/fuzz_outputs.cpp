@@ -6,12 +6,12 @@
 //
 // Expected rejection: tramp::InputError with a one-line message naming the file. Anything else
 // (a crash, another exception, a sanitizer report, a hang) is a bug.
+#include "core/input_error.hpp"
+#include "fuzz_support.hpp"
+#include "tables/case_table.hpp"
 #include "tables/check_table.hpp"
 #include "tables/failure_table.hpp"
 #include "tables/stability_map_table.hpp"
-#include "tables/case_table.hpp"
-
-#include "fuzz_support.hpp"
 
 #include <unistd.h>
 

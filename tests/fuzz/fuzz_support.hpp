@@ -4,13 +4,13 @@
 
 #include <stdlib.h>  // mkdtemp
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <cstdint>
 #include <string>
-#include <vector>
 #include <string_view>
+#include <vector>
 
 namespace tramp_fuzz {
 

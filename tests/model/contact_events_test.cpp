@@ -3,8 +3,9 @@
 // reference computed independently (truth/truth_run: rk4 on a fine grid with every kink
 // bisected onto, not this scheme's regula falsi).
 #include "model/contact_events.hpp"
-#include "model/rk4.hpp"
+
 #include "model/model_engine.hpp"
+#include "model/rk4.hpp"
 #include "runs/metrics.hpp"
 #include "truth/truth_run.hpp"
 

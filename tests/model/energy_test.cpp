@@ -1,6 +1,6 @@
+#include "core/observables.hpp"
 #include "model/forces.hpp"
 #include "model/model_engine.hpp"
-#include "core/observables.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

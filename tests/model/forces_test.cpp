@@ -1,6 +1,7 @@
 #include "model/forces.hpp"
-#include "model/model_engine.hpp"
+
 #include "core/observables.hpp"
+#include "model/model_engine.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
-#include "model/forces.hpp"
 #include "core/observables.hpp"
 #include "core/state.hpp"
+#include "model/forces.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

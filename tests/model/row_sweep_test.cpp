@@ -3,10 +3,11 @@
 // then every velocity, then every position): both are compared value for value (==, so −0 and
 // +0 are equal, the one difference the sweep allows) on scenes with everything that changes the
 // arithmetic: several rotated nets, rest length, a net without links, the ball in contact.
+#include "model/row_sweep.hpp"
+
 #include "model/forces.hpp"
 #include "model/integrator.hpp"
 #include "model/model_engine.hpp"
-#include "model/row_sweep.hpp"
 #include "model/symplectic_euler.hpp"
 #include "tests/support/test_scenes.hpp"
 

@@ -1,7 +1,8 @@
-#include "model/model_engine.hpp"
+#include "model/stability.hpp"
+
 #include "core/observables.hpp"
 #include "model/integrator.hpp"
-#include "model/stability.hpp"
+#include "model/model_engine.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

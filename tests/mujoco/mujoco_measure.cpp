@@ -2,17 +2,15 @@
 // nothing about speed (the heavy runs, n = 71 loads 1.7 GB, take minutes). Run:
 //   build/release/tests/mujoco/mujoco_measure [Cost]...
 // Cost is process CPU time (std::clock), less sensitive to other load than wall time.
-#include "mujoco/mujoco_engine.hpp"
-
 #include "core/observables.hpp"
 #include "exact/equilibrium.hpp"
-#include "studies/bench.hpp"
+#include "mujoco/mujoco_engine.hpp"
 #include "runs/metrics.hpp"
 #include "runs/relaxation.hpp"
 #include "runs/static_problem.hpp"
-#include "tests/support/test_scenes.hpp"
-
+#include "studies/bench.hpp"
 #include "tests/support/measurements.hpp"
+#include "tests/support/test_scenes.hpp"
 
 #include <cstdio>
 #include <ctime>

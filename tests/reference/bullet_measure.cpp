@@ -3,16 +3,14 @@
 // minutes. Run all, or the tables named:
 //   build/release/tests/reference/bullet_measure [BounceStudy]...
 // Cost is process CPU time (std::clock), less sensitive to other load than wall time.
-#include "reference/bullet_engine.hpp"
-
 #include "core/observables.hpp"
-#include "tables/case_table.hpp"
-#include "truth/convergence.hpp"
+#include "reference/bullet_engine.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
-#include "tests/support/test_scenes.hpp"
-
+#include "tables/case_table.hpp"
 #include "tests/support/measurements.hpp"
+#include "tests/support/test_scenes.hpp"
+#include "truth/convergence.hpp"
 
 #include <algorithm>
 #include <cmath>

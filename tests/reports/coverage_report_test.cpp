@@ -2,6 +2,7 @@
 // through tables/coverage_table, one matrix row per feature counting its checks by judge, the
 // unjudged ones flagged with their reason, in report.html (well-formed, escaped, linked from the
 // contents) and report.md; absent without coverage.csv; a damaged one is an InputError.
+#include "core/input_error.hpp"
 #include "reports/coverage_matrix.hpp"
 #include "reports/report.hpp"
 #include "sample_out.hpp"

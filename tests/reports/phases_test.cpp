@@ -1,7 +1,8 @@
 // Contact phases and apex marks recovered from ball.csv, line thinning, and the summary tables
 // shared by the HTML page and the Markdown file.
-#include "reports/palette.hpp"
 #include "reports/phases.hpp"
+
+#include "reports/palette.hpp"
 #include "reports/plot.hpp"
 #include "reports/summary.hpp"
 

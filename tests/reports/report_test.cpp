@@ -2,6 +2,8 @@
 // named, markup in a description is escaped, the page is well-formed, the summary leads, the
 // Markdown carries totals and failures, and bad input is an InputError naming the file.
 #include "reports/report.hpp"
+
+#include "core/input_error.hpp"
 #include "reports/run_data.hpp"
 #include "reports/svg.hpp"
 #include "sample_out.hpp"

@@ -1,9 +1,10 @@
 // The SVG writer and every chart: escaping, number output, and well-formed XML for ordinary,
 // hostile (<&>" in names) and degenerate (empty, zero, non-finite) input.
+#include "reports/svg.hpp"
+
 #include "reports/charts.hpp"
 #include "reports/check_groups.hpp"
 #include "reports/palette.hpp"
-#include "reports/svg.hpp"
 #include "xml_check.hpp"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,10 @@
 // The "What broke" section (reports/what_broke.hpp): it opens both files, names the suspect with
 // its most telling checks, draws the suspect against the consensus with where they part, and the
 // headline is the worst validation check whenever one failed.
+#include "reports/what_broke.hpp"
+
 #include "reports/report.hpp"
 #include "reports/summary.hpp"
-#include "reports/what_broke.hpp"
 #include "sample_out.hpp"
 #include "xml_check.hpp"
 

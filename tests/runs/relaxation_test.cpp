@@ -4,11 +4,11 @@
 #include "runs/relaxation.hpp"
 
 #include "core/observables.hpp"
+#include "core/state.hpp"
 #include "exact/equilibrium.hpp"
 #include "model/model_engine.hpp"
 #include "runs/relaxation_ladder.hpp"
 #include "runs/static_problem.hpp"
-#include "core/state.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -3,9 +3,9 @@
 // (engine model, each run shortened to a node-step budget so the test stays quick). The oracle
 // below is the post-hoc code as it stood before streaming (main at ae33f74), kept here frozen
 // as the reference, not used by the suite.
-#include "tables/case_table.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
+#include "tables/case_table.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
+#include "studies/stability_map.hpp"
+
 #include "model/integrator.hpp"
 #include "tables/case_table.hpp"
-#include "studies/stability_map.hpp"
 
 #include <gtest/gtest.h>
 

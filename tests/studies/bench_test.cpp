@@ -1,5 +1,6 @@
 // tramp bench's measurement loop and its summary against the speed targets.
 #include "studies/bench.hpp"
+
 #include "runs/engine_factory.hpp"
 
 #include <gtest/gtest.h>

@@ -2,6 +2,7 @@
 // what its rows are written as when they are read and written again.
 #pragma once
 
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 #include "tests/support/test_folder.hpp"
 

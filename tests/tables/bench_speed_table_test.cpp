@@ -2,6 +2,7 @@
 // written from the exact seconds; a damaged file is an InputError naming file, line and column.
 #include "tables/bench_speed_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>

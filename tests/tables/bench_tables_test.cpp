@@ -1,8 +1,9 @@
 // bench_compare.csv and bench_history.csv: what is written reads back the same, and a damaged
 // file is an InputError naming its file, line and column.
 #include "tables/bench_tables.hpp"
-#include "tables/case_table.hpp"
 
+#include "core/input_error.hpp"
+#include "tables/case_table.hpp"
 #include "tests/support/test_folder.hpp"
 
 #include <gtest/gtest.h>

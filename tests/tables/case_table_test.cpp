@@ -2,6 +2,8 @@
 // and every class of bad input with the exact file:line:column it must name.
 #include "tables/case_table.hpp"
 
+#include "core/input_error.hpp"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 

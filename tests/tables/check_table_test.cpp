@@ -3,6 +3,7 @@
 // line and column.
 #include "tables/check_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>

@@ -3,6 +3,7 @@
 // file, line and column, and only exact, bullet, mujoco and a stated figure judge the model.
 #include "tables/coverage_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tables/case_table.hpp"
 #include "tables/model_judge.hpp"
 #include "tests/support/test_folder.hpp"

@@ -1,8 +1,9 @@
 // OUT/diagnosis.csv (tables/diagnosis_table.hpp): written and read back unchanged, header only for
 // no rows, a name that is no source refused with its position, and the summary's sentences.
 #include "tables/diagnosis_table.hpp"
-#include "tables/case_table.hpp"
 
+#include "core/input_error.hpp"
+#include "tables/case_table.hpp"
 #include "tests/support/test_folder.hpp"
 
 #include <gtest/gtest.h>

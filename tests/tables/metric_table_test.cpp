@@ -3,6 +3,7 @@
 // `tramp merge` relies on); a damaged file is an InputError naming file, line and column.
 #include "tables/metric_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,11 @@
 // Names are identifiers: the case-table loader refuses every case and scene name that is
 // not, with file:line:column, and names that differ only in letter case; tables/names.hpp gives the
 // same rule to other readers (a report, `tramp merge`) and to generated names (`--random`).
-#include "core/identifier.hpp"
-#include "tables/case_table.hpp"
 #include "tables/names.hpp"
+
+#include "core/identifier.hpp"
+#include "core/input_error.hpp"
+#include "tables/case_table.hpp"
 #include "tables/output_paths.hpp"
 #include "tests/support/test_folder.hpp"
 

@@ -3,6 +3,7 @@
 // naming file, line and column.
 #include "tables/stability_map_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>

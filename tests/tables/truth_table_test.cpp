@@ -3,6 +3,7 @@
 // naming file, line and column.
 #include "tables/truth_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>

@@ -3,6 +3,7 @@
 // file, line and column.
 #include "tables/work_precision_table.hpp"
 
+#include "core/input_error.hpp"
 #include "tests/support/table_tests.hpp"
 
 #include <gtest/gtest.h>

@@ -2,10 +2,11 @@
 // physics is not smooth, the ladder converges at rk4's order because of them, the seed drop's
 // first bounce matches the independent converged value, the cache is keyed by the physics alone,
 // and a chaotic case gets a horizon.
-#include "runs/metrics.hpp"
 #include "truth/truth.hpp"
-#include "truth/truth_run.hpp"
+
+#include "runs/metrics.hpp"
 #include "tests/support/test_folder.hpp"
+#include "truth/truth_run.hpp"
 
 #include <gtest/gtest.h>
 

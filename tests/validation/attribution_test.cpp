@@ -1,8 +1,9 @@
 // The least squares of the attribution (validation/attribution.hpp) and the parameters it varies
 // (tables/physical_parameters.hpp), on numbers built by hand.
+#include "validation/attribution.hpp"
+
 #include "tables/csv.hpp"
 #include "tables/physical_parameters.hpp"
-#include "validation/attribution.hpp"
 
 #include <gtest/gtest.h>
 

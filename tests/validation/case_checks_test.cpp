@@ -4,14 +4,14 @@
 // validation_run fixture; each test reads their values from its metrics.csv (exact to the bit:
 // numbers are written as the shortest text that reads back as the same double) and judges its row
 // as `tramp validate` does. A job that failed there fails its case's NoJobFailed test.
-#include "tables/case_table.hpp"
-#include "validation/checks.hpp"
-#include "tables/csv.hpp"
-#include "validation/horizon.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/runner.hpp"
-#include "truth/truth.hpp"
+#include "tables/case_table.hpp"
+#include "tables/csv.hpp"
+#include "tables/output_paths.hpp"
 #include "tests/validation/validation_run.hpp"
+#include "truth/truth.hpp"
+#include "validation/checks.hpp"
+#include "validation/horizon.hpp"
 
 #include <gtest/gtest.h>
 

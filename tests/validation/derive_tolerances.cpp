@@ -16,13 +16,13 @@
 //
 // Without cases: every case of cases/cases.csv with a ball that a check names; without --engine:
 // each case's engines column (dynamic engines only).
-#include "tables/case_table.hpp"
-#include "validation/checks.hpp"
-#include "truth/derived_tolerance.hpp"
-#include "tables/output_paths.hpp"
 #include "runs/parallel.hpp"
-#include "truth/truth.hpp"
+#include "tables/case_table.hpp"
+#include "tables/output_paths.hpp"
 #include "tests/validation/validation_run.hpp"
+#include "truth/derived_tolerance.hpp"
+#include "truth/truth.hpp"
+#include "validation/checks.hpp"
 
 #include <algorithm>
 #include <cstdio>

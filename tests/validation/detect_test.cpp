@@ -6,7 +6,6 @@
 #include "validation/detect.hpp"
 
 #include "tables/case_table.hpp"
-
 #include "tests/support/test_folder.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The baseline guard bites: a deliberate model change fails validation.
+#include "runs/runner.hpp"
 #include "tables/case_table.hpp"
 #include "validation/checks.hpp"
-#include "runs/runner.hpp"
 
 #include <gtest/gtest.h>
 

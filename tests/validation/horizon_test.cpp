@@ -1,9 +1,10 @@
 // What validation does with the horizon (validation/horizon.hpp): a check on an unpredictable metric
 // is UNPREDICTABLE with its reason and never passes, metrics past the horizon are never blessed,
 // and checks are counted as validation or regression.
+#include "validation/horizon.hpp"
+
 #include "tables/check_tally.hpp"
 #include "validation/checks.hpp"
-#include "validation/horizon.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,10 @@
 // The random scenes of `tramp validate --random` (validation/random_scenes.hpp): the same seed draws the
 // same tables, every drawn case loads and is physical and stable by the stated rules.
-#include "model/integrator.hpp"
-#include "tables/case_table.hpp"
 #include "validation/random_scenes.hpp"
+
+#include "model/integrator.hpp"
 #include "runs/runner.hpp"
+#include "tables/case_table.hpp"
 #include "tests/support/test_folder.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // `tramp validate --random N --seed S`: scenes nobody tuned, every engine against the
 // converged truth inside the horizon. CI runs this fixed seed; a failure names the drawn case
 // (its name carries the seed) and can be rerun from OUT/random by name.
-#include "tables/csv.hpp"
 #include "runs/engine_factory.hpp"
+#include "tables/csv.hpp"
 #include "tests/support/process.hpp"
 
 #include <gtest/gtest.h>

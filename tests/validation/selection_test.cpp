@@ -1,6 +1,7 @@
 // Case selection and sharding (validation/selection.hpp), on the project's own case tables.
 #include "validation/selection.hpp"
 
+#include "core/input_error.hpp"
 #include "runs/runner.hpp"
 
 #include <gtest/gtest.h>
