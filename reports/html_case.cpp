@@ -1,5 +1,6 @@
 // One case's section of report.html: what the case is, the ball height and the scene, every
 // metric by engine, and the checks on them.
+#include "core/metric_families.hpp"
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
 #include "reports/number_format.hpp"
@@ -105,12 +106,10 @@ std::string truth_section(const RunData& data, const std::string& name) {
 // The predictable apex_k of the case's converged truth; past the horizon there is no truth to draw.
 std::vector<ConvergedApex> converged_apexes(const RunData& data, const std::string& name) {
     std::vector<ConvergedApex> apexes;
-    const std::string prefix = "apex_";
     for (const TruthRow* r : truth_of(data, name)) {
-        if (!r->predictable || r->metric.rfind(prefix, 0) != 0) continue;
-        const std::string k = r->metric.substr(prefix.size());
-        if (k.empty() || k.find_first_not_of("0123456789") != std::string::npos || k.size() > 6) continue;
-        apexes.push_back({std::stoi(k), r->value, r->error_estimate, r->phase_begin});
+        const auto m = parse_metric(r->metric);
+        if (!r->predictable || !m || !m->is(MetricFamilyId::apex)) continue;
+        apexes.push_back({m->index, r->value, r->error_estimate, r->phase_begin});
     }
     return apexes;
 }

@@ -1,6 +1,7 @@
 #include "reports/summary.hpp"
 
 #include "core/engine_names.hpp"
+#include "core/metric_families.hpp"
 #include "reports/number_format.hpp"
 
 #include <algorithm>
@@ -64,14 +65,11 @@ std::optional<double> MetricTable::value(const std::string& metric, const std::s
 
 namespace {
 
-// "apex_12" → ("apex", 12); a name without a numeric suffix has index 0.
+// A metric's family and index to group and order a table's rows by (core/metric_families.hpp); a
+// name no family has is its own group.
 std::pair<std::string, long> split_index(const std::string& name) {
-    const auto underscore = name.rfind('_');
-    if (underscore == std::string::npos || underscore + 1 == name.size()) return {name, 0};
-    const std::string tail = name.substr(underscore + 1);
-    if (!std::all_of(tail.begin(), tail.end(), [](unsigned char c) { return std::isdigit(c); }) || tail.size() > 9)
-        return {name, 0};
-    return {name.substr(0, underscore), std::stol(tail)};
+    const auto m = parse_metric(name);
+    return m ? std::pair<std::string, long>(m->family->name, m->index) : std::pair<std::string, long>(name, 0);
 }
 
 }  // namespace
@@ -119,8 +117,8 @@ std::vector<double> apex_values(const RunData& data, const std::string& case_nam
     std::map<long, double> by_k;
     for (const auto& m : data.metrics) {
         if (m.case_name != case_name || m.engine != engine) continue;
-        const auto [family, k] = split_index(m.metric);
-        if (family == "apex" && k > 0) by_k[k] = m.value;
+        const auto parsed = parse_metric(m.metric);
+        if (parsed && parsed->is(MetricFamilyId::apex)) by_k[parsed->index] = m.value;
     }
     std::vector<double> values;
     for (long k = 1; by_k.count(k); ++k) values.push_back(by_k[k]);
@@ -153,8 +151,8 @@ TruthTable truth_table(const RunData& data, const std::string& case_name) {
     for (const TruthRow* r : truth_of(data, case_name)) {
         if (!r->predictable) continue;
         TruthTable::Row row{r->metric, r->value, r->error_estimate, false, {}};
-        const std::string family = split_index(r->metric).first;
-        row.relative = family == "apex" || family == "contact_duration";
+        const auto parsed = parse_metric(r->metric);
+        row.relative = parsed && parsed->family->truth == TruthRule::ladder;
         for (const auto& e : t.engines) {
             std::optional<double> d;
             for (const auto& m : data.metrics)
@@ -171,7 +169,7 @@ TruthTable truth_table(const RunData& data, const std::string& case_name) {
 
 std::string failure_line(const FailureRow& f) {
     std::string line = f.case_name + " " + f.engine + ", ";
-    if (f.stage == "start")
+    if (parse_stage(f.stage) == Stage::start)
         line += f.message.find("exceeds the stability estimate") != std::string::npos ? "refused before the first step"
                                                                                       : "could not start";
     else
@@ -183,7 +181,7 @@ namespace {
 
 // What one check expects, in words.
 std::string expectation(const CheckRow& c) {
-    if (c.metric == "refused") return "refused before it starts";
+    if (is_family(c.metric, MetricFamilyId::refused)) return "refused before it starts";
     const bool stated = !c.reference.empty() &&
         (std::isdigit(static_cast<unsigned char>(c.reference[0])) || c.reference[0] == '-' || c.reference[0] == '.');
     const std::string tolerance = display_number(c.tolerance);

@@ -1,5 +1,6 @@
 #include "reports/what_broke.hpp"
 
+#include "core/metric_families.hpp"
 #include "reports/summary.hpp"
 
 #include <algorithm>
@@ -62,7 +63,7 @@ std::optional<Parting> parting_in(const RunData& data, const DiagnosisRow& row) 
 double tube_of(const std::vector<const CheckRow*>& checks) {
     double tube = kTubeFloor;
     for (const auto* c : checks) {
-        if (c->metric.rfind("apex_", 0) != 0) continue;
+        if (!is_family(c->metric, MetricFamilyId::apex)) continue;
         if (c->kind == CheckKind::abs) tube = std::max(tube, c->tolerance);
         if (c->kind == CheckKind::rel && c->reference_value)
             tube = std::max(tube, c->tolerance * std::abs(*c->reference_value));

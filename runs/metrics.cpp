@@ -11,15 +11,6 @@ std::optional<double> find_metric(const Metrics& metrics, const std::string& nam
     return std::nullopt;
 }
 
-bool is_machine_cost(const std::string& metric) { return metric == "cpu_seconds" || metric == "observe_seconds"; }
-
-std::string stage_of(const std::string& metric) {
-    if (metric == "rest_sag") return "rest";
-    if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
-    if (metric == "refused") return "start";
-    return "dynamic";
-}
-
 std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight) {
     return contact_phases(
         trajectory.size(), [&](std::size_t i) { return trajectory[i].time; },
@@ -29,16 +20,16 @@ std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_fligh
 void MetricsAccumulator::take(const Phase& p) {
     if (p.contact) {
         ++contacts_;
-        phase_metrics_.push_back({"touch_" + std::to_string(contacts_), double(touch_)});
+        phase_metrics_.push_back({metric_name(MetricFamilyId::touch, contacts_), double(touch_)});
         // A closed contact phase ends at the first sample of the real flight after it.
         if (!p.open)
             phase_metrics_.push_back(
-                {"contact_duration_" + std::to_string(contacts_), flight_begin_time_ - contact_begin_time_});
+                {metric_name(MetricFamilyId::contact_duration, contacts_), flight_begin_time_ - contact_begin_time_});
         return;
     }
     // An open flight counts only once the ball is already descending: its apex is behind it.
     if (p.open && !(last_vz_ < 0)) return;
-    phase_metrics_.push_back({"apex_" + std::to_string(++flights_), flight_top_});
+    phase_metrics_.push_back({metric_name(MetricFamilyId::apex, ++flights_), flight_top_});
 }
 
 void MetricsAccumulator::add(const Sample& s) {
@@ -76,10 +67,11 @@ Metrics MetricsAccumulator::finish() {
     tracker_.finish(final_);
     for (const Phase& p : final_) take(p);
     Metrics metrics = std::move(phase_metrics_);
-    if (any_sample_ && initial_energy_ != 0) metrics.push_back({"max_energy_gain", energy_gain_});
+    if (any_sample_ && initial_energy_ != 0)
+        metrics.push_back({metric_name(MetricFamilyId::max_energy_gain), energy_gain_});
+    // By family name, then in the order they came (k): apex, contact_duration, max_energy_gain, touch.
     std::stable_sort(metrics.begin(), metrics.end(), [](const Metric& a, const Metric& b) {
-        auto family = [](const std::string& n) { return n.substr(0, n.rfind('_')); };
-        return family(a.name) < family(b.name);
+        return parse_metric(a.name)->family->name < parse_metric(b.name)->family->name;
     });
     return metrics;
 }

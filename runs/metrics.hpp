@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/contact_phases.hpp"
+#include "core/metric_families.hpp"
 #include "runs/trajectory.hpp"
 
 #include <optional>
@@ -19,15 +20,6 @@ using Metrics = std::vector<Metric>;
 
 std::optional<double> find_metric(const Metrics& metrics, const std::string& name);
 
-// The cost metrics `cpu_seconds` and `observe_seconds` (runs/loop_cost.hpp): CPU time on the
-// machine and under the load that ran the job, which no other run reproduces, so they are never
-// blessed into the baseline. The one place that says which metrics are costs.
-bool is_machine_cost(const std::string& metric);
-
-// The stage of a job (runs/runner.hpp) that produces a metric: `rest` (rest_sag), `loaded`
-// (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
-std::string stage_of(const std::string& metric);
-
 // The dynamic metrics of docs/metrics.md — apex_k, contact_duration_k, touch_k, max_energy_gain,
 // passed_through, max_contacts — computed online: fed every sample of a run in order, in constant
 // memory (a phase's figures are kept only until it is final). This is their one implementation:
@@ -38,8 +30,10 @@ public:
     void add(const Sample& s);
     // After the last sample, once: apex_k, contact_duration_k, touch_k and max_energy_gain.
     Metrics finish();
-    Metric passage() const { return {"passed_through", passed_through_ ? 1.0 : 0.0}; }
-    Metric contact_extent() const { return {"max_contacts", static_cast<double>(most_contacts_)}; }
+    Metric passage() const { return {metric_name(MetricFamilyId::passed_through), passed_through_ ? 1.0 : 0.0}; }
+    Metric contact_extent() const {
+        return {metric_name(MetricFamilyId::max_contacts), static_cast<double>(most_contacts_)};
+    }
 
 private:
     void take(const Phase& p);

@@ -56,7 +56,7 @@ Sample sample_of(const Engine& engine, bool energy_and_passage) {
 namespace {
 
 // A stage that threw while it ran: a blow-up names its time.
-void record_exception(const std::string& stage, const std::exception& e, double time, EngineResult& result) {
+void record_exception(Stage stage, const std::exception& e, double time, EngineResult& result) {
     const auto* blow_up = dynamic_cast<const SimulationError*>(&e);
     result.failures.push_back({stage, blow_up ? blow_up->time() : time, e.what()});
 }
@@ -69,13 +69,13 @@ std::unique_ptr<Engine> build_engine(const std::string& engine_name, const Scene
     } catch (const StabilityRefusal& e) {
         result.notes.push_back(std::string(what) + ": not computed: " + e.what());
     } catch (const std::exception& e) {
-        result.failures.push_back({"start", 0.0, e.what()});
+        result.failures.push_back({Stage::start, 0.0, e.what()});
     }
     return nullptr;
 }
 
 bool failed_to_start(const EngineResult& result) {
-    return !result.failures.empty() && result.failures.front().stage == "start";
+    return !result.failures.empty() && result.failures.front().stage == Stage::start;
 }
 
 // Why a relaxation that neither converged nor diverged gave up: its step budget, or a stall at every
@@ -94,8 +94,7 @@ std::string unsettled_message(const LadderRelaxation& ladder, long budget, const
 
 void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_name, const Stages& stages,
                                   EngineResult& result) {
-    auto relaxed = [&](const Scene& problem, const std::string& stage,
-                       const char* what) -> std::optional<StaticMeasures> {
+    auto relaxed = [&](const Scene& problem, Stage stage, const char* what) -> std::optional<StaticMeasures> {
         if (failed_to_start(result)) return std::nullopt;
         // The case's own engine first: a dt the estimate refuses is a note, as for the dynamic run.
         std::unique_ptr<Engine> engine = build_engine(engine_name, problem, c.run, what, result);
@@ -135,14 +134,14 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
         }
     };
     if (stages.rest)
-        if (auto rest = relaxed(rest_problem(c.scene), "rest", "rest_sag"))
-            result.metrics.push_back({"rest_sag", rest->sag});
+        if (auto rest = relaxed(rest_problem(c.scene), Stage::rest, "rest_sag"))
+            result.metrics.push_back({metric_name(MetricFamilyId::rest_sag), rest->sag});
     if (!stages.loaded) return;
     std::string why;
     if (const auto loaded = loaded_problem(c.scene, &why)) {
-        if (auto m = relaxed(*loaded, "loaded", "loaded_sag, ball_rest_z")) {
-            result.metrics.push_back({"loaded_sag", m->sag});
-            result.metrics.push_back({"ball_rest_z", m->ball_height});
+        if (auto m = relaxed(*loaded, Stage::loaded, "loaded_sag, ball_rest_z")) {
+            result.metrics.push_back({metric_name(MetricFamilyId::loaded_sag), m->sag});
+            result.metrics.push_back({metric_name(MetricFamilyId::ball_rest_z), m->ball_height});
         }
     } else if (c.scene.ball) {
         result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
@@ -159,13 +158,14 @@ void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult&
         return measure_static(problem, r.state);
     };
     if (stages.rest)
-        if (auto rest = solved(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+        if (auto rest = solved(rest_problem(c.scene), "rest_sag"))
+            result.metrics.push_back({metric_name(MetricFamilyId::rest_sag), rest->sag});
     if (!stages.loaded) return;
     std::string why;
     if (const auto loaded = loaded_problem(c.scene, &why)) {
         if (auto m = solved(*loaded, "loaded_sag")) {
-            result.metrics.push_back({"loaded_sag", m->sag});
-            result.metrics.push_back({"ball_rest_z", m->ball_height});
+            result.metrics.push_back({metric_name(MetricFamilyId::loaded_sag), m->sag});
+            result.metrics.push_back({metric_name(MetricFamilyId::ball_rest_z), m->ball_height});
         }
     } else if (c.scene.ball) {
         result.notes.push_back("loaded_sag, ball_rest_z: not defined: " + why);
@@ -181,9 +181,9 @@ void push_run_metrics(const CaseSpec& c, MetricsAccumulator& metrics, long steps
         result.metrics.push_back(metrics.passage());
         result.metrics.push_back(metrics.contact_extent());
     }
-    result.metrics.push_back({"steps", static_cast<double>(steps)});
-    result.metrics.push_back({"cpu_seconds", cost.seconds(LoopPart::integration)});
-    result.metrics.push_back({"observe_seconds", cost.seconds(LoopPart::observation)});
+    result.metrics.push_back({metric_name(MetricFamilyId::steps), static_cast<double>(steps)});
+    result.metrics.push_back({metric_name(MetricFamilyId::cpu_seconds), cost.seconds(LoopPart::integration)});
+    result.metrics.push_back({metric_name(MetricFamilyId::observe_seconds), cost.seconds(LoopPart::observation)});
 }
 
 void dynamic_run(const CaseSpec& c, const std::string& engine_name, const RecordOptions& record, EngineResult& result) {
@@ -234,7 +234,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         // ball.csv up to the last finite sample stays, to be looked at; no metric is made of the run.
         if (frames) frames->finish();
         if (ball_csv) ball_csv->commit();
-        record_exception("dynamic", e, engine->state().time, result);
+        record_exception(Stage::dynamic, e, engine->state().time, result);
         return;
     }
     cost.stop();
@@ -278,7 +278,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
         try {
             static_metrics_exact(c, stages, result);
         } catch (const std::exception& e) {
-            result.failures.push_back({"start", 0.0, e.what()});
+            result.failures.push_back({Stage::start, 0.0, e.what()});
         }
         return result;
     }
@@ -288,11 +288,11 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
             require_stable_dt(c.scene, c.run.dt, c.run.duration, *make_integrator(c.run.integrator));
         } catch (const StabilityRefusal& e) {
             result.refused = true;
-            result.metrics.push_back({"refused", 1.0});
-            result.failures.push_back({"start", 0.0, e.what()});
+            result.metrics.push_back({metric_name(MetricFamilyId::refused), 1.0});
+            result.failures.push_back({Stage::start, 0.0, e.what()});
             return result;
         } catch (const std::exception& e) {
-            result.failures.push_back({"start", 0.0, e.what()});
+            result.failures.push_back({Stage::start, 0.0, e.what()});
             return result;
         }
     }
@@ -323,7 +323,8 @@ std::vector<EngineResult> run_jobs(const std::vector<RunJob>& jobs, int threads,
 std::vector<FailureRow> failure_rows(const std::vector<EngineResult>& results) {
     std::vector<FailureRow> rows;
     for (const auto& r : results)
-        for (const auto& f : r.failures) rows.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
+        for (const auto& f : r.failures)
+            rows.push_back({r.case_name, r.engine, std::string(stage_name(f.stage)), f.time, f.message});
     return rows;
 }
 

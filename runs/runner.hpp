@@ -31,11 +31,10 @@ struct Snapshot {
     Vec3 ball_position = Vec3::Zero();
 };
 
-// Why a stage of a job produced no metrics. Stages: `start` (the engine could not be built or
-// refused the case's dt: nothing ran), `rest` (rest_sag), `loaded` (loaded_sag, ball_rest_z),
-// `dynamic` (every other metric).
+// Why a stage of a job produced no metrics. Stages (core/metric_families.hpp): `start` (the engine
+// could not be built or refused the case's dt: nothing ran), or the stage of the metrics it makes.
 struct Failure {
-    std::string stage;
+    Stage stage;
     double time = 0;  // simulated time when it happened (s); 0 when nothing ran
     std::string message;  // one line
 };

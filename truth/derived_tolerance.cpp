@@ -1,5 +1,6 @@
 #include "truth/derived_tolerance.hpp"
 
+#include "core/metric_families.hpp"
 #include "core/observables.hpp"
 #include "model/contact_substep.hpp"
 #include "runs/engine_factory.hpp"
@@ -68,8 +69,9 @@ DerivedTolerance derive_one(const CaseSpec& c, const TruthMetric& m, const Ladde
     d.truth_error = m.error_estimate;
     d.value = find_metric(l.actual, m.name);
     const auto a = find_metric(l.f1, m.name), b = find_metric(l.f2, m.name), q = find_metric(l.f4, m.name);
-    const bool integer = m.name.rfind("touch_", 0) == 0 || m.name == "passed_through";
-    const bool relative = !integer && m.name != "max_energy_gain";
+    const MetricFamily& family = *parse_metric(m.name)->family;  // a metric the truth judges
+    const bool integer = family.tolerance == ToleranceRule::equal;
+    const bool relative = family.tolerance == ToleranceRule::relative;
     d.kind = relative ? CheckKind::rel : CheckKind::abs;
     if (!d.value || !a || !b || !q) {
         d.why = "not produced at " + std::string(!d.value ? "dt" : !a ? "its step" : !b ? "its step/2" : "its step/4");
@@ -85,7 +87,7 @@ DerivedTolerance derive_one(const CaseSpec& c, const TruthMetric& m, const Ladde
     }
     d.limit = *q + (*q - *b) / (std::exp2(p) - 1);
     d.limit_distance = std::abs(*d.limit - m.value) / (relative && m.value != 0 ? std::abs(m.value) : 1.0);
-    const bool duration = m.name.rfind("contact_duration_", 0) == 0;
+    const bool duration = family.kind == MetricKind::duration;
     const double c1 = *b - *a, c2 = *q - *b;
     // A duration counted in whole samples is known to a step at best; one located inside the
     // step is not.

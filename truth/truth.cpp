@@ -28,23 +28,12 @@ namespace {
 constexpr int kRuns = 4;  // h, h/2, h/4, nudged at h/4
 const std::array<const char*, kRuns> kRunLabels = {"h", "h/2", "h/4", "the nudged run"};
 
-// "apex_12" → ("apex", 12); a name without a numeric suffix has index 0.
-std::pair<std::string, int> split_index(const std::string& name) {
-    const auto underscore = name.rfind('_');
-    if (underscore == std::string::npos || underscore + 1 == name.size() || name.size() - underscore > 10)
-        return {name, 0};
-    const std::string tail = name.substr(underscore + 1);
-    if (!std::all_of(tail.begin(), tail.end(), [](unsigned char c) { return std::isdigit(c); })) return {name, 0};
-    return {name.substr(0, underscore), std::stoi(tail)};
+// The phase (1-based) of a metric numbered by phase, 0 for another: after merging, phases alternate
+// from the first contact on (docs/metrics.md#contact-phases; core/metric_families.hpp).
+int phase_of(const std::string& metric) {
+    const auto m = parse_metric(metric);
+    return m ? m->phase_number() : 0;
 }
-
-bool is_phase_family(const std::string& family) {
-    return family == "apex" || family == "contact_duration" || family == "touch";
-}
-
-// Contact k is phase 2k − 1 and flight k phase 2k (1-based): after merging, phases alternate
-// from the first contact on (docs/metrics.md#contact-phases).
-int phase_number(const std::string& family, int k) { return family == "apex" ? 2 * k : 2 * k - 1; }
 
 double ladder_step(const Scene& scene) {
     // Resolution: 2√2/ω_max over kLadderDivisor, ω_max the Gershgorin frequency of the links and
@@ -217,29 +206,29 @@ TruthMetric metric_of_ladder(const std::string& name, const std::array<const Run
     TruthMetric m;
     m.name = name;
     for (int i = 0; i < kRuns; ++i) m.runs[i] = find_metric(runs[i]->metrics, name);
-    const auto [family, k] = split_index(name);
+    const MetricName parsed = *parse_metric(name);  // only metrics the truth judges come here
     // The value shown: the finest run's, else the first run that has one.
     for (int i : {2, 3, 1, 0})
         if (m.runs[i]) {
             m.value = *m.runs[i];
             break;
         }
-    if (is_phase_family(family) && k > 0) {
-        const std::size_t phase = static_cast<std::size_t>(phase_number(family, k));
-        if (runs[2]->phase_begins.size() >= phase) m.phase_begin = runs[2]->phase_begins[phase - 1];
-    }
+    if (const int phase = parsed.phase_number(); phase > 0)
+        if (runs[2]->phase_begins.size() >= static_cast<std::size_t>(phase))
+            m.phase_begin = runs[2]->phase_begins[phase - 1];
     for (int i = 0; i < kRuns; ++i)
         if (!m.runs[i]) {
             m.reason = std::string("no ") + name + " at " + kRunLabels[i];
             return m;
         }
-    if (name == "max_energy_gain") {
+    const TruthRule rule = parsed.family->truth;
+    if (rule == TruthRule::run_maximum) {
         judge_energy_gain(m);
-    } else if (name == "passed_through") {
+    } else if (rule == TruthRule::whole_run) {
         judge_passage(m);
-    } else if (const auto differ = touches_differ(runs, k)) {
+    } else if (const auto differ = touches_differ(runs, parsed.index)) {
         m.reason = *differ;
-    } else if (family == "touch") {
+    } else if (rule == TruthRule::touch_sequence) {
         m.predictable = true;
         m.reason = "the same touch sequence on every run";
     } else {
@@ -248,11 +237,12 @@ TruthMetric metric_of_ladder(const std::string& name, const std::array<const Run
     return m;
 }
 
-// Metrics in the order the engines write them: by family, then k; passed_through last.
+// Metrics in the order the engines write them: by family, then k; the whole-run statement
+// (passed_through) last.
 bool metric_order(const std::string& a, const std::string& b) {
     auto key = [](const std::string& n) {
-        const auto [family, k] = split_index(n);
-        return std::make_tuple(n == "passed_through", family, k);
+        const MetricName m = *parse_metric(n);
+        return std::make_tuple(m.family->truth == TruthRule::whole_run, m.family->name, m.index);
     };
     return key(a) < key(b);
 }
@@ -273,9 +263,8 @@ const TruthMetric* set_horizon(CaseTruth& truth, const std::array<RunSummary, kR
     int first = std::numeric_limits<int>::max();
     const TruthMetric* cause = nullptr;
     for (const auto& m : truth.metrics) {
-        const auto [family, k] = split_index(m.name);
-        if (!is_phase_family(family) || m.predictable) continue;
-        const int phase = phase_number(family, k);
+        const int phase = phase_of(m.name);
+        if (phase == 0 || m.predictable) continue;
         if (phase < first) first = phase, cause = &m;
     }
     truth.horizon = duration;
@@ -288,8 +277,7 @@ const TruthMetric* set_horizon(CaseTruth& truth, const std::array<RunSummary, kR
     const std::string because =
         "beyond the horizon at t = " + short_number(truth.horizon) + " s (" + cause->name + ": " + cause->reason + ")";
     for (auto& m : truth.metrics) {
-        const auto [family, k] = split_index(m.name);
-        if (is_phase_family(family) && m.predictable && phase_number(family, k) >= first) {
+        if (const int phase = phase_of(m.name); phase > 0 && m.predictable && phase >= first) {
             m.predictable = false;
             m.reason = because;
         }
@@ -301,7 +289,7 @@ const TruthMetric* set_horizon(CaseTruth& truth, const std::array<RunSummary, kR
 // fact, but "no pass" is one only if the whole run is inside the horizon.
 void passage_against_horizon(CaseTruth& truth, const std::optional<double>& first_passage) {
     for (auto& m : truth.metrics)
-        if (m.name == "passed_through" && m.predictable) {
+        if (is_family(m.name, MetricFamilyId::passed_through) && m.predictable) {
             if (m.value == 1 && first_passage && *first_passage < truth.horizon) continue;
             m.predictable = false;
             m.reason = m.value == 1
@@ -463,12 +451,6 @@ double CaseTruth::z_at(double t) const {
     if (j + 1 >= z.size()) return z.back();
     const double w = x - static_cast<double>(j);
     return z[j] + w * (z[j + 1] - z[j]);
-}
-
-bool is_dynamic_metric(const std::string& metric) {
-    if (metric == "max_energy_gain" || metric == "passed_through") return true;
-    const auto [family, k] = split_index(metric);
-    return is_phase_family(family) && k > 0;
 }
 
 std::string truth_fingerprint(const CaseSpec& c) {

@@ -14,6 +14,7 @@
 // in OUT/converged/ under a hash of that physics and kTruthVersion.
 #pragma once
 
+#include "core/metric_families.hpp"
 #include "runs/progress.hpp"
 #include "runs/runner.hpp"
 #include "tables/case_table.hpp"
@@ -95,10 +96,6 @@ struct CaseTruth {
 };
 
 inline constexpr double kHeightStep = 1e-4;  // s
-
-// Whether the truth judges this metric: apex_k, contact_duration_k, touch_k, max_energy_gain,
-// passed_through. Static metrics, steps and cpu_seconds are not dynamics.
-bool is_dynamic_metric(const std::string& metric);
 
 // The physics that decides a truth, as text: every scene and ball parameter, gravity, duration,
 // the ladder and kTruthVersion.

@@ -14,9 +14,11 @@ namespace tramp {
 
 namespace {
 
+// A count or a flag has no derivative in the parameters (core/metric_families.hpp); nor has a name
+// no family has.
 bool is_count(const std::string& metric) {
-    return metric.rfind("touch_", 0) == 0 || metric == "passed_through" || metric == "steps" ||
-        metric == "max_contacts" || metric == "refused";
+    const auto m = parse_metric(metric);
+    return !m || !m->family->has_derivative();
 }
 
 bool in(const std::vector<std::string>& names, const std::string& name) {
@@ -33,7 +35,8 @@ std::vector<Discrepancy> rows_of_status(const std::vector<const CheckResult*>& c
         const bool reference_suspect = !c->spec.stated && in(suspect, c->spec.reference);
         if (candidate_suspect == reference_suspect) continue;  // both or neither: no side to move toward
         double scale = absolute_tolerance(*c).value_or(c->spec.tolerance);
-        if (c->spec.metric.rfind("contact_duration_", 0) == 0) scale = std::max(scale, dt);
+        // A duration counted in whole steps is known to a step at best.
+        if (is_family(c->spec.metric, MetricFamilyId::contact_duration)) scale = std::max(scale, dt);
         if (!(scale > 0)) continue;
         const double mine = candidate_suspect ? *c->candidate_value : *c->reference_value;
         const double other = candidate_suspect ? *c->reference_value : *c->candidate_value;
@@ -57,7 +60,7 @@ std::vector<Discrepancy> held_rows(const std::vector<const CheckResult*>& checks
 std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows) {
     std::vector<Discrepancy> statics;
     for (const auto& r : rows)
-        if (stage_of(r.metric) != "dynamic") statics.push_back(r);
+        if (stage_of(r.metric) != Stage::dynamic) statics.push_back(r);
     return statics;
 }
 
@@ -65,7 +68,7 @@ std::vector<Discrepancy> smooth_rows(const std::vector<Discrepancy>& rows) {
     if (auto statics = static_rows(rows); !statics.empty()) return statics;
     std::vector<Discrepancy> apexes;
     for (const auto& r : rows)
-        if (r.metric.rfind("apex_", 0) == 0) apexes.push_back(r);
+        if (is_family(r.metric, MetricFamilyId::apex)) apexes.push_back(r);
     return apexes.empty() ? rows : apexes;
 }
 

@@ -40,10 +40,10 @@ std::vector<std::string> engines_needed(const std::vector<CheckSpec>& checks, co
 Stages stages_of_metrics(const std::vector<std::string>& metrics) {
     Stages stages{false, false, false};
     for (const auto& metric : metrics) {
-        const std::string stage = stage_of(metric);
-        stages.rest = stages.rest || stage == "rest";
-        stages.loaded = stages.loaded || stage == "loaded";
-        stages.dynamic = stages.dynamic || stage == "dynamic";
+        const Stage stage = stage_of(metric);
+        stages.rest = stages.rest || stage == Stage::rest;
+        stages.loaded = stages.loaded || stage == Stage::loaded;
+        stages.dynamic = stages.dynamic || stage == Stage::dynamic;
     }
     return stages;
 }
@@ -60,7 +60,7 @@ Stages stages_needed(const std::vector<CheckSpec>& checks, const std::string& na
 
 bool refusal_expected(const std::vector<CheckSpec>& checks, const std::string& name, const std::string& engine) {
     return std::any_of(checks.begin(), checks.end(), [&](const CheckSpec& c) {
-        return c.case_name == name && c.metric == "refused" && c.candidate == engine;
+        return c.case_name == name && is_family(c.metric, MetricFamilyId::refused) && c.candidate == engine;
     });
 }
 
@@ -69,13 +69,14 @@ namespace {
 // Why `engine` has no value of `metric` for the case: the failure of the stage that makes it, the
 // note that names it, or that the job did not produce it.
 std::string why_missing(const CheckSpec& check, const std::string& engine, const std::vector<EngineResult>& results) {
-    const std::string stage = stage_of(check.metric);
+    const Stage stage = stage_of(check.metric);
     for (const auto& r : results) {
         if (r.case_name != check.case_name || r.engine != engine) continue;
         for (const auto& f : r.failures)
-            if (f.stage == "start" || f.stage == stage) {
+            if (f.stage == Stage::start || f.stage == stage) {
                 std::ostringstream why;
-                why << engine << " " << (f.stage == "start" ? "did not start" : f.stage + " failed");
+                why << engine << " "
+                    << (f.stage == Stage::start ? "did not start" : std::string(stage_name(f.stage)) + " failed");
                 if (f.time > 0) why << " at t = " << f.time << " s";
                 why << ": " << f.message;
                 return why.str();
@@ -84,7 +85,7 @@ std::string why_missing(const CheckSpec& check, const std::string& engine, const
             const std::string names = note.substr(0, note.find(':'));
             if ((", " + names + ",").find(", " + check.metric + ",") != std::string::npos) return engine + ": " + note;
         }
-        if (check.metric == "refused") return engine + " accepted the case's dt (no refusal)";
+        if (is_family(check.metric, MetricFamilyId::refused)) return engine + " accepted the case's dt (no refusal)";
         return engine + " did not produce " + check.metric;
     }
     return "no " + engine + " run of " + check.case_name;
@@ -160,7 +161,8 @@ std::vector<FailureRow> unexpected_failures(const std::vector<EngineResult>& res
     for (const auto& r : results) {
         const bool expected = r.refused && refusal_expected(checks, r.case_name, r.engine);
         for (const auto& f : r.failures)
-            if (!(expected && f.stage == "start")) rows.push_back({r.case_name, r.engine, f.stage, f.time, f.message});
+            if (!(expected && f.stage == Stage::start))
+                rows.push_back({r.case_name, r.engine, std::string(stage_name(f.stage)), f.time, f.message});
     }
     return rows;
 }

@@ -1,5 +1,6 @@
 #include "validation/random_scenes.hpp"
 
+#include "core/metric_families.hpp"
 #include "model/integrator.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/parallel.hpp"
@@ -48,13 +49,10 @@ double round_down_125(double v) {
 
 std::string n(double v) { return csv::format_number(v); }
 
-// "apex_12" → "apex"; a name without a numeric suffix is its own family.
+// "apex_12" → "apex" (core/metric_families.hpp); a name no family has is its own family.
 std::string family_of(const std::string& metric) {
-    const auto underscore = metric.find_last_of('_');
-    if (underscore == std::string::npos || underscore + 1 == metric.size()) return metric;
-    for (std::size_t i = underscore + 1; i < metric.size(); ++i)
-        if (!std::isdigit(static_cast<unsigned char>(metric[i]))) return metric;
-    return metric.substr(0, underscore);
+    const auto m = parse_metric(metric);
+    return m ? std::string(m->family->name) : metric;
 }
 
 std::string case_name(std::uint64_t seed, int i) { return "random_s" + std::to_string(seed) + "_" + std::to_string(i); }
