@@ -6,7 +6,7 @@
 #include "app/numeric_flag.hpp"
 #include "app/progress.hpp"
 #include "core/input_error.hpp"
-#include "model/integrator.hpp"
+#include "core/integrator_names.hpp"
 #include "runs/parallel.hpp"
 #include "runs/runner.hpp"
 #include "studies/stability_map.hpp"

@@ -22,6 +22,12 @@ public:
     std::string name() const { return std::string(traits().name); }
     // Advances the state by one time step.
     virtual void step() = 0;
+    // Advances by `steps` steps with nothing observed between them (a speed benchmark): an engine
+    // may fuse them, to the same bits (the model's row sweep runs two steps per pass over a big
+    // net). The default steps one at a time.
+    virtual void advance(long steps) {
+        for (long k = 0; k < steps; ++k) step();
+    }
     virtual const State& state() const = 0;
     virtual const Scene& scene() const = 0;
     virtual double dt() const = 0;

@@ -15,6 +15,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tramp {
 
@@ -61,6 +62,9 @@ struct EngineTraits {
     // refuses a scene whose memory estimate exceeds what the process may have:
     // runs/memory_estimate.hpp).
     std::string_view refuses;
+    // The label of its own step where it offers no schemes (the integrator column of a sweep or a
+    // bench row): `deformable`, Bullet's deformable solver; empty for an engine that offers schemes.
+    std::string_view own_step = "";
 
     // The integrator `name` among those it offers, or null.
     constexpr const IntegratorTraits* integrator(std::string_view scheme) const {
@@ -73,6 +77,13 @@ struct EngineTraits {
         const IntegratorTraits* i = integrator(scheme);
         return i ? i->order : own_order;
     }
+    // The schemes a study of its speed or error runs it with: those it offers, else its own step.
+    std::vector<std::string> schemes() const {
+        if (integrators.empty()) return {std::string(own_step)};
+        std::vector<std::string> names;
+        for (const IntegratorTraits& i : integrators) names.emplace_back(i.name);
+        return names;
+    }
     constexpr bool locates_contact_changes() const {
         return std::any_of(integrators.begin(), integrators.end(),
                            [](const IntegratorTraits& i) { return i.locates_contact_changes; });
@@ -83,9 +94,9 @@ inline constexpr std::array<EngineTraits, 5> kEngines = {{
     // the hand-written net (model/)
     {EngineId::model, "model", true, kModelIntegrators, 1, true, ""},
     // Bullet with the penalty ball (reference/): its deformable solver's first-order step
-    {EngineId::bullet, "bullet", true, {}, 1, false, ""},
+    {EngineId::bullet, "bullet", true, {}, 1, false, "", "deformable"},
     // Bullet's own constraint contact, a contact-law study (reference/)
-    {EngineId::bullet_native, "bullet_native", true, {}, 1, false, ""},
+    {EngineId::bullet_native, "bullet_native", true, {}, 1, false, "", "deformable"},
     // MuJoCo 2.2.2 (mujoco/)
     {EngineId::mujoco, "mujoco", true, kMujocoIntegrators, 1, false,
      "a scene beyond MuJoCo 2.2.2's size limits (it would not compile the model), an integrator it "

@@ -2,5 +2,6 @@
 # never on the model it judges.
 add_library(tramp_exact
   equilibrium.cpp
+  registration.cpp
 )
 target_link_libraries(tramp_exact PUBLIC tramp_core)

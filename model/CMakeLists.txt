@@ -20,5 +20,6 @@ add_library(tramp_model
   derivative.cpp
   stability.cpp
   model_engine.cpp
+  registration.cpp
 )
 target_link_libraries(tramp_model PUBLIC tramp_core PRIVATE OpenMP::OpenMP_CXX Threads::Threads)

@@ -3,6 +3,7 @@
 #include "core/observables.hpp"
 #include "core/release.hpp"
 #include "model/stability.hpp"
+#include "model/symplectic_euler.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -44,6 +45,18 @@ void ModelEngine::step() {
     ++steps_;
     state_.time = static_cast<double>(steps_) * dt_;
     guard_against_blow_up();
+}
+
+void ModelEngine::advance(long steps) {
+    auto* sweep = dynamic_cast<SymplecticEuler*>(integrator_.get());
+    const bool releases_inside =
+        scene().ball && !released_ && ball_free_at(state_.time + static_cast<double>(steps) * dt_);
+    if (!sweep || releases_inside || steps <= 0) return Engine::advance(steps);
+    sweep->advance(model_, released_ ? model_.ball_inverse_mass() : 0.0, state_, dt_, steps);
+    steps_ += steps;
+    state_.time = static_cast<double>(steps_) * dt_;
+    if (!(state_.position.all_finite() && state_.velocity.all_finite() && state_.ball_position.allFinite()))
+        fail("the state went non-finite during an unobserved advance");
 }
 
 ContactCount ModelEngine::contacts() const {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/engine.hpp"
+#include "core/engine_errors.hpp"
 #include "model/forces.hpp"
 #include "model/integrator.hpp"
 
@@ -12,16 +13,6 @@
 #include <stdexcept>
 
 namespace tramp {
-
-// A run that blew up: the message says when, where and why; time() is the simulated time (s).
-class SimulationError : public std::runtime_error {
-public:
-    SimulationError(const std::string& message, double time) : std::runtime_error(message), time_(time) {}
-    double time() const { return time_; }
-
-private:
-    double time_;
-};
 
 class ModelEngine final : public Engine {
 public:
@@ -31,6 +22,9 @@ public:
 
     const EngineTraits& traits() const override { return engine_traits(EngineId::model); }
     void step() override;
+    // With symplectic_euler and no release inside the span: SymplecticEuler::advance (two steps
+    // per pass where the row sweep runs), blow-ups checked once at the end; else step by step.
+    void advance(long steps) override;
     const State& state() const override { return state_; }
     const Scene& scene() const override { return model_.scene(); }
     double dt() const override { return dt_; }

@@ -32,6 +32,7 @@
 //   blow-up guard names as a likely cause.
 #pragma once
 
+#include "core/engine_errors.hpp"
 #include "core/scene.hpp"
 
 #include <limits>
@@ -93,12 +94,6 @@ int nodes_within_radius(const TrampolineSpec& t, double radius);
 // Largest h with Ω²·h² + 2Γ·h < 4: the damped-mode condition of symplectic Euler (and of velocity
 // Verlet and implicit_euler's explicit part), 4/(Γ + √(Γ² + 4Ω²)); 2/Ω without damping.
 double leapfrog_dt(double omega2, double damping, double bound = 4.0);
-
-// A dt refused by the estimate: before a run starts, naming the estimate and a dt that works.
-class StabilityRefusal : public std::invalid_argument {
-public:
-    using std::invalid_argument::invalid_argument;
-};
 
 class Integrator;
 

@@ -4,6 +4,7 @@
 add_library(tramp_mujoco
   mujoco_engine.cpp
   mujoco_model.cpp
+  registration.cpp
 )
 target_link_libraries(tramp_mujoco
   PUBLIC tramp_core

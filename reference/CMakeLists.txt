@@ -11,6 +11,7 @@ add_library(tramp_reference
   bullet_net.cpp
   bullet_ball.cpp
   bullet_version.cpp
+  registration.cpp
 )
 target_link_libraries(tramp_reference
   PUBLIC tramp_core

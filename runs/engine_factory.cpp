@@ -1,80 +1,75 @@
 #include "runs/engine_factory.hpp"
 
-#include "model/model_engine.hpp"
+#include "exact/registration.hpp"
+#include "model/registration.hpp"
 #include "runs/memory_estimate.hpp"
 #ifdef TRAMP_WITH_BULLET
-#include "reference/bullet_engine.hpp"
+#include "reference/registration.hpp"
 #endif
 #ifdef TRAMP_WITH_MUJOCO
-#include "mujoco/mujoco_engine.hpp"
+#include "mujoco/registration.hpp"
 #endif
 
+#include <array>
 #include <stdexcept>
 
 namespace tramp {
 
-bool bullet_available() {
+namespace {
+
+// Each engine's row in kEngines' order; null for one this build leaves out.
+std::array<const EngineRegistration*, kEngines.size()> gather_rows() {
+    std::array<const EngineRegistration*, kEngines.size()> rows{};
+    for (const EngineRegistration* r : {&model_registration(), &exact_registration()})
+        rows[static_cast<std::size_t>(r->id)] = r;
 #ifdef TRAMP_WITH_BULLET
-    return true;
-#else
-    return false;
+    for (const EngineRegistration* r : {&bullet_registration(), &bullet_native_registration()})
+        rows[static_cast<std::size_t>(r->id)] = r;
 #endif
+#ifdef TRAMP_WITH_MUJOCO
+    rows[static_cast<std::size_t>(EngineId::mujoco)] = &mujoco_registration();
+#endif
+    return rows;
 }
 
-bool mujoco_available() {
-#ifdef TRAMP_WITH_MUJOCO
-    return true;
-#else
-    return false;
-#endif
+const std::array<const EngineRegistration*, kEngines.size()>& rows() {
+    static const auto gathered = gather_rows();
+    return gathered;
 }
+
+const char* build_option(EngineId id) { return id == EngineId::mujoco ? "TRAMP_WITH_MUJOCO" : "TRAMP_WITH_BULLET"; }
+
+}  // namespace
+
+const EngineRegistration* registration_of(EngineId id) { return rows()[static_cast<std::size_t>(id)]; }
+
+const EngineRegistration& registration(const std::string& engine) {
+    const auto id = engine_id(engine);
+    if (!id) throw std::invalid_argument("'" + engine + "' is not an engine (engines: " + engine_list() + ")");
+    const EngineRegistration* r = registration_of(*id);
+    if (!r) throw std::invalid_argument("engine '" + engine + "' is not built (" + build_option(*id) + "=OFF)");
+    return *r;
+}
+
+bool bullet_available() { return registration_of(EngineId::bullet) != nullptr; }
+
+bool mujoco_available() { return registration_of(EngineId::mujoco) != nullptr; }
 
 std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator) {
-#ifdef TRAMP_WITH_MUJOCO
-    if (engine_id(engine) == EngineId::mujoco) {
-        if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
-        if (std::string why = integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator); !why.empty())
-            return why;
-    }
-#endif
+    if (const auto id = engine_id(engine); id && registration_of(*id))
+        if (std::string why = registration_of(*id)->refusal(scene, integrator); !why.empty()) return why;
     return memory_refusal(engine, scene, integrator, available_memory());
 }
 
-#if !defined(TRAMP_WITH_BULLET) || !defined(TRAMP_WITH_MUJOCO)
-namespace {
-
-[[noreturn]] void not_built(const std::string& engine, const char* option) {
-    throw std::invalid_argument("engine '" + engine + "' is not built (" + option + "=OFF)");
+std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
+    const EngineRegistration& r = registration(engine);
+    if (!r.make) throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
+    return r.make(scene, run);
 }
 
-}  // namespace
-#endif
-
-std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {
-    switch (engine_id(engine).value_or(EngineId::exact)) {
-        case EngineId::model:
-            return std::make_unique<ModelEngine>(scene, run);
-#ifdef TRAMP_WITH_BULLET
-        case EngineId::bullet:
-            return make_bullet_engine(scene, run);  // the penalty ball
-        case EngineId::bullet_native:
-            return make_bullet_native_engine(scene, run);  // Bullet's contact
-#else
-        case EngineId::bullet:
-        case EngineId::bullet_native:
-            not_built(engine, "TRAMP_WITH_BULLET");
-#endif
-#ifdef TRAMP_WITH_MUJOCO
-        case EngineId::mujoco:
-            return make_mujoco_engine(scene, run);
-#else
-        case EngineId::mujoco:
-            not_built(engine, "TRAMP_WITH_MUJOCO");
-#endif
-        case EngineId::exact:  // static: no engine to step, like a name that is no engine
-            break;
-    }
-    throw std::invalid_argument("engine '" + engine + "' is not a dynamic engine");
+double stable_dt(EngineId id, const Scene& scene, const std::string& integrator, double duration) {
+    const EngineRegistration* r = registration_of(id);
+    return r ? r->stable_dt(scene, integrator, duration) : INFINITY;
 }
 
 }  // namespace tramp

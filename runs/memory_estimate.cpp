@@ -2,9 +2,7 @@
 
 #include "core/byte_size.hpp"
 #include "core/engine_names.hpp"
-#ifdef TRAMP_WITH_MUJOCO
-#include "mujoco/mujoco_engine.hpp"
-#endif
+#include "runs/engine_factory.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -23,55 +21,16 @@ namespace {
 // and the output buffers (tramp's peak address space on a 3 × 3 net is 14 to 28 MB).
 constexpr double kBaseBytes = 64e6;
 
-// Bytes per node of engine `model`, by integrator: the address-space peak of building a
-// 1001 × 1001 net and taking 3 steps, less the process's own, over its 1 002 001 nodes (88, 152,
-// 152, 392, 488 and 862 B), with 15% added for a scene of several nets and a ball in contact.
-double model_bytes_per_node(const std::string& integrator) {
-    static const std::map<std::string, double> measured = {
-        {"symplectic_euler", 88}, {"velocity_verlet", 152}, {"contact_substep", 152}, {"rk4", 392},
-        {"contact_events", 488},  {"implicit_euler", 862},
-    };
-    const auto it = measured.find(integrator.empty() ? "symplectic_euler" : integrator);
-    return 1.15 * (it == measured.end() ? 862.0 : it->second);
-}
-
-// Bullet's soft body (a btSoftBody::Node, its links and the node tree of its collision): 1499 B per
-// node measured so on a 1001 × 1001 net, 1671 B on a 301 × 301 one (bullet_native: 1502, 1694 B).
-constexpr double kBulletBytesPerNode = 1.15 * 1700;
-
-// Eigen's sparse LDLT of the Newton step fills in like nodes·log2(nodes) on a grid: 444 B per node
-// and bit of log2 on a 101 × 101 net, 490 B on a 201 × 201 one (peak address space over nodes).
-constexpr double kExactBytesPerNodeBit = 1.15 * 500;
-
 double scene_nodes(const Scene& scene) { return static_cast<double>(scene.total_nodes()); }
 
 }  // namespace
 
+// Each engine's own figure comes from its registration row (the engine's folder says where it was
+// measured); a name that is no engine, or an engine not built, holds nothing beyond the process.
 double engine_memory_bytes(const std::string& engine, const Scene& scene, const std::string& integrator) {
-    const double nodes = scene_nodes(scene);
     const auto id = engine_id(engine);
-    if (!id) return kBaseBytes;
-    switch (*id) {
-        case EngineId::model:
-            return kBaseBytes + model_bytes_per_node(integrator) * nodes;
-        case EngineId::bullet:
-        case EngineId::bullet_native:
-            return kBaseBytes + kBulletBytesPerNode * nodes;
-        case EngineId::exact:
-            return kBaseBytes + kExactBytesPerNodeBit * nodes * std::log2(std::max(2.0, nodes));
-        case EngineId::mujoco:
-#ifdef TRAMP_WITH_MUJOCO
-        {
-            // mjData's buffer and stack as mj_makeData allocates them, and 10% for mjModel and the
-            // compiler (the address-space peak was 3% to 9% above the two on 31 × 31 to 61 × 61 nets).
-            const MujocoSizes s = mujoco_sizes(scene);
-            return kBaseBytes + 1.1 * (static_cast<double>(s.data_buffer_bytes) + 8.0 * static_cast<double>(s.nstack));
-        }
-#else
-            break;
-#endif
-    }
-    return kBaseBytes;
+    const EngineRegistration* r = id ? registration_of(*id) : nullptr;
+    return r ? kBaseBytes + r->memory_bytes(scene, integrator) : kBaseBytes;
 }
 
 namespace {

@@ -1,5 +1,5 @@
 // Which of engine `model`'s code paths a case takes, by the model's own rules
-// (model/symplectic_euler.hpp, model/forces.hpp), so that whoever asks — the coverage of the
+// (its registration row, model/registration.cpp), so that whoever asks — the coverage of the
 // scene features (validation/coverage_features.hpp) — never copies a threshold.
 #pragma once
 

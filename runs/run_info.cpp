@@ -1,16 +1,11 @@
 #include "runs/run_info.hpp"
 
 #include "core/input_error.hpp"
+#include "runs/engine_factory.hpp"
 #include "runs/machine_info.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"
 #include "tables/text_hash.hpp"
-#ifdef TRAMP_WITH_BULLET
-#include "reference/bullet_engine.hpp"
-#endif
-#ifdef TRAMP_WITH_MUJOCO
-#include "mujoco/mujoco_engine.hpp"
-#endif
 
 #include <algorithm>
 #include <array>
@@ -39,17 +34,19 @@ std::string git_describe() {
 
 }  // namespace
 
+namespace {
+
+// The library engine `id` runs on, from its registration; "none" when it is not built.
+std::string library_version(EngineId id) {
+    const EngineRegistration* r = registration_of(id);
+    return r ? r->version() : "none";
+}
+
+}  // namespace
+
 RunInfo current_run_info(const std::string& command, const std::vector<Override>& overrides) {
-#ifdef TRAMP_WITH_BULLET
-    const std::string bullet = bullet_version();
-#else
-    const std::string bullet = "none";
-#endif
-#ifdef TRAMP_WITH_MUJOCO
-    const std::string mujoco = mujoco_version();
-#else
-    const std::string mujoco = "none";
-#endif
+    const std::string bullet = library_version(EngineId::bullet);
+    const std::string mujoco = library_version(EngineId::mujoco);
     return {command, utc_now(), git_describe(), bullet, mujoco, overrides_text(overrides)};
 }
 

@@ -1,10 +1,7 @@
 #include "runs/runner.hpp"
 
+#include "core/engine_errors.hpp"
 #include "core/input_error.hpp"
-#include "exact/equilibrium.hpp"
-#include "model/integrator.hpp"
-#include "model/model_engine.hpp"
-#include "model/stability.hpp"
 #include "runs/ball_csv.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
@@ -148,9 +145,10 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
     }
 }
 
-void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult& result) {
+void static_metrics_solved(const CaseSpec& c, const EngineRegistration& engine, const Stages& stages,
+                           EngineResult& result) {
     auto solved = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
-        const EquilibriumResult r = solve_equilibrium(problem);
+        const StaticSolution r = engine.solve_static(problem);
         if (!r.converged) {
             result.notes.push_back(std::string(what) + ": Newton did not converge: " + r.failure);
             return std::nullopt;
@@ -260,9 +258,8 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     const EngineTraits* traits = find_engine(engine);
     if (!traits || !traits->refuses_unstable_dt) return;
-    const auto integrator = make_integrator(c.run.integrator);
     try {
-        require_stable_dt(c.scene, c.run.dt, c.run.duration, *integrator);
+        registration(engine).require_stable_dt(c.scene, c.run);
     } catch (const std::invalid_argument& e) {
         throw InputError("case '" + c.name + "': " + e.what());
     }
@@ -276,7 +273,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
     const EngineTraits* traits = find_engine(engine);
     if (traits && !traits->dynamic) {
         try {
-            static_metrics_exact(c, stages, result);
+            static_metrics_solved(c, registration(engine), stages, result);
         } catch (const std::exception& e) {
             result.failures.push_back({Stage::start, 0.0, e.what()});
         }
@@ -285,7 +282,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
     // The model refuses a dt above its estimate before any stage runs: the job's one result.
     if (traits && traits->refuses_unstable_dt) {
         try {
-            require_stable_dt(c.scene, c.run.dt, c.run.duration, *make_integrator(c.run.integrator));
+            registration(engine).require_stable_dt(c.scene, c.run);
         } catch (const StabilityRefusal& e) {
             result.refused = true;
             result.metrics.push_back({metric_name(MetricFamilyId::refused), 1.0});

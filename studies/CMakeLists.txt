@@ -7,4 +7,4 @@ add_library(tramp_studies
   child_process.cpp
   bench_compare.cpp
 )
-target_link_libraries(tramp_studies PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_model tramp_options)
+target_link_libraries(tramp_studies PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

@@ -1,7 +1,5 @@
 #include "studies/bench.hpp"
 
-#include "model/forces.hpp"
-#include "model/symplectic_euler.hpp"
 #include "runs/cpu_time.hpp"
 #include "runs/engine_factory.hpp"
 #include "tables/csv.hpp"
@@ -27,19 +25,20 @@ Scene bench_scene(int n, BenchBall ball) {
     return s;
 }
 
-// The model's steps through SymplecticEuler::advance, which runs two steps per pass over the
-// net where the row sweep runs: nothing is observed between the steps, so the pass may fuse them
-// (the engine, observed after every step, cannot; it also checks for a blow-up every 16 steps,
-// which is left out here).
-void measure_model_once(BenchRow& row, const BenchOptions& o) {
-    const Scene scene = bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above);
-    const ForceModel model(scene, row.threads);
-    SymplecticEuler scheme;
-    State state = initial_state(scene);
-    scheme.advance(model, 0.0, state, o.dt, 6);  // warm caches; the ball is held (inverse mass 0)
+// The steps through Engine::advance: nothing is observed between them, so an engine may fuse
+// them (the model's row sweep runs two steps per pass over the net; observed after every step, it
+// cannot). The ball is held, so every step sees the same situation.
+void measure_once(BenchRow& row, const BenchOptions& o) {
+    RunSettings run;
+    run.dt = o.dt;
+    run.integrator = row.integrator;
+    run.threads = row.threads;
+    const auto engine =
+        make_engine(row.engine, bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above), run);
+    engine->advance(6);  // warm caches and Bullet's lazy set-up
     const double cpu_start = process_cpu_seconds();
     const auto start = std::chrono::steady_clock::now();
-    scheme.advance(model, 0.0, state, o.dt, row.steps);
+    engine->advance(row.steps);
     const double seconds = o.process_cpu_time
         ? process_cpu_seconds() - cpu_start
         : std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -52,20 +51,12 @@ long bench_steps(double node_steps, int n) { return std::max(10L, std::lround(no
 
 namespace {
 
-// One timed run of `row.steps` steps; the row keeps the fastest.
-void measure_once(BenchRow& row, const BenchOptions& o) {
-    if (engine_id(row.engine) == EngineId::model) return measure_model_once(row, o);
-    RunSettings run;
-    run.dt = o.dt;
-    run.integrator = row.integrator;
-    run.threads = row.threads;
-    auto e =
-        make_engine(row.engine, bench_scene(row.n, row.contact != 0 ? BenchBall::in_contact : BenchBall::above), run);
-    for (int k = 0; k < 5; ++k) e->step();  // warm caches and Bullet's lazy set-up
-    const auto start = std::chrono::steady_clock::now();
-    for (long k = 0; k < row.steps; ++k) e->step();
-    row.seconds =
-        std::min(row.seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+// Whether the options keep engine `id` among the bench's engines (every dynamic engine of the
+// table by default; --without Bullet or MuJoCo drops their rows).
+bool benches(const BenchOptions& o, EngineId id) {
+    if (id == EngineId::bullet || id == EngineId::bullet_native) return o.with_bullet;
+    if (id == EngineId::mujoco) return o.with_mujoco;
+    return true;
 }
 
 }  // namespace
@@ -78,20 +69,22 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
             const double work = engine_id(engine) == EngineId::model ? o.model_node_steps : o.reference_node_steps;
             size_rows.push_back({engine, integrator, n, threads, contact, bench_steps(work, n), INFINITY});
         };
-        for (int contact : {0, 1}) {
-            for (int threads : model_bench_threads(n)) add("model", "symplectic_euler", threads, contact);
-            // The reference engines would take minutes per row on a million nodes.
-            if (n > kLargestReferenceNet) continue;
-            if (o.with_bullet && bullet_available()) {
-                add("bullet", "deformable", 1, contact);  // the penalty ball
-                add("bullet_native", "deformable", 1, contact);  // Bullet's own contact
+        for (int contact : {0, 1})
+            for (const EngineTraits& e : kEngines) {
+                if (!e.dynamic || !registration_of(e.id)) continue;
+                if (e.id == EngineId::model) {
+                    for (int threads : model_bench_threads(n)) add("model", "symplectic_euler", threads, contact);
+                    continue;
+                }
+                // The other engines would take minutes per row on a million nodes; a scene an
+                // engine refuses (MuJoCo 2.2.2 cannot hold n ≥ 75, nor the 71-node net under a ball
+                // that touches ~1850 nodes: its contact buffers pass the 2 GB cap) is left out.
+                const Scene scene = bench_scene(n, contact ? BenchBall::in_contact : BenchBall::above);
+                if (n > kLargestReferenceNet || !benches(o, e.id) ||
+                    !engine_refusal(std::string(e.name), scene).empty())
+                    continue;
+                add(std::string(e.name), e.schemes().front(), 1, contact);  // its first scheme, else its own step
             }
-            // MuJoCo 2.2.2 cannot hold n ≥ 75, nor the 71-node net under a ball that touches
-            // ~1850 nodes (its contact buffers pass the 2 GB cap): such rows are left out.
-            if (o.with_mujoco && mujoco_available() &&
-                engine_refusal("mujoco", bench_scene(n, contact ? BenchBall::in_contact : BenchBall::above)).empty())
-                add("mujoco", "symplectic_euler", 1, contact);
-        }
         // Repeats go round every configuration of this size in turn, so that a slow spell of the
         // shared machine falls on all of them and the ratios between them hold.
         expect_jobs(o.progress, o.repeats * static_cast<int>(size_rows.size()));

@@ -1,9 +1,9 @@
-// tramp bench: node-steps per second of the model and both Bullet engines
-// (`bullet`, the penalty ball; `bullet_native`, Bullet's own contact) on the same scenes and dt,
-// n = 7, 31, 71, 101, 301 and, for the model alone, 1001, the net kept the seed's 6 m square
-// (spacing 6/(n − 1)), the ball held either 5 m above the net (contact 0) or pressed 5 cm into its
-// centre (contact 1). The model's steps are timed through SymplecticEuler::advance (two steps per
-// pass over the net), on one thread and, from n = 301, on two.
+// tramp bench: node-steps per second of every dynamic engine of core/engine_names.hpp's table (the
+// model, `bullet`, the penalty ball, `bullet_native`, Bullet's own contact, `mujoco`) on the same
+// scenes and dt, n = 7, 31, 71, 101, 301 and, for the model alone, 1001, the net kept the seed's
+// 6 m square (spacing 6/(n − 1)), the ball held either 5 m above the net (contact 0) or pressed
+// 5 cm into its centre (contact 1). Steps are timed through Engine::advance (the model's row sweep
+// fuses two steps per pass over the net), the model's on one thread and, from n = 301, on two.
 #pragma once
 
 #include "core/scene.hpp"
@@ -46,9 +46,9 @@ std::vector<int> model_bench_threads(int n);
 // Steps that make `node_steps` node-steps on an n×n net (at least 10).
 long bench_steps(double node_steps, int n);
 
-// One timed run of the model's `row.steps` steps on `row`'s scene (n, contact, threads) at
+// One timed run of `row.steps` steps of `row.engine` on `row`'s scene (n, contact, threads) at
 // `options.dt`; `row.seconds` keeps the fastest of the runs so far.
-void measure_model_once(BenchRow& row, const BenchOptions& options);
+void measure_once(BenchRow& row, const BenchOptions& options);
 
 std::vector<BenchRow> run_bench(const BenchOptions& options, const std::function<void(const BenchRow&)>& on_row = {});
 

@@ -28,7 +28,7 @@ double measure_one_repeat(const BenchScene& scene, long node_steps) {
                  INFINITY};
     BenchOptions options;
     options.process_cpu_time = true;
-    for (int k = 0; k < kOneRepeatRuns; ++k) measure_model_once(row, options);
+    for (int k = 0; k < kOneRepeatRuns; ++k) measure_once(row, options);
     return row.node_steps_per_second();
 }
 

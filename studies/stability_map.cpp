@@ -1,8 +1,8 @@
 #include "studies/stability_map.hpp"
 
+#include "core/engine_errors.hpp"
 #include "core/observables.hpp"
-#include "model/integrator.hpp"
-#include "model/model_engine.hpp"
+#include "runs/engine_factory.hpp"
 #include "runs/parallel.hpp"
 #include "runs/step_loop.hpp"
 #include "tables/csv.hpp"
@@ -16,7 +16,8 @@ bool runs_stably(const CaseSpec& c, double dt) {
     run.dt = dt;
     run.enforce_stability_estimate = false;  // the point is to look past the estimate
     try {
-        ModelEngine engine(c.scene, run);
+        const auto built = make_engine("model", c.scene, run);
+        Engine& engine = *built;
         const double e0 = energy(c.scene, engine.state()).total();
         const long steps = std::lround(c.run.duration / dt);
         bool stable = true;
@@ -38,7 +39,7 @@ StabilityRow measure_stability(const CaseSpec& spec, const std::string& integrat
     c.run.duration = duration;
     StabilityRow p{spec.name, integrator, spec.scene.ball ? spec.scene.ball->contact_stiffness : 0.0, spec.run.dt,
                    duration};
-    p.dt_estimate = make_integrator(integrator)->dt_limit(c.scene, duration);
+    p.dt_estimate = stable_dt(EngineId::model, c.scene, integrator, duration);
     // No estimate (implicit_euler without dashpots or contact): start from the case's dt.
     const double start = std::isfinite(p.dt_estimate) ? p.dt_estimate : spec.run.dt;
     const double cap = std::min(64 * start, duration / 20);
@@ -66,7 +67,7 @@ StabilityRow measure_stability(const CaseSpec& spec, const std::string& integrat
 
 double stability_duration(const CaseSpec& c, double node_steps) {
     constexpr double kSeconds = 60;
-    const double estimate = make_integrator(c.run.integrator)->dt_limit(c.scene, kSeconds);
+    const double estimate = stable_dt(EngineId::model, c.scene, c.run.integrator, kSeconds);
     const double dt = std::isfinite(estimate) ? estimate : c.run.dt;
     return c.scene.total_nodes() * kSeconds / dt > node_steps ? c.run.duration : kSeconds;
 }

@@ -1,6 +1,5 @@
 #include "studies/sweep.hpp"
 
-#include "model/integrator.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
 #include "runs/metrics.hpp"
@@ -106,7 +105,7 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
         for (double factor : factors) {
             const double dt = c.run.dt * factor;
             if (traits && traits->refuses_unstable_dt &&
-                dt > make_integrator(integrator)->dt_limit(c.scene, c.run.duration))
+                dt > stable_dt(traits->id, c.scene, integrator, c.run.duration))
                 continue;  // refused
             Run best;
             best.cpu_seconds = best.observe_seconds = INFINITY;
@@ -144,21 +143,29 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
     }
 }
 
+// Whether judge `e` runs on case `c`: on every case unless options.judge_cases names it, and then
+// only on the cases named there that list it among their engines (the sweep adds no engine a
+// case does not already take).
+bool judges_case(const SweepOptions& options, const EngineTraits& e, const CaseSpec& c) {
+    for (const auto& [engine, cases] : options.judge_cases)
+        if (engine == e.name)
+            return std::find(cases.begin(), cases.end(), c.name) != cases.end() && lists_engine(c.engines, e.id);
+    return true;
+}
+
 }  // namespace
 
 std::vector<WorkPrecisionRow> sweep_case(const CaseSpec& c, const CaseTruth& truth, const SweepOptions& options) {
     std::vector<WorkPrecisionRow> points;
     const Reference ref = reference_of(c, truth);
-    sweep_engine(c, "model", options.integrators, options.dt_factors, options, ref, points);
-    if (options.with_bullet && bullet_available())
-        sweep_engine(c, "bullet", {"deformable"}, options.bullet_dt_factors, options, ref, points);
-    // Named in mujoco_cases and run by MuJoCo in cases.csv (its `engines` column): the sweep adds
-    // no engine a case does not already take.
-    const bool named =
-        std::find(options.mujoco_cases.begin(), options.mujoco_cases.end(), c.name) != options.mujoco_cases.end();
-    const bool listed = lists_engine(c.engines, EngineId::mujoco);
-    if (named && listed && mujoco_available())
-        sweep_engine(c, "mujoco", options.mujoco_integrators, options.mujoco_dt_factors, options, ref, points);
+    for (const EngineTraits& e : kEngines) {
+        if (!e.dynamic || lineage_of(e.name)->study || !registration_of(e.id)) continue;
+        if (e.id == EngineId::model) {
+            sweep_engine(c, std::string(e.name), options.integrators, options.dt_factors, options, ref, points);
+        } else if (options.with_judges && judges_case(options, e, c)) {
+            sweep_engine(c, std::string(e.name), e.schemes(), options.judge_dt_factors, options, ref, points);
+        }
+    }
     return points;
 }
 

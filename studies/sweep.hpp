@@ -5,7 +5,7 @@
 // model's physics.
 #pragma once
 
-#include "model/integrator.hpp"
+#include "core/integrator_names.hpp"
 #include "tables/case_table.hpp"
 #include "tables/work_precision_table.hpp"
 #include "truth/truth.hpp"
@@ -16,20 +16,21 @@
 
 namespace tramp {
 
+// The engines come from core/engine_names.hpp's table: the model with `integrators` at
+// `dt_factors`, and every other dynamic engine that is no study (`bullet`, `mujoco`) with the
+// schemes its traits offer (its own step where it offers none) at `judge_dt_factors`.
 struct SweepOptions {
     std::vector<std::string> integrators = integrator_names();
     std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};  // × the case's dt
-    std::vector<double> bullet_dt_factors = {2, 1, 0.5, 0.25};
+    std::vector<double> judge_dt_factors = {2, 1, 0.5, 0.25};
     int repeats = 3;  // CPU time is the minimum over at least this many repeats (runs under
         // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50
     double min_repeat_seconds = 0.25;
-    bool with_bullet = true;
-    // MuJoCo with both of its integrators, on these cases only (and only where cases.csv has it
-    // among the case's engines): the engine comparison of the report needs the seed drop, and
-    // MuJoCo at the finer cases' dt would add minutes.
-    std::vector<std::string> mujoco_integrators = {"symplectic_euler", "rk4"};
-    std::vector<double> mujoco_dt_factors = {2, 1, 0.5, 0.25};
-    std::vector<std::string> mujoco_cases = {"seed_drop"};
+    bool with_judges = true;  // the engines other than the model
+    // A judge named here runs only on these cases, and only where cases.csv has it among the
+    // case's engines; a judge not named runs on every case. MuJoCo: the engine comparison of the
+    // report needs the seed drop, and MuJoCo at the finer cases' dt would add minutes.
+    std::vector<std::pair<std::string, std::vector<std::string>>> judge_cases = {{"mujoco", {"seed_drop"}}};
 };
 
 // Runs the sweep for one case against its truth (case_truths).

@@ -6,4 +6,4 @@ add_library(tramp_truth
   truth.cpp
   derived_tolerance.cpp
 )
-target_link_libraries(tramp_truth PUBLIC tramp_runs tramp_tables tramp_core tramp_model tramp_options)
+target_link_libraries(tramp_truth PUBLIC tramp_runs tramp_tables tramp_core tramp_options)

@@ -2,7 +2,6 @@
 
 #include "core/metric_families.hpp"
 #include "core/observables.hpp"
-#include "model/contact_substep.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
 #include "runs/runner.hpp"
@@ -127,7 +126,7 @@ EngineTolerances derive_tolerances(const CaseSpec& c, const std::string& engine,
     const IntegratorTraits* offered = traits ? traits->integrator(scheme) : nullptr;
     if (offered && !offered->substep_scheme.empty()) {
         scheme = offered->substep_scheme;
-        ladder.step = c.run.dt / ContactSubstep::substeps(c.scene, c.run.dt);
+        ladder.step = c.run.dt / registration(engine).substeps(c.scene, c.run.dt, c.run.integrator);
     }
     try {
         ladder.actual = metrics_at(c, engine, c.run.dt, c.run.integrator, &ladder.located);

@@ -1,6 +1,6 @@
 #include "truth/truth.hpp"
 
-#include "model/integrator.hpp"
+#include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
 #include "runs/parallel.hpp"
 #include "tables/csv.hpp"
@@ -49,7 +49,7 @@ double ladder_step(const Scene& scene) {
             (8 * t.stiffness * std::max(1.0, std::abs(1 - t.rest_length / t.spacing)) + 2 * contact) / t.node_mass);
     if (scene.ball) omega2 = std::max(omega2, 2 * contact / scene.ball->mass);
     const double resolution = omega2 > 0 ? 2 * std::sqrt(2.0) / std::sqrt(omega2) : 1e300;
-    const double limit = std::min(resolution, 0.5 * kLadderDivisor * make_integrator("rk4")->dt_limit(scene));
+    const double limit = std::min(resolution, 0.5 * kLadderDivisor * stable_dt(EngineId::model, scene, "rk4"));
     return std::exp2(std::floor(std::log2(limit / kLadderDivisor)));
 }
 

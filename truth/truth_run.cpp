@@ -1,9 +1,8 @@
 #include "truth/truth_run.hpp"
 
+#include "core/engine_errors.hpp"
 #include "core/observables.hpp"
-#include "model/forces.hpp"
-#include "model/model_engine.hpp"
-#include "model/rk4.hpp"
+#include "runs/engine_factory.hpp"
 #include "runs/runner.hpp"
 
 #include <cmath>
@@ -55,23 +54,21 @@ void require_finite(const Scene& scene, const State& s) {
 // step ends instead just past the first instant anything changed, found from the left within
 // 2^-30 of the span, on the changed side. Returns the length stepped when something changed.
 struct EventStep {
-    const ForceModel& model;
-    Rk4& rk4;
+    SpanStepper& rk4;
     const EventSignature& signature;
     State probe;
     std::vector<char> changed;
 
-    std::optional<double> run(const State& s, double span, double inverse_mass, bool ball_free,
-                              const std::vector<char>& now, State& trial) {
+    std::optional<double> run(const State& s, double span, bool ball_free, const std::vector<char>& now, State& trial) {
         trial = s;
-        rk4.step(model, inverse_mass, trial, span);
+        rk4.step(trial, span, ball_free);
         signature.of(trial, ball_free, changed);
         if (changed == now) return std::nullopt;
         double lo = 0, hi = span;
         for (int i = 0; i < kBisections; ++i) {
             const double mid = 0.5 * (lo + hi);
             probe = s;
-            rk4.step(model, inverse_mass, probe, mid);
+            rk4.step(probe, mid, ball_free);
             signature.of(probe, ball_free, changed);
             if (changed != now) {
                 hi = mid;
@@ -89,8 +86,8 @@ struct EventStep {
 Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
     Scene scene = c.scene;
     if (scene.ball) scene.ball->position += settings.ball_offset;
-    const ForceModel model(scene, 1);
-    Rk4 rk4;
+    // The model's force code and its rk4 (core/span_stepper.hpp): the truth is the model's physics.
+    const auto rk4 = registration_of(EngineId::model)->span_stepper(scene, "rk4");
     const double h = settings.h;
     const double duration = c.run.duration;
     // The grid: k·h up to the last multiple below the duration, then the duration itself.
@@ -114,7 +111,7 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
     signature.of(s, ball_free, now);
 
     State trial;
-    EventStep event_step{model, rk4, signature, {}, {}};
+    EventStep event_step{*rk4, signature, {}, {}};
     for (long k = 1; k <= grid_steps; ++k) {
         const double grid_end = k == grid_steps ? duration : static_cast<double>(k) * h;
         while (s.time < grid_end) {
@@ -124,8 +121,7 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
                 span = release_time - s.time;
                 releases = true;
             }
-            const double inverse_mass = ball_free ? model.ball_inverse_mass() : 0.0;
-            if (const auto stepped = event_step.run(s, span, inverse_mass, ball_free, now, trial)) {
+            if (const auto stepped = event_step.run(s, span, ball_free, now, trial)) {
                 if (*stepped != span) releases = false;
                 trial.time = s.time + *stepped;
             } else {

@@ -1,7 +1,6 @@
 #include "validation/random_scenes.hpp"
 
 #include "core/metric_families.hpp"
-#include "model/integrator.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/parallel.hpp"
 #include "tables/case_table.hpp"
@@ -95,7 +94,7 @@ Drawn draw(Random& r) {
                       top + b.radius + r.uniform(0.5, 3.0));
     b.velocity = Vec3(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-2, 0));
     d.scene.ball = b;
-    d.dt = round_down_125(0.5 * make_integrator("symplectic_euler")->dt_limit(d.scene));
+    d.dt = round_down_125(0.5 * stable_dt(EngineId::model, d.scene, "symplectic_euler"));
     return d;
 }
 

@@ -36,7 +36,7 @@ TEST(Sweep, SeedDropPointsConvergeAgainstACachedReference) {
     SweepOptions options;
     options.integrators = {"symplectic_euler", "contact_substep"};
     options.dt_factors = {1, 0.5};
-    options.with_bullet = false;
+    options.with_judges = false;
     options.repeats = 1;
     options.min_repeat_seconds = 0;
     const auto points = sweep_case(seed_drop(), cache, options);

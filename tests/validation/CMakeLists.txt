@@ -10,7 +10,7 @@ tramp_add_test(validation_unit_tests LABEL unit
           coverage_test.cpp
           consensus_test.cpp
           attribution_test.cpp
-  LIBS tramp_validation)
+  LIBS tramp_validation tramp_model)
 find_package(LibXml2 REQUIRED)
 tramp_add_test(validation_junit_tests LABEL unit SOURCES junit_test.cpp LIBS tramp_validation LibXml2::LibXml2)
 
@@ -44,4 +44,4 @@ target_compile_definitions(derive_tolerances PRIVATE
 
 # Drawn loaded scenes: every one settles in model, bullet and mujoco at the exact equilibrium
 # (label validation: the sanitizer build, which runs label unit, skips its minutes of relaxation).
-tramp_add_test(drawn_scenes_tests LABEL validation SOURCES drawn_scenes_test.cpp LIBS tramp_validation)
+tramp_add_test(drawn_scenes_tests LABEL validation SOURCES drawn_scenes_test.cpp LIBS tramp_validation tramp_model)

@@ -1,0 +1,75 @@
+// What an engine folder tells the suite about itself, beside its traits (core/engine_names.hpp):
+// how to build it, what it refuses and why, the memory it takes, the dt its stability estimate
+// allows, which of its own code paths a case takes, and its version. Each engine folder defines its
+// one row (`model/registration.cpp`, `exact/registration.cpp`, `reference/registration.cpp`,
+// `mujoco/registration.cpp`); `runs/engine_factory` gathers the rows and is the one place that
+// builds an engine or asks one of these questions, so no other folder includes an engine's code.
+#pragma once
+
+#include "core/engine.hpp"
+#include "core/scene.hpp"
+#include "core/span_stepper.hpp"
+#include "core/state.hpp"
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+namespace tramp {
+
+// A static engine's answer to one equilibrium problem.
+struct StaticSolution {
+    bool converged = false;
+    State state;  // positions at the solution (velocities zero)
+    std::string failure;  // why it did not converge
+};
+
+// The code paths of an engine that the coverage of scene features asks about: whether it steps
+// the case by its row sweep (the model's fast path for big nets) and the most threads it gives
+// one net.
+struct CodePaths {
+    bool row_sweep = false;
+    int net_threads = 1;
+};
+
+struct EngineRegistration {
+    EngineId id;
+    // Builds the engine to step `scene`; null for a static engine. Throws std::invalid_argument for
+    // a scene or settings it refuses (StabilityRefusal for an unstable dt).
+    std::unique_ptr<Engine> (*make)(const Scene& scene, const RunSettings& run);
+    // Solves an equilibrium problem; null for a dynamic engine.
+    StaticSolution (*solve_static)(const Scene& problem);
+    // Why it cannot represent the scene with `integrator` (empty: the case's default), before it is
+    // built; empty when it can. The memory refusal, which every engine shares, is runs/'s.
+    std::string (*refusal)(const Scene& scene, const std::string& integrator);
+    // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured.
+    double (*memory_bytes)(const Scene& scene, const std::string& integrator);
+    // The largest dt its stability estimate accepts for a run of `duration` s (infinity: no
+    // estimate, the engine takes any dt).
+    double (*stable_dt)(const Scene& scene, const std::string& integrator, double duration);
+    // Throws StabilityRefusal when its estimate refuses `run.dt` for `run.duration` s with
+    // `run.integrator`, std::invalid_argument for a dt that is no positive finite number; null
+    // when it refuses no dt (EngineTraits::refuses_unstable_dt says which).
+    void (*require_stable_dt)(const Scene& scene, const RunSettings& run);
+    // The number of substeps its step takes at `dt` near contact with `integrator` (1 for a step
+    // that does not substep).
+    int (*substeps)(const Scene& scene, double dt, const std::string& integrator);
+    CodePaths (*code_paths)(const Scene& scene, const RunSettings& run);
+    // A stepper of any span with `integrator` on `scene` (one thread); null for an engine without one.
+    std::unique_ptr<SpanStepper> (*span_stepper)(const Scene& scene, const std::string& integrator);
+    // "Bullet 3.24", "MuJoCo 2.2.2": the library it runs on; empty for code of this repository.
+    std::string (*version)();
+};
+
+// The answers of an engine that has nothing to say to a question: no refusal, no stability
+// estimate, no substeps, no code paths of its own, no library.
+namespace registration_defaults {
+inline std::string no_refusal(const Scene&, const std::string&) { return {}; }
+inline double any_dt(const Scene&, const std::string&, double) { return INFINITY; }
+inline int one_step(const Scene&, double, const std::string&) { return 1; }
+inline CodePaths plain_paths(const Scene&, const RunSettings&) { return {}; }
+inline std::string own_code() { return {}; }
+inline std::unique_ptr<SpanStepper> no_span_stepper(const Scene&, const std::string&) { return nullptr; }
+}  // namespace registration_defaults
+
+}  // namespace tramp

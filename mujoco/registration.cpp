@@ -1,0 +1,40 @@
+#include "mujoco/registration.hpp"
+
+#include "mujoco/mujoco_engine.hpp"
+
+namespace tramp {
+
+namespace {
+
+std::unique_ptr<Engine> make(const Scene& scene, const RunSettings& run) { return make_mujoco_engine(scene, run); }
+
+std::string refusal(const Scene& scene, const std::string& integrator) {
+    if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
+    return integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator);
+}
+
+// mjData's buffer and stack as mj_makeData allocates them, and 10% for mjModel and the compiler
+// (the address-space peak was 3% to 9% above the two on 31 × 31 to 61 × 61 nets).
+double memory_bytes(const Scene& scene, const std::string&) {
+    const MujocoSizes s = mujoco_sizes(scene);
+    return 1.1 * (static_cast<double>(s.data_buffer_bytes) + 8.0 * static_cast<double>(s.nstack));
+}
+
+}  // namespace
+
+const EngineRegistration& mujoco_registration() {
+    static const EngineRegistration row{EngineId::mujoco,
+                                        make,
+                                        nullptr,
+                                        refusal,
+                                        memory_bytes,
+                                        registration_defaults::any_dt,
+                                        nullptr,
+                                        registration_defaults::one_step,
+                                        registration_defaults::plain_paths,
+                                        registration_defaults::no_span_stepper,
+                                        mujoco_version};
+    return row;
+}
+
+}  // namespace tramp

@@ -1,0 +1,50 @@
+#include "reference/registration.hpp"
+
+#include "reference/bullet_engine.hpp"
+
+namespace tramp {
+
+namespace {
+
+std::unique_ptr<Engine> make_penalty(const Scene& scene, const RunSettings& run) {
+    return make_bullet_engine(scene, run);
+}
+
+std::unique_ptr<Engine> make_native(const Scene& scene, const RunSettings& run) {
+    return make_bullet_native_engine(scene, run);
+}
+
+// Bullet's soft body (a btSoftBody::Node, its links and the node tree of its collision): 1499 B per
+// node measured so on a 1001 × 1001 net, 1671 B on a 301 × 301 one (bullet_native: 1502, 1694 B),
+// with 15% added.
+double memory_bytes(const Scene& scene, const std::string&) {
+    return 1.15 * 1700 * static_cast<double>(scene.total_nodes());
+}
+
+EngineRegistration row(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&, const RunSettings&)) {
+    return {id,
+            make,
+            nullptr,
+            registration_defaults::no_refusal,
+            memory_bytes,
+            registration_defaults::any_dt,
+            nullptr,
+            registration_defaults::one_step,
+            registration_defaults::plain_paths,
+            registration_defaults::no_span_stepper,
+            bullet_version};
+}
+
+}  // namespace
+
+const EngineRegistration& bullet_registration() {
+    static const EngineRegistration r = row(EngineId::bullet, make_penalty);
+    return r;
+}
+
+const EngineRegistration& bullet_native_registration() {
+    static const EngineRegistration r = row(EngineId::bullet_native, make_native);
+    return r;
+}
+
+}  // namespace tramp
