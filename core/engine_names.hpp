@@ -19,7 +19,7 @@
 
 namespace tramp {
 
-enum class EngineId { model, bullet, bullet_native, mujoco, exact };
+enum class EngineId { model, bullet, bullet_native, mujoco, exact, independent };
 
 // One scheme an engine offers for a case's `integrator` column (core/integrator_names.hpp).
 struct IntegratorTraits {
@@ -90,7 +90,7 @@ struct EngineTraits {
     }
 };
 
-inline constexpr std::array<EngineTraits, 5> kEngines = {{
+inline constexpr std::array<EngineTraits, 6> kEngines = {{
     // the hand-written net (model/)
     {EngineId::model, "model", true, kModelIntegrators, 1, true, ""},
     // Bullet with the penalty ball (reference/): its deformable solver's first-order step
@@ -103,6 +103,16 @@ inline constexpr std::array<EngineTraits, 5> kEngines = {{
      "has no counterpart for"},
     // static equilibria by Newton (exact/)
     {EngineId::exact, "exact", false, {}, 0, false, ""},
+    // the dynamic stage written again, integrated by Boost.Odeint's Dormand–Prince 5(4) with its
+    // contact changes located, observed by its own code (independent/)
+    {EngineId::independent,
+     "independent",
+     true,
+     {},
+     5,
+     false,
+     "a scene above its cost rule (nodes × simulated seconds, independent/independent_run.hpp)",
+     "dopri5_events"},
 }};
 
 constexpr bool ids_follow_the_list() {
@@ -159,7 +169,7 @@ struct Lineage {
     bool twin = false;
 };
 
-inline constexpr std::array<Lineage, 7> kLineages = {{
+inline constexpr std::array<Lineage, 8> kLineages = {{
     {"model", "the model's force code (model/)", false, "model"},
     {"converged", "the model's force code (model/)", false, "model"},
     // Bullet with the penalty ball agrees with the model to round-off at one dt: the model's
@@ -168,6 +178,8 @@ inline constexpr std::array<Lineage, 7> kLineages = {{
     {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native"},
     {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco"},
     {"exact", "the Newton solve of exact/", false, "exact"},
+    // No probe: it runs no Engine that a finite difference could step.
+    {"independent", "the Odeint integration and own observation of independent/", false, ""},
     {"baseline", "the model at the commit that blessed baseline.csv", false, ""},
 }};
 
@@ -181,7 +193,7 @@ constexpr const Lineage* lineage_of(std::string_view source) {
 // The sources a check may read, in kLineages' order: the engines and the two reference words, the
 // converged truth (`converged`) and the blessed baseline (`baseline`). A stated figure is a
 // number, no source.
-enum class SourceId { model, converged, bullet, bullet_native, mujoco, exact, baseline };
+enum class SourceId { model, converged, bullet, bullet_native, mujoco, exact, independent, baseline };
 
 // The source named `name`, or nothing for a stated figure or a word that is no source.
 constexpr std::optional<SourceId> source_id(std::string_view name) {
@@ -195,14 +207,14 @@ constexpr bool is_reference_word(std::string_view name) {
     return id == SourceId::converged || id == SourceId::baseline;
 }
 
-// "model, bullet, bullet_native, mujoco, exact", for messages.
+// "model, bullet, bullet_native, mujoco, exact, independent", for messages.
 inline std::string engine_list() {
     std::string list;
     for (const EngineTraits& e : kEngines) (list += list.empty() ? "" : ", ") += e.name;
     return list;
 }
 
-// "model, converged, bullet, bullet_native, mujoco, exact, baseline", for messages.
+// "model, converged, bullet, bullet_native, mujoco, exact, independent, baseline", for messages.
 inline std::string source_list() {
     std::string list;
     for (const Lineage& l : kLineages) (list += list.empty() ? "" : ", ") += l.source;

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace tramp {
 
@@ -22,6 +23,21 @@ struct StaticSolution {
     bool converged = false;
     State state;  // positions at the solution (velocities zero)
     std::string failure;  // why it did not converge
+};
+
+// A metric an engine measured with its own observation (docs/metrics.md's name), and the error
+// it states for its value, in the metric's unit.
+struct OwnMeasure {
+    std::string name;
+    double value = 0;
+    double error = 0;
+};
+
+// The dynamic stage of an engine that observes its own run instead of yielding a State per dt to
+// runs/metrics: its metrics with their errors, and the steps it took.
+struct OwnObservation {
+    std::vector<OwnMeasure> measures;
+    long steps = 0;
 };
 
 // The code paths of an engine that the coverage of scene features asks about: whether it steps
@@ -59,6 +75,13 @@ struct EngineRegistration {
     std::unique_ptr<SpanStepper> (*span_stepper)(const Scene& scene, const std::string& integrator);
     // "Bullet 3.24", "MuJoCo 2.2.2": the library it runs on; empty for code of this repository.
     std::string (*version)();
+    // Runs the dynamic stage of `scene` for `run.duration` s and observes it itself (docs/engines.md,
+    // `independent`); null for an engine whose States runs/metrics observes. Throws
+    // SimulationError for a run that blew up.
+    OwnObservation (*observe_dynamic)(const Scene& scene, const RunSettings& run) = nullptr;
+    // Why it will not run `scene` for `run.duration` s (its cost), before it is built; empty when it
+    // will; null for an engine whose refusal does not depend on the run.
+    std::string (*run_refusal)(const Scene& scene, const RunSettings& run) = nullptr;
 };
 
 // The answers of an engine that has nothing to say to a question: no refusal, no stability

@@ -29,7 +29,8 @@ inline const char* series(int i) {
 }
 
 // model blue, bullet vermillion, bullet_native orange (Bullet's other contact law, next to
-// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green, baseline grey;
+// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green, independent black,
+// baseline grey;
 // anything else (the converged truth, a name that is no source) reddish purple.
 inline std::string engine(const std::string& name) {
     const auto source = source_id(name);
@@ -45,6 +46,8 @@ inline std::string engine(const std::string& name) {
             return sky_blue;
         case SourceId::exact:
             return bluish_green;
+        case SourceId::independent:
+            return black;
         case SourceId::baseline:
             return grey;
         case SourceId::converged:

@@ -21,7 +21,7 @@ add_library(tramp_runs
 # The engines are PRIVATE: only engine_factory.cpp includes their registrations, and every other
 # folder sees them through it (tests/runs/include_graph_check).
 target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_options Threads::Threads
-  PRIVATE tramp_model tramp_exact)
+  PRIVATE tramp_model tramp_exact tramp_independent)
 target_compile_definitions(tramp_runs PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # `tramp --version` names the project version; only run_info.cpp needs it.
 set_source_files_properties(run_info.cpp PROPERTIES COMPILE_DEFINITIONS TRAMP_VERSION="${PROJECT_VERSION}")

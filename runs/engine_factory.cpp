@@ -1,6 +1,7 @@
 #include "runs/engine_factory.hpp"
 
 #include "exact/registration.hpp"
+#include "independent/registration.hpp"
 #include "model/registration.hpp"
 #include "runs/memory_estimate.hpp"
 #ifdef TRAMP_WITH_BULLET
@@ -20,7 +21,7 @@ namespace {
 // Each engine's row in kEngines' order; null for one this build leaves out.
 std::array<const EngineRegistration*, kEngines.size()> gather_rows() {
     std::array<const EngineRegistration*, kEngines.size()> rows{};
-    for (const EngineRegistration* r : {&model_registration(), &exact_registration()})
+    for (const EngineRegistration* r : {&model_registration(), &exact_registration(), &independent_registration()})
         rows[static_cast<std::size_t>(r->id)] = r;
 #ifdef TRAMP_WITH_BULLET
     for (const EngineRegistration* r : {&bullet_registration(), &bullet_native_registration()})
@@ -59,6 +60,12 @@ std::string engine_refusal(const std::string& engine, const Scene& scene, const 
     if (const auto id = engine_id(engine); id && registration_of(*id))
         if (std::string why = registration_of(*id)->refusal(scene, integrator); !why.empty()) return why;
     return memory_refusal(engine, scene, integrator, available_memory());
+}
+
+std::string run_refusal(const std::string& engine, const Scene& scene, const RunSettings& run) {
+    if (const auto id = engine_id(engine); id && registration_of(*id) && registration_of(*id)->run_refusal)
+        if (std::string why = registration_of(*id)->run_refusal(scene, run); !why.empty()) return why;
+    return engine_refusal(engine, scene, run.integrator);
 }
 
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {

@@ -32,6 +32,9 @@ bool mujoco_available();
 // engine an estimate of its memory above what this process may have (runs/memory_estimate.hpp);
 // empty when it can.
 std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator = {});
+// The same for a run of `run.duration` s, with what an engine refuses of the run itself (the
+// cost rule of `independent`).
+std::string run_refusal(const std::string& engine, const Scene& scene, const RunSettings& run);
 
 // The largest dt engine `id`'s stability estimate accepts for `integrator` on `scene` over a run of
 // `duration` s (infinity for an engine without one).

@@ -3,6 +3,7 @@
 #include "core/engine_errors.hpp"
 #include "core/input_error.hpp"
 #include "runs/ball_csv.hpp"
+#include "runs/cpu_time.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
 #include "runs/parallel.hpp"
@@ -241,6 +242,31 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     push_run_metrics(c, metrics, steps, cost, result);
 }
 
+// An engine that observes its own run (EngineRegistration::observe_dynamic): its metrics and the
+// errors it states are taken as they are; no State of it reaches runs/metrics, so it takes no
+// sample (`samples` stays 0) and writes no ball.csv. cpu_seconds is its whole stage.
+void own_dynamic_run(const CaseSpec& c, const EngineRegistration& engine, EngineResult& result) {
+    const double cpu_start = thread_cpu_seconds();
+    try {
+        const OwnObservation own = engine.observe_dynamic(c.scene, c.run);
+        for (const OwnMeasure& m : own.measures) {
+            result.metrics.push_back({m.name, m.value});
+            result.metric_errors.push_back({m.name, m.error});
+        }
+        result.metrics.push_back({metric_name(MetricFamilyId::steps), static_cast<double>(own.steps)});
+        result.metrics.push_back({metric_name(MetricFamilyId::cpu_seconds), thread_cpu_seconds() - cpu_start});
+    } catch (const std::exception& e) {
+        record_exception(Stage::dynamic, e, 0.0, result);
+    }
+}
+
+void run_own_observer(const CaseSpec& c, const EngineRegistration& engine, const Stages& stages, EngineResult& result) {
+    if (stages.rest || (stages.loaded && c.scene.ball))
+        result.notes.push_back("static metrics: not computed: engine " + result.engine +
+                               " runs the dynamic stage alone");
+    if (stages.dynamic) own_dynamic_run(c, engine, result);
+}
+
 }  // namespace
 
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
@@ -254,7 +280,7 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
 
 void preflight(const CaseSpec& as_written, const std::string& engine) {
     const CaseSpec c = as_written.as_run_by(engine);
-    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
+    if (const std::string why = run_refusal(engine, c.scene, c.run); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     const EngineTraits* traits = find_engine(engine);
     if (!traits || !traits->refuses_unstable_dt) return;
@@ -268,9 +294,13 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
 EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
     const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
+    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, run_refusal(engine, c.scene, c.run), {}};
     if (!result.unsupported.empty()) return result;
     const EngineTraits* traits = find_engine(engine);
+    if (traits && registration(engine).observe_dynamic) {
+        run_own_observer(c, registration(engine), stages, result);
+        return result;
+    }
     if (traits && !traits->dynamic) {
         try {
             static_metrics_solved(c, registration(engine), stages, result);

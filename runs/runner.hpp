@@ -54,6 +54,9 @@ struct EngineResult {
     // Why the engine cannot represent the case at all (engine_refusal: MuJoCo's size limits),
     // decided before anything runs. Not a failure of what is judged: its checks are SKIPPED.
     std::string unsupported;
+    // The error an engine that observes its own run states for each of its metrics (in the
+    // metric's unit); empty for an engine observed by runs/metrics.
+    Metrics metric_errors;
 };
 
 // Which stages a job runs (validate runs only what its checks need).

@@ -71,7 +71,7 @@ std::vector<BenchRow> run_bench(const BenchOptions& o, const std::function<void(
         };
         for (int contact : {0, 1})
             for (const EngineTraits& e : kEngines) {
-                if (!e.dynamic || !registration_of(e.id)) continue;
+                if (!e.dynamic || !registration_of(e.id) || !registration_of(e.id)->make) continue;
                 if (e.id == EngineId::model) {
                     for (int threads : model_bench_threads(n)) add("model", "symplectic_euler", threads, contact);
                     continue;

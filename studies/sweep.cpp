@@ -159,7 +159,7 @@ std::vector<WorkPrecisionRow> sweep_case(const CaseSpec& c, const CaseTruth& tru
     std::vector<WorkPrecisionRow> points;
     const Reference ref = reference_of(c, truth);
     for (const EngineTraits& e : kEngines) {
-        if (!e.dynamic || lineage_of(e.name)->study || !registration_of(e.id)) continue;
+        if (!e.dynamic || lineage_of(e.name)->study || !registration_of(e.id) || !registration_of(e.id)->make) continue;
         if (e.id == EngineId::model) {
             sweep_engine(c, std::string(e.name), options.integrators, options.dt_factors, options, ref, points);
         } else if (options.with_judges && judges_case(options, e, c)) {

@@ -1,5 +1,6 @@
 // Who judges engine `model` in a check (docs/metrics.md#coverage-of-the-scene-features): code
-// independent of the model — `exact`, `bullet`, `mujoco` — or a figure stated in checks.csv. Not
+// independent of the model — `exact`, `bullet`, `mujoco`, `independent` — or a figure stated in
+// checks.csv. Not
 // `converged` (integrated by the model's own force code, it moves with a defect there), not
 // `baseline` (the model against itself), not `bullet_native` (a study of another contact law).
 // Written once for the suite, which finds what judges each scene feature, and for the report,
@@ -14,7 +15,7 @@
 namespace tramp {
 
 // The judges, in the order the report's coverage matrix shows them: the engines, then a stated figure.
-inline constexpr std::array<std::string_view, 4> kModelJudges = {"exact", "bullet", "mujoco", "stated"};
+inline constexpr std::array<std::string_view, 5> kModelJudges = {"exact", "bullet", "mujoco", "independent", "stated"};
 // A stated figure as a judge: the last column.
 inline constexpr std::string_view kStatedJudge = kModelJudges.back();
 

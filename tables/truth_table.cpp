@@ -10,6 +10,7 @@ namespace {
 const std::vector<std::string> kRequired = {"case",        "metric", "value",       "error_estimate", "observed_order",
                                             "predictable", "reason", "phase_begin", "horizon"};
 const std::array<std::string, 4> kRunColumns = {"value_h", "value_h2", "value_h4", "value_nudged"};
+const std::array<std::string, 2> kIndependentColumns = {"independent", "independent_error"};
 
 std::string number(const std::optional<double>& v) { return v ? csv::format_number(*v) : std::string(); }
 
@@ -18,12 +19,13 @@ std::string number(const std::optional<double>& v) { return v ? csv::format_numb
 void write_truth(const std::filesystem::path& path, const std::vector<TruthRow>& rows) {
     std::vector<std::string> header = kRequired;
     header.insert(header.end(), kRunColumns.begin(), kRunColumns.end());
+    header.insert(header.end(), kIndependentColumns.begin(), kIndependentColumns.end());
     std::vector<std::vector<std::string>> out;
     for (const auto& r : rows)
         out.push_back({r.case_name, r.metric, csv::format_number(r.value), csv::format_number(r.error_estimate),
                        number(r.observed_order), r.predictable ? "1" : "0", r.reason, number(r.phase_begin),
                        csv::format_number(r.horizon), number(r.runs[0]), number(r.runs[1]), number(r.runs[2]),
-                       number(r.runs[3])});
+                       number(r.runs[3]), number(r.independent), number(r.independent_error)});
     csv::write_file_atomic(path, header, out);
 }
 
@@ -43,6 +45,9 @@ std::vector<TruthRow> read_truth(const std::filesystem::path& path) {
         r.horizon = t.number(i, "horizon");
         for (std::size_t run = 0; run < kRunColumns.size(); ++run)
             if (t.table().column(kRunColumns[run]) >= 0) r.runs[run] = t.optional_number(i, kRunColumns[run]);
+        if (t.table().column(kIndependentColumns[0]) >= 0) r.independent = t.optional_number(i, kIndependentColumns[0]);
+        if (t.table().column(kIndependentColumns[1]) >= 0)
+            r.independent_error = t.optional_number(i, kIndependentColumns[1]);
         rows.push_back(std::move(r));
     }
     return rows;

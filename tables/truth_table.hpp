@@ -23,11 +23,15 @@ struct TruthRow {
     // The value at h, h/2, h/4 and nudged at h/4 (value_h, value_h2, value_h4, value_nudged); none
     // when a run did not produce it or the file has no such column.
     std::array<std::optional<double>, 4> runs;
+    // Engine `independent`'s value of the metric and the error it states (absolute); none where it
+    // did not run the case or has no such metric, or the file has no such column.
+    std::optional<double> independent, independent_error;
     bool operator==(const TruthRow&) const = default;
 };
 
 // Columns case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon,
-// value_h,value_h2,value_h4,value_nudged; an absent value is an empty cell; written atomically.
+// value_h,value_h2,value_h4,value_nudged,independent,independent_error; an absent value is an
+// empty cell; written atomically.
 void write_truth(const std::filesystem::path& path, const std::vector<TruthRow>& rows);
 // Requires the columns up to horizon (the report reads no run's value); throws InputError naming
 // file, line and column for a missing column or a bad cell.

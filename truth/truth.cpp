@@ -557,8 +557,18 @@ std::vector<TruthRow> truth_rows(const std::vector<CaseTruth>& truths) {
     std::vector<TruthRow> rows;
     for (const auto& t : truths)
         for (const auto& m : t.metrics)
-            rows.push_back({t.case_name, m.name, m.value, m.error_estimate, m.observed_order, m.predictable, m.reason,
-                            m.phase_begin, t.horizon, m.runs});
+            rows.push_back({t.case_name,
+                            m.name,
+                            m.value,
+                            m.error_estimate,
+                            m.observed_order,
+                            m.predictable,
+                            m.reason,
+                            m.phase_begin,
+                            t.horizon,
+                            m.runs,
+                            {},
+                            {}});
     return rows;
 }
 

@@ -15,5 +15,6 @@ add_library(tramp_validation
   consensus.cpp
   attribution.cpp
   diagnosis.cpp
+  independent_checks.cpp
 )
 target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

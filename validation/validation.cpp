@@ -7,6 +7,7 @@
 #include "validation/coverage.hpp"
 #include "validation/diagnosis.hpp"
 #include "validation/horizon.hpp"
+#include "validation/independent_checks.hpp"
 #include "validation/junit.hpp"
 #include "validation/random_scenes.hpp"
 
@@ -60,7 +61,8 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     ValidationRun run;
     for (const auto& text : o.overrides) run.overrides.push_back(parse_override(text));
     run.library = load_cases(cases_dir, run.overrides);
-    run.checks = load_checks(cases_dir / "checks.csv", run.library);
+    // The twins against `independent` are made by rule, not read (docs/metrics.md#independent).
+    run.checks = with_independent_twins(load_checks(cases_dir / "checks.csv", run.library), run.library);
     run.baseline = load_baseline(cases_dir / "baseline.csv");
     run.slice = select_cases(run.library, run.checks, o.case_names, parse_shard(o.shard));
 
@@ -70,6 +72,7 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     run.results = run_jobs(run.jobs, o.jobs, {}, {0, o.out}, progress);  // ball.csv as the runs go
     run.truths =
         case_truths(cases_needing_truth(run.slice, run.checks), output_path(o.out, {"converged"}), o.jobs, progress);
+    for (CheckSpec& check : truth_agreement_checks(run.truths, run.results)) run.checks.push_back(std::move(check));
     return run;
 }
 
@@ -79,7 +82,7 @@ void write_validation_tables(const std::filesystem::path& out, const std::string
     write_run_info(out, current_run_info(command_line, run.overrides), cases_dir);
     write_trajectories(out, run.results);
     write_metrics(output_path(out, {"metrics.csv"}), metric_rows(judged));
-    write_truth(output_path(out, {"truth.csv"}), truth_rows(run.truths));
+    write_truth(output_path(out, {"truth.csv"}), with_independent_values(truth_rows(run.truths), run.results));
     write_failures(output_path(out, {"failures.csv"}), verdict.failures);
     const std::vector<CheckRow> checks = check_rows(verdict.outcomes);
     write_check_rows(output_path(out, {"checks.csv"}), checks);

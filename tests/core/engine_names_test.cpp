@@ -13,7 +13,7 @@ namespace tramp {
 namespace {
 
 TEST(EngineNames, EveryNameParsesToItsOwnRowAndBack) {
-    const std::vector<std::string> names = {"model", "bullet", "bullet_native", "mujoco", "exact"};
+    const std::vector<std::string> names = {"model", "bullet", "bullet_native", "mujoco", "exact", "independent"};
     ASSERT_EQ(kEngines.size(), names.size());
     for (std::size_t i = 0; i < names.size(); ++i) {
         const auto id = engine_id(names[i]);
@@ -27,7 +27,7 @@ TEST(EngineNames, EveryNameParsesToItsOwnRowAndBack) {
         EXPECT_EQ(find_engine(other), nullptr) << other;
         EXPECT_EQ(engine_rank(other), kEngines.size()) << other;
     }
-    EXPECT_EQ(engine_list(), "model, bullet, bullet_native, mujoco, exact");
+    EXPECT_EQ(engine_list(), "model, bullet, bullet_native, mujoco, exact, independent");
 }
 
 TEST(EngineNames, OnlyExactIsStatic) {
@@ -104,17 +104,20 @@ TEST(EngineNames, SourcesAreTheEnginesAndTheTwoReferenceWords) {
     }
     // Each id stands for its own name, and names its row of kLineages (source_id counts on the
     // enum following the table's order).
-    const std::vector<std::pair<SourceId, std::string>> named = {
-        {SourceId::model, "model"},      {SourceId::converged, "converged"},
-        {SourceId::bullet, "bullet"},    {SourceId::bullet_native, "bullet_native"},
-        {SourceId::mujoco, "mujoco"},    {SourceId::exact, "exact"},
-        {SourceId::baseline, "baseline"}};
+    const std::vector<std::pair<SourceId, std::string>> named = {{SourceId::model, "model"},
+                                                                 {SourceId::converged, "converged"},
+                                                                 {SourceId::bullet, "bullet"},
+                                                                 {SourceId::bullet_native, "bullet_native"},
+                                                                 {SourceId::mujoco, "mujoco"},
+                                                                 {SourceId::exact, "exact"},
+                                                                 {SourceId::independent, "independent"},
+                                                                 {SourceId::baseline, "baseline"}};
     ASSERT_EQ(named.size(), kLineages.size());
     for (const auto& [id, name] : named) {
         EXPECT_EQ(source_id(name), id) << name;
         EXPECT_EQ(kLineages[static_cast<std::size_t>(id)].source, name);
     }
-    EXPECT_EQ(source_list(), "model, converged, bullet, bullet_native, mujoco, exact, baseline");
+    EXPECT_EQ(source_list(), "model, converged, bullet, bullet_native, mujoco, exact, independent, baseline");
 }
 
 TEST(EngineNames, ListsEngineFindsAnIdInAListOfNames) {

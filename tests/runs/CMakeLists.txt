@@ -8,6 +8,7 @@ tramp_add_test(runs_unit_tests LABEL unit
           relaxation_test.cpp
           run_info_test.cpp
           model_paths_test.cpp
+          own_observation_test.cpp
   LIBS tramp_runs tramp_model tramp_exact)
 add_test(NAME Runs.OnlyTheFactoryIncludesAnEngine COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/include_graph_check ${PROJECT_SOURCE_DIR})
 set_tests_properties(Runs.OnlyTheFactoryIncludesAnEngine PROPERTIES LABELS unit)

@@ -69,8 +69,9 @@ TEST(CoverageTable, ADamagedFileNamesItsCell) {
     EXPECT_NE(error_of(path).find(path.string() + ":2:1: "), std::string::npos) << error_of(path);
 }
 
-TEST(ModelJudge, ExactBulletMujocoAndAStatedFigureJudgeTheModel) {
+TEST(ModelJudge, ExactBulletMujocoIndependentAndAStatedFigureJudgeTheModel) {
     EXPECT_EQ(model_judge("exact", "model"), "exact");
+    EXPECT_EQ(model_judge("independent", "model"), "independent") << "a twin of a check against converged";
     EXPECT_EQ(model_judge("bullet", "model"), "bullet");
     EXPECT_EQ(model_judge("model", "mujoco"), "mujoco") << "the model may be the reference";
     EXPECT_EQ(model_judge("1", "model"), kStatedJudge);

@@ -18,7 +18,7 @@ using namespace test;
 
 const std::string kHeader =
     "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin,horizon,value_h,value_h2,"
-    "value_h4,value_nudged\n";
+    "value_h4,value_nudged,independent,independent_error\n";
 
 TEST(TruthTable, RowsReadBackAsWritten) {
     const TempFolder folder;
@@ -32,7 +32,9 @@ TEST(TruthTable, RowsReadBackAsWritten) {
                                          "Richardson over h..h/4",
                                          0.5,
                                          3.0,
-                                         {{1.2, 1.22, 1.229, 1.2291}}},
+                                         {{1.2, 1.22, 1.229, 1.2291}},
+                                         1.2300001,
+                                         2e-9},
                                         {"seed_drop",
                                          "apex_3",
                                          0.9,
@@ -42,12 +44,15 @@ TEST(TruthTable, RowsReadBackAsWritten) {
                                          "chaotic, the runs disagree",
                                          std::nullopt,
                                          3.0,
-                                         {{0.8, std::nullopt, 1.0, std::nullopt}}}};
+                                         {{0.8, std::nullopt, 1.0, std::nullopt}},
+                                         std::nullopt,
+                                         std::nullopt}};
     write_truth(path, rows);
-    EXPECT_EQ(read_text(path),
-              kHeader +
-                  "seed_drop,apex_1,1.23,1e-07,2.01,1,Richardson over h..h/4,0.5,3,1.2,1.22,1.229,1.2291\n"
-                  "seed_drop,apex_3,0.9,0.2,,0,\"chaotic, the runs disagree\",,3,0.8,,1,\n");
+    EXPECT_EQ(
+        read_text(path),
+        kHeader +
+            "seed_drop,apex_1,1.23,1e-07,2.01,1,Richardson over h..h/4,0.5,3,1.2,1.22,1.229,1.2291,1.2300001,2e-09\n"
+            "seed_drop,apex_3,0.9,0.2,,0,\"chaotic, the runs disagree\",,3,0.8,,1,,,\n");
     EXPECT_EQ(read_truth(path), rows);
 }
 
@@ -55,7 +60,7 @@ TEST(TruthTable, NonFiniteValuesRewriteToTheSameBytes) {
     const TempFolder folder;
     const auto path = folder.path() / "truth.csv";
     const double inf = std::numeric_limits<double>::infinity();
-    write_truth(path, {{"a", "apex_1", std::nan(""), inf, -inf, false, "", std::nullopt, 2, {}}});
+    write_truth(path, {{"a", "apex_1", std::nan(""), inf, -inf, false, "", std::nullopt, 2, {}, {}, {}}});
     const auto back = read_truth(path);
     ASSERT_EQ(back.size(), 1u);
     EXPECT_TRUE(std::isnan(back[0].value));
@@ -82,7 +87,7 @@ TEST(TruthTable, ADamagedFileNamesItsCell) {
     EXPECT_EQ(read_error(read_truth, path,
                          "case,metric,value,error_estimate,observed_order,predictable,reason,phase_begin\n"),
               path.string() + ":1: missing column 'horizon'");
-    EXPECT_EQ(read_error(read_truth, path, kHeader + "a,apex_1,1,0.1,,yes,why,,2,,,,\n"),
+    EXPECT_EQ(read_error(read_truth, path, kHeader + "a,apex_1,1,0.1,,yes,why,,2,,,,,,\n"),
               path.string() + ":2:17: column 'predictable': 'yes' is not an integer");
 }
 

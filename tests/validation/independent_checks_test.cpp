@@ -1,0 +1,94 @@
+// The checks validate makes by rule for engine `independent` (docs/metrics.md#the-independent-truth):
+// the twin of each check against converged, and the agreement of the two truths with a tolerance
+// made of both error estimates and the truth's resolution.
+#include "validation/independent_checks.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace tramp {
+namespace {
+
+CaseSpec drop(const std::string& name, double duration) {
+    CaseSpec c;
+    c.name = name;
+    c.scene.trampolines = {TrampolineSpec{}};
+    c.scene.ball = BallSpec{};
+    c.run.duration = duration;
+    c.engines = {"model"};
+    return c;
+}
+
+CheckSpec check(const std::string& case_name, const std::string& reference) {
+    CheckSpec c;
+    c.case_name = case_name;
+    c.metric = "apex_1";
+    c.reference = reference;
+    c.candidate = "model";
+    c.tolerance = 2e-3;
+    c.kind = CheckKind::rel;
+    return c;
+}
+
+TEST(IndependentChecks, EveryCheckAgainstConvergedHasItsTwinWhereIndependentRuns) {
+    CaseLibrary library;
+    // 49 nodes × 3 s runs; 49 nodes × 100 s is past the cost rule.
+    library.cases = {drop("short", 3), drop("long", 100)};
+    const std::vector<CheckSpec> read = {check("short", "converged"), check("short", "bullet"),
+                                         check("long", "converged")};
+    const auto all = with_independent_twins(read, library);
+    ASSERT_EQ(all.size(), 4u) << "one twin: of the converged check of the case independent runs";
+    for (std::size_t i = 0; i < read.size(); ++i) EXPECT_EQ(all[i].id(), read[i].id()) << "the rows read stay first";
+    const CheckSpec& twin = all.back();
+    EXPECT_EQ(twin.case_name, "short");
+    EXPECT_EQ(twin.reference, "independent");
+    EXPECT_EQ(twin.candidate, "model");
+    EXPECT_EQ(twin.tolerance, 2e-3);
+    EXPECT_EQ(twin.kind, CheckKind::rel);
+}
+
+TEST(IndependentChecks, TheTwoTruthsAgreeWithinBothErrorsAndTheResolution) {
+    CaseTruth truth;
+    truth.case_name = "short";
+    truth.h = 0x1p-13;
+    TruthMetric apex{"apex_1", 5.0, 1e-8, 5.0, true, "extrapolated", 1.0, {}};
+    TruthMetric duration{"contact_duration_1", 0.1, 1e-10, 5.0, true, "extrapolated", 1.0, {}};
+    TruthMetric chaotic{"apex_2", 4.0, 1e-2, 1.0, false, "the nudge moves it", 2.0, {}};
+    truth.metrics = {apex, duration, chaotic};
+    EngineResult independent;
+    independent.case_name = "short";
+    independent.engine = "independent";
+    independent.metrics = {{"apex_1", 5.0 + 3e-9}, {"contact_duration_1", 0.1}, {"apex_2", 4.1}};
+    independent.metric_errors = {{"apex_1", 2e-9}, {"contact_duration_1", INFINITY}, {"apex_2", 1e-9}};
+    const auto checks = truth_agreement_checks({truth}, {independent});
+    ASSERT_EQ(checks.size(), 1u) << "only the predictable metric with a finite stated error";
+    EXPECT_EQ(checks[0].reference, "converged");
+    EXPECT_EQ(checks[0].candidate, "independent");
+    EXPECT_EQ(checks[0].kind, CheckKind::abs);
+    EXPECT_DOUBLE_EQ(checks[0].tolerance, 1e-8 + 2e-9 + kResolution * 5.0);
+    const TruthMetric gain{"max_energy_gain", 0.0, 0.0, std::nullopt, true, "finest run", std::nullopt, {}};
+    EXPECT_EQ(truth_resolution(truth, gain), kEnergyGainSpread) << "a maximum over the run, judged to its spread";
+    const TruthMetric touch{"touch_1", 0.0, 0.0, std::nullopt, true, "same touches", 1.0, {}};
+    EXPECT_EQ(truth_resolution(truth, touch), 0.0) << "a count is equal or not";
+}
+
+TEST(IndependentChecks, TruthCsvGetsTheIndependentValueAndItsError) {
+    EngineResult independent;
+    independent.case_name = "short";
+    independent.engine = "independent";
+    independent.metrics = {{"apex_1", 5.0}};
+    independent.metric_errors = {{"apex_1", 2e-9}};
+    TruthRow row;
+    row.case_name = "short";
+    row.metric = "apex_1";
+    TruthRow other = row;
+    other.metric = "apex_2";
+    const auto rows = with_independent_values({row, other}, {independent});
+    EXPECT_EQ(rows[0].independent, 5.0);
+    EXPECT_EQ(rows[0].independent_error, 2e-9);
+    EXPECT_FALSE(rows[1].independent.has_value());
+}
+
+}  // namespace
+}  // namespace tramp

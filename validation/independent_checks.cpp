@@ -1,0 +1,84 @@
+#include "validation/independent_checks.hpp"
+
+#include "runs/engine_factory.hpp"
+
+#include <cmath>
+
+namespace tramp {
+
+namespace {
+
+const std::string kIndependent(engine_traits(EngineId::independent).name);
+const std::string kConverged(lineage_of("converged")->source);
+
+const EngineResult* independent_job(const std::vector<EngineResult>& results, const std::string& case_name) {
+    for (const EngineResult& r : results)
+        if (r.case_name == case_name && r.engine == kIndependent && r.unsupported.empty()) return &r;
+    return nullptr;
+}
+
+}  // namespace
+
+bool independent_runs(const CaseSpec& c) {
+    const CaseSpec as_run = c.as_run_by(kIndependent);
+    return run_refusal(kIndependent, as_run.scene, as_run.run).empty();
+}
+
+std::vector<CheckSpec> with_independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library) {
+    std::vector<CheckSpec> all = checks;
+    for (const CheckSpec& check : checks) {
+        if (check.reference_source() != SourceId::converged || check.candidate == kIndependent) continue;
+        if (!independent_runs(library.find(check.case_name))) continue;
+        CheckSpec twin = check;
+        twin.reference = kIndependent;
+        all.push_back(twin);
+    }
+    return all;
+}
+
+double truth_resolution(const CaseTruth&, const TruthMetric& metric) {
+    const auto name = parse_metric(metric.name);
+    if (!name) return 0;
+    switch (name->family->truth) {
+        case TruthRule::ladder:
+            return kResolution * std::abs(metric.value);
+        case TruthRule::run_maximum:
+            return kEnergyGainSpread;
+        default:
+            return 0;  // a count or a flag: equal, or not
+    }
+}
+
+std::vector<CheckSpec> truth_agreement_checks(const std::vector<CaseTruth>& truths,
+                                              const std::vector<EngineResult>& results) {
+    std::vector<CheckSpec> checks;
+    for (const CaseTruth& truth : truths) {
+        const EngineResult* job = independent_job(results, truth.case_name);
+        if (!job) continue;
+        for (const TruthMetric& m : truth.metrics) {
+            const auto error = find_metric(job->metric_errors, m.name);
+            if (!m.predictable || !error || !std::isfinite(*error)) continue;
+            CheckSpec check;
+            check.case_name = truth.case_name;
+            check.metric = m.name;
+            check.reference = kConverged;
+            check.candidate = kIndependent;
+            check.tolerance = m.error_estimate + *error + truth_resolution(truth, m);
+            check.kind = CheckKind::abs;
+            checks.push_back(check);
+        }
+    }
+    return checks;
+}
+
+std::vector<TruthRow> with_independent_values(std::vector<TruthRow> rows, const std::vector<EngineResult>& results) {
+    for (TruthRow& row : rows) {
+        const EngineResult* job = independent_job(results, row.case_name);
+        if (!job) continue;
+        row.independent = find_metric(job->metrics, row.metric);
+        row.independent_error = find_metric(job->metric_errors, row.metric);
+    }
+    return rows;
+}
+
+}  // namespace tramp

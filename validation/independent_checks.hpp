@@ -1,0 +1,38 @@
+// The checks `tramp validate` makes by rule for engine `independent` (docs/metrics.md#independent),
+// not by rows of checks.csv: the twin of every check against `converged`, and the check of
+// `converged` against `independent` on every metric both predict.
+#pragma once
+
+#include "runs/runner.hpp"
+#include "tables/case_table.hpp"
+#include "tables/check_table.hpp"
+#include "tables/truth_table.hpp"
+#include "truth/truth.hpp"
+
+#include <vector>
+
+namespace tramp {
+
+// Whether engine `independent` runs case `c` (its cost rule admits it).
+bool independent_runs(const CaseSpec& c);
+
+// `checks` followed by the twin of each check against `converged` whose case `independent` runs:
+// the same case, metric, candidate, tolerance and kind, against `independent`.
+std::vector<CheckSpec> with_independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library);
+
+// The resolution of the truth's value of `metric`, as the truth's own rules state it
+// (truth/truth.hpp): changes below kResolution of the value count as converged whatever order they
+// show (the erratic floor its located kinks leave), and a maximum over the run is judged to
+// kEnergyGainSpread; a count or a flag has none.
+double truth_resolution(const CaseTruth& truth, const TruthMetric& metric);
+
+// The check of `converged` against `independent` on every metric the truth predicts and
+// `independent` measured with a finite error: abs, its tolerance the two error estimates and the
+// truth's resolution added.
+std::vector<CheckSpec> truth_agreement_checks(const std::vector<CaseTruth>& truths,
+                                              const std::vector<EngineResult>& results);
+
+// OUT/truth.csv's rows with `independent`'s value and stated error of each metric it measured.
+std::vector<TruthRow> with_independent_values(std::vector<TruthRow> rows, const std::vector<EngineResult>& results);
+
+}  // namespace tramp
