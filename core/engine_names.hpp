@@ -31,7 +31,7 @@ struct IntegratorTraits {
     std::string_view substep_scheme;
 };
 
-// The model's schemes, in core/integrator_names.hpp's order (model/integrator.cpp makes them).
+// The model's schemes, in core/integrator_names.hpp's order (model/integrators/integrator.cpp makes them).
 inline constexpr std::array<IntegratorTraits, 6> kModelIntegrators = {{
     {"symplectic_euler", 1, false, ""},
     {"velocity_verlet", 2, false, ""},
@@ -55,7 +55,7 @@ struct EngineTraits {
     // its own step, of order `own_order` (0 for a static engine).
     std::span<const IntegratorTraits> integrators;
     int own_order;
-    // Refuses a dt above its own stability estimate (model/stability.hpp) before any stage runs:
+    // Refuses a dt above its own stability estimate (model/integrators/stability.hpp) before any stage runs:
     // an explicit scheme there blows up, and the run would measure the blow-up, not the physics.
     bool refuses_unstable_dt;
     // What else it refuses before it is built, and why; empty for nothing else (every engine

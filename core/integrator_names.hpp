@@ -1,6 +1,6 @@
 // The integrators a case may name (docs/integrators.md), by the names the case tables, the command
 // line and the output tables use. The one list: its order is the order every listing (errors,
-// sweeps) uses; model/integrator.cpp makes each of them (a static_assert there holds its table to
+// sweeps) uses; model/integrators/integrator.cpp makes each of them (a static_assert there holds its table to
 // these names in this order).
 #pragma once
 

@@ -8,17 +8,17 @@ add_library(tramp_model
   row_cursor.cpp
   row_contacts.cpp
   thread_team.cpp
-  integrator.cpp
-  symplectic_euler.cpp
-  velocity_verlet.cpp
-  rk4.cpp
-  dormand_prince5.cpp
-  polynomial_stability.cpp
-  contact_substep.cpp
-  contact_events.cpp
-  implicit_euler.cpp
-  derivative.cpp
-  stability.cpp
+  integrators/integrator.cpp
+  integrators/symplectic_euler.cpp
+  integrators/velocity_verlet.cpp
+  integrators/rk4.cpp
+  integrators/dormand_prince5.cpp
+  integrators/polynomial_stability.cpp
+  integrators/contact_substep.cpp
+  integrators/contact_events.cpp
+  integrators/implicit_euler.cpp
+  integrators/derivative.cpp
+  integrators/stability.cpp
   model_engine.cpp
   registration.cpp
 )

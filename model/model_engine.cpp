@@ -2,8 +2,8 @@
 
 #include "core/observables.hpp"
 #include "core/release.hpp"
-#include "model/stability.hpp"
-#include "model/symplectic_euler.hpp"
+#include "model/integrators/stability.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 
 #include <cmath>
 #include <sstream>

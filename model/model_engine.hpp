@@ -7,7 +7,7 @@
 #include "core/engine.hpp"
 #include "core/engine_errors.hpp"
 #include "model/forces.hpp"
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 
 #include <memory>
 #include <stdexcept>

@@ -1,11 +1,11 @@
 #include "model/registration.hpp"
 
-#include "model/contact_substep.hpp"
 #include "model/forces.hpp"
-#include "model/integrator.hpp"
+#include "model/integrators/contact_substep.hpp"
+#include "model/integrators/integrator.hpp"
+#include "model/integrators/stability.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 #include "model/model_engine.hpp"
-#include "model/stability.hpp"
-#include "model/symplectic_euler.hpp"
 
 #include <algorithm>
 

@@ -40,7 +40,7 @@ double ladder_step(const Scene& scene) {
     // the contact on a node, √((8·k·max(1, |1 − L0/a|) + 2·k_c)/m) (the stiffest undamped mode; the
     // ladder keeps this bound rather than rk4's damped estimate so that its steps, and with them
     // every truth and its cache, stay fixed). Stability: never above half of rk4's limit on
-    // the scene's damped modes (model/rk4.hpp), which a heavily damped net could otherwise exceed.
+    // the scene's damped modes (model/integrators/rk4.hpp), which a heavily damped net could otherwise exceed.
     double omega2 = 0;
     const double contact = scene.ball ? scene.ball->contact_stiffness : 0.0;
     for (const auto& t : scene.trampolines)

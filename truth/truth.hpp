@@ -39,7 +39,7 @@ inline constexpr int kTruthVersion =
 
 // The ladder: h = the largest power of two at or below 2√2/ω_max over kLadderDivisor, ω_max the
 // stiffest mode's Gershgorin frequency (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the
-// stiffest mode), and at most half of rk4's damped-mode limit (model/stability.hpp), then
+// stiffest mode), and at most half of rk4's damped-mode limit (model/integrators/stability.hpp), then
 // h/2 and h/4. Powers of two keep every grid time k·h exact.
 inline constexpr double kLadderDivisor = 16;
 // The nudge: the ball's start moved by this much along x, y and z (|δ| = 1.7e-9 m). Far below

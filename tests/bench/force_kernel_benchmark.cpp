@@ -3,8 +3,8 @@
 // into the centre, 2 the ball held 5 m above the net (the contact search runs and finds nothing).
 // Run: build/release/tests/bench/force_kernel_benchmark
 #include "model/forces.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 #include "model/model_engine.hpp"
-#include "model/symplectic_euler.hpp"
 #include "studies/bench.hpp"
 
 #include <benchmark/benchmark.h>

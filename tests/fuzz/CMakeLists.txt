@@ -35,7 +35,8 @@ target_include_directories(tramp_fuzz_options INTERFACE "${TRAMP_ROOT}")
 target_link_libraries(tramp_fuzz_options INTERFACE Eigen3::Eigen)
 
 # The code under test: coverage-instrumented (fuzzer-no-link), without libFuzzer's main.
-file(GLOB TRAMP_MODEL_SOURCES CONFIGURE_DEPENDS "${TRAMP_ROOT}/core/*.cpp" "${TRAMP_ROOT}/model/*.cpp")
+file(GLOB TRAMP_MODEL_SOURCES CONFIGURE_DEPENDS "${TRAMP_ROOT}/core/*.cpp" "${TRAMP_ROOT}/model/*.cpp"
+  "${TRAMP_ROOT}/model/integrators/*.cpp")
 add_library(tramp_fuzz_core STATIC
   "${TRAMP_ROOT}/tables/csv.cpp"
   "${TRAMP_ROOT}/tables/case_table.cpp"

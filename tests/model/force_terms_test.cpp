@@ -3,8 +3,8 @@
 // model/row_sweep.hpp). And evaluate() keeps its scratch in the caller's Forces, so one model
 // evaluated from two threads at once gives each thread the single-thread answer.
 #include "model/forces.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 #include "model/row_sweep.hpp"
-#include "model/symplectic_euler.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

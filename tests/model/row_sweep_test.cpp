@@ -6,9 +6,9 @@
 #include "model/row_sweep.hpp"
 
 #include "model/forces.hpp"
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 #include "model/model_engine.hpp"
-#include "model/symplectic_euler.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <gtest/gtest.h>

@@ -4,8 +4,8 @@
 #include "runs/model_paths.hpp"
 
 #include "model/forces.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 #include "model/model_engine.hpp"
-#include "model/symplectic_euler.hpp"
 #include "runs/engine_factory.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // The stability estimate is safe: at 0.95 × its dt, every case and hard case of
 // cases/cases.csv and scenes nobody tuned run 60 s on every integrator without blowing up
 // (runs_stably: finite, and the energy never 10% above its start; the blow-up guard not tripped).
-#include "model/integrator.hpp"
-#include "model/stability.hpp"
+#include "model/integrators/integrator.hpp"
+#include "model/integrators/stability.hpp"
 #include "studies/stability_map.hpp"
 #include "tests/support/check_rows.hpp"
 

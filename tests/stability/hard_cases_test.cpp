@@ -2,7 +2,7 @@
 // validate` judges them (energy bounded by a stated figure, passed_through, an expected refusal,
 // contact staying local), and what no row can say: where their dt sits against the estimate, and
 // the exact engine refusing the slack net's unstable arch.
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "tests/support/check_rows.hpp"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 #include "studies/stability_map.hpp"
 
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "tables/case_table.hpp"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 
 #include "core/integrator_names.hpp"
 #include "model/forces.hpp"
-#include "model/symplectic_euler.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 #include "validation/coverage_features.hpp"
 
 #include <gtest/gtest.h>

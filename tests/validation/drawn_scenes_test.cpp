@@ -5,7 +5,7 @@
 // state on a tilted net) and run at a dt the model's estimate accepts (0.3 to 1 times it); model,
 // bullet and mujoco must settle and equal `exact`. bullet_native (another contact law, whose
 // distance is not bounded) is left out: its relaxation of these scenes took four minutes.
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
 #include "runs/parallel.hpp"

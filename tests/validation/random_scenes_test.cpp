@@ -2,7 +2,7 @@
 // same tables, every drawn case loads and is physical and stable by the stated rules.
 #include "validation/random_scenes.hpp"
 
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "runs/runner.hpp"
 #include "tables/case_table.hpp"
 #include "tests/support/test_folder.hpp"

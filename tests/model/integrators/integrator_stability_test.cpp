@@ -1,7 +1,7 @@
 // Each integrator's stability condition (its header) against its amplification matrix, and the
 // amplification matrix against the integrator's own step: a net with one free node is a damped
 // oscillator, which must stay bounded just below the condition's dt and grow just above it.
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "model/model_engine.hpp"
 #include "tests/support/test_scenes.hpp"
 

@@ -1,6 +1,6 @@
-#include "model/dormand_prince5.hpp"
+#include "model/integrators/dormand_prince5.hpp"
 
-#include "model/polynomial_stability.hpp"
+#include "model/integrators/polynomial_stability.hpp"
 
 namespace tramp {
 

@@ -1,13 +1,13 @@
 // Time integrators: each sees only a State and a force evaluation (ForceModel), and states its
 // order and its stability condition on a damped mode x'' + 2γ·x' + ω²·x = 0, derived from its
-// amplification matrix (model/stability.hpp explains why that condition on the box of modes the
+// amplification matrix (model/integrators/stability.hpp explains why that condition on the box of modes the
 // scene's Gershgorin bounds allow makes the whole scene stable).
 #pragma once
 
 #include "core/integrator_names.hpp"
 #include "core/state.hpp"
 #include "model/forces.hpp"
-#include "model/stability.hpp"
+#include "model/integrators/stability.hpp"
 
 #include <Eigen/Core>
 

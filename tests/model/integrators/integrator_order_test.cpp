@@ -2,7 +2,7 @@
 // no dashpot, no ball. Then the vertical motion decouples, M·z̈ = −K·z − M·g·1 with K the link
 // Laplacian on the free nodes, and from rest at the flat state z(t) = z_eq − Σ φᵢ·(φᵢᵀ·z_eq)·cos(ωᵢ·t)
 // over the eigenpairs of K/m (one node mass).
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "model/model_engine.hpp"
 
 #include <Eigen/Eigenvalues>

@@ -1,4 +1,4 @@
-#include "model/implicit_euler.hpp"
+#include "model/integrators/implicit_euler.hpp"
 
 #include "core/link_tangent.hpp"
 

@@ -17,7 +17,7 @@
 //   Without ball or slack links that is Γ·dt < 2.
 #pragma once
 
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>

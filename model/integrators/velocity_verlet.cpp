@@ -1,4 +1,4 @@
-#include "model/velocity_verlet.hpp"
+#include "model/integrators/velocity_verlet.hpp"
 
 namespace tramp {
 

@@ -1,4 +1,4 @@
-#include "model/symplectic_euler.hpp"
+#include "model/integrators/symplectic_euler.hpp"
 
 namespace tramp {
 

@@ -1,11 +1,11 @@
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 
-#include "model/contact_events.hpp"
-#include "model/contact_substep.hpp"
-#include "model/implicit_euler.hpp"
-#include "model/rk4.hpp"
-#include "model/symplectic_euler.hpp"
-#include "model/velocity_verlet.hpp"
+#include "model/integrators/contact_events.hpp"
+#include "model/integrators/contact_substep.hpp"
+#include "model/integrators/implicit_euler.hpp"
+#include "model/integrators/rk4.hpp"
+#include "model/integrators/symplectic_euler.hpp"
+#include "model/integrators/velocity_verlet.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -62,7 +62,7 @@ constexpr bool same_names_as_core() {
         if (kIntegrators[i].name != kIntegratorNames[i]) return false;
     return true;
 }
-static_assert(same_names_as_core(), "model/integrator.cpp makes exactly core/integrator_names.hpp's list");
+static_assert(same_names_as_core(), "model/integrators/integrator.cpp makes exactly core/integrator_names.hpp's list");
 
 }  // namespace
 

@@ -15,8 +15,8 @@
 // 2.83. Over the scene's box of modes the test is polynomial_stability.hpp's.
 #pragma once
 
-#include "model/derivative.hpp"
-#include "model/integrator.hpp"
+#include "model/integrators/derivative.hpp"
+#include "model/integrators/integrator.hpp"
 
 #include <array>
 

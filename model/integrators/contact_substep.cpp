@@ -1,6 +1,6 @@
-#include "model/contact_substep.hpp"
+#include "model/integrators/contact_substep.hpp"
 
-#include "model/stability.hpp"
+#include "model/integrators/stability.hpp"
 
 #include <algorithm>
 #include <cmath>

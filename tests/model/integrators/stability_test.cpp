@@ -1,7 +1,7 @@
-#include "model/stability.hpp"
+#include "model/integrators/stability.hpp"
 
 #include "core/observables.hpp"
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "model/model_engine.hpp"
 #include "tests/support/test_scenes.hpp"
 

@@ -1,9 +1,9 @@
 // Branches of the integrators that the order and energy tests do not reach: implicit_euler's
 // block solve for rest length > 0, and contact_substep's subcycling while the ball is in reach.
-#include "model/contact_substep.hpp"
 #include "model/forces.hpp"
-#include "model/implicit_euler.hpp"
-#include "model/velocity_verlet.hpp"
+#include "model/integrators/contact_substep.hpp"
+#include "model/integrators/implicit_euler.hpp"
+#include "model/integrators/velocity_verlet.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <Eigen/Dense>

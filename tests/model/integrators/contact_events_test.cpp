@@ -1,11 +1,11 @@
-// contact_events (model/contact_events.hpp): the instants a contact begins and ends are located
+// contact_events (model/integrators/contact_events.hpp): the instants a contact begins and ends are located
 // inside the step, and the seed drop's first bounce and both contacts come within 1e-4 of a
 // reference computed independently (truth/truth_run: rk4 on a fine grid with every kink
 // bisected onto, not this scheme's regula falsi).
-#include "model/contact_events.hpp"
+#include "model/integrators/contact_events.hpp"
 
+#include "model/integrators/rk4.hpp"
 #include "model/model_engine.hpp"
-#include "model/rk4.hpp"
 #include "runs/metrics.hpp"
 #include "truth/truth_run.hpp"
 

@@ -1,8 +1,8 @@
-#include "model/contact_events.hpp"
+#include "model/integrators/contact_events.hpp"
 
 #include "model/contact_term.hpp"
-#include "model/rk4.hpp"
-#include "model/stability.hpp"
+#include "model/integrators/rk4.hpp"
+#include "model/integrators/stability.hpp"
 
 #include <algorithm>
 #include <iterator>

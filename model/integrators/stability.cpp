@@ -1,6 +1,6 @@
-#include "model/stability.hpp"
+#include "model/integrators/stability.hpp"
 
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 //   does not change the eigenvalues.)
 #pragma once
 
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 
 namespace tramp {
 

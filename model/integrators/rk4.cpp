@@ -1,6 +1,6 @@
-#include "model/rk4.hpp"
+#include "model/integrators/rk4.hpp"
 
-#include "model/polynomial_stability.hpp"
+#include "model/integrators/polynomial_stability.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,8 +14,8 @@
 // bound only by that sliver (0.02 for the seed), never refusing a stiff contact outright.
 #pragma once
 
-#include "model/integrator.hpp"
-#include "model/velocity_verlet.hpp"
+#include "model/integrators/integrator.hpp"
+#include "model/integrators/velocity_verlet.hpp"
 
 namespace tramp {
 

@@ -12,8 +12,8 @@
 // bisection on a dense sampling of that boundary.
 #pragma once
 
-#include "model/derivative.hpp"
-#include "model/integrator.hpp"
+#include "model/integrators/derivative.hpp"
+#include "model/integrators/integrator.hpp"
 
 namespace tramp {
 

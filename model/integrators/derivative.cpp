@@ -1,4 +1,4 @@
-#include "model/derivative.hpp"
+#include "model/integrators/derivative.hpp"
 
 namespace tramp {
 

@@ -34,9 +34,9 @@
 // inside rk4's region on the whole scene by construction.
 #pragma once
 
-#include "model/dormand_prince5.hpp"
-#include "model/integrator.hpp"
-#include "model/rk4.hpp"
+#include "model/integrators/dormand_prince5.hpp"
+#include "model/integrators/integrator.hpp"
+#include "model/integrators/rk4.hpp"
 
 #include <cmath>
 #include <vector>

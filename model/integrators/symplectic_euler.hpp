@@ -19,7 +19,7 @@
 // passes 1.1e8 and the sweep, on rows too short to vectorise, 0.9e8).
 #pragma once
 
-#include "model/integrator.hpp"
+#include "model/integrators/integrator.hpp"
 #include "model/row_sweep.hpp"
 
 namespace tramp {

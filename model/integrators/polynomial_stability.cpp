@@ -1,4 +1,4 @@
-#include "model/polynomial_stability.hpp"
+#include "model/integrators/polynomial_stability.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
-// dormand_prince5 (model/dormand_prince5.hpp), contact_events' step: its stability polynomial and
+// dormand_prince5 (model/integrators/dormand_prince5.hpp), contact_events' step: its stability polynomial and
 // region against values derived here independently of its tableau code, and its step on the seed
 // net being the one contact_events takes in flight. Its order is measured by the Order test on
 // contact_events, which without a ball is this method at dt (integrator_order_test.cpp).
-#include "model/dormand_prince5.hpp"
+#include "model/integrators/dormand_prince5.hpp"
 
 #include "tests/support/test_scenes.hpp"
 

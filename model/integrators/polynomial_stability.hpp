@@ -10,7 +10,7 @@
 // bisection on a dense sampling of that boundary.
 #pragma once
 
-#include "model/stability.hpp"
+#include "model/integrators/stability.hpp"
 
 #include <Eigen/Core>
 
