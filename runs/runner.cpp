@@ -149,21 +149,23 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
     }
 }
 
+// A solve that finds no stable equilibrium fails its stage (docs/metrics.md): a check of exact
+// against an engine that has the value then fails with exact's reason.
 void static_metrics_exact(const CaseSpec& c, const Stages& stages, EngineResult& result) {
-    auto solved = [&](const Scene& problem, const char* what) -> std::optional<StaticMeasures> {
+    auto solved = [&](const Scene& problem, const char* stage) -> std::optional<StaticMeasures> {
         const EquilibriumResult r = solve_equilibrium(problem);
         if (!r.converged) {
-            result.notes.push_back(std::string(what) + ": Newton did not converge: " + r.failure);
+            result.failures.push_back({stage, 0.0, "no stable equilibrium found: " + r.failure});
             return std::nullopt;
         }
         return measure_static(problem, r.state);
     };
     if (stages.rest)
-        if (auto rest = solved(rest_problem(c.scene), "rest_sag")) result.metrics.push_back({"rest_sag", rest->sag});
+        if (auto rest = solved(rest_problem(c.scene), "rest")) result.metrics.push_back({"rest_sag", rest->sag});
     if (!stages.loaded) return;
     std::string why;
     if (const auto loaded = loaded_problem(c.scene, &why)) {
-        if (auto m = solved(*loaded, "loaded_sag")) {
+        if (auto m = solved(*loaded, "loaded")) {
             result.metrics.push_back({"loaded_sag", m->sag});
             result.metrics.push_back({"ball_rest_z", m->ball_height});
         }

@@ -57,8 +57,9 @@ const std::vector<std::string> kResultColumns = {
     "difference", "tolerance", "kind",      "status",    "reason"};
 
 // A difference exists only where both values do.
+// A check fails without a difference when one side has no value (exact found no equilibrium).
 bool has_difference(const CheckResult& r) {
-    return r.status != CheckStatus::missing && r.status != CheckStatus::skipped;
+    return r.reference_value && r.candidate_value && r.status != CheckStatus::skipped;
 }
 
 }  // namespace

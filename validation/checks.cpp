@@ -97,6 +97,19 @@ const EngineResult* job_of(const std::vector<EngineResult>& results, const std::
     return nullptr;
 }
 
+// `exact` found no stable equilibrium (its stage failed) where the engine on the other side found
+// one: the judge's failure is a verdict against the pair, so the check fails rather than waits.
+bool exact_alone_failed(const CheckSpec& check, const CheckResult& r, const std::vector<EngineResult>& results) {
+    const bool reference_is_exact = !check.stated && check.reference_source() == SourceId::exact;
+    const bool exact_missing_alone = (reference_is_exact && !r.reference_value && r.candidate_value) ||
+        (source_id(check.candidate) == SourceId::exact && !r.candidate_value && r.reference_value);
+    if (!exact_missing_alone) return false;
+    const EngineResult* exact = job_of(results, check.case_name, "exact");
+    const std::string stage = stage_of(check.metric);
+    return exact &&
+        std::any_of(exact->failures.begin(), exact->failures.end(), [&](const Failure& f) { return f.stage == stage; });
+}
+
 }  // namespace
 
 CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResult>& results, const Baseline& baseline) {
@@ -128,7 +141,7 @@ CheckResult evaluate_check(const CheckSpec& check, const std::vector<EngineResul
             return r;
         }
     if (!r.reference_value || !r.candidate_value) {
-        r.status = CheckStatus::missing;
+        r.status = exact_alone_failed(check, r, results) ? CheckStatus::fail : CheckStatus::missing;
         return r;
     }
     const double signed_difference = *r.candidate_value - *r.reference_value;

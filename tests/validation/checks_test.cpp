@@ -58,6 +58,32 @@ TEST(EvaluateCheck, AValueThatWasNotProducedIsMissingAndFails) {
     EXPECT_FALSE(r.candidate_value.has_value());
 }
 
+// exact's stage failed (no stable equilibrium): a check against an engine that found one fails with
+// exact's reason, and stays MISSING where the engine failed too.
+TEST(EvaluateCheck, ExactFindingNoEquilibriumFailsTheCheckUnlessTheEngineFailedToo) {
+    CheckSpec sag = check(CheckKind::abs, 1.0);
+    sag.metric = "loaded_sag";
+    auto r = results(1.0, 1.0);
+    for (auto& job : r) job.metrics = {{"loaded_sag", -0.1}};
+    r[0].metrics.clear();
+    r[0].failures.push_back({"loaded", 0.0, "no stable equilibrium found: the equilibrium found is unstable"});
+    const CheckResult failed = evaluate_check(sag, r, {});
+    EXPECT_EQ(failed.status, CheckStatus::fail);
+    EXPECT_NE(failed.reason.find("exact loaded failed: no stable equilibrium found"), std::string::npos)
+        << failed.reason;
+    EXPECT_NE(format_check_line(failed).find("difference missing"), std::string::npos) << format_check_line(failed);
+    std::swap(sag.reference, sag.candidate);  // exact as the candidate
+    EXPECT_EQ(evaluate_check(sag, r, {}).status, CheckStatus::fail);
+    r[1].metrics.clear();
+    r[1].failures.push_back({"loaded", 2.0, "the relaxation blew up"});
+    EXPECT_EQ(evaluate_check(sag, r, {}).status, CheckStatus::missing);
+    // exact's metric is missing for another reason (the problem is not defined): MISSING as before.
+    r[0].failures.clear();
+    r[1].metrics = {{"loaded_sag", -0.1}};
+    r[1].failures.clear();
+    EXPECT_EQ(evaluate_check(sag, r, {}).status, CheckStatus::missing);
+}
+
 // An engine that cannot represent the case (EngineResult::unsupported, from engine_refusal) judges
 // nothing and fails nothing: a check that reads it, as candidate or as reference, is SKIPPED with
 // the engine's own reason, even where the other value exists.

@@ -2,9 +2,12 @@
 // stable. Each scene is drawn over the ranges users draw (stiffness 200–1000 N/m, damping 0–15
 // N·s/m, node mass 0.05–0.2 kg, ball mass 0.2–2 kg, contact stiffness 3e4–3e5 N/m, rest length up
 // to half the spacing, n 5–15, spacing 0.5–1.5 m; flat, since a frictionless ball has no resting
-// state on a tilted net) and run at a dt the model's estimate accepts (0.3 to 1 times it); model,
-// bullet and mujoco must settle and equal `exact`. bullet_native (another contact law, whose
-// distance is not bounded) is left out: its relaxation of these scenes took four minutes.
+// state on a tilted net) and run at a dt the model's estimate accepts (0.3 to 1 times it). On draws
+// 0–136, fixed, `exact` must solve every scene `model` settles and equal it; bullet and mujoco
+// must settle and equal `exact` on draws 0–99 (their relaxation is most of the test's cost).
+// bullet_native (another contact law, whose distance is not bounded) is left out: its relaxation
+// of these scenes took four minutes. TRAMP_DRAWS=N runs draws 0 to N − 1 of exact and model instead
+// (docs/metrics.md states a longer run's result).
 #include "model/integrator.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
@@ -18,14 +21,20 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
+#include <cstdlib>
 #include <random>
 #include <sstream>
 
 namespace tramp {
 namespace {
 
-constexpr int kScenes = 100;
+constexpr int kDraws = 137;  // draws 0–136 of exact and model
+constexpr int kDynamicDraws = 100;  // draws 0–99 of bullet and mujoco
+
+int draws() {
+    const char* n = std::getenv("TRAMP_DRAWS");
+    return n ? std::max(1, std::atoi(n)) : kDraws;
+}
 
 // The checks of cases/checks.csv hold bullet to 1e-6 relative of exact on the seed's static
 // metrics; the relaxation stops at 1e-9 m/s, so a node is within ~1e-9 m/s / ω_min (≤ 1e-9 m on
@@ -82,60 +91,70 @@ struct Outcome {
     double seconds = 0;  // wall time of the loaded stage
 };
 
-TEST(DrawnScenes, EveryLoadedSceneSettlesInEveryDynamicEngineAtTheExactEquilibrium) {
-    const Stages loaded_only{false, true, false};
-    // The first kScenes drawn scenes that `exact` solves. Newton finds no answer on about a third
-    // of the drawn scenes ("the tangent stiffness is singular"), where the dynamic engines still
-    // settle; those are counted and printed, since they have no reference to be judged against.
-    std::vector<CaseSpec> cases;
-    std::vector<EngineResult> exact;
-    int unsolved = 0;
-    for (int i = 0; static_cast<int>(cases.size()) < kScenes; ++i) {
-        CaseSpec c = drawn_case(i);
-        EngineResult r = run_engine(c, "exact", {}, loaded_only);
-        if (!find_metric(r.metrics, "loaded_sag")) {
-            ++unsolved;
-            std::printf("exact has no answer on %s: %s\n", describe(c).c_str(), why(r).c_str());
-            continue;
-        }
-        cases.push_back(std::move(c));
-        exact.push_back(std::move(r));
-    }
-    std::vector<std::string> engines = {"model"};
+// The engines run on draw `draw`: exact and model on every draw, bullet and mujoco on the first
+// kDynamicDraws.
+std::vector<std::string> engines_of_draw(int draw) {
+    std::vector<std::string> engines = {"exact", "model"};
+    if (draw >= kDynamicDraws) return engines;
     if (bullet_available()) engines.push_back("bullet");
     if (mujoco_available()) engines.push_back("mujoco");
-    std::vector<Outcome> outcomes(cases.size() * engines.size());
-    parallel_for(static_cast<int>(outcomes.size()), 2, [&](int k) {
+    return engines;
+}
+
+// Every engine's loaded stage on every draw, two at a time, timed.
+std::vector<std::vector<Outcome>> run_draws(const std::vector<CaseSpec>& cases) {
+    std::vector<std::pair<int, int>> jobs;  // (draw, engine index)
+    std::vector<std::vector<Outcome>> outcomes(cases.size());
+    for (int d = 0; d < static_cast<int>(cases.size()); ++d) {
+        outcomes[d].resize(engines_of_draw(d).size());
+        for (int e = 0; e < static_cast<int>(outcomes[d].size()); ++e) jobs.emplace_back(d, e);
+    }
+    const Stages loaded_only{false, true, false};
+    parallel_for(static_cast<int>(jobs.size()), 2, [&](int k) {
+        const auto [d, e] = jobs[k];
         const auto start = std::chrono::steady_clock::now();
-        outcomes[k].result = run_engine(cases[k / engines.size()], engines[k % engines.size()], {}, loaded_only);
-        outcomes[k].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        outcomes[d][e].result = run_engine(cases[d], engines_of_draw(d)[e], {}, loaded_only);
+        outcomes[d][e].seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     });
-    std::vector<double> engine_seconds(engines.size());
-    for (std::size_t k = 0; k < outcomes.size(); ++k) engine_seconds[k % engines.size()] += outcomes[k].seconds;
-    for (std::size_t e = 0; e < engines.size(); ++e)
-        std::printf("%s: %.1f s over the %d scenes\n", engines[e].c_str(), engine_seconds[e], kScenes);
+    return outcomes;
+}
+
+TEST(DrawnScenes, ExactSolvesEverySceneTheModelSettlesAndEveryDynamicEngineEqualsIt) {
+    std::vector<CaseSpec> cases;
+    for (int i = 0; i < draws(); ++i) cases.push_back(drawn_case(i));
+    const std::vector<std::vector<Outcome>> outcomes = run_draws(cases);
     double slowest = 0, farthest = 0;
     std::string slowest_what;
-    for (std::size_t s = 0; s < cases.size(); ++s) {
-        for (std::size_t e = 0; e < engines.size(); ++e) {
-            const Outcome& o = outcomes[s * engines.size() + e];
-            if (o.seconds > slowest) slowest = o.seconds, slowest_what = describe(cases[s]) + ", " + engines[e];
+    int settled = 0;
+    for (std::size_t d = 0; d < cases.size(); ++d) {
+        const std::vector<std::string> engines = engines_of_draw(static_cast<int>(d));
+        const EngineResult& exact = outcomes[d][0].result;
+        // The model settles every draw (the dt is within its estimate, the ball rests in a cell);
+        // exact must find that equilibrium: none of draws 0–999 is an unstable one (docs/metrics.md).
+        EXPECT_TRUE(find_metric(outcomes[d][1].result.metrics, "loaded_sag"))
+            << describe(cases[d]) << ": model did not settle: " << why(outcomes[d][1].result);
+        settled += find_metric(outcomes[d][1].result.metrics, "loaded_sag").has_value();
+        for (std::size_t e = 1; e < engines.size(); ++e) {
+            const Outcome& o = outcomes[d][e];
+            if (o.seconds > slowest) slowest = o.seconds, slowest_what = describe(cases[d]) + ", " + engines[e];
             for (const char* metric : {"loaded_sag", "ball_rest_z"}) {
-                const double reference = *find_metric(exact[s].metrics, metric);
                 const auto value = find_metric(o.result.metrics, metric);
-                EXPECT_TRUE(value) << describe(cases[s]) << ": " << engines[e] << " has no " << metric << ": "
+                const auto reference = find_metric(exact.metrics, metric);
+                EXPECT_TRUE(value) << describe(cases[d]) << ": " << engines[e] << " has no " << metric << ": "
                                    << why(o.result);
-                if (!value) continue;
-                const double distance = std::abs(*value - reference) / std::abs(reference);
+                EXPECT_TRUE(reference || !value) << describe(cases[d]) << ": exact has no " << metric << " where "
+                                                 << engines[e] << " settled: " << why(exact);
+                if (!value || !reference) continue;
+                const double distance = std::abs(*value - *reference) / std::abs(*reference);
                 farthest = std::max(farthest, distance);
-                EXPECT_LE(distance, kRelativeTolerance) << describe(cases[s]) << ": " << engines[e] << " " << metric;
+                EXPECT_LE(distance, kRelativeTolerance) << describe(cases[d]) << ": " << engines[e] << " " << metric;
             }
         }
     }
     std::printf(
-        "%d drawn scenes (%d more that exact does not solve): slowest loaded stage %.2f s (%s); largest "
-        "distance to exact %.3g\n",
-        kScenes, unsolved, slowest, slowest_what.c_str(), farthest);
+        "%zu drawn scenes, %d settled by model and solved by exact: slowest loaded stage %.2f s (%s); "
+        "largest distance to exact %.3g\n",
+        cases.size(), settled, slowest, slowest_what.c_str(), farthest);
 }
 
 }  // namespace
