@@ -1,11 +1,13 @@
 // The hard cases of cases/cases.csv (tag hard): their rows of cases/checks.csv, judged as `tramp
 // validate` judges them (energy bounded by a stated figure, passed_through, an expected refusal,
 // contact staying local), and what no row can say: where their dt sits against the estimate, and
-// the exact engine refusing the slack net's unstable arch.
+// the exact engine finding the slack net hanging, not as its unstable arch.
 #include "model/integrator.hpp"
 #include "tests/support/check_rows.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace tramp {
 namespace {
@@ -52,12 +54,19 @@ TEST(HardCases, StiffContactSitsJustBelowTheEstimateAndItsRefusedTwinJustAbove) 
     }
 }
 
-TEST(HardCaseSlack, NewtonRefusesTheUnstableArchAndSaysSo) {
+// The slack net balances gravity both as an inverted arch above its frame (unstable) and hanging
+// deep below it: exact finds the hanging one, by its continuation in the rest length, and the model
+// settles there too (1e-6 relative: the precision of the model's relaxation, docs/metrics.md).
+TEST(HardCaseSlack, ExactFindsTheHangingNetTheModelSettlesInNotTheArch) {
     const CaseSpec& c = test::case_library().find("hard_slack");
-    const EngineResult exact = run_engine(c, "exact");
-    EXPECT_FALSE(find_metric(exact.metrics, "rest_sag").has_value());
-    ASSERT_FALSE(exact.notes.empty());
-    EXPECT_NE(exact.notes.front().find("unstable"), std::string::npos) << exact.notes.front();
+    const EngineResult exact = run_engine(c, "exact"), model = run_engine(c, "model", {}, Stages{true, true, false});
+    for (const char* metric : {"rest_sag", "loaded_sag", "ball_rest_z"}) {
+        const auto solved = find_metric(exact.metrics, metric), settled = find_metric(model.metrics, metric);
+        ASSERT_TRUE(solved) << metric << ": " << (exact.failures.empty() ? "" : exact.failures.front().message);
+        ASSERT_TRUE(settled) << metric;
+        EXPECT_NEAR(*solved, *settled, 1e-6 * std::abs(*settled)) << metric;
+    }
+    EXPECT_LT(*find_metric(exact.metrics, "rest_sag"), 0.0);  // an arch has every node at or above its frame
 }
 
 }  // namespace
