@@ -5,5 +5,6 @@ add_library(tramp_exact
   equilibrium.cpp
   minimiser.cpp
   potential.cpp
+  registration.cpp
 )
 target_link_libraries(tramp_exact PUBLIC tramp_core)

@@ -68,9 +68,12 @@ constexpr int kPolishSteps = 3;
 
 void polish(const Potential& potential, Sparse& k, PotentialEvaluation& now, MinimiserResult& result) {
     for (int step = 0; step < kPolishSteps; ++step) {
-        Eigen::SimplicialLDLT<Sparse> ldlt(k);
-        if (!positive_definite(ldlt, kPivotFraction * largest_diagonal(k))) return;
-        const Eigen::VectorXd trial_u = result.displacement + ldlt.solve(now.force);
+        Eigen::VectorXd trial_u;
+        {  // the factor is freed before the trial's tangent is built (exact's memory estimate)
+            Eigen::SimplicialLDLT<Sparse> ldlt(k);
+            if (!positive_definite(ldlt, kPivotFraction * largest_diagonal(k))) return;
+            trial_u = result.displacement + ldlt.solve(now.force);
+        }
         Sparse trial_k;
         PotentialEvaluation trial = potential.evaluate(trial_u, &trial_k);
         const double residual = trial.force.lpNorm<Eigen::Infinity>();

@@ -1,6 +1,6 @@
 #include "validation/random_scenes.hpp"
 
-#include "model/integrator.hpp"
+#include "core/metric_families.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/parallel.hpp"
 #include "tables/case_table.hpp"
@@ -48,13 +48,10 @@ double round_down_125(double v) {
 
 std::string n(double v) { return csv::format_number(v); }
 
-// "apex_12" → "apex"; a name without a numeric suffix is its own family.
+// "apex_12" → "apex" (core/metric_families.hpp); a name no family has is its own family.
 std::string family_of(const std::string& metric) {
-    const auto underscore = metric.find_last_of('_');
-    if (underscore == std::string::npos || underscore + 1 == metric.size()) return metric;
-    for (std::size_t i = underscore + 1; i < metric.size(); ++i)
-        if (!std::isdigit(static_cast<unsigned char>(metric[i]))) return metric;
-    return metric.substr(0, underscore);
+    const auto m = parse_metric(metric);
+    return m ? std::string(m->family->name) : metric;
 }
 
 std::string case_name(std::uint64_t seed, int i) { return "random_s" + std::to_string(seed) + "_" + std::to_string(i); }
@@ -97,7 +94,7 @@ Drawn draw(Random& r) {
                       top + b.radius + r.uniform(0.5, 3.0));
     b.velocity = Vec3(r.uniform(-1, 1), r.uniform(-1, 1), r.uniform(-2, 0));
     d.scene.ball = b;
-    d.dt = round_down_125(0.5 * make_integrator("symplectic_euler")->dt_limit(d.scene));
+    d.dt = round_down_125(0.5 * stable_dt(EngineId::model, d.scene, "symplectic_euler"));
     return d;
 }
 

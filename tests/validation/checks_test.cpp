@@ -66,7 +66,7 @@ TEST(EvaluateCheck, ExactFindingNoEquilibriumFailsTheCheckUnlessTheEngineFailedT
     auto r = results(1.0, 1.0);
     for (auto& job : r) job.metrics = {{"loaded_sag", -0.1}};
     r[0].metrics.clear();
-    r[0].failures.push_back({"loaded", 0.0, "no stable equilibrium found: the equilibrium found is unstable"});
+    r[0].failures.push_back({Stage::loaded, 0.0, "no stable equilibrium found: the equilibrium found is unstable"});
     const CheckResult failed = evaluate_check(sag, r, {});
     EXPECT_EQ(failed.status, CheckStatus::fail);
     EXPECT_NE(failed.reason.find("exact loaded failed: no stable equilibrium found"), std::string::npos)
@@ -75,7 +75,7 @@ TEST(EvaluateCheck, ExactFindingNoEquilibriumFailsTheCheckUnlessTheEngineFailedT
     std::swap(sag.reference, sag.candidate);  // exact as the candidate
     EXPECT_EQ(evaluate_check(sag, r, {}).status, CheckStatus::fail);
     r[1].metrics.clear();
-    r[1].failures.push_back({"loaded", 2.0, "the relaxation blew up"});
+    r[1].failures.push_back({Stage::loaded, 2.0, "the relaxation blew up"});
     EXPECT_EQ(evaluate_check(sag, r, {}).status, CheckStatus::missing);
     // exact's metric is missing for another reason (the problem is not defined): MISSING as before.
     r[0].failures.clear();
