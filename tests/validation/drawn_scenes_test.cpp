@@ -8,7 +8,8 @@
 // bullet_native (another contact law, whose distance is not bounded) is left out: its relaxation
 // of these scenes took four minutes. TRAMP_DRAWS=N runs draws 0 to N − 1 of exact and model instead
 // (docs/metrics.md states a longer run's result).
-#include "model/integrator.hpp"
+#include "tests/support/drawn_scenes.hpp"
+
 #include "runs/engine_factory.hpp"
 #include "runs/metrics.hpp"
 #include "runs/parallel.hpp"
@@ -22,11 +23,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <random>
 #include <sstream>
 
 namespace tramp {
 namespace {
+
+using test::drawn_case;  // tests/support/drawn_scenes.hpp
 
 constexpr int kDraws = 137;  // draws 0–136 of exact and model
 constexpr int kDynamicDraws = 100;  // draws 0–99 of bullet and mujoco
@@ -40,34 +42,6 @@ int draws() {
 // metrics; the relaxation stops at 1e-9 m/s, so a node is within ~1e-9 m/s / ω_min (≤ 1e-9 m on
 // these nets, whose slowest loaded mode is above 1 rad/s) of the equilibrium, far inside it.
 constexpr double kRelativeTolerance = 1e-6;
-
-CaseSpec drawn_case(int index) {
-    std::mt19937_64 random(0x5ce9e5u + static_cast<unsigned>(index));
-    auto uniform = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(random); };
-    auto log_uniform = [&](double lo, double hi) { return lo * std::pow(hi / lo, uniform(0, 1)); };
-    CaseSpec c;
-    c.name = "drawn_" + std::to_string(index);
-    TrampolineSpec t;
-    t.n = std::uniform_int_distribution<int>(5, 15)(random);
-    t.spacing = uniform(0.5, 1.5);
-    t.node_mass = uniform(0.05, 0.2);
-    t.stiffness = log_uniform(200, 1000);
-    t.damping = uniform(0, 15);
-    t.rest_length = uniform(0, 0.5) * t.spacing;
-    c.scene.trampolines = {t};
-    BallSpec b;
-    b.mass = log_uniform(0.2, 2);
-    b.radius = uniform(0.75, 1.5) * t.spacing;  // above a/√2: it cannot slip through a cell
-    b.contact_stiffness = log_uniform(3e4, 3e5);
-    c.scene.ball = b;
-    // The estimate of the scene and of its loaded problem (the ball in contact throughout), both
-    // run for the stage; the drawn fraction of the smaller.
-    const auto scheme = make_integrator(c.run.integrator);
-    const double limit =
-        std::min(scheme->dt_limit(c.scene, c.run.duration), scheme->dt_limit(*loaded_problem(c.scene), c.run.duration));
-    c.run.dt = uniform(0.3, 1.0) * limit;
-    return c;
-}
 
 std::string describe(const CaseSpec& c) {
     const TrampolineSpec& t = c.scene.trampolines[0];
