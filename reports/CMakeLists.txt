@@ -20,6 +20,7 @@ add_library(tramp_reports
   chart_bench_history.cpp
   chart_stability.cpp
   chart_parting.cpp
+  replay.cpp
   what_broke.cpp
   html_page.cpp
   html_summary.cpp

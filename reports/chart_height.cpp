@@ -113,7 +113,7 @@ std::string height_chart(const std::string& case_name, const std::vector<HeightS
         const Stroke stroke{colour, i == 0 ? 2.0 : 1.6, dash_pattern(static_cast<int>(i)), 1};
         std::vector<Point> points;
         for (std::size_t k = 0; k < s.ball->t.size(); ++k) points.push_back(plot.at(s.ball->t[k], s.ball->z[k]));
-        svg.polyline(thin_points(points), stroke);
+        svg.lines({thin_points(points)}, stroke);
         legend.push_back({s.engine, stroke, "", {}});
         legend.push_back({s.engine + " in contact", {}, "", {colour, 0.14}});
     }

@@ -39,12 +39,12 @@ std::string parting_chart(const Parting& p) {
     }
     plot.frame();
     const Stroke tube{palette::grey, 1, "3,3", 1};
-    svg.polyline(curve(plot, *p.consensus, p.tube), tube);
-    svg.polyline(curve(plot, *p.consensus, -p.tube), tube);
+    svg.lines({curve(plot, *p.consensus, p.tube)}, tube);
+    svg.lines({curve(plot, *p.consensus, -p.tube)}, tube);
     const Stroke consensus{palette::engine(p.consensus_engine), 2, "", 1};
     const Stroke suspect{palette::engine(p.suspect_engine), 1.6, dash_pattern(1), 1};
-    svg.polyline(curve(plot, *p.consensus, 0), consensus);
-    svg.polyline(curve(plot, *p.suspect, 0), suspect);
+    svg.lines({curve(plot, *p.consensus, 0)}, consensus);
+    svg.lines({curve(plot, *p.suspect, 0)}, suspect);
     std::vector<LegendEntry> legend = {{p.consensus_engine + " (consensus)", consensus, "", {}},
                                        {p.suspect_engine + " (suspect)", suspect, "", {}},
                                        {"tube ± " + display_number(p.tube, 3) + " m", tube, "", {}}};

@@ -4,6 +4,7 @@
 #include "reports/number_format.hpp"
 #include "reports/palette.hpp"
 #include "reports/plot.hpp"
+#include "tables/drawn_nodes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,26 +80,24 @@ struct PanelView {
     }
 };
 
-// Each net as its grid lines (rows of constant iy, then columns of constant ix) when the scene
-// says which nodes are linked; else the nodes alone.
-void draw_nets(Svg& svg, const std::optional<Scene>& scene, const std::vector<Vec3>& nodes, const PanelView& view) {
-    const Stroke net_stroke{"#444444", 0.9, "", 0.9};
+// Each net decimated for drawing (tables/drawn_nodes.hpp: its kept grid lines, one path for all,
+// and the nodes near the ball off them as dots) when the scene says which nodes are linked; else
+// the nodes alone.
+void draw_nets(Svg& svg, const std::optional<Scene>& scene, const std::vector<Vec3>& nodes, const Vec3& ball,
+               const PanelView& view) {
     if (!scene || static_cast<int>(nodes.size()) < scene->total_nodes()) {
         for (const Vec3& n : nodes) svg.circle(view.to_svg(n), 1.2, {}, {"#444444", 1});
         return;
     }
-    for (std::size_t t = 0; t < scene->trampolines.size(); ++t) {
-        const int n = scene->trampolines[t].n, offset = scene->node_offset(static_cast<int>(t));
-        for (int line = 0; line < n; ++line) {
-            std::vector<Point> along_x, along_y;
-            for (int j = 0; j < n; ++j) {
-                along_x.push_back(view.to_svg(nodes[static_cast<std::size_t>(offset + j + n * line)]));
-                along_y.push_back(view.to_svg(nodes[static_cast<std::size_t>(offset + line + n * j)]));
-            }
-            svg.polyline(along_x, net_stroke);
-            svg.polyline(along_y, net_stroke);
-        }
+    const DrawnGrid grid = drawn_grid(
+        *scene, [&nodes](int k) { return nodes[static_cast<std::size_t>(k)]; }, ball);
+    std::vector<std::vector<Point>> lines;
+    for (const auto& line : grid.lines) {
+        lines.emplace_back();
+        for (const int i : line) lines.back().push_back(view.to_svg(nodes[static_cast<std::size_t>(i)]));
     }
+    svg.lines(lines, {"#444444", 0.9, "", 0.9});
+    for (const int i : grid.dots) svg.circle(view.to_svg(nodes[static_cast<std::size_t>(i)]), 0.9, {}, {"#444444", 1});
 }
 
 // The ball as a circle while it is inside the framed region; outside it, an arrow on the
@@ -181,7 +180,7 @@ std::string scene_chart(const CaseData& c) {
             // Centre the picture in its panel.
             view.ox = x0 + (panel_w - span_u * view.scale) / 2;
             view.oy = y0 + title_h + 4;
-            draw_nets(svg, scene, *p.nodes, view);
+            draw_nets(svg, scene, *p.nodes, p.ball, view);
             if (has_ball) draw_ball(svg, p, radius, region, view, x0, panel_w);
         }
 

@@ -1,8 +1,9 @@
-// One case's section of report.html: what the case is, the ball height and the scene, every
+// One case's section of report.html: what the case is, the ball height, its replay and the scene, every
 // metric by engine, and the checks on them.
 #include "reports/charts.hpp"
 #include "reports/html_parts.hpp"
 #include "reports/number_format.hpp"
+#include "reports/replay.hpp"
 #include "reports/summary.hpp"
 #include "reports/svg.hpp"
 #include "tables/csv.hpp"
@@ -130,6 +131,7 @@ std::string figures(const RunData& data, const CaseData& c) {
             "(± error estimate, usually thinner than the bar). Grey from the predictable horizon on (truth.csv), where "
             "the converged "
             "path depends on a 1e-9 m change of the start: no metric there is judged.</figcaption>\n</figure>\n";
+    if (has_ball) s += replay_figure(c);
     if (c.spec || !c.runs.empty())
         s += "<figure>\n" + scene_chart(c) +
             "<figcaption>The nets and the ball at the snapshot moments (0, ¼, ½, ¾ and the end of the run), drawn to "

@@ -1,5 +1,6 @@
 // report.html: the page skeleton, its stylesheet, and the shared helpers of html_parts.hpp.
 #include "reports/html_parts.hpp"
+#include "reports/replay.hpp"
 #include "reports/report.hpp"
 #include "reports/svg.hpp"
 
@@ -34,7 +35,7 @@ std::string table(const std::vector<std::string>& header, const std::vector<std:
 
 namespace {
 
-// Print-friendly and readable without any external font or script.
+// Print-friendly and readable without any external font; the one script plays the replays.
 const char* const kStyle = R"(
 body { font-family: "DejaVu Sans", Verdana, sans-serif; margin: 0 auto; max-width: 1100px; padding: 16px 20px 40px;
        color: #222; background: #fff; line-height: 1.4; }
@@ -64,6 +65,9 @@ figure { margin: 10px 0 16px; }
 figcaption { font-size: 12px; color: #555; }
 svg { max-width: 100%; height: auto; display: block; }
 code { font-size: 12px; background: #f3f3f3; padding: 0 3px; }
+.replay-controls { display: flex; align-items: center; gap: 10px; margin: 4px 0; font-size: 13px; }
+.replay-controls input { flex: 1; }
+.replay-controls button { min-width: 64px; }
 )";
 
 }  // namespace
@@ -83,6 +87,8 @@ std::string render_html(const RunData& data) {
     page += html::detectability_section(data);
     for (std::size_t i = 0; i < data.cases.size(); ++i) page += html::case_section(data, i);
     page += html::studies_section(data);
+    // The one script, after the figures it plays, only on a page that has one.
+    if (page.find("<figure class=\"replay\">") != std::string::npos) page += kReplayScript;
     return page + "</body>\n</html>\n";
 }
 

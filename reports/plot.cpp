@@ -108,9 +108,8 @@ std::vector<Point> thin_points(const std::vector<Point>& points) {
             if (points[end].y < points[low].y) low = end;
             if (points[end].y > points[high].y) high = end;
         }
-        std::size_t picks[] = {i, std::min(low, high), std::max(low, high), end};
-        for (std::size_t k = 0; k < 4; ++k)
-            if (k == 0 || picks[k] != picks[k - 1]) kept.push_back(points[picks[k]]);
+        kept.push_back(points[std::min(low, high)]);
+        if (low != high) kept.push_back(points[std::max(low, high)]);
         i = end + 1;
     }
     return kept;

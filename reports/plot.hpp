@@ -64,9 +64,11 @@ namespace tramp::reports {
 // dash-dot-dot.
 const char* dash_pattern(int i);
 
-// Thins a long polyline for drawing: per pixel column it keeps the first, lowest, highest and
-// last point in their original order, so peaks (apexes) survive and the picture is unchanged
-// while ten thousand samples become a few hundred.
+// Thins a long polyline for drawing (docs/cli.md, "Drawing the nets and curves"): per pixel
+// column (points whose x has the same floor) it keeps at most two points, the lowest and the
+// highest, in their original order, so peaks (apexes) and troughs survive and the line still
+// spans every column's extent, while ten thousand samples become two per column. A non-finite
+// point is kept where it is: it breaks the line where the data does.
 std::vector<Point> thin_points(const std::vector<Point>& points);
 
 }  // namespace tramp::reports

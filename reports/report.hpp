@@ -1,6 +1,6 @@
 // `tramp report`: renders a run's output folder into OUT/report.html (one self-contained page:
-// inline CSS and SVG, no script, nothing fetched) and OUT/report.md (a summary for a CI job
-// summary or a pull request).
+// inline CSS and SVG, one small inline script that plays the replays, nothing fetched) and
+// OUT/report.md (a summary for a CI job summary or a pull request).
 #pragma once
 
 #include "core/input_error.hpp"

@@ -44,9 +44,11 @@ std::vector<EngineRun> load_engine_runs(const fs::path& out, const std::string& 
     });
     std::vector<EngineRun> runs;
     for (const auto& engine : engines) {
-        EngineRun run{engine, load_ball(output_path(out, {case_name, engine, "ball.csv"})), {}};
+        EngineRun run{engine, load_ball(output_path(out, {case_name, engine, "ball.csv"})), {}, {}};
         const fs::path snapshots = output_path(out, {case_name, engine, "snapshots.csv"});
         if (fs::exists(snapshots)) run.frames = load_snapshots(snapshots);
+        const fs::path replay = output_path(out, {case_name, engine, "replay.csv"});
+        if (fs::exists(replay)) run.replay = load_replay(replay);
         runs.push_back(std::move(run));
     }
     return runs;

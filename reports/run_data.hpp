@@ -41,10 +41,19 @@ struct SceneFrame {
     Vec3 ball = Vec3::Zero();
 };
 
+// One moment of OUT/<case>/<engine>/replay.csv: the drawn nodes (tables/drawn_nodes.hpp) and the ball.
+struct ReplayFrame {
+    double time = 0;  // s
+    std::vector<int> nodes;  // global indices, as the file lists them
+    std::vector<Vec3> positions;  // of `nodes` (m)
+    Vec3 ball = Vec3::Zero();  // m
+};
+
 struct EngineRun {
     std::string engine;
     BallSeries ball;
     std::vector<SceneFrame> frames;  // empty when snapshots.csv is absent (very large nets)
+    std::vector<ReplayFrame> replay;  // empty when replay.csv is absent (no ball)
 };
 
 struct CaseData {
@@ -88,5 +97,6 @@ RunData load_run(const std::filesystem::path& out);
 std::map<std::string, std::string> load_run_info(const std::filesystem::path& path);
 BallSeries load_ball(const std::filesystem::path& path);
 std::vector<SceneFrame> load_snapshots(const std::filesystem::path& path);
+std::vector<ReplayFrame> load_replay(const std::filesystem::path& path);
 
 }  // namespace tramp::reports

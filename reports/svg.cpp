@@ -44,6 +44,58 @@ std::string points_attribute(const std::vector<Point>& points) {
     return a;
 }
 
+// Tenths of a unit as path data writes them: "12.3", ".5", "-.5", "3".
+std::string tenths_text(long tenths) {
+    const long whole = std::labs(tenths) / 10, tenth = std::labs(tenths) % 10;
+    std::string s = tenths < 0 ? "-" : "";
+    if (whole != 0 || tenth == 0) s += std::to_string(whole);
+    if (tenth != 0) s += '.', s += static_cast<char>('0' + tenth);
+    return s;
+}
+
+// Appends a number of path data: a separator only where the number would otherwise run into
+// the one before (a sign starts a new number; so does a second point).
+void append_path_number(std::string& d, long tenths) {
+    const std::string text = tenths_text(tenths);
+    const std::size_t last = d.find_last_of(" MLml-");
+    const bool previous_has_point = d.find('.', last == std::string::npos ? 0 : last) != std::string::npos;
+    const char end = d.empty() ? 'M' : d.back();
+    const bool joins = text[0] == '-' || end == 'M' || end == 'l' || (text[0] == '.' && previous_has_point);
+    if (!joins) d += ' ';
+    d += text;
+}
+
+// One piece of path data: an absolute move to its first point, then relative lines. On the grid
+// of tenths, a point where the one before is adds nothing and a run of equal steps is one straight
+// step: both are written as the one step they draw.
+void append_piece(std::string& d, const std::vector<Point>& piece) {
+    long x = std::lround(piece[0].x * 10), y = std::lround(piece[0].y * 10);
+    d += 'M';
+    append_path_number(d, x);
+    append_path_number(d, y);
+    d += 'l';
+    long run_x = 0, run_y = 0, step_x = 0, step_y = 0;  // the pending straight run and its step
+    auto write_run = [&] {
+        if (run_x == 0 && run_y == 0) return;
+        append_path_number(d, run_x);
+        append_path_number(d, run_y);
+    };
+    for (std::size_t i = 1; i < piece.size(); ++i) {
+        const long nx = std::lround(piece[i].x * 10), ny = std::lround(piece[i].y * 10);
+        const long dx = nx - x, dy = ny - y;
+        x = nx, y = ny;
+        if (dx == 0 && dy == 0) continue;
+        if (dx == step_x && dy == step_y) {
+            run_x += dx, run_y += dy;
+            continue;
+        }
+        write_run();
+        run_x = step_x = dx, run_y = step_y = dy;
+    }
+    write_run();
+    if (d.back() == 'l') d += "0 0";  // every point on the first: a dot, as a polyline draws it
+}
+
 }  // namespace
 
 Svg::Svg(double width, double height, std::string_view title) : width_(width), height_(height) {
@@ -83,6 +135,26 @@ void Svg::polyline(const std::vector<Point>& points, const Stroke& stroke) {
             flush();
     }
     flush();
+}
+
+void Svg::lines(const std::vector<std::vector<Point>>& pieces, const Stroke& stroke) {
+    std::string d;
+    std::vector<Point> piece;
+    auto flush = [&] {
+        if (piece.size() >= 2) append_piece(d, piece);
+        piece.clear();
+    };
+    for (const auto& points : pieces) {
+        for (const Point& p : points) {
+            if (std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) < 1e12 && std::abs(p.y) < 1e12)
+                piece.push_back(p);
+            else
+                flush();
+        }
+        flush();
+    }
+    if (d.empty()) return;
+    element("<path d=\"" + d + "\" fill=\"none\"" + stroke_attributes(stroke) + " stroke-linejoin=\"round\"", {});
 }
 
 void Svg::polygon(const std::vector<Point>& points, const Stroke& stroke, const Fill& fill) {

@@ -52,6 +52,10 @@ public:
     void line(Point a, Point b, const Stroke& stroke, std::string_view tooltip = {});
     // Non-finite points break the line into separate pieces instead of corrupting the path.
     void polyline(const std::vector<Point>& points, const Stroke& stroke);
+    // Many lines of one stroke as one <path>, each point to a tenth of a unit, relative to the
+    // one before: the compact form of a long curve or of a net's grid lines (a tenth of a pixel
+    // is below what a screen shows). Non-finite points break a line, as in polyline.
+    void lines(const std::vector<std::vector<Point>>& pieces, const Stroke& stroke);
     void polygon(const std::vector<Point>& points, const Stroke& stroke, const Fill& fill);
     void rect(double x, double y, double w, double h, const Stroke& stroke, const Fill& fill,
               std::string_view tooltip = {});

@@ -10,6 +10,7 @@ add_library(tramp_runs
   static_problem.cpp
   loop_cost.cpp
   ball_csv.cpp
+  replay_frames.cpp
   output_budget.cpp
   vtk_frames.cpp
   parallel.cpp

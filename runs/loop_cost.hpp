@@ -1,8 +1,8 @@
 // What a dynamic run's loop costs, split by what the time went to (docs/metrics.md, cost): the
 // integration (every Engine::step(), substeps included: `cpu_seconds`), the observation (the
 // per-step observables and metric accumulators: `observe_seconds`) and the recording (ball.csv,
-// VTK frames, snapshots: counted in neither). `tramp run`, `validate` and `sweep` all measure
-// through this one class, so both figures mean the same thing everywhere.
+// VTK frames, snapshots, replay frames: counted in neither). `tramp run`, `validate` and `sweep`
+// all measure through this one class, so both figures mean the same thing everywhere.
 //
 // Why sampled: a step of the seed net takes about 0.3 µs, and reading the thread's CPU clock is a
 // system call that costs more than that (9 µs measured in this project's containers), so a clock

@@ -4,6 +4,7 @@
 #include "core/engine_names.hpp"
 #include "core/input_error.hpp"
 #include "runs/ball_csv.hpp"
+#include "runs/replay_frames.hpp"
 #include "tables/case_table.hpp"
 
 #include <cmath>
@@ -33,6 +34,7 @@ OutputBytes estimated_output_bytes(const std::vector<RunJob>& jobs, int frame_st
         const double nodes = c.scene.total_nodes();
         trajectory += (steps / static_cast<double>(ball_csv_stride(c.run.dt)) + 2) * kBallRowBytes;
         if (nodes <= kSnapshotNodeLimit) snapshots += 5 * (nodes + 1) * kSnapshotRowBytes;
+        if (c.scene.ball) snapshots += static_cast<double>(replay_row_budget(c.scene) * kSnapshotRowBytes);
         if (frame_stride > 0) frames += (steps / frame_stride + 1) * (nodes + 1) * kFrameNodeBytes;
     }
     return {saturated(trajectory), saturated(snapshots), saturated(frames)};
@@ -52,7 +54,7 @@ void require_room_for(const std::filesystem::path& out, const OutputBytes& bytes
         advice = "the snapshots (five per run) grow with the nodes: use a smaller n";
     throw InputError(out.string() + ": the runs would write about " + size(bytes.total()) + " (" +
                      std::to_string(jobs) + " runs: " + size(bytes.trajectory) + " of ball.csv at one row per ms of " +
-                     "simulated time, " + size(bytes.snapshots) + " of snapshots, " + size(bytes.frames) +
+                     "simulated time, " + size(bytes.snapshots) + " of snapshots and replays, " + size(bytes.frames) +
                      " of frames), more than the " + size(space.available) + " free there; " + advice);
 }
 

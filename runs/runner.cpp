@@ -10,6 +10,7 @@
 #include "runs/loop_cost.hpp"
 #include "runs/parallel.hpp"
 #include "runs/relaxation_ladder.hpp"
+#include "runs/replay_frames.hpp"
 #include "runs/static_problem.hpp"
 #include "runs/step_loop.hpp"
 #include "runs/vtk_frames.hpp"
@@ -199,12 +200,14 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     LoopCost cost;
     auto record_state = [&](long k) {
         const bool frame = frames && k % record.frame_stride == 0;
-        const bool snapshot = snapshots && (k == 0 || (k * 4) / steps != ((k - 1) * 4) / steps);
-        if (!frame && !snapshot) return;
+        const bool snapshot = snapshots && is_picture_moment(k, steps, 4);
+        const bool replay = !record.out.empty() && c.scene.ball && is_picture_moment(k, steps, kReplayFrames);
+        if (!frame && !snapshot && !replay) return;
         cost.pause();
         if (frame) frames->write(engine->state());
         if (snapshot)
             result.snapshots.push_back({engine->state().time, engine->state().position, engine->state().ball_position});
+        if (replay) append_replay_frame(c.scene, engine->state(), result.replay);
         cost.resume();
     };
     // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
@@ -271,7 +274,8 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
 EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
     const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
+    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator),
+                        {}};
     if (!result.unsupported.empty()) return result;
     const EngineTraits* traits = find_engine(engine);
     if (traits && !traits->dynamic) {
@@ -349,14 +353,10 @@ namespace {
 
 void write_snapshots(const std::filesystem::path& path, const std::vector<Snapshot>& snapshots) {
     if (snapshots.empty()) return;
-    std::vector<std::vector<std::string>> rows;
+    std::vector<ReplayRow> rows;
     for (const Snapshot& s : snapshots)
-        for (int i = 0; i < s.positions.size(); ++i)
-            rows.push_back({csv::format_number(s.time), std::to_string(i), csv::format_number(s.positions.x[i]),
-                            csv::format_number(s.positions.y[i]), csv::format_number(s.positions.z[i]),
-                            csv::format_number(s.ball_position.x()), csv::format_number(s.ball_position.y()),
-                            csv::format_number(s.ball_position.z())});
-    csv::write_file_atomic(path, {"t", "node", "x", "y", "z", "ball_x", "ball_y", "ball_z"}, rows);
+        for (int i = 0; i < s.positions.size(); ++i) rows.push_back({s.time, i, s.positions.at(i), s.ball_position});
+    write_replay(path, rows);
 }
 
 }  // namespace
@@ -366,13 +366,19 @@ void write_trajectories(const std::filesystem::path& out, const std::vector<Engi
         if (r.samples == 0) {
             // A job that failed before its run leaves no trajectory: an older run's must not stand in.
             if (!r.failures.empty())
-                for (const char* name : {"ball.csv", "snapshots.csv"})
+                for (const char* name : {"ball.csv", "snapshots.csv", "replay.csv"})
                     std::filesystem::remove(output_path(out, {r.case_name, r.engine, name}));
             continue;
         }
         // ball.csv was written during the run (runs/ball_csv.hpp).
         std::filesystem::create_directories(output_path(out, {r.case_name, r.engine}));
         write_snapshots(output_path(out, {r.case_name, r.engine, "snapshots.csv"}), r.snapshots);
+        // A run without a ball has no replay; an older run's must not stand in for it.
+        const auto replay = output_path(out, {r.case_name, r.engine, "replay.csv"});
+        if (r.replay.empty())
+            std::filesystem::remove(replay);
+        else
+            write_replay(replay, r.replay);
     }
 }
 

@@ -13,6 +13,7 @@
 #include "tables/case_table.hpp"
 #include "tables/failure_table.hpp"
 #include "tables/metric_table.hpp"
+#include "tables/replay_table.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -55,6 +56,8 @@ struct EngineResult {
     // Why the engine cannot represent the case at all (engine_refusal: MuJoCo's size limits),
     // decided before anything runs. Not a failure of what is judged: its checks are SKIPPED.
     std::string unsupported;
+    // replay.csv's rows, for a dynamic run with a ball (runs/replay_frames.hpp).
+    std::vector<ReplayRow> replay;
 };
 
 // Which stages a job runs (validate runs only what its checks need).
@@ -115,7 +118,7 @@ void prepare_output_folder(const std::filesystem::path& out);
 // Every metric of every result, in the results' order, as OUT/metrics.csv holds them.
 std::vector<MetricRow> metric_rows(const std::vector<EngineResult>& results);
 
-// OUT/<case>/<engine>/snapshots.csv (ball.csv is written by the run itself), each written
+// OUT/<case>/<engine>/snapshots.csv and replay.csv (ball.csv is written by the run itself), each written
 // atomically; a job that failed before its run removes an older run's files.
 void write_trajectories(const std::filesystem::path& out, const std::vector<EngineResult>& results);
 

@@ -24,5 +24,7 @@ add_library(tramp_tables
   coverage_table.cpp
   physical_parameters.cpp
   diagnosis_table.cpp
+  drawn_nodes.cpp
+  replay_table.cpp
 )
 target_link_libraries(tramp_tables PUBLIC tramp_core tramp_options)

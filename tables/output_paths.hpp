@@ -6,7 +6,7 @@
 //       bench.csv, bench_compare.csv, bench_history.csv, stability_map.csv, coverage.csv, junit.xml,
 //       report.html, report.md, diagnosis.csv, detectability.csv
 //   OUT/cases/{scenes,cases,checks,baseline}.csv        copy of the case tables used
-//   OUT/<case>/<engine>/ball.csv, snapshots.csv, frames/ trajectories and VTK frames
+//   OUT/<case>/<engine>/ball.csv, snapshots.csv, replay.csv, frames/ trajectories, pictures and VTK frames
 //   OUT/converged/<case>/<engine>.csv, <engine>_z.csv   tramp sweep's cache of Bullet's own reference
 //   OUT/converged/truth-<hash>.csv, _metrics.csv, _z.csv the converged truth's cache (truth/truth.hpp)
 #pragma once

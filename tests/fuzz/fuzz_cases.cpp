@@ -76,6 +76,7 @@ void check_output_paths(const tramp::CaseSpec& c, const std::string& engine) {
     const fs::path out = folder() / "out";  // never created: the paths are only looked at
     const std::vector<std::vector<std::string>> written = {{c.name, engine, "ball.csv"},
                                                            {c.name, engine, "snapshots.csv"},
+                                                           {c.name, engine, "replay.csv"},
                                                            {c.name, engine, "frames", "nets_000000.vtk"},
                                                            {c.name, engine, "frames", "ball.vtk.series"},
                                                            {"converged", c.name, engine + ".csv"},

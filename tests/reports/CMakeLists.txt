@@ -9,6 +9,7 @@ tramp_add_test(reports_unit_tests LABEL unit
           bench_history_report_test.cpp
           coverage_report_test.cpp
           what_broke_test.cpp
+          decimation_test.cpp
   LIBS tramp_reports)
 
 tramp_add_test(reports_cli_tests LABEL unit SOURCES report_cli_test.cpp LIBS tramp_reports)

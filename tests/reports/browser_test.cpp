@@ -22,15 +22,20 @@ bool installed(const std::string& program, const fs::path& scratch) {
     return run_command("command -v " + program, scratch).status == 0;
 }
 
-// Headless Chromium with a fresh profile and nothing that reaches the network.
-::testing::AssertionResult screenshot(const fs::path& html, const fs::path& png, const fs::path& scratch) {
-    const fs::path profile = scratch / ("profile-" + png.stem().string());
-    const Outcome o = run_command(
-        "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-background-networking "
-        "--no-first-run --disable-component-update --disable-sync --user-data-dir='" +
-            profile.string() + "' --screenshot='" + png.string() + "' --window-size=1200,2000 'file://" +
-            html.string() + "'",
+// Headless Chromium with a fresh profile (named `profile`, under scratch) and nothing that
+// reaches the network, opening `html` with `what` to do (a screenshot, a DOM dump).
+Outcome chromium(const fs::path& html, const std::string& what, const std::string& profile, const fs::path& scratch) {
+    return run_command(
+        "timeout 120 chromium --headless --no-sandbox --disable-gpu --disable-quic "
+        "--disable-background-networking --no-first-run --disable-component-update --disable-sync "
+        "--user-data-dir='" +
+            (scratch / ("profile-" + profile)).string() + "' " + what + " 'file://" + html.string() + "'",
         scratch);
+}
+
+::testing::AssertionResult screenshot(const fs::path& html, const fs::path& png, const fs::path& scratch) {
+    const Outcome o =
+        chromium(html, "--screenshot='" + png.string() + "' --window-size=1200,2000", png.stem().string(), scratch);
     if (o.status != 0 || !fs::exists(png))
         return ::testing::AssertionFailure() << "chromium exit " << o.status << ", no " << png << ": " << o.err;
     return ::testing::AssertionSuccess();
@@ -121,6 +126,54 @@ TEST(Browser, ReportRendersToAPictureWithContentAndColouredCharts) {
     EXPECT_GT(page.deviation, 0.05) << "the report renders (nearly) blank";
     EXPECT_GT(drawn.deviation, 0.03) << "the charts render (nearly) blank";
     EXPECT_GT(drawn.coloured, 0.002) << "the charts show no coloured marks";
+}
+
+// What a reader of the page does: wait, press play, wait. The probe notes the drawn frame (the
+// first replay's net dots and ball centre, its frame number) at each step into the body's
+// data-probe attribute, which the DOM dump then shows.
+const char* const kReplayProbe = R"(<script>//<![CDATA[
+(function () {
+  var figure = document.querySelector("figure.replay"), notes = [];
+  function drawn() {
+    return figure.querySelector("path.replay-net").getAttribute("d") + "|" +
+      figure.querySelector("circle.replay-ball").getAttribute("cy");
+  }
+  var still = drawn();
+  setTimeout(function () {
+    notes.push(drawn() === still ? "unplayed-same" : "unplayed-changed");
+    figure.querySelector("button.replay-play").click();
+    setTimeout(function () {
+      notes.push(drawn() === still ? "played-same" : "played-changed");
+      notes.push("frame-" + figure.getAttribute("data-frame"));
+      document.body.setAttribute("data-probe", notes.join(" "));
+    }, 1500);
+  }, 500);
+})();
+//]]></script>
+)";
+
+TEST(Browser, AReplayPlaysAndItsDrawnFrameChanges) {
+    TempFolder dir;
+    ASSERT_TRUE(installed("chromium", dir.path()))
+        << "chromium is not installed (apt-get install chromium; see .ci/packages.txt)";
+    Outcome r;
+    ASSERT_NO_FATAL_FAILURE(validate_and_report_small_cases(dir.path(), r));
+    std::string page = read_text(dir.path() / "out" / "report.html");
+    ASSERT_NE(page.find("<figure class=\"replay\">"), std::string::npos) << "bounce has a ball: a replay expected";
+    page.insert(page.rfind("</body>"), kReplayProbe);
+    write_text(dir.path() / "probe.html", page);
+    // Virtual time runs the page's timers (2 s of them) without waiting for them in real time.
+    const Outcome o =
+        chromium(dir.path() / "probe.html", "--virtual-time-budget=10000 --dump-dom", "replay", dir.path());
+    ASSERT_EQ(o.status, 0) << o.err;
+    const auto at = o.out.find("data-probe=\"");
+    ASSERT_NE(at, std::string::npos) << "the probe did not finish: " << o.err;
+    const std::string notes = o.out.substr(at + 12, o.out.find('"', at + 12) - at - 12);
+    std::cout << "probe: " << notes << "\n";
+    EXPECT_NE(notes.find("unplayed-same"), std::string::npos) << "the frame moved before play: " << notes;
+    EXPECT_NE(notes.find("played-changed"), std::string::npos) << "play did not change the drawn frame: " << notes;
+    EXPECT_EQ(notes.find("frame-0"), std::string::npos) << notes;
+    EXPECT_EQ(notes.find("frame-null"), std::string::npos) << notes;
 }
 
 }  // namespace

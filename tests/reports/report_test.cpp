@@ -89,16 +89,52 @@ TEST(Report, PageAndEveryChartAreWellFormedXml) {
     }
 }
 
-TEST(Report, SelfContainedWithoutScriptOrNetwork) {
+// The one script is inline, after the last replay; the replays' frames are inline data.
+TEST(Report, SelfContainedWithOneInlineScriptAndNoNetwork) {
     TempFolder dir;
     test::write_sample_out(dir.path());
     const Rendered r = render(dir.path());
-    EXPECT_EQ(r.html.find("<script"), std::string::npos);
+    std::size_t scripts = 0, data = 0;
+    for (auto at = r.html.find("<script"); at != std::string::npos; at = r.html.find("<script", at + 1)) {
+        const std::string data_tag = "<script type=\"application/json\" class=\"replay-data\">";
+        const bool is_data = r.html.compare(at, data_tag.size(), data_tag) == 0;
+        (is_data ? data : scripts) += 1;
+    }
+    EXPECT_EQ(scripts, 1u);
+    EXPECT_EQ(data, 1u) << "one replay: drop's";
+    EXPECT_GT(r.html.find("<script>"), r.html.rfind("<figure class=\"replay\">"));
+    for (const char* reach : {"fetch(", "XMLHttpRequest", "import(", "http:", "https:"}) {
+        // The SVG namespace names a URL without fetching it.
+        std::string page = r.html;
+        for (auto at = page.find("http://www.w3.org/2000/svg"); at != std::string::npos;
+             at = page.find("http://www.w3.org/2000/svg"))
+            page.erase(at, 26);
+        EXPECT_EQ(page.find(reach), std::string::npos) << reach;
+    }
     EXPECT_EQ(r.html.find("<link"), std::string::npos);
     EXPECT_EQ(r.html.find("<img"), std::string::npos);
     EXPECT_EQ(r.html.find("src="), std::string::npos);
     EXPECT_EQ(r.html.find("url("), std::string::npos);
     EXPECT_NE(r.html.find("<style>"), std::string::npos);
+}
+
+// A replay for the case with a ball and a replay.csv, none for the net alone.
+TEST(Report, ReplaysTheCaseWithABallAndNotTheNetAlone) {
+    TempFolder dir;
+    test::write_sample_out(dir.path());
+    // The net alone with a replay.csv: a case without a ball still gets no replay.
+    write_text(dir.path() / "still" / "model" / "ball.csv", test::bounce_csv(0.8));
+    write_text(dir.path() / "still" / "model" / "replay.csv", test::replay_csv());
+    const Rendered r = render(dir.path());
+    const auto drop = r.html.find("<h2>Case drop</h2>"), still = r.html.find("<h2>Case still</h2>");
+    ASSERT_NE(drop, std::string::npos);
+    ASSERT_NE(still, std::string::npos);
+    const auto replay = r.html.find("<figure class=\"replay\">", drop);
+    EXPECT_LT(replay, r.html.find("</section>", drop));
+    EXPECT_EQ(r.html.find("<figure class=\"replay\">", still), std::string::npos);
+    // Three frames, the slider over them, the data's times those of replay.csv.
+    EXPECT_NE(r.html.find("max=\"2\"", replay), std::string::npos);
+    EXPECT_NE(r.html.find("\"t\":[0,0.5,1]", replay), std::string::npos);
 }
 
 TEST(Report, SummaryLeadsWithTotalsWorstDiscrepancyAndProvenance) {

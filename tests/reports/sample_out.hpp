@@ -1,6 +1,6 @@
 // A small output folder written by hand, shaped like what `tramp validate` leaves: two cases with
 // a scene table (one with a description full of markup characters), one case the tables do not
-// know, a PASS, a FAIL and a MISSING check, trajectories with bounces and snapshots.
+// know, a PASS, a FAIL and a MISSING check, trajectories with bounces, snapshots and a replay.
 #pragma once
 
 #include "tests/support/test_folder.hpp"
@@ -46,6 +46,19 @@ inline std::string snapshots_csv() {
     return csv;
 }
 
+// The same net in replay.csv: three moments of the ball falling onto it, the centre node (12)
+// pushed down at the last.
+inline std::string replay_csv() {
+    std::string csv = "t,node,x,y,z,ball_x,ball_y,ball_z\n";
+    for (const double t : {0.0, 0.5, 1.0})
+        for (int id = 0; id < 25; ++id) {
+            const double u = (id % 5) * 0.5 - 1, v = (id / 5) * 0.5 - 1;
+            csv += std::to_string(t) + "," + std::to_string(id) + "," + std::to_string(u) + "," + std::to_string(v) +
+                "," + (t == 1.0 && id == 12 ? "-0.1" : "0") + ",0,0," + std::to_string(2 - 1.4 * t) + "\n";
+        }
+    return csv;
+}
+
 inline void write_sample_out(const fs::path& out) {
     write_text(out / "run_info.csv",
                "key,value\ncommand,tramp validate --out x\ndate_utc,2030-01-02T03:04:05Z\ngit_commit,abc123def456\n"
@@ -72,6 +85,7 @@ inline void write_sample_out(const fs::path& out) {
     write_text(out / "drop" / "model" / "ball.csv", bounce_csv(0.8));
     write_text(out / "drop" / "bullet" / "ball.csv", bounce_csv(0.75));
     write_text(out / "drop" / "model" / "snapshots.csv", snapshots_csv());
+    write_text(out / "drop" / "model" / "replay.csv", replay_csv());
 }
 
 }  // namespace tramp::test

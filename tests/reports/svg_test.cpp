@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -77,6 +78,29 @@ TEST(Svg, NonFinitePointsSplitAPolylineInsteadOfCorruptingIt) {
     EXPECT_EQ(doc.find("nan"), std::string::npos);
 }
 
+// Path data of Svg::lines: tenths, relative steps, separators only where numbers would run
+// together, a repeated point dropped and a run of equal steps written as one.
+std::string path_data(const std::vector<std::vector<Point>>& pieces) {
+    Svg svg(100, 100, "t");
+    svg.lines(pieces, {"#000", 1, "", 1});
+    const std::string doc = svg.str();
+    EXPECT_TRUE(well_formed(doc));
+    const auto at = doc.find("<path d=\"");
+    return at == std::string::npos ? "" : doc.substr(at + 9, doc.find('"', at + 9) - at - 9);
+}
+
+TEST(Svg, LinesAreCompactRelativePathsToATenth) {
+    EXPECT_EQ(path_data({{{0, 0}, {1.04, 2}, {1.04, 2}, {2.08, 4}, {5, -3.33}}}), "M0 0l1 2 1.1 2 2.9-7.3");
+    EXPECT_EQ(path_data({{{0, 0}, {1, 1}, {2, 2}, {3, 3}}}), "M0 0l3 3") << "equal steps are one straight step";
+    EXPECT_EQ(path_data({{{10, 20}, {10.5, 20.5}, {10.3, 19.8}}}), "M10 20l.5.5-.2-.7");
+    EXPECT_EQ(path_data({{{0.25, 1}, {2, 1}}}), "M.3 1l1.7 0")
+        << "1.75 rounds to 1.8 minus .3: the step of the rounded points";
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_EQ(path_data({{{0, 0}, {1, 0}, {nan, 0}, {3, 3}, {4, 4}}, {{7, 7}, {8, 9}}}), "M0 0l1 0M3 3l1 1M7 7l1 2")
+        << "a non-finite point and each piece start a new line";
+    EXPECT_EQ(path_data({{{0, 0}}, {{nan, nan}}}), "") << "nothing drawable, no element";
+}
+
 BallSeries bounce() {
     BallSeries b;
     for (int i = 0; i <= 2000; ++i) {
@@ -139,9 +163,14 @@ TEST(Charts, SceneChartDrawsEveryNetAndTheBall) {
     const CaseData c = sample_case();
     const std::string doc = scene_chart(c);
     EXPECT_TRUE(well_formed(doc));
-    // Two nets × 7 lines × 2 directions per panel, three panels.
-    std::size_t lines = 0;
-    for (auto at = doc.find("<polyline"); at != std::string::npos; at = doc.find("<polyline", at + 1)) ++lines;
+    // One path per panel for both nets, each net 7 lines × 2 directions (a move each), three panels.
+    std::size_t paths = 0, lines = 0;
+    for (auto at = doc.find("<path d=\""); at != std::string::npos; at = doc.find("<path d=\"", at + 1)) {
+        ++paths;
+        const std::string d = doc.substr(at, doc.find('"', at + 9) - at);
+        lines += static_cast<std::size_t>(std::count(d.begin(), d.end(), 'M'));
+    }
+    EXPECT_EQ(paths, 3u);
     EXPECT_EQ(lines, 3u * 2 * 7 * 2);
     EXPECT_NE(doc.find("<circle"), std::string::npos);
     EXPECT_NE(doc.find("ball at z = -80 m"), std::string::npos);

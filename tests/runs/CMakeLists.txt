@@ -1,5 +1,5 @@
 # runs/: the metrics (batch and streaming), the loop cost, the thread pool, relaxation, run info, the
-# model's code paths.
+# model's code paths, the replay's frames.
 tramp_add_test(runs_unit_tests LABEL unit
   SOURCES metrics_test.cpp
           streaming_metrics_test.cpp
@@ -8,4 +8,5 @@ tramp_add_test(runs_unit_tests LABEL unit
           relaxation_test.cpp
           run_info_test.cpp
           model_paths_test.cpp
+          replay_frames_test.cpp
   LIBS tramp_runs)

@@ -18,4 +18,6 @@ tramp_add_test(tables_unit_tests LABEL unit
           work_precision_table_test.cpp
           bench_speed_table_test.cpp
           stability_map_table_test.cpp
+          replay_table_test.cpp
+          drawn_nodes_test.cpp
   LIBS tramp_tables)
