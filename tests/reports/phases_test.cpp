@@ -74,11 +74,12 @@ TEST(ThinPoints, KeepsExtremesOfEveryPixelColumnInOrder) {
     std::vector<Point> points;
     for (int i = 0; i < 10000; ++i) points.push_back({i * 0.01, std::sin(i * 0.37) + (i == 5003 ? 10 : 0)});
     const auto kept = thin_points(points);
-    EXPECT_LE(kept.size(), 4u * 100);
+    EXPECT_LE(kept.size(), 2u * 100);
     EXPECT_TRUE(std::is_sorted(kept.begin(), kept.end(), [](const Point& a, const Point& b) { return a.x < b.x; }));
     EXPECT_TRUE(std::any_of(kept.begin(), kept.end(), [](const Point& p) { return p.y > 9; })) << "the spike was lost";
-    EXPECT_EQ(kept.front().x, points.front().x);
-    EXPECT_EQ(kept.back().x, points.back().x);
+    // The line still spans the first and the last pixel column (its ends move less than a pixel).
+    EXPECT_EQ(std::floor(kept.front().x), std::floor(points.front().x));
+    EXPECT_EQ(std::floor(kept.back().x), std::floor(points.back().x));
 }
 
 RunData sample_data() {
