@@ -17,7 +17,7 @@ namespace tramp::reports {
 
 namespace {
 
-constexpr double kWidth = 1000, kMaxPlotHeight = 300, kMargin = 12;  // px
+constexpr double kWidth = 1000, kMaxPlotHeight = 360, kMargin = 12;  // px
 // Two characters of 64 per coordinate: 0 … 4095 px, past any replay's size.
 constexpr const char* kDigits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
@@ -35,13 +35,13 @@ std::string encoded(const std::vector<int>& pixels) {
 // World (y, z) → page pixels, y to the right and z up, one scale for every frame.
 struct YzView {
     double y_lo = std::numeric_limits<double>::infinity(), y_hi = -y_lo, z_lo = y_lo, z_hi = -y_lo;
-    double scale = 1, height = 0;  // px per m, px
+    double scale = 1, height = 0, left = kMargin;  // px per m, px, px of y_lo (the picture centred)
     void add(double y, double z, double r = 0) {
         if (!std::isfinite(y) || !std::isfinite(z)) return;
         y_lo = std::min(y_lo, y - r), y_hi = std::max(y_hi, y + r), z_lo = std::min(z_lo, z - r),
         z_hi = std::max(z_hi, z + r);
     }
-    double px(double y) const { return kMargin + (y - y_lo) * scale; }
+    double px(double y) const { return left + (y - y_lo) * scale; }
     double py(double z) const { return kMargin + (z_hi - z) * scale; }
 };
 
@@ -57,6 +57,7 @@ YzView fit_view(const std::vector<ReplayFrame>& frames, double radius) {
     v.y_lo -= pad, v.y_hi += pad, v.z_lo -= pad, v.z_hi += pad;
     v.scale = std::min((kWidth - 2 * kMargin) / (v.y_hi - v.y_lo), kMaxPlotHeight / (v.z_hi - v.z_lo));
     v.height = (v.z_hi - v.z_lo) * v.scale + 2 * kMargin;
+    v.left = (kWidth - (v.y_hi - v.y_lo) * v.scale) / 2;
     return v;
 }
 
