@@ -3,6 +3,7 @@
 // budget; a run without a ball, or one that writes nothing, records none.
 #include "runs/replay_frames.hpp"
 
+#include "runs/output_budget.hpp"
 #include "runs/runner.hpp"
 #include "tables/drawn_nodes.hpp"
 #include "tests/support/test_folder.hpp"
@@ -67,6 +68,17 @@ TEST(ReplayFrames, ARunWithABallRecordsItsDrawnNodesAtEachMomentWithinTheBudget)
     EXPECT_EQ(first, expected);
     EXPECT_GT(expected.size(), static_cast<std::size_t>(kDrawnLinesPerAxis * kDrawnLinesPerAxis))
         << "nodes near the ball beside the lattice";
+}
+
+TEST(ReplayFrames, TheOutputBudgetCountsTheReplayOfARunWithABall) {
+    CaseSpec c = drop_on(201, 0.03, 0.2);
+    const std::uintmax_t with_ball = estimated_output_bytes({{&c, "model"}}, 0).snapshots;
+    // 40 401 nodes: no snapshots, so the part is the replay's budget alone: 51 × (21² + 256) rows.
+    EXPECT_EQ(with_ball, static_cast<std::uintmax_t>(replay_row_budget(c.scene)) * kSnapshotRowBytes);
+    EXPECT_EQ(replay_row_budget(c.scene),
+              (kReplayFrames + 1) * (kDrawnLinesPerAxis * kDrawnLinesPerAxis + kNearBallNodeLimit));
+    c.scene.ball.reset();
+    EXPECT_EQ(estimated_output_bytes({{&c, "model"}}, 0).snapshots, 0u);
 }
 
 TEST(ReplayFrames, NoBallOrNoOutputFolderRecordsNone) {
