@@ -129,6 +129,16 @@ void draw_ball(Svg& svg, const Panel& p, double radius, const Box& region, const
     svg.text({lx, tip.y - 18 * uy + 4}, label, {10, right_half ? Anchor::end : Anchor::start, false, colour, 0});
 }
 
+// A scale bar of a round length, and how the picture was taken.
+void draw_scale_bar(Svg& svg, double span_u, double scale, double width, double height, double gap) {
+    const double bar = nice_step(span_u, 4);
+    const double by = height - 12;
+    svg.line({gap, by}, {gap + bar * scale, by}, {"#222222", 2, "", 1});
+    svg.text({gap + bar * scale + 6, by + 4}, display_number(bar) + " m", {11, Anchor::start, false, "#222", 0});
+    svg.text({width - gap, by + 4}, "seen from +x, 20° above the horizon: y to the right, z up",
+             {11, Anchor::end, false, "#555", 0});
+}
+
 }  // namespace
 
 std::string scene_chart(const CaseData& c) {
@@ -184,13 +194,7 @@ std::string scene_chart(const CaseData& c) {
             if (has_ball) draw_ball(svg, p, radius, region, view, x0, panel_w);
         }
 
-    // A scale bar of a round length, and how the picture was taken.
-    const double bar = nice_step(span_u, 4);
-    const double by = height - 12;
-    svg.line({gap, by}, {gap + bar * view.scale, by}, {"#222222", 2, "", 1});
-    svg.text({gap + bar * view.scale + 6, by + 4}, display_number(bar) + " m", {11, Anchor::start, false, "#222", 0});
-    svg.text({width - gap, by + 4}, "seen from +x, 20° above the horizon: y to the right, z up",
-             {11, Anchor::end, false, "#555", 0});
+    draw_scale_bar(svg, span_u, view.scale, width, height, gap);
     return svg.str();
 }
 

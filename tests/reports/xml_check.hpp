@@ -45,6 +45,53 @@ inline std::string where(std::string_view text, std::size_t i) {
     return "line " + std::to_string(line) + ": ";
 }
 
+// The attributes of the start tag <name> that begins at i, read from k (just past its name):
+// name="value" pairs up to its '>' or '/>', on which k ends. What is wrong and where, or nothing.
+inline std::optional<std::string> read_attributes(std::string_view text, std::size_t i, std::size_t& k,
+                                                  const std::string& name) {
+    std::set<std::string> attributes;
+    for (;;) {
+        const std::size_t before = k;
+        while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+        if (k >= text.size()) return where(text, i) + "unclosed tag <" + name;
+        if (text[k] == '>' || text.substr(k, 2) == "/>") return std::nullopt;
+        if (k == before) return where(text, k) + "attributes of <" + name + "> not separated by space";
+        const std::size_t a = k;
+        if (!name_start(text[k])) return where(text, k) + "bad attribute name in <" + name + ">";
+        while (k < text.size() && name_char(text[k])) ++k;
+        const std::string attribute(text.substr(a, k - a));
+        if (!attributes.insert(attribute).second) return where(text, k) + "duplicate attribute " + attribute;
+        if (k >= text.size() || text[k] != '=') return where(text, k) + "attribute " + attribute + " without a value";
+        ++k;
+        if (k >= text.size() || (text[k] != '"' && text[k] != '\''))
+            return where(text, k) + "unquoted attribute " + attribute;
+        const char quote = text[k++];
+        const auto end = text.find(quote, k);
+        if (end == std::string_view::npos) return where(text, k) + "unterminated attribute " + attribute;
+        for (std::size_t v = k; v < end; ++v) {
+            if (text[v] == '<') return where(text, v) + "'<' in attribute " + attribute;
+            if (text[v] == '&' && entity_length(text, v) == 0)
+                return where(text, v) + "bare '&' in attribute " + attribute;
+        }
+        k = end + 1;
+    }
+}
+
+// The end tag at i, which must close the innermost open element; i ends past its '>'. What is
+// wrong and where, or nothing.
+inline std::optional<std::string> read_end_tag(std::string_view text, std::size_t& i, std::vector<std::string>& open) {
+    std::size_t k = i + 2;
+    while (k < text.size() && name_char(text[k])) ++k;
+    const std::string name(text.substr(i + 2, k - i - 2));
+    while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
+    if (k >= text.size() || text[k] != '>') return where(text, i) + "malformed end tag </" + name;
+    if (open.empty() || open.back() != name)
+        return where(text, i) + "end tag </" + name + "> does not match <" + (open.empty() ? "" : open.back()) + ">";
+    open.pop_back();
+    i = k + 1;
+    return std::nullopt;
+}
+
 }  // namespace detail
 
 // nullopt when `text` is well-formed, else what is wrong and where. A leading <?xml ...?>, a
@@ -82,16 +129,7 @@ inline std::optional<std::string> xml_error(std::string_view text) {
             continue;
         }
         if (text.substr(i, 2) == "</") {
-            std::size_t k = i + 2;
-            while (k < text.size() && name_char(text[k])) ++k;
-            const std::string name(text.substr(i + 2, k - i - 2));
-            while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
-            if (k >= text.size() || text[k] != '>') return where(text, i) + "malformed end tag </" + name;
-            if (open.empty() || open.back() != name)
-                return where(text, i) + "end tag </" + name + "> does not match <" + (open.empty() ? "" : open.back()) +
-                    ">";
-            open.pop_back();
-            i = k + 1;
+            if (auto error = read_end_tag(text, i, open)) return error;
             continue;
         }
         // A start tag: name, attributes name="value", then '>' or '/>'.
@@ -100,33 +138,7 @@ inline std::optional<std::string> xml_error(std::string_view text) {
         while (k < text.size() && name_char(text[k])) ++k;
         const std::string name(text.substr(i + 1, k - i - 1));
         if (open.empty() && root_seen) return where(text, i) + "second root element <" + name + ">";
-        std::set<std::string> attributes;
-        for (;;) {
-            const std::size_t before = k;
-            while (k < text.size() && std::isspace(static_cast<unsigned char>(text[k]))) ++k;
-            if (k >= text.size()) return where(text, i) + "unclosed tag <" + name;
-            if (text[k] == '>' || text.substr(k, 2) == "/>") break;
-            if (k == before) return where(text, k) + "attributes of <" + name + "> not separated by space";
-            const std::size_t a = k;
-            if (!name_start(text[k])) return where(text, k) + "bad attribute name in <" + name + ">";
-            while (k < text.size() && name_char(text[k])) ++k;
-            const std::string attribute(text.substr(a, k - a));
-            if (!attributes.insert(attribute).second) return where(text, k) + "duplicate attribute " + attribute;
-            if (k >= text.size() || text[k] != '=')
-                return where(text, k) + "attribute " + attribute + " without a value";
-            ++k;
-            if (k >= text.size() || (text[k] != '"' && text[k] != '\''))
-                return where(text, k) + "unquoted attribute " + attribute;
-            const char quote = text[k++];
-            const auto end = text.find(quote, k);
-            if (end == std::string_view::npos) return where(text, k) + "unterminated attribute " + attribute;
-            for (std::size_t v = k; v < end; ++v) {
-                if (text[v] == '<') return where(text, v) + "'<' in attribute " + attribute;
-                if (text[v] == '&' && entity_length(text, v) == 0)
-                    return where(text, v) + "bare '&' in attribute " + attribute;
-            }
-            k = end + 1;
-        }
+        if (auto error = read_attributes(text, i, k, name)) return error;
         root_seen = true;
         if (text[k] == '/') {
             i = k + 2;

@@ -37,6 +37,30 @@ std::string text(double v) {
     return buffer;
 }
 
+// One job's derived tolerances: as rows of checks.csv (--csv) or as the figures behind each.
+void print_tolerances(const std::string& c, const std::string& engine, const EngineTolerances& result, bool as_csv) {
+    if (!result.refused.empty()) {
+        std::printf("# %s %s: omitted: %s\n", c.c_str(), engine.c_str(), result.refused.c_str());
+        return;
+    }
+    for (const DerivedTolerance& d : result.rows) {
+        if (!d.tolerance) {
+            std::printf("# %s %s %s: omitted, %s\n", c.c_str(), engine.c_str(), d.metric.c_str(), d.why.c_str());
+            continue;
+        }
+        const bool holds = d.distance && *d.distance <= *d.tolerance;
+        if (as_csv)
+            std::printf("%s%s,%s,converged,%s,%s,%s\n", holds ? "" : "# fails: ", c.c_str(), d.metric.c_str(),
+                        engine.c_str(), text(*d.tolerance).c_str(), kind_name(d.kind).data());
+        else
+            std::printf("%s %s %s: truth %.9g ± %.2g, dt %.9g, %s, tolerance %s %s, distance %.2g (%.2f of it)\n",
+                        c.c_str(), engine.c_str(), d.metric.c_str(), d.truth, d.truth_error, *d.value,
+                        d.figures.empty() ? "integer" : d.figures.c_str(), text(*d.tolerance).c_str(),
+                        kind_name(d.kind).data(), *d.distance,
+                        *d.tolerance > 0 ? *d.distance / *d.tolerance : (*d.distance == 0 ? 0.0 : 1e300));
+    }
+}
+
 int main_(int argc, char** argv) {
     bool as_csv = false;
     std::vector<std::string> engines, names;
@@ -73,30 +97,7 @@ int main_(int argc, char** argv) {
         Job& job = jobs[static_cast<std::size_t>(j)];
         job.result = derive_tolerances(*job.spec, job.engine, *job.truth);
     });
-    for (const auto& job : jobs) {
-        const std::string& c = job.spec->name;
-        if (!job.result.refused.empty()) {
-            std::printf("# %s %s: omitted: %s\n", c.c_str(), job.engine.c_str(), job.result.refused.c_str());
-            continue;
-        }
-        for (const DerivedTolerance& d : job.result.rows) {
-            if (!d.tolerance) {
-                std::printf("# %s %s %s: omitted, %s\n", c.c_str(), job.engine.c_str(), d.metric.c_str(),
-                            d.why.c_str());
-                continue;
-            }
-            const bool holds = d.distance && *d.distance <= *d.tolerance;
-            if (as_csv)
-                std::printf("%s%s,%s,converged,%s,%s,%s\n", holds ? "" : "# fails: ", c.c_str(), d.metric.c_str(),
-                            job.engine.c_str(), text(*d.tolerance).c_str(), kind_name(d.kind).data());
-            else
-                std::printf("%s %s %s: truth %.9g ± %.2g, dt %.9g, %s, tolerance %s %s, distance %.2g (%.2f of it)\n",
-                            c.c_str(), job.engine.c_str(), d.metric.c_str(), d.truth, d.truth_error, *d.value,
-                            d.figures.empty() ? "integer" : d.figures.c_str(), text(*d.tolerance).c_str(),
-                            kind_name(d.kind).data(), *d.distance,
-                            *d.tolerance > 0 ? *d.distance / *d.tolerance : (*d.distance == 0 ? 0.0 : 1e300));
-        }
-    }
+    for (const auto& job : jobs) print_tolerances(job.spec->name, job.engine, job.result, as_csv);
     return 0;
 }
 
