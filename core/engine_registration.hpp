@@ -32,44 +32,50 @@ struct CodePaths {
     int net_threads = 1;
 };
 
-struct EngineRegistration {
-    EngineId id;
-    // Builds the engine to step `scene`; null for a static engine. Throws std::invalid_argument for
-    // a scene or settings it refuses (StabilityRefusal for an unstable dt).
-    std::unique_ptr<Engine> (*make)(const Scene& scene, const RunSettings& run);
-    // Solves an equilibrium problem; null for a dynamic engine.
-    StaticSolution (*solve_static)(const Scene& problem);
-    // Why it cannot represent the scene with `integrator` (empty: the case's default), before it is
-    // built; empty when it can. The memory refusal, which every engine shares, is runs/'s.
-    std::string (*refusal)(const Scene& scene, const std::string& integrator);
-    // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured.
-    double (*memory_bytes)(const Scene& scene, const std::string& integrator);
-    // The largest dt its stability estimate accepts for a run of `duration` s (infinity: no
-    // estimate, the engine takes any dt).
-    double (*stable_dt)(const Scene& scene, const std::string& integrator, double duration);
-    // Throws StabilityRefusal when its estimate refuses `run.dt` for `run.duration` s with
-    // `run.integrator`, std::invalid_argument for a dt that is no positive finite number; null
-    // when it refuses no dt (EngineTraits::refuses_unstable_dt says which).
-    void (*require_stable_dt)(const Scene& scene, const RunSettings& run);
-    // The number of substeps its step takes at `dt` near contact with `integrator` (1 for a step
-    // that does not substep).
-    int (*substeps)(const Scene& scene, double dt, const std::string& integrator);
-    CodePaths (*code_paths)(const Scene& scene, const RunSettings& run);
-    // A stepper of any span with `integrator` on `scene` (one thread); null for an engine without one.
-    std::unique_ptr<SpanStepper> (*span_stepper)(const Scene& scene, const std::string& integrator);
-    // "Bullet 3.24", "MuJoCo 2.2.2": the library it runs on; empty for code of this repository.
-    std::string (*version)();
-};
-
 // The answers of an engine that has nothing to say to a question: no refusal, no stability
-// estimate, no substeps, no code paths of its own, no library.
+// estimate, no substeps, no code paths of its own, no span stepper, no library.
 namespace registration_defaults {
 inline std::string no_refusal(const Scene&, const std::string&) { return {}; }
 inline double any_dt(const Scene&, const std::string&, double) { return INFINITY; }
 inline int one_step(const Scene&, double, const std::string&) { return 1; }
 inline CodePaths plain_paths(const Scene&, const RunSettings&) { return {}; }
-inline std::string own_code() { return {}; }
 inline std::unique_ptr<SpanStepper> no_span_stepper(const Scene&, const std::string&) { return nullptr; }
+inline std::string own_code() { return {}; }
 }  // namespace registration_defaults
+
+// A row starts with the defaults above; an engine's folder sets what it answers itself.
+struct EngineRegistration {
+    explicit EngineRegistration(EngineId engine) : id(engine) {}
+
+    EngineId id;
+    // Builds the engine to step `scene`; null for a static engine. Throws std::invalid_argument for
+    // a scene or settings it refuses (StabilityRefusal for an unstable dt).
+    std::unique_ptr<Engine> (*make)(const Scene& scene, const RunSettings& run) = nullptr;
+    // Solves an equilibrium problem; null for a dynamic engine.
+    StaticSolution (*solve_static)(const Scene& problem) = nullptr;
+    // Why it cannot represent the scene with `integrator` (empty: the case's default), before it is
+    // built; empty when it can. The memory refusal, which every engine shares, is runs/'s.
+    std::string (*refusal)(const Scene& scene, const std::string& integrator) = registration_defaults::no_refusal;
+    // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured;
+    // every engine states it (tests/runs/engine_factory_test.cpp).
+    double (*memory_bytes)(const Scene& scene, const std::string& integrator) = nullptr;
+    // The largest dt its stability estimate accepts for a run of `duration` s (infinity: no
+    // estimate, the engine takes any dt).
+    double (*stable_dt)(const Scene& scene, const std::string& integrator,
+                        double duration) = registration_defaults::any_dt;
+    // Throws StabilityRefusal when its estimate refuses `run.dt` for `run.duration` s with
+    // `run.integrator`, std::invalid_argument for a dt that is no positive finite number; null
+    // when it refuses no dt (EngineTraits::refuses_unstable_dt says which).
+    void (*require_stable_dt)(const Scene& scene, const RunSettings& run) = nullptr;
+    // The number of substeps its step takes at `dt` near contact with `integrator` (1 for a step
+    // that does not substep).
+    int (*substeps)(const Scene& scene, double dt, const std::string& integrator) = registration_defaults::one_step;
+    CodePaths (*code_paths)(const Scene& scene, const RunSettings& run) = registration_defaults::plain_paths;
+    // A stepper of any span with `integrator` on `scene` (one thread); null for an engine without one.
+    std::unique_ptr<SpanStepper> (*span_stepper)(const Scene& scene, const std::string& integrator) =
+        registration_defaults::no_span_stepper;
+    // "Bullet 3.24", "MuJoCo 2.2.2": the library it runs on; empty for code of this repository.
+    std::string (*version)() = registration_defaults::own_code;
+};
 
 }  // namespace tramp

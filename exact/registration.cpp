@@ -25,17 +25,12 @@ double memory_bytes(const Scene& scene, const std::string&) {
 }  // namespace
 
 const EngineRegistration& exact_registration() {
-    static const EngineRegistration row{EngineId::exact,
-                                        nullptr,
-                                        solve,
-                                        registration_defaults::no_refusal,
-                                        memory_bytes,
-                                        registration_defaults::any_dt,
-                                        nullptr,
-                                        registration_defaults::one_step,
-                                        registration_defaults::plain_paths,
-                                        registration_defaults::no_span_stepper,
-                                        registration_defaults::own_code};
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::exact);
+        r.solve_static = solve;
+        r.memory_bytes = memory_bytes;
+        return r;
+    }();
     return row;
 }
 

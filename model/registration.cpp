@@ -84,9 +84,17 @@ std::unique_ptr<SpanStepper> span_stepper(const Scene& scene, const std::string&
 }  // namespace
 
 const EngineRegistration& model_registration() {
-    static const EngineRegistration row{
-        EngineId::model, make,       nullptr,      registration_defaults::no_refusal, memory_bytes, stable_dt, check_dt,
-        substeps,        code_paths, span_stepper, registration_defaults::own_code};
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::model);
+        r.make = make;
+        r.memory_bytes = memory_bytes;
+        r.stable_dt = stable_dt;
+        r.require_stable_dt = check_dt;
+        r.substeps = substeps;
+        r.code_paths = code_paths;
+        r.span_stepper = span_stepper;
+        return r;
+    }();
     return row;
 }
 

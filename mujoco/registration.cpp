@@ -23,17 +23,14 @@ double memory_bytes(const Scene& scene, const std::string&) {
 }  // namespace
 
 const EngineRegistration& mujoco_registration() {
-    static const EngineRegistration row{EngineId::mujoco,
-                                        make,
-                                        nullptr,
-                                        refusal,
-                                        memory_bytes,
-                                        registration_defaults::any_dt,
-                                        nullptr,
-                                        registration_defaults::one_step,
-                                        registration_defaults::plain_paths,
-                                        registration_defaults::no_span_stepper,
-                                        mujoco_version};
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::mujoco);
+        r.make = make;
+        r.refusal = refusal;
+        r.memory_bytes = memory_bytes;
+        r.version = mujoco_version;
+        return r;
+    }();
     return row;
 }
 

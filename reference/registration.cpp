@@ -22,17 +22,11 @@ double memory_bytes(const Scene& scene, const std::string&) {
 }
 
 EngineRegistration row(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&, const RunSettings&)) {
-    return {id,
-            make,
-            nullptr,
-            registration_defaults::no_refusal,
-            memory_bytes,
-            registration_defaults::any_dt,
-            nullptr,
-            registration_defaults::one_step,
-            registration_defaults::plain_paths,
-            registration_defaults::no_span_stepper,
-            bullet_version};
+    EngineRegistration r(id);
+    r.make = make;
+    r.memory_bytes = memory_bytes;
+    r.version = bullet_version;
+    return r;
 }
 
 }  // namespace

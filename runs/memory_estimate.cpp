@@ -21,8 +21,6 @@ namespace {
 // and the output buffers (tramp's peak address space on a 3 × 3 net is 14 to 28 MB).
 constexpr double kBaseBytes = 64e6;
 
-double scene_nodes(const Scene& scene) { return static_cast<double>(scene.total_nodes()); }
-
 }  // namespace
 
 // Each engine's own figure comes from its registration row (the engine's folder says where it was

@@ -2,6 +2,7 @@
 # model's code paths, the replay's frames.
 tramp_add_test(runs_unit_tests LABEL unit
   SOURCES metrics_test.cpp
+          engine_factory_test.cpp
           streaming_metrics_test.cpp
           loop_cost_test.cpp
           parallel_test.cpp
