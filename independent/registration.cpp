@@ -19,19 +19,14 @@ double memory_bytes(const Scene& scene, const std::string&) {
 }  // namespace
 
 const EngineRegistration& independent_registration() {
-    static const EngineRegistration row{EngineId::independent,
-                                        nullptr,  // no Engine: it yields no State per step
-                                        nullptr,
-                                        registration_defaults::no_refusal,
-                                        memory_bytes,
-                                        registration_defaults::any_dt,
-                                        nullptr,
-                                        registration_defaults::one_step,
-                                        registration_defaults::plain_paths,
-                                        registration_defaults::no_span_stepper,
-                                        registration_defaults::own_code,
-                                        independent::observe,
-                                        independent::cost_refusal};
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::independent);
+        // No `make`: it builds no Engine and yields no State per step.
+        r.memory_bytes = memory_bytes;
+        r.observe_dynamic = independent::observe;
+        r.run_refusal = independent::cost_refusal;
+        return r;
+    }();
     return row;
 }
 

@@ -4,6 +4,7 @@
 #include "reports/number_format.hpp"
 #include "reports/palette.hpp"
 #include "reports/plot.hpp"
+#include "tables/drawn_nodes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,26 +80,24 @@ struct PanelView {
     }
 };
 
-// Each net as its grid lines (rows of constant iy, then columns of constant ix) when the scene
-// says which nodes are linked; else the nodes alone.
-void draw_nets(Svg& svg, const std::optional<Scene>& scene, const std::vector<Vec3>& nodes, const PanelView& view) {
-    const Stroke net_stroke{"#444444", 0.9, "", 0.9};
+// Each net decimated for drawing (tables/drawn_nodes.hpp: its kept grid lines, one path for all,
+// and the nodes near the ball off them as dots) when the scene says which nodes are linked; else
+// the nodes alone.
+void draw_nets(Svg& svg, const std::optional<Scene>& scene, const std::vector<Vec3>& nodes, const Vec3& ball,
+               const PanelView& view) {
     if (!scene || static_cast<int>(nodes.size()) < scene->total_nodes()) {
         for (const Vec3& n : nodes) svg.circle(view.to_svg(n), 1.2, {}, {"#444444", 1});
         return;
     }
-    for (std::size_t t = 0; t < scene->trampolines.size(); ++t) {
-        const int n = scene->trampolines[t].n, offset = scene->node_offset(static_cast<int>(t));
-        for (int line = 0; line < n; ++line) {
-            std::vector<Point> along_x, along_y;
-            for (int j = 0; j < n; ++j) {
-                along_x.push_back(view.to_svg(nodes[static_cast<std::size_t>(offset + j + n * line)]));
-                along_y.push_back(view.to_svg(nodes[static_cast<std::size_t>(offset + line + n * j)]));
-            }
-            svg.polyline(along_x, net_stroke);
-            svg.polyline(along_y, net_stroke);
-        }
+    const DrawnGrid grid = drawn_grid(
+        *scene, [&nodes](int k) { return nodes[static_cast<std::size_t>(k)]; }, ball);
+    std::vector<std::vector<Point>> lines;
+    for (const auto& line : grid.lines) {
+        lines.emplace_back();
+        for (const int i : line) lines.back().push_back(view.to_svg(nodes[static_cast<std::size_t>(i)]));
     }
+    svg.lines(lines, {"#444444", 0.9, "", 0.9});
+    for (const int i : grid.dots) svg.circle(view.to_svg(nodes[static_cast<std::size_t>(i)]), 0.9, {}, {"#444444", 1});
 }
 
 // The ball as a circle while it is inside the framed region; outside it, an arrow on the
@@ -128,6 +127,16 @@ void draw_ball(Svg& svg, const Panel& p, double radius, const Box& region, const
     const double label_w = 6.0 * static_cast<double>(label.size()), lx = right_half ? tip.x - 18 : tip.x + 18;
     svg.rect(right_half ? lx - label_w - 2 : lx - 2, tip.y - 18 * uy - 7, label_w + 4, 14, {}, {"white", 0.85});
     svg.text({lx, tip.y - 18 * uy + 4}, label, {10, right_half ? Anchor::end : Anchor::start, false, colour, 0});
+}
+
+// A scale bar of a round length, and how the picture was taken.
+void draw_scale_bar(Svg& svg, double span_u, double scale, double width, double height, double gap) {
+    const double bar = nice_step(span_u, 4);
+    const double by = height - 12;
+    svg.line({gap, by}, {gap + bar * scale, by}, {"#222222", 2, "", 1});
+    svg.text({gap + bar * scale + 6, by + 4}, display_number(bar) + " m", {11, Anchor::start, false, "#222", 0});
+    svg.text({width - gap, by + 4}, "seen from +x, 20° above the horizon: y to the right, z up",
+             {11, Anchor::end, false, "#555", 0});
 }
 
 }  // namespace
@@ -181,17 +190,11 @@ std::string scene_chart(const CaseData& c) {
             // Centre the picture in its panel.
             view.ox = x0 + (panel_w - span_u * view.scale) / 2;
             view.oy = y0 + title_h + 4;
-            draw_nets(svg, scene, *p.nodes, view);
+            draw_nets(svg, scene, *p.nodes, p.ball, view);
             if (has_ball) draw_ball(svg, p, radius, region, view, x0, panel_w);
         }
 
-    // A scale bar of a round length, and how the picture was taken.
-    const double bar = nice_step(span_u, 4);
-    const double by = height - 12;
-    svg.line({gap, by}, {gap + bar * view.scale, by}, {"#222222", 2, "", 1});
-    svg.text({gap + bar * view.scale + 6, by + 4}, display_number(bar) + " m", {11, Anchor::start, false, "#222", 0});
-    svg.text({width - gap, by + 4}, "seen from +x, 20° above the horizon: y to the right, z up",
-             {11, Anchor::end, false, "#555", 0});
+    draw_scale_bar(svg, span_u, view.scale, width, height, gap);
     return svg.str();
 }
 
