@@ -20,7 +20,8 @@ TEST(EngineFactory, EveryBuiltEngineStatesWhatItsTraitsPromise) {
         ++built;
         EXPECT_EQ(r->id, e.id) << e.name;
         EXPECT_NE(r->memory_bytes, nullptr) << e.name;
-        EXPECT_EQ(r->make != nullptr, e.dynamic) << e.name;
+        // A dynamic engine either yields States (make) or observes its own run (independent), not both.
+        EXPECT_EQ((r->make != nullptr) + (r->observe_dynamic != nullptr), e.dynamic ? 1 : 0) << e.name;
         EXPECT_EQ(r->solve_static != nullptr, !e.dynamic) << e.name;
         EXPECT_EQ(r->require_stable_dt != nullptr, e.refuses_unstable_dt) << e.name;
         for (const std::string& scheme : e.schemes()) {
