@@ -2,6 +2,7 @@
 
 #include "runs/engine_factory.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tramp {
@@ -24,15 +25,33 @@ bool independent_runs(const CaseSpec& c) {
     return run_refusal(kIndependent, as_run.scene, as_run.run).empty();
 }
 
-std::vector<CheckSpec> with_independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library) {
-    std::vector<CheckSpec> all = checks;
+std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library) {
+    std::vector<CheckSpec> twins;
     for (const CheckSpec& check : checks) {
         if (check.reference_source() != SourceId::converged || check.candidate == kIndependent) continue;
         if (!independent_runs(library.find(check.case_name))) continue;
         CheckSpec twin = check;
         twin.reference = kIndependent;
-        all.push_back(twin);
+        twin.line = 0;  // made by rule: no line of checks.csv
+        twins.push_back(twin);
     }
+    return twins;
+}
+
+std::vector<CheckSpec> by_rule_in_case_order(const std::vector<CheckSpec>& checks, const std::vector<CheckSpec>& made,
+                                             const CaseLibrary& library) {
+    // The checks already made by rule (line 0, after the last row of checks.csv) are ordered again
+    // with the new ones.
+    std::vector<CheckSpec> all = checks;
+    all.insert(all.end(), made.begin(), made.end());
+    auto first_made = std::find_if(all.begin(), all.end(), [](const CheckSpec& c) { return c.line == 0; });
+    auto place = [&](const CheckSpec& c) {
+        for (std::size_t i = 0; i < library.cases.size(); ++i)
+            if (library.cases[i].name == c.case_name) return i;
+        return library.cases.size();
+    };
+    std::stable_sort(first_made, all.end(),
+                     [&](const CheckSpec& a, const CheckSpec& b) { return place(a) < place(b); });
     return all;
 }
 

@@ -16,9 +16,15 @@ namespace tramp {
 // Whether engine `independent` runs case `c` (its cost rule admits it).
 bool independent_runs(const CaseSpec& c);
 
-// `checks` followed by the twin of each check against `converged` whose case `independent` runs:
-// the same case, metric, candidate, tolerance and kind, against `independent`.
-std::vector<CheckSpec> with_independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library);
+// The twin of each check against `converged` whose case `independent` runs: the same case, metric,
+// candidate, tolerance and kind, against `independent`; line 0, as every check made by rule.
+std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library);
+
+// `checks` with `made` placed after them: the checks.csv rows first, then the checks made by rule,
+// a case's together in cases.csv order, each case's in the order made (the order `tramp merge`
+// puts them in).
+std::vector<CheckSpec> by_rule_in_case_order(const std::vector<CheckSpec>& checks, const std::vector<CheckSpec>& made,
+                                             const CaseLibrary& library);
 
 // The resolution of the truth's value of `metric`, as the truth's own rules state it
 // (truth/truth.hpp): changes below kResolution of the value count as converged whatever order they

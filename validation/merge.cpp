@@ -159,7 +159,8 @@ void refuse_mismatches(const std::vector<Folder>& folders, const fs::path& out) 
 // Where a row goes in the merged table: the order one run over all the cases writes. Rows of a
 // case follow its row in cases.csv (the tables are the same in every folder); metrics.csv's
 // `converged` rows (validate appends the truths after the jobs) come after all others; checks.csv
-// rows follow their check's row in cases/checks.csv (the order validate judges them in).
+// rows follow their check's row in cases/checks.csv (the order validate judges them in), and the
+// checks validate makes by rule follow them, a case's together.
 class RowOrder {
 public:
     explicit RowOrder(const fs::path& tables) {
@@ -174,9 +175,11 @@ public:
     Key of(const MetricRow& m) const {
         return {source_id(m.engine) == SourceId::converged ? 1 : 0, case_place(m.case_name), m.case_name};
     }
+    // A check validate made by rule (docs/metrics.md#the-independent-truth) comes after every row
+    // of checks.csv, with its case's in cases.csv order.
     Key of(const CheckRow& c) const {
         const auto it = checks_.find({c.case_name, c.metric, c.reference, c.candidate});
-        return {0, it == checks_.end() ? INT_MAX : it->second, c.case_name};
+        return it == checks_.end() ? Key{1, case_place(c.case_name), c.case_name} : Key{0, it->second, c.case_name};
     }
     template <typename Row>
     Key of(const Row& row) const {

@@ -61,8 +61,9 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     ValidationRun run;
     for (const auto& text : o.overrides) run.overrides.push_back(parse_override(text));
     run.library = load_cases(cases_dir, run.overrides);
-    // The twins against `independent` are made by rule, not read (docs/metrics.md#independent).
-    run.checks = with_independent_twins(load_checks(cases_dir / "checks.csv", run.library), run.library);
+    // The twins against `independent` are made by rule, not read (docs/metrics.md#the-independent-truth).
+    run.checks = load_checks(cases_dir / "checks.csv", run.library);
+    run.checks = by_rule_in_case_order(run.checks, independent_twins(run.checks, run.library), run.library);
     run.baseline = load_baseline(cases_dir / "baseline.csv");
     run.slice = select_cases(run.library, run.checks, o.case_names, parse_shard(o.shard));
 
@@ -72,7 +73,7 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     run.results = run_jobs(run.jobs, o.jobs, {}, {0, o.out}, progress);  // ball.csv as the runs go
     run.truths =
         case_truths(cases_needing_truth(run.slice, run.checks), output_path(o.out, {"converged"}), o.jobs, progress);
-    for (CheckSpec& check : truth_agreement_checks(run.truths, run.results)) run.checks.push_back(std::move(check));
+    run.checks = by_rule_in_case_order(run.checks, truth_agreement_checks(run.truths, run.results), run.library);
     return run;
 }
 

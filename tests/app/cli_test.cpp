@@ -59,8 +59,10 @@ TEST_F(CliValidate, AnUnpredictableCheckFailsValidationAndIsNotBlessed) {
     EXPECT_EQ(o.status, 1) << o.out << o.err;
     EXPECT_NE(o.out.find("UNPREDICTABLE  fine  apex_2  baseline -> model"), std::string::npos) << o.out;
     EXPECT_NE(o.out.find("no apex_2 in any converged run"), std::string::npos) << o.out;
-    EXPECT_NE(o.out.find("validation: 1 passed, 0 failed; regression: 1 passed, 0 failed, 1 unpredictable"),
-              std::string::npos)
+    // The one check against converged passes, as do its twin against independent and the checks of
+    // converged against independent that validate adds by rule.
+    EXPECT_NE(o.out.find("PASS  fine  apex_1  independent -> model"), std::string::npos) << o.out;
+    EXPECT_NE(o.out.find(" passed, 0 failed; regression: 1 passed, 0 failed, 1 unpredictable"), std::string::npos)
         << o.out;
     const std::string baseline = read_text(dir_ / "cases" / "baseline.csv");
     EXPECT_NE(baseline.find("fine,model,apex_1,"), std::string::npos) << baseline;

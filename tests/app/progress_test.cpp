@@ -28,7 +28,7 @@ TEST_F(Progress, OffATerminalEachFinishedJobIsOneLine) {
     const Outcome o = tramp(validate_args(out_));
     ASSERT_EQ(o.status, 0) << o.out << o.err;
     const std::regex line(
-        R"(tramp: \[(\d+)/(\d+)\] \d+\.\d s (drop model|drop exact|drop truth (h|h/2|h/4|the nudged run)))");
+        R"(tramp: \[(\d+)/(\d+)\] \d+\.\d s (drop model|drop exact|drop independent|drop truth (h|h/2|h/4|the nudged run)))");
     int jobs = 0;
     for (const auto& l : lines_of(o.err)) {
         std::smatch m;
@@ -36,11 +36,11 @@ TEST_F(Progress, OffATerminalEachFinishedJobIsOneLine) {
         ++jobs;
         EXPECT_EQ(std::stoi(m[1]), jobs) << l;
     }
-    EXPECT_EQ(jobs, 6) << o.err;
+    EXPECT_EQ(jobs, 7) << o.err;  // model, exact, independent (the twins of the converged check), 4 truth runs
     EXPECT_EQ(o.out.find('['), std::string::npos) << "progress on stdout: " << o.out;
-    // Warm: the truth is cached, only the two jobs run.
+    // Warm: the truth is cached, only the three jobs run.
     const Outcome warm = tramp(validate_args(out_));
-    EXPECT_EQ(lines_of(warm.err).size(), 2u) << warm.err;
+    EXPECT_EQ(lines_of(warm.err).size(), 3u) << warm.err;
     EXPECT_EQ(warm.out, o.out);
 }
 
@@ -54,7 +54,7 @@ TEST_F(Progress, OnATerminalOneLineIsRedrawnAndStdoutIsUnchanged) {
         std::string("'") + TRAMP_EXE + "' " + validate_args(out_) + " >'" + stdout_file.string() + "'";
     const Outcome o = ::tramp::test::run_command("script -qec \"" + inner + "\" /dev/null", dir_);
     ASSERT_EQ(o.status, 0) << o.err;
-    EXPECT_NE(o.out.find("\r\033[K[6/6] "), std::string::npos) << "the last redraw: " << o.out;
+    EXPECT_NE(o.out.find("\r\033[K[7/7] "), std::string::npos) << "the last redraw: " << o.out;
     EXPECT_NE(o.out.find("drop truth h/4"), std::string::npos) << "the running job: " << o.out;
     EXPECT_EQ(o.out.find("tramp: ["), std::string::npos) << "plain lines on a terminal: " << o.out;
     // stdout differs from the plain run only in the numbers a second run measures anew.

@@ -21,7 +21,9 @@ CaseSpec drop(const std::string& name, double duration) {
 }
 
 CheckSpec check(const std::string& case_name, const std::string& reference) {
+    static int line = 2;  // a row of checks.csv has its line; a check made by rule has 0
     CheckSpec c;
+    c.line = line++;
     c.case_name = case_name;
     c.metric = "apex_1";
     c.reference = reference;
@@ -37,7 +39,7 @@ TEST(IndependentChecks, EveryCheckAgainstConvergedHasItsTwinWhereIndependentRuns
     library.cases = {drop("short", 3), drop("long", 100)};
     const std::vector<CheckSpec> read = {check("short", "converged"), check("short", "bullet"),
                                          check("long", "converged")};
-    const auto all = with_independent_twins(read, library);
+    const auto all = by_rule_in_case_order(read, independent_twins(read, library), library);
     ASSERT_EQ(all.size(), 4u) << "one twin: of the converged check of the case independent runs";
     for (std::size_t i = 0; i < read.size(); ++i) EXPECT_EQ(all[i].id(), read[i].id()) << "the rows read stay first";
     const CheckSpec& twin = all.back();
@@ -46,6 +48,7 @@ TEST(IndependentChecks, EveryCheckAgainstConvergedHasItsTwinWhereIndependentRuns
     EXPECT_EQ(twin.candidate, "model");
     EXPECT_EQ(twin.tolerance, 2e-3);
     EXPECT_EQ(twin.kind, CheckKind::rel);
+    EXPECT_EQ(twin.line, 0);
 }
 
 TEST(IndependentChecks, TheTwoTruthsAgreeWithinBothErrorsAndTheResolution) {
