@@ -181,17 +181,19 @@ std::string failed_checks_section(const RunData& data) {
     return md + more_rows(failed.size()) + "\n";
 }
 
-// Which scene features the checks judge, by judge; the unjudged ones flagged with their reason.
+// Which scene features the checks judge, per engine; the unjudged ones flagged with their reason.
 std::string coverage_section(const RunData& data) {
     if (data.coverage.empty()) return "";
     const auto matrix = coverage_matrix(data.coverage);
-    const auto unjudged = std::count_if(matrix.begin(), matrix.end(), [](const auto& r) { return !r.judged(); });
+    const auto unjudged =
+        std::count_if(matrix.rows.begin(), matrix.rows.end(), [](const auto& r) { return !r.judged(); });
     std::string md = "## Coverage of the scene features\n\n" + std::to_string(unjudged) + " of " +
-        std::to_string(matrix.size()) +
-        " features judged by no check against exact, bullet, mujoco or a stated figure (coverage.csv).\n\n";
-    const auto header = coverage_matrix_header();
+        std::to_string(matrix.rows.size()) +
+        " features unjudged for an engine they apply to, against a source of another lineage or a stated "
+        "figure (coverage.csv).\n\n";
+    const auto header = coverage_matrix_header(matrix);
     md += row(header) + rule(header.size(), kFirstCountColumn);
-    for (const auto& r : matrix) {
+    for (const auto& r : matrix.rows) {
         auto cells = coverage_matrix_cells(r);
         if (!r.judged()) cells.front() = "⚠ " + cells.front();
         md += row(cells);

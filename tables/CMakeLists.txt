@@ -20,7 +20,7 @@ add_library(tramp_tables
   ratio_interval.cpp
   bench_tables.cpp
   detectability_table.cpp
-  model_judge.cpp
+  engine_judge.cpp
   coverage_table.cpp
   physical_parameters.cpp
   diagnosis_table.cpp

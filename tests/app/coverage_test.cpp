@@ -1,6 +1,6 @@
-// `tramp validate` writes OUT/coverage.csv (docs/cli.md): one row per scene feature in the
-// documented order, the cases that have it, the checks that judge the model on them against
-// independent code, and why none when none; and cases.csv's `threads` column, bad input when it
+// `tramp validate` writes OUT/coverage.csv (docs/cli.md): per scene feature in the documented
+// order a row per covered engine, the cases that have it, the checks that judge the engine on them
+// against another lineage, and why none when none; and cases.csv's `threads` column, bad input when it
 // is not a whole number from 1.
 #include "cli_helpers.hpp"
 #include "validation/coverage_features.hpp"
@@ -37,19 +37,26 @@ TEST_F(Coverage, ValidateWritesOneRowPerFeature) {
     const Outcome o = validate(kCoverageCases);
     ASSERT_EQ(o.status, 1) << "b's baseline check is MISSING: " << o.out << o.err;
     const auto lines = lines_of(read_text(out_ / "coverage.csv"));
-    ASSERT_EQ(lines.size(), tramp::scene_features().size() + 1);
-    EXPECT_EQ(lines[0], "feature,cases,judged_by,reason");
-    for (std::size_t i = 0; i < tramp::scene_features().size(); ++i)
-        EXPECT_TRUE(lines[i + 1].starts_with(tramp::scene_features()[i].name + ",")) << lines[i + 1];
-    auto row = [&](const std::string& feature) {
+    const std::size_t engines = tramp::covered_engines().size();
+    ASSERT_EQ(lines.size(), tramp::scene_features().size() * engines + 1);
+    EXPECT_EQ(lines[0], "engine,feature,cases,judged_by,reason");
+    for (std::size_t i = 0; i < tramp::scene_features().size() * engines; ++i)
+        EXPECT_TRUE(lines[i + 1].starts_with(std::string(tramp::covered_engines()[i % engines]->name) + "," +
+                                             tramp::scene_features()[i / engines].name + ","))
+            << lines[i + 1];
+    auto row = [&](const std::string& engine_and_feature) {
         for (const auto& l : lines)
-            if (l.starts_with(feature + ",")) return l;
+            if (l.starts_with(engine_and_feature + ",")) return l;
         return std::string("no row");
     };
-    EXPECT_EQ(row("gravity"), "gravity,a,a/rest_sag/exact/model,");
-    EXPECT_EQ(row("n_not_7"), "n_not_7,a;b,a/rest_sag/exact/model,");
-    EXPECT_EQ(row("release_time"), "release_time,b,,only checks against baseline");
-    EXPECT_EQ(row("two_threads"), "two_threads,,,no case has this feature") << "a 3×3 net runs on one thread";
+    EXPECT_EQ(row("model,gravity"), "model,gravity,a,a/rest_sag/exact/model,");
+    EXPECT_EQ(row("model,n_not_7"), "model,n_not_7,a;b,a/rest_sag/exact/model,");
+    EXPECT_EQ(row("model,release_time"), "model,release_time,b,,only checks against baseline");
+    EXPECT_EQ(row("model,two_threads"), "model,two_threads,,,no case has this feature")
+        << "a 3×3 net runs on one thread";
+    EXPECT_EQ(row("bullet,gravity"), "bullet,gravity,a,,bullet does not run its cases");
+    EXPECT_TRUE(row("bullet,two_threads").starts_with("bullet,two_threads,,,does not apply: "))
+        << row("bullet,two_threads");
     EXPECT_TRUE(no_temp_files());
 }
 

@@ -127,9 +127,9 @@ TEST_F(Merge, ThreeShardsMergeToTheUnshardedRun) {
     EXPECT_EQ(read_text(merged / "checks.csv"), read_text(whole / "checks.csv"));
     EXPECT_EQ(read_text(merged / "junit.xml"), read_text(whole / "junit.xml"));
     EXPECT_EQ(read_text(merged / "coverage.csv"), read_text(whole / "coverage.csv"));
-    EXPECT_NE(
-        read_text(merged / "coverage.csv").find("\nn_not_7,drop_a;drop_b;drop_c;drop_d,drop_a/rest_sag/exact/model,\n"),
-        std::string::npos)
+    EXPECT_NE(read_text(merged / "coverage.csv")
+                  .find("\nmodel,n_not_7,drop_a;drop_b;drop_c;drop_d,drop_a/rest_sag/exact/model,\n"),
+              std::string::npos)
         << "the shards' cases and checks united";
     const auto files = case_files(merged);
     EXPECT_EQ(files, case_files(whole)) << "trajectories and case tables";

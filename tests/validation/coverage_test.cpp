@@ -1,8 +1,9 @@
 // The coverage of the scene features (validation/coverage_features.hpp, validation/coverage.hpp):
-// every feature's predicate on hand-built cases, true and false; which checks judge a feature
-// (the model against exact, bullet, mujoco or a stated figure, judged) and which do not
-// (converged, baseline, bullet_native, SKIPPED, UNPREDICTABLE); the reasons of an unjudged
-// feature; and that uniting the coverage of two halves gives the coverage of the whole.
+// every feature's predicate on hand-built cases, true and false; which checks judge a feature of
+// an engine (the model against exact, bullet, mujoco or a stated figure, bullet and mujoco against
+// the model and the truth too, judged) and which do not (converged for the model, baseline,
+// bullet_native, SKIPPED, UNPREDICTABLE); the features that do not apply to an engine; the reasons
+// of an unjudged feature; and that uniting the coverage of two halves gives the coverage of the whole.
 #include "validation/coverage.hpp"
 
 #include "core/integrator_names.hpp"
@@ -19,12 +20,14 @@
 namespace tramp {
 namespace {
 
-// The seed case: the seed net, the seed ball over its centre, symplectic_euler on one thread.
+// The seed case: the seed net, the seed ball over its centre, symplectic_euler on one thread, run
+// by the model, the dynamic judges and exact.
 CaseSpec seed_case(const std::string& name = "seed") {
     CaseSpec c;
     c.name = name;
     c.scene.trampolines.push_back(TrampolineSpec{});
     c.scene.ball = BallSpec{};
+    c.engines = {"model", "bullet", "mujoco", "exact"};
     return c;
 }
 
@@ -45,10 +48,23 @@ bool has(const CaseSpec& c, const std::string& feature) {
 int side_for(int nodes) { return static_cast<int>(std::ceil(std::sqrt(static_cast<double>(nodes)))); }
 
 TEST(CoverageFeatures, TheFeaturesInTheirDocumentedOrder) {
-    std::vector<std::string> expected = {
-        "n_not_7", "spacing",          "node_mass",           "stiffness",    "damping_zero",     "rest_length_dynamic",
-        "tilt",    "several_nets",     "ball_start_velocity", "release_time", "ball_over_no_net", "ball_through_a_cell",
-        "gravity", "contact_stiffness"};
+    std::vector<std::string> expected = {"n_not_7",
+                                         "spacing",
+                                         "node_mass",
+                                         "stiffness",
+                                         "damping_zero",
+                                         "rest_length_dynamic",
+                                         "tilt",
+                                         "translation",
+                                         "several_nets",
+                                         "ball_start_velocity",
+                                         "release_time",
+                                         "ball_mass",
+                                         "ball_radius",
+                                         "ball_over_no_net",
+                                         "ball_through_a_cell",
+                                         "gravity",
+                                         "contact_stiffness"};
     for (const auto name : kIntegratorNames) expected.push_back("integrator_" + std::string(name));
     expected.push_back("fast_path");
     expected.push_back("two_threads");
@@ -71,8 +87,11 @@ TEST(CoverageFeatures, EachChangeOfTheSeedGivesItsFeature) {
         {"damping_zero", [](CaseSpec& c) { c.scene.trampolines[0].damping = 0; }},
         {"rest_length_dynamic", [](CaseSpec& c) { c.scene.trampolines[0].rest_length = 0.5; }},
         {"tilt", [](CaseSpec& c) { c.scene.trampolines[0].theta_x = 0.1; }},
+        {"translation", [](CaseSpec& c) { c.scene.trampolines[0].translation.y() = 0.3; }},
         {"ball_start_velocity", [](CaseSpec& c) { c.scene.ball->velocity.y() = -0.5; }},
         {"release_time", [](CaseSpec& c) { c.scene.ball->release_time = 0.2; }},
+        {"ball_mass", [](CaseSpec& c) { c.scene.ball->mass = 1.5; }},
+        {"ball_radius", [](CaseSpec& c) { c.scene.ball->radius = 2.5; }},  // too big for a cell
         {"gravity", [](CaseSpec& c) { c.scene.gravity = 9.81; }},
         {"contact_stiffness", [](CaseSpec& c) { c.scene.ball->contact_stiffness = 2e5; }},
     };
@@ -192,17 +211,79 @@ CheckResult outcome(const std::string& case_name, const std::string& reference, 
     return r;
 }
 
-CoverageRow row_of(const std::vector<CoverageRow>& rows, const std::string& feature) {
+CoverageRow row_of(const std::vector<CoverageRow>& rows, const std::string& feature,
+                   const std::string& engine = "model") {
     for (const auto& r : rows)
-        if (r.feature == feature) return r;
-    throw std::out_of_range("no row " + feature);
+        if (r.feature == feature && r.engine == engine) return r;
+    throw std::out_of_range("no row " + engine + " " + feature);
 }
 
-TEST(Coverage, OneRowPerFeatureInOrder) {
+// The model and each dynamic judge; not the static `exact`, not the study `bullet_native`.
+TEST(Coverage, TheCoveredEnginesAreTheDynamicOnesThatAreNoStudy) {
+    std::vector<std::string> names;
+    for (const EngineTraits* e : covered_engines()) names.emplace_back(e->name);
+    ASSERT_GE(names.size(), 3u);
+    EXPECT_EQ(names.front(), "model");
+    for (const char* judge : {"bullet", "mujoco"})
+        EXPECT_NE(std::find(names.begin(), names.end(), judge), names.end()) << judge;
+    for (const char* other : {"exact", "bullet_native"})
+        EXPECT_EQ(std::find(names.begin(), names.end(), other), names.end()) << other;
+}
+
+TEST(Coverage, PerFeatureARowPerEngineInOrder) {
     const CaseSpec c = seed_case();
     const auto rows = coverage_rows({&c}, {});
-    ASSERT_EQ(rows.size(), scene_features().size());
-    for (std::size_t i = 0; i < rows.size(); ++i) EXPECT_EQ(rows[i].feature, scene_features()[i].name);
+    const auto engines = covered_engines();
+    ASSERT_EQ(rows.size(), scene_features().size() * engines.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        EXPECT_EQ(rows[i].feature, scene_features()[i / engines.size()].name);
+        EXPECT_EQ(rows[i].engine, engines[i % engines.size()]->name);
+    }
+}
+
+// An integrator an engine does not offer, and the model's own code paths, do not apply to it,
+// whatever the cases: the row says so, and no case is listed.
+TEST(Coverage, WhatAnEngineDoesNotRunDoesNotApplyToIt) {
+    const CaseSpec c = changed([](CaseSpec& s) { s.run.integrator = "rk4"; });
+    const auto rows = coverage_rows({&c}, {outcome("seed", "model", "bullet"), outcome("seed", "model", "mujoco")});
+    for (const char* feature : {"integrator_rk4", "integrator_velocity_verlet", "fast_path", "two_threads"}) {
+        const CoverageRow bullet = row_of(rows, feature, "bullet");
+        EXPECT_FALSE(bullet.applies()) << feature;
+        EXPECT_TRUE(bullet.cases.empty()) << feature;
+    }
+    EXPECT_FALSE(row_of(rows, "integrator_velocity_verlet", "mujoco").applies());
+    EXPECT_FALSE(row_of(rows, "fast_path", "mujoco").applies());
+    const CoverageRow rk4 = row_of(rows, "integrator_rk4", "mujoco");
+    EXPECT_TRUE(rk4.applies()) << "MuJoCo has an RK4";
+    EXPECT_EQ(rk4.judged_by, std::vector<std::string>{"seed/apex_1/model/mujoco"});
+    EXPECT_TRUE(row_of(rows, "integrator_rk4").applies());
+}
+
+// Bullet and MuJoCo are judged by the model, the truth and each other; a check between the model
+// and exact judges neither.
+TEST(Coverage, TheJudgesAreJudgedByOtherLineages) {
+    const CaseSpec c = changed([](CaseSpec& s) { s.scene.gravity = 9.81; });
+    const std::vector<CheckResult> outcomes = {
+        outcome("seed", "converged", "bullet"),
+        outcome("seed", "bullet", "mujoco"),
+        outcome("seed", "exact", "model"),
+        outcome("seed", "bullet_native", "mujoco"),
+    };
+    const auto rows = coverage_rows({&c}, outcomes);
+    EXPECT_EQ(row_of(rows, "gravity", "bullet").judged_by,
+              (std::vector<std::string>{"seed/apex_1/bullet/mujoco", "seed/apex_1/converged/bullet"}));
+    EXPECT_EQ(row_of(rows, "gravity", "mujoco").judged_by, std::vector<std::string>{"seed/apex_1/bullet/mujoco"});
+    EXPECT_EQ(row_of(rows, "gravity").judged_by, std::vector<std::string>{"seed/apex_1/exact/model"});
+}
+
+TEST(Coverage, AnEngineThatDoesNotRunTheCaseSaysSo) {
+    const CaseSpec c = changed([](CaseSpec& s) {
+        s.engines = {"model", "exact"};
+        s.scene.gravity = 9.81;
+    });
+    const auto rows = coverage_rows({&c}, {outcome("seed", "exact", "model")});
+    EXPECT_EQ(row_of(rows, "gravity", "bullet").reasons, std::vector<std::string>{"bullet does not run its cases"});
+    EXPECT_EQ(row_of(rows, "gravity", "bullet").cases, std::vector<std::string>{"seed"});
 }
 
 // The model against exact, bullet, mujoco or a stated figure, on either side, judges; a FAIL is a
@@ -294,7 +375,8 @@ TEST(Coverage, UnitingTwoHalvesGivesTheWhole) {
     const auto halves = united(coverage_rows(first, outcomes), coverage_rows(second, outcomes));
     ASSERT_EQ(halves.size(), whole.size());
     for (std::size_t i = 0; i < whole.size(); ++i) {
-        SCOPED_TRACE(whole[i].feature);
+        SCOPED_TRACE(whole[i].engine + " " + whole[i].feature);
+        EXPECT_EQ(halves[i].engine, whole[i].engine);
         EXPECT_EQ(halves[i].feature, whole[i].feature);
         EXPECT_EQ(halves[i].cases, whole[i].cases);
         EXPECT_EQ(halves[i].judged_by, whole[i].judged_by);
