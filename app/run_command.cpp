@@ -21,6 +21,7 @@ struct RunOptions {
     CaseSelection selection;
     std::vector<std::string> engines;
     int frames = 0;
+    bool allow_slow = false;  // run what the time estimate would refuse
 
     int jobs = 1;
     std::string out = "out";
@@ -35,7 +36,7 @@ int run(const RunOptions& o) {
     std::vector<RunJob> jobs;
     for (const auto& c : library.cases)
         for (const auto& engine : engines_for(c, o.engines)) {
-            preflight(c, engine);
+            preflight(c, engine, o.allow_slow);
             jobs.push_back({&c, engine});
         }
     require_room_for(o.out, estimated_output_bytes(jobs, o.frames), jobs.size());
@@ -77,6 +78,8 @@ Command add_run_command(CLI::App& app) {
     command->add_option("--frames", options->frames, "also write every K-th step as VTK for ParaView (0: none)")
         ->check(whole_number_from(0));
     command->add_option("-j,--jobs", options->jobs, "cases run in parallel")->check(whole_number_from(1));
+    command->add_flag("--allow-slow", options->allow_slow,
+                      "run a case-engine pair whose estimated CPU time passes a minute instead of refusing it");
     command->add_option("--out", options->out, "output folder")->capture_default_str();
     return {command, [options, command] {
                 options->command_line = "tramp run " + join_arguments(*command);

@@ -44,6 +44,9 @@ struct EngineRegistration {
     std::string (*refusal)(const Scene& scene, const std::string& integrator);
     // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured.
     double (*memory_bytes)(const Scene& scene, const std::string& integrator);
+    // CPU seconds one step takes per node of `scene` with `integrator`, observation included, with a
+    // margin over what was measured; 0 for an engine that does not step (no estimate of its time).
+    double (*node_step_seconds)(const Scene& scene, const std::string& integrator);
     // The largest dt its stability estimate accepts for a run of `duration` s (infinity: no
     // estimate, the engine takes any dt).
     double (*stable_dt)(const Scene& scene, const std::string& integrator, double duration);
@@ -61,10 +64,11 @@ struct EngineRegistration {
     std::string (*version)();
 };
 
-// The answers of an engine that has nothing to say to a question: no refusal, no stability
-// estimate, no substeps, no code paths of its own, no library.
+// The answers of an engine that has nothing to say to a question: no refusal, no steps to time, no
+// stability estimate, no substeps, no code paths of its own, no library.
 namespace registration_defaults {
 inline std::string no_refusal(const Scene&, const std::string&) { return {}; }
+inline double no_steps(const Scene&, const std::string&) { return 0; }
 inline double any_dt(const Scene&, const std::string&, double) { return INFINITY; }
 inline int one_step(const Scene&, double, const std::string&) { return 1; }
 inline CodePaths plain_paths(const Scene&, const RunSettings&) { return {}; }

@@ -30,6 +30,7 @@ const EngineRegistration& exact_registration() {
                                         solve,
                                         registration_defaults::no_refusal,
                                         memory_bytes,
+                                        registration_defaults::no_steps,
                                         registration_defaults::any_dt,
                                         nullptr,
                                         registration_defaults::one_step,

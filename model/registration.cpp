@@ -83,10 +83,24 @@ std::unique_ptr<SpanStepper> span_stepper(const Scene& scene, const std::string&
 
 }  // namespace
 
+// Measured with `tramp run --case seed_drop --engine model --set dt=0.0005` at n = 81 and 201
+// (symplectic Euler, one thread): 4.3e-9 and 4.6e-9 s a node-step, integration and observation;
+// 6e-9 with the margin. A scheme that evaluates the forces s times a step costs about s times
+// that (rk4 4, the contact schemes at most 4 between contacts); implicit Euler's Newton step is
+// counted as 4 too (an estimate, not measured).
+double node_step_seconds(const Scene&, const std::string& integrator) {
+    constexpr double kOneForceEvaluation = 6e-9;
+    const bool one = integrator.empty() || integrator == "symplectic_euler" || integrator == "velocity_verlet";
+    return (one ? 1 : 4) * kOneForceEvaluation;
+}
+
 const EngineRegistration& model_registration() {
-    static const EngineRegistration row{
-        EngineId::model, make,       nullptr,      registration_defaults::no_refusal, memory_bytes, stable_dt, check_dt,
-        substeps,        code_paths, span_stepper, registration_defaults::own_code};
+    static const EngineRegistration row{EngineId::model, make,
+                                        nullptr,         registration_defaults::no_refusal,
+                                        memory_bytes,    node_step_seconds,
+                                        stable_dt,       check_dt,
+                                        substeps,        code_paths,
+                                        span_stepper,    registration_defaults::own_code};
     return row;
 }
 

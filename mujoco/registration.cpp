@@ -20,6 +20,10 @@ double memory_bytes(const Scene& scene, const std::string&) {
     return 1.1 * (static_cast<double>(s.data_buffer_bytes) + 8.0 * static_cast<double>(s.nstack));
 }
 
+// Measured with `tramp run --case seed_drop --engine mujoco` at n = 41 and 71 (Euler): 4.2e-7 and
+// 4.5e-7 s a node-step; 5e-7 with the margin, four times that for RK4 (four evaluations a step).
+double node_step_seconds(const Scene&, const std::string& integrator) { return (integrator == "rk4" ? 4 : 1) * 5e-7; }
+
 }  // namespace
 
 const EngineRegistration& mujoco_registration() {
@@ -28,6 +32,7 @@ const EngineRegistration& mujoco_registration() {
                                         nullptr,
                                         refusal,
                                         memory_bytes,
+                                        node_step_seconds,
                                         registration_defaults::any_dt,
                                         nullptr,
                                         registration_defaults::one_step,

@@ -21,12 +21,20 @@ double memory_bytes(const Scene& scene, const std::string&) {
     return 1.15 * 1700 * static_cast<double>(scene.total_nodes());
 }
 
-EngineRegistration row(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&, const RunSettings&)) {
+// Measured with `tramp run --case seed_loaded --engine bullet` at n = 21, 41, 81: 1.15e-7, 1.23e-7,
+// 1.37e-7 s a node-step (cpu_seconds over steps × nodes), and bullet_native on seed_drop at n = 81:
+// 2.5e-7; 1.6e-7 and 2.9e-7 with the margin (observation included).
+double penalty_node_step_seconds(const Scene&, const std::string&) { return 1.6e-7; }
+double native_node_step_seconds(const Scene&, const std::string&) { return 2.9e-7; }
+
+EngineRegistration row(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&, const RunSettings&),
+                       double (*node_step_seconds)(const Scene&, const std::string&)) {
     return {id,
             make,
             nullptr,
             registration_defaults::no_refusal,
             memory_bytes,
+            node_step_seconds,
             registration_defaults::any_dt,
             nullptr,
             registration_defaults::one_step,
@@ -38,12 +46,12 @@ EngineRegistration row(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&
 }  // namespace
 
 const EngineRegistration& bullet_registration() {
-    static const EngineRegistration r = row(EngineId::bullet, make_penalty);
+    static const EngineRegistration r = row(EngineId::bullet, make_penalty, penalty_node_step_seconds);
     return r;
 }
 
 const EngineRegistration& bullet_native_registration() {
-    static const EngineRegistration r = row(EngineId::bullet_native, make_native);
+    static const EngineRegistration r = row(EngineId::bullet_native, make_native, native_node_step_seconds);
     return r;
 }
 

@@ -7,6 +7,7 @@ add_library(tramp_runs
   relaxation.cpp
   relaxation_ladder.cpp
   memory_estimate.cpp
+  time_estimate.cpp
   static_problem.cpp
   loop_cost.cpp
   ball_csv.cpp

@@ -3,6 +3,7 @@
 #include "core/byte_size.hpp"
 #include "core/engine_names.hpp"
 #include "runs/engine_factory.hpp"
+#include "runs/largest_net.hpp"
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -20,8 +21,6 @@ namespace {
 // What the process holds before any engine: its libraries (MuJoCo, Bullet, OpenMP), the case tables
 // and the output buffers (tramp's peak address space on a 3 × 3 net is 14 to 28 MB).
 constexpr double kBaseBytes = 64e6;
-
-double scene_nodes(const Scene& scene) { return static_cast<double>(scene.total_nodes()); }
 
 }  // namespace
 
@@ -77,18 +76,8 @@ std::string memory_refusal(const std::string& engine, const Scene& scene, const 
                            const MemoryLimit& limit) {
     const double bytes = engine_memory_bytes(engine, scene, integrator);
     if (bytes <= limit.bytes) return {};
-    // The largest n, every net at it, whose estimate fits: bisection (the estimate grows with n).
-    auto at = [&](int n) {
-        Scene smaller = scene;
-        for (TrampolineSpec& t : smaller.trampolines) t.n = n;
-        return engine_memory_bytes(engine, smaller, integrator);
-    };
-    int fits = 2, fails = 3;
-    for (const TrampolineSpec& t : scene.trampolines) fails = std::max(fails, t.n);
-    while (fails - fits > 1) {
-        const int mid = fits + (fails - fits) / 2;
-        (at(mid) <= limit.bytes ? fits : fails) = mid;
-    }
+    const int fits = largest_n_within(
+        scene, [&](const Scene& smaller) { return engine_memory_bytes(engine, smaller, integrator); }, limit.bytes);
     std::ostringstream why;
     why << "engine " << engine << " would need about " << gigabytes(bytes) << " of memory for " << scene.total_nodes()
         << " nodes, more than the " << gigabytes(std::max(0.0, limit.bytes)) << " " << limit.what << " leaves; ";

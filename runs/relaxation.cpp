@@ -31,7 +31,7 @@ double max_speed(const State& s) {
 
 }  // namespace
 
-RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
+RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance, StageHeartbeat* heartbeat) {
     engine.release_ball_now();
     RelaxationResult result;
     const double initial_energy = energy(engine.scene(), engine.state()).total();
@@ -44,6 +44,7 @@ RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance) {
     long resets = 0, lowest_peak_reset = 0;  // resets so far; at the last halving (or highest peak)
     for (result.steps = 1; result.steps <= max_steps; ++result.steps) {
         engine.step();
+        if (heartbeat) heartbeat->step(result.steps);
         const State& s = engine.state();
         result.max_speed = max_speed(s);
         // Every 256 steps, as engine `model` looks: a blow-up grows by orders of magnitude in that many.

@@ -7,6 +7,9 @@
 #pragma once
 
 #include "core/engine.hpp"
+#include "runs/stage_heartbeat.hpp"
+
+#include <algorithm>
 
 namespace tramp {
 
@@ -32,6 +35,19 @@ struct RelaxationResult {
 // long; a single slow swing (one reset in thousands of steps) is no stall.
 inline constexpr long kStallResets = 500;
 
-RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = 1e-9);
+// The speed below which a relaxation has settled (m/s, docs/metrics.md).
+inline constexpr double kSettledSpeed = 1e-9;
+
+// `heartbeat`, when given, hears every step (a stage over 10 s says so).
+RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = kSettledSpeed,
+                       StageHeartbeat* heartbeat = nullptr);
+
+// The steps a relaxation of `problem` may take, over every attempt of its ladder: it stops at 1e-9
+// m/s (docs/metrics.md), and a budget of node-steps keeps a case that never settles (or a very
+// fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps, and 5e8 node-steps
+// (a few seconds of the model's CPU, a minute of Bullet's).
+inline long relaxation_budget(const Scene& problem) {
+    return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
+}
 
 }  // namespace tramp

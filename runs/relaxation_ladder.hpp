@@ -26,8 +26,8 @@ struct LadderRelaxation {
 
 // `build(dt)` makes the engine of the problem at that dt (it may throw); `budget` bounds the steps
 // of all attempts together. `engine` holds the last attempt's engine at its final state, also when
-// an attempt threw (its time says when).
+// an attempt threw (its time says when). `heartbeat`, when given, hears each attempt's steps.
 LadderRelaxation relax_halving_dt(const std::function<std::unique_ptr<Engine>(double)>& build, double dt, long budget,
-                                  std::unique_ptr<Engine>& engine);
+                                  std::unique_ptr<Engine>& engine, StageHeartbeat* heartbeat = nullptr);
 
 }  // namespace tramp

@@ -2,14 +2,17 @@
 
 #include "core/engine_errors.hpp"
 #include "core/input_error.hpp"
+#include "core/metric_families.hpp"
 #include "runs/ball_csv.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
 #include "runs/parallel.hpp"
 #include "runs/relaxation_ladder.hpp"
 #include "runs/replay_frames.hpp"
+#include "runs/stage_heartbeat.hpp"
 #include "runs/static_problem.hpp"
 #include "runs/step_loop.hpp"
+#include "runs/time_estimate.hpp"
 #include "runs/vtk_frames.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"
@@ -22,17 +25,6 @@
 #include <sstream>
 
 namespace tramp {
-
-namespace {
-
-// Relaxation stops at 1e-9 m/s (docs/metrics.md); a budget of node-steps keeps a case that never
-// settles (or a very fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps,
-// and 5e8 node-steps (a few seconds of CPU).
-long relaxation_budget(const Scene& problem) {
-    return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
-}
-
-}  // namespace
 
 // The passage test counts only a ball that touches no node, so it is not made while one does
 // (docs/metrics.md, passed_through).
@@ -104,8 +96,10 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             return make_engine(engine_name, problem, run);
         };
         const long budget = relaxation_budget(problem);
+        StageHeartbeat heartbeat(c.name + " " + engine_name + " " + std::string(stage_name(stage)) + " relaxation",
+                                 budget);
         try {
-            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget, engine);
+            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget, engine, &heartbeat);
             const RelaxationResult& r = ladder.result;
             const double time = engine->state().time;
             if (r.diverged) {
@@ -223,11 +217,13 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         ++result.samples;
         cost.end_part(LoopPart::recording);
     };
+    StageHeartbeat heartbeat(c.name + " " + engine_name + " dynamic", steps);
     cost.start();
     try {
         step_and_observe(
             *engine, steps,
             [&](long k) {
+                heartbeat.step(k);
                 take(sample_of(*engine));
                 record_state(k);
                 return true;
@@ -257,10 +253,12 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
     return once;
 }
 
-void preflight(const CaseSpec& as_written, const std::string& engine) {
+void preflight(const CaseSpec& as_written, const std::string& engine, bool allow_slow) {
     const CaseSpec c = as_written.as_run_by(engine);
     if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
+    if (const std::string why = allow_slow ? std::string() : time_refusal(engine, c.scene, c.run); !why.empty())
+        throw InputError("case '" + c.name + "': " + why);
     const EngineTraits* traits = find_engine(engine);
     if (!traits || !traits->refuses_unstable_dt) return;
     try {

@@ -85,9 +85,10 @@ Sample sample_of(const Scene& scene, const State& state, const ContactCount& con
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced);
 
 // Refuses, before anything runs, what would fail at start: an unstable dt for the model, a scene
-// the engine cannot represent (InputError with the case's name and the reason; `tramp run` treats
-// it as bad input).
-void preflight(const CaseSpec& c, const std::string& engine);
+// the engine cannot represent, and unless `allow_slow`, a run whose estimated CPU time passes
+// kSlowRunSeconds (runs/time_estimate.hpp) (InputError with the case's name and the reason;
+// `tramp run` treats it as bad input).
+void preflight(const CaseSpec& c, const std::string& engine, bool allow_slow = false);
 
 // One case on one engine: static metrics (rest_sag, loaded_sag, ball_rest_z) and, for dynamic
 // engines, the run with its dynamic metrics, steps and cpu_seconds — those of `stages`. Never

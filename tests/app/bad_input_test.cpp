@@ -157,9 +157,14 @@ std::vector<BadInputRow> rows() {
          .what = {"ball_z", "1e999"}},
         {.name = "nan_by_set", .args = "--set dt=nan", .what = {"--set dt=nan"}},
         // 1e15 s at dt 1e-3: 1e18 ball.csv rows, far past any disk (runs/output_budget.hpp).
+        // --allow-slow: the output budget's refusal, not the time estimate's, which comes first.
         {.name = "output_larger_than_the_disk",
-         .args = "--set duration=1e15",
+         .args = "--set duration=1e15 --allow-slow",
          .what = {"{out}: the runs would write about", "GB free there; shorten duration"}},
+        // 1e10 steps of 9 nodes at the model's 6e-9 s a node-step: about 540 s.
+        {.name = "run_slower_than_a_minute",
+         .args = "--set duration=1e7",
+         .what = {"case 'tiny_drop': engine model would take about", "more than the 60 s limit", "--allow-slow"}},
         // Values out of their domain.
         {.name = "node_mass_zero",
          .scenes = "scene,n,node_mass\ntiny,3,0\n",
