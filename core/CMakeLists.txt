@@ -6,5 +6,6 @@ add_library(tramp_core
   state.cpp
   observables.cpp
   identifier.cpp
+  ball_reach.cpp
 )
 target_link_libraries(tramp_core PUBLIC tramp_options Eigen3::Eigen)

@@ -18,7 +18,7 @@
 
 namespace tramp {
 
-enum class EngineId { model, bullet, bullet_native, mujoco, exact };
+enum class EngineId { model, bullet, bullet_native, mujoco, exact, modal, modal_exact };
 
 // One scheme an engine offers for a case's `integrator` column (core/integrator_names.hpp).
 struct IntegratorTraits {
@@ -45,6 +45,23 @@ inline constexpr std::array<IntegratorTraits, 2> kMujocoIntegrators = {{
     {"symplectic_euler", 1, false, ""},
     {"rk4", 4, false, ""},
 }};
+
+// Engine `modal`'s: each scheme's one-step matrix on a net without contact (modal/step_map.hpp),
+// of the model's orders; contact_substep is velocity Verlet's step there and contact_events
+// Dormand–Prince's at dt, and neither has a contact change to locate.
+inline constexpr std::array<IntegratorTraits, 6> kModalIntegrators = {{
+    {"symplectic_euler", 1, false, ""},
+    {"velocity_verlet", 2, false, ""},
+    {"rk4", 4, false, ""},
+    {"implicit_euler", 1, false, ""},
+    {"contact_substep", 2, false, ""},
+    {"contact_events", 5, false, ""},
+}};
+
+// What `modal` and `modal_exact` refuse (modal/modal_refusal.hpp).
+inline constexpr std::string_view kModalRefuses =
+    "a net with rest_length or damping, a ball that can reach a node within the run, a net of more than 900 free "
+    "nodes (the dense eigensolver's size rule), and for modal an integrator it has no one-step map for";
 
 struct EngineTraits {
     EngineId id;
@@ -79,7 +96,7 @@ struct EngineTraits {
     }
 };
 
-inline constexpr std::array<EngineTraits, 5> kEngines = {{
+inline constexpr std::array<EngineTraits, 7> kEngines = {{
     // the hand-written net (model/)
     {EngineId::model, "model", true, kModelIntegrators, 1, true, ""},
     // Bullet with the penalty ball (reference/): its deformable solver's first-order step
@@ -92,6 +109,10 @@ inline constexpr std::array<EngineTraits, 5> kEngines = {{
      "has no counterpart for"},
     // static equilibria by Newton (exact/)
     {EngineId::exact, "exact", false, {}, 0, false, ""},
+    // the case's scheme mode by mode on a linear net (modal/)
+    {EngineId::modal, "modal", true, kModalIntegrators, 1, false, kModalRefuses},
+    // the exact motion of a linear net, mode by mode (modal/): no step, so no order
+    {EngineId::modal_exact, "modal_exact", true, {}, 0, false, kModalRefuses},
 }};
 
 constexpr bool ids_follow_the_list() {
@@ -148,7 +169,7 @@ struct Lineage {
     bool twin = false;
 };
 
-inline constexpr std::array<Lineage, 7> kLineages = {{
+inline constexpr std::array<Lineage, 9> kLineages = {{
     {"model", "the model's force code (model/)", false, "model"},
     {"converged", "the model's force code (model/)", false, "model"},
     // Bullet with the penalty ball agrees with the model to round-off at one dt: the model's
@@ -157,6 +178,9 @@ inline constexpr std::array<Lineage, 7> kLineages = {{
     {"bullet_native", "Bullet 3.24's own constraint contact (reference/)", true, "bullet_native"},
     {"mujoco", "MuJoCo 2.2.2 (mujoco/)", false, "mujoco"},
     {"exact", "the Newton solve of exact/", false, "exact"},
+    // Both modal engines are one code: the eigendecomposition of modal/, none of the model's.
+    {"modal", "the modal solution of modal/ (core/ and Eigen alone)", false, "modal"},
+    {"modal_exact", "the modal solution of modal/ (core/ and Eigen alone)", false, "modal_exact"},
     {"baseline", "the model at the commit that blessed baseline.csv", false, ""},
 }};
 
@@ -170,7 +194,7 @@ constexpr const Lineage* lineage_of(std::string_view source) {
 // The sources a check may read, in kLineages' order: the engines and the two reference words, the
 // converged truth (`converged`) and the blessed baseline (`baseline`). A stated figure is a
 // number, no source.
-enum class SourceId { model, converged, bullet, bullet_native, mujoco, exact, baseline };
+enum class SourceId { model, converged, bullet, bullet_native, mujoco, exact, modal, modal_exact, baseline };
 
 // The source named `name`, or nothing for a stated figure or a word that is no source.
 constexpr std::optional<SourceId> source_id(std::string_view name) {
@@ -184,14 +208,14 @@ constexpr bool is_reference_word(std::string_view name) {
     return id == SourceId::converged || id == SourceId::baseline;
 }
 
-// "model, bullet, bullet_native, mujoco, exact", for messages.
+// "model, bullet, bullet_native, mujoco, exact, modal, modal_exact", for messages.
 inline std::string engine_list() {
     std::string list;
     for (const EngineTraits& e : kEngines) (list += list.empty() ? "" : ", ") += e.name;
     return list;
 }
 
-// "model, converged, bullet, bullet_native, mujoco, exact, baseline", for messages.
+// "model, converged, bullet, bullet_native, mujoco, exact, modal, modal_exact, baseline", for messages.
 inline std::string source_list() {
     std::string list;
     for (const Lineage& l : kLineages) (list += list.empty() ? "" : ", ") += l.source;

@@ -32,6 +32,7 @@
 //   blow-up guard names as a likely cause.
 #pragma once
 
+#include "core/ball_reach.hpp"
 #include "core/scene.hpp"
 
 #include <limits>
@@ -73,19 +74,6 @@ ModeBounds mode_bounds(const Scene& scene, double duration = kUnlimitedDuration)
 // k_c·(1/m_lightest node + ball_inverse_mass) (rad²/s²): the stiffest pair mode of one node on the
 // ball, the one contact_substep and contact_events resolve. The scene has a ball.
 double omega2_contact_pair(const Scene& scene, double ball_inverse_mass);
-
-// Whether the ball can come within its radius of a node of any trampoline during [0, duration]:
-// until its first contact it moves under gravity alone (held at its start before release_time), and
-// every node stays within node_excursion_bound of its flat plate. Sampled along the path with a
-// margin of the distance travelled between samples, so it errs only towards "can reach".
-bool ball_can_reach_a_net(const Scene& scene, double duration);
-
-// A bound (m) on how far any node of this net moves from its flat position while nothing but
-// gravity and its own links act on it: energy never rises, ½(1 − ε)·λmin·|u|² − Q(ε) ≤ ½kΣ(L − L0)²
-// − its flat value, and the weight releases at most m·g·√N·|u|; λmin = 8k·sin²(π/(2(n − 1))) is the
-// smallest eigenvalue of the free nodes' link Laplacian and Q(ε) = ½k·links·(√ε·s − L0/√ε)² (zero for
-// rest length 0). Doubled against the schemes' energy wobble. Infinite for a net without stiffness.
-double node_excursion_bound(const TrampolineSpec& t, double gravity);
 
 // The most grid nodes of a flat net within `radius` of one point of its plane.
 int nodes_within_radius(const TrampolineSpec& t, double radius);

@@ -29,8 +29,8 @@ inline const char* series(int i) {
 }
 
 // model blue, bullet vermillion, bullet_native orange (Bullet's other contact law, next to
-// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green, baseline grey;
-// anything else (the converged truth, a name that is no source) reddish purple.
+// bullet's hue yet told apart from it), mujoco sky blue, exact bluish green, the modal engines
+// black (one code, shown apart by their names), baseline grey; anything else (the converged truth, a name that is no source) reddish purple.
 inline std::string engine(const std::string& name) {
     const auto source = source_id(name);
     if (!source) return reddish_purple;
@@ -45,6 +45,9 @@ inline std::string engine(const std::string& name) {
             return sky_blue;
         case SourceId::exact:
             return bluish_green;
+        case SourceId::modal:
+        case SourceId::modal_exact:
+            return black;
         case SourceId::baseline:
             return grey;
         case SourceId::converged:

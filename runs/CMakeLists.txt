@@ -18,7 +18,7 @@ add_library(tramp_runs
   machine_info.cpp
   model_paths.cpp
 )
-target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_model tramp_exact tramp_options Threads::Threads)
+target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_model tramp_exact tramp_modal tramp_options Threads::Threads)
 target_compile_definitions(tramp_runs PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # `tramp --version` names the project version; only run_info.cpp needs it.
 set_source_files_properties(run_info.cpp PROPERTIES COMPILE_DEFINITIONS TRAMP_VERSION="${PROJECT_VERSION}")

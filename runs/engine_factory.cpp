@@ -1,5 +1,7 @@
 #include "runs/engine_factory.hpp"
 
+#include "modal/modal_engine.hpp"
+#include "modal/modal_refusal.hpp"
 #include "model/model_engine.hpp"
 #include "runs/memory_estimate.hpp"
 #ifdef TRAMP_WITH_BULLET
@@ -29,7 +31,11 @@ bool mujoco_available() {
 #endif
 }
 
-std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator) {
+std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator,
+                           double duration_s) {
+    if (const auto id = engine_id(engine); id == EngineId::modal || id == EngineId::modal_exact)
+        if (std::string why = modal_refusal(scene, duration_s, integrator, id == EngineId::modal); !why.empty())
+            return why;
 #ifdef TRAMP_WITH_MUJOCO
     if (engine_id(engine) == EngineId::mujoco) {
         if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
@@ -71,6 +77,10 @@ std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scen
         case EngineId::mujoco:
             not_built(engine, "TRAMP_WITH_MUJOCO");
 #endif
+        case EngineId::modal:
+            return make_modal_engine(scene, run);
+        case EngineId::modal_exact:
+            return make_modal_exact_engine(scene, run);
         case EngineId::exact:  // static: no engine to step, like a name that is no engine
             break;
     }

@@ -45,6 +45,14 @@ constexpr double kExactBytesPerNodeBit = 1.15 * 500;
 
 double scene_nodes(const Scene& scene) { return static_cast<double>(scene.total_nodes()); }
 
+// The modal engines hold per net about five dense F × F matrices of doubles (the Laplacian, the
+// eigensolver's work and its vectors, the mode shapes), F the free nodes.
+double modal_bytes(const Scene& scene) {
+    double bytes = 0;
+    for (const TrampolineSpec& t : scene.trampolines) bytes += 5 * 8.0 * std::pow((t.n - 2.0) * (t.n - 2.0), 2);
+    return bytes;
+}
+
 }  // namespace
 
 double engine_memory_bytes(const std::string& engine, const Scene& scene, const std::string& integrator) {
@@ -57,6 +65,9 @@ double engine_memory_bytes(const std::string& engine, const Scene& scene, const 
         case EngineId::bullet:
         case EngineId::bullet_native:
             return kBaseBytes + kBulletBytesPerNode * nodes;
+        case EngineId::modal:
+        case EngineId::modal_exact:
+            return kBaseBytes + modal_bytes(scene);
         case EngineId::exact:
             return kBaseBytes + kExactBytesPerNodeBit * nodes * std::log2(std::max(2.0, nodes));
         case EngineId::mujoco:

@@ -256,7 +256,7 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
 
 void preflight(const CaseSpec& as_written, const std::string& engine) {
     const CaseSpec c = as_written.as_run_by(engine);
-    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
+    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator, c.run.duration); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     const EngineTraits* traits = find_engine(engine);
     if (!traits || !traits->refuses_unstable_dt) return;
@@ -271,7 +271,8 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
 EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
     const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator)};
+    EngineResult result{
+        c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator, c.run.duration)};
     if (!result.unsupported.empty()) return result;
     const EngineTraits* traits = find_engine(engine);
     if (traits && !traits->dynamic) {

@@ -5,4 +5,5 @@ tramp_add_test(core_unit_tests LABEL unit
           scene_test.cpp
           footprint_test.cpp
           engine_names_test.cpp
+          ball_reach_test.cpp
   LIBS tramp_core)

@@ -13,7 +13,8 @@ namespace tramp {
 namespace {
 
 TEST(EngineNames, EveryNameParsesToItsOwnRowAndBack) {
-    const std::vector<std::string> names = {"model", "bullet", "bullet_native", "mujoco", "exact"};
+    const std::vector<std::string> names = {"model", "bullet", "bullet_native", "mujoco",
+                                            "exact", "modal",  "modal_exact"};
     ASSERT_EQ(kEngines.size(), names.size());
     for (std::size_t i = 0; i < names.size(); ++i) {
         const auto id = engine_id(names[i]);
@@ -27,13 +28,26 @@ TEST(EngineNames, EveryNameParsesToItsOwnRowAndBack) {
         EXPECT_EQ(find_engine(other), nullptr) << other;
         EXPECT_EQ(engine_rank(other), kEngines.size()) << other;
     }
-    EXPECT_EQ(engine_list(), "model, bullet, bullet_native, mujoco, exact");
+    EXPECT_EQ(engine_list(), "model, bullet, bullet_native, mujoco, exact, modal, modal_exact");
 }
 
 TEST(EngineNames, OnlyExactIsStatic) {
     for (const EngineTraits& e : kEngines) EXPECT_EQ(e.dynamic, e.id != EngineId::exact) << e.name;
     EXPECT_EQ(engine_traits(EngineId::exact).own_order, 0) << "a static solve has no step";
     EXPECT_TRUE(engine_traits(EngineId::exact).integrators.empty());
+    EXPECT_EQ(engine_traits(EngineId::modal_exact).own_order, 0) << "the exact motion has no step";
+}
+
+TEST(EngineNames, ModalOffersEveryIntegratorAtTheModelsOrderAndLocatesNoContact) {
+    const EngineTraits& modal = engine_traits(EngineId::modal);
+    const EngineTraits& model = engine_traits(EngineId::model);
+    ASSERT_EQ(modal.integrators.size(), kIntegratorNames.size());
+    for (const auto name : kIntegratorNames) EXPECT_EQ(modal.order(name), model.order(name)) << name;
+    EXPECT_FALSE(modal.locates_contact_changes()) << "it runs no scene with contact";
+    EXPECT_FALSE(modal.refuses.empty());
+    // One code, not the model's: a consensus counts the two as one.
+    EXPECT_EQ(lineage_of("modal")->code, lineage_of("modal_exact")->code);
+    EXPECT_NE(lineage_of("modal")->code, lineage_of("model")->code);
 }
 
 TEST(EngineNames, TheModelOffersEveryIntegratorWithItsOrder) {
@@ -108,13 +122,14 @@ TEST(EngineNames, SourcesAreTheEnginesAndTheTwoReferenceWords) {
         {SourceId::model, "model"},      {SourceId::converged, "converged"},
         {SourceId::bullet, "bullet"},    {SourceId::bullet_native, "bullet_native"},
         {SourceId::mujoco, "mujoco"},    {SourceId::exact, "exact"},
+        {SourceId::modal, "modal"},      {SourceId::modal_exact, "modal_exact"},
         {SourceId::baseline, "baseline"}};
     ASSERT_EQ(named.size(), kLineages.size());
     for (const auto& [id, name] : named) {
         EXPECT_EQ(source_id(name), id) << name;
         EXPECT_EQ(kLineages[static_cast<std::size_t>(id)].source, name);
     }
-    EXPECT_EQ(source_list(), "model, converged, bullet, bullet_native, mujoco, exact, baseline");
+    EXPECT_EQ(source_list(), "model, converged, bullet, bullet_native, mujoco, exact, modal, modal_exact, baseline");
 }
 
 TEST(EngineNames, ListsEngineFindsAnIdInAListOfNames) {
