@@ -119,4 +119,17 @@ Eigen::ArrayXd normal_displacement(const Scene& scene, const State& state, int t
     return w;
 }
 
+int probe_node(const Scene& scene) {
+    constexpr int kProbeX = 1, kProbeY = 2, kSmallestNet = 6;
+    if (scene.ball || scene.trampolines.empty() || scene.trampolines[0].n < kSmallestNet) return -1;
+    return kProbeX + scene.trampolines[0].n * kProbeY;
+}
+
+double probe_displacement(const Scene& scene, const State& state) {
+    const int node = probe_node(scene);
+    if (node < 0) return NAN;
+    const TrampolineSpec& t = scene.trampolines[0];
+    return (state.position.at(node) - t.flat_position(node % t.n, node / t.n)).dot(t.normal());
+}
+
 }  // namespace tramp

@@ -46,4 +46,14 @@ constexpr bool energy_ran_away(double initial_energy_J, double energy_J) {
 // Displacement of every node of trampoline t along its plate normal, from its flat position (m).
 Eigen::ArrayXd normal_displacement(const Scene& scene, const State& state, int trampoline);
 
+// The probe of a free net's motion (docs/metrics.md, `probe_w_k`): node (ix 1, iy 2) of
+// trampoline 0, off the square's four axes of symmetry (both midlines and both diagonals) from
+// n = 6 on, so its motion holds the modes a node on an axis does not see. Its index into the node
+// arrays, or −1 when there is none: the scene has a ball (the net is not free) or trampoline 0
+// has n < 6 (every free node then lies on an axis).
+int probe_node(const Scene& scene);
+
+// The probe's displacement along the plate normal from its flat position (m); NaN without one.
+double probe_displacement(const Scene& scene, const State& state);
+
 }  // namespace tramp

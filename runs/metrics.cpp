@@ -41,7 +41,20 @@ void MetricsAccumulator::take(const Phase& p) {
     phase_metrics_.push_back({"apex_" + std::to_string(++flights_), flight_top_});
 }
 
+void MetricsAccumulator::observe_net(const Sample& s) {
+    if (std::isnan(s.probe_w)) return;
+    last_net_sample_ = s;
+    if (!(instant_spacing_ > 0)) return;
+    // The instant k·spacing is taken from the sample at it, to round-off of the time (k·dt).
+    const long k = std::lround(s.time / instant_spacing_);
+    if (k <= instants_taken_ || k >= kNetInstants) return;
+    if (std::abs(s.time - static_cast<double>(k) * instant_spacing_) > 1e-9 * instant_spacing_) return;
+    instants_taken_ = static_cast<int>(k);
+    net_metrics_.push_back({"probe_w_" + std::to_string(k), s.probe_w});
+}
+
 void MetricsAccumulator::add(const Sample& s) {
+    observe_net(s);
     if (!any_sample_) {
         any_sample_ = true;
         initial_energy_ = s.energy;
@@ -77,6 +90,11 @@ Metrics MetricsAccumulator::finish() {
     for (const Phase& p : final_) take(p);
     Metrics metrics = std::move(phase_metrics_);
     if (any_sample_ && initial_energy_ != 0) metrics.push_back({"max_energy_gain", energy_gain_});
+    for (const Metric& m : net_metrics_) metrics.push_back(m);
+    if (last_net_sample_) {
+        metrics.push_back({"probe_w_end", last_net_sample_->probe_w});
+        metrics.push_back({"net_energy_end", last_net_sample_->energy});
+    }
     std::stable_sort(metrics.begin(), metrics.end(), [](const Metric& a, const Metric& b) {
         auto family = [](const std::string& n) { return n.substr(0, n.rfind('_')); };
         return family(a.name) < family(b.name);
@@ -86,16 +104,16 @@ Metrics MetricsAccumulator::finish() {
 
 namespace {
 
-MetricsAccumulator accumulated(const Trajectory& trajectory, double min_flight = kMinFlight) {
-    MetricsAccumulator a(min_flight);
+MetricsAccumulator accumulated(const Trajectory& trajectory, double min_flight = kMinFlight, double duration_s = NAN) {
+    MetricsAccumulator a(min_flight, duration_s);
     for (const Sample& s : trajectory) a.add(s);
     return a;
 }
 
 }  // namespace
 
-Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight) {
-    return accumulated(trajectory, min_flight).finish();
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight, double duration_s) {
+    return accumulated(trajectory, min_flight, duration_s).finish();
 }
 
 Metric passage_metric(const Trajectory& trajectory) { return accumulated(trajectory).passage(); }

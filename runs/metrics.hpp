@@ -5,6 +5,7 @@
 #include "core/contact_phases.hpp"
 #include "runs/trajectory.hpp"
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,13 +29,19 @@ bool is_machine_cost(const std::string& metric);
 // (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
 std::string stage_of(const std::string& metric);
 
+// The instants of a free net's metrics: k·duration/8 for k = 1 … 7 (docs/metrics.md, probe_w_k).
+// On every level's grid when duration/8 is a multiple of the coarsest dt, never a sampled extremum.
+inline constexpr int kNetInstants = 8;
+
 // The dynamic metrics of docs/metrics.md — apex_k, contact_duration_k, touch_k, max_energy_gain,
-// passed_through, max_contacts — computed online: fed every sample of a run in order, in constant
-// memory (a phase's figures are kept only until it is final). This is their one implementation:
-// the functions over a recorded trajectory below feed it.
+// passed_through, max_contacts, and for a free net probe_w_k, probe_w_end, net_energy_end —
+// computed online: fed every sample of a run in order, in constant memory (a phase's figures are
+// kept only until it is final). This is their one implementation: the functions over a recorded
+// trajectory below feed it. `duration_s` places the instants of probe_w_k (none when NaN).
 class MetricsAccumulator {
 public:
-    explicit MetricsAccumulator(double min_flight = kMinFlight) : tracker_(min_flight) {}
+    explicit MetricsAccumulator(double min_flight = kMinFlight, double duration_s = NAN)
+        : tracker_(min_flight), instant_spacing_(duration_s / kNetInstants) {}
     void add(const Sample& s);
     // After the last sample, once: apex_k, contact_duration_k, touch_k and max_energy_gain.
     Metrics finish();
@@ -43,6 +50,7 @@ public:
 
 private:
     void take(const Phase& p);
+    void observe_net(const Sample& s);
 
     PhaseTracker tracker_;
     std::vector<Phase> final_;  // phases made final by the last sample (at most 2)
@@ -56,13 +64,18 @@ private:
     double last_vz_ = 0;
     bool passed_through_ = false;
     int most_contacts_ = 0;
+    double instant_spacing_;  // s between the instants of probe_w_k
+    int instants_taken_ = 0;
+    Metrics net_metrics_;  // probe_w_k as their instants pass
+    std::optional<Sample> last_net_sample_;  // the latest sample with a probe: the end's metrics
 };
 
 // core/contact_phases.hpp's phases of a recorded trajectory.
 std::vector<Phase> contact_phases(const Trajectory& trajectory, double min_flight = kMinFlight);
 
-// apex_k, contact_duration_k, touch_k and max_energy_gain.
-Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight = kMinFlight);
+// apex_k, contact_duration_k, touch_k, max_energy_gain and a free net's metrics (probe_w_k only
+// with a finite `duration_s`).
+Metrics dynamic_metrics(const Trajectory& trajectory, double min_flight = kMinFlight, double duration_s = NAN);
 
 }  // namespace tramp
 

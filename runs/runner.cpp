@@ -42,6 +42,7 @@ Sample sample_of(const Scene& scene, const State& s, const ContactCount& contact
                  bool energy_and_passage) {
     Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
     sample.contact_change_time = contact_change_time;
+    sample.probe_w = probe_displacement(scene, s);
     if (!energy_and_passage) return sample;
     sample.energy = energy(scene, s, contacts.nodes).total();
     sample.behind_net = contacts.nodes == 0 && ball_behind_net(scene, s);
@@ -209,7 +210,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     };
     // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
     // as the samples come.
-    MetricsAccumulator metrics;
+    MetricsAccumulator metrics(kMinFlight, c.run.duration);
     std::optional<BallCsvWriter> ball_csv;
     if (!record.out.empty())
         ball_csv.emplace(output_path(record.out, {c.name, engine_name, "ball.csv"}), ball_csv_stride(c.run.dt));

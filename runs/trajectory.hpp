@@ -20,6 +20,9 @@ struct Sample {
     // Where the engine located, inside the step that ended here, the last instant the contact
     // began or ended (s); NaN when it did not, and the phase then begins at `time`.
     double contact_change_time = NAN;
+    // The free net's probe node along its normal from flat (m; core/observables.hpp probe_node);
+    // NaN when the scene has none.
+    double probe_w = NAN;
     double phase_time() const { return std::isnan(contact_change_time) ? time : contact_change_time; }
 };
 

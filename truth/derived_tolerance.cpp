@@ -69,7 +69,8 @@ DerivedTolerance derive_one(const CaseSpec& c, const TruthMetric& m, const Ladde
     d.value = find_metric(l.actual, m.name);
     const auto a = find_metric(l.f1, m.name), b = find_metric(l.f2, m.name), q = find_metric(l.f4, m.name);
     const bool integer = m.name.rfind("touch_", 0) == 0 || m.name == "passed_through";
-    const bool relative = !integer && m.name != "max_energy_gain";
+    // A displacement passes through 0 as the net swings: judged in metres, like a gain.
+    const bool relative = !integer && m.name != "max_energy_gain" && m.name.rfind("probe_w_", 0) != 0;
     d.kind = relative ? CheckKind::rel : CheckKind::abs;
     if (!d.value || !a || !b || !q) {
         d.why = "not produced at " + std::string(!d.value ? "dt" : !a ? "its step" : !b ? "its step/2" : "its step/4");

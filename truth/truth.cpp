@@ -42,6 +42,14 @@ bool is_phase_family(const std::string& family) {
     return family == "apex" || family == "contact_duration" || family == "touch";
 }
 
+// A free net's metrics (docs/metrics.md): probe_w_k, probe_w_end, net_energy_end. Smooth motion
+// without contact or events, judged by the ladder like an apex, but belonging to no phase.
+bool is_net_metric(const std::string& metric) {
+    if (metric == "probe_w_end" || metric == "net_energy_end") return true;
+    const auto [family, k] = split_index(metric);
+    return family == "probe_w" && k > 0;
+}
+
 // Contact k is phase 2k − 1 and flight k phase 2k (1-based): after merging, phases alternate
 // from the first contact on (docs/metrics.md#contact-phases).
 int phase_number(const std::string& family, int k) { return family == "apex" ? 2 * k : 2 * k - 1; }
@@ -77,7 +85,7 @@ struct RunSummary {
 
 RunSummary summarise(const CaseSpec& c, const Trajectory& trajectory) {
     RunSummary r;
-    r.metrics = dynamic_metrics(trajectory);
+    r.metrics = dynamic_metrics(trajectory, kMinFlight, c.run.duration);
     if (c.scene.ball) r.metrics.push_back(passage_metric(trajectory));
     for (const Phase& p : contact_phases(trajectory)) {
         r.phase_begins.push_back(trajectory[p.begin].time);
@@ -237,6 +245,8 @@ TruthMetric metric_of_ladder(const std::string& name, const std::array<const Run
         judge_energy_gain(m);
     } else if (name == "passed_through") {
         judge_passage(m);
+    } else if (is_net_metric(name)) {
+        judge_ladder(m);  // no ball: no touches, no phase
     } else if (const auto differ = touches_differ(runs, k)) {
         m.reason = *differ;
     } else if (family == "touch") {
@@ -466,7 +476,7 @@ double CaseTruth::z_at(double t) const {
 }
 
 bool is_dynamic_metric(const std::string& metric) {
-    if (metric == "max_energy_gain" || metric == "passed_through") return true;
+    if (metric == "max_energy_gain" || metric == "passed_through" || is_net_metric(metric)) return true;
     const auto [family, k] = split_index(metric);
     return is_phase_family(family) && k > 0;
 }

@@ -1,7 +1,7 @@
 // The converged truth of a case and its predictable horizon (docs/metrics.md#converged-truth).
 //
 // For every dynamic metric of a case (apex_k, contact_duration_k, touch_k, max_energy_gain,
-// passed_through) the truth is what the model's physics gives as dt → 0, found by the most
+// passed_through, a free net's probe_w_k, probe_w_end, net_energy_end) the truth is what the model's physics gives as dt → 0, found by the most
 // accurate scheme there is, rk4 with every kink stepped onto (truth/truth_run.hpp), on a ladder
 // h, h/2, h/4, Richardson-extrapolated with its observed order and an error estimate (GCI). A
 // fourth run at h/4 starts the ball 1e-9 m away on each axis. A metric is *predictable* when its
@@ -33,8 +33,7 @@ namespace tramp {
 // definitions (runs/metrics.cpp, core/contact_phases.hpp) or the predictability rules below.
 // The git commit is deliberately not part of the key: a warm `tramp validate` reuses the cache
 // across every commit that leaves the physics alone, and nothing else can change a truth.
-inline constexpr int kTruthVersion =
-    3;  // 3: energy() summed by plain loops in node order (round-off of max_energy_gain)
+inline constexpr int kTruthVersion = 4;  // 4: a free net's probe_w_k, probe_w_end, net_energy_end
 
 // The ladder: h = the largest power of two at or below 2√2/ω_max over kLadderDivisor, ω_max the
 // stiffest mode's Gershgorin frequency (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the
@@ -97,7 +96,8 @@ struct CaseTruth {
 inline constexpr double kHeightStep = 1e-4;  // s
 
 // Whether the truth judges this metric: apex_k, contact_duration_k, touch_k, max_energy_gain,
-// passed_through. Static metrics, steps and cpu_seconds are not dynamics.
+// passed_through, and a free net's probe_w_k, probe_w_end, net_energy_end. Static metrics, steps
+// and cpu_seconds are not dynamics.
 bool is_dynamic_metric(const std::string& metric);
 
 // The physics that decides a truth, as text: every scene and ball parameter, gravity, duration,

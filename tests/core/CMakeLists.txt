@@ -6,4 +6,5 @@ tramp_add_test(core_unit_tests LABEL unit
           footprint_test.cpp
           engine_names_test.cpp
           ball_reach_test.cpp
+          observables_test.cpp
   LIBS tramp_core)

@@ -272,3 +272,51 @@ TEST(Metrics, ALocatedContactChangeIsThePhaseBoundary) {
     EXPECT_EQ(metric(m, "contact_duration_1"), t[150].contact_change_time - t[50].contact_change_time);
     EXPECT_EQ(metric(m, "contact_duration_2"), t[530].time - t[450].time);  // nothing located: the samples
 }
+
+namespace {
+
+// A free net's samples: t = i·dt, the probe at `w(t)`, energy 5 J then 6 J at the last sample.
+Trajectory free_net_samples(long count, double (*w)(double)) {
+    Trajectory t;
+    for (long i = 0; i < count; ++i) {
+        Sample s;
+        s.time = static_cast<double>(i) * kDt;
+        s.probe_w = w(s.time);
+        s.energy = i + 1 == count ? 6.0 : 5.0;
+        t.push_back(s);
+    }
+    return t;
+}
+
+double linear_in_time(double time) { return -2.0 * time; }
+
+TEST(NetMetrics, TheProbeIsTakenAtEachEighthOfTheRunAndAtItsEnd) {
+    // 0.4 s at 1 ms: instants every 0.05 s, the samples 50, 100, …, 350; the end at sample 400.
+    const Metrics m = tramp::dynamic_metrics(free_net_samples(401, linear_in_time), tramp::kMinFlight, 0.4);
+    for (int k = 1; k <= 7; ++k) {
+        const auto w = tramp::find_metric(m, "probe_w_" + std::to_string(k));
+        ASSERT_TRUE(w) << k;
+        EXPECT_NEAR(*w, -2.0 * 0.05 * k, 1e-15) << "the sample at the instant, not a neighbour";
+    }
+    EXPECT_FALSE(tramp::find_metric(m, "probe_w_8")) << "the end is probe_w_end";
+    EXPECT_NEAR(*tramp::find_metric(m, "probe_w_end"), -0.8, 1e-15);
+    EXPECT_EQ(*tramp::find_metric(m, "net_energy_end"), 6.0);
+}
+
+TEST(NetMetrics, AnInstantOffTheSampleGridIsNotTaken) {
+    // 0.4003 s: the eighths fall between samples, so no probe_w_k is made of a neighbour.
+    const Metrics m = tramp::dynamic_metrics(free_net_samples(401, linear_in_time), tramp::kMinFlight, 0.4003);
+    for (int k = 1; k <= 7; ++k) EXPECT_FALSE(tramp::find_metric(m, "probe_w_" + std::to_string(k))) << k;
+    EXPECT_TRUE(tramp::find_metric(m, "probe_w_end"));
+}
+
+TEST(NetMetrics, ARunWithoutAProbeHasNoNetMetrics) {
+    Trajectory t = free_net_samples(100, linear_in_time);
+    for (Sample& s : t) s.probe_w = NAN;  // a ball, or a net too small for an off-axis node
+    const Metrics m = tramp::dynamic_metrics(t, tramp::kMinFlight, 0.1);
+    EXPECT_FALSE(tramp::find_metric(m, "probe_w_end"));
+    EXPECT_FALSE(tramp::find_metric(m, "net_energy_end"));
+    EXPECT_FALSE(tramp::find_metric(m, "probe_w_1"));
+}
+
+}  // namespace

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 namespace tramp {
@@ -39,7 +40,9 @@ TEST_P(EstimateSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTheEs
     const double own_duration = c.run.duration;
     for (const auto& name : integrator_names()) {
         c.run.integrator = name;
-        const double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
+        double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
+        // implicit_euler on undamped links without contact has no limit: run it at the case's dt.
+        if (!std::isfinite(dt)) dt = c.run.dt;
         c.run.duration = safe_duration(c, own_duration, dt);
         EXPECT_TRUE(runs_stably(c, dt)) << c.name << " " << name << " at dt = " << dt << " s over " << c.run.duration
                                         << " s";
