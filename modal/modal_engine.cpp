@@ -145,7 +145,8 @@ private:
             const Eigen::ArrayXd omega = c.modes.omega2.array().sqrt();
             const Eigen::ArrayXd cosine = (omega * tau).cos(), sine = (omega * tau).sin();
             c.q = (base_q_[n].array().colwise() * cosine + base_rate_[n].array().colwise() * (sine / omega)).matrix();
-            c.rate = (base_rate_[n].array().colwise() * cosine - base_q_[n].array().colwise() * (omega * sine)).matrix();
+            c.rate =
+                (base_rate_[n].array().colwise() * cosine - base_q_[n].array().colwise() * (omega * sine)).matrix();
         }
         write_nodes(nets_, state_);
         if (!scene_.ball || time < launch_time_) return;

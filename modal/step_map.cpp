@@ -101,8 +101,8 @@ std::optional<SchemeChoice> modal_scheme(std::string_view integrator) {
 }
 
 std::string_view scheme_name(ModalScheme scheme) {
-    constexpr std::array<std::string_view, 5> names = {"symplectic_euler", "velocity_verlet", "rk4",
-                                                       "implicit_euler", "dormand_prince5"};
+    constexpr std::array<std::string_view, 5> names = {"symplectic_euler", "velocity_verlet", "rk4", "implicit_euler",
+                                                       "dormand_prince5"};
     return names[static_cast<std::size_t>(scheme)];
 }
 
