@@ -18,7 +18,7 @@ std::string coverage_section(const RunData& data) {
     return "<section id=\"coverage\">\n<h2>Coverage of the scene features</h2>\n<p>" + std::to_string(unjudged) +
         " of " + std::to_string(rows.size()) +
         " features judged by no check. Each cell counts the checks that judge the model on a case with the feature "
-        "against that judge: code independent of the model (exact, bullet, mujoco) or a stated figure. Checks "
+        "against that judge: code independent of the model (exact, bullet, mujoco, modal) or a stated figure. Checks "
         "against converged, baseline or bullet_native, and SKIPPED or UNPREDICTABLE ones, judge nothing "
         "(coverage.csv).</p>\n" +
         table(coverage_matrix_header(), rows, classes, kFirstCountColumn) + "</section>\n";

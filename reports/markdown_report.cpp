@@ -188,7 +188,7 @@ std::string coverage_section(const RunData& data) {
     const auto unjudged = std::count_if(matrix.begin(), matrix.end(), [](const auto& r) { return !r.judged(); });
     std::string md = "## Coverage of the scene features\n\n" + std::to_string(unjudged) + " of " +
         std::to_string(matrix.size()) +
-        " features judged by no check against exact, bullet, mujoco or a stated figure (coverage.csv).\n\n";
+        " features judged by no check against exact, bullet, mujoco, modal or a stated figure (coverage.csv).\n\n";
     const auto header = coverage_matrix_header();
     md += row(header) + rule(header.size(), kFirstCountColumn);
     for (const auto& r : matrix) {

@@ -17,6 +17,7 @@ add_library(tramp_runs
   run_info.cpp
   machine_info.cpp
   model_paths.cpp
+  order_of_accuracy.cpp
 )
 target_link_libraries(tramp_runs PUBLIC tramp_tables tramp_core tramp_model tramp_exact tramp_modal tramp_options Threads::Threads)
 target_compile_definitions(tramp_runs PRIVATE TRAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

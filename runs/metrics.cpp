@@ -17,6 +17,7 @@ std::string stage_of(const std::string& metric) {
     if (metric == "rest_sag") return "rest";
     if (metric == "loaded_sag" || metric == "ball_rest_z") return "loaded";
     if (metric == "refused") return "start";
+    if (metric == "observed_order") return "order";
     return "dynamic";
 }
 

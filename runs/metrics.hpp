@@ -26,7 +26,8 @@ std::optional<double> find_metric(const Metrics& metrics, const std::string& nam
 bool is_machine_cost(const std::string& metric);
 
 // The stage of a job (runs/runner.hpp) that produces a metric: `rest` (rest_sag), `loaded`
-// (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), else `dynamic`.
+// (loaded_sag, ball_rest_z), `start` (refused: decided before anything runs), `order`
+// (observed_order: runs/order_of_accuracy.hpp), else `dynamic`.
 std::string stage_of(const std::string& metric);
 
 // The instants of a free net's metrics: k·duration/8 for k = 1 … 7 (docs/metrics.md, probe_w_k).

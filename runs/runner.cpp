@@ -8,6 +8,7 @@
 #include "runs/ball_csv.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
+#include "runs/order_of_accuracy.hpp"
 #include "runs/parallel.hpp"
 #include "runs/relaxation_ladder.hpp"
 #include "runs/static_problem.hpp"
@@ -244,6 +245,20 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     push_run_metrics(c, metrics, steps, cost, result);
 }
 
+// observed_order, or a note saying why there is none.
+void order_metric(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
+    if (failed_to_start(result)) return;
+    try {
+        const ObservedOrder o = observed_order(c, engine_name);
+        if (o.order)
+            result.metrics.push_back({"observed_order", *o.order});
+        else
+            result.notes.push_back("observed_order: not computed: " + o.why);
+    } catch (const std::exception& e) {
+        result.notes.push_back(std::string("observed_order: not computed: ") + e.what());
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
@@ -300,6 +315,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
     }
     static_metrics_by_relaxation(c, engine, stages, result);
     if (stages.dynamic) dynamic_run(c, engine, record, result);
+    if (stages.order) order_metric(c, engine, result);
     return result;
 }
 

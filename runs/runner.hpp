@@ -60,6 +60,7 @@ struct EngineResult {
 // Which stages a job runs (validate runs only what its checks need).
 struct Stages {
     bool rest = true, loaded = true, dynamic = true;
+    bool order = false;  // observed_order: the run at dt … dt/8 against the modal engines
 };
 
 // What a dynamic run writes besides its result, as it goes.

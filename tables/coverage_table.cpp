@@ -21,7 +21,7 @@ std::optional<std::string> not_a_case(std::string_view name) {
 
 std::optional<std::string> not_a_judging_check(std::string_view id) {
     if (model_judge_of_id(id)) return std::nullopt;
-    return std::string("is not the id of a check of the model against exact, bullet, mujoco or a stated figure");
+    return std::string("is not the id of a check of the model against exact, bullet, mujoco, modal or a stated figure");
 }
 
 }  // namespace

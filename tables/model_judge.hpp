@@ -14,7 +14,7 @@
 namespace tramp {
 
 // The judges, in the order the report's coverage matrix shows them: the engines, then a stated figure.
-inline constexpr std::array<std::string_view, 4> kModelJudges = {"exact", "bullet", "mujoco", "stated"};
+inline constexpr std::array<std::string_view, 5> kModelJudges = {"exact", "bullet", "mujoco", "modal", "stated"};
 // A stated figure as a judge: the last column.
 inline constexpr std::string_view kStatedJudge = kModelJudges.back();
 

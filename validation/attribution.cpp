@@ -57,7 +57,7 @@ std::vector<Discrepancy> held_rows(const std::vector<const CheckResult*>& checks
 std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows) {
     std::vector<Discrepancy> statics;
     for (const auto& r : rows)
-        if (stage_of(r.metric) != "dynamic") statics.push_back(r);
+        if (const std::string stage = stage_of(r.metric); stage == "rest" || stage == "loaded") statics.push_back(r);
     return statics;
 }
 

@@ -44,6 +44,7 @@ Stages stages_of_metrics(const std::vector<std::string>& metrics) {
         stages.rest = stages.rest || stage == "rest";
         stages.loaded = stages.loaded || stage == "loaded";
         stages.dynamic = stages.dynamic || stage == "dynamic";
+        stages.order = stages.order || stage == "order";
     }
     return stages;
 }

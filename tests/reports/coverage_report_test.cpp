@@ -31,20 +31,20 @@ const std::vector<CoverageRow> kCoverage = {
 TEST(CoverageMatrix, CountsTheChecksOfEachJudge) {
     const auto matrix = coverage_matrix(kCoverage);
     ASSERT_EQ(matrix.size(), 4u);
-    // Judges in kModelJudges order: exact, bullet, mujoco, stated.
-    EXPECT_EQ(matrix[0].checks, (std::array<std::size_t, 4>{1, 1, 0, 1}));
-    EXPECT_EQ(matrix[1].checks, (std::array<std::size_t, 4>{0, 2, 0, 0})) << "the model on either side";
+    // Judges in kModelJudges order: exact, bullet, mujoco, modal, stated.
+    EXPECT_EQ(matrix[0].checks, (std::array<std::size_t, 5>{1, 1, 0, 0, 1}));
+    EXPECT_EQ(matrix[1].checks, (std::array<std::size_t, 5>{0, 2, 0, 0, 0})) << "the model on either side";
     EXPECT_EQ(matrix[1].cases, 2u);
     EXPECT_TRUE(matrix[0].judged());
     EXPECT_FALSE(matrix[2].judged());
     EXPECT_EQ(matrix[2].reason,
               "its checks against mujoco were SKIPPED: <too big> & more; only checks against converged");
-    EXPECT_EQ(
-        coverage_matrix_header(),
-        (std::vector<std::string>{"feature", "unjudged because", "cases", "exact", "bullet", "mujoco", "stated"}));
-    EXPECT_EQ(coverage_matrix_cells(matrix[0]), (std::vector<std::string>{"gravity", "", "1", "1", "1", "", "1"}));
+    EXPECT_EQ(coverage_matrix_header(),
+              (std::vector<std::string>{"feature", "unjudged because", "cases", "exact", "bullet", "mujoco", "modal",
+                                        "stated"}));
+    EXPECT_EQ(coverage_matrix_cells(matrix[0]), (std::vector<std::string>{"gravity", "", "1", "1", "1", "", "", "1"}));
     EXPECT_EQ(coverage_matrix_cells(matrix[3]),
-              (std::vector<std::string>{"two_threads", "no case has this feature", "0", "", "", "", ""}));
+              (std::vector<std::string>{"two_threads", "no case has this feature", "0", "", "", "", "", ""}));
 }
 
 TEST(CoverageReport, TheMatrixInThePageAndTheSummary) {
@@ -58,16 +58,19 @@ TEST(CoverageReport, TheMatrixInThePageAndTheSummary) {
     EXPECT_NE(html.find("<a href=\"#coverage\">"), std::string::npos);
     EXPECT_NE(html.find("<section id=\"coverage\">"), std::string::npos);
     EXPECT_NE(html.find("2 of 4 features judged by no check"), std::string::npos);
-    EXPECT_NE(html.find("<tr class=\"pass\"><td>gravity</td><td></td><td class=\"num\">1</td><td class=\"num\">1</td>"
-                        "<td class=\"num\">1</td><td class=\"num\"></td><td class=\"num\">1</td></tr>"),
-              std::string::npos);
+    EXPECT_NE(
+        html.find(
+            "<tr class=\"pass\"><td>gravity</td><td></td><td class=\"num\">1</td><td class=\"num\">1</td>"
+            "<td class=\"num\">1</td><td class=\"num\"></td><td class=\"num\"></td><td class=\"num\">1</td></tr>"),
+        std::string::npos);
     EXPECT_NE(html.find("<tr class=\"fail\"><td>release_time</td><td>its checks against mujoco were SKIPPED: "
                         "&lt;too big&gt; &amp; more; only checks against converged</td>"),
               std::string::npos)
         << "an unjudged feature flagged, its reason escaped";
     EXPECT_NE(md.find("## Coverage of the scene features"), std::string::npos);
-    EXPECT_NE(md.find("| feature | unjudged because | cases | exact | bullet | mujoco | stated |"), std::string::npos);
-    EXPECT_NE(md.find("| gravity |  | 1 | 1 | 1 |  | 1 |"), std::string::npos) << md;
+    EXPECT_NE(md.find("| feature | unjudged because | cases | exact | bullet | mujoco | modal | stated |"),
+              std::string::npos);
+    EXPECT_NE(md.find("| gravity |  | 1 | 1 | 1 |  |  | 1 |"), std::string::npos) << md;
     EXPECT_NE(md.find("| ⚠ two_threads | no case has this feature | 0 |  |  |  |  |"), std::string::npos) << md;
 }
 

@@ -8,4 +8,5 @@ tramp_add_test(runs_unit_tests LABEL unit
           relaxation_test.cpp
           run_info_test.cpp
           model_paths_test.cpp
+          order_of_accuracy_test.cpp
   LIBS tramp_runs)
