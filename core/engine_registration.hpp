@@ -35,7 +35,7 @@ struct CodePaths {
 // The answers of an engine that has nothing to say to a question: no refusal, no stability
 // estimate, no substeps, no code paths of its own, no span stepper, no library.
 namespace registration_defaults {
-inline std::string no_refusal(const Scene&, const std::string&) { return {}; }
+inline std::string no_refusal(const Scene&, const std::string&, double) { return {}; }
 inline double any_dt(const Scene&, const std::string&, double) { return INFINITY; }
 inline int one_step(const Scene&, double, const std::string&) { return 1; }
 inline CodePaths plain_paths(const Scene&, const RunSettings&) { return {}; }
@@ -53,9 +53,11 @@ struct EngineRegistration {
     std::unique_ptr<Engine> (*make)(const Scene& scene, const RunSettings& run) = nullptr;
     // Solves an equilibrium problem; null for a dynamic engine.
     StaticSolution (*solve_static)(const Scene& problem) = nullptr;
-    // Why it cannot represent the scene with `integrator` (empty: the case's default), before it is
-    // built; empty when it can. The memory refusal, which every engine shares, is runs/'s.
-    std::string (*refusal)(const Scene& scene, const std::string& integrator) = registration_defaults::no_refusal;
+    // Why it cannot represent the scene with `integrator` (empty: the case's default) over a run of
+    // `duration_s` s (infinity: unbounded), before it is built; empty when it can. The memory
+    // refusal, which every engine shares, is runs/'s.
+    std::string (*refusal)(const Scene& scene, const std::string& integrator,
+                           double duration_s) = registration_defaults::no_refusal;
     // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured;
     // every engine states it (tests/runs/engine_factory_test.cpp).
     double (*memory_bytes)(const Scene& scene, const std::string& integrator) = nullptr;

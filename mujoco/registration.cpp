@@ -8,7 +8,7 @@ namespace {
 
 std::unique_ptr<Engine> make(const Scene& scene, const RunSettings& run) { return make_mujoco_engine(scene, run); }
 
-std::string refusal(const Scene& scene, const std::string& integrator) {
+std::string refusal(const Scene& scene, const std::string& integrator, double) {
     if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
     return integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator);
 }

@@ -28,10 +28,12 @@ std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scen
 bool bullet_available();
 bool mujoco_available();
 // Why `engine` cannot represent the case, before anything is built: its own refusal (MuJoCo 2.2.2's
-// size limits on `scene`, an `integrator` it has no counterpart for, when given), and for every
-// engine an estimate of its memory above what this process may have (runs/memory_estimate.hpp);
-// empty when it can.
-std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator = {});
+// size limits on `scene`, an `integrator` it has no counterpart for, when given; for the modal
+// engines a scene that is no linear net without contact over `duration_s`, unbounded when not
+// given), and for every engine an estimate of its memory above what this process may have
+// (runs/memory_estimate.hpp); empty when it can.
+std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator = {},
+                           double duration_s = INFINITY);
 
 // The largest dt engine `id`'s stability estimate accepts for `integrator` on `scene` over a run of
 // `duration` s (infinity for an engine without one).

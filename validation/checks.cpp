@@ -44,6 +44,7 @@ Stages stages_of_metrics(const std::vector<std::string>& metrics) {
         stages.rest = stages.rest || stage == Stage::rest;
         stages.loaded = stages.loaded || stage == Stage::loaded;
         stages.dynamic = stages.dynamic || stage == Stage::dynamic;
+        stages.order = stages.order || stage == Stage::order;
     }
     return stages;
 }

@@ -56,12 +56,14 @@ TEST(MetricFamilies, StagesAndTruthAsDocumented) {
     EXPECT_EQ(stage_of("ball_rest_z"), Stage::loaded);
     EXPECT_EQ(stage_of("refused"), Stage::start);
     EXPECT_EQ(stage_of("apex_2"), Stage::dynamic);
+    EXPECT_EQ(stage_of("observed_order"), Stage::order);
     EXPECT_EQ(stage_of("no_such_metric"), Stage::dynamic);  // runs the run that would make it: MISSING
     std::set<std::string> judged;
     for (const MetricFamily& f : kMetricFamilies)
         if (f.judged_by_truth()) judged.insert(std::string(f.name));
     EXPECT_EQ(judged,
-              (std::set<std::string>{"apex", "contact_duration", "touch", "max_energy_gain", "passed_through"}));
+              (std::set<std::string>{"apex", "contact_duration", "touch", "max_energy_gain", "passed_through",
+                                     "probe_w", "probe_w_end", "net_energy_end"}));
     EXPECT_TRUE(is_machine_cost("cpu_seconds"));
     EXPECT_TRUE(is_machine_cost("observe_seconds"));
     EXPECT_FALSE(is_machine_cost("steps"));
@@ -75,7 +77,7 @@ TEST(MetricFamilies, OnlyCountsAndFlagsHaveNoDerivative) {
 }
 
 TEST(MetricFamilies, StageNamesRoundTrip) {
-    for (Stage s : {Stage::start, Stage::rest, Stage::loaded, Stage::dynamic, Stage::extra_dt})
+    for (Stage s : {Stage::start, Stage::rest, Stage::loaded, Stage::dynamic, Stage::order})
         EXPECT_EQ(parse_stage(stage_name(s)), s);
     EXPECT_FALSE(parse_stage("warmup"));
 }
