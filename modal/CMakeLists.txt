@@ -7,5 +7,6 @@ add_library(tramp_modal
   modal_net.cpp
   modal_refusal.cpp
   modal_engine.cpp
+  registration.cpp
 )
 target_link_libraries(tramp_modal PUBLIC tramp_core)

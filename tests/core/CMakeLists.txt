@@ -7,4 +7,5 @@ tramp_add_test(core_unit_tests LABEL unit
           engine_names_test.cpp
           ball_reach_test.cpp
           observables_test.cpp
+          metric_families_test.cpp
   LIBS tramp_core)
