@@ -25,30 +25,28 @@ double memory_bytes(const Scene& scene, const std::string&) {
     return bytes;
 }
 
-EngineRegistration row_of(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&, const RunSettings&),
-                          std::string (*refusal)(const Scene&, const std::string&, double)) {
-    return {id,
-            make,
-            nullptr,
-            refusal,
-            memory_bytes,
-            registration_defaults::any_dt,
-            nullptr,
-            registration_defaults::one_step,
-            registration_defaults::plain_paths,
-            registration_defaults::no_span_stepper,
-            registration_defaults::own_code};
-}
-
 }  // namespace
 
+// Dynamic, with no stability estimate, substeps, code paths or library of their own: the defaults.
 const EngineRegistration& modal_registration() {
-    static const EngineRegistration row = row_of(EngineId::modal, make_modal_engine, stepping_refusal);
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::modal);
+        r.make = make_modal_engine;
+        r.refusal = stepping_refusal;
+        r.memory_bytes = memory_bytes;
+        return r;
+    }();
     return row;
 }
 
 const EngineRegistration& modal_exact_registration() {
-    static const EngineRegistration row = row_of(EngineId::modal_exact, make_modal_exact_engine, exact_refusal);
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::modal_exact);
+        r.make = make_modal_exact_engine;
+        r.refusal = exact_refusal;
+        r.memory_bytes = memory_bytes;
+        return r;
+    }();
     return row;
 }
 
