@@ -81,8 +81,6 @@ std::unique_ptr<SpanStepper> span_stepper(const Scene& scene, const std::string&
     return std::make_unique<ModelSpanStepper>(scene, integrator);
 }
 
-}  // namespace
-
 // Measured with `tramp run --case seed_drop --engine model --set dt=0.0005` at n = 81 and 201
 // (symplectic Euler, one thread): 4.3e-9 and 4.6e-9 s a node-step, integration and observation;
 // 6e-9 with the margin. A scheme that evaluates the forces s times a step costs about s times
@@ -94,13 +92,21 @@ double node_step_seconds(const Scene&, const std::string& integrator) {
     return (one ? 1 : 4) * kOneForceEvaluation;
 }
 
+}  // namespace
+
 const EngineRegistration& model_registration() {
-    static const EngineRegistration row{EngineId::model, make,
-                                        nullptr,         registration_defaults::no_refusal,
-                                        memory_bytes,    node_step_seconds,
-                                        stable_dt,       check_dt,
-                                        substeps,        code_paths,
-                                        span_stepper,    registration_defaults::own_code};
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::model);
+        r.make = make;
+        r.memory_bytes = memory_bytes;
+        r.node_step_seconds = node_step_seconds;
+        r.stable_dt = stable_dt;
+        r.require_stable_dt = check_dt;
+        r.substeps = substeps;
+        r.code_paths = code_paths;
+        r.span_stepper = span_stepper;
+        return r;
+    }();
     return row;
 }
 

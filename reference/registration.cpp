@@ -29,18 +29,12 @@ double native_node_step_seconds(const Scene&, const std::string&) { return 2.9e-
 
 EngineRegistration row(EngineId id, std::unique_ptr<Engine> (*make)(const Scene&, const RunSettings&),
                        double (*node_step_seconds)(const Scene&, const std::string&)) {
-    return {id,
-            make,
-            nullptr,
-            registration_defaults::no_refusal,
-            memory_bytes,
-            node_step_seconds,
-            registration_defaults::any_dt,
-            nullptr,
-            registration_defaults::one_step,
-            registration_defaults::plain_paths,
-            registration_defaults::no_span_stepper,
-            bullet_version};
+    EngineRegistration r(id);
+    r.make = make;
+    r.memory_bytes = memory_bytes;
+    r.node_step_seconds = node_step_seconds;
+    r.version = bullet_version;
+    return r;
 }
 
 }  // namespace

@@ -19,8 +19,8 @@ std::string coverage_section(const RunData& data) {
     return "<section id=\"coverage\">\n<h2>Coverage of the scene features</h2>\n<p>" + std::to_string(unjudged) +
         " of " + std::to_string(rows.size()) +
         " features unjudged for an engine they apply to. Each cell counts the checks that judge that engine on a "
-        "case with the feature against a source of another lineage (for the model: exact, bullet, mujoco; not "
-        "converged, baseline or bullet_native) or a stated figure; n/a where the feature does not apply to the "
+        "case with the feature against a source of another lineage (for the model: exact, bullet, mujoco, modal; "
+        "not converged, baseline or bullet_native) or a stated figure; n/a where the feature does not apply to the "
         "engine. SKIPPED or UNPREDICTABLE checks judge nothing (coverage.csv).</p>\n" +
         table(coverage_matrix_header(matrix), rows, classes, kFirstCountColumn) + "</section>\n";
 }

@@ -41,7 +41,7 @@ double node_steps(const Scene& scene, const RunSettings& run) {
 double estimated_run_seconds(const std::string& engine, const Scene& scene, const RunSettings& run) {
     const auto id = engine_id(engine);
     const EngineRegistration* r = id ? registration_of(*id) : nullptr;
-    if (!r || !r->make) return 0;
+    if (!r || !r->make || !r->node_step_seconds) return 0;
     return node_steps(scene, run) * r->node_step_seconds(scene, run.integrator);
 }
 

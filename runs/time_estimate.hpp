@@ -14,7 +14,8 @@ namespace tramp {
 inline constexpr double kSlowRunSeconds = 60;
 
 // CPU seconds `engine` takes on the case's scene and settings, every stage it runs (the rest and
-// loaded relaxations, the dynamic run); 0 for an engine with no figure (a static one).
+// loaded relaxations, the dynamic run); 0 for an engine with no figure (a static one, or one whose
+// row states none).
 double estimated_run_seconds(const std::string& engine, const Scene& scene, const RunSettings& run);
 
 // Empty when the estimate is within `limit_seconds`; else one line: the estimate, the limit and

@@ -66,7 +66,7 @@ struct RunSummary {
 
 RunSummary summarise(const CaseSpec& c, const Trajectory& trajectory) {
     RunSummary r;
-    r.metrics = dynamic_metrics(trajectory);
+    r.metrics = dynamic_metrics(trajectory, kMinFlight, c.run.duration);
     if (c.scene.ball) r.metrics.push_back(passage_metric(trajectory));
     for (const Phase& p : contact_phases(trajectory)) {
         r.phase_begins.push_back(trajectory[p.begin].time);
@@ -226,6 +226,8 @@ TruthMetric metric_of_ladder(const std::string& name, const std::array<const Run
         judge_energy_gain(m);
     } else if (rule == TruthRule::whole_run) {
         judge_passage(m);
+    } else if (parsed.family->phase == PhaseKind::none) {
+        judge_ladder(m);  // a free net's motion: no touches, no phase
     } else if (const auto differ = touches_differ(runs, parsed.index)) {
         m.reason = *differ;
     } else if (rule == TruthRule::touch_sequence) {

@@ -60,7 +60,8 @@ std::vector<Discrepancy> held_rows(const std::vector<const CheckResult*>& checks
 std::vector<Discrepancy> static_rows(const std::vector<Discrepancy>& rows) {
     std::vector<Discrepancy> statics;
     for (const auto& r : rows)
-        if (stage_of(r.metric) != Stage::dynamic) statics.push_back(r);
+        if (const Stage stage = stage_of(r.metric); stage == Stage::rest || stage == Stage::loaded)
+            statics.push_back(r);
     return statics;
 }
 

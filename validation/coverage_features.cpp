@@ -97,7 +97,7 @@ SceneFeature integrator_feature(std::string_view scheme) {
             [scheme](const EngineTraits& e) -> std::string {
                 if (e.integrator(scheme)) return {};
                 return std::string(kNotApplicable) + std::string(e.name) + " does not run " + std::string(scheme) +
-                    (e.integrators.empty() ? " (it runs its own " + std::string(e.own_step) + " step)" : "");
+                    (e.own_step.empty() ? "" : " (it runs its own " + std::string(e.own_step) + " step)");
             }};
 }
 
