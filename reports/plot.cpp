@@ -90,6 +90,10 @@ const char* dash_pattern(int i) {
     return patterns[((i % 6) + 6) % 6];
 }
 
+namespace {
+constexpr double kHalfPixel = 0.5;
+}  // namespace
+
 std::vector<Point> thin_points(const std::vector<Point>& points) {
     std::vector<Point> kept;
     std::size_t i = 0;
@@ -109,7 +113,9 @@ std::vector<Point> thin_points(const std::vector<Point>& points) {
             if (points[end].y > points[high].y) high = end;
         }
         kept.push_back(points[std::min(low, high)]);
-        if (low != high) kept.push_back(points[std::max(low, high)]);
+        // Both extremes only where they are half a pixel apart or more: nearer, one point draws
+        // the column as the two would.
+        if (low != high && points[high].y - points[low].y >= kHalfPixel) kept.push_back(points[std::max(low, high)]);
         i = end + 1;
     }
     return kept;

@@ -66,8 +66,9 @@ const char* dash_pattern(int i);
 
 // Thins a long polyline for drawing (docs/cli.md, "Drawing the nets and curves"): per pixel
 // column (points whose x has the same floor) it keeps at most two points, the lowest and the
-// highest, in their original order, so peaks (apexes) and troughs survive and the line still
-// spans every column's extent, while ten thousand samples become two per column. A non-finite
+// highest, in their original order (the lower alone when they are less than half a pixel apart),
+// so peaks (apexes) and troughs survive and the line still spans every column's extent, while ten
+// thousand samples become one or two per column. A non-finite
 // point is kept where it is: it breaks the line where the data does.
 std::vector<Point> thin_points(const std::vector<Point>& points);
 

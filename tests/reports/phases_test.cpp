@@ -82,6 +82,17 @@ TEST(ThinPoints, KeepsExtremesOfEveryPixelColumnInOrder) {
     EXPECT_EQ(std::floor(kept.back().x), std::floor(points.back().x));
 }
 
+TEST(ThinPoints, ExtremesLessThanHalfAPixelApartAreOnePoint) {
+    // A slope of 0.3 px per column: each column's lowest and highest point are 0.27 px apart.
+    std::vector<Point> points;
+    for (int i = 0; i < 1000; ++i) points.push_back({i * 0.1, i * 0.03});
+    const auto kept = thin_points(points);
+    EXPECT_EQ(kept.size(), 100u) << "one point per column";
+    // 0.6 px per column: both extremes stay.
+    for (auto& p : points) p.y *= 2;
+    EXPECT_EQ(thin_points(points).size(), 200u);
+}
+
 RunData sample_data() {
     RunData d;
     d.metrics = {{"c", "bullet", "apex_1", 1.0}, {"c", "model", "apex_10", 0.1},
