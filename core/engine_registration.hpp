@@ -2,7 +2,7 @@
 // how to build it, what it refuses and why, the memory it takes, the dt its stability estimate
 // allows, which of its own code paths a case takes, and its version. Each engine folder defines its
 // one row (`model/registration.cpp`, `exact/registration.cpp`, `reference/registration.cpp`,
-// `mujoco/registration.cpp`); `runs/engine_factory` gathers the rows and is the one place that
+// `mujoco/registration.cpp`, `modal/registration.cpp`, `independent/registration.cpp`); `runs/engine_factory` gathers the rows and is the one place that
 // builds an engine or asks one of these questions, so no other folder includes an engine's code.
 #pragma once
 
@@ -51,7 +51,7 @@ struct CodePaths {
 // The answers of an engine that has nothing to say to a question: no refusal, no stability
 // estimate, no substeps, no code paths of its own, no span stepper, no library.
 namespace registration_defaults {
-inline std::string no_refusal(const Scene&, const std::string&) { return {}; }
+inline std::string no_refusal(const Scene&, const std::string&, double) { return {}; }
 inline double any_dt(const Scene&, const std::string&, double) { return INFINITY; }
 inline int one_step(const Scene&, double, const std::string&) { return 1; }
 inline CodePaths plain_paths(const Scene&, const RunSettings&) { return {}; }
@@ -69,12 +69,20 @@ struct EngineRegistration {
     std::unique_ptr<Engine> (*make)(const Scene& scene, const RunSettings& run) = nullptr;
     // Solves an equilibrium problem; null for a dynamic engine.
     StaticSolution (*solve_static)(const Scene& problem) = nullptr;
-    // Why it cannot represent the scene with `integrator` (empty: the case's default), before it is
-    // built; empty when it can. The memory refusal, which every engine shares, is runs/'s.
-    std::string (*refusal)(const Scene& scene, const std::string& integrator) = registration_defaults::no_refusal;
+    // Why it cannot represent the scene with `integrator` (empty: the case's default) over a run of
+    // `duration_s` s (infinity: unbounded), before it is built; empty when it can. The memory
+    // refusal, which every engine shares, is runs/'s.
+    std::string (*refusal)(const Scene& scene, const std::string& integrator,
+                           double duration_s) = registration_defaults::no_refusal;
     // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured;
     // every engine states it (tests/runs/engine_factory_test.cpp).
     double (*memory_bytes)(const Scene& scene, const std::string& integrator) = nullptr;
+    // CPU seconds one step takes per node of `scene` with `integrator`, observation included, with a
+    // margin over what was measured (runs/time_estimate.hpp refuses a run past a minute by it); null
+    // for an engine with no figure, whose runs are not timed in advance. An engine that observes its
+    // own run at steps of its own choosing (`observe_dynamic`) states it per node and simulated
+    // second: its steps are not known before it runs.
+    double (*node_step_seconds)(const Scene& scene, const std::string& integrator) = nullptr;
     // The largest dt its stability estimate accepts for a run of `duration` s (infinity: no
     // estimate, the engine takes any dt).
     double (*stable_dt)(const Scene& scene, const std::string& integrator,
@@ -96,9 +104,6 @@ struct EngineRegistration {
     // `independent`); null for an engine whose States runs/metrics observes. Throws
     // SimulationError for a run that blew up.
     OwnObservation (*observe_dynamic)(const Scene& scene, const RunSettings& run) = nullptr;
-    // Why it will not run `scene` for `run.duration` s (its cost), before it is built; empty when it
-    // will; null for an engine whose refusal does not depend on the run.
-    std::string (*run_refusal)(const Scene& scene, const RunSettings& run) = nullptr;
 };
 
 }  // namespace tramp

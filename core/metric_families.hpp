@@ -29,11 +29,15 @@ enum class MetricFamilyId {
     steps,
     cpu_seconds,
     observe_seconds,
+    probe_w,
+    probe_w_end,
+    net_energy_end,
+    observed_order,
 };
 
-// The stage of a job (runs/runner.hpp) that produces a metric; `extra_dt` is a run of the case at
-// other dts than its own (an order of accuracy).
-enum class Stage { start, rest, loaded, dynamic, extra_dt };
+// The stage of a job (runs/runner.hpp) that produces a metric; `order` runs the case at other dts
+// than its own (the order of accuracy, runs/order_of_accuracy.hpp).
+enum class Stage { start, rest, loaded, dynamic, order };
 
 // What a metric measures: a count of things (nodes, steps, a trampoline's index), a length (m), a
 // duration of simulated time (s), an energy (J), a ratio (dimensionless), a flag (0 or 1), or the
@@ -69,7 +73,7 @@ struct MetricFamily {
     constexpr bool machine_cost() const { return kind == MetricKind::cpu_time; }
 };
 
-inline constexpr std::array<MetricFamily, 13> kMetricFamilies = {{
+inline constexpr std::array<MetricFamily, 17> kMetricFamilies = {{
     {MetricFamilyId::rest_sag, "rest_sag", Stage::rest, MetricKind::length, false, PhaseKind::none, TruthRule::none,
      ToleranceRule::relative},
     {MetricFamilyId::loaded_sag, "loaded_sag", Stage::loaded, MetricKind::length, false, PhaseKind::none,
@@ -96,6 +100,18 @@ inline constexpr std::array<MetricFamily, 13> kMetricFamilies = {{
      TruthRule::none, ToleranceRule::relative},
     {MetricFamilyId::observe_seconds, "observe_seconds", Stage::dynamic, MetricKind::cpu_time, false, PhaseKind::none,
      TruthRule::none, ToleranceRule::relative},
+    // A free net's motion (docs/metrics.md): smooth, without contact or events, judged by the ladder
+    // like an apex but of no phase; a displacement passes through 0 as the net swings, so it is
+    // judged in metres.
+    {MetricFamilyId::probe_w, "probe_w", Stage::dynamic, MetricKind::length, true, PhaseKind::none, TruthRule::ladder,
+     ToleranceRule::absolute},
+    {MetricFamilyId::probe_w_end, "probe_w_end", Stage::dynamic, MetricKind::length, false, PhaseKind::none,
+     TruthRule::ladder, ToleranceRule::absolute},
+    {MetricFamilyId::net_energy_end, "net_energy_end", Stage::dynamic, MetricKind::energy, false, PhaseKind::none,
+     TruthRule::ladder, ToleranceRule::relative},
+    // The model's observed order of accuracy against modal_exact, checked against a stated figure.
+    {MetricFamilyId::observed_order, "observed_order", Stage::order, MetricKind::ratio, false, PhaseKind::none,
+     TruthRule::none, ToleranceRule::absolute},
 }};
 
 constexpr bool families_follow_their_ids() {
@@ -190,15 +206,15 @@ constexpr std::string_view stage_name(Stage s) {
             return "loaded";
         case Stage::dynamic:
             return "dynamic";
-        case Stage::extra_dt:
-            return "extra_dt";
+        case Stage::order:
+            return "order";
     }
     return "dynamic";
 }
 
 // The stage named `name` (failures.csv's `stage` column), or nothing for a word that is no stage.
 constexpr std::optional<Stage> parse_stage(std::string_view name) {
-    for (Stage s : {Stage::start, Stage::rest, Stage::loaded, Stage::dynamic, Stage::extra_dt})
+    for (Stage s : {Stage::start, Stage::rest, Stage::loaded, Stage::dynamic, Stage::order})
         if (stage_name(s) == name) return s;
     return std::nullopt;
 }

@@ -67,12 +67,12 @@ OwnObservation observe(const Scene& scene, const RunSettings& settings) {
     return observation;
 }
 
-std::string cost_refusal(const Scene& scene, const RunSettings& run) {
-    const double node_seconds = node_count(scene) * run.duration;
+std::string cost_refusal(const Scene& scene, const std::string&, double duration_s) {
+    const double node_seconds = node_count(scene) * duration_s;
     if (node_seconds <= kMostNodeSeconds) return {};
     std::ostringstream why;
     why << "its cost rule admits at most " << kMostNodeSeconds << " node-seconds (nodes × simulated seconds); this "
-        << "case has " << node_count(scene) << " nodes × " << run.duration << " s = " << node_seconds;
+        << "case has " << node_count(scene) << " nodes × " << duration_s << " s = " << node_seconds;
     return why.str();
 }
 

@@ -35,7 +35,8 @@ SingleRun run_once(const Scene& scene, double duration, Tolerances tolerances);
 // and from a run whose ball starts kStartNudge away (infinite for a metric either lacks).
 OwnObservation observe(const Scene& scene, const RunSettings& run);
 
-// Empty when the scene's nodes × duration is within kMostNodeSeconds, else why not.
-std::string cost_refusal(const Scene& scene, const RunSettings& run);
+// Empty when the scene's nodes × `duration_s` is within kMostNodeSeconds, else why not (the
+// integrator plays no part: it runs its own step).
+std::string cost_refusal(const Scene& scene, const std::string& integrator, double duration_s);
 
 }  // namespace tramp::independent

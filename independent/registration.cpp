@@ -2,7 +2,10 @@
 
 #include "independent/independent_run.hpp"
 
+#include <boost/version.hpp>
+
 #include <algorithm>
+#include <string>
 
 namespace tramp {
 
@@ -16,6 +19,12 @@ double memory_bytes(const Scene& scene, const std::string&) {
     return 3000.0 * std::max(1.0, nodes);
 }
 
+// "Boost.Odeint (Boost 1.74)": the library that integrates it, as its headers state their version.
+std::string version() {
+    return "Boost.Odeint (Boost " + std::to_string(BOOST_VERSION / 100000) + "." +
+        std::to_string(BOOST_VERSION / 100 % 1000) + ")";
+}
+
 }  // namespace
 
 const EngineRegistration& independent_registration() {
@@ -24,7 +33,8 @@ const EngineRegistration& independent_registration() {
         // No `make`: it builds no Engine and yields no State per step.
         r.memory_bytes = memory_bytes;
         r.observe_dynamic = independent::observe;
-        r.run_refusal = independent::cost_refusal;
+        r.refusal = independent::cost_refusal;
+        r.version = version;
         return r;
     }();
     return row;

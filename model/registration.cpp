@@ -81,6 +81,17 @@ std::unique_ptr<SpanStepper> span_stepper(const Scene& scene, const std::string&
     return std::make_unique<ModelSpanStepper>(scene, integrator);
 }
 
+// Measured with `tramp run --case seed_drop --engine model --set dt=0.0005` at n = 81 and 201
+// (symplectic Euler, one thread): 4.3e-9 and 4.6e-9 s a node-step, integration and observation;
+// 6e-9 with the margin. A scheme that evaluates the forces s times a step costs about s times
+// that (rk4 4, the contact schemes at most 4 between contacts); implicit Euler's Newton step is
+// counted as 4 too (an estimate, not measured).
+double node_step_seconds(const Scene&, const std::string& integrator) {
+    constexpr double kOneForceEvaluation = 6e-9;
+    const bool one = integrator.empty() || integrator == "symplectic_euler" || integrator == "velocity_verlet";
+    return (one ? 1 : 4) * kOneForceEvaluation;
+}
+
 }  // namespace
 
 const EngineRegistration& model_registration() {
@@ -88,6 +99,7 @@ const EngineRegistration& model_registration() {
         EngineRegistration r(EngineId::model);
         r.make = make;
         r.memory_bytes = memory_bytes;
+        r.node_step_seconds = node_step_seconds;
         r.stable_dt = stable_dt;
         r.require_stable_dt = check_dt;
         r.substeps = substeps;

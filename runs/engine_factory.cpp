@@ -2,6 +2,7 @@
 
 #include "exact/registration.hpp"
 #include "independent/registration.hpp"
+#include "modal/registration.hpp"
 #include "model/registration.hpp"
 #include "runs/memory_estimate.hpp"
 #ifdef TRAMP_WITH_BULLET
@@ -21,7 +22,8 @@ namespace {
 // Each engine's row in kEngines' order; null for one this build leaves out.
 std::array<const EngineRegistration*, kEngines.size()> gather_rows() {
     std::array<const EngineRegistration*, kEngines.size()> rows{};
-    for (const EngineRegistration* r : {&model_registration(), &exact_registration(), &independent_registration()})
+    for (const EngineRegistration* r : {&model_registration(), &exact_registration(), &modal_registration(),
+                                        &modal_exact_registration(), &independent_registration()})
         rows[static_cast<std::size_t>(r->id)] = r;
 #ifdef TRAMP_WITH_BULLET
     for (const EngineRegistration* r : {&bullet_registration(), &bullet_native_registration()})
@@ -56,16 +58,11 @@ bool bullet_available() { return registration_of(EngineId::bullet) != nullptr; }
 
 bool mujoco_available() { return registration_of(EngineId::mujoco) != nullptr; }
 
-std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator) {
+std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator,
+                           double duration_s) {
     if (const auto id = engine_id(engine); id && registration_of(*id))
-        if (std::string why = registration_of(*id)->refusal(scene, integrator); !why.empty()) return why;
+        if (std::string why = registration_of(*id)->refusal(scene, integrator, duration_s); !why.empty()) return why;
     return memory_refusal(engine, scene, integrator, available_memory());
-}
-
-std::string run_refusal(const std::string& engine, const Scene& scene, const RunSettings& run) {
-    if (const auto id = engine_id(engine); id && registration_of(*id) && registration_of(*id)->run_refusal)
-        if (std::string why = registration_of(*id)->run_refusal(scene, run); !why.empty()) return why;
-    return engine_refusal(engine, scene, run.integrator);
 }
 
 std::unique_ptr<Engine> make_engine(const std::string& engine, const Scene& scene, const RunSettings& run) {

@@ -2,15 +2,19 @@
 
 #include "core/engine_errors.hpp"
 #include "core/input_error.hpp"
+#include "core/metric_families.hpp"
 #include "runs/ball_csv.hpp"
 #include "runs/cpu_time.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
+#include "runs/order_of_accuracy.hpp"
 #include "runs/parallel.hpp"
 #include "runs/relaxation_ladder.hpp"
 #include "runs/replay_frames.hpp"
+#include "runs/stage_heartbeat.hpp"
 #include "runs/static_problem.hpp"
 #include "runs/step_loop.hpp"
+#include "runs/time_estimate.hpp"
 #include "runs/vtk_frames.hpp"
 #include "tables/csv.hpp"
 #include "tables/output_paths.hpp"
@@ -24,23 +28,13 @@
 
 namespace tramp {
 
-namespace {
-
-// Relaxation stops at 1e-9 m/s (docs/metrics.md); a budget of node-steps keeps a case that never
-// settles (or a very fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps,
-// and 5e8 node-steps (a few seconds of CPU).
-long relaxation_budget(const Scene& problem) {
-    return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
-}
-
-}  // namespace
-
 // The passage test counts only a ball that touches no node, so it is not made while one does
 // (docs/metrics.md, passed_through).
 Sample sample_of(const Scene& scene, const State& s, const ContactCount& contacts, double contact_change_time,
                  bool energy_and_passage) {
     Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
     sample.contact_change_time = contact_change_time;
+    sample.probe_w = probe_displacement(scene, s);
     if (!energy_and_passage) return sample;
     sample.energy = energy(scene, s, contacts.nodes).total();
     sample.behind_net = contacts.nodes == 0 && ball_behind_net(scene, s);
@@ -105,8 +99,10 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             return make_engine(engine_name, problem, run);
         };
         const long budget = relaxation_budget(problem);
+        StageHeartbeat heartbeat(c.name + " " + engine_name + " " + std::string(stage_name(stage)) + " relaxation",
+                                 budget);
         try {
-            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget, engine);
+            const LadderRelaxation ladder = relax_halving_dt(build, c.run.dt, budget, engine, &heartbeat);
             const RelaxationResult& r = ladder.result;
             const double time = engine->state().time;
             if (r.diverged) {
@@ -213,7 +209,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     };
     // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
     // as the samples come.
-    MetricsAccumulator metrics;
+    MetricsAccumulator metrics(kMinFlight, c.run.duration);
     std::optional<BallCsvWriter> ball_csv;
     if (!record.out.empty())
         ball_csv.emplace(output_path(record.out, {c.name, engine_name, "ball.csv"}), ball_csv_stride(c.run.dt));
@@ -224,11 +220,13 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
         ++result.samples;
         cost.end_part(LoopPart::recording);
     };
+    StageHeartbeat heartbeat(c.name + " " + engine_name + " dynamic", steps);
     cost.start();
     try {
         step_and_observe(
             *engine, steps,
             [&](long k) {
+                heartbeat.step(k);
                 take(sample_of(*engine));
                 record_state(k);
                 return true;
@@ -272,6 +270,20 @@ void run_own_observer(const CaseSpec& c, const EngineRegistration& engine, const
     if (stages.dynamic) own_dynamic_run(c, engine, result);
 }
 
+// observed_order, or a note saying why there is none.
+void order_metric(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
+    if (failed_to_start(result)) return;
+    try {
+        const ObservedOrder o = observed_order(c, engine_name);
+        if (o.order)
+            result.metrics.push_back({metric_name(MetricFamilyId::observed_order), *o.order});
+        else
+            result.notes.push_back("observed_order: not computed: " + o.why);
+    } catch (const std::exception& e) {
+        result.notes.push_back(std::string("observed_order: not computed: ") + e.what());
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
@@ -283,10 +295,12 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
     return once;
 }
 
-void preflight(const CaseSpec& as_written, const std::string& engine) {
+void preflight(const CaseSpec& as_written, const std::string& engine, bool allow_slow) {
     const CaseSpec c = as_written.as_run_by(engine);
-    if (const std::string why = run_refusal(engine, c.scene, c.run); !why.empty())
+    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator, c.run.duration); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
+    if (const std::string why = allow_slow ? std::string() : time_refusal(engine, c.scene, c.run); !why.empty())
+        throw InputError("case '" + c.name + "': " + why);
     const EngineTraits* traits = find_engine(engine);
     if (!traits || !traits->refuses_unstable_dt) return;
     try {
@@ -299,7 +313,9 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
 EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
     const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, run_refusal(engine, c.scene, c.run), {}, {}};
+    EngineResult result{
+        c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator, c.run.duration),
+        {},     {}};
     if (!result.unsupported.empty()) return result;
     const EngineTraits* traits = find_engine(engine);
     if (traits && registration(engine).observe_dynamic) {
@@ -330,6 +346,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
     }
     static_metrics_by_relaxation(c, engine, stages, result);
     if (stages.dynamic) dynamic_run(c, engine, record, result);
+    if (stages.order) order_metric(c, engine, result);
     return result;
 }
 

@@ -22,7 +22,7 @@ const EngineResult* independent_job(const std::vector<EngineResult>& results, co
 
 bool independent_runs(const CaseSpec& c) {
     const CaseSpec as_run = c.as_run_by(kIndependent);
-    return run_refusal(kIndependent, as_run.scene, as_run.run).empty();
+    return engine_refusal(kIndependent, as_run.scene, as_run.run.integrator, as_run.run.duration).empty();
 }
 
 std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library) {

@@ -10,5 +10,5 @@ set_tests_properties(Independent.CallsNoCodeOutsideItsFolder PROPERTIES LABELS u
 # CMake's own target graph: tramp_independent reaches tramp_core, Eigen and Boost's headers alone.
 add_test(NAME Independent.LinkGraphReachesCoreAlone
   COMMAND ${PROJECT_SOURCE_DIR}/tests/reports/link_graph_check ${PROJECT_SOURCE_DIR} tramp_independent
-          tramp_independent tramp_core tramp_options Eigen3::Eigen Boost::headers)
+          tramp_core tramp_core tramp_options Eigen3::Eigen Boost::headers)
 set_tests_properties(Independent.LinkGraphReachesCoreAlone PROPERTIES LABELS unit)

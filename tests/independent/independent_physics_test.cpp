@@ -169,11 +169,10 @@ TEST(IndependentCost, RuleAdmitsBigDropAndRefusesMore) {
     TrampolineSpec net;
     net.n = 61;
     scene.trampolines = {net};
-    RunSettings run;
-    run.duration = 0.6;
-    EXPECT_EQ(cost_refusal(scene, run), "");
-    run.duration = kMostNodeSeconds / (61.0 * 61.0) * 1.001;
-    EXPECT_NE(cost_refusal(scene, run).find("node-seconds"), std::string::npos);
+    EXPECT_EQ(cost_refusal(scene, "", 0.6), "");
+    EXPECT_NE(cost_refusal(scene, "", kMostNodeSeconds / (61.0 * 61.0) * 1.001).find("node-seconds"),
+              std::string::npos);
+    EXPECT_NE(cost_refusal(scene, "", INFINITY).find("node-seconds"), std::string::npos) << "an unbounded run";
 }
 
 }  // namespace
