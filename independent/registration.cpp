@@ -19,6 +19,12 @@ double memory_bytes(const Scene& scene, const std::string&) {
     return 3000.0 * std::max(1.0, nodes);
 }
 
+// CPU seconds per node and simulated second, its three runs and their observation: measured with
+// `tramp run --engine independent` on seed_drop (49 nodes × 3 s, 0.44 s: 3.0e-3) and big_drop
+// (3721 nodes × 0.6 s, 21.2 s: 9.5e-3; more nodes in contact at once cost more per node), 1.2e-2
+// with the margin. Its cost rule (kMostNodeSeconds) then keeps every run it admits below 36 s.
+double node_second_seconds(const Scene&, const std::string&) { return 1.2e-2; }
+
 // "Boost.Odeint (Boost 1.74)": the library that integrates it, as its headers state their version.
 std::string version() {
     return "Boost.Odeint (Boost " + std::to_string(BOOST_VERSION / 100000) + "." +
@@ -35,6 +41,7 @@ const EngineRegistration& independent_registration() {
         r.observe_dynamic = independent::observe;
         r.refusal = independent::cost_refusal;
         r.version = version;
+        r.node_step_seconds = node_second_seconds;
         return r;
     }();
     return row;

@@ -56,7 +56,8 @@ std::string version_text() {
         return version == "none" ? component + " none\n" : version + "\n";
     };
     return std::string("tramp ") + TRAMP_VERSION + " (" + info.git_commit + ")\n" +
-        line("Bullet", info.bullet_version) + line("MuJoCo", info.mujoco_version);
+        line("Bullet", info.bullet_version) + line("MuJoCo", info.mujoco_version) +
+        library_version(EngineId::independent) + "\n";
 }
 
 std::string overrides_text(const std::vector<Override>& overrides) {

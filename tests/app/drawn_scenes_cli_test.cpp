@@ -82,11 +82,12 @@ TEST_F(DrawnScenes, VersionNamesEveryComponent) {
     const Outcome o = tramp("--version");
     EXPECT_EQ(o.status, 0) << o.err;
     const auto lines = lines_of(o.out);
-    ASSERT_EQ(lines.size(), 3u) << o.out;
+    ASSERT_EQ(lines.size(), 4u) << o.out;
     EXPECT_TRUE(lines[0].starts_with("tramp 0.1 (")) << lines[0];
     EXPECT_TRUE(lines[0].ends_with(")")) << lines[0];
     EXPECT_TRUE(lines[1] == "Bullet 3.24 (float64)" || lines[1] == "Bullet none") << lines[1];
     EXPECT_TRUE(lines[2] == "MuJoCo 2.2.2" || lines[2] == "MuJoCo none") << lines[2];
+    EXPECT_TRUE(lines[3].starts_with("Boost.Odeint (Boost 1.")) << lines[3] << ": engine independent's library";
     EXPECT_TRUE(o.err.empty()) << o.err;
 }
 

@@ -1,6 +1,7 @@
 #include "runs/engine_factory.hpp"
 
 #include "core/engine_names.hpp"
+#include "runs/time_estimate.hpp"
 
 #include <gtest/gtest.h>
 
@@ -51,6 +52,22 @@ TEST(EngineFactory, ANameThatIsNoEngineOrAStaticOneBuildsNothing) {
     EXPECT_THROW(make_engine("no_such_engine", seed, run), std::invalid_argument);
     EXPECT_THROW(make_engine("exact", seed, run), std::invalid_argument);
     EXPECT_NE(make_engine("model", seed, run), nullptr);
+}
+
+// `independent` chooses its own steps: its time is priced per node and simulated second, so the
+// case's dt does not move it, and twice the duration doubles it.
+TEST(EngineFactory, AnOwnObserverIsTimedByNodeSecondsNotByDt) {
+    Scene seed;
+    seed.trampolines = {TrampolineSpec{}};
+    seed.ball = BallSpec{};
+    RunSettings run;
+    run.duration = 3;
+    const double at_dt = estimated_run_seconds("independent", seed, run);
+    EXPECT_GT(at_dt, 0) << "its row states a figure";
+    run.dt /= 10;
+    EXPECT_DOUBLE_EQ(estimated_run_seconds("independent", seed, run), at_dt);
+    run.duration = 6;
+    EXPECT_DOUBLE_EQ(estimated_run_seconds("independent", seed, run), 2 * at_dt);
 }
 
 }  // namespace

@@ -286,6 +286,26 @@ TEST(Coverage, AnEngineThatDoesNotRunTheCaseSaysSo) {
     EXPECT_EQ(row_of(rows, "gravity", "bullet").cases, std::vector<std::string>{"seed"});
 }
 
+// `independent` is in no case's engines column: validate adds its checks by rule, and a case runs it
+// where one of them reads it. Its twins judge the model and bullet, and the truth judges it.
+TEST(Coverage, AnEngineACheckMadeByRuleReadsRunsTheCase) {
+    const CaseSpec c = changed([](CaseSpec& s) { s.scene.gravity = 9.81; });
+    const std::vector<CheckResult> outcomes = {
+        outcome("seed", "independent", "model"),
+        outcome("seed", "independent", "bullet"),
+        outcome("seed", "converged", "independent"),
+    };
+    const auto rows = coverage_rows({&c}, outcomes);
+    EXPECT_EQ(row_of(rows, "gravity", "independent").judged_by,
+              (std::vector<std::string>{"seed/apex_1/converged/independent", "seed/apex_1/independent/bullet",
+                                        "seed/apex_1/independent/model"}));
+    EXPECT_EQ(row_of(rows, "gravity").judged_by, std::vector<std::string>{"seed/apex_1/independent/model"});
+    EXPECT_EQ(row_of(rows, "gravity", "bullet").judged_by, std::vector<std::string>{"seed/apex_1/independent/bullet"});
+    const auto alone = coverage_rows({&c}, {outcome("seed", "exact", "model")});
+    EXPECT_EQ(row_of(alone, "gravity", "independent").reasons,
+              std::vector<std::string>{"independent does not run its cases"});
+}
+
 // The model against exact, bullet, mujoco or a stated figure, on either side, judges; a FAIL is a
 // verdict too.
 TEST(Coverage, IndependentChecksOfTheModelJudge) {
