@@ -12,6 +12,12 @@ namespace {
 const std::string kIndependent(engine_traits(EngineId::independent).name);
 const std::string kConverged(lineage_of("converged")->source);
 
+bool independent_observes(const std::string& metric) {
+    const auto name = parse_metric(metric);
+    return name &&
+        std::find(kIndependentFamilies.begin(), kIndependentFamilies.end(), name->id()) != kIndependentFamilies.end();
+}
+
 const EngineResult* independent_job(const std::vector<EngineResult>& results, const std::string& case_name) {
     for (const EngineResult& r : results)
         if (r.case_name == case_name && r.engine == kIndependent && r.unsupported.empty()) return &r;
@@ -29,6 +35,7 @@ std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, c
     std::vector<CheckSpec> twins;
     for (const CheckSpec& check : checks) {
         if (check.reference_source() != SourceId::converged || check.candidate == kIndependent) continue;
+        if (!independent_observes(check.metric)) continue;
         if (!independent_runs(library.find(check.case_name))) continue;
         CheckSpec twin = check;
         twin.reference = kIndependent;

@@ -3,12 +3,14 @@
 // `converged` against `independent` on every metric both predict.
 #pragma once
 
+#include "core/metric_families.hpp"
 #include "runs/runner.hpp"
 #include "tables/case_table.hpp"
 #include "tables/check_table.hpp"
 #include "tables/truth_table.hpp"
 #include "truth/truth.hpp"
 
+#include <array>
 #include <vector>
 
 namespace tramp {
@@ -16,8 +18,17 @@ namespace tramp {
 // Whether engine `independent` runs case `c` (its cost rule admits it).
 bool independent_runs(const CaseSpec& c);
 
-// The twin of each check against `converged` whose case `independent` runs: the same case, metric,
-// candidate, tolerance and kind, against `independent`; line 0, as every check made by rule.
+// The metric families `independent` observes (independent/observation.cpp, docs/engines.md): the
+// ball's bounce, the run's energy, passage and contacts. Not a free net's probe (`probe_w`,
+// `probe_w_end`, `net_energy_end`), which `modal_exact` knows exactly; not a static metric.
+inline constexpr std::array<MetricFamilyId, 6> kIndependentFamilies = {
+    MetricFamilyId::apex,           MetricFamilyId::contact_duration,
+    MetricFamilyId::touch,          MetricFamilyId::max_energy_gain,
+    MetricFamilyId::passed_through, MetricFamilyId::max_contacts};
+
+// The twin of each check against `converged` on a metric of kIndependentFamilies whose case
+// `independent` runs: the same case, metric, candidate, tolerance and kind, against `independent`;
+// line 0, as every check made by rule.
 std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library);
 
 // `checks` with `made` placed after them: the checks.csv rows first, then the checks made by rule,

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tramp {
@@ -49,6 +50,38 @@ TEST(IndependentChecks, EveryCheckAgainstConvergedHasItsTwinWhereIndependentRuns
     EXPECT_EQ(twin.tolerance, 2e-3);
     EXPECT_EQ(twin.kind, CheckKind::rel);
     EXPECT_EQ(twin.line, 0);
+}
+
+// A check against converged on a free net's probe has no twin: independent does not observe it.
+TEST(IndependentChecks, NoTwinOnAMetricIndependentDoesNotObserve) {
+    CaseLibrary library;
+    library.cases = {drop("short", 3)};
+    CheckSpec probe = check("short", "converged");
+    probe.metric = "probe_w_1";
+    EXPECT_TRUE(independent_twins({probe}, library).empty());
+}
+
+// kIndependentFamilies is what independent's run yields: on a drop every family of it and nothing
+// else (its steps and CPU time aside), on a free net nothing outside it.
+TEST(IndependentChecks, TheFamiliesIndependentObservesAreWhatItsRunYields) {
+    CaseSpec vibrating = drop("vibrating", 0.05);
+    vibrating.scene.ball.reset();
+    vibrating.scene.trampolines[0].n = 6;
+    std::vector<MetricFamilyId> seen;
+    for (const CaseSpec& c : {drop("short", 3), vibrating}) {
+        const EngineResult r = run_engine(c, "independent", {}, {});
+        ASSERT_TRUE(r.failures.empty()) << c.name << ": " << r.failures.front().message;
+        for (const auto& [name, value] : r.metrics) {
+            const auto family = parse_metric(name)->id();
+            if (family == MetricFamilyId::steps || family == MetricFamilyId::cpu_seconds) continue;
+            EXPECT_NE(std::find(kIndependentFamilies.begin(), kIndependentFamilies.end(), family),
+                      kIndependentFamilies.end())
+                << c.name << ": " << name;
+            seen.push_back(family);
+        }
+    }
+    for (const MetricFamilyId f : kIndependentFamilies)
+        EXPECT_NE(std::find(seen.begin(), seen.end(), f), seen.end()) << metric_family(f).name;
 }
 
 TEST(IndependentChecks, TheTwoTruthsAgreeWithinBothErrorsAndTheResolution) {
