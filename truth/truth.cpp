@@ -97,6 +97,10 @@ struct Convergence {
     double value = 0, estimate = 0;
     std::optional<double> order;
     bool extrapolated = false;  // monotone: Richardson's value and GCI
+    // Monotone at an order above kStepperOrder: its coarse rung is not yet asymptotic, so the
+    // GCI is no bound on what is left, and the last change is (bound_error).
+    bool pre_asymptotic = false;
+    double bound_error = 0;  // what the value may still be from the limit: the estimate, or |d₂|
 };
 
 Convergence converge(double coarse, double medium, double fine) {
@@ -116,6 +120,8 @@ Convergence converge(double coarse, double medium, double fine) {
     } else {
         c.estimate = std::abs(d2);
     }
+    c.pre_asymptotic = c.extrapolated && *c.order > kStepperOrder;
+    c.bound_error = c.pre_asymptotic ? std::max(c.estimate, std::abs(d2)) : c.estimate;
     return c;
 }
 
@@ -169,13 +175,15 @@ void judge_ladder(TruthMetric& m) {
     const bool resolved = largest_change <= kResolution * std::abs(*m.runs[2]);
     if (!ordered && resolved) {  // converged below the truth's resolution: the whole change is the error
         c.value = *m.runs[2];
-        c.estimate = largest_change;
+        c.estimate = c.bound_error = largest_change;
         c.extrapolated = false;
     }
     const double nudged = std::abs(*m.runs[3] - *m.runs[2]);
     m.value = c.value;
     m.observed_order = c.order;
-    m.error_estimate = std::max(c.estimate, nudged);
+    // The error bounds the value's distance from the limit; the nudge is weighed against the
+    // ladder's own resolution at the finest rung, the GCI (a chaotic path amplifies the nudge past it).
+    m.error_estimate = std::max(c.bound_error, nudged);
     if (!ordered && !resolved) {
         m.reason = "changes over the ladder (" + short_number(*m.runs[1] - *m.runs[0]) + ", " +
             short_number(*m.runs[2] - *m.runs[1]) + ") shrink at order " + short_number(c.order.value_or(0)) +
@@ -196,6 +204,9 @@ void judge_ladder(TruthMetric& m) {
     if (!ordered)
         m.reason = "every change below " + short_number(kResolution) +
             " of the value: the value at h/4, the largest change as its error";
+    else if (c.pre_asymptotic)
+        m.reason = "extrapolated; order " + short_number(*c.order) + " above rk4's " + short_number(kStepperOrder) +
+            ", a coarse rung not yet asymptotic: the last change as its error";
     else if (c.extrapolated)
         m.reason = "extrapolated";
     else

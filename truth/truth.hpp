@@ -34,7 +34,7 @@ namespace tramp {
 // definitions (runs/metrics.cpp, core/contact_phases.hpp) or the predictability rules below.
 // The git commit is deliberately not part of the key: a warm `tramp validate` reuses the cache
 // across every commit that leaves the physics alone, and nothing else can change a truth.
-inline constexpr int kTruthVersion = 4;  // 4: a free net's probe_w_k, probe_w_end, net_energy_end
+inline constexpr int kTruthVersion = 5;  // 5: the last change as the error above kStepperOrder
 
 // The ladder: h = the largest power of two at or below 2√2/ω_max over kLadderDivisor, ω_max the
 // stiffest mode's Gershgorin frequency (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the
@@ -52,6 +52,14 @@ inline constexpr double kNudge = 1e-9;  // m
 // the error estimate is at most kMaxRelativeError of the value (the truth must be ten times
 // finer than the tightest relative tolerance a check puts on an engine, 1%).
 inline constexpr double kMinOrder = 3;
+// The order the truth's stepper has once the ladder is asymptotic: rk4 with its kinks stepped onto.
+// An observed order above it comes from a coarse rung not yet asymptotic, whose change dwarfs the
+// next: seed_offcentre's contact_duration_4 changes by -1.2e-4 s, -4.9e-7 s (order 7.9), then on
+// h/8, h/16, h/32 by +2.0e-7, +1.9e-8, +1.9e-9 s, so Richardson at order 7.9 left it 2.2e-7 s off
+// with an estimate of 2e-9 s. There the last change is the error: what is left after it is below
+// it while the later changes shrink by half a rung or more (here 2.2e-7 s against 4.9e-7 s). The
+// nudge is still weighed against the GCI, the ladder's resolution at its finest rung (rule (b)).
+inline constexpr double kStepperOrder = 4;
 // Changes over the whole ladder below kResolution of the value count as converged whatever order
 // they show: the located kinks leave an erratic floor of ~1e-8 relative (a node that grazes the
 // ball within one coarse step; seed_offcentre contact_duration_1 changes by 5e-9 s, then -1e-9 s),
