@@ -34,7 +34,8 @@ namespace tramp {
 // definitions (runs/metrics.cpp, core/contact_phases.hpp) or the predictability rules below.
 // The git commit is deliberately not part of the key: a warm `tramp validate` reuses the cache
 // across every commit that leaves the physics alone, and nothing else can change a truth.
-inline constexpr int kTruthVersion = 5;  // 5: the last change as the error above kStepperOrder
+// 5: the last change as the error above kStepperOrder; a flight's located end in apex_k
+inline constexpr int kTruthVersion = 5;
 
 // The ladder: h = the largest power of two at or below 2√2/ω_max over kLadderDivisor, ω_max the
 // stiffest mode's Gershgorin frequency (ω_max·h ≤ 2.83/16 ≈ 0.18: some 35 steps per period of the

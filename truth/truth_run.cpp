@@ -121,15 +121,19 @@ Trajectory truth_run(const CaseSpec& c, const TruthRunSettings& settings) {
                 span = release_time - s.time;
                 releases = true;
             }
+            bool at_event = false;  // stopped on a located instant inside the span
             if (const auto stepped = event_step.run(s, span, ball_free, now, trial)) {
-                if (*stepped != span) releases = false;
+                at_event = *stepped != span;
+                if (at_event) releases = false;
                 trial.time = s.time + *stepped;
             } else {
                 trial.time = releases ? release_time : grid_end;
             }
             std::swap(s, trial);
             require_finite(scene, s);
-            trajectory.push_back(sample_of(scene, s, count_contacts(scene, s), NAN));
+            // A sample on a located instant says so: it stands at the instant a contact began or
+            // ended (or the ball stopped rising), so the flight it closes ends there (runs/metrics).
+            trajectory.push_back(sample_of(scene, s, count_contacts(scene, s), at_event ? s.time : NAN));
             if (releases) release();
             signature.of(s, ball_free, now);
         }

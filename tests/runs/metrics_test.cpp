@@ -273,6 +273,21 @@ TEST(Metrics, ALocatedContactChangeIsThePhaseBoundary) {
     EXPECT_EQ(metric(m, "contact_duration_2"), t[530].time - t[450].time);  // nothing located: the samples
 }
 
+// A ball rising into a net from below: its flight is highest where it ends. The sample that
+// closes the flight counts for apex_k only when it stands at the located instant itself.
+TEST(Metrics, AFlightEndingAtALocatedInstantIncludesItsEnd) {
+    Recorder r;
+    r.flight(50, 1.0, 25).contact(100, 0).flight(300, 3.25, 400).contact(80, 1, 3.4);  // still rising at 450
+    Trajectory t = r.trajectory;
+    const double top_on_the_grid = t[449].position.z();
+    EXPECT_DOUBLE_EQ(metric(tramp::dynamic_metrics(t), "apex_1"), top_on_the_grid) << "no instant located";
+    t[450].contact_change_time = t[450].time - 0.3 * (t[1].time - t[0].time);
+    EXPECT_DOUBLE_EQ(metric(tramp::dynamic_metrics(t), "apex_1"), top_on_the_grid)
+        << "located inside the step: the sample stands after the instant, inside the contact";
+    t[450].contact_change_time = t[450].time;
+    EXPECT_DOUBLE_EQ(metric(tramp::dynamic_metrics(t), "apex_1"), 3.4) << "the sample at the instant ends the flight";
+}
+
 namespace {
 
 // A free net's samples: t = i·dt, the probe at `w(t)`, energy 5 J then 6 J at the last sample.
