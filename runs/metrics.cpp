@@ -59,7 +59,7 @@ void MetricsAccumulator::add(const Sample& s) {
 
     // A contact sample that stands at the located instant its contact began is the end of the
     // flight before it too: a ball rising into a net from below is highest there (docs/metrics.md).
-    if (s.contacts > 0 && s.contact_change_time == s.time) flight_top_ = std::max(flight_top_, s.position.z());
+    if (s.contacts > 0 && s.contact_change_time == s.time) flight_top_ = std::max(s.position.z(), flight_top_);
     final_.clear();
     const PhaseTracker::Start start = tracker_.add(s.phase_time(), s.contacts > 0, final_);
     for (const Phase& p : final_) take(p);  // before this sample starts anything: it is not theirs
