@@ -11,6 +11,7 @@
 #include "core/state.hpp"
 
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace tramp {
@@ -42,6 +43,9 @@ public:
     // radius) last began or ended, for an engine that locates it; NaN otherwise, and then the
     // sample's own time stands for it (docs/metrics.md, contact phases).
     virtual double contact_change_time() const { return NAN; }
+    // The steps and force evaluations taken, for an engine whose step follows an error estimate
+    // rather than dt; nothing otherwise.
+    virtual std::optional<IntegratorWork> work() const { return std::nullopt; }
 };
 
 }  // namespace tramp

@@ -32,13 +32,14 @@ struct IntegratorTraits {
 };
 
 // The model's schemes, in core/integrator_names.hpp's order (model/integrators/integrator.cpp makes them).
-inline constexpr std::array<IntegratorTraits, 6> kModelIntegrators = {{
+inline constexpr std::array<IntegratorTraits, 7> kModelIntegrators = {{
     {"symplectic_euler", 1, false, ""},
     {"velocity_verlet", 2, false, ""},
     {"rk4", 4, false, ""},
     {"implicit_euler", 1, false, ""},
     {"contact_substep", 2, false, "velocity_verlet"},  // velocity Verlet at a substep near contact
     {"contact_events", 5, true, ""},  // Dormand–Prince 5 stopped at each contact change
+    {"adaptive", 5, true, ""},  // Dormand–Prince 5(4), its step following its error estimate
 }};
 
 // MuJoCo 2.2.2's counterparts: its Euler (semi-implicit, first order) and its RK4.

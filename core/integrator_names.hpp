@@ -12,8 +12,8 @@
 
 namespace tramp {
 
-inline constexpr std::array<std::string_view, 6> kIntegratorNames = {
-    "symplectic_euler", "velocity_verlet", "rk4", "implicit_euler", "contact_substep", "contact_events",
+inline constexpr std::array<std::string_view, 7> kIntegratorNames = {
+    "symplectic_euler", "velocity_verlet", "rk4", "implicit_euler", "contact_substep", "contact_events", "adaptive",
 };
 
 inline bool is_integrator_name(std::string_view name) {

@@ -27,6 +27,8 @@ enum class MetricFamilyId {
     passed_through,
     max_contacts,
     steps,
+    steps_taken,
+    force_evaluations,
     cpu_seconds,
     observe_seconds,
 };
@@ -69,7 +71,7 @@ struct MetricFamily {
     constexpr bool machine_cost() const { return kind == MetricKind::cpu_time; }
 };
 
-inline constexpr std::array<MetricFamily, 13> kMetricFamilies = {{
+inline constexpr std::array<MetricFamily, 15> kMetricFamilies = {{
     {MetricFamilyId::rest_sag, "rest_sag", Stage::rest, MetricKind::length, false, PhaseKind::none, TruthRule::none,
      ToleranceRule::relative},
     {MetricFamilyId::loaded_sag, "loaded_sag", Stage::loaded, MetricKind::length, false, PhaseKind::none,
@@ -92,6 +94,10 @@ inline constexpr std::array<MetricFamily, 13> kMetricFamilies = {{
      TruthRule::none, ToleranceRule::equal},
     {MetricFamilyId::steps, "steps", Stage::dynamic, MetricKind::count, false, PhaseKind::none, TruthRule::none,
      ToleranceRule::equal},
+    {MetricFamilyId::steps_taken, "steps_taken", Stage::dynamic, MetricKind::count, false, PhaseKind::none,
+     TruthRule::none, ToleranceRule::equal},
+    {MetricFamilyId::force_evaluations, "force_evaluations", Stage::dynamic, MetricKind::count, false, PhaseKind::none,
+     TruthRule::none, ToleranceRule::equal},
     {MetricFamilyId::cpu_seconds, "cpu_seconds", Stage::dynamic, MetricKind::cpu_time, false, PhaseKind::none,
      TruthRule::none, ToleranceRule::relative},
     {MetricFamilyId::observe_seconds, "observe_seconds", Stage::dynamic, MetricKind::cpu_time, false, PhaseKind::none,

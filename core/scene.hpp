@@ -73,11 +73,28 @@ struct Scene {
     std::string describe_node(int global_index) const;
 };
 
+// The local error tolerance of an error-controlled integrator (docs/integrators.md): relative to
+// a component of the state above 1 (m, m/s), absolute below.
+inline constexpr double kDefaultTolerance = 1e-6;
+// The loosest tolerance accepted: above it the estimate stops describing the error across a
+// contact (the seed drop with a 10 kg ball on a 1e6 N/m penalty gains 247 times its energy at
+// tolerance 1 and 1.9 times at 0.1, 1e-12 at 1e-2; tramp validate --case seed_drop --set
+// integrator=adaptive --set tolerance=… --set ball_mass=10 --set contact_stiffness=1e6 --set duration=10).
+inline constexpr double kLoosestTolerance = 1e-2;
+
+// What an integrator that chooses its own steps spent on a run (docs/metrics.md, `steps_taken`,
+// `force_evaluations`).
+struct IntegratorWork {
+    long steps = 0;  // accepted steps
+    long force_evaluations = 0;  // of every trial, accepted or not
+};
+
 // How a run is stepped: shared by every dynamic engine.
 struct RunSettings {
     double dt = 1e-3;  // s
     double duration = 3.0;  // s
     std::string integrator = "symplectic_euler";
+    double tolerance = kDefaultTolerance;  // of an error-controlled integrator; the others ignore it
     // Off only to measure where a scheme really goes unstable (stability maps, tests of the
     // blow-up guard); every user-facing run keeps the estimate enforced.
     bool enforce_stability_estimate = true;

@@ -16,6 +16,8 @@ add_library(tramp_model
   integrators/polynomial_stability.cpp
   integrators/contact_substep.cpp
   integrators/contact_events.cpp
+  integrators/dormand_prince54.cpp
+  integrators/adaptive.cpp
   integrators/implicit_euler.cpp
   integrators/derivative.cpp
   integrators/stability.cpp

@@ -19,12 +19,12 @@ constexpr long kEnergyCheckInterval = 256;
 
 ModelEngine::ModelEngine(const Scene& scene, const RunSettings& run)
     : model_(scene, run.threads),
-      integrator_(make_integrator(run.integrator)),
+      integrator_(make_integrator(run.integrator, run.tolerance)),
       state_(initial_state(scene)),
       dt_(run.dt),
       duration_(run.duration) {
     if (!(dt_ > 0) || !std::isfinite(dt_)) throw std::invalid_argument("dt must be > 0");
-    if (run.enforce_stability_estimate) require_stable_dt(scene, dt_, duration_, *integrator_);
+    if (run.enforce_stability_estimate) require_stable_step(scene, run, *integrator_);
     initial_energy_ = energy(scene, state_).total();
 }
 

@@ -33,6 +33,7 @@ public:
     // The same nodes as count_contacts, found through the contact term's search window.
     ContactCount contacts() const override;
     double contact_change_time() const override { return integrator_->contact_change_time(); }
+    std::optional<IntegratorWork> work() const override { return integrator_->work(); }
 
     long steps() const { return steps_; }
     const Integrator& integrator() const { return *integrator_; }

@@ -40,12 +40,14 @@ double memory_bytes(const Scene& scene, const std::string& integrator) {
     return 0;
 }
 
+// An error-controlled scheme's dt is a sampling interval, which no stability condition limits.
 double stable_dt(const Scene& scene, const std::string& integrator, double duration) {
-    return make_integrator(scheme(integrator))->dt_limit(scene, duration);
+    const auto scheme_made = make_integrator(scheme(integrator));
+    return scheme_made->error_controlled() ? INFINITY : scheme_made->dt_limit(scene, duration);
 }
 
 void check_dt(const Scene& scene, const RunSettings& run) {
-    require_stable_dt(scene, run.dt, run.duration, *make_integrator(run.integrator));
+    require_stable_step(scene, run, *make_integrator(run.integrator, run.tolerance));
 }
 
 int substeps(const Scene& scene, double dt, const std::string& integrator) {

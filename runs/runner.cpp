@@ -176,13 +176,18 @@ void static_metrics_solved(const CaseSpec& c, const EngineRegistration& engine, 
 // What a whole dynamic run measured: its metrics, and (with a ball) passage and contact extent,
 // then its steps and costs.
 void push_run_metrics(const CaseSpec& c, MetricsAccumulator& metrics, long steps, const LoopCost& cost,
-                      EngineResult& result) {
+                      const std::optional<IntegratorWork>& work, EngineResult& result) {
     for (const Metric& m : metrics.finish()) result.metrics.push_back(m);
     if (c.scene.ball) {
         result.metrics.push_back(metrics.passage());
         result.metrics.push_back(metrics.contact_extent());
     }
     result.metrics.push_back({metric_name(MetricFamilyId::steps), static_cast<double>(steps)});
+    if (work) {
+        result.metrics.push_back({metric_name(MetricFamilyId::steps_taken), static_cast<double>(work->steps)});
+        result.metrics.push_back(
+            {metric_name(MetricFamilyId::force_evaluations), static_cast<double>(work->force_evaluations)});
+    }
     result.metrics.push_back({metric_name(MetricFamilyId::cpu_seconds), cost.seconds(LoopPart::integration)});
     result.metrics.push_back({metric_name(MetricFamilyId::observe_seconds), cost.seconds(LoopPart::observation)});
 }
@@ -243,7 +248,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     cost.stop();
     if (frames) frames->finish();
     if (ball_csv) ball_csv->commit();
-    push_run_metrics(c, metrics, steps, cost, result);
+    push_run_metrics(c, metrics, steps, cost, engine->work(), result);
 }
 
 }  // namespace

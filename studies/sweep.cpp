@@ -31,10 +31,11 @@ struct Run {
 
 // The case at another dt and integrator, observed as the metrics need (no energy: no metric of
 // the sweep reads it).
-Run simulate(const CaseSpec& c, const std::string& engine, const std::string& integrator, double dt) {
+Run simulate(const CaseSpec& c, const std::string& engine, const std::string& integrator, double dt, double tolerance) {
     RunSettings settings = c.run;
     settings.dt = dt;
     settings.integrator = integrator;
+    settings.tolerance = tolerance;
     auto e = make_engine(engine, c.scene, settings);
     const long steps = std::lround(c.run.duration / dt);
     Run run;
@@ -102,8 +103,12 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
     z_scale = std::sqrt(z_scale / static_cast<double>(std::max<std::size_t>(in_window, 1)));
     const EngineTraits* traits = find_engine(engine);
     for (const auto& integrator : integrators) {
-        for (double factor : factors) {
-            const double dt = c.run.dt * factor;
+        // A scheme whose dt no stability condition limits chooses its own step (model/registration.cpp):
+        // its points are its tolerances at the case's dt, which only samples.
+        const bool by_tolerance = traits && std::isinf(stable_dt(traits->id, c.scene, integrator, c.run.duration));
+        for (double point : by_tolerance ? options.tolerances : factors) {
+            const double dt = by_tolerance ? c.run.dt : c.run.dt * point;
+            const double tolerance = by_tolerance ? point : c.run.tolerance;
             if (traits && traits->refuses_unstable_dt &&
                 dt > stable_dt(traits->id, c.scene, integrator, c.run.duration))
                 continue;  // refused
@@ -118,7 +123,7 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
             for (int r = 0; r < kMaxRepeats && (r == 0 || best.cpu_seconds < 1.0) &&
                  (r < options.repeats || spent < options.min_repeat_seconds);
                  ++r) {
-                Run run = simulate(c, engine, integrator, dt);
+                Run run = simulate(c, engine, integrator, dt, tolerance);
                 spent += run.cpu_seconds + run.observe_seconds;
                 best.observe_seconds = std::min(best.observe_seconds, run.observe_seconds);
                 if (run.cpu_seconds < best.cpu_seconds) {
@@ -133,12 +138,12 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
                 if (!value) continue;
                 points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, name, *value,
                                   std::abs(*value - e.value) / std::abs(e.value), e.value, e.error_estimate,
-                                  best.observe_seconds});
+                                  best.observe_seconds, by_tolerance ? tolerance : 0});
             }
             const auto stride = static_cast<std::size_t>(std::llround(ref.grid_dt / dt));
             const double rms = grid_rms(ref, best.trajectory, stride);
             points.push_back({c.name, engine, integrator, dt, best.cpu_seconds, "trajectory_rms", rms, rms / z_scale, 0,
-                              ref.z_error / z_scale, best.observe_seconds});
+                              ref.z_error / z_scale, best.observe_seconds, by_tolerance ? tolerance : 0});
         }
     }
 }

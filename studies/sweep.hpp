@@ -22,6 +22,8 @@ namespace tramp {
 struct SweepOptions {
     std::vector<std::string> integrators = integrator_names();
     std::vector<double> dt_factors = {2, 1, 0.5, 0.25, 0.125, 0.0625};  // × the case's dt
+    // An error-controlled integrator's points, at the case's dt (its sampling interval).
+    std::vector<double> tolerances = {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8};
     std::vector<double> judge_dt_factors = {2, 1, 0.5, 0.25};
     int repeats = 3;  // CPU time is the minimum over at least this many repeats (runs under
         // 1 s CPU), and over as many as fill min_repeat_seconds, up to 50

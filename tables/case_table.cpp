@@ -105,6 +105,7 @@ const std::vector<Column<CaseDraft>>& case_columns() {
         {"dt", "0.001", [](C& c, const std::string&, const Num& v) { c.spec.run.dt = v(); }},
         {"duration", "3", [](C& c, const std::string&, const Num& v) { c.spec.run.duration = v(); }},
         {"integrator", "symplectic_euler", [](C& c, const std::string& s, const Num&) { c.spec.run.integrator = s; }},
+        {"tolerance", "1e-6", [](C& c, const std::string&, const Num& v) { c.spec.run.tolerance = v(); }},
         {"threads", "1", [](C& c, const std::string&, const Num& v) { c.spec.run.threads = static_cast<int>(v()); }},
         {"engines", "model", [](C& c, const std::string& s, const Num&) { c.spec.engines = split_list(s); }},
         {"tags", "", [](C& c, const std::string& s, const Num&) { c.spec.tags = split_list(s); }},
@@ -379,6 +380,8 @@ CaseSpec case_of_row(const csv::Table& table, const csv::Row& row, const csv::Ce
     const RunSettings& run = draft.spec.run;
     if (!(run.dt > 0)) fail("dt", "dt must be > 0");
     if (!(run.duration > 0)) fail("duration", "duration must be > 0");
+    if (!(run.tolerance > 0 && run.tolerance <= kLoosestTolerance))
+        fail("tolerance", "tolerance must be > 0 and <= " + csv::format_number(kLoosestTolerance));
     const auto integrators = integrator_names();
     if (std::find(integrators.begin(), integrators.end(), run.integrator) == integrators.end()) {
         std::string known;

@@ -7,9 +7,9 @@ namespace tramp {
 
 namespace {
 
-const std::vector<std::string> kColumns = {"case",        "engine",          "integrator",     "dt",
-                                           "cpu_seconds", "metric",          "error",          "value",
-                                           "reference",   "reference_error", "observe_seconds"};
+const std::vector<std::string> kColumns = {"case",        "engine",          "integrator",      "dt",
+                                           "cpu_seconds", "metric",          "error",           "value",
+                                           "reference",   "reference_error", "observe_seconds", "tolerance"};
 const std::vector<std::string> kRequired = {"case", "engine", "integrator", "dt", "cpu_seconds", "metric", "error"};
 
 }  // namespace
@@ -20,7 +20,7 @@ void write_work_precision(const std::filesystem::path& path, const std::vector<W
         out.push_back({p.case_name, p.engine, p.integrator, csv::format_number(p.dt), csv::format_number(p.cpu_seconds),
                        p.metric, csv::format_number(p.error), csv::format_number(p.value),
                        csv::format_number(p.reference), csv::format_number(p.reference_error),
-                       csv::format_number(p.observe_seconds)});
+                       csv::format_number(p.observe_seconds), csv::format_number(p.tolerance)});
     csv::write_file_atomic(path, kColumns, out);
 }
 
@@ -44,6 +44,7 @@ std::vector<WorkPrecisionRow> read_work_precision(const std::filesystem::path& p
         p.reference = optional(i, "reference");
         p.reference_error = optional(i, "reference_error");
         p.observe_seconds = optional(i, "observe_seconds");
+        p.tolerance = optional(i, "tolerance");
         rows.push_back(std::move(p));
     }
     return rows;

@@ -17,11 +17,12 @@ struct WorkPrecisionRow {
     double error = 0;  // relative to the reference
     double reference = 0, reference_error = 0;  // converged value and its error estimate
     double observe_seconds = 0;  // observing the run for these metrics, the least over the repeats
+    double tolerance = 0;  // an error-controlled integrator's (docs/integrators.md); 0 for a fixed step
     bool operator==(const WorkPrecisionRow&) const = default;
 };
 
 // Columns case,engine,integrator,dt,cpu_seconds,metric,error,value,reference,reference_error,
-// observe_seconds; written atomically.
+// observe_seconds,tolerance; written atomically.
 void write_work_precision(const std::filesystem::path& path, const std::vector<WorkPrecisionRow>& rows);
 // Requires the columns a chart draws (case, engine, integrator, dt, cpu_seconds, metric, error);
 // the others are read when present, else 0. Throws InputError naming file, line and column for a

@@ -1,5 +1,6 @@
 #include "model/integrators/integrator.hpp"
 
+#include "model/integrators/adaptive.hpp"
 #include "model/integrators/contact_events.hpp"
 #include "model/integrators/contact_substep.hpp"
 #include "model/integrators/implicit_euler.hpp"
@@ -12,11 +13,17 @@
 #include <iterator>
 #include <stdexcept>
 #include <string_view>
+#include <type_traits>
 
 namespace tramp {
 
 double Integrator::dt_limit(const Scene& scene, double duration) const {
     return stable_dt(mode_bounds(scene, duration));
+}
+
+void require_stable_step(const Scene& scene, const RunSettings& run, const Integrator& integrator) {
+    if (integrator.error_controlled() && integrator.dt_limit(scene, run.duration) > 0) return;
+    require_stable_dt(scene, run.dt, run.duration, integrator);
 }
 
 double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, double dt_max) {
@@ -39,12 +46,16 @@ namespace {
 // How each of core's integrator names is made, in core's order (checked below).
 struct IntegratorEntry {
     std::string_view name;
-    std::unique_ptr<Integrator> (*make)();
+    std::unique_ptr<Integrator> (*make)(double tolerance);
 };
 
+// A fixed-step scheme has no tolerance.
 template <class Scheme>
-std::unique_ptr<Integrator> make_scheme() {
-    return std::make_unique<Scheme>();
+std::unique_ptr<Integrator> make_scheme(double tolerance) {
+    if constexpr (std::is_constructible_v<Scheme, double>)
+        return std::make_unique<Scheme>(tolerance);
+    else
+        return std::make_unique<Scheme>();
 }
 
 constexpr IntegratorEntry kIntegrators[] = {
@@ -54,6 +65,7 @@ constexpr IntegratorEntry kIntegrators[] = {
     {"implicit_euler", make_scheme<ImplicitEuler>},
     {"contact_substep", make_scheme<ContactSubstep>},
     {"contact_events", make_scheme<ContactEvents>},
+    {"adaptive", make_scheme<Adaptive>},
 };
 
 constexpr bool same_names_as_core() {
@@ -66,9 +78,9 @@ static_assert(same_names_as_core(), "model/integrators/integrator.cpp makes exac
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_integrator(const std::string& name) {
+std::unique_ptr<Integrator> make_integrator(const std::string& name, double tolerance) {
     for (const IntegratorEntry& e : kIntegrators)
-        if (name == e.name) return e.make();
+        if (name == e.name) return e.make(tolerance);
     std::string known;
     for (const auto& n : integrator_names()) known += (known.empty() ? "" : ", ") + n;
     throw std::invalid_argument("unknown integrator '" + name + "' (known: " + known + ")");

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,11 @@ public:
     // radius) last began or ended, when the scheme located it; NaN otherwise (the sample's time
     // then stands for it, docs/metrics.md).
     virtual double contact_change_time() const { return NAN; }
+    // Whether its step follows an error estimate (docs/integrators.md): dt is then the sampling
+    // interval, which no stability condition limits.
+    virtual bool error_controlled() const { return false; }
+    // The steps and force evaluations it took, when it chooses them itself.
+    virtual std::optional<IntegratorWork> work() const { return std::nullopt; }
 
     // One step of the scheme on one damped mode, as the matrix taking (x, v) to the next (x, v): the
     // amplification matrix its stability condition comes from.
@@ -42,12 +48,16 @@ public:
     double dt_limit(const Scene& scene, double duration = kUnlimitedDuration) const;
 };
 
+// require_stable_dt of run.dt, for a scheme stepping at dt; an error-controlled one caps its own
+// step, so dt (a sampling interval) is refused only when no step is stable (its estimate is 0).
+void require_stable_step(const Scene& scene, const RunSettings& run, const Integrator& integrator);
+
 // Smallest dt at which one mode's amplification matrix has a spectral radius above 1 (a geometric
 // scan up to dt_max, then bisection to 1e-9 relative); dt_max when none is found below it.
 double first_unstable_dt(const Integrator& integrator, const DampedMode& mode, double dt_max);
 
-// One of core's integrator names (core/integrator_names.hpp); throws std::invalid_argument for an
-// unknown name, listing the known ones.
-std::unique_ptr<Integrator> make_integrator(const std::string& name);
+// One of core's integrator names (core/integrator_names.hpp), an error-controlled one at
+// `tolerance`; throws std::invalid_argument for an unknown name, listing the known ones.
+std::unique_ptr<Integrator> make_integrator(const std::string& name, double tolerance = kDefaultTolerance);
 
 }  // namespace tramp

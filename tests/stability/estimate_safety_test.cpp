@@ -32,6 +32,12 @@ double safe_duration(const CaseSpec& c, double own_duration, double dt) {
     return refactors(c) ? 5.0 : kSeconds;
 }
 
+// An error-controlled scheme's dt only samples; at its loosest tolerance its error estimate
+// rarely binds in flight, so it steps at its stability cap there, the estimate under test.
+void at_largest_step(RunSettings& run) {
+    if (make_integrator(run.integrator)->error_controlled()) run.tolerance = kLoosestTolerance;
+}
+
 class EstimateSafety : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EstimateSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTheEstimate) {
@@ -39,6 +45,7 @@ TEST_P(EstimateSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTheEs
     const double own_duration = c.run.duration;
     for (const auto& name : integrator_names()) {
         c.run.integrator = name;
+        at_largest_step(c.run);
         const double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
         c.run.duration = safe_duration(c, own_duration, dt);
         EXPECT_TRUE(runs_stably(c, dt)) << c.name << " " << name << " at dt = " << dt << " s over " << c.run.duration
@@ -100,6 +107,7 @@ TEST_P(RandomSceneSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTh
     validate_scene(c.scene);
     for (const auto& name : integrator_names()) {
         c.run.integrator = name;
+        at_largest_step(c.run);
         c.run.duration = kSeconds;
         const double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
         c.run.duration = refactors(c) ? 5.0 : kSeconds;

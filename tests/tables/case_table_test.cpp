@@ -24,11 +24,10 @@ using tramp::Override;
 // Every column of docs/tables.md, in the order of the spec's tables.
 const std::vector<std::string> kSceneColumns = {
     "scene", "n", "spacing", "node_mass", "stiffness", "damping", "rest_length", "theta_x", "x", "y", "z"};
-const std::vector<std::string> kCaseColumns = {"case",    "scene",   "ball_mass",    "ball_radius",
-                                               "ball_x",  "ball_y",  "ball_z",       "ball_vx",
-                                               "ball_vy", "ball_vz", "release_time", "contact_stiffness",
-                                               "gravity", "dt",      "duration",     "integrator",
-                                               "engines", "tags",    "description",  "threads"};
+const std::vector<std::string> kCaseColumns = {
+    "case",    "scene",   "ball_mass",    "ball_radius",       "ball_x",   "ball_y", "ball_z",   "ball_vx",
+    "ball_vy", "ball_vz", "release_time", "contact_stiffness", "gravity",  "dt",     "duration", "integrator",
+    "engines", "tags",    "description",  "threads",           "tolerance"};
 
 std::string join(const std::vector<std::string>& fields) {
     std::string line;

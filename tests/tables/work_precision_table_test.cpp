@@ -19,14 +19,15 @@ TEST(WorkPrecisionTable, RowsReadBackAsWritten) {
     const TempFolder folder;
     const auto path = folder.path() / "work_precision.csv";
     const std::vector<WorkPrecisionRow> rows = {
-        {"seed_drop", "model", "rk4", 5e-4, 0.0123, "apex_1", 1.2345, 3.1e-9, 1.2345000038, 1e-12, 0.004},
+        {"seed_drop", "model", "rk4", 5e-4, 0.0123, "apex_1", 1.2345, 3.1e-9, 1.2345000038, 1e-12, 0.004, 0},
         {"seed_drop", "bullet", "deformable", 1e-3, 0.5, "trajectory_rms", 0.01,
-         std::numeric_limits<double>::infinity(), 0, 0, 0}};
+         std::numeric_limits<double>::infinity(), 0, 0, 0, 0}};
     write_work_precision(path, rows);
     EXPECT_EQ(read_text(path).substr(0, read_text(path).find('\n')),
-              "case,engine,integrator,dt,cpu_seconds,metric,error,value,reference,reference_error,observe_seconds");
+              "case,engine,integrator,dt,cpu_seconds,metric,error,value,reference,reference_error,observe_seconds,"
+              "tolerance");
     EXPECT_NE(
-        read_text(path).find("\nseed_drop,model,rk4,5e-04,0.0123,apex_1,3.1e-09,1.2345,1.2345000038,1e-12,0.004\n"),
+        read_text(path).find("\nseed_drop,model,rk4,5e-04,0.0123,apex_1,3.1e-09,1.2345,1.2345000038,1e-12,0.004,0\n"),
         std::string::npos)
         << read_text(path);
     EXPECT_EQ(read_work_precision(path), rows);

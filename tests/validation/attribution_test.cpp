@@ -121,7 +121,7 @@ TEST(Attribution, ThePhysicalParametersAreTheNumericColumnsButFour) {
     for (const char* table : {"scenes.csv", "cases.csv"})
         for (const auto& cell : csv::read_file(cases / table).header) columns.insert(cell.text);
     for (const char* not_physical : {"case", "scene", "integrator", "engines", "tags", "description", "n", "dt",
-                                     "duration", "release_time", "threads"})
+                                     "duration", "release_time", "threads", "tolerance"})
         columns.erase(not_physical);
     const auto& parameters = physical_parameters();
     EXPECT_EQ(std::set<std::string>(parameters.begin(), parameters.end()), columns);

@@ -66,6 +66,8 @@ TEST_P(IntegratorStability, ItsStepFollowsItsAmplificationMatrix) {
     // mode ω² = 4k/m, 2γ = 2c/m (the links along y stretch but do not damp x to first order).
     // implicit_euler treats the springs implicitly, which never limits it: its net has only
     // dashpots (ω² = 0), whose explicit step needs 2γ·dt < 2.
+    // An error-controlled scheme's dt only samples: adaptive_test holds its step to its cap.
+    if (make_integrator(GetParam())->error_controlled()) GTEST_SKIP() << GetParam() << " chooses its own step";
     const bool implicit = GetParam() == "implicit_euler";
     Scene s = test::seed_scene(false);
     s.trampolines[0].n = 3;

@@ -1,0 +1,168 @@
+// adaptive (model/integrators/adaptive.hpp): its trial is Dormand–Prince 5's step to the bit (so
+// it has that method's tested order), its dense output is the pair's fourth-order extension, its
+// error follows the tolerance, it locates the first contact inside a sample interval, and at a
+// loosest tolerance its step reaches its stability cap and the run stays bounded.
+#include "model/integrators/adaptive.hpp"
+
+#include "core/observables.hpp"
+#include "model/model_engine.hpp"
+#include "runs/metrics.hpp"
+#include "tests/support/test_scenes.hpp"
+#include "truth/truth_run.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace tramp {
+namespace {
+
+CaseSpec seed_drop(double duration) {
+    CaseSpec c;
+    c.name = "seed_drop";
+    c.scene.trampolines = {TrampolineSpec{}};
+    c.scene.ball = BallSpec{};
+    c.run.duration = duration;
+    c.run.integrator = "adaptive";
+    return c;
+}
+
+// Every sample of a run of engine `model`, with the located instant of a contact change.
+Trajectory run_adaptive(const CaseSpec& c, double dt, double tolerance) {
+    RunSettings run = c.run;
+    run.dt = dt, run.tolerance = tolerance;
+    ModelEngine engine(c.scene, run);
+    Trajectory t;
+    auto take = [&] {
+        const State& s = engine.state();
+        Sample sample{s.time, s.ball_position, s.ball_velocity, engine.contacts().nodes, 0, 0, false};
+        sample.contact_change_time = engine.contact_change_time();
+        t.push_back(sample);
+    };
+    take();
+    for (long k = 0; k < std::lround(c.run.duration / dt); ++k) engine.step(), take();
+    return t;
+}
+
+double first_contact_time(const Trajectory& t) {
+    for (const Sample& s : t)
+        if (s.contacts > 0) return s.phase_time();
+    return NAN;
+}
+
+// The seed net shaken, the ball resting on it: a state whose every force term acts.
+State shaken_in_contact(const Scene& s) {
+    State y = test::shaken_state(s, 7, 0.05);
+    y.ball_position = Vec3(0.1, 0, s.ball->radius - 0.05);
+    y.ball_velocity = Vec3(0, 0, -1);
+    return y;
+}
+
+double largest_difference(const State& a, const State& b) {
+    const double nodes =
+        std::max({(a.position.z - b.position.z).abs().maxCoeff(), (a.position.x - b.position.x).abs().maxCoeff(),
+                  (a.velocity.z - b.velocity.z).abs().maxCoeff()});
+    return std::max({nodes, (a.ball_position - b.ball_position).norm(), (a.ball_velocity - b.ball_velocity).norm()});
+}
+
+TEST(Adaptive, ATrialIsDormandPrince5sStepToTheBit) {
+    const Scene s = test::seed_scene(true);
+    const ForceModel model(s, 1);
+    const State y0 = shaken_in_contact(s);
+    State fixed = y0, trial;
+    DormandPrince5().step(model, model.ball_inverse_mass(), fixed, 1e-4);
+    DormandPrince54 pair;
+    pair.trial(model, model.ball_inverse_mass(), y0, 1e-4, 1e-6, trial);
+    EXPECT_EQ(largest_difference(fixed, trial), 0.0);
+    EXPECT_EQ(pair.evaluations(), DormandPrince54::kStages);
+}
+
+TEST(Adaptive, TheDenseOutputIsFourthOrder) {
+    // Mid-step error of the dense output against a reference of 64 fixed steps: the fourth-order
+    // extension's local error is O(h⁵), so halving h divides it by 2⁵ (the cubic Hermite
+    // interpolant alone would be O(h⁴), 2⁴). h from 2e-4 s (ω_p·h = 0.2 on the stiffest term).
+    const Scene s = test::seed_scene(true);
+    const ForceModel model(s, 1);
+    const State y0 = shaken_in_contact(s);
+    auto mid_step_error = [&](double h) {
+        DormandPrince54 pair;
+        State end, mid;
+        pair.trial(model, model.ball_inverse_mass(), y0, h, 1e-6, end);
+        pair.dense(y0, end, 0.5, mid);
+        State reference = y0;
+        for (int k = 0; k < 64; ++k) DormandPrince5().step(model, model.ball_inverse_mass(), reference, h / 128);
+        return largest_difference(mid, reference);
+    };
+    const double coarse = mid_step_error(2e-4), fine = mid_step_error(1e-4);
+    // ±0.4: the pre-asymptotic drift of an observed order at ω·h ≤ 0.2 (measured within 0.2).
+    EXPECT_NEAR(std::log2(coarse / fine), 5.0, 0.4) << coarse << " " << fine;
+}
+
+TEST(Adaptive, TheErrorFollowsTheTolerance) {
+    // The ball's state after its first bounce (1.5 s) against a run at 1e-10: a thousandfold
+    // tighter tolerance gives a far smaller error (at least 100×: the error is not proportional to
+    // the tolerance step by step, measured 900×), and each is within 100× its tolerance (measured
+    // 15–50× on the seed drop's metrics, the growth of local errors over a bounce).
+    const CaseSpec c = seed_drop(1.5);
+    const Sample reference = run_adaptive(c, 1e-2, 1e-10).back();
+    auto error = [&](double tolerance) {
+        const Sample s = run_adaptive(c, 1e-2, tolerance).back();
+        return (s.position - reference.position).norm();
+    };
+    const double loose = error(1e-4), tight = error(1e-7);
+    EXPECT_LT(tight, loose / 100) << loose << " " << tight;
+    EXPECT_LT(loose, 100 * 1e-4);
+    EXPECT_LT(tight, 100 * 1e-7);
+}
+
+TEST(Adaptive, TheFirstContactIsLocatedInsideTheSampleInterval) {
+    CaseSpec c = seed_drop(1.1);
+    const double located = first_contact_time(run_adaptive(c, 1e-3, 1e-8));
+    // Against the truth's stepper (a sample on the instant to 2^-30 of its 1e-4 s step), to the
+    // sliver the crossing is narrowed to (1e-3 of a step of ~1e-4 s near contact); a sample time
+    // alone misses it by up to dt.
+    EXPECT_NEAR(located, first_contact_time(truth_run(c, {1e-4, Vec3::Zero()})), 1e-6);
+    EXPECT_GT(std::abs(located - std::round(located / 1e-3) * 1e-3), 1e-9) << "located, not a sample time";
+}
+
+TEST(Adaptive, TheSamplingDoesNotChangeTheSteps) {
+    // The steps follow the error alone, and a sample is read off them: the same state at 1.5 s
+    // sampled every 1e-3 s or every 1e-2 s (equal to round-off in the dense output's θ).
+    const CaseSpec c = seed_drop(1.5);
+    const Sample every_ms = run_adaptive(c, 1e-3, 1e-6).back(), every_10ms = run_adaptive(c, 1e-2, 1e-6).back();
+    EXPECT_LT((every_ms.position - every_10ms.position).norm(), 1e-12);
+}
+
+TEST(Adaptive, AtItsLoosestToleranceAHeavyBallOnAStiffPenaltyStaysBounded) {
+    // A ball ten times the seed's onto a ten times stiffer penalty: 10 s of bounces stay finite
+    // and the energy never grows (the engine's guard throws on a blow-up). In flight only the cap
+    // limits the step.
+    CaseSpec c = seed_drop(10);
+    c.scene.ball->mass = 10, c.scene.ball->contact_stiffness = 1e6;
+    RunSettings run = c.run;
+    run.dt = 1e-2, run.tolerance = kLoosestTolerance;
+    ModelEngine engine(c.scene, run);
+    EXPECT_NO_THROW(for (int k = 0; k < 1000; ++k) engine.step());
+    const auto& adaptive = dynamic_cast<const Adaptive&>(engine.integrator());
+    EXPECT_LE(adaptive.longest_step(), adaptive.step_cap(false) * (1 + 1e-12));
+    EXPECT_GT(adaptive.longest_step(), 0.5 * adaptive.step_cap(false));  // the cap, not the error, binds
+    EXPECT_LE(energy(c.scene, engine.state()).total(), 1.001 * energy(c.scene, initial_state(c.scene)).total());
+}
+
+TEST(Adaptive, ItCountsItsStepsAndEvaluations) {
+    CaseSpec c = seed_drop(1.5);
+    RunSettings run = c.run;
+    run.tolerance = 1e-6;
+    ModelEngine engine(c.scene, run);
+    for (int k = 0; k < 1500; ++k) engine.step();
+    const auto work = engine.work();
+    ASSERT_TRUE(work.has_value());
+    // Six evaluations an accepted step (the seventh is the next one's first) and seven a rejected
+    // or narrowed trial: at least six a step, plus the first.
+    EXPECT_GE(work->force_evaluations, 6 * work->steps + 1);
+    EXPECT_GT(work->steps, 0);
+    EXPECT_FALSE(ModelEngine(c.scene, test::run_with_dt(1e-3)).work().has_value());
+}
+
+}  // namespace
+}  // namespace tramp
