@@ -26,7 +26,7 @@ inline constexpr std::array<IntegratorMemory, kIntegratorNames.size()> kModelByt
     {"implicit_euler", 862},
     {"contact_substep", 152},
     {"contact_events", 488},
-    {"adaptive", 800},
+    {"adaptive", 776},
 }};
 
 const EngineRegistration& model_registration();

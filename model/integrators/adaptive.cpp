@@ -1,6 +1,7 @@
 #include "model/integrators/adaptive.hpp"
 
 #include "model/contact_term.hpp"
+#include "model/integrators/crossing_bracket.hpp"
 #include "model/integrators/stability.hpp"
 
 #include <algorithm>
@@ -81,21 +82,13 @@ double Adaptive::first_crossing(const ForceModel& model) const {
                 lo = at, gap_lo = g;
         }
         if (std::isnan(hi) || hi > first || gap_lo == gap_hi) continue;  // no change, or on the surface to round-off
-        // Regula falsi with the Illinois halving on the dense output's gap, to 1e-12 of the step.
-        int kept = 0;
-        for (int k = 0; k < 60 && hi - lo > 1e-12; ++k) {
-            const double at = lo + (hi - lo) * std::clamp(gap_lo / (gap_lo - gap_hi), 0.01, 0.99), g = gap_at(node, at);
-            if ((g <= 0) != in_at_start) {
-                hi = at, gap_hi = g;
-                if (kept == -1) gap_lo *= 0.5;
-                kept = -1;
-            } else {
-                lo = at, gap_lo = g;
-                if (kept == 1) gap_hi *= 0.5;
-                kept = 1;
-            }
+        // Regula falsi on the dense output's gap, to 1e-12 of the step.
+        CrossingBracket b{lo, hi, gap_lo, gap_hi};
+        for (int k = 0; k < 60 && b.hi - b.lo > 1e-12; ++k) {
+            const double at = b.probe(), g = gap_at(node, at);
+            b.narrow(at, g, (g <= 0) != in_at_start);
         }
-        first = std::min(first, hi);
+        first = std::min(first, b.hi);
     }
     return first;
 }

@@ -1,6 +1,7 @@
 #include "model/integrators/contact_events.hpp"
 
 #include "model/contact_term.hpp"
+#include "model/integrators/crossing_bracket.hpp"
 #include "model/integrators/rk4.hpp"
 #include "model/integrators/stability.hpp"
 
@@ -59,33 +60,25 @@ double ContactEvents::locate_crossing(const ForceModel& model, double ball_inver
         const double fraction = a == b ? 1.0 : a / (a - b);
         if (fraction < first) first = fraction, node = i;
     }
-    // Regula falsi with the Illinois halving; the bracket's upper end is always a state on the
-    // changed side, kept in trial_.
-    double lo = 0, hi = span, gap_lo = gap(from, node, radius), gap_hi = gap(trial_, node, radius);
-    int kept = 0;  // which end stayed last: −1 lower, +1 upper
-    for (int k = 0; k < kCrossingIterations && hi - lo > kCrossingTolerance * span; ++k) {
+    // The bracket's upper end is always a state on the changed side, kept in trial_.
+    CrossingBracket b{0, span, gap(from, node, radius), gap(trial_, node, radius)};
+    for (int k = 0; k < kCrossingIterations && b.hi - b.lo > kCrossingTolerance * span; ++k) {
         // Equal gaps: the node lies on the ball's surface to round-off at both ends (the contact
         // test compares |X − C|², the gap |X − C| − R, and they part within an ulp), as the loaded
         // problem's four corner nodes do at release; its kink is at the bracket's start already.
-        if (gap_lo == gap_hi) break;
-        const double at = lo + (hi - lo) * std::clamp(gap_lo / (gap_lo - gap_hi), 0.01, 0.99);
+        if (b.gap_lo == b.gap_hi) break;
+        const double at = b.probe();
         probe_ = from;
         rk4_.step(model, ball_inverse_mass, probe_, at);
         model.contact()->nodes_within(probe_, 0.0, in_probe_);
-        const double gap_at = gap(probe_, node, radius);
-        if (in_probe_ != in_now_) {
-            hi = at, gap_hi = gap_at;
+        const bool changed = in_probe_ != in_now_;
+        b.narrow(at, gap(probe_, node, radius), changed);
+        if (changed) {
             std::swap(trial_, probe_);
             std::swap(in_trial_, in_probe_);
-            if (kept == -1) gap_lo *= 0.5;
-            kept = -1;
-        } else {
-            lo = at, gap_lo = gap_at;
-            if (kept == 1) gap_hi *= 0.5;
-            kept = 1;
         }
     }
-    return hi;
+    return b.hi;
 }
 
 void ContactEvents::substep_within_reach(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {

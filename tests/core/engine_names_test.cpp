@@ -84,7 +84,7 @@ TEST(EngineNames, OnlyTheModelRefusesAnUnstableDtAndLocatesContactChanges) {
         EXPECT_EQ(e.locates_contact_changes(), e.id == EngineId::model) << e.name;
     }
     for (const IntegratorTraits& i : engine_traits(EngineId::model).integrators)
-        EXPECT_EQ(i.locates_contact_changes, i.name == "contact_events") << i.name;
+        EXPECT_EQ(i.locates_contact_changes, i.name == "contact_events" || i.name == "adaptive") << i.name;
 }
 
 TEST(EngineNames, SourcesAreTheEnginesAndTheTwoReferenceWords) {

@@ -7,6 +7,7 @@
 #include "core/observables.hpp"
 #include "model/model_engine.hpp"
 #include "runs/metrics.hpp"
+#include "tests/support/model_samples.hpp"
 #include "tests/support/test_scenes.hpp"
 #include "truth/truth_run.hpp"
 
@@ -27,27 +28,10 @@ CaseSpec seed_drop(double duration) {
     return c;
 }
 
-// Every sample of a run of engine `model`, with the located instant of a contact change.
 Trajectory run_adaptive(const CaseSpec& c, double dt, double tolerance) {
     RunSettings run = c.run;
     run.dt = dt, run.tolerance = tolerance;
-    ModelEngine engine(c.scene, run);
-    Trajectory t;
-    auto take = [&] {
-        const State& s = engine.state();
-        Sample sample{s.time, s.ball_position, s.ball_velocity, engine.contacts().nodes, 0, 0, false};
-        sample.contact_change_time = engine.contact_change_time();
-        t.push_back(sample);
-    };
-    take();
-    for (long k = 0; k < std::lround(c.run.duration / dt); ++k) engine.step(), take();
-    return t;
-}
-
-double first_contact_time(const Trajectory& t) {
-    for (const Sample& s : t)
-        if (s.contacts > 0) return s.phase_time();
-    return NAN;
+    return test::model_samples(c.scene, run);
 }
 
 // The seed net shaken, the ball resting on it: a state whose every force term acts.
@@ -117,11 +101,11 @@ TEST(Adaptive, TheErrorFollowsTheTolerance) {
 
 TEST(Adaptive, TheFirstContactIsLocatedInsideTheSampleInterval) {
     CaseSpec c = seed_drop(1.1);
-    const double located = first_contact_time(run_adaptive(c, 1e-3, 1e-8));
+    const double located = test::first_contact_time(run_adaptive(c, 1e-3, 1e-8));
     // Against the truth's stepper (a sample on the instant to 2^-30 of its 1e-4 s step), to the
     // sliver the crossing is narrowed to (1e-3 of a step of ~1e-4 s near contact); a sample time
     // alone misses it by up to dt.
-    EXPECT_NEAR(located, first_contact_time(truth_run(c, {1e-4, Vec3::Zero()})), 1e-6);
+    EXPECT_NEAR(located, test::first_contact_time(truth_run(c, {1e-4, Vec3::Zero()})), 1e-6);
     EXPECT_GT(std::abs(located - std::round(located / 1e-3) * 1e-3), 1e-9) << "located, not a sample time";
 }
 

@@ -7,6 +7,7 @@
 #include "model/integrators/rk4.hpp"
 #include "model/model_engine.hpp"
 #include "runs/metrics.hpp"
+#include "tests/support/model_samples.hpp"
 #include "truth/truth_run.hpp"
 
 #include <gtest/gtest.h>
@@ -32,27 +33,7 @@ Trajectory run_engine(const CaseSpec& c, const std::string& integrator, double d
     RunSettings run = c.run;
     run.dt = dt;
     run.integrator = integrator;
-    ModelEngine engine(c.scene, run);
-    Trajectory t;
-    auto take = [&] {
-        const State& s = engine.state();
-        Sample sample{s.time, s.ball_position, s.ball_velocity, engine.contacts().nodes, 0, 0, false};
-        sample.contact_change_time = engine.contact_change_time();
-        t.push_back(sample);
-    };
-    take();
-    const long steps = std::lround(c.run.duration / dt);
-    for (long k = 0; k < steps; ++k) {
-        engine.step();
-        take();
-    }
-    return t;
-}
-
-double first_contact_time(const Trajectory& t) {
-    for (const Sample& s : t)
-        if (s.contacts > 0) return s.phase_time();
-    return NAN;
+    return test::model_samples(c.scene, run);
 }
 
 TEST(ContactEvents, TheFirstContactIsLocatedInsideItsStep) {
@@ -60,15 +41,15 @@ TEST(ContactEvents, TheFirstContactIsLocatedInsideItsStep) {
     c.run.duration = 1.1;
     const double dt = 1e-3;
     const Trajectory events = run_engine(c, "contact_events", dt);
-    const double located = first_contact_time(events);
+    const double located = test::first_contact_time(events);
     // The reference lands a sample on the instant to 2^-30 of its 1e-4 s step.
-    const double reference = first_contact_time(truth_run(c, {1e-4, Vec3::Zero()}));
+    const double reference = test::first_contact_time(truth_run(c, {1e-4, Vec3::Zero()}));
     // Before the touch the ball falls freely (both schemes are exact on a parabola) onto a net whose
     // flight both follow to ~1e-9 m: the instants agree to far below 1e-7 s, while the sample that
     // first sees the contact is up to a whole dt (1e-3 s) late.
     EXPECT_NEAR(located, reference, 1e-7);
     const Trajectory plain = run_engine(c, "rk4", dt);
-    EXPECT_GT(std::abs(first_contact_time(plain) - reference), 1e-5);  // the sample time alone is not enough
+    EXPECT_GT(std::abs(test::first_contact_time(plain) - reference), 1e-5);  // the sample time alone is not enough
 }
 
 // The traits table (core/engine_names.hpp) names the schemes that locate a contact change; over the
@@ -78,7 +59,7 @@ TEST(ContactEvents, TheSchemesThatLocateContactChangesAreThoseTheTraitsName) {
     c.run.duration = 1.1;
     for (const IntegratorTraits& i : engine_traits(EngineId::model).integrators) {
         const Trajectory t = run_engine(c, std::string(i.name), 1e-3);
-        ASSERT_GT(first_contact_time(t), 0) << i.name << ": the ball touches within the run";
+        ASSERT_GT(test::first_contact_time(t), 0) << i.name << ": the ball touches within the run";
         const bool located =
             std::any_of(t.begin(), t.end(), [](const Sample& s) { return !std::isnan(s.contact_change_time); });
         EXPECT_EQ(located, i.locates_contact_changes) << i.name;
