@@ -8,7 +8,7 @@ namespace {
 
 std::unique_ptr<Engine> make(const Scene& scene, const RunSettings& run) { return make_mujoco_engine(scene, run); }
 
-std::string refusal(const Scene& scene, const std::string& integrator) {
+std::string refusal(const Scene& scene, const std::string& integrator, double) {
     if (std::string why = mujoco_refusal(scene); !why.empty()) return why;
     return integrator.empty() ? std::string() : mujoco_integrator_refusal(integrator);
 }
@@ -23,17 +23,14 @@ double memory_bytes(const Scene& scene, const std::string&) {
 }  // namespace
 
 const EngineRegistration& mujoco_registration() {
-    static const EngineRegistration row{EngineId::mujoco,
-                                        make,
-                                        nullptr,
-                                        refusal,
-                                        memory_bytes,
-                                        registration_defaults::any_dt,
-                                        nullptr,
-                                        registration_defaults::one_step,
-                                        registration_defaults::plain_paths,
-                                        registration_defaults::no_span_stepper,
-                                        mujoco_version};
+    static const EngineRegistration row = [] {
+        EngineRegistration r(EngineId::mujoco);
+        r.make = make;
+        r.refusal = refusal;
+        r.memory_bytes = memory_bytes;
+        r.version = mujoco_version;
+        return r;
+    }();
     return row;
 }
 

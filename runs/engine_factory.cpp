@@ -1,6 +1,7 @@
 #include "runs/engine_factory.hpp"
 
 #include "exact/registration.hpp"
+#include "modal/registration.hpp"
 #include "model/registration.hpp"
 #include "runs/memory_estimate.hpp"
 #ifdef TRAMP_WITH_BULLET
@@ -20,7 +21,8 @@ namespace {
 // Each engine's row in kEngines' order; null for one this build leaves out.
 std::array<const EngineRegistration*, kEngines.size()> gather_rows() {
     std::array<const EngineRegistration*, kEngines.size()> rows{};
-    for (const EngineRegistration* r : {&model_registration(), &exact_registration()})
+    for (const EngineRegistration* r :
+         {&model_registration(), &exact_registration(), &modal_registration(), &modal_exact_registration()})
         rows[static_cast<std::size_t>(r->id)] = r;
 #ifdef TRAMP_WITH_BULLET
     for (const EngineRegistration* r : {&bullet_registration(), &bullet_native_registration()})
@@ -55,9 +57,10 @@ bool bullet_available() { return registration_of(EngineId::bullet) != nullptr; }
 
 bool mujoco_available() { return registration_of(EngineId::mujoco) != nullptr; }
 
-std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator) {
+std::string engine_refusal(const std::string& engine, const Scene& scene, const std::string& integrator,
+                           double duration_s) {
     if (const auto id = engine_id(engine); id && registration_of(*id))
-        if (std::string why = registration_of(*id)->refusal(scene, integrator); !why.empty()) return why;
+        if (std::string why = registration_of(*id)->refusal(scene, integrator, duration_s); !why.empty()) return why;
     return memory_refusal(engine, scene, integrator, available_memory());
 }
 

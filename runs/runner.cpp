@@ -5,6 +5,7 @@
 #include "runs/ball_csv.hpp"
 #include "runs/engine_factory.hpp"
 #include "runs/loop_cost.hpp"
+#include "runs/order_of_accuracy.hpp"
 #include "runs/parallel.hpp"
 #include "runs/relaxation_ladder.hpp"
 #include "runs/replay_frames.hpp"
@@ -40,6 +41,7 @@ Sample sample_of(const Scene& scene, const State& s, const ContactCount& contact
                  bool energy_and_passage) {
     Sample sample{s.time, s.ball_position, s.ball_velocity, contacts.nodes, contacts.first_trampoline};
     sample.contact_change_time = contact_change_time;
+    sample.probe_w = probe_displacement(scene, s);
     if (!energy_and_passage) return sample;
     sample.energy = energy(scene, s, contacts.nodes).total();
     sample.behind_net = contacts.nodes == 0 && ball_behind_net(scene, s);
@@ -217,7 +219,7 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     };
     // Memory does not grow with the duration: the metrics are accumulated and ball.csv is written
     // as the samples come.
-    MetricsAccumulator metrics;
+    MetricsAccumulator metrics(kMinFlight, c.run.duration);
     std::optional<BallCsvWriter> ball_csv;
     if (!record.out.empty())
         ball_csv.emplace(output_path(record.out, {c.name, engine_name, "ball.csv"}), ball_csv_stride(c.run.dt));
@@ -251,6 +253,20 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
     push_run_metrics(c, metrics, steps, cost, engine->work(), result);
 }
 
+// observed_order, or a note saying why there is none.
+void order_metric(const CaseSpec& c, const std::string& engine_name, EngineResult& result) {
+    if (failed_to_start(result)) return;
+    try {
+        const ObservedOrder o = observed_order(c, engine_name);
+        if (o.order)
+            result.metrics.push_back({metric_name(MetricFamilyId::observed_order), *o.order});
+        else
+            result.notes.push_back("observed_order: not computed: " + o.why);
+    } catch (const std::exception& e) {
+        result.notes.push_back(std::string("observed_order: not computed: ") + e.what());
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::string>& forced) {
@@ -264,7 +280,7 @@ std::vector<std::string> engines_for(const CaseSpec& c, const std::vector<std::s
 
 void preflight(const CaseSpec& as_written, const std::string& engine) {
     const CaseSpec c = as_written.as_run_by(engine);
-    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator); !why.empty())
+    if (const std::string why = engine_refusal(engine, c.scene, c.run.integrator, c.run.duration); !why.empty())
         throw InputError("case '" + c.name + "': engine " + engine + " refuses it: " + why);
     const EngineTraits* traits = find_engine(engine);
     if (!traits || !traits->refuses_unstable_dt) return;
@@ -278,8 +294,9 @@ void preflight(const CaseSpec& as_written, const std::string& engine) {
 EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, const RecordOptions& record,
                         const Stages& stages) {
     const CaseSpec c = as_written.as_run_by(engine);  // a scoped --set acts on this engine alone
-    EngineResult result{c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator),
-                        {}};
+    EngineResult result{
+        c.name, engine, {}, {}, {}, {}, {}, false, engine_refusal(engine, c.scene, c.run.integrator, c.run.duration),
+        {}};
     if (!result.unsupported.empty()) return result;
     const EngineTraits* traits = find_engine(engine);
     if (traits && !traits->dynamic) {
@@ -306,6 +323,7 @@ EngineResult run_engine(const CaseSpec& as_written, const std::string& engine, c
     }
     static_metrics_by_relaxation(c, engine, stages, result);
     if (stages.dynamic) dynamic_run(c, engine, record, result);
+    if (stages.order) order_metric(c, engine, result);
     return result;
 }
 
