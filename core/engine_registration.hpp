@@ -61,6 +61,10 @@ struct EngineRegistration {
     // Bytes it holds at its peak on `scene` with `integrator`, with a margin over what was measured;
     // every engine states it (tests/runs/engine_factory_test.cpp).
     double (*memory_bytes)(const Scene& scene, const std::string& integrator) = nullptr;
+    // CPU seconds one step takes per node of `scene` with `integrator`, observation included, with a
+    // margin over what was measured (runs/time_estimate.hpp refuses a run past a minute by it); null
+    // for an engine with no figure, whose runs are not timed in advance.
+    double (*node_step_seconds)(const Scene& scene, const std::string& integrator) = nullptr;
     // The largest dt its stability estimate accepts for a run of `duration` s (infinity: no
     // estimate, the engine takes any dt).
     double (*stable_dt)(const Scene& scene, const std::string& integrator,
