@@ -18,6 +18,7 @@ add_library(tramp_model
   integrators/contact_events.cpp
   integrators/dormand_prince54.cpp
   integrators/adaptive.cpp
+  integrators/shape_stable_dt.cpp
   integrators/implicit_euler.cpp
   integrators/derivative.cpp
   integrators/stability.cpp

@@ -2,6 +2,7 @@
 
 #include "model/contact_term.hpp"
 #include "model/integrators/crossing_bracket.hpp"
+#include "model/integrators/shape_stable_dt.hpp"
 #include "model/integrators/stability.hpp"
 
 #include <algorithm>
@@ -46,11 +47,11 @@ bool Adaptive::continues_from(const ForceModel& model, double ball_inverse_mass,
         state.ball_position == sample_.ball_position && state.ball_velocity == sample_.ball_velocity;
 }
 
-void Adaptive::restart(const ForceModel& model, double ball_inverse_mass, const State& state, double dt) {
+void Adaptive::restart(const ForceModel& model, double ball_inverse_mass, const State& state) {
     if (&model != model_) {
         ModeBounds whole = mode_bounds(model.scene()), links = whole;
         links.omega2_contact = 0;  // no step that starts out of contact reaches into it
-        cap_contact_ = stable_dt(whole), cap_flight_ = stable_dt(links);
+        cap_contact_ = shape_stable_dt(dp5_, whole), cap_flight_ = shape_stable_dt(dp5_, links);
         model_ = &model;
         h_ = 0;
     }
@@ -160,7 +161,7 @@ void Adaptive::consume_contact_changes(double sample, double dt) {
 
 void Adaptive::step(const ForceModel& model, double ball_inverse_mass, State& state, double dt) {
     const double sample = state.time + dt;
-    if (!continues_from(model, ball_inverse_mass, state)) restart(model, ball_inverse_mass, state, dt);
+    if (!continues_from(model, ball_inverse_mass, state)) restart(model, ball_inverse_mass, state);
     while (now_.time < sample - 1e-12 * dt) take_step(model, ball_inverse_mass);
     if (now_.time - sample <= 1e-12 * dt)
         state = now_;

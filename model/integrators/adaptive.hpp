@@ -69,7 +69,7 @@ private:
         bool ball_in_contact;  // after it
     };
     bool continues_from(const ForceModel& model, double ball_inverse_mass, const State& state) const;
-    void restart(const ForceModel& model, double ball_inverse_mass, const State& state, double dt);
+    void restart(const ForceModel& model, double ball_inverse_mass, const State& state);
     void take_step(const ForceModel& model, double ball_inverse_mass);
     void accept(double h, double error, bool narrowed, bool rejected);
     // The fraction of the last trial at which the first of candidates_ changes its contact bit (1

@@ -57,6 +57,66 @@ void sum_stages(const std::array<Derivative, kStages>& k, const Weights& w, Deri
         k, w, [](auto& d) -> auto& { return d.ball_velocity_rate; }, out);
 }
 
+// The nonzero terms c_m·k_{j_m} of a sum over the stages.
+struct Terms {
+    std::array<double, kStages> c{};
+    std::array<int, kStages> j{};
+    int n = 0;
+    void add(double coefficient, int stage) {
+        if (coefficient != 0) c[n] = coefficient, j[n] = stage, ++n;
+    }
+};
+
+// out = base + Σ_m c_m·rate(k_{j_m}) in one pass over the entries (Eigen fuses each case's sum);
+// at most six terms, as every sum of the pair has.
+template <class T, class Rate>
+void combine(T& out, const T& base, const Terms& t, const std::array<Derivative, kStages>& k, Rate rate) {
+    const auto& c = t.c;
+    auto r = [&](int m) -> const T& { return rate(k[t.j[m]]); };
+    switch (t.n) {
+        case 0:
+            out = base;
+            break;
+        case 1:
+            out = base + c[0] * r(0);
+            break;
+        case 2:
+            out = base + c[0] * r(0) + c[1] * r(1);
+            break;
+        case 3:
+            out = base + c[0] * r(0) + c[1] * r(1) + c[2] * r(2);
+            break;
+        case 4:
+            out = base + c[0] * r(0) + c[1] * r(1) + c[2] * r(2) + c[3] * r(3);
+            break;
+        case 5:
+            out = base + c[0] * r(0) + c[1] * r(1) + c[2] * r(2) + c[3] * r(3) + c[4] * r(4);
+            break;
+        default:
+            out = base + c[0] * r(0) + c[1] * r(1) + c[2] * r(2) + c[3] * r(3) + c[4] * r(4) + c[5] * r(5);
+    }
+}
+
+// out = base + Σ_m c_m·k_{j_m}, every component of the state.
+void add_terms(const State& base, const Terms& t, const std::array<Derivative, kStages>& k, State& out) {
+    combine(
+        out.position.x, base.position.x, t, k, [](const Derivative& d) -> auto& { return d.position_rate.x; });
+    combine(
+        out.position.y, base.position.y, t, k, [](const Derivative& d) -> auto& { return d.position_rate.y; });
+    combine(
+        out.position.z, base.position.z, t, k, [](const Derivative& d) -> auto& { return d.position_rate.z; });
+    combine(
+        out.velocity.x, base.velocity.x, t, k, [](const Derivative& d) -> auto& { return d.velocity_rate.x; });
+    combine(
+        out.velocity.y, base.velocity.y, t, k, [](const Derivative& d) -> auto& { return d.velocity_rate.y; });
+    combine(
+        out.velocity.z, base.velocity.z, t, k, [](const Derivative& d) -> auto& { return d.velocity_rate.z; });
+    combine(
+        out.ball_position, base.ball_position, t, k, [](const Derivative& d) -> auto& { return d.ball_position_rate; });
+    combine(
+        out.ball_velocity, base.ball_velocity, t, k, [](const Derivative& d) -> auto& { return d.ball_velocity_rate; });
+}
+
 // max |h·r| / (1 + max(|a|, |b|)) over one component's entries (0 for none): the error estimate
 // h·Σ e_i·k_i over its scale, relative above 1 (m, m/s) and absolute below.
 template <class R, class A>
@@ -81,11 +141,11 @@ double DormandPrince54::trial(const ForceModel& model, double ball_inverse_mass,
         first_stage_current_ = true;
     }
     for (int i = 1; i < kStages; ++i) {
-        // stage = y0 + h·Σ_j a_ij·k_j, one term at a time (add_scaled may write over its base).
+        // stage = y0 + h·Σ_j a_ij·k_j.
         State& stage = i + 1 == kStages ? y1 : stage_;
-        add_scaled(y0, k_[0], h * kA[i][0], stage);
-        for (int j = 1; j < i; ++j)
-            if (kA[i][j] != 0) add_scaled(stage, k_[j], h * kA[i][j], stage);
+        Terms terms;
+        for (int j = 0; j < i; ++j) terms.add(h * kA[i][j], j);
+        add_terms(y0, terms, k_, stage);
         evaluate_derivative(model, ball_inverse_mass, stage, forces_, k_[i]);
         ++evaluations_;
     }
@@ -112,19 +172,13 @@ DormandPrince54::DenseWeights DormandPrince54::dense_weights(double theta) const
     return d;
 }
 
-void DormandPrince54::dense(const State& y0, const State& y1, double theta, State& out) const {
+void DormandPrince54::dense(const State& y0, const State& /*y1*/, double theta, State& out) const {
+    // (1 − c)·y0 + c·y1 + h·Σ w_i·k_i with y1 = y0 + h·Σ b_i·k_i (b the last row of a): one pass
+    // over the state, y0 + h·Σ (c·b_i + w_i)·k_i.
     const DenseWeights d = dense_weights(theta);
-    Derivative& rate = rate_;
-    sum_stages(k_, d.w, rate);
-    const auto blend = [&](const NodeArrays& a, const NodeArrays& b, const NodeArrays& r, NodeArrays& o) {
-        o.x = (1 - d.c) * a.x + d.c * b.x + h_ * r.x;
-        o.y = (1 - d.c) * a.y + d.c * b.y + h_ * r.y;
-        o.z = (1 - d.c) * a.z + d.c * b.z + h_ * r.z;
-    };
-    blend(y0.position, y1.position, rate.position_rate, out.position);
-    blend(y0.velocity, y1.velocity, rate.velocity_rate, out.velocity);
-    out.ball_position = (1 - d.c) * y0.ball_position + d.c * y1.ball_position + h_ * rate.ball_position_rate;
-    out.ball_velocity = (1 - d.c) * y0.ball_velocity + d.c * y1.ball_velocity + h_ * rate.ball_velocity_rate;
+    Terms terms;
+    for (int i = 0; i < kStages; ++i) terms.add(h_ * (d.c * kA[kStages - 1][i] + d.w[i]), i);
+    add_terms(y0, terms, k_, out);
 }
 
 Vec3 DormandPrince54::dense_node(const State& y0, const State& y1, double theta, int node) const {

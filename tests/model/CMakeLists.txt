@@ -3,5 +3,5 @@ tramp_add_test(model_unit_tests LABEL unit
     thread_team_test.cpp
     integrators/stability_test.cpp integrators/integrator_order_test.cpp integrators/integrator_branches_test.cpp
     integrators/integrator_stability_test.cpp integrators/contact_events_test.cpp integrators/dormand_prince5_test.cpp
-    integrators/adaptive_test.cpp
+    integrators/adaptive_test.cpp integrators/shape_stable_dt_test.cpp
   LIBS tramp_model tramp_exact tramp_validation)
