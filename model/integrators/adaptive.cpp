@@ -98,8 +98,13 @@ void Adaptive::take_step(const ForceModel& model, double ball_inverse_mass) {
     double h = std::min(h_, step_cap(!in_now_.empty()));
     int narrowings = 0;
     bool rejected = false;
+    // Within the ball's reach of a node (its travel over the step and a twentieth of its radius)
+    // a step's error goes into the bounce the metrics read: there the tolerance is kInReach of it.
+    const bool in_reach = model.contact() &&
+        model.contact()->within_reach(now_, 2 * h * now_.ball_velocity.norm() + 0.05 * model.scene().ball->radius);
+    const double tolerance = in_reach ? kInReach * tolerance_ : tolerance_;
     for (;;) {
-        const double error = dp54_.trial(model, ball_inverse_mass, now_, h, tolerance_, trial_);
+        const double error = dp54_.trial(model, ball_inverse_mass, now_, h, tolerance, trial_);
         if (model.contact()) model.contact()->nodes_within(trial_, 0.0, in_trial_);
         if (model.contact() && narrowings < kNarrowings) {
             // The nodes whose contact may change within the step: those within the ball's travel

@@ -45,6 +45,11 @@ public:
     // A node's gap is probed at this many equal parts of a trial: a graze shorter than a part
     // (the ball's travel over it well below the reach) can still pass unseen.
     static constexpr int kGrazeProbes = 8;
+    // The share of the tolerance a step within the ball's reach of a node is held to: there every
+    // step's error enters the ball's rebound. On seed_drop at tolerance 1e-6 it brings apex_1 and
+    // contact_duration_2 from 37× and 29× the tolerance to 7× and 5× (1 and 1/10 give 37× and 11×)
+    // for 36% more force evaluations (docs/integrators.md).
+    static constexpr double kInReach = 0.01;
 
     explicit Adaptive(double tolerance = kDefaultTolerance);
     std::string name() const override { return "adaptive"; }
