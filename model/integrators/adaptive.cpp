@@ -105,14 +105,18 @@ void Adaptive::take_step(const ForceModel& model, double ball_inverse_mass) {
     const double tolerance = in_reach ? kInReach * tolerance_ : tolerance_;
     for (;;) {
         const double error = dp54_.trial(model, ball_inverse_mass, now_, h, tolerance, trial_);
-        if (model.contact()) model.contact()->nodes_within(trial_, 0.0, in_trial_);
-        if (model.contact() && narrowings < kNarrowings) {
-            // The nodes whose contact may change within the step: those within the ball's travel
-            // over it (and a twentieth of its radius) at its start or end.
-            const double reach = 2 * h * std::max(now_.ball_velocity.norm(), trial_.ball_velocity.norm()) +
-                0.05 * model.scene().ball->radius;
-            model.contact()->nodes_within(now_, reach, candidates_);
+        // The nodes whose contact may change within the step: those within the ball's travel over
+        // it (and a twentieth of its radius) at its start or end. The nodes in contact at its end
+        // are among those at its end (reach ≥ 0), so with none there is no second search.
+        const double reach = 2 * h * std::max(now_.ball_velocity.norm(), trial_.ball_velocity.norm()) +
+            0.05 * (model.contact() ? model.scene().ball->radius : 0);
+        in_trial_.clear();
+        if (model.contact()) {
             model.contact()->nodes_within(trial_, reach, probe_);
+            if (!probe_.empty()) model.contact()->nodes_within(trial_, 0.0, in_trial_);
+        }
+        if (model.contact() && narrowings < kNarrowings) {
+            model.contact()->nodes_within(now_, reach, candidates_);
             candidates_.insert(candidates_.end(), probe_.begin(), probe_.end());
             std::sort(candidates_.begin(), candidates_.end());
             candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
