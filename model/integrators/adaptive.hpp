@@ -10,10 +10,12 @@
 // a state changed from outside) starts a new trajectory there.
 //
 // The step. Accepted when the error estimate's size is ≤ 1 (the tolerance's meaning is
-// dormand_prince54.hpp's and docs/integrators.md's); the next step follows a PI controller
+// dormand_prince54.hpp's and docs/integrators.md's; kInReach of it for a step that starts with a
+// node within the ball's reach); the next step follows a PI controller
 // (Gustafsson's: h·0.9·err^(−0.7/5)·err_prev^(0.4/5), within ×0.2 … ×5; after a rejection no
-// growth), and is capped by the scene's stability bound for the pair's fifth-order method: the
-// links alone in flight, the whole scene (contact included) while any node is in contact.
+// growth), and is capped by the scene's stability bound for the pair's fifth-order method
+// (shape_stable_dt.hpp): the links alone in flight, the whole scene (contact included) while any
+// node is in contact.
 //
 // Contact. A trial over which any node's contact bit (|X − C| ≤ R, docs/physics.md) changes (at
 // its end, or at one of kGrazeProbes points of its dense output for the nodes within the ball's
