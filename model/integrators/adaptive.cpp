@@ -6,6 +6,8 @@
 #include "model/integrators/stability.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstring>
 #include <iterator>
 #include <stdexcept>
 
@@ -21,9 +23,14 @@ constexpr double kSafety = 0.9, kAlpha = 0.7 / 5, kBeta = 0.4 / 5, kLeast = 0.2,
 // the engine's guard reports it.
 constexpr double kShortestStep = 1e-13;  // s
 
-bool same(const NodeArrays& a, const NodeArrays& b) {
-    return a.size() == b.size() && (a.x == b.x).all() && (a.y == b.y).all() && (a.z == b.z).all();
+// The same bits: the state handed back is the sample given out, untouched (memcmp, as a
+// comparison of doubles element by element costs a sample as much as its dense output).
+bool same(const Eigen::ArrayXd& a, const Eigen::ArrayXd& b) {
+    return a.size() == b.size() &&
+        (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0);
 }
+
+bool same(const NodeArrays& a, const NodeArrays& b) { return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z); }
 
 // |X − C| − R of node i (m): negative inside the ball.
 double gap(const Vec3& node, const Vec3& ball, double radius) { return (node - ball).norm() - radius; }
@@ -67,8 +74,16 @@ void Adaptive::restart(const ForceModel& model, double ball_inverse_mass, const 
 double Adaptive::first_crossing(const ForceModel& model) const {
     const double radius = model.scene().ball->radius;
     auto gap_at = [&](int node, double theta) {
-        return gap(dp54_.dense_node(now_, trial_, theta, node), dp54_.dense_ball(now_, trial_, theta), radius);
+        const DormandPrince54::DenseWeights d = dp54_.dense_weights(theta);
+        return gap(dp54_.dense_node(now_, trial_, d, node), dp54_.dense_ball(now_, trial_, d), radius);
     };
+    // The probes' weights and the ball's position there, once for every candidate.
+    std::array<DormandPrince54::DenseWeights, kGrazeProbes> probe_weights;
+    std::array<Vec3, kGrazeProbes> probe_ball;
+    for (int k = 0; k < kGrazeProbes && !candidates_.empty(); ++k) {
+        probe_weights[k] = dp54_.dense_weights(static_cast<double>(k + 1) / kGrazeProbes);
+        probe_ball[k] = dp54_.dense_ball(now_, trial_, probe_weights[k]);
+    }
     double first = 1;
     for (int node : candidates_) {
         // The first of kGrazeProbes equal parts over which the node's contact bit changes: a graze
@@ -76,7 +91,8 @@ double Adaptive::first_crossing(const ForceModel& model) const {
         const bool in_at_start = std::binary_search(in_now_.begin(), in_now_.end(), node);
         double lo = 0, hi = NAN, gap_lo = gap(now_.position.at(node), now_.ball_position, radius), gap_hi = 0;
         for (int k = 1; k <= kGrazeProbes && std::isnan(hi); ++k) {
-            const double at = static_cast<double>(k) / kGrazeProbes, g = gap_at(node, at);
+            const double at = static_cast<double>(k) / kGrazeProbes,
+                         g = gap(dp54_.dense_node(now_, trial_, probe_weights[k - 1], node), probe_ball[k - 1], radius);
             if ((g <= 0) != in_at_start)
                 hi = at, gap_hi = g;
             else

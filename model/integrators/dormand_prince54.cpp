@@ -29,34 +29,6 @@ constexpr Weights kDense = {-12715105075.0 / 11282082432,  0,
                             701980252875.0 / 199316789632, -1453857185.0 / 822651844,
                             69997945.0 / 29380423};
 
-// out's component `get` = Σ_j w_j·k_j's (one pass per nonzero weight).
-template <class Get>
-void sum_component(const std::array<Derivative, kStages>& k, const Weights& w, Get get, Derivative& out) {
-    auto& sum = get(out);
-    sum = w[0] * get(k[0]);
-    for (int j = 1; j < kStages; ++j)
-        if (w[j] != 0) sum += w[j] * get(k[j]);
-}
-
-void sum_stages(const std::array<Derivative, kStages>& k, const Weights& w, Derivative& out) {
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.position_rate.x; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.position_rate.y; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.position_rate.z; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.velocity_rate.x; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.velocity_rate.y; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.velocity_rate.z; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.ball_position_rate; }, out);
-    sum_component(
-        k, w, [](auto& d) -> auto& { return d.ball_velocity_rate; }, out);
-}
-
 // The nonzero terms c_m·k_{j_m} of a sum over the stages.
 struct Terms {
     std::array<double, kStages> c{};
@@ -117,17 +89,16 @@ void add_terms(const State& base, const Terms& t, const std::array<Derivative, k
         out.ball_velocity, base.ball_velocity, t, k, [](const Derivative& d) -> auto& { return d.ball_velocity_rate; });
 }
 
-// max |h·r| / (1 + max(|a|, |b|)) over one component's entries (0 for none): the error estimate
-// h·Σ e_i·k_i over its scale, relative above 1 (m, m/s) and absolute below.
-template <class R, class A>
-double scaled_max(double h, const R& rate, const A& a, const A& b) {
-    if (rate.size() == 0) return 0;
-    return (h * rate.array().abs() / (1 + a.array().abs().max(b.array().abs()))).maxCoeff();
-}
-
-double scaled_max(double h, const NodeArrays& rate, const NodeArrays& a, const NodeArrays& b) {
-    return std::max(
-        {scaled_max(h, rate.x, a.x, b.x), scaled_max(h, rate.y, a.y, b.y), scaled_max(h, rate.z, a.z, b.z)});
+// max |h·Σ_i e_i·rate(k_i)| / (1 + max(|a|, |b|)) over one component's entries (0 for none), in
+// one pass: the error estimate over its scale, relative above 1 (m, m/s) and absolute below
+// (e_2 = 0, the pair's second stage has no weight in it).
+template <class A, class Rate>
+double scaled_error(double h, const std::array<Derivative, kStages>& k, Rate rate, const A& a, const A& b) {
+    if (a.size() == 0) return 0;
+    const Weights& e = kError;
+    const auto sum = e[0] * rate(k[0]).array() + e[2] * rate(k[2]).array() + e[3] * rate(k[3]).array() +
+        e[4] * rate(k[4]).array() + e[5] * rate(k[5]).array() + e[6] * rate(k[6]).array();
+    return (h * sum.abs() / (1 + a.array().abs().max(b.array().abs()))).maxCoeff();
 }
 
 }  // namespace
@@ -155,11 +126,25 @@ double DormandPrince54::trial(const ForceModel& model, double ball_inverse_mass,
 }
 
 double DormandPrince54::error_size(const State& y0, const State& y1, double h, double tolerance) {
-    sum_stages(k_, kError, rate_);
-    const double worst = std::max({scaled_max(h, rate_.position_rate, y0.position, y1.position),
-                                   scaled_max(h, rate_.velocity_rate, y0.velocity, y1.velocity),
-                                   scaled_max(h, rate_.ball_position_rate, y0.ball_position, y1.ball_position),
-                                   scaled_max(h, rate_.ball_velocity_rate, y0.ball_velocity, y1.ball_velocity)});
+    static_assert(kError[1] == 0);
+    using D = const Derivative&;
+    const double worst =
+        std::max({scaled_error(
+                      h, k_, [](D d) -> auto& { return d.position_rate.x; }, y0.position.x, y1.position.x),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.position_rate.y; }, y0.position.y, y1.position.y),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.position_rate.z; }, y0.position.z, y1.position.z),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.velocity_rate.x; }, y0.velocity.x, y1.velocity.x),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.velocity_rate.y; }, y0.velocity.y, y1.velocity.y),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.velocity_rate.z; }, y0.velocity.z, y1.velocity.z),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.ball_position_rate; }, y0.ball_position, y1.ball_position),
+                  scaled_error(
+                      h, k_, [](D d) -> auto& { return d.ball_velocity_rate; }, y0.ball_velocity, y1.ball_velocity)});
     return worst / tolerance;
 }
 
@@ -181,15 +166,13 @@ void DormandPrince54::dense(const State& y0, const State& /*y1*/, double theta, 
     add_terms(y0, terms, k_, out);
 }
 
-Vec3 DormandPrince54::dense_node(const State& y0, const State& y1, double theta, int node) const {
-    const DenseWeights d = dense_weights(theta);
+Vec3 DormandPrince54::dense_node(const State& y0, const State& y1, const DenseWeights& d, int node) const {
     Vec3 x = (1 - d.c) * y0.position.at(node) + d.c * y1.position.at(node);
     for (int i = 0; i < kStages; ++i) x += h_ * d.w[i] * k_[i].position_rate.at(node);
     return x;
 }
 
-Vec3 DormandPrince54::dense_ball(const State& y0, const State& y1, double theta) const {
-    const DenseWeights d = dense_weights(theta);
+Vec3 DormandPrince54::dense_ball(const State& y0, const State& y1, const DenseWeights& d) const {
     Vec3 x = (1 - d.c) * y0.ball_position + d.c * y1.ball_position;
     for (int i = 0; i < kStages; ++i) x += h_ * d.w[i] * k_[i].ball_position_rate;
     return x;

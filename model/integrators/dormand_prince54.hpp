@@ -30,25 +30,24 @@ public:
                  State& y1);
     // The state at y0's time + θ·h of the last trial (0 ≤ θ ≤ 1), into `out` (time untouched).
     void dense(const State& y0, const State& y1, double theta, State& out) const;
-    // Node i's position and the ball's at θ of the last trial (m).
-    Vec3 dense_node(const State& y0, const State& y1, double theta, int node) const;
-    Vec3 dense_ball(const State& y0, const State& y1, double theta) const;
-    // Force evaluations since construction.
-    long evaluations() const { return evaluations_; }
-
-private:
     // The dense output's weights at θ: c of y1 (1 − c of y0), w_i of h·k_i.
     struct DenseWeights {
         double c;
         std::array<double, kStages> w;
     };
     DenseWeights dense_weights(double theta) const;
+    // Node i's position and the ball's at the weights' θ of the last trial (m).
+    Vec3 dense_node(const State& y0, const State& y1, const DenseWeights& d, int node) const;
+    Vec3 dense_ball(const State& y0, const State& y1, const DenseWeights& d) const;
+    // Force evaluations since construction.
+    long evaluations() const { return evaluations_; }
+
+private:
     double error_size(const State& y0, const State& y1, double h, double tolerance);
 
     Forces forces_;
     std::array<Derivative, kStages> k_;
     State stage_;
-    mutable Derivative rate_;  // a sum of the stages: the error estimate's, the dense output's
     double h_ = 0;  // s, of the last trial
     bool first_stage_current_ = false, accepted_ = false;
     long evaluations_ = 0;
