@@ -33,6 +33,12 @@ double safe_duration(const CaseSpec& c, double own_duration, double dt) {
     return refactors(c) ? 5.0 : kSeconds;
 }
 
+// An error-controlled scheme's dt only samples; at its loosest tolerance its error estimate
+// rarely binds in flight, so it steps at its stability cap there, the estimate under test.
+void at_largest_step(RunSettings& run) {
+    if (make_integrator(run.integrator)->error_controlled()) run.tolerance = kLoosestTolerance;
+}
+
 class EstimateSafety : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(EstimateSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTheEstimate) {
@@ -40,6 +46,7 @@ TEST_P(EstimateSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTheEs
     const double own_duration = c.run.duration;
     for (const auto& name : integrator_names()) {
         c.run.integrator = name;
+        at_largest_step(c.run);
         double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
         // implicit_euler on undamped links without contact has no limit: run it at the case's dt.
         if (!std::isfinite(dt)) dt = c.run.dt;
@@ -103,6 +110,7 @@ TEST_P(RandomSceneSafety, EveryIntegratorRunsSixtySecondsAtNinetyFivePercentOfTh
     validate_scene(c.scene);
     for (const auto& name : integrator_names()) {
         c.run.integrator = name;
+        at_largest_step(c.run);
         c.run.duration = kSeconds;
         const double dt = 0.95 * make_integrator(name)->dt_limit(c.scene, kSeconds);
         c.run.duration = refactors(c) ? 5.0 : kSeconds;
