@@ -38,11 +38,19 @@ TEST(EngineNames, OnlyExactIsStatic) {
     EXPECT_EQ(engine_traits(EngineId::modal_exact).own_order, 0) << "the exact motion has no step";
 }
 
-TEST(EngineNames, ModalOffersEveryIntegratorAtTheModelsOrderAndLocatesNoContact) {
+TEST(EngineNames, ModalOffersEveryFixedStepIntegratorAtTheModelsOrderAndLocatesNoContact) {
     const EngineTraits& modal = engine_traits(EngineId::modal);
     const EngineTraits& model = engine_traits(EngineId::model);
-    ASSERT_EQ(modal.integrators.size(), kIntegratorNames.size());
-    for (const auto name : kIntegratorNames) EXPECT_EQ(modal.order(name), model.order(name)) << name;
+    // Every scheme but the error-controlled one: its step follows its error estimate, so it has no
+    // one-step matrix (modal/step_map.hpp) and modal refuses it.
+    for (const auto name : kIntegratorNames) {
+        if (name == "adaptive") {
+            EXPECT_EQ(modal.integrator(name), nullptr);
+            continue;
+        }
+        EXPECT_EQ(modal.order(name), model.order(name)) << name;
+    }
+    EXPECT_EQ(modal.integrators.size() + 1, kIntegratorNames.size());
     EXPECT_FALSE(modal.locates_contact_changes()) << "it runs no scene with contact";
     EXPECT_FALSE(modal.refuses.empty());
     // One code, not the model's: a consensus counts the two as one.

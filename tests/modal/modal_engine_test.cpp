@@ -51,12 +51,13 @@ std::pair<double, double> largest_gap(Engine& a, Engine& b, long steps) {
     return {gap, scale};
 }
 
-TEST(ModalEngine, EveryIntegratorIsTheModelsToRoundOff) {
+TEST(ModalEngine, EveryFixedStepIntegratorIsTheModelsToRoundOff) {
     // 500 steps of 1 ms: ω_max·dt = 0.34, inside every scheme's region. The model sums forces of
     // O(k·|r|) and the modes rebuild positions from 16 shapes: each step adds a few ulps of the
     // motion, so 500 steps stay below 1e-11 of it (the bound the vibrating_ checks state).
     const Scene s = linear_net();
-    for (const std::string_view name : kIntegratorNames) {
+    for (const IntegratorTraits& scheme : engine_traits(EngineId::modal).integrators) {
+        const std::string_view name = scheme.name;
         const RunSettings run = run_of(std::string(name), 1e-3, 0.5);
         ModelEngine model(s, run);
         const auto modal = make_modal_engine(s, run);
