@@ -1,6 +1,8 @@
 # Mutation testing of the validation (tests/mutation/README.md): every mutant of
 # tests/mutation/mutants.csv applied alone to a scratch copy, tramp rebuilt and validated cold.
-# Weekly and on demand: 40 rebuilds and cold validations took 27 min on 2 shared cores.
+# Weekly and on demand: 61 mutants; each rebuild is 2–32 s and each cold validate about 45 s on an idle
+# 2-core machine (docs/cli.md), so about 1–1.5 h, well inside the limit below (4 h measured only on
+# a machine shared with three builds).
 # Debian 12 in a container, the platform the project is built for; .ci/packages.txt is the list,
 # and ccache, so restoring each mutated file rebuilds from the cache.
 name: mutation
