@@ -1,9 +1,10 @@
 // Who judges an engine in a check (docs/metrics.md#coverage-of-the-scene-features): a source of
 // another lineage (core/engine_names.hpp's kLineages: another code, not a study, not `baseline`)
-// or a figure stated in checks.csv. For the model: `exact`, `bullet`, `mujoco` and a stated figure,
-// not `converged` (integrated by the model's own force code, it moves with a defect there), not
-// `baseline` (the model against itself), not `bullet_native` (a study of another contact law).
-// For `bullet` and `mujoco`: `model`, `converged`, `exact`, each other and a stated figure. Written
+// or a figure stated in checks.csv. For the model: `exact`, `bullet`, `mujoco`, `independent`, the
+// modal engines and a stated figure, not `converged` (integrated by the model's own force code, it
+// moves with a defect there), not `baseline` (the model against itself), not `bullet_native` (a
+// study of another contact law). For `bullet` and `mujoco`: `model`, `converged`, `exact`,
+// `independent`, the modal engines, each other and a stated figure. Written
 // once for the suite, which finds what judges each scene feature of each engine, and for the
 // report, which counts those checks.
 #pragma once
