@@ -4,6 +4,7 @@
 // over the eigenpairs of K/m (one node mass).
 #include "model/integrators/integrator.hpp"
 #include "model/model_engine.hpp"
+#include "tests/support/fixed_step_schemes.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -73,9 +74,6 @@ class Order : public ::testing::TestWithParam<std::string> {};
 TEST_P(Order, ObservedOrderMatchesTheStatedOne) {
     const LinearNet net = linear_net();
     const auto integrator = make_integrator(GetParam());
-    // Its dt only samples; its fixed-step method's order is Dormand–Prince 5's, tested by
-    // adaptive_test (a trial is that step to the bit).
-    if (integrator->error_controlled()) GTEST_SKIP() << GetParam() << " chooses its own step";
     // ω_max·dt from 0.05 down to 0.0125 over 0.1 s: inside every scheme's asymptotic range, and
     // the finest error still far above round-off (rk4's is ~1e-12 m against a 1e-3 m motion). The
     // fifth-order scheme (contact_events in flight) is at 2e-14 m already at 0.05, and over 0.1 s
@@ -92,7 +90,7 @@ TEST_P(Order, ObservedOrderMatchesTheStatedOne) {
     EXPECT_NEAR(order_fine, integrator->order(), 0.25) << "errors " << coarse << " " << medium << " " << fine;
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, Order, ::testing::ValuesIn(integrator_names()));
+INSTANTIATE_TEST_SUITE_P(Integrators, Order, ::testing::ValuesIn(test::fixed_step_schemes()));
 
 // The traits table (core/engine_names.hpp) gives a derived tolerance its order before any engine is
 // built: it must state the order each scheme states of itself, the one the test above observes.

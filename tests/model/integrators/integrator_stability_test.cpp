@@ -3,6 +3,7 @@
 // oscillator, which must stay bounded just below the condition's dt and grow just above it.
 #include "model/integrators/integrator.hpp"
 #include "model/model_engine.hpp"
+#include "tests/support/fixed_step_schemes.hpp"
 #include "tests/support/test_scenes.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -66,8 +67,6 @@ TEST_P(IntegratorStability, ItsStepFollowsItsAmplificationMatrix) {
     // mode ω² = 4k/m, 2γ = 2c/m (the links along y stretch but do not damp x to first order).
     // implicit_euler treats the springs implicitly, which never limits it: its net has only
     // dashpots (ω² = 0), whose explicit step needs 2γ·dt < 2.
-    // An error-controlled scheme's dt only samples: adaptive_test holds its step to its cap.
-    if (make_integrator(GetParam())->error_controlled()) GTEST_SKIP() << GetParam() << " chooses its own step";
     const bool implicit = GetParam() == "implicit_euler";
     Scene s = test::seed_scene(false);
     s.trampolines[0].n = 3;
@@ -109,7 +108,7 @@ TEST_P(IntegratorStability, ItsStepFollowsItsAmplificationMatrix) {
     EXPECT_GT(growth(1.02 * threshold), 1e3) << GetParam() << " at 1.02 × " << threshold;
 }
 
-INSTANTIATE_TEST_SUITE_P(Each, IntegratorStability, ::testing::ValuesIn(integrator_names()),
+INSTANTIATE_TEST_SUITE_P(Each, IntegratorStability, ::testing::ValuesIn(test::fixed_step_schemes()),
                          [](const auto& info) { return info.param; });
 
 TEST(IntegratorStabilityCondition, SymplecticEulerOnADampedModeIsOmegaSquaredDtSquaredPlusTwoTwoGammaDtBelowFour) {
