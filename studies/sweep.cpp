@@ -102,10 +102,9 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
     }
     z_scale = std::sqrt(z_scale / static_cast<double>(std::max<std::size_t>(in_window, 1)));
     const EngineTraits* traits = find_engine(engine);
-    const EngineRegistration* registration = traits ? registration_of(traits->id) : nullptr;
     for (const auto& integrator : integrators) {
         // A judge that refuses the scene (modal on a damped net) has no point here, as validate skips it.
-        if (registration && !registration->refusal(c.scene, integrator, c.run.duration).empty()) continue;
+        if (!engine_refusal(engine, c.scene, integrator, c.run.duration).empty()) continue;
         // A scheme whose dt no stability condition limits chooses its own step (model/registration.cpp):
         // its points are its tolerances at the case's dt, which only samples.
         const bool by_tolerance = traits && std::isinf(stable_dt(traits->id, c.scene, integrator, c.run.duration));
