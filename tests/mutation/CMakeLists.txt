@@ -17,3 +17,11 @@ set_tests_properties(Mutation.RefusesAFindThatIsNotUnique PROPERTIES LABELS unit
 add_test(NAME Mutation.SmokeKillsTheNetWeightMutant
   COMMAND ${PROJECT_SOURCE_DIR}/tests/mutation/harness_test smoke ${PROJECT_BINARY_DIR}/mutation-smoke)
 set_tests_properties(Mutation.SmokeKillsTheNetWeightMutant PROPERTIES LABELS mutation TIMEOUT 1800)
+
+# Whether a mutant listed as equivalent changed any metric: the measured half of its argument
+# (tests/mutation/README.md, "Equivalent mutants"); tests/mutation/run builds it beside tramp.
+add_executable(metric_change metric_change.cpp)
+target_link_libraries(metric_change PRIVATE tramp_tables tramp_core)
+add_test(NAME Mutation.MetricChangeNamesTheFirstChangedValue
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/mutation/harness_test metric-change ${PROJECT_BINARY_DIR}/mutation-metric-change $<TARGET_FILE:metric_change>)
+set_tests_properties(Mutation.MetricChangeNamesTheFirstChangedValue PROPERTIES LABELS unit)
