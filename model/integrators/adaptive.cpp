@@ -35,6 +35,19 @@ bool same(const NodeArrays& a, const NodeArrays& b) { return same(a.x, b.x) && s
 // |X − C| − R of node i (m): negative inside the ball.
 double gap(const Vec3& node, const Vec3& ball, double radius) { return (node - ball).norm() - radius; }
 
+// The share of the tolerance a step out of the ball's reach is held to. A flight step's error on a
+// damped net decays with the dashpots before the ball meets the net (and the ball's own flight, a
+// parabola, the pair integrates exactly), so it gets the whole tolerance. On a net without dashpots
+// nothing dissipates it: the vibration's phase error of every flight step adds up until the touch
+// and enters the rebound like a step within reach (untuned_drop's apex_1 at 49× the tolerance on
+// the whole tolerance, at most 0.51× on kInReach of it, docs/integrators.md), so it gets kInReach. Without a ball
+// that can reach a net, the net's own error is what is read: the whole tolerance.
+double flight_share(const Scene& scene, const ModeBounds& whole) {
+    const bool undamped_net = std::any_of(scene.trampolines.begin(), scene.trampolines.end(),
+                                          [](const TrampolineSpec& t) { return t.damping == 0; });
+    return whole.contact_reachable && undamped_net ? Adaptive::kInReach : 1.0;
+}
+
 }  // namespace
 
 Adaptive::Adaptive(double tolerance) : tolerance_(tolerance) {
@@ -59,6 +72,7 @@ void Adaptive::restart(const ForceModel& model, double ball_inverse_mass, const 
         ModeBounds whole = mode_bounds(model.scene()), links = whole;
         links.omega2_contact = 0;  // no step that starts out of contact reaches into it
         cap_contact_ = shape_stable_dt(dp5_, whole), cap_flight_ = shape_stable_dt(dp5_, links);
+        flight_share_ = flight_share(model.scene(), whole);
         model_ = &model;
         h_ = 0;
     }
@@ -115,10 +129,11 @@ void Adaptive::take_step(const ForceModel& model, double ball_inverse_mass) {
     int narrowings = 0;
     bool rejected = false;
     // Within the ball's reach of a node (its travel over the step and a twentieth of its radius)
-    // a step's error goes into the bounce the metrics read: there the tolerance is kInReach of it.
+    // a step's error goes into the bounce the metrics read: there the tolerance is kInReach of it;
+    // out of reach, flight_share_ of it.
     const bool in_reach = model.contact() &&
         model.contact()->within_reach(now_, 2 * h * now_.ball_velocity.norm() + 0.05 * model.scene().ball->radius);
-    const double tolerance = in_reach ? kInReach * tolerance_ : tolerance_;
+    const double tolerance = (in_reach ? kInReach : flight_share_) * tolerance_;
     for (;;) {
         const double error = dp54_.trial(model, ball_inverse_mass, now_, h, tolerance, trial_);
         // The nodes whose contact may change within the step: those within the ball's travel over

@@ -10,8 +10,10 @@
 // a state changed from outside) starts a new trajectory there.
 //
 // The step. Accepted when the error estimate's size is ≤ 1 (the tolerance's meaning is
-// dormand_prince54.hpp's and docs/integrators.md's; kInReach of it for a step that starts with a
-// node within the ball's reach); the next step follows a PI controller
+// dormand_prince54.hpp's and docs/integrators.md's; kInReach of it for a step whose error reaches
+// the ball's rebound undamped: one that starts with a node within the ball's reach, and every step
+// on a scene whose ball can reach an undamped net, adaptive.cpp's flight_share); the next step
+// follows a PI controller
 // (Gustafsson's: h·0.9·err^(−0.7/5)·err_prev^(0.4/5), within ×0.2 … ×5; after a rejection no
 // growth), and is capped by the scene's stability bound for the pair's fifth-order method
 // (shape_stable_dt.hpp): the links alone in flight, the whole scene (contact included) while any
@@ -50,7 +52,9 @@ public:
     // The share of the tolerance a step within the ball's reach of a node is held to: there every
     // step's error enters the ball's rebound. On seed_drop at tolerance 1e-6 it brings apex_1 and
     // contact_duration_2 from 37× and 29× the tolerance to 7× and 5× (1 and 1/10 give 37× and 11×)
-    // for 36% more force evaluations (docs/integrators.md).
+    // for 36% more force evaluations (docs/integrators.md). The same share holds a flight step on
+    // a scene whose ball can reach an undamped net: no dashpot dissipates that step's error on the
+    // net before the ball meets it, so it too enters the rebound.
     static constexpr double kInReach = 0.01;
 
     explicit Adaptive(double tolerance = kDefaultTolerance);
@@ -93,6 +97,7 @@ private:
     std::vector<ContactChange> changes_;
     const ForceModel* model_ = nullptr;
     double ball_inverse_mass_ = 0, cap_flight_ = 0, cap_contact_ = 0;
+    double flight_share_ = 1;  // of the tolerance, for a step out of the ball's reach (flight_share)
     double h_ = 0, error_before_ = 1e-4;  // the next step's length (s); the last accepted error size
     double longest_step_ = 0, contact_change_time_ = NAN;
     bool continuing_ = false;

@@ -54,6 +54,28 @@ TEST(HardCases, StiffContactSitsJustBelowTheEstimateAndItsRefusedTwinJustAbove) 
     }
 }
 
+// Error control keeps every hard case bounded: run with `--set integrator=adaptive` at the default
+// tolerance, each one's rows against a stated figure (its energy gain's bound, passed_through,
+// max_contacts) hold as validate judges them, with no failure (the engine's guard turns a blow-up
+// into one). The `_refused` twins keep their fixed step, whose refusal the test above places.
+// hard_fine is left out: its 40 401 nodes take 14 s of CPU under adaptive (measured,
+// docs/integrators.md), the others about 0.3 s together.
+TEST(HardCases, EveryOneButTheRefusedRunsBoundedUnderErrorControl) {
+    for (CaseSpec c : test::case_library().cases) {
+        const bool refused = c.name.size() > 8 && c.name.compare(c.name.size() - 8, 8, "_refused") == 0;
+        if (!c.has_tag("hard") || refused || c.name == "hard_fine") continue;
+        c.run.integrator = "adaptive";
+        std::vector<CheckSpec> stated;
+        for (const CheckSpec& row : test::check_rows(true))
+            if (row.case_name == c.name && row.stated) stated.push_back(row);
+        const std::vector<const CaseSpec*> cases = {&c};
+        const Verdict verdict = judge(cases, stated, run_jobs(validation_jobs(cases, stated), 1), Baseline{});
+        EXPECT_EQ(verdict.outcomes.size(), stated.size()) << c.name;
+        for (const auto& r : verdict.outcomes) EXPECT_TRUE(r.passed()) << format_check_line(r);
+        for (const auto& f : verdict.failures) ADD_FAILURE() << format_failure(f);
+    }
+}
+
 // The slack net balances gravity both as an inverted arch above its frame (unstable) and hanging
 // deep below it: exact finds the hanging one, by its continuation in the rest length, and the model
 // settles there too (1e-6 relative: the precision of the model's relaxation, docs/metrics.md).

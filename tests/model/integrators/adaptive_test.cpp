@@ -61,6 +61,27 @@ TEST(Adaptive, ATrialIsDormandPrince5sStepToTheBit) {
     EXPECT_EQ(pair.evaluations(), DormandPrince54::kStages);
 }
 
+TEST(Adaptive, EveryTrialButTheFirstReusesAStageAndCostsSix) {
+    // First same as last: a retried trial (rejected or narrowed) reuses its start's stage, and a
+    // trial after an accepted one takes that one's last stage as its first, still Dormand–Prince
+    // 5's step from there to the bit.
+    const Scene s = test::seed_scene(true);
+    const ForceModel model(s, 1);
+    const double inverse_mass = model.ball_inverse_mass();
+    const State y0 = shaken_in_contact(s);
+    DormandPrince54 pair;
+    State y1, next;
+    pair.trial(model, inverse_mass, y0, 2e-4, 1e-6, y1);
+    pair.trial(model, inverse_mass, y0, 1e-4, 1e-6, y1);
+    EXPECT_EQ(pair.evaluations(), DormandPrince54::kStages + 6);
+    pair.accept();
+    pair.trial(model, inverse_mass, y1, 1e-4, 1e-6, next);
+    EXPECT_EQ(pair.evaluations(), DormandPrince54::kStages + 2 * 6);
+    State fixed = y1;
+    DormandPrince5().step(model, inverse_mass, fixed, 1e-4);
+    EXPECT_EQ(largest_difference(fixed, next), 0.0);
+}
+
 TEST(Adaptive, TheDenseOutputIsFourthOrder) {
     // Mid-step error of the dense output against a reference of 64 fixed steps: the fourth-order
     // extension's local error is O(h⁵), so halving h divides it by 2⁵ (the cubic Hermite
@@ -97,6 +118,31 @@ TEST(Adaptive, TheErrorFollowsTheTolerance) {
     EXPECT_LT(tight, loose / 20) << loose << " " << tight;
     EXPECT_LT(loose, 100 * 1e-4);
     EXPECT_LT(tight, 100 * 1e-7);
+}
+
+// cases.csv's untuned_drop: a net without dashpots (scenes.csv's untuned) hit after 0.15 s held.
+CaseSpec untuned_drop(double duration) {
+    CaseSpec c;
+    c.name = "untuned_drop";
+    c.scene.trampolines = {TrampolineSpec{11, 0.7, 0.23, 830, 0, 0.3, 0.2, Vec3(0.1, -0.2, 0.3)}};
+    c.scene.ball = BallSpec{0.6, 0.9, Vec3(0.2, -0.1, 3), Vec3(0.3, 0.2, -1), 0.15, 3.3e5};
+    c.scene.gravity = 7.1;
+    c.run.duration = duration;
+    c.run.integrator = "adaptive";
+    return c;
+}
+
+TEST(Adaptive, OnANetWithoutDashpotsTheFlightsErrorIsHeldAsTheContacts) {
+    // Nothing damps the undamped net's vibration error of the flight before the first touch, so
+    // it enters the rebound: the ball after it (0.9 s) against a run at 1e-10 stays within 10×
+    // the tolerance (the target docs/integrators.md states for the metrics). Measured 0.37× at
+    // both tolerances; 10× and 37× with the flight held to the whole tolerance.
+    const CaseSpec c = untuned_drop(0.9);
+    const Sample reference = run_adaptive(c, 1e-2, 1e-10).back();
+    for (double tolerance : {1e-4, 1e-6}) {
+        const Sample s = run_adaptive(c, 1e-2, tolerance).back();
+        EXPECT_LT((s.position - reference.position).norm(), 10 * tolerance) << tolerance;
+    }
 }
 
 TEST(Adaptive, TheFirstContactIsLocatedInsideTheSampleInterval) {
@@ -141,8 +187,8 @@ TEST(Adaptive, ItCountsItsStepsAndEvaluations) {
     for (int k = 0; k < 1500; ++k) engine.step();
     const auto work = engine.work();
     ASSERT_TRUE(work.has_value());
-    // Six evaluations an accepted step (the seventh is the next one's first) and seven a rejected
-    // or narrowed trial: at least six a step, plus the first.
+    // Six evaluations a trial (accepted, rejected or narrowed: the seventh is the next one's
+    // first) and one more at each restart: at least six a step, plus the first.
     EXPECT_GE(work->force_evaluations, 6 * work->steps + 1);
     EXPECT_GT(work->steps, 0);
     EXPECT_FALSE(ModelEngine(c.scene, test::run_with_dt(1e-3)).work().has_value());
