@@ -11,8 +11,8 @@ namespace tramp {
 
 namespace {
 
-const std::vector<std::string> kColumns = {"case",      "suspect", "agrees",   "disagrees",
-                                           "parameter", "factor",  "explained"};
+const std::vector<std::string> kColumns = {"case",      "suspect", "agrees",    "disagrees",
+                                           "parameter", "factor",  "explained", "unbacked"};
 
 // A ';'-joined list of sources (engines, converged, baseline), or none when one is not a source.
 std::optional<std::vector<std::string>> parse_sources(std::string_view text) {
@@ -28,6 +28,18 @@ std::optional<std::vector<std::string>> parse_sources(std::string_view text) {
     return names;
 }
 
+// The ';'-joined lines of `unbacked`, none for an empty cell.
+std::vector<std::string> unbacked_list(const std::string& cell) {
+    std::vector<std::string> lines;
+    std::size_t start = 0;
+    while (start < cell.size()) {
+        const std::size_t end = std::min(cell.find(';', start), cell.size());
+        lines.push_back(cell.substr(start, end - start));
+        start = end + 1;
+    }
+    return lines;
+}
+
 std::string optional_text(const std::optional<double>& value) {
     return value ? csv::format_number(*value) : std::string();
 }
@@ -39,15 +51,25 @@ std::string short_number(double value, const char* format = "%.5g") {
     return text;
 }
 
+// What no factor backs, as the row lists it.
+std::string unbacked_text(const DiagnosisRow& r) {
+    std::string text;
+    for (const auto& u : r.unbacked) text += (text.empty() ? "" : ", ") + u;
+    return text;
+}
+
 std::string explanation(const DiagnosisRow& r) {
+    if (r.parameter.empty() && !r.unbacked.empty()) return "no factor backed — " + unbacked_text(r);
     if (r.parameter.empty())
         return r.suspect.empty()
             ? ""
             : "not attributed (no failed validation check with a derivative, steady at the case's dt)";
+    const std::string rest = r.unbacked.empty() ? "" : "; set apart: " + unbacked_text(r);
     const std::string candidate = r.parameter + " ×" + short_number(r.factor.value_or(1)) + " (explains " +
         short_number(100 * r.explained.value_or(0), "%.3g") + "%)";
-    return r.explains() ? candidate
-                        : "no parameter explains it — a defect in a law or in the code (closest: " + candidate + ")";
+    return (r.explains() ? candidate
+                         : "no parameter explains it — a defect in a law or in the code (closest: " + candidate + ")") +
+        rest;
 }
 
 std::string who(const std::vector<std::string>& suspect) {
@@ -98,7 +120,7 @@ void write_diagnosis(const std::filesystem::path& path, const std::vector<Diagno
     for (const auto& r : rows)
         cells.push_back({r.case_name, csv::joined(r.suspect, ";"), csv::joined(r.agrees, ";"),
                          csv::joined(r.disagrees, ";"), r.parameter, optional_text(r.factor),
-                         optional_text(r.explained)});
+                         optional_text(r.explained), csv::joined(r.unbacked, ";")});
     csv::write_file_atomic(path, kColumns, cells);
 }
 
@@ -114,6 +136,7 @@ std::vector<DiagnosisRow> load_diagnosis(const std::filesystem::path& path) {
         r.parameter = reader.text(i, "parameter");
         r.factor = reader.optional_number(i, "factor");
         r.explained = reader.optional_number(i, "explained");
+        r.unbacked = unbacked_list(reader.text(i, "unbacked"));
         rows.push_back(std::move(r));
     }
     return rows;

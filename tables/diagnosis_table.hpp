@@ -24,6 +24,9 @@ struct DiagnosisRow {
     std::string parameter;  // the best candidate, even below kExplainedEnough; empty when none was tried
     std::optional<double> factor;  // the value that explains the discrepancy over the value in the table
     std::optional<double> explained;  // 1 − residual²/discrepancy², tolerance-scaled
+    // What no factor backs (docs/metrics.md#diagnosis): a failed row that jumped or is not smooth
+    // ("jumped: contact_duration_2 0.128 → 0.052 (…)"), a fit whose sign opposes a smooth case's.
+    std::vector<std::string> unbacked;
     bool explains() const { return explained && *explained >= kExplainedEnough; }
 };
 

@@ -40,7 +40,9 @@ std::vector<Discrepancy> rows_of_status(const std::vector<const CheckResult*>& c
         if (!(scale > 0)) continue;
         const double mine = candidate_suspect ? *c->candidate_value : *c->reference_value;
         const double other = candidate_suspect ? *c->reference_value : *c->candidate_value;
-        rows.push_back({c->spec.metric, (mine - other) / scale, scale});
+        rows.push_back({c->spec.metric, (mine - other) / scale, scale, mine, other,
+                        candidate_suspect ? c->spec.candidate : c->spec.reference,
+                        candidate_suspect ? c->spec.reference : c->spec.candidate});
     }
     return rows;
 }
@@ -194,6 +196,34 @@ std::optional<Fit> reproduced(const std::vector<Discrepancy>& rows, const std::v
 
 bool better(const Fit& a, const Fit& b) {
     return a.explained != b.explained ? a.explained > b.explained : a.share > b.share;
+}
+
+std::optional<bool> linear_along(const Discrepancy& row, const Metrics& base, const Chord& chord) {
+    const auto at = find_metric(base, row.metric), step = find_metric(*chord.stepped, row.metric),
+               run = find_metric(*chord.run, row.metric);
+    if (!at || !step || !run || std::abs(chord.change) < kShortestTestingChord ||
+        std::abs(chord.change) > kLongestTestingChord)
+        return std::nullopt;
+    const double predicted = (*step - *at) / (kProbeStep * row.scale) * chord.change;
+    const double moved = (*run - *at) / row.scale;
+    const double larger = std::max(std::abs(predicted), std::abs(moved));
+    if (larger < kChordReach * std::abs(row.scaled)) return std::nullopt;
+    return std::abs(moved - predicted) <= kLinearSpread * larger + 1;
+}
+
+std::vector<Discrepancy> smooth_along(const std::vector<Discrepancy>& rows, const Metrics& base,
+                                      const std::vector<Chord>& chords, std::vector<Discrepancy>* rough) {
+    std::vector<Discrepancy> smooth;
+    for (const auto& r : rows) {
+        bool linear = true;
+        for (const auto& c : chords)
+            if (const auto l = linear_along(r, base, c)) linear = linear && *l;
+        if (linear)
+            smooth.push_back(r);
+        else if (rough)
+            rough->push_back(r);
+    }
+    return smooth;
 }
 
 Stages stages_for(const std::vector<Discrepancy>& rows) {

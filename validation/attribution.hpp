@@ -24,6 +24,12 @@ inline constexpr double kProbeStep = 1e-3;
 // and leaves the linear range the fit stands on: it is not offered.
 inline constexpr double kLargestChange = 0.5;
 
+// A change below a millionth of a parameter's value is below what the rows resolve: the model
+// settles its statics within 1e-6 of exact (docs/metrics.md, drawn scenes), and a regression row
+// at 1e-9 moves by more than that when only the relaxation's stopping point moves (seed_drop's
+// loaded_sag by 1.6e-8 as its dashpots weaken 5%). It is not offered as a factor.
+inline constexpr double kSmallestChange = 1e-6;
+
 // One failed check as the least squares sees it: the suspect's value minus the other side's, over
 // the check's tolerance in the metric's unit (a contact duration, counted in whole steps, at least
 // the case's dt).
@@ -31,6 +37,10 @@ struct Discrepancy {
     std::string metric;
     double scaled = 0;  // (suspect − other) / scale
     double scale = 1;
+    double suspect_value = 0;  // in the metric's unit
+    double other_value = 0;
+    std::string suspect;  // the suspect's side of the check
+    std::string other;  // the source on the other side
 };
 
 // The rows of the failed checks of one case between `suspect` (sharing one code) and a source
@@ -115,6 +125,44 @@ std::optional<Fit> fit(const std::vector<Discrepancy>& rows, const std::vector<D
 // made of it) and v·(1 + η) brings it back to the consensus, whose value is the table's, so the
 // suspect acts as if the table's value were multiplied by 1 / (1 + η).
 inline double factor_of(double change) { return 1 / (1 + change); }
+
+// A row the diagnosis can back with a factor is smooth in the parameters: along a chord the probes
+// already ran (a run of one parameter at change η), it moves as the small step of that parameter
+// predicts, Δ ≈ s·η. A jump (two contact phases merging: seed_drop's contact_duration_2 going
+// 0.128 → 0.052 s as its dashpots weaken 5%) or a maximum over a chatter (a resting ball's
+// max_energy_gain) moves by other amounts altogether, and no smooth change explains it.
+//
+// The most a smooth row's change along a chord may stray from the small step's line, as a share
+// of the larger of the two: over a chord of a few percent a smooth law's slope changes by about as
+// much (ball_rest_z ∝ 1/contact_stiffness strays by |η|, 2% over a 2% change), so a quarter leaves
+// room ten times over, where a jump or a chatter strays by its whole size.
+inline constexpr double kLinearSpread = 0.25;
+// A chord tests a row only when it moves the row (or the small step's line predicts it to move)
+// by at least this share of the row's discrepancy: a change that leaves a row where it is says
+// nothing of its curvature.
+inline constexpr double kChordReach = 0.1;
+// Only a chord from 5 small steps to a tenth of the value tests a row: a shorter one compares two
+// neighbouring runs, where a rough metric's wobble (big_drop's apex_1 at dt 2e-4: 40% off the line
+// between changes of 1e-3 and 1.16e-3) says nothing of a jump, and over a longer one a smooth law's
+// slope changes by more than kLinearSpread (1/k over 30%: 30%).
+inline constexpr double kShortestTestingChord = 5 * kProbeStep;
+inline constexpr double kLongestTestingChord = 0.1;
+
+// A run of one parameter at a relative `change`, with the small step of the same parameter.
+struct Chord {
+    const Metrics* stepped = nullptr;  // at kProbeStep
+    const Metrics* run = nullptr;  // at `change`
+    double change = 0;
+};
+// Whether the chord tests the row and, when it does, whether the row moved along the small step's
+// line: |Δ − s·η| ≤ kLinearSpread·max(|Δ|, |s·η|) + 1 in tolerances (a tolerance: what no check
+// sees); none when it does not test it (too long, or moving it too little) or a run lacks the metric.
+std::optional<bool> linear_along(const Discrepancy& row, const Metrics& base, const Chord& chord);
+// The smooth rows: linear along every chord that tests them (a smooth function is smooth in every
+// parameter; a rough one strays along most), or tested by none (nothing tells against them); the
+// others go to `rough` when given.
+std::vector<Discrepancy> smooth_along(const std::vector<Discrepancy>& rows, const Metrics& base,
+                                      const std::vector<Chord>& chords, std::vector<Discrepancy>* rough);
 
 // What the stages of these metrics are (runner.hpp): only those the failing metrics need run.
 Stages stages_for(const std::vector<Discrepancy>& rows);

@@ -1,8 +1,10 @@
 #include "validation/diagnosis.hpp"
 
 #include "core/engine_names.hpp"
+#include "core/metric_families.hpp"
 #include "runs/parallel.hpp"
 #include "tables/check_tally.hpp"
+#include "tables/csv.hpp"
 #include "tables/physical_parameters.hpp"
 #include "validation/attribution.hpp"
 #include "validation/consensus.hpp"
@@ -10,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -38,6 +41,8 @@ struct Plan {
     double factor(double change) const { return twin ? 1 + change : factor_of(change); }
     std::vector<Discrepancy> rows;  // the failed checks
     std::vector<Discrepancy> held;  // the passed ones, which an explanation must keep
+    std::vector<Discrepancy> rough;  // failed rows no chord found smooth: what no factor backs
+    std::vector<std::string> jumped;  // the failed rows across a change of phase structure, one line each
     std::vector<std::string> parameters;
     Stages stages;
     std::optional<Metrics> base;  // the engine's metrics as the suspect ran (from the jobs, else a run)
@@ -92,6 +97,81 @@ std::vector<Discrepancy> predictable(const DiagnosisInput& in, const CaseSpec& c
     return rows;
 }
 
+// The contact phases in a run's metrics (its touch_k), at most `limit`.
+int phases_of(const Metrics& metrics, const std::optional<int>& limit) {
+    const int count = static_cast<int>(std::count_if(
+        metrics.begin(), metrics.end(), [](const Metric& m) { return is_family(m.name, MetricFamilyId::touch); }));
+    return limit ? std::min(count, *limit) : count;
+}
+
+// The contact phases inside the case's predictable horizon (validation/horizon.hpp): every one when
+// the horizon is the whole run, else the first K the truth predicts (past it a path's phases answer
+// a 1e-9 change of anything: seed_offcentre's model counts 10 at dt 1e-3, bullet 8).
+std::optional<int> phase_limit(const DiagnosisInput& in, const CaseSpec& c) {
+    if (!in.truths) return std::nullopt;
+    for (const auto& t : *in.truths) {
+        if (t.case_name != c.name || t.horizon >= c.run.duration) continue;
+        return static_cast<int>(std::count_if(t.metrics.begin(), t.metrics.end(), [](const TruthMetric& m) {
+            return m.predictable && is_family(m.name, MetricFamilyId::touch);
+        }));
+    }
+    return std::nullopt;
+}
+
+// A source's contact phases in the case, at most `limit`: its job's, or the converged truth's.
+std::optional<int> contact_phases(const DiagnosisInput& in, const std::string& case_name, const std::string& source,
+                                  const std::optional<int>& limit) {
+    for (const auto& r : *in.results)
+        if (r.case_name == case_name && r.engine == source) return phases_of(r.metrics, limit);
+    if (in.truths && source_id(source) == SourceId::converged)
+        for (const auto& t : *in.truths)
+            if (t.case_name == case_name) {
+                Metrics metrics;
+                for (const auto& m : t.metrics) metrics.push_back({m.name, m.value});
+                return phases_of(metrics, limit);
+            }
+    return std::nullopt;
+}
+
+std::string short_number(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.5g", value);
+    return text;
+}
+
+// "contact_duration_2 0.128 → 0.052": the other side's value, then the suspect's.
+std::string values_text(const Discrepancy& r) {
+    return r.metric + " " + short_number(r.other_value) + " → " + short_number(r.suspect_value);
+}
+
+// The consensus's contact phases in the case, at most `limit`: those of its first member that ran
+// the dynamics (a job or the converged truth); its members agree, so they count the same.
+std::optional<int> consensus_phases(const DiagnosisInput& in, const DiagnosisRow& row,
+                                    const std::optional<int>& limit) {
+    for (const auto& source : row.agrees)
+        if (const auto n = contact_phases(in, row.case_name, source, limit); n && *n > 0) return n;
+    return std::nullopt;
+}
+
+// Where the suspect counts other contact phases than the consensus inside the horizon, its dynamic
+// rows cross a jump (two phases merged or one split): its phases number other events, and no
+// smooth change explains them. They are set apart, failed and held, the failed ones with a line.
+void set_apart_jumps(const DiagnosisInput& in, const CaseSpec& c, Plan& p) {
+    const auto limit = phase_limit(in, c);
+    const auto theirs = consensus_phases(in, *p.row, limit);
+    for (auto* rows : {&p.rows, &p.held})
+        std::erase_if(*rows, [&](const Discrepancy& r) {
+            const auto mine = contact_phases(in, c.name, r.suspect, limit);
+            if (stage_of(r.metric) != Stage::dynamic || !mine || !theirs || *mine == *theirs) return false;
+            const std::string line = "jumped: " + values_text(r) +
+                " (phase structure changed: " + std::to_string(*theirs) + " → " + std::to_string(*mine) +
+                " contact phases" + (limit ? " in the horizon" : "") + ")";
+            if (rows == &p.rows && std::find(p.jumped.begin(), p.jumped.end(), line) == p.jumped.end())
+                p.jumped.push_back(line);
+            return true;
+        });
+}
+
 // The attribution a case gets: a failed validation check, a suspect that can be run again, and a
 // failed metric with a derivative.
 std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const std::vector<const CheckResult*>& checks,
@@ -111,6 +191,11 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
     p.rows = predictable(in, c, discrepancies(checks, suspects, as_run.run.dt));
     if (p.rows.empty()) return std::nullopt;
     p.held = predictable(in, c, held_rows(checks, suspects, as_run.run.dt));
+    set_apart_jumps(in, c, p);
+    if (p.rows.empty()) {  // every failed row jumped: nothing to fit, the lines to give
+        row.unbacked = p.jumped;
+        return std::nullopt;
+    }
     p.twin = lineage_of(*runnable)->twin;
     if (p.twin)  // the twin's runs must reach the suspect's values: the other side of each row
         for (auto* rows : {&p.rows, &p.held})
@@ -288,6 +373,19 @@ void correct(std::vector<Plan>& plans, int round) {
         }
 }
 
+// The rows the chords run so far find smooth (attribution.hpp, smooth_along) are kept, failed and
+// held; the failed others are set apart as what no factor backs.
+void keep_smooth(std::vector<Plan>& plans, int round) {
+    for (auto& p : plans) {
+        if (p.round != round || !p.base) continue;
+        std::vector<Chord> along;
+        for (const auto& c : p.candidates)
+            if (c.run && p.stepped[c.parameter]) along.push_back({&*p.stepped[c.parameter], &*c.run, c.change});
+        p.rows = smooth_along(p.rows, *p.base, along, &p.rough);
+        p.held = smooth_along(p.held, *p.base, along, nullptr);
+    }
+}
+
 void fit_candidates(std::vector<Plan>& plans) {
     for (auto& p : plans)
         for (auto& c : p.candidates) c.fit = c.run ? fit(p.rows, p.held, *p.base, *c.run, c.change) : std::nullopt;
@@ -302,6 +400,7 @@ void chords(Prober& probes, std::vector<Plan>& plans, int round) {
     run_candidates(probes, plans);
     correct(plans, round);
     run_candidates(probes, plans);
+    keep_smooth(plans, round);
     fit_candidates(plans);
 }
 
@@ -514,6 +613,47 @@ void probe_unexplained(Prober& probes, std::vector<Plan>& plans, std::map<std::s
     }
 }
 
+// What no factor backs: the failed rows that jumped, then one line per metric of those no chord
+// found smooth.
+std::vector<std::string> unbacked_rows(const Plan& p) {
+    std::vector<std::string> lines = p.jumped, seen;
+    for (const auto& r : p.rough) {
+        if (std::find(seen.begin(), seen.end(), r.metric) != seen.end()) continue;
+        seen.push_back(r.metric);
+        lines.push_back("not smooth: " + values_text(r) + " (off the small step's line along a chord that moved it)");
+    }
+    return lines;
+}
+
+// A smooth case: every failed row smooth, and its factor explains it. A case of the same group
+// that names the same parameter on the other side of 1 is fitted on rows that do not follow the
+// law the smooth case shows: its factor is not offered.
+// A factor within kSmallestChange of 1 names a change no row resolves: set apart with its line.
+void below_resolution(DiagnosisRow& r) {
+    if (!r.factor || std::abs(*r.factor - 1) >= kSmallestChange) return;
+    r.unbacked.push_back("below resolution: " + r.parameter + " ×" + csv::format_number(*r.factor) +
+                         " (a change below 1e-6 of its value)");
+    r.parameter.clear(), r.factor.reset(), r.explained.reset();
+}
+
+bool is_smooth_case(const Plan& p) { return p.rough.empty() && p.row->explains() && p.row->factor; }
+
+void oppose_signs(const std::vector<Plan>& plans) {
+    for (const auto& smooth : plans) {
+        if (!is_smooth_case(smooth)) continue;
+        const DiagnosisRow& s = *smooth.row;
+        for (const auto& p : plans) {
+            DiagnosisRow& r = *p.row;
+            if (is_smooth_case(p) || p.group != smooth.group || r.parameter != s.parameter || !r.factor ||
+                (*r.factor - 1) * (*s.factor - 1) >= 0)
+                continue;
+            r.unbacked.push_back("opposite sign: " + r.parameter + " ×" + short_number(*r.factor) + " against " +
+                                 s.case_name + "'s ×" + short_number(*s.factor));
+            r.parameter.clear(), r.factor.reset(), r.explained.reset();
+        }
+    }
+}
+
 }  // namespace
 
 Diagnosis diagnose(const DiagnosisInput& in) {
@@ -528,7 +668,7 @@ Diagnosis diagnose(const DiagnosisInput& in) {
         std::vector<std::string> planted;
         for (const auto& v : c->variants) planted.push_back(v.engine);
         const Consensus consensus = find_consensus(checks, planted);
-        rows.push_back({c->name, consensus.suspect, consensus.agrees, consensus.disagrees, "", {}, {}});
+        rows.push_back({c->name, consensus.suspect, consensus.agrees, consensus.disagrees, "", {}, {}, {}});
         failing.push_back(c);
     }
     std::vector<Plan> plans;
@@ -547,6 +687,11 @@ Diagnosis diagnose(const DiagnosisInput& in) {
             p.row->factor = p.factor(best->second.change);
             p.row->explained = best->second.explained;
         }
+    for (const auto& p : plans) {
+        p.row->unbacked = unbacked_rows(p);
+        below_resolution(*p.row);
+    }
+    oppose_signs(plans);
     diagnosis.probe_runs = probes.runs;
     return diagnosis;
 }

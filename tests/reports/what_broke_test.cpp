@@ -21,8 +21,8 @@ using test::write_text;
 void write_diagnosis_of_sample(const std::filesystem::path& out) {
     test::write_sample_out(out);
     write_text(out / "diagnosis.csv",
-               "case,suspect,agrees,disagrees,parameter,factor,explained\n"
-               "drop,model,bullet;exact,bullet,stiffness,1.01,0.97\n");
+               "case,suspect,agrees,disagrees,parameter,factor,explained,unbacked\n"
+               "drop,model,bullet;exact,bullet,stiffness,1.01,0.97,\n");
 }
 
 BallSeries line(std::vector<double> t, std::vector<double> z) {
@@ -70,7 +70,7 @@ TEST(WhatBroke, SizesLeadTheExactCounts) {
 TEST(WhatBroke, NoSectionWithoutADiagnosis) {
     TempFolder dir;
     test::write_sample_out(dir.path());
-    write_text(dir.path() / "diagnosis.csv", "case,suspect,agrees,disagrees,parameter,factor,explained\n");
+    write_text(dir.path() / "diagnosis.csv", "case,suspect,agrees,disagrees,parameter,factor,explained,unbacked\n");
     write_report(dir.path());
     EXPECT_EQ(read_text(dir.path() / "report.html").find("What broke"), std::string::npos);
     EXPECT_EQ(read_text(dir.path() / "report.md").find("What broke"), std::string::npos);

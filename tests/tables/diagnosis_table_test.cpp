@@ -18,30 +18,43 @@ using test::write_text;
 const DiagnosisRow kPlanted = {"seed_drop", {"model"}, {"converged", "bullet"}, {"bullet"}, "stiffness", 1.0099, 0.999};
 const DiagnosisRow kShared = {"seed_four", {"model", "converged"}, {"bullet", "mujoco"}, {"bullet"}, "damping", 0.97,
                               0.4};
-const DiagnosisRow kNone = {"seed_rest", {}, {}, {"model", "bullet"}, "", std::nullopt, std::nullopt};
+const DiagnosisRow kNone = {"seed_rest", {}, {}, {"model", "bullet"}, "", std::nullopt, std::nullopt, {}};
+// A case no factor backs: its failed rows crossed a change of phase structure.
+const DiagnosisRow kJumped = {
+    "seed_drop",
+    {"model"},
+    {"converged", "bullet"},
+    {"bullet"},
+    "",
+    std::nullopt,
+    std::nullopt,
+    {"jumped: contact_duration_2 0.128 → 0.052 (phase structure changed: 2 → 3 contact phases)",
+     "not smooth: max_energy_gain 3.9807e-08 → 4.3737e-08 (off the line)"}};
 
 bool same(const DiagnosisRow& a, const DiagnosisRow& b) {
     return a.case_name == b.case_name && a.suspect == b.suspect && a.agrees == b.agrees && a.disagrees == b.disagrees &&
-        a.parameter == b.parameter && a.factor == b.factor && a.explained == b.explained;
+        a.parameter == b.parameter && a.factor == b.factor && a.explained == b.explained && a.unbacked == b.unbacked;
 }
 
 TEST(DiagnosisTable, RoundTrip) {
     TempFolder dir;
     const auto path = dir.path() / "diagnosis.csv";
-    write_diagnosis(path, {kPlanted, kShared, kNone});
+    write_diagnosis(path, {kPlanted, kShared, kNone, kJumped});
     const auto back = load_diagnosis(path);
-    ASSERT_EQ(back.size(), 3u);
+    ASSERT_EQ(back.size(), 4u);
     EXPECT_TRUE(same(back[0], kPlanted));
     EXPECT_TRUE(same(back[1], kShared));
     EXPECT_TRUE(same(back[2], kNone));
+    EXPECT_TRUE(same(back[3], kJumped));
     write_diagnosis(path, {});
-    EXPECT_EQ(read_text(path), "case,suspect,agrees,disagrees,parameter,factor,explained\n");
+    EXPECT_EQ(read_text(path), "case,suspect,agrees,disagrees,parameter,factor,explained,unbacked\n");
 }
 
 TEST(DiagnosisTable, ANameThatIsNoSourceIsRefusedWhereItIs) {
     TempFolder dir;
     const auto path = dir.path() / "diagnosis.csv";
-    write_text(path, "case,suspect,agrees,disagrees,parameter,factor,explained\nseed_drop,model;ode,bullet,,,,\n");
+    write_text(path,
+               "case,suspect,agrees,disagrees,parameter,factor,explained,unbacked\nseed_drop,model;ode,bullet,,,,,\n");
     try {
         load_diagnosis(path);
         FAIL() << "read a suspect that is no engine";
@@ -61,6 +74,14 @@ TEST(DiagnosisTable, OneParagraphPerSuspect) {
               std::string::npos);
     EXPECT_EQ(paragraphs[2], "No consensus in 1 case: model and bullet disagree among themselves; seed_rest.");
     EXPECT_TRUE(diagnosis_paragraphs({}).empty());
+}
+
+// A case no factor backs names none: the summary says what jumped instead of a parameter.
+TEST(DiagnosisTable, WhatNoFactorBacksIsSaidNotFitted) {
+    const std::string text = diagnosis_paragraph({&kJumped});
+    EXPECT_NE(text.find("no factor backed — jumped: contact_duration_2 0.128 → 0.052"), std::string::npos) << text;
+    EXPECT_NE(text.find("not smooth: max_energy_gain"), std::string::npos) << text;
+    EXPECT_EQ(text.find("×"), std::string::npos) << text;
 }
 
 }  // namespace

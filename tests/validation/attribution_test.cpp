@@ -136,5 +136,47 @@ TEST(Attribution, OnlyNonzeroParametersAreVaried) {
     EXPECT_FALSE(varied.count("rest_length") || varied.count("theta_x"));  // zero in the seed net
 }
 
+// The smoothness rule (attribution.hpp, smooth_along) on runs built by hand: a row d = −10
+// tolerances; the small step moves it by +0.2 tolerances (a slope of 200 per unit change).
+Discrepancy row_of(const std::string& metric) { return {metric, -10, 1, 0, 0, "model", "bullet"}; }
+Metrics at(double value) { return {{"apex_1", value}}; }
+
+TEST(Attribution, ARowOnTheSmallStepsLineAlongAChordIsSmooth) {
+    const Metrics base = at(0), stepped = at(0.2), run = at(10.5);  // the line predicts 10 at η = 0.05
+    const Chord chord{&stepped, &run, 0.05};
+    EXPECT_EQ(linear_along(row_of("apex_1"), base, chord), std::optional<bool>(true));
+    std::vector<Discrepancy> rough;
+    EXPECT_EQ(smooth_along({row_of("apex_1")}, base, {chord}, &rough).size(), 1u);
+    EXPECT_TRUE(rough.empty());
+}
+
+// A jump: the chord moves the row by 10 where the line predicts 2, off by more than a quarter.
+TEST(Attribution, ARowOffTheLineAlongAChordIsSetApart) {
+    const Metrics base = at(0), stepped = at(0.2), run = at(10);
+    const Chord chord{&stepped, &run, 0.01};
+    EXPECT_EQ(linear_along(row_of("apex_1"), base, chord), std::optional<bool>(false));
+    std::vector<Discrepancy> rough;
+    EXPECT_TRUE(smooth_along({row_of("apex_1")}, base, {chord}, &rough).empty());
+    ASSERT_EQ(rough.size(), 1u);
+    EXPECT_EQ(rough.front().metric, "apex_1");
+}
+
+// Off the line along one chord is enough: a smooth row is smooth along every chord.
+TEST(Attribution, ARowOffTheLineAlongOneChordOfTwoIsSetApart) {
+    const Metrics base = at(0), stepped = at(0.2), on = at(10.5), off = at(10);
+    EXPECT_TRUE(
+        smooth_along({row_of("apex_1")}, base, {{&stepped, &on, 0.05}, {&stepped, &off, 0.01}}, nullptr).empty());
+}
+
+// A chord tests nothing when it barely moves the row, lies within five small steps, or is longer
+// than a tenth: the row is kept.
+TEST(Attribution, AChordThatCannotTellTestsNothing) {
+    const Metrics base = at(0), stepped = at(0.2), still = at(0.5), far = at(100);
+    EXPECT_FALSE(linear_along(row_of("apex_1"), base, {&stepped, &still, 0.002}).has_value());
+    EXPECT_FALSE(linear_along(row_of("apex_1"), base, {&stepped, &far, 0.004}).has_value());
+    EXPECT_FALSE(linear_along(row_of("apex_1"), base, {&stepped, &far, 0.3}).has_value());
+    EXPECT_EQ(smooth_along({row_of("apex_1")}, base, {{&stepped, &far, 0.3}}, nullptr).size(), 1u);
+}
+
 }  // namespace
 }  // namespace tramp
