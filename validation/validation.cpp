@@ -10,6 +10,7 @@
 #include "validation/independent_checks.hpp"
 #include "validation/junit.hpp"
 #include "validation/random_scenes.hpp"
+#include "validation/shared_runs.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -70,7 +71,8 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     prepare_output_folder(o.out);
     run.jobs = validation_jobs(run.slice, run.checks, o.update_baseline);
     require_room_for(o.out, estimated_output_bytes(run.jobs, 0), run.jobs.size());
-    run.results = run_jobs(run.jobs, o.jobs, {}, {0, o.out}, progress);  // ball.csv as the runs go
+    // ball.csv as the runs go; one run of `independent` per physics (validation/shared_runs.hpp)
+    run.results = run_jobs_once_per_physics(run.jobs, o.jobs, {0, o.out}, progress);
     run.truths =
         case_truths(cases_needing_truth(run.slice, run.checks), output_path(o.out, {"converged"}), o.jobs, progress);
     run.checks = by_rule_in_case_order(run.checks, truth_agreement_checks(run.truths, run.results), run.library);
