@@ -146,12 +146,13 @@ void Adaptive::take_step(const ForceModel& model, double ball_inverse_mass) {
             model.contact()->nodes_within(trial_, reach, probe_);
             if (!probe_.empty()) model.contact()->nodes_within(trial_, 0.0, in_trial_);
         }
+        double theta = 1;  // the first crossing's fraction of the step; the step's end when not located
         if (model.contact() && narrowings < kNarrowings) {
             model.contact()->nodes_within(now_, reach, candidates_);
             candidates_.insert(candidates_.end(), probe_.begin(), probe_.end());
             std::sort(candidates_.begin(), candidates_.end());
             candidates_.erase(std::unique(candidates_.begin(), candidates_.end()), candidates_.end());
-            const double theta = first_crossing(model);
+            theta = first_crossing(model);
             if (theta < 1 - kSliver) {
                 h *= theta + 0.5 * kSliver;
                 ++narrowings;
@@ -164,11 +165,11 @@ void Adaptive::take_step(const ForceModel& model, double ball_inverse_mass) {
             rejected = true;
             continue;
         }
-        return accept(h, error, narrowings > 0, rejected);
+        return accept(h, error, theta, narrowings > 0, rejected);
     }
 }
 
-void Adaptive::accept(double h, double error, bool narrowed, bool rejected) {
+void Adaptive::accept(double h, double error, double crossing, bool narrowed, bool rejected) {
     std::swap(from_, now_);
     std::swap(now_, trial_);
     dp54_.accept();
@@ -176,7 +177,7 @@ void Adaptive::accept(double h, double error, bool narrowed, bool rejected) {
     longest_step_ = std::max(longest_step_, h);
     const bool was_in_contact = !in_now_.empty();
     std::swap(in_now_, in_trial_);
-    if (was_in_contact != !in_now_.empty()) changes_.push_back({now_.time, !in_now_.empty()});
+    if (was_in_contact != !in_now_.empty()) changes_.push_back({from_.time + crossing * h, !in_now_.empty()});
     // A narrowed step's length is the crossing's, not the error's: the proposal stands.
     if (narrowed) return;
     const double grown = kSafety * std::pow(error, -kAlpha) * std::pow(error_before_, kBeta);

@@ -24,7 +24,8 @@
 // reach, so a graze that enters and leaves inside it is seen) is retaken to end just past the first
 // crossing, found on the dense output (regula falsi on that node's gap): the kink then falls within kSliver of the step's end, where it costs far below
 // the tolerance (the force's derivative jump k_c·|V| over a sliver δ moves the state by
-// ~k_c·|V|·δ³/m). The instant the ball's contact began or ended is the end of that step.
+// ~k_c·|V|·δ³/m). The instant the ball's contact began or ended is that crossing, located inside
+// the step that ends just past it (not the step's end, which lies up to kSliver of the step later).
 //
 // The fixed-step contract: order(), amplification() and stable_dt() are those of the pair's
 // fifth-order solution at a fixed step on the whole scene (docs/integrators.md says how the order
@@ -76,13 +77,14 @@ public:
 
 private:
     struct ContactChange {
-        double time;  // s, the end of the step that located it
+        double time;  // s, the crossing located inside the step that ends past it
         bool ball_in_contact;  // after it
     };
     bool continues_from(const ForceModel& model, double ball_inverse_mass, const State& state) const;
     void restart(const ForceModel& model, double ball_inverse_mass, const State& state);
     void take_step(const ForceModel& model, double ball_inverse_mass);
-    void accept(double h, double error, bool narrowed, bool rejected);
+    // `crossing` is the fraction of the step at its first located contact crossing (1 for none).
+    void accept(double h, double error, double crossing, bool narrowed, bool rejected);
     // The fraction of the last trial at which the first of candidates_ changes its contact bit (1
     // for none).
     double first_crossing(const ForceModel& model) const;

@@ -148,10 +148,11 @@ TEST(Adaptive, OnANetWithoutDashpotsTheFlightsErrorIsHeldAsTheContacts) {
 TEST(Adaptive, TheFirstContactIsLocatedInsideTheSampleInterval) {
     CaseSpec c = seed_drop(1.1);
     const double located = test::first_contact_time(run_adaptive(c, 1e-3, 1e-8));
-    // Against the truth's stepper (a sample on the instant to 2^-30 of its 1e-4 s step), to the
-    // sliver the crossing is narrowed to (1e-3 of a step of ~1e-4 s near contact); a sample time
+    // Against the truth's stepper (a sample on the instant to 2^-30 of its 1e-4 s step): the
+    // crossing is located to 1e-12 of its step on the dense output, so what is left is the
+    // trajectory's own error at 1e-8 (measured 9.4e-11 s; 1e-9 s is ten times that); a sample time
     // alone misses it by up to dt.
-    EXPECT_NEAR(located, test::first_contact_time(truth_run(c, {1e-4, Vec3::Zero()})), 1e-6);
+    EXPECT_NEAR(located, test::first_contact_time(truth_run(c, {1e-4, Vec3::Zero()})), 1e-9);
     EXPECT_GT(std::abs(located - std::round(located / 1e-3) * 1e-3), 1e-9) << "located, not a sample time";
 }
 
