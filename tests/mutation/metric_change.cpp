@@ -27,9 +27,7 @@ namespace {
 
 using Key = std::tuple<std::string, std::string, std::string>;
 
-std::string key_text(const Key& key) {
-    return std::get<0>(key) + "/" + std::get<1>(key) + "/" + std::get<2>(key);
-}
+std::string key_text(const Key& key) { return std::get<0>(key) + "/" + std::get<1>(key) + "/" + std::get<2>(key); }
 
 std::map<Key, double> physical_values(const std::filesystem::path& path) {
     std::map<Key, double> values;
