@@ -37,11 +37,13 @@ double gap(const Vec3& node, const Vec3& ball, double radius) { return (node - b
 
 // The share of the tolerance a step out of the ball's reach is held to. A flight step's error on a
 // damped net decays with the dashpots before the ball meets the net (and the ball's own flight, a
-// parabola, the pair integrates exactly), so it gets the whole tolerance. On a net without dashpots
-// nothing dissipates it: the vibration's phase error of every flight step adds up until the touch
-// and enters the rebound like a step within reach (untuned_drop's apex_1 at 49× the tolerance on
-// the whole tolerance, at most 0.51× on kInReach of it, docs/integrators.md), so it gets kInReach. Without a ball
-// that can reach a net, the net's own error is what is read: the whole tolerance.
+// parabola, the pair integrates exactly), so it gets the whole tolerance. On a net without
+// dashpots nothing dissipates it: the vibration's phase error of every flight step adds up until
+// the touch and enters the rebound like a step within reach (untuned_drop's apex_1 at 49× the
+// tolerance with the whole tolerance, at most 0.51× with kInReach of it, docs/integrators.md), so
+// it gets kInReach. Without a ball that can reach a net, the net's own error is what is read: the
+// whole tolerance. The reach is the scene's (ball_can_reach_a_net), so a scene mixing damped and
+// undamped nets errs towards kInReach.
 double flight_share(const Scene& scene, const ModeBounds& whole) {
     const bool undamped_net = std::any_of(scene.trampolines.begin(), scene.trampolines.end(),
                                           [](const TrampolineSpec& t) { return t.damping == 0; });

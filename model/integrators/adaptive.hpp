@@ -11,9 +11,9 @@
 //
 // The step. Accepted when the error estimate's size is ≤ 1 (the tolerance's meaning is
 // dormand_prince54.hpp's and docs/integrators.md's; kInReach of it for a step whose error reaches
-// the ball's rebound undamped: one that starts with a node within the ball's reach, and every step
-// on a scene whose ball can reach an undamped net, adaptive.cpp's flight_share); the next step
-// follows a PI controller
+// the ball's rebound undamped: one that starts with a node within the ball's reach, and every
+// step on a scene with an undamped net whose ball can reach a net, adaptive.cpp's flight_share);
+// the next step follows a PI controller
 // (Gustafsson's: h·0.9·err^(−0.7/5)·err_prev^(0.4/5), within ×0.2 … ×5; after a rejection no
 // growth), and is capped by the scene's stability bound for the pair's fifth-order method
 // (shape_stable_dt.hpp): the links alone in flight, the whole scene (contact included) while any
@@ -54,8 +54,8 @@ public:
     // step's error enters the ball's rebound. On seed_drop at tolerance 1e-6 it brings apex_1 and
     // contact_duration_2 from 37× and 29× the tolerance to 7× and 5× (1 and 1/10 give 37× and 11×)
     // for 36% more force evaluations (docs/integrators.md). The same share holds a flight step on
-    // a scene whose ball can reach an undamped net: no dashpot dissipates that step's error on the
-    // net before the ball meets it, so it too enters the rebound.
+    // a scene with an undamped net whose ball can reach a net: no dashpot dissipates that step's
+    // error on the net before the ball meets it, so it too enters the rebound.
     static constexpr double kInReach = 0.01;
 
     explicit Adaptive(double tolerance = kDefaultTolerance);
