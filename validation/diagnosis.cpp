@@ -43,6 +43,7 @@ struct Plan {
     std::vector<Discrepancy> held;  // the passed ones, which an explanation must keep
     std::vector<Discrepancy> rough;  // failed rows no chord found smooth: what no factor backs
     std::vector<std::string> jumped;  // the failed rows across a change of phase structure, one line each
+    std::vector<Discrepancy> jumped_rows;  // those rows
     std::vector<std::string> parameters;
     Stages stages;
     std::optional<Metrics> base;  // the engine's metrics as the suspect ran (from the jobs, else a run)
@@ -55,6 +56,9 @@ struct Plan {
     // common explanation of round 0 leaves it unexplained; round 2 for a dear case it explained.
     int round = 0;
 };
+
+// The round of a plan whose every failed row was set apart before any probe: never probed.
+constexpr int kNotProbed = 3;
 
 std::vector<const CheckResult*> checks_of(const std::vector<CheckResult>& outcomes, const std::string& name) {
     std::vector<const CheckResult*> checks;
@@ -78,10 +82,19 @@ std::vector<Discrepancy> judged_rows(const Plan& p) {
     return rows;
 }
 
+// Every failed row, those set apart included, and the held ones: what a run of a change must take
+// back to back a case whose rows were set apart.
+std::vector<Discrepancy> whole_rows(const Plan& p) {
+    std::vector<Discrepancy> rows = judged_rows(p);
+    rows.insert(rows.end(), p.rough.begin(), p.rough.end());
+    rows.insert(rows.end(), p.jumped_rows.begin(), p.jumped_rows.end());
+    return rows;
+}
+
 std::optional<Metrics> metrics_of_job(const std::vector<EngineResult>& results, const Plan& p) {
     for (const auto& r : results)
         if (r.case_name == p.row->case_name && r.engine == p.engine) {
-            for (const auto& d : judged_rows(p))
+            for (const auto& d : whole_rows(p))
                 if (!find_metric(r.metrics, d.metric)) return std::nullopt;
             return r.metrics;
         }
@@ -166,6 +179,7 @@ void set_apart_jumps(const DiagnosisInput& in, const CaseSpec& c, Plan& p) {
             const std::string line = "jumped: " + values_text(r) +
                 " (phase structure changed: " + std::to_string(*theirs) + " → " + std::to_string(*mine) +
                 " contact phases" + (limit ? " in the horizon" : "") + ")";
+            if (rows == &p.rows) p.jumped_rows.push_back(r);
             if (rows == &p.rows && std::find(p.jumped.begin(), p.jumped.end(), line) == p.jumped.end())
                 p.jumped.push_back(line);
             return true;
@@ -192,16 +206,15 @@ std::optional<Plan> plan_for(const DiagnosisInput& in, const CaseSpec& c, const 
     if (p.rows.empty()) return std::nullopt;
     p.held = predictable(in, c, held_rows(checks, suspects, as_run.run.dt));
     set_apart_jumps(in, c, p);
-    if (p.rows.empty()) {  // every failed row jumped: nothing to fit, the lines to give
-        row.unbacked = p.jumped;
-        return std::nullopt;
-    }
+    // Every failed row jumped: nothing to fit or probe; only the run of its group's common
+    // explanation can back it (run_common_on_set_apart).
+    if (p.rows.empty()) p.round = kNotProbed;
     p.twin = lineage_of(*runnable)->twin;
     if (p.twin)  // the twin's runs must reach the suspect's values: the other side of each row
         for (auto* rows : {&p.rows, &p.held})
             for (auto& r : *rows) r.scaled = -r.scaled;
     p.parameters = parameters_to_vary(c);
-    p.stages = stages_for(judged_rows(p));
+    p.stages = stages_for(whole_rows(p));
     p.base = metrics_of_job(*in.results, p);
     p.node_steps =
         as_run.scene.total_nodes() * (p.stages.dynamic ? std::max(1.0, as_run.run.duration / as_run.run.dt) : 1.0);
@@ -571,7 +584,8 @@ constexpr double kDearer = 4;
 
 void defer_dear_cases(std::vector<Plan>& plans) {
     std::map<std::string, std::vector<Plan*>> groups;
-    for (auto& p : plans) groups[p.group].push_back(&p);
+    for (auto& p : plans)
+        if (p.round != kNotProbed) groups[p.group].push_back(&p);
     for (auto& [group, members] : groups) {
         std::stable_sort(members.begin(), members.end(),
                          [](const Plan* a, const Plan* b) { return a->node_steps > b->node_steps; });
@@ -636,7 +650,57 @@ void below_resolution(DiagnosisRow& r) {
     r.parameter.clear(), r.factor.reset(), r.explained.reset();
 }
 
-bool is_smooth_case(const Plan& p) { return p.rough.empty() && p.row->explains() && p.row->factor; }
+// A case with rows set apart is still backed by its group's common explanation where a run of it
+// takes back kExplainedEnough of every failed row, those set apart included: the run shows what
+// no chord can (seed_drop's stiffness 1% high splits its second contact; the run at ×1.01 merges
+// it again). Runs the common change on each such case that has not run it.
+void run_common_on_set_apart(Prober& probes, std::vector<Plan>& plans, const std::map<std::string, Common>& common) {
+    for (auto& p : plans) {
+        const auto c = common.find(p.group);
+        const auto at = c == common.end() ? p.parameters.end()
+                                          : std::find(p.parameters.begin(), p.parameters.end(), c->second.parameter);
+        if (p.rough.empty() && p.jumped_rows.empty()) continue;
+        if (at == p.parameters.end() || !p.base) continue;
+        const bool ran = std::any_of(p.candidates.begin(), p.candidates.end(), [&](const Candidate& k) {
+            return k.run && p.parameters[k.parameter] == c->second.parameter && same_change(k.change, c->second.change);
+        });
+        if (!ran) p.candidates.push_back({static_cast<int>(at - p.parameters.begin()), c->second.change, true, {}, {}});
+    }
+    run_candidates(probes, plans);
+}
+
+// The share of every failed row the common change's run takes back, none without such a run.
+std::optional<Fit> whole_reproduced(const Plan& p, const Common& t) {
+    std::vector<Discrepancy> failed = p.rows;
+    failed.insert(failed.end(), p.rough.begin(), p.rough.end());
+    failed.insert(failed.end(), p.jumped_rows.begin(), p.jumped_rows.end());
+    std::optional<Fit> best;
+    for (const auto& c : p.candidates)
+        if (c.run && p.parameters[c.parameter] == t.parameter && same_change(c.change, t.change))
+            if (const auto f = reproduced(failed, p.held, *p.base, *c.run, c.change); f && (!best || better(*f, *best)))
+                best = f;
+    return best;
+}
+
+// The row's explanation: the common change where its run takes back enough of every failed row,
+// else the best of the smooth rows (best_of).
+void name_explanation(const Plan& p, const std::map<std::string, Common>& common) {
+    const auto c = common.find(p.group);
+    const std::optional<Common> chosen = c == common.end() ? std::nullopt : std::optional(c->second);
+    std::optional<std::pair<std::string, Fit>> best = best_of(p, chosen);
+    if (!best || best->second.explained < kExplainedEnough)
+        if (const auto whole = chosen ? whole_reproduced(p, *chosen) : std::nullopt;
+            whole && whole->explained >= kExplainedEnough)
+            best = std::pair{chosen->parameter, *whole};
+    if (!best) return;
+    p.row->parameter = best->first;
+    p.row->factor = p.factor(best->second.change);
+    p.row->explained = best->second.explained;
+}
+
+bool is_smooth_case(const Plan& p) {
+    return p.rough.empty() && p.jumped_rows.empty() && p.row->explains() && p.row->factor;
+}
 
 void oppose_signs(const std::vector<Plan>& plans) {
     for (const auto& smooth : plans) {
@@ -681,12 +745,8 @@ Diagnosis diagnose(const DiagnosisInput& in) {
     chords(probes, plans, 0);
     std::map<std::string, Common> common = common_explanations(probes, plans);
     probe_unexplained(probes, plans, common);
-    for (const auto& p : plans)
-        if (const auto best = best_of(p, common.count(p.group) ? std::optional(common.at(p.group)) : std::nullopt)) {
-            p.row->parameter = best->first;
-            p.row->factor = p.factor(best->second.change);
-            p.row->explained = best->second.explained;
-        }
+    run_common_on_set_apart(probes, plans, common);
+    for (const auto& p : plans) name_explanation(p, common);
     for (const auto& p : plans) {
         p.row->unbacked = unbacked_rows(p);
         below_resolution(*p.row);
