@@ -10,6 +10,7 @@
 #include "runs/stage_heartbeat.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace tramp {
 
@@ -42,12 +43,31 @@ inline constexpr double kSettledSpeed = 1e-9;
 RelaxationResult relax(Engine& engine, long max_steps, double speed_tolerance = kSettledSpeed,
                        StageHeartbeat* heartbeat = nullptr);
 
-// The steps a relaxation of `problem` may take, over every attempt of its ladder: it stops at 1e-9
-// m/s (docs/metrics.md), and a budget of node-steps keeps a case that never settles (or a very
-// fine net, whose slowest mode takes long to damp) finite: at most 2e6 steps, and 5e8 node-steps
-// (a few seconds of the model's CPU, a minute of Bullet's).
-inline long relaxation_budget(const Scene& problem) {
-    return std::min<long>(2'000'000, static_cast<long>(5e8 / problem.total_nodes()));
+// Kinetic damping settles a net in a few periods of its slowest mode, whose period grows as
+// n·√(m/k): measured on seed_loaded with bullet at n = 41 and 81, 59·n steps a stage at dt = 1e-3
+// (√(m/k)/dt = 14.1), 4.2 such lengths; 5 with the margin.
+inline constexpr double kSlowestModeLengths = 5;
+
+// The simulated time (s) a relaxation of `problem` takes to settle: kSlowestModeLengths times the
+// largest n·√(m/k) among its nets. It is physics, the same for every scheme and dt: hard_fine's
+// rest and loaded relaxations settle at t = 0.284 and 0.322 s under symplectic_euler, 0.308 and
+// 0.327 s under adaptive, against its estimate of 0.43 s.
+inline double relaxation_settling_seconds(const Scene& problem) {
+    double longest = 0;
+    for (const TrampolineSpec& t : problem.trampolines)
+        longest = std::max(longest, t.n * std::sqrt(t.node_mass / t.stiffness));
+    return kSlowestModeLengths * longest;
+}
+
+// The steps (samples of `dt`, for every scheme: each step of a relaxation advances the state by dt,
+// an error-controlled scheme's included) a relaxation of `problem` may take over every attempt of
+// its ladder: it stops at 1e-9 m/s (docs/metrics.md). A budget keeps a case that never settles
+// finite: 5e8 node-steps (a few seconds of the model's CPU, a minute of Bullet's), but never less
+// than twice the settling time at dt, so a fine net at a small dt is not cut off before its slowest
+// mode has settled (hard_fine: 5e8 node-steps are 0.25 s of its 0.3 s), and at most 2e6 steps.
+inline long relaxation_budget(const Scene& problem, double dt) {
+    const double settling_steps = std::ceil(2 * relaxation_settling_seconds(problem) / dt);
+    return static_cast<long>(std::min(2e6, std::max(std::floor(5e8 / problem.total_nodes()), settling_steps)));
 }
 
 }  // namespace tramp

@@ -77,7 +77,8 @@ std::string unsettled_message(const LadderRelaxation& ladder, long budget, const
     std::ostringstream message;
     if (ladder.budget_spent)
         message << "relaxation ran out of its budget of " << budget << " steps (at most 2e6, and 5e8 node-steps over "
-                << problem.total_nodes() << " nodes) before settling below 1e-9 m/s";
+                << problem.total_nodes()
+                << " nodes or twice the settling time, if more) before settling below 1e-9 m/s";
     else
         message << "relaxation did not settle below 1e-9 m/s: its kinetic-energy peaks stopped falling at every dt "
                 << "down to " << ladder.dt << " s";
@@ -98,7 +99,7 @@ void static_metrics_by_relaxation(const CaseSpec& c, const std::string& engine_n
             run.dt = dt;
             return make_engine(engine_name, problem, run);
         };
-        const long budget = relaxation_budget(problem);
+        const long budget = relaxation_budget(problem, c.run.dt);
         StageHeartbeat heartbeat(c.name + " " + engine_name + " " + std::string(stage_name(stage)) + " relaxation",
                                  budget);
         try {

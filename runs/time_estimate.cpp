@@ -13,17 +13,9 @@ namespace tramp {
 
 namespace {
 
-// Kinetic damping settles a net in a few periods of its slowest mode, whose period grows as
-// n·√(m/k): measured on seed_loaded with bullet at n = 41 and 81, 59·n steps a stage at dt = 1e-3
-// (√(m/k)/dt = 14.1), 4.2 such lengths; 5 with the margin.
-constexpr double kSlowestModeLengths = 5;
-
 // The steps a relaxation of `problem` takes: the settling estimate, at most its budget.
 double relaxation_steps(const Scene& problem, double dt) {
-    double longest = 0;  // the largest n·√(m/k) among the nets (s)
-    for (const TrampolineSpec& t : problem.trampolines)
-        longest = std::max(longest, t.n * std::sqrt(t.node_mass / t.stiffness));
-    return std::min(static_cast<double>(relaxation_budget(problem)), kSlowestModeLengths * longest / dt);
+    return std::min(static_cast<double>(relaxation_budget(problem, dt)), relaxation_settling_seconds(problem) / dt);
 }
 
 // The node-steps of every stage a run takes: the rest relaxation, the loaded one (with a ball),

@@ -87,9 +87,11 @@ TEST_F(Failures, AFailedJobIsNotBlessedIntoTheBaseline) {
 }
 
 TEST_F(Failures, RunRecordsARelaxationThatDoesNotSettleAndExitsOne) {
-    // A 201 × 201 net relaxes within a budget of 5e8 node-steps (12 375 steps), far short of its
-    // slowest mode's settling: the rest stage fails; the 10-step dynamic run still gives metrics.
-    tables("scene,n,spacing,node_mass,stiffness,damping\nfine,201,0.03,9e-5,500,0.3\n",
+    // A 101 × 101 net whose links are at their rest length: no pretension, so its slowest mode is
+    // far slower than the settling time n·√(m/k) the budget allows for (runs/relaxation.hpp), and
+    // it is still swinging (4e-5 m/s) after 5e8 node-steps (49 014 steps, 0.98 s): the rest stage
+    // fails; the 10-step dynamic run still gives metrics.
+    tables("scene,n,spacing,node_mass,stiffness,damping,rest_length\nfine,101,0.03,9e-5,500,0.3,0.03\n",
            "case,scene,ball_mass,dt,duration,engines\nfine_rest,fine,0,2e-5,2e-4,model\n");
     const Outcome o = run();
     EXPECT_EQ(o.status, 1) << o.err;
@@ -97,7 +99,7 @@ TEST_F(Failures, RunRecordsARelaxationThatDoesNotSettleAndExitsOne) {
     const auto failures = lines_of(file("failures.csv"));
     ASSERT_EQ(failures.size(), 2u) << file("failures.csv");
     EXPECT_TRUE(failures[1].starts_with("fine_rest,model,rest,")) << failures[1];
-    EXPECT_NE(failures[1].find("ran out of its budget of 12375 steps"), std::string::npos) << failures[1];
+    EXPECT_NE(failures[1].find("ran out of its budget of 49014 steps"), std::string::npos) << failures[1];
     const std::string metrics = file("metrics.csv");
     EXPECT_NE(metrics.find("fine_rest,model,steps,10"), std::string::npos) << metrics;
     EXPECT_EQ(metrics.find("rest_sag"), std::string::npos) << metrics;

@@ -109,5 +109,32 @@ TEST(Relaxation, ABudgetSpentOverTheAttemptsIsSaid) {
     EXPECT_EQ(ladder.steps, 300);
 }
 
+TEST(Relaxation, EverySchemeSettlesTheSeedNetWithinTheSettlingTimeAtAnyDt) {
+    // The budget is simulated time (runs/relaxation.hpp): kinetic damping settles the net in a few
+    // periods of its slowest mode whatever the scheme and dt, so each settles before T_settle.
+    const Scene problem = rest_problem(test::seed_scene(false));
+    for (const char* scheme : {"symplectic_euler", "rk4", "adaptive"})
+        for (double dt : {1e-3, 2.5e-4}) {
+            RunSettings run = test::run_with_dt(dt);
+            run.integrator = scheme;
+            ModelEngine engine(problem, run);
+            const RelaxationResult r = relax(engine, relaxation_budget(problem, dt));
+            EXPECT_TRUE(r.converged) << scheme << " at " << dt;
+            EXPECT_LE(engine.state().time, relaxation_settling_seconds(problem)) << scheme << " at " << dt;
+        }
+}
+
+TEST(Relaxation, TheBudgetCoversTwiceTheSettlingTimeOfAFineNetAtASmallDt) {
+    // hard_fine's net (201 × 201 nodes of 9e-5 kg on 500 N/m links) at its dt of 2e-5 s: 5e8
+    // node-steps alone would stop it at 0.25 s, before the 0.3 s it takes to settle.
+    Scene fine;
+    TrampolineSpec net;
+    net.n = 201, net.node_mass = 9e-5, net.stiffness = 500;
+    fine.trampolines = {net};
+    for (double dt : {2e-5, 1e-4})
+        EXPECT_GE(static_cast<double>(relaxation_budget(fine, dt)) * dt, 2 * relaxation_settling_seconds(fine)) << dt;
+    EXPECT_EQ(relaxation_budget(test::seed_scene(false), 1e-3), 2'000'000) << "a small net keeps the step cap";
+}
+
 }  // namespace
 }  // namespace tramp
