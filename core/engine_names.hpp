@@ -29,6 +29,9 @@ struct IntegratorTraits {
     // The scheme it runs between contact changes at a substep of its own choosing, when it substeps
     // (a derived tolerance halves that substep with this scheme); empty when it does not.
     std::string_view substep_scheme;
+    // Chooses its own steps from an error estimate against the case's `tolerance`: its `dt` only
+    // samples, so no dt is refused and a study varies the tolerance, not the dt (docs/integrators.md).
+    bool error_controlled = false;
 };
 
 // The model's schemes, in core/integrator_names.hpp's order (model/integrators/integrator.cpp makes them).
@@ -39,7 +42,7 @@ inline constexpr std::array<IntegratorTraits, 7> kModelIntegrators = {{
     {"implicit_euler", 1, false, ""},
     {"contact_substep", 2, false, "velocity_verlet"},  // velocity Verlet at a substep near contact
     {"contact_events", 5, true, ""},  // Dormand–Prince 5 stopped at each contact change
-    {"adaptive", 5, true, ""},  // Dormand–Prince 5(4), its step following its error estimate
+    {"adaptive", 5, true, "", true},  // Dormand–Prince 5(4), its step following its error estimate
 }};
 
 // MuJoCo 2.2.2's counterparts: its Euler (semi-implicit, first order) and its RK4.
@@ -101,6 +104,12 @@ struct EngineTraits {
         std::vector<std::string> names;
         for (const IntegratorTraits& i : integrators) names.emplace_back(i.name);
         return names;
+    }
+    // Whether `scheme`, as it runs it, chooses its own steps from an error estimate (false for a
+    // scheme it does not offer: its own step is fixed).
+    constexpr bool error_controlled(std::string_view scheme) const {
+        const IntegratorTraits* i = integrator(scheme);
+        return i && i->error_controlled;
     }
     constexpr bool locates_contact_changes() const {
         return std::any_of(integrators.begin(), integrators.end(),

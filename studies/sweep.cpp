@@ -105,9 +105,10 @@ void sweep_engine(const CaseSpec& c, const std::string& engine, const std::vecto
     for (const auto& integrator : integrators) {
         // A judge that refuses the scene (modal on a damped net) has no point here, as validate skips it.
         if (!engine_refusal(engine, c.scene, integrator, c.run.duration).empty()) continue;
-        // A scheme whose dt no stability condition limits chooses its own step (model/registration.cpp):
-        // its points are its tolerances at the case's dt, which only samples.
-        const bool by_tolerance = traits && std::isinf(stable_dt(traits->id, c.scene, integrator, c.run.duration));
+        // An error-controlled scheme chooses its own steps: its points are its tolerances at the
+        // case's dt, which only samples. (An engine with no stability estimate, Bullet, takes any dt
+        // too, but its step is fixed: it runs the dt ladder.)
+        const bool by_tolerance = traits && traits->error_controlled(integrator);
         for (double point : by_tolerance ? options.tolerances : factors) {
             const double dt = by_tolerance ? c.run.dt : c.run.dt * point;
             const double tolerance = by_tolerance ? point : c.run.tolerance;

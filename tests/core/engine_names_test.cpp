@@ -109,6 +109,16 @@ TEST(EngineNames, OnlyTheModelRefusesAnUnstableDtAndLocatesContactChanges) {
         EXPECT_EQ(i.locates_contact_changes, i.name == "contact_events" || i.name == "adaptive") << i.name;
 }
 
+TEST(EngineNames, OnlyTheModelsAdaptiveIsErrorControlled) {
+    // docs/integrators.md: every other scheme of every engine steps at the case's dt.
+    for (const EngineTraits& e : kEngines) {
+        for (const IntegratorTraits& i : e.integrators)
+            EXPECT_EQ(e.error_controlled(i.name), e.id == EngineId::model && i.name == "adaptive")
+                << e.name << " " << i.name;
+        EXPECT_FALSE(e.error_controlled(e.own_step)) << e.name << ": its own step is fixed";
+    }
+}
+
 TEST(EngineNames, SourcesAreTheEnginesAndTheTwoReferenceWords) {
     for (const EngineTraits& e : kEngines) {
         const auto source = source_id(e.name);

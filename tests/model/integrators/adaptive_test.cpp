@@ -1,12 +1,15 @@
 // adaptive (model/integrators/adaptive.hpp): its trial is Dormand–Prince 5's step to the bit (so
 // it has that method's tested order), its dense output is the pair's fourth-order extension, its
-// error follows the tolerance, it locates the first contact inside a sample interval, and at a
-// loosest tolerance its step reaches its stability cap and the run stays bounded.
+// error follows the tolerance, it locates the first contact inside a sample interval and a graze's
+// start and end inside their steps, at a loosest tolerance its step reaches its stability cap and
+// the run stays bounded, and the traits call it error-controlled as it calls itself.
 #include "model/integrators/adaptive.hpp"
 
 #include "core/observables.hpp"
 #include "model/model_engine.hpp"
 #include "runs/metrics.hpp"
+#include "tables/case_table.hpp"
+#include "tests/support/check_rows.hpp"
 #include "tests/support/model_samples.hpp"
 #include "tests/support/test_scenes.hpp"
 #include "truth/truth_run.hpp"
@@ -156,6 +159,22 @@ TEST(Adaptive, TheFirstContactIsLocatedInsideTheSampleInterval) {
     EXPECT_GT(std::abs(located - std::round(located / 1e-3) * 1e-3), 1e-9) << "located, not a sample time";
 }
 
+TEST(Adaptive, AGrazesDurationRunsBetweenItsLocatedCrossings) {
+    // seed_four's second contact, a 10 ms graze of trampoline 1: its start and end are crossings
+    // located inside steps that end up to kSliver of a step past them. Against the truth's stepper
+    // (within 3e-12 s here: its runs at 5e-5 and 2.5e-5 s agree to that), the duration from the
+    // located crossings is off by 1.3e-10 s at 1e-7 and 3.0e-11 s at 1e-8 (measured); the ends of
+    // the steps past them leave a floor of 2.6e-9 and 2.5e-9 s. 5e-10 s is 4× the first and a fifth
+    // of the floor.
+    CaseSpec c = load_cases(test::kCasesFolder).find("seed_four");
+    c.run.duration = 2.0, c.run.integrator = "adaptive";  // past the graze (t = 1.94 … 1.95 s)
+    const double truth = *find_metric(dynamic_metrics(truth_run(c, {5e-5, Vec3::Zero()})), "contact_duration_2");
+    for (double tolerance : {1e-7, 1e-8}) {
+        const Metrics m = dynamic_metrics(run_adaptive(c, 1e-3, tolerance));
+        EXPECT_NEAR(*find_metric(m, "contact_duration_2"), truth, 5e-10) << tolerance;
+    }
+}
+
 TEST(Adaptive, TheSamplingDoesNotChangeTheSteps) {
     // The steps follow the error alone, and a sample is read off them: the same state at 1.5 s
     // sampled every 1e-3 s or every 1e-2 s (equal to round-off in the dense output's θ).
@@ -178,6 +197,13 @@ TEST(Adaptive, AtItsLoosestToleranceAHeavyBallOnAStiffPenaltyStaysBounded) {
     EXPECT_LE(adaptive.longest_step(), adaptive.step_cap(false) * (1 + 1e-12));
     EXPECT_GT(adaptive.longest_step(), 0.5 * adaptive.step_cap(false));  // the cap, not the error, binds
     EXPECT_LE(energy(c.scene, engine.state()).total(), 1.001 * energy(c.scene, initial_state(c.scene)).total());
+}
+
+TEST(Adaptive, TheTraitsSayWhichSchemesAreErrorControlledAsTheSchemesDo) {
+    // core/engine_names.hpp's flag is what a study reads before any engine is built; each scheme
+    // the model makes says the same of itself.
+    for (const IntegratorTraits& i : engine_traits(EngineId::model).integrators)
+        EXPECT_EQ(i.error_controlled, make_integrator(std::string(i.name))->error_controlled()) << i.name;
 }
 
 TEST(Adaptive, ItCountsItsStepsAndEvaluations) {
