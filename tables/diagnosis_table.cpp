@@ -102,8 +102,14 @@ std::string diagnosis_paragraph(const std::vector<const DiagnosisRow*>& rows) {
         for (const auto* r : rows) text += "; " + r->case_name;
         return text + ".";
     }
-    text = who(rows.front()->suspect) + " disagree" + (rows.front()->suspect.size() == 1 ? "s" : "") + " with " +
-        spoken_list(all_disagreeing(rows)) + " in " + count;
+    // A suspect no source voted against failed a figure known by hand alone (consensus.hpp's
+    // against_stated): it is named as failing that figure, not as disagreeing with nobody.
+    const std::string verb_s = rows.front()->suspect.size() == 1 ? "s" : "";
+    const std::vector<std::string> against = all_disagreeing(rows);
+    text = who(rows.front()->suspect) +
+        (against.empty() ? " fail" + verb_s + " a value stated by hand"
+                         : " disagree" + verb_s + " with " + spoken_list(against)) +
+        " in " + count;
     for (const auto& c : cases) text += "; " + c;
     return text + ".";
 }

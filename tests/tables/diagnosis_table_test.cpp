@@ -76,6 +76,18 @@ TEST(DiagnosisTable, OneParagraphPerSuspect) {
     EXPECT_TRUE(diagnosis_paragraphs({}).empty());
 }
 
+// A suspect only a stated figure convicts (its consensus has no member: seam_bounce's touch_1 = 0
+// against bullet) fails that figure; it disagrees with no source.
+TEST(DiagnosisTable, ASuspectOnlyAStatedFigureConvictsFailsThatFigure) {
+    const DiagnosisRow stated = {"seam_bounce", {"bullet"}, {}, {}, "", std::nullopt, std::nullopt, {}};
+    const auto paragraphs = diagnosis_paragraphs({stated});
+    ASSERT_EQ(paragraphs.size(), 1u);
+    EXPECT_EQ(paragraphs[0].find("disagrees with"), std::string::npos) << paragraphs[0];
+    EXPECT_EQ(paragraphs[0].rfind("bullet (", 0), 0u) << paragraphs[0];
+    EXPECT_NE(paragraphs[0].find(") fails a value stated by hand in 1 case; seam_bounce"), std::string::npos)
+        << paragraphs[0];
+}
+
 // A case no factor backs names none: the summary says what jumped instead of a parameter.
 TEST(DiagnosisTable, WhatNoFactorBacksIsSaidNotFitted) {
     const std::string text = diagnosis_paragraph({&kJumped});
