@@ -1,8 +1,8 @@
 # Mutation testing of the validation (tests/mutation/README.md): every mutant of
 # tests/mutation/mutants.csv applied alone to a scratch copy, tramp rebuilt and validated cold.
-# Weekly and on demand: 61 mutants; each rebuild is 2–32 s and each cold validate about 45 s on an idle
-# 2-core machine (docs/cli.md), so about 1–1.5 h, well inside the limit below (4 h measured only on
-# a machine shared with three builds).
+# Weekly and on demand: 61 mutants; the whole table took 110 min on 2 cores shared with two or three
+# builds (load 4-10, tests/mutation/README.md), about 45 min on an idle 2-core machine, well inside
+# the limit below.
 # Debian 12 in a container, the platform the project is built for; .ci/packages.txt is the list,
 # and ccache, so restoring each mutated file rebuilds from the cache.
 name: mutation
