@@ -7,6 +7,7 @@
 #pragma once
 
 #include "core/engine.hpp"
+#include "core/metric_families.hpp"
 #include "core/scene.hpp"
 #include "core/span_stepper.hpp"
 #include "core/state.hpp"
@@ -40,6 +41,14 @@ struct OwnObservation {
     long steps = 0;
 };
 
+// One static stage of an engine that solves and observes its equilibria itself: its metrics with
+// their errors, or why the stage has no problem here (a note) or failed (a row of failures.csv).
+struct OwnStaticStage {
+    std::vector<OwnMeasure> measures;
+    std::string note;  // "not defined: …" or "not computed: …"
+    std::string failure;
+};
+
 // The code paths of an engine that the coverage of scene features asks about: whether it steps
 // the case by its row sweep (the model's fast path for big nets) and the most threads it gives
 // one net.
@@ -52,6 +61,7 @@ struct CodePaths {
 // estimate, no substeps, no code paths of its own, no span stepper, no library.
 namespace registration_defaults {
 inline std::string no_refusal(const Scene&, const std::string&, double) { return {}; }
+inline std::string no_static_refusal(const Scene&, Stage) { return {}; }
 inline double any_dt(const Scene&, const std::string&, double) { return INFINITY; }
 inline int one_step(const Scene&, double, const std::string&) { return 1; }
 inline CodePaths plain_paths(const Scene&, const RunSettings&) { return {}; }
@@ -104,6 +114,11 @@ struct EngineRegistration {
     // `independent`); null for an engine whose States runs/metrics observes. Throws
     // SimulationError for a run that blew up.
     OwnObservation (*observe_dynamic)(const Scene& scene, const RunSettings& run) = nullptr;
+    // Solves and observes the static stage `stage` (Stage::rest or Stage::loaded) of `scene` itself
+    // (docs/engines.md, `independent`); null for an engine whose static states runs/ measures.
+    OwnStaticStage (*observe_static)(const Scene& scene, Stage stage) = nullptr;
+    // Why its cost rule refuses that stage of `scene` before it runs; empty when it runs it.
+    std::string (*static_refusal)(const Scene& scene, Stage stage) = registration_defaults::no_static_refusal;
 };
 
 }  // namespace tramp

@@ -10,6 +10,9 @@ add_library(tramp_independent
   event_integration.cpp
   observation.cpp
   independent_run.cpp
+  static_problems.cpp
+  static_relaxation.cpp
+  static_run.cpp
   registration.cpp
 )
 target_link_libraries(tramp_independent PUBLIC tramp_core PRIVATE Boost::headers)

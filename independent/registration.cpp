@@ -1,6 +1,7 @@
 #include "independent/registration.hpp"
 
 #include "independent/independent_run.hpp"
+#include "independent/static_run.hpp"
 
 #include <boost/version.hpp>
 
@@ -39,6 +40,8 @@ const EngineRegistration& independent_registration() {
         // No `make`: it builds no Engine and yields no State per step.
         r.memory_bytes = memory_bytes;
         r.observe_dynamic = independent::observe;
+        r.observe_static = independent::observe_static;
+        r.static_refusal = independent::static_cost_refusal;
         r.refusal = independent::cost_refusal;
         r.version = version;
         r.node_step_seconds = node_second_seconds;

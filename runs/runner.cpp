@@ -253,9 +253,8 @@ void dynamic_run(const CaseSpec& c, const std::string& engine_name, const Record
 
 // An engine that observes its own run (EngineRegistration::observe_dynamic): its metrics and the
 // errors it states are taken as they are; no State of it reaches runs/metrics, so it takes no
-// sample (`samples` stays 0) and writes no ball.csv. cpu_seconds is its whole stage.
+// sample (`samples` stays 0) and writes no ball.csv.
 void own_dynamic_run(const CaseSpec& c, const EngineRegistration& engine, EngineResult& result) {
-    const double cpu_start = thread_cpu_seconds();
     try {
         const OwnObservation own = engine.observe_dynamic(c.scene, c.run);
         for (const OwnMeasure& m : own.measures) {
@@ -263,17 +262,42 @@ void own_dynamic_run(const CaseSpec& c, const EngineRegistration& engine, Engine
             result.metric_errors.push_back({m.name, m.error});
         }
         result.metrics.push_back({metric_name(MetricFamilyId::steps), static_cast<double>(own.steps)});
-        result.metrics.push_back({metric_name(MetricFamilyId::cpu_seconds), thread_cpu_seconds() - cpu_start});
     } catch (const std::exception& e) {
         record_exception(Stage::dynamic, e, 0.0, result);
     }
 }
 
+// A static stage the engine solves and observes itself (EngineRegistration::observe_static): its
+// metrics and errors as they are, no state of it measured by runs/static_problem.
+void own_static_stage(const CaseSpec& c, const EngineRegistration& engine, Stage stage, const char* what,
+                      EngineResult& result) {
+    if (!engine.observe_static) {
+        if (stage == Stage::rest || c.scene.ball)
+            result.notes.push_back(std::string(what) + ": not computed: engine " + result.engine +
+                                   " runs the dynamic stage alone");
+        return;
+    }
+    try {
+        const OwnStaticStage own = engine.observe_static(c.scene, stage);
+        if (!own.failure.empty()) result.failures.push_back({stage, 0.0, own.failure});
+        if (!own.note.empty() && (stage == Stage::rest || c.scene.ball))
+            result.notes.push_back(std::string(what) + ": " + own.note);
+        for (const OwnMeasure& m : own.measures) {
+            result.metrics.push_back({m.name, m.value});
+            result.metric_errors.push_back({m.name, m.error});
+        }
+    } catch (const std::exception& e) {
+        record_exception(stage, e, 0.0, result);
+    }
+}
+
+// cpu_seconds is its whole job: the static stages and the dynamic one.
 void run_own_observer(const CaseSpec& c, const EngineRegistration& engine, const Stages& stages, EngineResult& result) {
-    if (stages.rest || (stages.loaded && c.scene.ball))
-        result.notes.push_back("static metrics: not computed: engine " + result.engine +
-                               " runs the dynamic stage alone");
+    const double cpu_start = thread_cpu_seconds();
+    if (stages.rest) own_static_stage(c, engine, Stage::rest, "rest_sag", result);
+    if (stages.loaded) own_static_stage(c, engine, Stage::loaded, "loaded_sag, ball_rest_z", result);
     if (stages.dynamic) own_dynamic_run(c, engine, result);
+    result.metrics.push_back({metric_name(MetricFamilyId::cpu_seconds), thread_cpu_seconds() - cpu_start});
 }
 
 // observed_order, or a note saying why there is none.
