@@ -16,6 +16,7 @@ add_library(tramp_validation
   attribution.cpp
   diagnosis.cpp
   independent_checks.cpp
+  independent_static_checks.cpp
   shared_runs.cpp
 )
 target_link_libraries(tramp_validation PUBLIC tramp_truth tramp_runs tramp_tables tramp_core tramp_options)

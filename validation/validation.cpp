@@ -8,6 +8,7 @@
 #include "validation/diagnosis.hpp"
 #include "validation/horizon.hpp"
 #include "validation/independent_checks.hpp"
+#include "validation/independent_static_checks.hpp"
 #include "validation/junit.hpp"
 #include "validation/random_scenes.hpp"
 #include "validation/shared_runs.hpp"
@@ -65,6 +66,7 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     // The twins against `independent` are made by rule, not read (docs/metrics.md#the-independent-truth).
     run.checks = load_checks(cases_dir / "checks.csv", run.library);
     run.checks = by_rule_in_case_order(run.checks, independent_twins(run.checks, run.library), run.library);
+    run.checks = by_rule_in_case_order(run.checks, independent_static_twins(run.checks, run.library), run.library);
     run.baseline = load_baseline(cases_dir / "baseline.csv");
     run.slice = select_cases(run.library, run.checks, o.case_names, parse_shard(o.shard));
 
@@ -76,6 +78,7 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     run.truths =
         case_truths(cases_needing_truth(run.slice, run.checks), output_path(o.out, {"converged"}), o.jobs, progress);
     run.checks = by_rule_in_case_order(run.checks, truth_agreement_checks(run.truths, run.results), run.library);
+    run.checks = by_rule_in_case_order(run.checks, static_agreement_checks(run.results, run.library), run.library);
     return run;
 }
 
