@@ -1,7 +1,7 @@
 # Engine `independent` on scenes whose answer is derived by hand, its error against a finer run,
 # and the proof that it shares no code of physics or observation with the other engines.
 tramp_add_test(independent_unit_tests LABEL unit
-  SOURCES independent_physics_test.cpp independent_error_test.cpp
+  SOURCES independent_physics_test.cpp independent_error_test.cpp independent_static_test.cpp
   LIBS tramp_independent)
 # Its archive calls no function of ours but its own (no core/ code: only core's data headers).
 add_test(NAME Independent.CallsNoCodeOutsideItsFolder

@@ -11,6 +11,7 @@ tramp_add_test(validation_unit_tests LABEL unit
           consensus_test.cpp
           attribution_test.cpp
           independent_checks_test.cpp
+          independent_static_checks_test.cpp
           shared_runs_test.cpp
   LIBS tramp_validation tramp_model)
 find_package(LibXml2 REQUIRED)

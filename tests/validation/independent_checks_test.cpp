@@ -69,7 +69,7 @@ TEST(IndependentChecks, TheFamiliesIndependentObservesAreWhatItsRunYields) {
     vibrating.scene.trampolines[0].n = 6;
     std::vector<MetricFamilyId> seen;
     for (const CaseSpec& c : {drop("short", 3), vibrating}) {
-        const EngineResult r = run_engine(c, "independent", {}, {});
+        const EngineResult r = run_engine(c, "independent", {}, {false, false, true});  // its dynamic stage
         ASSERT_TRUE(r.failures.empty()) << c.name << ": " << r.failures.front().message;
         for (const auto& [name, value] : r.metrics) {
             const auto family = parse_metric(name)->id();

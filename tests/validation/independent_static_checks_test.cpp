@@ -1,0 +1,80 @@
+// The checks validate makes by rule for `independent`'s static stages
+// (docs/metrics.md#the-independent-statics): the twin of each static check against exact, and the
+// agreement of `independent` with `exact` within both errors.
+#include "validation/independent_static_checks.hpp"
+
+#include "validation/independent_checks.hpp"
+
+#include <gtest/gtest.h>
+
+namespace tramp {
+namespace {
+
+CaseSpec loaded(const std::string& name, int n) {
+    CaseSpec c;
+    c.name = name;
+    c.scene.trampolines = {TrampolineSpec{}};
+    c.scene.trampolines[0].n = n;
+    c.scene.ball = BallSpec{};
+    c.run.duration = 0.1;
+    c.engines = {"model", "exact"};
+    return c;
+}
+
+CheckSpec check(const std::string& case_name, const std::string& metric, const std::string& reference) {
+    static int line = 2;  // a row of checks.csv has its line; a check made by rule has 0
+    CheckSpec c;
+    c.line = line++;
+    c.case_name = case_name;
+    c.metric = metric;
+    c.reference = reference;
+    c.candidate = "model";
+    c.tolerance = 1e-8;
+    c.kind = CheckKind::abs;
+    return c;
+}
+
+TEST(IndependentStaticChecks, EveryStaticCheckAgainstExactHasItsTwinWhereIndependentSolvesIt) {
+    CaseLibrary library;
+    // The seed net relaxes within the static cost rule; a 201² net does not.
+    library.cases = {loaded("seed", 7), loaded("fine", 201)};
+    const std::vector<CheckSpec> read = {check("seed", "loaded_sag", "exact"), check("seed", "apex_1", "exact"),
+                                         check("seed", "rest_sag", "bullet"), check("fine", "rest_sag", "exact")};
+    const auto twins = independent_static_twins(read, library);
+    ASSERT_EQ(twins.size(), 1u) << "one twin: the static check against exact of the case independent solves";
+    EXPECT_EQ(twins[0].case_name, "seed");
+    EXPECT_EQ(twins[0].metric, "loaded_sag");
+    EXPECT_EQ(twins[0].reference, "independent");
+    EXPECT_EQ(twins[0].candidate, "model");
+    EXPECT_EQ(twins[0].tolerance, 1e-8);
+    EXPECT_EQ(twins[0].kind, CheckKind::abs);
+    EXPECT_EQ(twins[0].line, 0);
+    const auto all = by_rule_in_case_order(read, twins, library);
+    EXPECT_EQ(all.back().id(), twins[0].id()) << "after the rows read";
+}
+
+TEST(IndependentStaticChecks, IndependentAgreesWithExactWithinBothErrorsAndTheRoundOff) {
+    CaseLibrary library;
+    library.cases = {loaded("seed", 7)};
+    EngineResult independent{}, exact{};
+    independent.case_name = exact.case_name = "seed";
+    independent.engine = "independent";
+    exact.engine = "exact";
+    independent.metrics = {{"loaded_sag", -0.0097}, {"ball_rest_z", 1.86}, {"rest_sag", -0.005}};
+    independent.metric_errors = {{"loaded_sag", 2e-11}, {"ball_rest_z", 3e-11}, {"rest_sag", 1e-11}};
+    exact.metrics = {{"loaded_sag", -0.0097}, {"ball_rest_z", 1.86}};  // its rest stage did not run
+    const auto checks = static_agreement_checks({independent, exact}, library);
+    ASSERT_EQ(checks.size(), 2u) << "a check on each static metric both give";
+    EXPECT_EQ(checks[0].metric, "loaded_sag");
+    EXPECT_EQ(checks[0].reference, "exact");
+    EXPECT_EQ(checks[0].candidate, "independent");
+    EXPECT_EQ(checks[0].kind, CheckKind::abs);
+    // e_i, exact's tenth of it, and 16 ε of the positions' reach (3 m half width + 2 m radius).
+    const double roundoff = static_roundoff(library.cases[0]);
+    EXPECT_DOUBLE_EQ(roundoff, 16 * 0x1p-52 * 5);
+    EXPECT_DOUBLE_EQ(checks[0].tolerance, 1.1 * 2e-11 + roundoff);
+    EXPECT_DOUBLE_EQ(checks[1].tolerance, 1.1 * 3e-11 + roundoff);
+}
+
+}  // namespace
+}  // namespace tramp
