@@ -24,12 +24,13 @@ constexpr double kPathTolerance = 1e-8;
 // the ball's fall into its cell and a slowest mode off its estimate by up to 2× (see plan).
 constexpr double kBudgetEfolds = 110;
 
-// The longest step, times 1/ω_fast: inside Dormand–Prince's stability region (which reaches
-// about 3.3 along both the negative real and the imaginary axis). The error control alone would
-// not keep the steps stable near the equilibrium: there the motion, and so the error estimate,
-// is far below any tolerance, and a slowly growing unstable oscillation is accepted until it is
-// not (the seed net's rest then stalls at a residual of 5.5e-8 N, 1e-10 of its force scale).
-constexpr double kLongestStep = 2.0;
+// The longest step, times 1/ω_fast: well inside Dormand–Prince's stability region. The error
+// control alone does not keep the steps stable near the equilibrium: there the motion, and so the
+// error estimate, is far below any tolerance, and a slowly growing unstable oscillation is accepted
+// until it is not (the seed net's rest then stalls at a residual of 5.5e-8 N, 1e-10 of its force
+// scale). At 2/ω_fast the 61² net of big_drop still stalled at 1e-10 of its scale (its fastest
+// modes barely damped); at 1/ω_fast it settles to 1e-12 by t = 3.0 s, as its γ predicts.
+constexpr double kLongestStep = 1.0;
 
 std::optional<Ball> ball_of(const Scene& problem) {
     if (!problem.ball) return std::nullopt;
