@@ -51,7 +51,7 @@ TEST(IndependentStatics, ALinearNetSagsAsItsLinearSolveSays) {
     uneven.spacing = 0.4;
     uneven.node_mass = 0.37;
     uneven.stiffness = 2300;
-    uneven.translation = Vec3(3, -2, 1);  // off the origin
+    uneven.translation = Vec3(1000, -20, 3);  // 1 km away: it rests as at the origin
     for (const TrampolineSpec& net : {seed, uneven}) {
         const OwnStaticStage rest = observe_static(net_scene(net), Stage::rest);
         ASSERT_TRUE(rest.failure.empty()) << rest.failure;

@@ -42,6 +42,24 @@ TEST(OwnObservation, TheRunnerFeedsNoSampleOfIndependentToTheSharedMetrics) {
         EXPECT_TRUE(find_metric(r.metric_errors, name).has_value()) << name;
 }
 
+// Its static stages reach the results through observe_static: its own metrics with their errors,
+// and a note where the loaded problem is not defined (docs/metrics.md).
+TEST(OwnObservation, IndependentReportsTheStaticMetricsItSolvedWithTheirErrors) {
+    CaseSpec c = seed_drop();
+    const EngineResult r = run_engine(c, "independent", {}, {true, true, false});
+    ASSERT_TRUE(r.failures.empty()) << r.failures.front().message;
+    EXPECT_EQ(r.samples, 0);
+    for (const char* name : {"rest_sag", "loaded_sag", "ball_rest_z"}) {
+        EXPECT_TRUE(find_metric(r.metrics, name).has_value()) << name;
+        EXPECT_TRUE(find_metric(r.metric_errors, name).has_value()) << name;
+    }
+    EXPECT_FALSE(find_metric(r.metrics, "apex_1").has_value()) << "no dynamic stage was asked for";
+    c.scene.ball->radius = 0.5;  // fits through the seed's 1 m cells
+    const EngineResult through = run_engine(c, "independent", {}, {false, true, false});
+    ASSERT_EQ(through.notes.size(), 1u);
+    EXPECT_EQ(through.notes[0], "loaded_sag, ball_rest_z: not defined: the ball fits through a cell");
+}
+
 TEST(OwnObservation, ARunAboveItsCostRuleIsRefusedBeforeItRuns) {
     CaseSpec c = seed_drop();
     c.run.duration = 1000;  // 49 nodes × 1000 s
