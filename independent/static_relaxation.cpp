@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <sstream>
@@ -38,10 +39,12 @@ std::optional<Ball> ball_of(const Scene& problem) {
 }
 
 // The transverse stiffness of a link of the flat net (N/m): its tension over its length,
-// k·(1 − L0/a). A slack net (L0 ≥ a) has none flat and gets its tension from the sag, unknown
-// beforehand: a tenth of k is taken.
+// k·(1 − L0/a). A slack net (L0 ≥ a) has none flat and gets its tension from its sag, unknown
+// beforehand: the slack seed net (L0 = 1.2 m, a = 1 m) hangs 1.7 m with its links near L0 and a
+// tension of about 11 N (its weight's over the sag), k_t ≈ 9 N/m = 0.018·k, so a hundredth of k
+// is taken (a tenth left its ball unsettled after 23 s of a relaxation that needs 40).
 double transverse_stiffness(const TrampolineSpec& net) {
-    return net.stiffness * std::max(1 - net.rest_length / net.spacing, 0.1);
+    return net.stiffness * std::max(1 - net.rest_length / net.spacing, 0.01);
 }
 
 // The lowest ω² of a ball of mass M on a spring k_b standing on the net's centre, of modal mass
@@ -89,6 +92,21 @@ double force_scale(const Scene& problem) {
     return scale;
 }
 
+// The round-off floor of the residual test (N). A force is computed from positions rounded to
+// ε·|X|, so each carries about k·ε·|X| of noise for its stiffest spring k (link or contact), |X| up to
+// the half width plus the ball's radius (the problem is centred at the origin). The momentum term
+// m·|v|·ω_fast adds that noise as a random walk of steps of 1/ω_fast which the damping forgets over
+// 1/γ: √(ω_fast/γ) times it. Four times that, measured against the floors the relaxation stalls at:
+// 8.9e-9 N for the seed's ball on a 1e6 N/m penalty (this gives 5.6e-8 N), 2.5e-9 N for a 100 kg
+// ball (8.8e-9 N).
+double residual_floor(const Scene& problem, double fastest, double damping) {
+    const TrampolineSpec& net = problem.trampolines.front();
+    const double k_c = problem.ball ? problem.ball->contact_stiffness : 0;
+    const double reach = net.spacing * (net.n - 1) / 2 + (problem.ball ? problem.ball->radius : 0);
+    return 4 * std::numeric_limits<double>::epsilon() * reach * std::max(net.stiffness, k_c) *
+        std::sqrt(fastest / damping);
+}
+
 }  // namespace
 
 // γ = ω_slow: a mode at ω ≥ γ/2 decays at γ/2, one below at γ/2 − √(γ²/4 − ω²), so every mode down
@@ -100,6 +118,7 @@ RelaxationPlan plan_relaxation(const Scene& problem) {
     plan.slowest_rate = slowest_rate(problem);
     plan.damping_rate = plan.slowest_rate;
     plan.fastest_rate = fastest_rate(problem, plan.damping_rate);
+    plan.residual_floor = residual_floor(problem, plan.fastest_rate, plan.damping_rate);
     plan.simulated_seconds = kBudgetEfolds / (plan.damping_rate / 2);
     plan.step_budget = static_cast<long>(std::ceil(plan.simulated_seconds * plan.fastest_rate / kLongestStep)) + 1000;
     plan.nodes = problem.trampolines.front().n * problem.trampolines.front().n;

@@ -21,6 +21,8 @@ struct RelaxationPlan {
     double slowest_rate;  // rad/s: the estimate of the slowest mode's angular frequency
     double damping_rate;  // 1/s: γ
     double fastest_rate;  // rad/s: the estimate of the fastest rate a step must follow
+    // N: the round-off floor of the residual test (plan_relaxation), below which no target is set
+    double residual_floor;
     double simulated_seconds;  // s: the time allowed to settle
     long step_budget;  // tried steps allowed (accepted or rejected)
     int nodes;

@@ -4,7 +4,6 @@
 #include "independent/net_layout.hpp"
 #include "independent/observation.hpp"
 #include "independent/static_problems.hpp"
-#include "independent/static_relaxation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -37,6 +36,11 @@ std::vector<NamedValue> static_metrics(const Scene& problem, const StateVector& 
 
 }  // namespace
 
+ResidualTargets residual_targets(const RelaxationPlan& plan) {
+    const double reported = std::max(kReportedResidual, plan.residual_floor / plan.force_scale);
+    return {std::max(kErrorResidual, 100 * reported), reported};
+}
+
 OwnStaticStage observe_static(const Scene& scene, Stage stage) {
     OwnStaticStage result;
     std::string why;
@@ -49,7 +53,8 @@ OwnStaticStage observe_static(const Scene& scene, Stage stage) {
         result.note = "not computed: " + refused;
         return result;
     }
-    const Relaxed relaxed = relax(*problem, {kErrorResidual, kReportedResidual});
+    const ResidualTargets targets = residual_targets(plan_relaxation(*problem));
+    const Relaxed relaxed = relax(*problem, {targets.error, targets.reported});
     if (!relaxed.failure.empty()) {
         result.failure = relaxed.failure;
         return result;

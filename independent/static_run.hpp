@@ -6,6 +6,7 @@
 
 #include "core/engine_registration.hpp"
 #include "core/scene.hpp"
+#include "independent/static_relaxation.hpp"
 
 #include <string>
 
@@ -18,6 +19,15 @@ namespace tramp::independent {
 // reported state's distance with that margin.
 inline constexpr double kReportedResidual = 1e-12;
 inline constexpr double kErrorResidual = 1e-10;
+
+// The residual targets of `plan`, as fractions of its force scale: kReportedResidual, or its
+// round-off floor where that is higher (a stiff contact), and a hundred times that for the error;
+// the looser never below kErrorResidual. The hundredfold ratio keeps the change an honest bound:
+// with the residual falling as the distance, the reported state's distance is about 1/99 of it.
+struct ResidualTargets {
+    double error, reported;
+};
+ResidualTargets residual_targets(const RelaxationPlan& plan);
 
 // The most node-steps (nodes × steps of its plan's budget) a static stage is allowed: see
 // static_cost_refusal.

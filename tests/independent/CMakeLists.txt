@@ -12,3 +12,7 @@ add_test(NAME Independent.LinkGraphReachesCoreAlone
   COMMAND ${PROJECT_SOURCE_DIR}/tests/reports/link_graph_check ${PROJECT_SOURCE_DIR} tramp_independent
           tramp_core tramp_core tramp_options Eigen3::Eigen Boost::headers)
 set_tests_properties(Independent.LinkGraphReachesCoreAlone PROPERTIES LABELS unit)
+# The measurement behind the static cost rule of docs/engines.md (`independent`): every case's static
+# problems relaxed, so a tool, not a test: `./build/release/tests/independent/static_cost_measure`.
+add_executable(static_cost_measure static_cost_measure.cpp)
+target_link_libraries(static_cost_measure PRIVATE tramp_independent tramp_tables)

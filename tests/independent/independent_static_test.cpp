@@ -65,23 +65,47 @@ TEST(IndependentStatics, ALinearNetSagsAsItsLinearSolveSays) {
     }
 }
 
-// A ball at rest in the seed net's cell: its weight is carried by the contacts, and the net's sag
-// is deeper than at rest; a tenfold finer residual target moves no value by more than the error.
+// A light ball (0.03 kg, 2 N/m penalty) at rest in a cell of a heavy net (10 kg nodes, 5e4 N/m),
+// whose round-off floor is below a tenth of its reported target: its weight is carried by the
+// contacts, the net sags deeper than at rest, and a tenfold finer relaxation moves no value by more
+// than the error stated.
 TEST(IndependentStatics, TheLoadedProblemsErrorBoundsAFinerRelaxation) {
-    Scene scene = net_scene(TrampolineSpec{});
-    scene.ball = BallSpec{};
+    TrampolineSpec heavy;
+    heavy.node_mass = 10;
+    heavy.stiffness = 5e4;
+    heavy.damping = 50;
+    Scene scene = net_scene(heavy);
+    scene.ball = BallSpec{0.03, 1.5, Vec3(0, 0, 1.5), Vec3::Zero(), 0, 2};
     const OwnStaticStage loaded = observe_static(scene, Stage::loaded);
     ASSERT_TRUE(loaded.failure.empty()) << loaded.failure;
     std::string why;
     const Scene problem = *loaded_equilibrium_scene(scene, why);
-    const Relaxed finer = relax(problem, {kReportedResidual / 10});
+    const RelaxationPlan plan = plan_relaxation(problem);
+    const double finer_target = residual_targets(plan).reported / 10;
+    ASSERT_GT(finer_target * plan.force_scale, plan.residual_floor);
+    const Relaxed finer = relax(problem, {finer_target});
     ASSERT_TRUE(finer.failure.empty()) << finer.failure;
     const int ball = StateLayout{49}.ball_offset();
     const OwnMeasure& height = measure(loaded, "ball_rest_z");
     EXPECT_LE(std::abs(finer.states.back()[ball + 2] - height.value), height.error);
     EXPECT_LT(measure(loaded, "loaded_sag").value, observe_static(scene, Stage::rest).measures.front().value);
-    EXPECT_LE(largest_residual(problem, finer.states.back()),
-              kReportedResidual / 10 * plan_relaxation(problem).force_scale);
+    EXPECT_LE(largest_residual(problem, finer.states.back()), finer_target * plan.force_scale);
+}
+
+// A stiff contact (the seed's ball on 1e6 N/m) raises its targets to the round-off floor, a
+// hundredfold apart, and still settles.
+TEST(IndependentStatics, AStiffContactSettlesToItsRoundOffFloor) {
+    Scene scene = net_scene(TrampolineSpec{});
+    scene.ball = BallSpec{};
+    scene.ball->contact_stiffness = 1e6;
+    std::string why;
+    const RelaxationPlan plan = plan_relaxation(*loaded_equilibrium_scene(scene, why));
+    const ResidualTargets targets = residual_targets(plan);
+    EXPECT_GT(targets.reported, kReportedResidual);
+    EXPECT_DOUBLE_EQ(targets.error, 100 * targets.reported);
+    const OwnStaticStage loaded = observe_static(scene, Stage::loaded);
+    EXPECT_TRUE(loaded.failure.empty()) << loaded.failure;
+    EXPECT_LT(measure(loaded, "ball_rest_z").error, 1e-9);  // a tenth of the checks' 1e-8 m
 }
 
 TEST(IndependentStatics, ABallThroughACellOrOnATiltedNetHasNoLoadedProblem) {
