@@ -21,25 +21,18 @@ CaseSpec loaded(const std::string& name, int n) {
     return c;
 }
 
-CheckSpec check(const std::string& case_name, const std::string& metric, const std::string& reference) {
-    static int line = 2;  // a row of checks.csv has its line; a check made by rule has 0
-    CheckSpec c;
-    c.line = line++;
-    c.case_name = case_name;
-    c.metric = metric;
-    c.reference = reference;
-    c.candidate = "model";
-    c.tolerance = 1e-8;
-    c.kind = CheckKind::abs;
-    return c;
+// A row of checks.csv at `line` (a check made by rule has 0), against `reference`, of the model.
+CheckSpec read_row(int line, const std::string& case_name, const std::string& metric, const std::string& reference) {
+    return {case_name, metric, reference, "model", 1e-8, CheckKind::abs, line, std::nullopt};
 }
 
 TEST(IndependentStaticChecks, EveryStaticCheckAgainstExactHasItsTwinWhereIndependentSolvesIt) {
     CaseLibrary library;
     // The seed net relaxes within the static cost rule; a 201² net does not.
     library.cases = {loaded("seed", 7), loaded("fine", 201)};
-    const std::vector<CheckSpec> read = {check("seed", "loaded_sag", "exact"), check("seed", "apex_1", "exact"),
-                                         check("seed", "rest_sag", "bullet"), check("fine", "rest_sag", "exact")};
+    const std::vector<CheckSpec> read = {
+        read_row(2, "seed", "loaded_sag", "exact"), read_row(3, "seed", "apex_1", "exact"),
+        read_row(4, "seed", "rest_sag", "bullet"), read_row(5, "fine", "rest_sag", "exact")};
     const auto twins = independent_static_twins(read, library);
     ASSERT_EQ(twins.size(), 1u) << "one twin: the static check against exact of the case independent solves";
     EXPECT_EQ(twins[0].case_name, "seed");
