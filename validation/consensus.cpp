@@ -48,6 +48,22 @@ public:
     }
     const std::vector<std::string>& sources() const { return sources_; }
     Relation between(std::size_t a, std::size_t b) const { return relation_[a][b]; }
+    // A source that disagrees with none and agrees with both sides of a disagreement cannot tell
+    // them apart (its tolerances are wider than their difference: a truth at the step error
+    // against two engines at round-off), so it weighs on neither side.
+    bool no_witness(std::size_t c) const {
+        const std::size_t n = sources_.size();
+        bool agrees_across = false;
+        for (std::size_t a = 0; a < n; ++a) {
+            if (a == c) continue;
+            if (between(c, a) == Relation::disagree) return false;
+            for (std::size_t b = a + 1; b < n; ++b)
+                if (b != c && between(a, b) == Relation::disagree && between(c, a) == Relation::agree &&
+                    between(c, b) == Relation::agree)
+                    agrees_across = true;
+        }
+        return agrees_across;
+    }
 
 private:
     bool links(const CheckResult& c, std::size_t a, std::size_t b) const {
@@ -116,13 +132,16 @@ std::pair<int, int> weight(const Agreement& g, Members m) {
     return {static_cast<int>(codes.size()), std::popcount(m)};
 }
 
-// The heaviest coherent set of sources, when one is; a tie goes to the only one without a planted
+// The heaviest coherent set of witnesses, when one is; a tie goes to the only one without a planted
 // engine, else there is no consensus.
 std::optional<Members> heaviest(const Agreement& g, const std::vector<std::string>& planted, bool joined) {
     std::vector<Members> best;
     std::pair<int, int> most{0, 0};
+    Members witnesses = 0;
+    for (std::size_t a = 0; a < g.sources().size(); ++a)
+        if (!g.no_witness(a)) witnesses |= 1u << a;
     for (Members m = 1; m < (1u << g.sources().size()); ++m) {
-        if (!coherent(g, m, joined)) continue;
+        if ((m & ~witnesses) || !coherent(g, m, joined)) continue;
         const auto w = weight(g, m);
         if (w > most) best.clear(), most = w;
         if (w == most) best.push_back(m);

@@ -70,6 +70,24 @@ TEST(Consensus, SourcesNoCheckSetsApartOutweighTheOneEachFailedAgainst) {
     EXPECT_EQ(c.agrees, Names({"bullet", "exact"}));
 }
 
+TEST(Consensus, ASourceWithinItsToleranceOfBothSidesIsNoWitness) {
+    // Bullet 1e-5 off the model at round-off; the truth and independent hold the model to its step
+    // error (1e-4), so each is within it of both and cannot say which moved. Counted, the truth
+    // (the model's code) would join bullet's side through the model and outweigh the model's own
+    // code: the odd one out would be whichever engine the truth's lineage is not.
+    const std::vector<CheckResult> checks = {
+        judged("bullet", "model", 1.0, 1.00001, 1e-9),          judged("converged", "model", 1.0, 1.00001, 1e-4),
+        judged("independent", "model", 1.0, 1.00001, 1e-4),     judged("converged", "independent", 1.0, 1.0, 1e-8)};
+    const Consensus none = find_consensus(pointers(checks), {});
+    EXPECT_TRUE(none.suspect.empty());
+    EXPECT_EQ(none.disagrees, Names({"model", "bullet"}));
+    EXPECT_EQ(find_consensus(pointers(checks), {"bullet"}).suspect, Names({"bullet"}));
+    // Once independent resolves the difference (its tolerance below it), it is a witness.
+    std::vector<CheckResult> resolved = checks;
+    resolved[2] = judged("independent", "model", 1.0, 1.00001, 1e-6);
+    EXPECT_EQ(find_consensus(pointers(resolved), {}).suspect, Names({"model"}));
+}
+
 TEST(Consensus, AStudyAddsNoWeight) {
     // model and bullet_native against bullet: bullet_native's vote does not make {model, bullet_native}
     // outweigh bullet, so without a planted engine there is no consensus.
