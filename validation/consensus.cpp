@@ -48,21 +48,14 @@ public:
     }
     const std::vector<std::string>& sources() const { return sources_; }
     Relation between(std::size_t a, std::size_t b) const { return relation_[a][b]; }
-    // A source that disagrees with none and agrees with both sides of a disagreement cannot tell
-    // them apart (its tolerances are wider than their difference: a truth at the step error
-    // against two engines at round-off), so it weighs on neither side.
+    // A source that disagrees with none takes no side: each of its values is within its
+    // tolerance of every source it is related to (a truth held to the model's step error beside
+    // two engines at round-off), or related to none, so it cannot say which of two that disagree
+    // moved, and it weighs on neither side.
     bool no_witness(std::size_t c) const {
-        const std::size_t n = sources_.size();
-        bool agrees_across = false;
-        for (std::size_t a = 0; a < n; ++a) {
-            if (a == c) continue;
-            if (between(c, a) == Relation::disagree) return false;
-            for (std::size_t b = a + 1; b < n; ++b)
-                if (b != c && between(a, b) == Relation::disagree && between(c, a) == Relation::agree &&
-                    between(c, b) == Relation::agree)
-                    agrees_across = true;
-        }
-        return agrees_across;
+        for (std::size_t a = 0; a < sources_.size(); ++a)
+            if (a != c && between(c, a) == Relation::disagree) return false;
+        return true;
     }
 
 private:

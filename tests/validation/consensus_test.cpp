@@ -72,9 +72,9 @@ TEST(Consensus, SourcesNoCheckSetsApartOutweighTheOneEachFailedAgainst) {
 
 TEST(Consensus, ASourceWithinItsToleranceOfBothSidesIsNoWitness) {
     // Bullet 1e-5 off the model at round-off; the truth and independent hold the model to its step
-    // error (1e-4), so each is within it of both and cannot say which moved. Counted, the truth
-    // (the model's code) would join bullet's side through the model and outweigh the model's own
-    // code: the odd one out would be whichever engine the truth's lineage is not.
+    // error (1e-4), so each is within it of both, disagrees with none and cannot say which moved.
+    // Counted, the truth (the model's code) would join bullet's side through the model and lend it
+    // the model's code: the odd one out would be whichever engine the truth's lineage is not.
     const std::vector<CheckResult> checks = {
         judged("bullet", "model", 1.0, 1.00001, 1e-9),          judged("converged", "model", 1.0, 1.00001, 1e-4),
         judged("independent", "model", 1.0, 1.00001, 1e-4),     judged("converged", "independent", 1.0, 1.0, 1e-8)};
@@ -86,6 +86,12 @@ TEST(Consensus, ASourceWithinItsToleranceOfBothSidesIsNoWitness) {
     std::vector<CheckResult> resolved = checks;
     resolved[2] = judged("independent", "model", 1.0, 1.00001, 1e-6);
     EXPECT_EQ(find_consensus(pointers(resolved), {}).suspect, Names({"model"}));
+    // A source related to one side alone, within a tolerance wider than the difference, takes no
+    // side either: mujoco held to the truth at 1e-3 beside the model and its baseline at 1e-9.
+    const std::vector<CheckResult> regression = {judged("baseline", "model", 1.0, 1.00001, 1e-9),
+                                                 judged("converged", "model", 1.0, 1.00001, 1e-4),
+                                                 judged("converged", "mujoco", 1.0, 1.0002, 1e-3)};
+    EXPECT_TRUE(find_consensus(pointers(regression), {}).suspect.empty());
 }
 
 TEST(Consensus, AStudyAddsNoWeight) {
