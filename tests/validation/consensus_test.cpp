@@ -76,8 +76,8 @@ TEST(Consensus, ASourceWithinItsToleranceOfBothSidesIsNoWitness) {
     // Counted, the truth (the model's code) would join bullet's side through the model and lend it
     // the model's code: the odd one out would be whichever engine the truth's lineage is not.
     const std::vector<CheckResult> checks = {
-        judged("bullet", "model", 1.0, 1.00001, 1e-9),          judged("converged", "model", 1.0, 1.00001, 1e-4),
-        judged("independent", "model", 1.0, 1.00001, 1e-4),     judged("converged", "independent", 1.0, 1.0, 1e-8)};
+        judged("bullet", "model", 1.0, 1.00001, 1e-9), judged("converged", "model", 1.0, 1.00001, 1e-4),
+        judged("independent", "model", 1.0, 1.00001, 1e-4), judged("converged", "independent", 1.0, 1.0, 1e-8)};
     const Consensus none = find_consensus(pointers(checks), {});
     EXPECT_TRUE(none.suspect.empty());
     EXPECT_EQ(none.disagrees, Names({"model", "bullet"}));
