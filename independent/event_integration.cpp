@@ -5,7 +5,9 @@
 
 #include <boost/numeric/odeint.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 
@@ -55,6 +57,12 @@ private:
     void require_finite(double t) const;
     void release();
     StateVector start_state() const;
+    // Whether the last step ended on `instant`: at it or past it, or short of it by the ulps that
+    // t₀ + (instant − t₀) may lose (the state moves by 1e-16 s × its speed there, far below any
+    // error stated here).
+    bool stands_on(double instant) const {
+        return t_ >= instant - 4 * std::numeric_limits<double>::epsilon() * instant;
+    }
 
     const NetLayout layout_;
     const std::optional<Ball> ball_;
@@ -160,12 +168,20 @@ IntegrationCount Run::run(double duration) {
     observer_.start(y_, now_);
     const double release_time = spec_ ? spec_->release_time : INFINITY;
     if (spec_ && release_time <= 0) release();
+    const std::vector<double> probe_times =
+        observer_.watches_probe() ? probe_instants(duration) : std::vector<double>{};
+    std::size_t next_probe = 0;
     // First step: a thousandth of the shortest period a node's links give, which the control adapts.
     restart(0.0, 1e-5);
     while (t_ < duration) {
         const bool held = spec_ && !ball_free_;
-        const double limit = held && release_time < duration ? release_time : duration;
+        double limit = held && release_time < duration ? release_time : duration;
+        if (next_probe < probe_times.size()) limit = std::min(limit, probe_times[next_probe]);
         step_once(limit);
+        if (next_probe < probe_times.size() && stands_on(probe_times[next_probe])) {
+            observer_.probe_instant(y_);
+            ++next_probe;
+        }
         if (held && t_ >= limit && limit == release_time) {
             release();
             restart(t_, dense_.current_time_step());

@@ -85,4 +85,16 @@ bool behind_a_net(const NetLayout& layout, const StateVector& y) {
     return false;
 }
 
+int free_net_probe(const NetLayout& layout, bool has_ball) {
+    // On a smaller net every free node lies on one of the square's axes of symmetry.
+    constexpr int kSmallestProbedNet = 6;
+    if (has_ball || layout.frames.empty() || layout.frames[0].n < kSmallestProbedNet) return -1;
+    const NetFrame& net = layout.frames[0];
+    return net.first_node + 1 + net.n * 2;
+}
+
+double probe_w(const NetLayout& layout, int probe, const StateVector& y) {
+    return layout.to_local(0, point(y, 3 * probe)).z();
+}
+
 }  // namespace tramp::independent

@@ -1,5 +1,6 @@
 // What the independent engine reads off one state, by its own reading of docs/metrics.md: which
-// nodes touch the ball (|X − C| ≤ R), the energy, and whether the ball is behind a net.
+// nodes touch the ball (|X − C| ≤ R), the energy, whether the ball is behind a net, and a free
+// net's probe.
 #pragma once
 
 #include "independent/derivative.hpp"
@@ -28,5 +29,13 @@ double energy(const NetLayout& layout, const std::optional<Ball>& ball, double g
 // The ball centre lies inside some net's footprint (|u|, |v| ≤ h) and below the lowest local w of
 // the four corners of the cell it is over, cell indices clamped to the grid.
 bool behind_a_net(const NetLayout& layout, const StateVector& y);
+
+// A free net's probe (docs/metrics.md, a free net's metrics): node (ix 1, iy 2) of trampoline 0 in
+// a scene without a ball whose trampoline 0 has n ≥ 6; −1 where there is none.
+int free_net_probe(const NetLayout& layout, bool has_ball);
+
+// The displacement (m) of node `probe` along trampoline 0's normal from its flat position, which
+// lies in the plate (local w = 0): its local w.
+double probe_w(const NetLayout& layout, int probe, const StateVector& y);
 
 }  // namespace tramp::independent

@@ -7,6 +7,12 @@
 
 namespace tramp::independent {
 
+std::vector<double> probe_instants(double duration) {
+    std::vector<double> instants;
+    for (int k = 1; k <= kProbeInstants; ++k) instants.push_back(k * duration / (kProbeInstants + 1));
+    return instants;
+}
+
 void Observer::start(const StateVector& y, const Touching& now) {
     initial_energy_ = energy(layout_, ball_, gravity_, y);
     highest_energy_ = initial_energy_;
@@ -79,7 +85,17 @@ std::vector<NamedValue> Observer::finish(double t, const StateVector& y) const {
         metrics.push_back({metric_name(MetricFamilyId::passed_through), passed_through_ ? 1.0 : 0.0});
         metrics.push_back({metric_name(MetricFamilyId::max_contacts), static_cast<double>(most_contacts_)});
     }
+    add_free_net_metrics(y, metrics);
     return metrics;
+}
+
+// probe_w_k at each instant stood on, probe_w_end and net_energy_end at the run's end `y`.
+void Observer::add_free_net_metrics(const StateVector& y, std::vector<NamedValue>& metrics) const {
+    if (!watches_probe()) return;
+    for (std::size_t k = 0; k < probe_w_.size(); ++k)
+        metrics.push_back({metric_name(MetricFamilyId::probe_w, static_cast<int>(k) + 1), probe_w_[k]});
+    metrics.push_back({metric_name(MetricFamilyId::probe_w_end), probe_w(layout_, probe_, y)});
+    metrics.push_back({metric_name(MetricFamilyId::net_energy_end), energy(layout_, ball_, gravity_, y)});
 }
 
 }  // namespace tramp::independent

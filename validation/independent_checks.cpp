@@ -10,18 +10,30 @@ namespace tramp {
 namespace {
 
 const std::string kIndependent(engine_traits(EngineId::independent).name);
+const std::string kModalExact(engine_traits(EngineId::modal_exact).name);
 const std::string kConverged(lineage_of("converged")->source);
 
-bool independent_observes(const std::string& metric) {
+template <std::size_t N>
+bool in_families(const std::array<MetricFamilyId, N>& families, const std::string& metric) {
     const auto name = parse_metric(metric);
-    return name &&
-        std::find(kIndependentFamilies.begin(), kIndependentFamilies.end(), name->id()) != kIndependentFamilies.end();
+    return name && std::find(families.begin(), families.end(), name->id()) != families.end();
+}
+
+const EngineResult* job_of(const std::vector<EngineResult>& results, const std::string& case_name,
+                           const std::string& engine) {
+    for (const EngineResult& r : results)
+        if (r.case_name == case_name && r.engine == engine && r.unsupported.empty()) return &r;
+    return nullptr;
 }
 
 const EngineResult* independent_job(const std::vector<EngineResult>& results, const std::string& case_name) {
-    for (const EngineResult& r : results)
-        if (r.case_name == case_name && r.engine == kIndependent && r.unsupported.empty()) return &r;
-    return nullptr;
+    return job_of(results, case_name, kIndependent);
+}
+
+// A truth `independent` twins: the converged truth, or a free net's exact motion.
+bool twinned_reference(const CheckSpec& check) {
+    const auto source = check.reference_source();
+    return source == SourceId::converged || source == SourceId::modal_exact;
 }
 
 }  // namespace
@@ -34,8 +46,8 @@ bool independent_runs(const CaseSpec& c) {
 std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library) {
     std::vector<CheckSpec> twins;
     for (const CheckSpec& check : checks) {
-        if (check.reference_source() != SourceId::converged || check.candidate == kIndependent) continue;
-        if (!independent_observes(check.metric)) continue;
+        if (!twinned_reference(check) || check.candidate == kIndependent) continue;
+        if (!in_families(kIndependentFamilies, check.metric)) continue;
         if (!independent_runs(library.find(check.case_name))) continue;
         CheckSpec twin = check;
         twin.reference = kIndependent;
@@ -90,6 +102,30 @@ std::vector<CheckSpec> truth_agreement_checks(const std::vector<CaseTruth>& trut
             check.reference = kConverged;
             check.candidate = kIndependent;
             check.tolerance = m.error_estimate + *error + truth_resolution(truth, m);
+            check.kind = CheckKind::abs;
+            checks.push_back(check);
+        }
+    }
+    return checks;
+}
+
+std::vector<CheckSpec> exact_motion_agreement_checks(const std::vector<EngineResult>& results) {
+    std::vector<CheckSpec> checks;
+    for (const EngineResult& exact : results) {
+        if (exact.engine != kModalExact || !exact.unsupported.empty()) continue;
+        const EngineResult* job = independent_job(results, exact.case_name);
+        if (!job) continue;
+        for (const Metric& m : exact.metrics) {
+            const auto error = find_metric(job->metric_errors, m.name);
+            if (!in_families(kExactMotionFamilies, m.name) || !error || !std::isfinite(*error)) continue;
+            const bool energy = parse_metric(m.name)->family->kind == MetricKind::energy;
+            CheckSpec check;
+            check.case_name = exact.case_name;
+            check.metric = m.name;
+            check.reference = kModalExact;
+            check.candidate = kIndependent;
+            check.tolerance =
+                *error + (energy ? kModalExactEnergyRoundOff * std::abs(m.value) : kModalExactLengthRoundOff);
             check.kind = CheckKind::abs;
             checks.push_back(check);
         }

@@ -1,6 +1,7 @@
 // The checks `tramp validate` makes by rule for engine `independent` (docs/metrics.md#independent),
-// not by rows of checks.csv: the twin of every check against `converged`, and the check of
-// `converged` against `independent` on every metric both predict.
+// not by rows of checks.csv: the twin of every check against `converged` or `modal_exact`, the
+// check of `converged` against `independent` on every metric both predict, and that of
+// `independent` against `modal_exact` on a free net's motion.
 #pragma once
 
 #include "core/metric_families.hpp"
@@ -19,16 +20,31 @@ namespace tramp {
 bool independent_runs(const CaseSpec& c);
 
 // The metric families `independent` observes (independent/observation.cpp, docs/engines.md): the
-// ball's bounce, the run's energy, passage and contacts. Not a free net's probe (`probe_w`,
-// `probe_w_end`, `net_energy_end`), which `modal_exact` knows exactly; not a static metric.
-inline constexpr std::array<MetricFamilyId, 6> kIndependentFamilies = {
+// ball's bounce, the run's energy, passage and contacts, and a free net's probe and end energy;
+// not a static metric.
+inline constexpr std::array<MetricFamilyId, 9> kIndependentFamilies = {
     MetricFamilyId::apex,           MetricFamilyId::contact_duration,
     MetricFamilyId::touch,          MetricFamilyId::max_energy_gain,
-    MetricFamilyId::passed_through, MetricFamilyId::max_contacts};
+    MetricFamilyId::passed_through, MetricFamilyId::max_contacts,
+    MetricFamilyId::probe_w,        MetricFamilyId::probe_w_end,
+    MetricFamilyId::net_energy_end};
 
-// The twin of each check against `converged` on a metric of kIndependentFamilies whose case
-// `independent` runs: the same case, metric, candidate, tolerance and kind, against `independent`;
-// line 0, as every check made by rule.
+// The families `modal_exact` gives as the exact motion at a stated instant, which `independent`
+// observes too. Not `max_energy_gain`: a maximum over each engine's own samples (modal_exact's the
+// case's dt grid, independent's its steps), round-off on both sides of a conserved energy.
+inline constexpr std::array<MetricFamilyId, 3> kExactMotionFamilies = {
+    MetricFamilyId::probe_w, MetricFamilyId::probe_w_end, MetricFamilyId::net_energy_end};
+
+// modal_exact's own error, round-off alone (it has no time step): on a length 2.2e-14 m, 1e-11 of
+// the vibrating nets' 2.24e-3 m sag, the figure the modal code is held to against the model
+// (cases/README.md: measured within 6.1e-15 m); on an energy 1e-14 of its value, 64 ulps of a sum
+// over the 64 nodes (measured 8.6e-16 from `converged` on vibrating_rk4).
+inline constexpr double kModalExactLengthRoundOff = 2.2e-14;  // m
+inline constexpr double kModalExactEnergyRoundOff = 1e-14;  // of the value
+
+// The twin of each check against `converged` or `modal_exact` on a metric of kIndependentFamilies
+// whose case `independent` runs: the same case, metric, candidate, tolerance and kind, against
+// `independent`; line 0, as every check made by rule.
 std::vector<CheckSpec> independent_twins(const std::vector<CheckSpec>& checks, const CaseLibrary& library);
 
 // `checks` with `made` placed after them: the checks.csv rows first, then the checks made by rule,
@@ -48,6 +64,11 @@ double truth_resolution(const CaseTruth& truth, const TruthMetric& metric);
 // truth's resolution added.
 std::vector<CheckSpec> truth_agreement_checks(const std::vector<CaseTruth>& truths,
                                               const std::vector<EngineResult>& results);
+
+// The check of `independent` (candidate) against `modal_exact` (reference) on every metric of
+// kExactMotionFamilies both measured, `independent`'s error finite: abs, its tolerance that error
+// and modal_exact's round-off (kModalExactLengthRoundOff, or kModalExactEnergyRoundOff of its value).
+std::vector<CheckSpec> exact_motion_agreement_checks(const std::vector<EngineResult>& results);
 
 // OUT/truth.csv's rows with `independent`'s value and stated error of each metric it measured.
 std::vector<TruthRow> with_independent_values(std::vector<TruthRow> rows, const std::vector<EngineResult>& results);

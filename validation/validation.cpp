@@ -75,7 +75,9 @@ ValidationRun run_validation_jobs(const ValidationOptions& o, const std::filesys
     run.results = run_jobs_once_per_physics(run.jobs, o.jobs, {0, o.out}, progress);
     run.truths =
         case_truths(cases_needing_truth(run.slice, run.checks), output_path(o.out, {"converged"}), o.jobs, progress);
-    run.checks = by_rule_in_case_order(run.checks, truth_agreement_checks(run.truths, run.results), run.library);
+    std::vector<CheckSpec> agreement = truth_agreement_checks(run.truths, run.results);
+    for (CheckSpec& c : exact_motion_agreement_checks(run.results)) agreement.push_back(std::move(c));
+    run.checks = by_rule_in_case_order(run.checks, agreement, run.library);
     return run;
 }
 

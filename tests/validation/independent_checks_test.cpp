@@ -52,13 +52,90 @@ TEST(IndependentChecks, EveryCheckAgainstConvergedHasItsTwinWhereIndependentRuns
     EXPECT_EQ(twin.line, 0);
 }
 
-// A check against converged on a free net's probe has no twin: independent does not observe it.
+// A check against converged on a metric independent does not observe (its step count) has no twin.
 TEST(IndependentChecks, NoTwinOnAMetricIndependentDoesNotObserve) {
     CaseLibrary library;
     library.cases = {drop("short", 3)};
-    CheckSpec probe = check("short", "converged");
-    probe.metric = "probe_w_1";
-    EXPECT_TRUE(independent_twins({probe}, library).empty());
+    CheckSpec steps = check("short", "converged");
+    steps.metric = "steps";
+    EXPECT_TRUE(independent_twins({steps}, library).empty());
+}
+
+// A linear free net (rest length 0, no dashpots) that modal_exact predicts: 6 × 6, rotated and
+// raised so that its probe moves along a normal other than z, for 1/8 s sampled every 2^-10 s, so
+// every instant k·duration/8 is a sample of modal_exact's.
+CaseSpec free_net() {
+    CaseSpec c = drop("free", 0.125);
+    c.scene.ball.reset();
+    TrampolineSpec& net = c.scene.trampolines[0];
+    net.n = 6;
+    net.damping = 0;
+    net.rest_length = 0;
+    net.theta_x = 0.3;
+    net.translation = Vec3(0, 0, 1);
+    c.run.dt = 0x1p-10;
+    c.engines = {"modal_exact"};
+    return c;
+}
+
+// Its twin of a check against modal_exact is against independent, with the same tolerance.
+TEST(IndependentChecks, ACheckAgainstTheExactModesHasItsTwin) {
+    CaseLibrary library;
+    library.cases = {free_net()};
+    CheckSpec probe = check("free", "modal_exact");
+    probe.metric = "probe_w_3";
+    probe.kind = CheckKind::abs;
+    const auto twins = independent_twins({probe}, library);
+    ASSERT_EQ(twins.size(), 1u);
+    EXPECT_EQ(twins[0].reference, "independent");
+    EXPECT_EQ(twins[0].candidate, "model");
+    EXPECT_EQ(twins[0].metric, "probe_w_3");
+    EXPECT_EQ(twins[0].tolerance, probe.tolerance);
+    EXPECT_EQ(twins[0].line, 0);
+}
+
+// independent against modal_exact on each metric of the exact motion both measured: its stated
+// error plus modal_exact's round-off (relative on the energy); not the maximum gain, and not a
+// metric whose stated error is infinite.
+TEST(IndependentChecks, IndependentAgreesWithTheExactModesWithinItsErrorAndTheirRoundOff) {
+    EngineResult exact, independent;
+    exact.case_name = independent.case_name = "free";
+    exact.engine = "modal_exact";
+    independent.engine = "independent";
+    exact.metrics = {{"probe_w_1", -1e-3}, {"net_energy_end", -200.0}, {"max_energy_gain", 1e-15}, {"probe_w_2", 0}};
+    independent.metrics = exact.metrics;
+    independent.metric_errors = {
+        {"probe_w_1", 3e-12}, {"net_energy_end", 1e-11}, {"max_energy_gain", 1e-15}, {"probe_w_2", INFINITY}};
+    const auto checks = exact_motion_agreement_checks({exact, independent});
+    ASSERT_EQ(checks.size(), 2u);
+    EXPECT_EQ(checks[0].reference, "modal_exact");
+    EXPECT_EQ(checks[0].candidate, "independent");
+    EXPECT_EQ(checks[0].kind, CheckKind::abs);
+    EXPECT_EQ(checks[0].metric, "probe_w_1");
+    EXPECT_DOUBLE_EQ(checks[0].tolerance, 3e-12 + kModalExactLengthRoundOff);
+    EXPECT_EQ(checks[1].metric, "net_energy_end");
+    EXPECT_DOUBLE_EQ(checks[1].tolerance, 1e-11 + kModalExactEnergyRoundOff * 200.0);
+    EXPECT_TRUE(exact_motion_agreement_checks({exact}).empty()) << "no check where independent did not run";
+}
+
+// independent's own observation of the probe (its located instants k·duration/8, the normal of
+// the rotated net) and of the end energy matches the exact motion to the error it states.
+TEST(IndependentChecks, IndependentObservesAFreeNetAsItsExactModesMove) {
+    const CaseSpec c = free_net();
+    const EngineResult independent = run_engine(c, "independent", {}, {});
+    const EngineResult exact = run_engine(c, "modal_exact", {}, {});
+    ASSERT_TRUE(independent.failures.empty()) << independent.failures.front().message;
+    ASSERT_TRUE(exact.failures.empty()) << exact.failures.front().message;
+    const auto checks = exact_motion_agreement_checks({exact, independent});
+    ASSERT_EQ(checks.size(), 9u) << "probe_w_1 … probe_w_7, probe_w_end, net_energy_end";
+    double moved = 0;  // m, the probe's largest excursion: it really moves
+    for (const CheckSpec& check : checks) {
+        const double i = *find_metric(independent.metrics, check.metric), e = *find_metric(exact.metrics, check.metric);
+        EXPECT_LE(std::abs(i - e), check.tolerance) << check.metric << ": " << i << " against " << e;
+        if (check.metric != "net_energy_end") moved = std::max(moved, std::abs(e));
+    }
+    // The static sag of this net is m·g/k times a few: 1e-3 m and more.
+    EXPECT_GT(moved, 1e-4);
 }
 
 // kIndependentFamilies is what independent's run yields: on a drop every family of it and nothing
