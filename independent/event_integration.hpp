@@ -3,8 +3,9 @@
 // step across a kink loses the scheme's order, so every such instant is located on the dense output
 // to kEventPrecision by bisection of the gaps |X − C| − R; a step that straddles one is rejected and
 // the integration goes to the instant and restarts there. The release of a held ball, a free
-// net's probe instants k·duration/8 and the end of the run are stopped on exactly. Apexes (the ball's vz crossing 0 downwards in flight) are
-// located on the dense output the same way; they are no kink, so no step stops there.
+// net's probe instants k·duration/8 and the end of the run are stopped on exactly. Apexes (the
+// ball's vz crossing 0 downwards in flight) are located on the dense output the same way; they are
+// no kink, so no step stops there.
 #pragma once
 
 #include "core/scene.hpp"

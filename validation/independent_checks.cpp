@@ -19,15 +19,10 @@ bool in_families(const std::array<MetricFamilyId, N>& families, const std::strin
     return name && std::find(families.begin(), families.end(), name->id()) != families.end();
 }
 
-const EngineResult* job_of(const std::vector<EngineResult>& results, const std::string& case_name,
-                           const std::string& engine) {
-    for (const EngineResult& r : results)
-        if (r.case_name == case_name && r.engine == engine && r.unsupported.empty()) return &r;
-    return nullptr;
-}
-
 const EngineResult* independent_job(const std::vector<EngineResult>& results, const std::string& case_name) {
-    return job_of(results, case_name, kIndependent);
+    for (const EngineResult& r : results)
+        if (r.case_name == case_name && r.engine == kIndependent && r.unsupported.empty()) return &r;
+    return nullptr;
 }
 
 // A truth `independent` twins: the converged truth, or a free net's exact motion.
