@@ -48,6 +48,15 @@ public:
     }
     const std::vector<std::string>& sources() const { return sources_; }
     Relation between(std::size_t a, std::size_t b) const { return relation_[a][b]; }
+    // A source that disagrees with none takes no side: each of its values is within its
+    // tolerance of every source it is related to (a truth held to the model's step error beside
+    // two engines at round-off), or related to none, so it cannot say which of two that disagree
+    // moved, and it weighs on neither side.
+    bool no_witness(std::size_t c) const {
+        for (std::size_t a = 0; a < sources_.size(); ++a)
+            if (a != c && between(c, a) == Relation::disagree) return false;
+        return true;
+    }
 
 private:
     bool links(const CheckResult& c, std::size_t a, std::size_t b) const {
@@ -116,13 +125,16 @@ std::pair<int, int> weight(const Agreement& g, Members m) {
     return {static_cast<int>(codes.size()), std::popcount(m)};
 }
 
-// The heaviest coherent set of sources, when one is; a tie goes to the only one without a planted
+// The heaviest coherent set of witnesses, when one is; a tie goes to the only one without a planted
 // engine, else there is no consensus.
 std::optional<Members> heaviest(const Agreement& g, const std::vector<std::string>& planted, bool joined) {
     std::vector<Members> best;
     std::pair<int, int> most{0, 0};
+    Members witnesses = 0;
+    for (std::size_t a = 0; a < g.sources().size(); ++a)
+        if (!g.no_witness(a)) witnesses |= 1u << a;
     for (Members m = 1; m < (1u << g.sources().size()); ++m) {
-        if (!coherent(g, m, joined)) continue;
+        if ((m & ~witnesses) || !coherent(g, m, joined)) continue;
         const auto w = weight(g, m);
         if (w > most) best.clear(), most = w;
         if (w == most) best.push_back(m);
