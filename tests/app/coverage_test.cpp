@@ -12,9 +12,10 @@ namespace {
 
 using namespace tramp_cli;
 
-// Two cases on the 3×3 net: `a` with another gravity, judged by exact; `b` held for 20 ms on two
-// threads (its net too small to be split), with only a check against the baseline, which has no
-// row for it (MISSING: the validation exits 1, and the file is still written).
+// Two cases on the 3×3 net: `a` with another gravity, judged by exact and its twin against
+// independent; `b` held for 20 ms on two threads (its net too small to be split), with only a check
+// against the baseline, which has no row for it (MISSING: the validation exits 1, and the file is
+// still written).
 const std::string kCoverageCases =
     "case,scene,ball_radius,release_time,gravity,duration,threads,engines\n"
     "a,tiny,0.5,,9.81,0.05,,model;exact\n"
@@ -49,8 +50,9 @@ TEST_F(Coverage, ValidateWritesOneRowPerFeature) {
             if (l.starts_with(engine_and_feature + ",")) return l;
         return std::string("no row");
     };
-    EXPECT_EQ(row("model,gravity"), "model,gravity,a,a/rest_sag/exact/model,");
-    EXPECT_EQ(row("model,n_not_7"), "model,n_not_7,a;b,a/rest_sag/exact/model,");
+    // The check against exact and its twin against independent, made by rule, judge the model.
+    EXPECT_EQ(row("model,gravity"), "model,gravity,a,a/rest_sag/exact/model;a/rest_sag/independent/model,");
+    EXPECT_EQ(row("model,n_not_7"), "model,n_not_7,a;b,a/rest_sag/exact/model;a/rest_sag/independent/model,");
     EXPECT_EQ(row("model,release_time"), "model,release_time,b,,only checks against baseline");
     EXPECT_EQ(row("model,two_threads"), "model,two_threads,,,no case has this feature")
         << "a 3×3 net runs on one thread";

@@ -31,8 +31,11 @@ TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
     // Every check that validate judged: as a row of its case's table, and by its id in the
     // grouped checks when it did not pass (a passing one may stand in its case's worst line);
     // every case by its heading.
+    // The four rows of checks.csv, the twins of the three against exact (against independent) and
+    // independent's agreement with exact on the four static metrics both give (bounce: rest_sag,
+    // loaded_sag, ball_rest_z; net_alone: rest_sag), made by rule (docs/metrics.md).
     const csv::Table checks = csv::read_file(out / "checks.csv");
-    ASSERT_EQ(checks.rows.size(), 4u);
+    ASSERT_EQ(checks.rows.size(), 11u);
     const int status = checks.column("status");
     for (const auto& row : checks.rows) {
         const std::string id =
@@ -49,9 +52,10 @@ TEST(ReportCommand, RendersAValidateOutputNamingEveryCaseAndCheck) {
         EXPECT_NE(html.find("Case " + std::string(name) + "<"), std::string::npos) << name;
         EXPECT_NE(md.find("### " + std::string(name)), std::string::npos) << name;
     }
-    // Validation (against exact) and regression (against baseline) counted apart.
-    EXPECT_NE(html.find("validation: 2 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos);
-    EXPECT_NE(md.find("validation: 2 passed, 1 failed; regression: 0 passed, 1 failed"), std::string::npos);
+    // Validation (against exact or independent) and regression (against baseline) counted apart:
+    // loaded_sag's 1e-300 m fails against exact and against its twin.
+    EXPECT_NE(html.find("validation: 8 passed, 2 failed; regression: 0 passed, 1 failed"), std::string::npos);
+    EXPECT_NE(md.find("validation: 8 passed, 2 failed; regression: 0 passed, 1 failed"), std::string::npos);
     EXPECT_NE(html.find(xml_escaped("A ball <&> \"quoted\" bouncing")), std::string::npos);
     EXPECT_EQ(html.find("A ball <&>"), std::string::npos);
     // The bounce has a trajectory: its height chart with apex marks is on the page.
