@@ -5,9 +5,9 @@
 
 namespace tramp::independent {
 
-namespace {
-
 Eigen::Vector3d point(const StateVector& y, int offset) { return {y[offset], y[offset + 1], y[offset + 2]}; }
+
+namespace {
 
 Eigen::Vector3d centre_of(const NetLayout& layout, const StateVector& y) {
     return point(y, StateLayout{layout.nodes}.ball_offset());

@@ -34,6 +34,10 @@ bool behind_a_net(const NetLayout& layout, const StateVector& y);
 // a scene without a ball whose trampoline 0 has n ≥ 6; −1 where there is none.
 int free_net_probe(const NetLayout& layout, bool has_ball);
 
+// The three coordinates of the state vector `y` from `offset` on: a node's position at 3·i, the
+// ball's at StateLayout::ball_offset(), a velocity at the velocity offsets.
+Eigen::Vector3d point(const StateVector& y, int offset);
+
 // The displacement (m) of node `probe` along trampoline 0's normal from its flat position, which
 // lies in the plate (local w = 0): its local w.
 double probe_w(const NetLayout& layout, int probe, const StateVector& y);

@@ -152,20 +152,24 @@ public:
     // term (ω_fast ≥ any ω) keeps a swing through the equilibrium from passing the test; at rest
     // the two are one.
     double largest_residual(const StateVector& y, double fastest_rate) {
-        const StateLayout at{layout_.nodes};
-        double largest = largest_static_force(y);
-        for (int i = 0; i < layout_.nodes; ++i)
-            for (int k = 0; k < 3; ++k)
-                largest =
-                    std::max(largest, layout_.mass[i] * std::abs(y[at.velocity_offset() + 3 * i + k]) * fastest_rate);
-        if (ball_)
-            for (int k = 0; k < 3; ++k)
-                largest = std::max(largest, ball_->mass * std::abs(y[at.ball_velocity_offset() + k]) * fastest_rate);
-        return largest;
+        return std::max(largest_static_force(y), largest_momentum(y) * fastest_rate);
     }
     StateVector start_state() const;
 
 private:
+    // The largest |m·v_k| over every node's and the ball's velocity components in `y`'s velocity
+    // slots; of a derivative's (which hold accelerations), the largest |m·a_k|, a force.
+    double largest_momentum(const StateVector& y) const {
+        const StateLayout at{layout_.nodes};
+        double largest = 0;
+        for (int i = 0; i < layout_.nodes; ++i)
+            for (int k = 0; k < 3; ++k)
+                largest = std::max(largest, layout_.mass[i] * std::abs(y[at.velocity_offset() + 3 * i + k]));
+        if (ball_)
+            for (int k = 0; k < 3; ++k)
+                largest = std::max(largest, ball_->mass * std::abs(y[at.ball_velocity_offset() + k]));
+        return largest;
+    }
     void damp(const StateVector& y, StateVector& dydt, int velocity) const {
         for (int k = 0; k < 3; ++k) dydt[velocity + k] -= damping_ * y[velocity + k];
     }
@@ -185,14 +189,7 @@ double DampedSystem::largest_static_force(const StateVector& y) {
     std::fill(at_rest_.begin() + at.ball_velocity_offset(), at_rest_.end(), 0.0);
     acceleration_.resize(y.size());
     derivative_(at_rest_, acceleration_, 0.0);
-    double largest = 0;
-    for (int i = 0; i < layout_.nodes; ++i)
-        for (int k = 0; k < 3; ++k)
-            largest = std::max(largest, layout_.mass[i] * std::abs(acceleration_[at.velocity_offset() + 3 * i + k]));
-    if (ball_)
-        for (int k = 0; k < 3; ++k)
-            largest = std::max(largest, ball_->mass * std::abs(acceleration_[at.ball_velocity_offset() + k]));
-    return largest;
+    return largest_momentum(acceleration_);
 }
 
 StateVector DampedSystem::start_state() const {

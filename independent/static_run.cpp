@@ -1,6 +1,7 @@
 #include "independent/static_run.hpp"
 
 #include "core/metric_families.hpp"
+#include "independent/measures.hpp"
 #include "independent/net_layout.hpp"
 #include "independent/observation.hpp"
 #include "independent/static_problems.hpp"
@@ -25,11 +26,9 @@ std::vector<NamedValue> static_metrics(const Scene& problem, const StateVector& 
     const NetLayout layout = lay_out(problem);
     const Eigen::Vector3d normal = layout.frames.front().rotation.col(2);
     double sag = INFINITY;
-    for (int i = 0; i < layout.nodes; ++i)
-        sag = std::min(sag, (Eigen::Vector3d(y[3 * i], y[3 * i + 1], y[3 * i + 2]) - layout.flat.col(i)).dot(normal));
+    for (int i = 0; i < layout.nodes; ++i) sag = std::min(sag, (point(y, 3 * i) - layout.flat.col(i)).dot(normal));
     if (!problem.ball) return {{metric_name(MetricFamilyId::rest_sag), sag}};
-    const int ball = StateLayout{layout.nodes}.ball_offset();
-    const Eigen::Vector3d centre(y[ball], y[ball + 1], y[ball + 2]);
+    const Eigen::Vector3d centre = point(y, StateLayout{layout.nodes}.ball_offset());
     return {{metric_name(MetricFamilyId::loaded_sag), sag},
             {metric_name(MetricFamilyId::ball_rest_z), (centre - layout.frames.front().centre).dot(normal)}};
 }

@@ -20,9 +20,7 @@ bool in_families(const std::array<MetricFamilyId, N>& families, const std::strin
 }
 
 const EngineResult* independent_job(const std::vector<EngineResult>& results, const std::string& case_name) {
-    for (const EngineResult& r : results)
-        if (r.case_name == case_name && r.engine == kIndependent && r.unsupported.empty()) return &r;
-    return nullptr;
+    return supported_job(results, case_name, kIndependent);
 }
 
 // A truth `independent` twins: the converged truth, or a free net's exact motion.
@@ -32,6 +30,13 @@ bool twinned_reference(const CheckSpec& check) {
 }
 
 }  // namespace
+
+const EngineResult* supported_job(const std::vector<EngineResult>& results, const std::string& case_name,
+                                  const std::string& engine) {
+    for (const EngineResult& r : results)
+        if (r.case_name == case_name && r.engine == engine && r.unsupported.empty()) return &r;
+    return nullptr;
+}
 
 bool independent_runs(const CaseSpec& c) {
     const CaseSpec as_run = c.as_run_by(kIndependent);

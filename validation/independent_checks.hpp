@@ -16,6 +16,10 @@
 
 namespace tramp {
 
+// The job of `engine` on case `case_name` among `results`, when it ran (not refused as unsupported).
+const EngineResult* supported_job(const std::vector<EngineResult>& results, const std::string& case_name,
+                                  const std::string& engine);
+
 // Whether engine `independent` runs case `c` (its cost rule admits it).
 bool independent_runs(const CaseSpec& c);
 

@@ -2,6 +2,7 @@
 
 #include "core/metric_families.hpp"
 #include "runs/engine_factory.hpp"
+#include "validation/independent_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,13 +18,6 @@ const std::string kExact(engine_traits(EngineId::exact).name);
 bool is_static(const std::string& metric) {
     const auto name = parse_metric(metric);
     return name && (name->family->stage == Stage::rest || name->family->stage == Stage::loaded);
-}
-
-const EngineResult* job_of(const std::vector<EngineResult>& results, const std::string& case_name,
-                           const std::string& engine) {
-    for (const EngineResult& r : results)
-        if (r.case_name == case_name && r.engine == engine && r.unsupported.empty()) return &r;
-    return nullptr;
 }
 
 // Exact's residual bound (1e-11 of the force scale) is a tenth of the residual of the state whose
@@ -61,7 +55,7 @@ std::vector<CheckSpec> static_agreement_checks(const std::vector<EngineResult>& 
     std::vector<CheckSpec> checks;
     for (const EngineResult& job : results) {
         if (job.engine != kIndependent || !job.unsupported.empty()) continue;
-        const EngineResult* exact = job_of(results, job.case_name, kExact);
+        const EngineResult* exact = supported_job(results, job.case_name, kExact);
         if (!exact) continue;
         for (const Metric& m : job.metrics) {
             const auto error = find_metric(job.metric_errors, m.name);
