@@ -191,13 +191,18 @@ bool lists_engine(const Names& names, EngineId id) {
 // in a finite difference (the truth is integrated by the model's force code; the baseline, the
 // model at the blessed commit, cannot be run again: empty). A `twin` probe is another code that
 // agrees with the source to round-off: its runs start where the consensus is and move toward the
-// suspect, where the source's own start at the suspect and move back.
+// suspect, where the source's own start at the suspect and move back. A source with its
+// `own_observation` that stands against the others may be right where their shared observation is
+// wrong.
 struct Lineage {
     std::string_view source;
     std::string_view code;
     bool study;
     std::string_view probe;
     bool twin = false;
+    // Observes its runs by code of its own (docs/engines.md): every other source's metrics come
+    // through the shared observation (runs/metrics, runs/static_problem, core/observables).
+    bool own_observation = false;
 };
 
 inline constexpr std::array<Lineage, 10> kLineages = {{
@@ -213,7 +218,7 @@ inline constexpr std::array<Lineage, 10> kLineages = {{
     {"modal", "the modal solution of modal/ (core/ and Eigen alone)", false, "modal"},
     {"modal_exact", "the modal solution of modal/ (core/ and Eigen alone)", false, "modal_exact"},
     // No probe: it runs no Engine that a finite difference could step.
-    {"independent", "the Odeint integration and own observation of independent/", false, ""},
+    {"independent", "the Odeint integration and own observation of independent/", false, "", false, true},
     {"baseline", "the model at the commit that blessed baseline.csv", false, ""},
 }};
 

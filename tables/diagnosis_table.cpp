@@ -81,6 +81,17 @@ std::string who(const std::vector<std::string>& suspect) {
     return spoken_list(suspect);
 }
 
+// A suspect that observes its runs itself, against sources that all read the shared observation:
+// either it is wrong or that observation is, and the consensus cannot tell which (a defect there
+// moves all of them alike, docs/engines.md#lineage).
+std::string shared_observation(const std::vector<std::string>& suspect) {
+    const bool own = std::any_of(suspect.begin(), suspect.end(),
+                                 [](const std::string& s) { return lineage_of(s)->own_observation; });
+    return own ? " — or the observation all of these share (runs/metrics, runs/static_problem, core/observables) is "
+                 "wrong, which only a source observing for itself sees"
+               : "";
+}
+
 // The names of every row's `disagrees`, each once, in the order first named.
 std::vector<std::string> all_disagreeing(const std::vector<const DiagnosisRow*>& rows) {
     std::vector<std::string> names;
@@ -107,8 +118,9 @@ std::string diagnosis_paragraph(const std::vector<const DiagnosisRow*>& rows) {
     const std::string verb_s = rows.front()->suspect.size() == 1 ? "s" : "";
     const std::vector<std::string> against = all_disagreeing(rows);
     text = who(rows.front()->suspect) +
-        (against.empty() ? " fail" + verb_s + " a value stated by hand"
-                         : " disagree" + verb_s + " with " + spoken_list(against)) +
+        (against.empty()
+             ? " fail" + verb_s + " a value stated by hand"
+             : " disagree" + verb_s + " with " + spoken_list(against) + shared_observation(rows.front()->suspect)) +
         " in " + count;
     for (const auto& c : cases) text += "; " + c;
     return text + ".";

@@ -88,6 +88,19 @@ TEST(DiagnosisTable, ASuspectOnlyAStatedFigureConvictsFailsThatFigure) {
         << paragraphs[0];
 }
 
+// independent, the one source with an observation of its own, against every other: the summary
+// names the shared observation as the other explanation (a defect there moves all the others alike).
+TEST(DiagnosisTable, AnOwnObserverAgainstTheRestNamesTheSharedObservationToo) {
+    const DiagnosisRow own = {
+        "seed_loaded", {"independent"}, {"model", "exact"}, {"model", "exact"}, "", std::nullopt, std::nullopt, {}};
+    const auto paragraphs = diagnosis_paragraphs({own, kPlanted});
+    ASSERT_EQ(paragraphs.size(), 2u);
+    EXPECT_NE(paragraphs[0].find("disagrees with model and exact — or the observation all of these share"),
+              std::string::npos)
+        << paragraphs[0];
+    EXPECT_EQ(paragraphs[1].find("observation all of these share"), std::string::npos) << paragraphs[1];
+}
+
 // A case no factor backs names none: the summary says what jumped instead of a parameter.
 TEST(DiagnosisTable, WhatNoFactorBacksIsSaidNotFitted) {
     const std::string text = diagnosis_paragraph({&kJumped});
