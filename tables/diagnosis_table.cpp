@@ -118,10 +118,9 @@ std::string diagnosis_paragraph(const std::vector<const DiagnosisRow*>& rows) {
     const std::string verb_s = rows.front()->suspect.size() == 1 ? "s" : "";
     const std::vector<std::string> against = all_disagreeing(rows);
     text = who(rows.front()->suspect) +
-        (against.empty()
-             ? " fail" + verb_s + " a value stated by hand"
-             : " disagree" + verb_s + " with " + spoken_list(against) + shared_observation(rows.front()->suspect)) +
-        " in " + count;
+        (against.empty() ? " fail" + verb_s + " a value stated by hand"
+                         : " disagree" + verb_s + " with " + spoken_list(against)) +
+        " in " + count + (against.empty() ? "" : shared_observation(rows.front()->suspect));
     for (const auto& c : cases) text += "; " + c;
     return text + ".";
 }

@@ -95,7 +95,7 @@ TEST(DiagnosisTable, AnOwnObserverAgainstTheRestNamesTheSharedObservationToo) {
         "seed_loaded", {"independent"}, {"model", "exact"}, {"model", "exact"}, "", std::nullopt, std::nullopt, {}};
     const auto paragraphs = diagnosis_paragraphs({own, kPlanted});
     ASSERT_EQ(paragraphs.size(), 2u);
-    EXPECT_NE(paragraphs[0].find("disagrees with model and exact — or the observation all of these share"),
+    EXPECT_NE(paragraphs[0].find("disagrees with model and exact in 1 case — or the observation all of these share"),
               std::string::npos)
         << paragraphs[0];
     EXPECT_EQ(paragraphs[1].find("observation all of these share"), std::string::npos) << paragraphs[1];
